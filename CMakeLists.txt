@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(apo VERSION 0.1 LANGUAGES CXX)
+
+# Options, prefixed with the project's name.
+option(APO_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(APO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(APO_WERROR "Treat warnings as errors (on in CI)" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+include(GNUInstallDirs)
+
+# Every dependency is a Debian 12 package, installed by scripts/setup.sh.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(assimp REQUIRED)
+find_package(fcl REQUIRED)
+find_package(Boost REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(PNG REQUIRED)
+
+# Where the shipped knowledge base is found when --kb is not given.
+set(APO_SOURCE_KB_DIR "${CMAKE_CURRENT_SOURCE_DIR}/kb")
+set(APO_INSTALL_KB_DIR "${CMAKE_INSTALL_FULL_DATADIR}/apo/kb")
+
+include(cmake/ApoModule.cmake)
+
+# The modules, in dependency order (DESIGN.md): each depends only on those before it.
+set(APO_MODULES frames geometry world recognition demons planning observation)
+foreach(module IN LISTS APO_MODULES)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/engine/${module}/CMakeLists.txt")
+    add_subdirectory(engine/${module})
+  endif()
+endforeach()
+add_subdirectory(engine/cli)
+
+install(DIRECTORY kb/ DESTINATION ${CMAKE_INSTALL_DATADIR}/apo/kb)
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/apo/models OPTIONAL)
+
+if(APO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  foreach(module IN LISTS APO_MODULES ITEMS cli)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/CMakeLists.txt")
+      add_subdirectory(tests/${module})
+    endif()
+  endforeach()
+endif()
+
+if(APO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  foreach(module IN LISTS APO_MODULES ITEMS cli)
+    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/${module}/CMakeLists.txt")
+      add_subdirectory(bench/${module})
+    endif()
+  endforeach()
+endif()

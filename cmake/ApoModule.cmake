@@ -1,0 +1,45 @@
+# Helpers that give every module, test and benchmark the same shape.
+
+# Warnings for the project's own targets; errors too when APO_WERROR is on (CI).
+function(apo_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+  if(APO_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# apo_module(NAME SOURCES ... DEPS ...): the library apo_NAME with alias apo::NAME. Headers are
+# included as "engine/NAME/file.hpp" from the source root.
+function(apo_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(apo_${name} STATIC ${ARG_SOURCES})
+  add_library(apo::${name} ALIAS apo_${name})
+  target_include_directories(apo_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(apo_${name} PUBLIC ${ARG_DEPS})
+  set_target_properties(apo_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  apo_warnings(apo_${name})
+endfunction()
+
+# apo_test(NAME SOURCES ... DEPS ...): a GoogleTest program registered with ctest, run from the
+# source root so that tests can name files relative to it. APO_SOURCE_DIR and APO_REALDATA_DIR
+# (../shared/realdata, which may be absent) are given to the code.
+function(apo_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    APO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    APO_REALDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/realdata"
+    APO_BINARY="$<TARGET_FILE:apo>")
+  apo_warnings(${name})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# apo_benchmark(NAME SOURCES ... DEPS ...): a Google Benchmark program (not run by ctest).
+function(apo_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE APO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  apo_warnings(${name})
+endfunction()

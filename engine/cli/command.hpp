@@ -1,0 +1,62 @@
+// The `apo` command's plumbing: how a subcommand registers itself, the options every subcommand shares
+// (--kb, --json, --trace, --why), where the knowledge base is found, and how output files are written so
+// that nothing partial is ever left behind.
+//
+// A subcommand lives in its own file `engine/cli/NAME_command.cpp` and registers with
+//   APO_REGISTER_COMMAND(setup_function);
+// where `void setup_function(CLI::App& apo, apo::cli::Context& context)` adds the subcommand to `apo`
+// and sets, in its callback, `context.exit_code` (0 done, 1 sound input without an answer). Bad input is
+// thrown as apo::InputError; main prints it and exits 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace apo::cli {
+
+/// Exit statuses of DESIGN.md.
+enum ExitCode : int { kDone = 0, kNoAnswer = 1, kBadInput = 2, kInternalError = 3 };
+
+/// Options shared by every subcommand.
+struct CommonOptions {
+  std::string kb_dir;             ///< --kb DIR; empty means the default knowledge base.
+  bool json = false;              ///< --json: machine output.
+  std::string trace;              ///< "" (off), "tree" (--trace) or "json" (--trace=json).
+  std::vector<std::string> why;   ///< --why INSTANCE.SLOT, repeatable.
+};
+
+/// State of one run of the command.
+struct Context {
+  int exit_code = kDone;
+};
+
+using SetupFunction = void (*)(CLI::App& apo, Context& context);
+
+/// Adds --kb, --json, --trace[=json] and --why to a subcommand, storing into `options`.
+void add_common_options(CLI::App& subcommand, CommonOptions& options);
+
+/// The knowledge base folder: --kb if given, else the installed one beside the executable
+/// (../share/apo/kb), else the source tree's kb/. Throws InputError when the folder does not exist.
+std::filesystem::path resolve_kb_dir(const CommonOptions& options);
+
+/// Writes each (path, content) pair so that either all files are complete or none is left: each is
+/// written to a temporary file in the same folder and renamed at the end. Refuses (InputError) to write
+/// over any path in `inputs`.
+void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files,
+                            const std::vector<std::filesystem::path>& inputs = {});
+
+namespace detail {
+struct Registrar {
+  explicit Registrar(SetupFunction setup);
+};
+std::vector<SetupFunction>& registry();
+}  // namespace detail
+
+}  // namespace apo::cli
+
+#define APO_CONCAT_INNER(a, b) a##b
+#define APO_CONCAT(a, b) APO_CONCAT_INNER(a, b)
+#define APO_REGISTER_COMMAND(setup) \
+  static const ::apo::cli::detail::Registrar APO_CONCAT(apo_registrar_, __LINE__)(setup)

@@ -1,0 +1,85 @@
+// The ten assembly relations of Ikeuchi & Suehiro (1994), section III.B and Fig. 8, and the classifier
+// that derives a relation from a set of contact directions through the admissible cone
+// {d : N_i . d >= 0}: the maintaining directions are the cone's lineality space, the detaching
+// directions come from the span of the cone, the constraining DOF is what is left of 3.
+//
+// Directions are unit vectors expressed in the world frame W (names end in _W). Angles in radians.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace apo::geometry {
+
+/// S: no contact; A..I as in Fig. 8 of the paper.
+enum class Relation { S, A, B, C, D, E, F, G, H, I };
+
+/// The letter of a relation ('S', 'A', ... 'I').
+char relation_letter(Relation relation);
+/// The relation of a letter, or nullopt for any other character.
+std::optional<Relation> relation_from_letter(char letter);
+
+/// Degrees of freedom of translation (maintaining + detaching + constraining == 3).
+struct Dof {
+  int maintaining = 0;
+  int detaching = 0;
+  int constraining = 0;
+  friend bool operator==(const Dof&, const Dof&) = default;
+};
+
+/// The DOF triple of Fig. 8 for a relation.
+Dof relation_dof(Relation relation);
+
+/// The shape of the admissible region on the Gaussian sphere.
+enum class RegionKind {
+  kSphere,          ///< S: every direction.
+  kHemisphere,      ///< A: {d : n . d >= 0}; `normal_W` is n.
+  kGreatCircle,     ///< B: the circle perpendicular to `normal_W` (the constraint axis).
+  kBiangle,         ///< C: a crescent; `axis_W` is the maintaining line, `arc` spans the pure detaching arc.
+  kHalfCircle,      ///< D: a half great circle; `axis_W` its end points (maintaining), `normal_W` its middle.
+  kPolePair,        ///< E: the two poles +-`axis_W` (the insertion axis).
+  kTriangle,        ///< F: a spherical polygon of pure detaching directions; `arc` holds its vertices.
+  kArc,             ///< G: an arc of a great circle, from `arc.front()` to `arc.back()`.
+  kPole,            ///< H: the single direction `axis_W`.
+  kEmpty,           ///< I: no admissible direction.
+};
+
+/// The admissible region, for the demons (approach, insertion and detach directions).
+struct AdmissibleRegion {
+  RegionKind kind = RegionKind::kSphere;
+  Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_W = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> arc;  ///< Extreme directions of the region where it has any.
+};
+
+/// The result of classifying one set of contact directions.
+struct Classification {
+  Relation relation = Relation::S;
+  Dof dof{3, 0, 0};
+  /// The contact directions after grouping: one unit vector per group of directions within the angle
+  /// tolerance (the mean of the group, renormalised), in first-seen order.
+  std::vector<Eigen::Vector3d> directions_W;
+  /// For each input normal, the index of its group in `directions_W`.
+  std::vector<int> group_of_input;
+  /// Orthonormal basis (columns) of the maintaining directions (the lineality space of the cone).
+  Eigen::Matrix3Xd maintaining_basis_W;
+  /// Orthonormal basis (columns) of the pure detaching directions (the cone's span, orthogonal to the
+  /// maintaining space).
+  Eigen::Matrix3Xd detaching_basis_W;
+  AdmissibleRegion region;
+};
+
+/// Default angle tolerance for grouping contact directions: 2 degrees.
+inline constexpr double kDefaultAngleTolerance = 2.0 * 3.14159265358979323846 / 180.0;
+
+/// Classifies contact directions (outward normals of the environment faces, pointing towards the
+/// manipulated object) into one of the ten relations. Normals need not be unit length but must be finite
+/// and non-zero (std::invalid_argument otherwise). Directions within `angle_tolerance` of each other are
+/// one group; an empty set is S.
+Classification classify(std::span<const Eigen::Vector3d> normals_W,
+                        double angle_tolerance = kDefaultAngleTolerance);
+
+}  // namespace apo::geometry

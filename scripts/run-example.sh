@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds apo, and runs the main job on the shipped example.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+build=${APO_BUILD_DIR:-build}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+cmake --build "$build" -j"$(nproc)" --target apo
+"$build/engine/cli/apo" kb check
+"$build/engine/cli/apo" kb show S-to-A
