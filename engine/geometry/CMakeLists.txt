@@ -1,0 +1,3 @@
+apo_module(geometry
+  SOURCES relation.cpp sweep.cpp
+  DEPS apo::frames Eigen3::Eigen)
