@@ -3,4 +3,5 @@
 apo_module(observation
   SOURCES
     png_io.cpp
+    ray_caster.cpp
   DEPS Eigen3::Eigen embree PNG::PNG yaml-cpp apo::frames)
