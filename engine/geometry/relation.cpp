@@ -1,1 +1,388 @@
-// Being written (relation engineer).
+#include "engine/geometry/relation.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace apo::geometry {
+
+char relation_letter(Relation relation) { return "SABCDEFGHI"[static_cast<int>(relation)]; }
+
+std::optional<Relation> relation_from_letter(char letter) {
+  if (letter == 'S') return Relation::S;
+  if (letter >= 'A' && letter <= 'I') return static_cast<Relation>(1 + (letter - 'A'));
+  return std::nullopt;
+}
+
+Dof relation_dof(Relation relation) {
+  switch (relation) {
+    case Relation::S:
+      return {3, 0, 0};
+    case Relation::A:
+      return {2, 1, 0};
+    case Relation::B:
+      return {2, 0, 1};
+    case Relation::C:
+      return {1, 2, 0};
+    case Relation::D:
+      return {1, 1, 1};
+    case Relation::E:
+      return {1, 0, 2};
+    case Relation::F:
+      return {0, 3, 0};
+    case Relation::G:
+      return {0, 2, 1};
+    case Relation::H:
+      return {0, 1, 2};
+    case Relation::I:
+      return {0, 0, 3};
+  }
+  assert(false && "unknown relation");
+  return {};
+}
+
+Relation relation_of_dof(const Dof& dof) {
+  for (int r = 0; r < 10; ++r) {
+    if (relation_dof(static_cast<Relation>(r)) == dof) return static_cast<Relation>(r);
+  }
+  throw std::invalid_argument("relation_of_dof: not a DOF triple of Fig. 8");
+}
+
+namespace detail {
+
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr double kPi = std::numbers::pi;
+
+// A unit vector perpendicular to the unit vector `u`.
+Vector3d any_perpendicular(const Vector3d& u) {
+  const Vector3d other = std::abs(u.x()) < 0.9 ? Vector3d::UnitX() : Vector3d::UnitY();
+  return u.cross(other).normalized();
+}
+
+// Makes the sign of an axis deterministic (its largest component positive), so that output does not depend
+// on which of two equivalent poles a computation happened to find.
+Vector3d canonical_axis(const Vector3d& a) {
+  int i = 0;
+  a.cwiseAbs().maxCoeff(&i);
+  return a[i] < 0 ? Vector3d(-a) : a;
+}
+
+// The angle of `v` in the plane spanned by the orthonormal pair (e1, e2), in [-pi, pi].
+double plane_angle(const Vector3d& v, const Vector3d& e1, const Vector3d& e2) {
+  return std::atan2(v.dot(e2), v.dot(e1));
+}
+
+}  // namespace
+
+PlaneFit best_plane(std::span<const Vector3d> directions) {
+  PlaneFit best;
+  auto consider = [&](const Vector3d& candidate) {
+    const double norm = candidate.norm();
+    if (!(norm > 1e-12)) return;
+    const Vector3d pole = candidate / norm;
+    double worst = 0.0;
+    for (const auto& n : directions) worst = std::max(worst, std::abs(n.dot(pole)));
+    if (worst < best.max_abs_dot) best = {pole, worst};
+  };
+  const std::size_t k = directions.size();
+  if (k == 0) return {Vector3d::UnitZ(), 0.0};
+  if (k == 1) return {any_perpendicular(directions[0]), 0.0};
+  // The least-squares plane: the eigenvector of the smallest eigenvalue of sum n n^T.
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& n : directions) scatter += n * n.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(scatter);
+  consider(eigen.eigenvectors().col(0));
+  // The minimax plane is the plane through two of the directions, or one equidistant from three of them
+  // (with some choice of sides); enumerate both kinds while that stays cheap.
+  for (std::size_t i = 0; i < k; ++i) {
+    for (std::size_t j = i + 1; j < k; ++j) {
+      consider(directions[i].cross(directions[j]));
+      if (k > kMaxExhaustivePlaneDirections) continue;
+      for (std::size_t l = j + 1; l < k; ++l) {
+        for (const double sj : {1.0, -1.0}) {
+          for (const double sl : {1.0, -1.0}) {
+            consider((directions[i] - sj * directions[j]).cross(directions[i] - sl * directions[l]));
+          }
+        }
+      }
+    }
+  }
+  return best;
+}
+
+std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, double angle_tolerance,
+                                       std::vector<int>& group_of_input) {
+  const double cos_tol = std::cos(angle_tolerance);
+  std::vector<Vector3d> sums;
+  std::vector<Vector3d> means;
+  group_of_input.assign(unit_normals.size(), -1);
+  // Each direction joins the first group whose mean is within the tolerance, else starts a group.
+  for (std::size_t i = 0; i < unit_normals.size(); ++i) {
+    const Vector3d& u = unit_normals[i];
+    int found = -1;
+    for (std::size_t g = 0; g < means.size(); ++g) {
+      if (u.dot(means[g]) >= cos_tol) {
+        found = static_cast<int>(g);
+        break;
+      }
+    }
+    if (found < 0) {
+      sums.push_back(u);
+      means.push_back(u);
+      found = static_cast<int>(means.size()) - 1;
+    } else {
+      sums[found] += u;
+      means[found] = sums[found].normalized();
+    }
+    group_of_input[i] = found;
+  }
+  // Means may drift together as groups grow: merge groups whose means come within the tolerance, so that
+  // distinct groups are always more than the tolerance apart.
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t a = 0; a < means.size() && !merged; ++a) {
+      for (std::size_t b = a + 1; b < means.size() && !merged; ++b) {
+        if (means[a].dot(means[b]) < cos_tol) continue;
+        sums[a] += sums[b];
+        means[a] = sums[a].normalized();
+        sums.erase(sums.begin() + static_cast<std::ptrdiff_t>(b));
+        means.erase(means.begin() + static_cast<std::ptrdiff_t>(b));
+        for (int& g : group_of_input) {
+          if (g == static_cast<int>(b)) g = static_cast<int>(a);
+          if (g > static_cast<int>(b)) --g;
+        }
+        merged = true;
+      }
+    }
+  }
+  return means;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::kPi;
+using Eigen::Vector3d;
+
+Eigen::Matrix3Xd columns(std::initializer_list<Vector3d> vectors) {
+  Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(vectors.size()));
+  Eigen::Index c = 0;
+  for (const auto& v : vectors) m.col(c++) = v;
+  return m;
+}
+
+// Orthonormal basis of the plane perpendicular to the unit vector `pole`.
+Eigen::Matrix3Xd plane_basis(const Vector3d& pole) {
+  const Vector3d e1 = detail::any_perpendicular(pole);
+  return columns({e1, pole.cross(e1)});
+}
+
+// Rank 1 (one direction, or two opposite ones): A or B.
+void classify_collinear(Classification& out) {
+  const Vector3d& n = out.directions_W[0];
+  out.maintaining_basis_W = plane_basis(n);
+  if (out.directions_W.size() == 1) {
+    out.relation = Relation::A;
+    out.detaching_basis_W = columns({n});
+    out.region = {RegionKind::kHemisphere, n, Vector3d::Zero(), {}};
+  } else {
+    out.relation = Relation::B;
+    out.detaching_basis_W = Eigen::Matrix3Xd(3, 0);
+    out.region = {RegionKind::kGreatCircle, n, Vector3d::Zero(), {}};
+  }
+}
+
+// Rank 2 (all directions within the tolerance of the plane perpendicular to `pole`): C, D or E, from the
+// largest angular gap between consecutive directions in that plane. A gap wider than pi leaves the
+// directions in an open half-plane (C); a gap of pi, within the tolerance, is bounded by an opposite pair
+// with the rest on one side (D); otherwise the directions positively span the plane (E).
+void classify_coplanar(Classification& out, const Vector3d& pole_in, double tol) {
+  const Vector3d pole = detail::canonical_axis(pole_in);
+  const Vector3d e1 = detail::any_perpendicular(pole);
+  const Vector3d e2 = pole.cross(e1);
+  // Angles of the directions projected on the plane, sorted.
+  std::vector<double> angles;
+  angles.reserve(out.directions_W.size());
+  for (const auto& n : out.directions_W) {
+    angles.push_back(detail::plane_angle(n - n.dot(pole) * pole, e1, e2));
+  }
+  std::sort(angles.begin(), angles.end());
+  // The largest gap, from angles[a] counterclockwise to the next one.
+  double gap = 0.0;
+  std::size_t a = 0;
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const double next = (i + 1 < angles.size()) ? angles[i + 1] : angles[0] + 2.0 * kPi;
+    if (next - angles[i] > gap) {
+      gap = next - angles[i];
+      a = i;
+    }
+  }
+  // The directions occupy the arc from `lo` (the end of the gap) counterclockwise to `hi` = lo + width.
+  const double lo = (a + 1 < angles.size()) ? angles[a + 1] : angles[0];
+  const double width = 2.0 * kPi - gap;
+  const double hi = lo + width;
+  auto in_plane = [&](double angle) -> Vector3d { return std::cos(angle) * e1 + std::sin(angle) * e2; };
+  const Vector3d middle = in_plane(lo + 0.5 * width);
+
+  out.maintaining_basis_W = columns({pole});
+  out.region.axis_W = pole;
+  if (gap > kPi + tol) {
+    out.relation = Relation::C;
+    out.detaching_basis_W = columns({e1, e2});
+    out.region.kind = RegionKind::kBiangle;
+    out.region.arc = {in_plane(hi - 0.5 * kPi), middle, in_plane(lo + 0.5 * kPi)};
+  } else if (gap >= kPi - tol) {
+    out.relation = Relation::D;
+    out.detaching_basis_W = columns({middle});
+    out.region.kind = RegionKind::kHalfCircle;
+    out.region.normal_W = middle;
+  } else {
+    out.relation = Relation::E;
+    out.detaching_basis_W = Eigen::Matrix3Xd(3, 0);
+    out.region.kind = RegionKind::kPolePair;
+  }
+}
+
+// Rank 3: F, G, H or I, from the admissible vertices of the cone. When the directions span space the
+// admissible cone is pointed, so it is the cone of its extreme rays, each of which lies on two constraint
+// planes: a vertex candidate is +-(n_i x n_j), admissible when no constraint forbids it (within the
+// tolerance). The dimension of what they span is the detaching DOF.
+void classify_spatial(Classification& out, double tol) {
+  const auto& n = out.directions_W;
+  const double sin_tol = std::sin(tol);
+  const double cos_tol = std::cos(tol);
+  // The admissible vertex candidates, without near-duplicates.
+  std::vector<Vector3d> vertices;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    for (std::size_t j = i + 1; j < n.size(); ++j) {
+      const Vector3d cross = n[i].cross(n[j]);
+      if (cross.norm() < std::max(sin_tol, 1e-12)) continue;  // parallel or opposite: no vertex of their own
+      for (const Vector3d& v : {Vector3d(cross.normalized()), Vector3d(-cross.normalized())}) {
+        bool admissible = true;
+        for (const auto& m : n) admissible = admissible && m.dot(v) >= -sin_tol;
+        if (!admissible) continue;
+        const bool seen = std::any_of(vertices.begin(), vertices.end(),
+                                      [&](const Vector3d& w) { return w.dot(v) >= cos_tol; });
+        if (!seen) vertices.push_back(v);
+      }
+    }
+  }
+  out.maintaining_basis_W = Eigen::Matrix3Xd(3, 0);
+  if (vertices.empty()) {
+    out.relation = Relation::I;
+    out.detaching_basis_W = Eigen::Matrix3Xd(3, 0);
+    out.region = {RegionKind::kEmpty, Vector3d::Zero(), Vector3d::Zero(), {}};
+    return;
+  }
+  // One direction (all vertices within the tolerance of their mean): H.
+  Vector3d mean = Vector3d::Zero();
+  for (const auto& v : vertices) mean += v;
+  if (mean.norm() > 1e-9) {
+    mean.normalize();
+    const bool point = std::all_of(vertices.begin(), vertices.end(),
+                                   [&](const Vector3d& v) { return v.dot(mean) >= cos_tol; });
+    if (point) {
+      out.relation = Relation::H;
+      out.detaching_basis_W = columns({mean});
+      out.region = {RegionKind::kPole, Vector3d::Zero(), mean, {}};
+      return;
+    }
+  }
+  // An arc of a great circle (all vertices within half the tolerance of one plane, as an opposite pair
+  // within the tolerance makes): G. Its ends are the two vertices farthest apart.
+  const detail::PlaneFit plane = detail::best_plane(vertices);
+  if (plane.max_abs_dot <= std::sin(0.5 * tol)) {
+    std::size_t s = 0, e = 0;
+    double smallest = 2.0;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      for (std::size_t j = i + 1; j < vertices.size(); ++j) {
+        if (vertices[i].dot(vertices[j]) < smallest) {
+          smallest = vertices[i].dot(vertices[j]);
+          s = i;
+          e = j;
+        }
+      }
+    }
+    const Vector3d q = plane.pole;
+    auto onto_plane = [&](const Vector3d& v) -> Vector3d { return (v - v.dot(q) * q).normalized(); };
+    const Vector3d start = onto_plane(vertices[s]);
+    const Vector3d end = onto_plane(vertices[e]);
+    // The middle of the arc: of the two directions perpendicular to its chord, the one the constraints
+    // admit (the only sound choice when the arc is a half circle).
+    Vector3d middle = start + end;
+    if (middle.norm() < 1e-6) middle = q.cross(start);
+    middle = onto_plane(middle);
+    double worst_plus = 1.0, worst_minus = 1.0;
+    for (const auto& m : n) {
+      worst_plus = std::min(worst_plus, m.dot(middle));
+      worst_minus = std::min(worst_minus, -m.dot(middle));
+    }
+    if (worst_minus > worst_plus) middle = -middle;
+    out.relation = Relation::G;
+    out.detaching_basis_W = plane_basis(detail::canonical_axis(q));
+    out.region = {RegionKind::kArc, Vector3d::Zero(), Vector3d::Zero(), {start, middle, end}};
+    return;
+  }
+  // A spherical polygon: F. Its vertices in counterclockwise order about their mean.
+  const Vector3d center = mean.norm() > 0.5 ? mean : Vector3d(plane.pole);
+  const Vector3d e1 = detail::any_perpendicular(center);
+  const Vector3d e2 = center.cross(e1);
+  std::sort(vertices.begin(), vertices.end(), [&](const Vector3d& x, const Vector3d& y) {
+    return detail::plane_angle(x, e1, e2) < detail::plane_angle(y, e1, e2);
+  });
+  out.relation = Relation::F;
+  out.detaching_basis_W = Eigen::Matrix3d::Identity();
+  out.region = {RegionKind::kTriangle, Vector3d::Zero(), Vector3d::Zero(), std::move(vertices)};
+}
+
+}  // namespace
+
+Classification classify(std::span<const Eigen::Vector3d> normals_W, double angle_tolerance) {
+  if (!(angle_tolerance >= 0.0) || !(angle_tolerance < 0.25 * kPi)) {
+    throw std::invalid_argument("classify: the angle tolerance must be in [0, 45) degrees");
+  }
+  // Unit directions; zero or non-finite normals are the caller's error.
+  std::vector<Vector3d> unit;
+  unit.reserve(normals_W.size());
+  for (const auto& n : normals_W) {
+    const double norm = n.norm();
+    if (!n.allFinite() || !(norm > 0.0)) {
+      throw std::invalid_argument("classify: a contact normal is zero or not finite");
+    }
+    unit.push_back(n / norm);
+  }
+  Classification out;
+  out.directions_W = detail::group_directions(unit, angle_tolerance, out.group_of_input);
+  const auto& n = out.directions_W;
+  const double tol = angle_tolerance;
+  // No contact: S.
+  if (n.empty()) {
+    out.relation = Relation::S;
+    out.maintaining_basis_W = Eigen::Matrix3d::Identity();
+    out.detaching_basis_W = Eigen::Matrix3Xd(3, 0);
+    out.region = {RegionKind::kSphere, Vector3d::Zero(), Vector3d::Zero(), {}};
+  } else if (n.size() == 1 || (n.size() == 2 && n[0].dot(-n[1]) >= std::cos(tol))) {
+    // Distinct groups are more than the tolerance apart, so only one group, or an opposite pair, is
+    // collinear.
+    classify_collinear(out);
+  } else if (const detail::PlaneFit plane = detail::best_plane(n); plane.max_abs_dot <= std::sin(tol)) {
+    classify_coplanar(out, plane.pole, tol);
+  } else {
+    classify_spatial(out, tol);
+  }
+  out.dof = relation_dof(out.relation);
+  assert(out.maintaining_basis_W.cols() == out.dof.maintaining);
+  assert(out.detaching_basis_W.cols() == out.dof.detaching);
+  return out;
+}
+
+}  // namespace apo::geometry

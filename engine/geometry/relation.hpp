@@ -7,6 +7,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -32,19 +34,22 @@ struct Dof {
 
 /// The DOF triple of Fig. 8 for a relation.
 Dof relation_dof(Relation relation);
+/// The relation whose Fig. 8 triple is `dof` (all ten triples differ). Throws std::invalid_argument for a
+/// triple that is none of them.
+Relation relation_of_dof(const Dof& dof);
 
 /// The shape of the admissible region on the Gaussian sphere.
 enum class RegionKind {
-  kSphere,          ///< S: every direction.
-  kHemisphere,      ///< A: {d : n . d >= 0}; `normal_W` is n.
-  kGreatCircle,     ///< B: the circle perpendicular to `normal_W` (the constraint axis).
-  kBiangle,         ///< C: a crescent; `axis_W` is the maintaining line, `arc` spans the pure detaching arc.
-  kHalfCircle,      ///< D: a half great circle; `axis_W` its end points (maintaining), `normal_W` its middle.
-  kPolePair,        ///< E: the two poles +-`axis_W` (the insertion axis).
-  kTriangle,        ///< F: a spherical polygon of pure detaching directions; `arc` holds its vertices.
-  kArc,             ///< G: an arc of a great circle, from `arc.front()` to `arc.back()`.
-  kPole,            ///< H: the single direction `axis_W`.
-  kEmpty,           ///< I: no admissible direction.
+  kSphere,       ///< S: every direction.
+  kHemisphere,   ///< A: {d : n . d >= 0}; `normal_W` is n.
+  kGreatCircle,  ///< B: the circle perpendicular to `normal_W` (the constraint axis).
+  kBiangle,      ///< C: a crescent; `axis_W` is the maintaining line, `arc` spans the pure detaching arc.
+  kHalfCircle,   ///< D: a half great circle; `axis_W` its end points (maintaining), `normal_W` its middle.
+  kPolePair,     ///< E: the two poles +-`axis_W` (the insertion axis).
+  kTriangle,     ///< F: a spherical polygon of pure detaching directions; `arc` holds its vertices.
+  kArc,          ///< G: an arc of a great circle, from `arc.front()` to `arc.back()`.
+  kPole,         ///< H: the single direction `axis_W`.
+  kEmpty,        ///< I: no admissible direction.
 };
 
 /// The admissible region, for the demons (approach, insertion and detach directions).
@@ -78,8 +83,40 @@ inline constexpr double kDefaultAngleTolerance = 2.0 * 3.14159265358979323846 / 
 /// Classifies contact directions (outward normals of the environment faces, pointing towards the
 /// manipulated object) into one of the ten relations. Normals need not be unit length but must be finite
 /// and non-zero (std::invalid_argument otherwise). Directions within `angle_tolerance` of each other are
-/// one group; an empty set is S.
+/// one group; an empty set is S. `angle_tolerance` (radians) must be in [0, pi/4) (std::invalid_argument).
+///
+/// How the tolerance t enters, so that a set a hair from a special position is classified as that
+/// position: two groups are opposite when one is within t of the other's negation (B, and the pair that
+/// makes D and G); the directions are coplanar when every one is within t of some plane through the origin
+/// (then C, D or E by the largest angular gap between them in that plane: above pi + t is C, within t of
+/// pi is D, below is E); otherwise the admissible cone is pointed and its vertices +-(N_i x N_j) count as
+/// admissible when every N_k . v >= -sin t; no vertex is I, vertices within t of one direction are H,
+/// vertices within t/2 of one plane are G, else F.
 Classification classify(std::span<const Eigen::Vector3d> normals_W,
                         double angle_tolerance = kDefaultAngleTolerance);
+
+namespace detail {
+
+/// Up to this many directions best_plane() searches every candidate plane; above it, only the
+/// least-squares plane and the planes through two directions.
+inline constexpr std::size_t kMaxExhaustivePlaneDirections = 12;
+
+/// A plane through the origin (its unit `pole`) and the largest |n . pole| over the directions fitted.
+struct PlaneFit {
+  Eigen::Vector3d pole = Eigen::Vector3d::UnitZ();
+  double max_abs_dot = std::numeric_limits<double>::infinity();
+};
+
+/// The plane through the origin that minimises the largest |n . pole| over unit `directions` (the minimax
+/// plane): found among the planes through two directions and those equidistant from three.
+PlaneFit best_plane(std::span<const Eigen::Vector3d> directions);
+
+/// Groups unit directions: each joins the first group whose mean is within `angle_tolerance`, and groups
+/// whose means come within the tolerance are merged. Returns the unit group means in first-seen order and
+/// sets `group_of_input[i]` to the group of direction i.
+std::vector<Eigen::Vector3d> group_directions(std::span<const Eigen::Vector3d> unit_directions,
+                                              double angle_tolerance, std::vector<int>& group_of_input);
+
+}  // namespace detail
 
 }  // namespace apo::geometry
