@@ -1,0 +1,3 @@
+demonstration: stick-into-blind-hole
+warehouse: warehouse.yaml
+observations: [before.yaml, after.yaml]

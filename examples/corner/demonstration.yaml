@@ -1,0 +1,3 @@
+demonstration: cube-into-corner
+warehouse: warehouse.yaml
+observations: [before.yaml, after.yaml]

@@ -1,0 +1,6 @@
+world: castle-block-stick/after-stick
+objects:
+  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}
+  - {name: castle1, model: castle, pose: {position: [0.1, 0.05, 0], rpy: [0, 0, 0]}}
+  - {name: block1, model: block, pose: {position: [0.1, 0.05, 0.06], rpy: [0, 0, 0]}}
+  - {name: stick1, model: stick, pose: {position: [0.1, 0.05, 0.07], rpy: [0, 0, 0]}}

@@ -1,0 +1,6 @@
+world: cube-between-plates/after
+objects:
+  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}
+  - {name: plate1, model: plate-tall, pose: {position: [-0.03, 0, 0], rpy: [0, 0, 0]}}
+  - {name: plate2, model: plate-short, pose: {position: [0.03, 0, 0], rpy: [0, 0, 0]}}
+  - {name: cube1, mesh: ../../models/cube.obj, pose: {position: [0, 0, 0.03], rpy: [0, 0, 0]}}

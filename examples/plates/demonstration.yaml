@@ -1,0 +1,3 @@
+demonstration: cube-between-plates
+warehouse: warehouse.yaml
+observations: [before.yaml, after.yaml]

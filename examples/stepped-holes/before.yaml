@@ -1,0 +1,7 @@
+world: sticks-into-stepped-holes/before
+objects:
+  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}
+  - {name: hole1, model: hole-wall-1, pose: {position: [-0.15, -0.15, 0], rpy: [0, 0, 0]}}
+  - {name: hole2, model: hole-walls-opposite, pose: {position: [0.15, -0.15, 0], rpy: [0, 0, 0]}}
+  - {name: hole3, model: hole-walls-adjacent, pose: {position: [-0.15, 0.15, 0], rpy: [0, 0, 0]}}
+  - {name: hole4, model: hole-walls-3, pose: {position: [0.15, 0.15, 0], rpy: [0, 0, 0]}}

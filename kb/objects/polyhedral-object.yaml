@@ -1,0 +1,16 @@
+# The abstract object model. Every object frame names its mesh (relative to the frame file) and its
+# candidate grasps in the object's own frame, metres: `position` is the point midway between the finger
+# pads, `approach` the unit direction in which the gripper moves onto the object, `closing` the unit
+# direction along which the fingers close, `width` the opening across the object at the pads.
+frame: polyhedral-object
+doc: A rigid polyhedral object with a mesh and candidate grasps.
+slots:
+  mesh: {type: path, doc: The object's closed triangle mesh, relative to this frame file; metres.}
+  grasps: {default: [], type: list, doc: 'Candidate grasps: {name, position, approach, closing, width}.'}
+  fixed: {default: false, type: boolean, doc: True for furniture and fixtures that are never manipulated.}
+---
+frame: fixture
+is-a: polyhedral-object
+doc: An environmental object that is never picked up (tables, fixtures).
+slots:
+  fixed: true

@@ -1,0 +1,81 @@
+# The abstract task models (section III.D, Fig. 12). A task model is a frame whose filled slots name a
+# relation transition and a motion macro, and whose empty slots are the macro's motion parameters, each
+# with the demon (kb/DEMONS.md) that fills it when the model is instantiated. Configurations are poses of
+# the manipulated object in the world; directions are unit vectors in the world.
+frame: task-model
+doc: An abstract task model; its instances carry the motion parameters of one observed task.
+slots:
+  kind: {type: string, doc: 'assembly (an arc of the procedure graph), transport or disassembly.'}
+  start-relation: {type: relation, doc: The relation (letter) between object and environment before the task.}
+  end-relation: {type: relation, doc: The relation (letter) after the task.}
+  action: {type: motion-macro, doc: The motion macro that performs the task.}
+  manipulated-object:
+    if-needed: manipulated-object
+    type: string
+    doc: The name of the object the task moves, in the world models.
+  entry-configuration: {type: pose, doc: Where the task starts (object pose in the world).}
+  approach-configuration: {type: pose, doc: Where position control hands over to sensed motion.}
+  goal-configuration: {type: pose, doc: Where the task ends (object pose in the world).}
+  approach-direction:
+    type: direction
+    doc: >-
+      Unit direction from the goal configuration back towards the approach configuration (the contact
+      normal, the pure detach direction or the insertion axis pointing out); the object moves along its
+      opposite.
+  via-configurations: {default: [], type: list, doc: Intermediate poses of a move (transport through free space).}
+  grasp: {type: grasp, doc: The grasp of the object (one of its candidates or a synthesised one).}
+  approach-distance:
+    if-needed: kb-parameter
+    args: {name: approach-distance}
+    type: length
+    doc: The paper's 3 cm offset of the approach configuration.
+  start-distance:
+    if-needed: kb-parameter
+    args: {name: start-distance}
+    type: length
+    doc: The paper's 1 cm offset of the departure and overrun of a guarded move.
+---
+frame: assembly-task-model
+is-a: task-model
+doc: >-
+  An arc of the procedure graph (Fig. 10): achieves the end relation from the start relation. Its goal is
+  the observed post-world pose when it is the last task of a path, else the pose the disassembly sweep
+  found for its end relation.
+slots:
+  kind: assembly
+  goal-configuration: {if-needed: goal-pose}
+  entry-configuration:
+    if-needed: entry-pose
+    args: {otherwise: approach-configuration}
+  approach-configuration:
+    if-needed: offset-along
+    args: {from: goal-configuration, along: approach-direction, distance: approach-distance}
+  guard-distance:
+    if-needed: sum
+    args: {of: [approach-distance, start-distance]}
+    type: length
+    doc: The longest a guarded move may run before it must have met its contact.
+  grasp:
+    if-needed: select-grasp
+    args: {goal: goal-configuration, approach: approach-direction}
+---
+frame: transport-task-model
+is-a: task-model
+doc: >-
+  Transport through free space (the paper's S-to-S): from the departure above the warehouse to the entry
+  of the first assembly task, through poses at the safe height.
+slots:
+  kind: transport
+  safe-height:
+    if-needed: kb-parameter
+    args: {name: safe-height}
+    type: length
+  grasp: {if-needed: same-grasp}
+---
+frame: disassembly-task-model
+is-a: task-model
+doc: >-
+  Detach the object from where it waits (the paper's A-to-S at the warehouse table), known a priori.
+slots:
+  kind: disassembly
+  grasp: {if-needed: same-grasp}
