@@ -1,3 +1,16 @@
 apo_module(frames
-  SOURCES source_error.cpp
+  SOURCES
+    source_error.cpp
+    value.cpp
+    diagnostic.cpp
+    frame.cpp
+    frame_loader.cpp
+    inheritance.cpp
+    knowledge_base.cpp
+    demon_registry.cpp
+    working_state.cpp
+    trace.cpp
+    why.cpp
+    query.cpp
+    validation.cpp
   DEPS yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,0 +1,60 @@
+// Demons: C++ functions registered by name, each declaring the arguments it takes. A frame names a demon
+// in its `if-needed` facet (computes a slot's value when the slot is first read) or `if-added` facet (runs
+// when the slot gets a value). The registry is fixed before runs begin and only read during them.
+//
+//   registry.add({"offset-along", {{"from"}, {"along"}, {"distance"}}, "offset a pose along a direction",
+//                 [](DemonContext& c) { ... return Value(...); }});
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/frames/value.hpp"
+
+namespace apo::frames {
+
+class DemonContext;
+
+/// An argument a demon takes. Bound in the frame by `args: {NAME: slot-or-constant}`; an argument not
+/// bound there reads the slot of the same name, if the frame has one.
+struct DemonArgument {
+  std::string name;
+  bool required = true;
+  std::string doc;
+};
+
+/// The C++ side of a demon: reads its arguments through the context and returns the slot's value
+/// (`if-needed`) or anything (`if-added`, whose result is ignored). Throws to fail: apo::InputError for
+/// bad input (its location is kept), any other std::exception becomes an InputError at the facet.
+using DemonFunction = std::function<Value(DemonContext&)>;
+
+/// A registered demon.
+struct Demon {
+  std::string name;
+  std::vector<DemonArgument> arguments;
+  std::string doc;
+  DemonFunction function;
+
+  /// The declared argument `name`, or nullptr.
+  const DemonArgument* argument(std::string_view name) const;
+};
+
+/// Demons by name.
+class DemonRegistry {
+ public:
+  /// Registers `demon`. Throws std::logic_error when the name is taken or the function is empty.
+  void add(Demon demon);
+  /// The demon named `name`, or nullptr.
+  const Demon* find(std::string_view name) const;
+  /// Every demon, sorted by name.
+  std::vector<const Demon*> all() const;
+  std::size_t size() const { return demons_.size(); }
+
+ private:
+  std::map<std::string, Demon, std::less<>> demons_;
+};
+
+}  // namespace apo::frames

@@ -1,0 +1,477 @@
+#include "engine/frames/working_state.hpp"
+
+#include <charconv>
+#include <chrono>
+
+#include "engine/frames/validation.hpp"
+
+namespace apo::frames {
+
+namespace detail {
+// An InputError that already carries the chain of slots being filled; outer levels pass it on as is.
+class ChainedError : public InputError {
+ public:
+  explicit ChainedError(const InputError& e) : InputError(e) {}
+};
+}  // namespace detail
+
+namespace {
+
+// Pushes an activation for the lifetime of a scope.
+template <typename Stack, typename Item>
+struct Push {
+  Push(Stack& s, Item item) : stack(s) { stack.push_back(item); }
+  ~Push() { stack.pop_back(); }
+  Push(const Push&) = delete;
+  Push& operator=(const Push&) = delete;
+  Stack& stack;
+};
+
+std::string type_of(const EffectiveSlot& s) {
+  return s.type != nullptr ? s.type->type->value : std::string();
+}
+
+}  // namespace
+
+WorkingState::WorkingState(const KnowledgeBase& kb, const DemonRegistry& demons, bool trace)
+    : kb_(&kb), demons_(&demons), by_frame_(kb.size()) {
+  trace_.set_enabled(trace);
+}
+
+WorkingState::~WorkingState() = default;
+
+template <typename F>
+decltype(auto) WorkingState::transaction(F&& body) {
+  // Undo every write made since the outermost call began when anything inside throws.
+  const std::size_t mark = undo_.size();
+  ++api_depth_;
+  try {
+    decltype(auto) result = body();
+    if (--api_depth_ == 0) undo_.clear();
+    return result;
+  } catch (...) {
+    while (undo_.size() > mark) {
+      Undo& u = undo_.back();
+      instances_[u.instance].slots[u.slot] = std::move(u.previous);
+      undo_.pop_back();
+    }
+    --api_depth_;
+    throw;
+  }
+}
+
+InstanceId WorkingState::make_instance(std::string_view frame_name) {
+  const Frame* f = kb_->find(frame_name);
+  if (f == nullptr) throw InputError({}, "unknown frame '" + std::string(frame_name) + "'");
+  return make_instance(*f);
+}
+
+InstanceId WorkingState::make_instance(const Frame& f) {
+  const auto id = static_cast<InstanceId>(instances_.size());
+  auto& of_frame = by_frame_[f.id()];
+  Instance& instance = instances_.emplace_back();
+  instance.frame = &f;
+  instance.name.reserve(f.name().size() + 8);
+  instance.name += f.name();
+  instance.name += '#';
+  instance.name += std::to_string(of_frame.size() + 1);
+  instance.slots.resize(f.slots().size());
+  of_frame.push_back(id);
+  if (trace_.enabled()) {
+    TraceEvent e;
+    e.kind = EventKind::kInstance;
+    e.cause = cause();
+    e.depth = demon_depth_;
+    e.instance = instance.name;
+    e.frame = f.name();
+    trace_.add(std::move(e));
+  } else {
+    trace_.add({});
+  }
+  return id;
+}
+
+std::optional<InstanceId> WorkingState::find_instance(std::string_view name) const {
+  // "FRAME#N": the frame, then the N-th instance made of it.
+  const auto hash = name.rfind('#');
+  if (hash == std::string_view::npos) return std::nullopt;
+  const Frame* f = kb_->find(name.substr(0, hash));
+  if (f == nullptr) return std::nullopt;
+  std::size_t n = 0;
+  const auto digits = name.substr(hash + 1);
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
+  if (ec != std::errc() || end != digits.data() + digits.size() || n == 0) return std::nullopt;
+  const auto& of_frame = by_frame_[f->id()];
+  if (n > of_frame.size()) return std::nullopt;
+  return of_frame[n - 1];
+}
+
+InstanceId WorkingState::instance(std::string_view name) const {
+  auto id = find_instance(name);
+  if (!id) throw InputError({}, "unknown instance '" + std::string(name) + "'");
+  return *id;
+}
+
+const std::string& WorkingState::name(InstanceId instance) const { return instances_.at(instance).name; }
+const Frame& WorkingState::frame(InstanceId instance) const { return *instances_.at(instance).frame; }
+
+std::uint32_t WorkingState::slot_index(InstanceId instance, std::string_view slot) const {
+  const Instance& i = instances_.at(instance);
+  const int index = i.frame->slot_index(slot);
+  if (index < 0) {
+    throw InputError({}, "frame '" + i.frame->name() + "' has no slot '" + std::string(slot) +
+                             "' (instance " + i.name + ")");
+  }
+  return static_cast<std::uint32_t>(index);
+}
+
+std::uint64_t WorkingState::cause() const {
+  for (auto it = active_.rbegin(); it != active_.rend(); ++it) {
+    if (it->enter_seq != 0) return it->enter_seq;
+  }
+  return 0;
+}
+
+std::string WorkingState::chain_text() const {
+  // Innermost first: "grasp of S-to-A#1 <- approach-configuration <- goal-configuration".
+  std::string out;
+  InstanceId previous = 0;
+  for (auto it = active_.rbegin(); it != active_.rend(); ++it) {
+    if (!out.empty()) out += " <- ";
+    out += it->slot->name;
+    if (it == active_.rbegin() || it->instance != previous) out += " of " + instances_[it->instance].name;
+    if (it->if_added) out += " (if-added)";
+    previous = it->instance;
+  }
+  return out;
+}
+
+const Value& WorkingState::get(InstanceId instance, std::string_view slot) {
+  const std::uint32_t index = slot_index(instance, slot);
+  return transaction([&]() -> const Value& { return read(instance, index, nullptr); });
+}
+
+const Value* WorkingState::peek(InstanceId instance, std::string_view slot) const {
+  const std::uint32_t index = slot_index(instance, slot);
+  const Instance& i = instances_[instance];
+  if (i.slots[index].value) return i.slots[index].value.get();
+  const EffectiveSlot& s = i.frame->slots()[index];
+  return s.value != nullptr ? &s.value->value->value : nullptr;
+}
+
+std::optional<SlotOrigin> WorkingState::origin(InstanceId instance, std::string_view slot) const {
+  const std::uint32_t index = slot_index(instance, slot);
+  const Instance& i = instances_[instance];
+  const Filled& f = i.slots[index];
+  if (f.value) return SlotOrigin{f.source, f.seq, f.definition};
+  const EffectiveSlot& s = i.frame->slots()[index];
+  if (s.value != nullptr) return SlotOrigin{ValueSource::kFrame, 0, s.value};
+  return std::nullopt;
+}
+
+void WorkingState::set(InstanceId instance, std::string_view slot, Value value, const SetOptions& options) {
+  const std::uint32_t index = slot_index(instance, slot);
+  transaction([&] {
+    store(instance, index, std::make_shared<const Value>(std::move(value)), options.source, nullptr, cause(),
+          options.where, options.source == ValueSource::kFile ? options.where.str() : std::string());
+    return true;
+  });
+}
+
+std::uint64_t WorkingState::record_input(std::string description) {
+  TraceEvent e;
+  e.kind = EventKind::kInput;
+  e.cause = cause();
+  e.depth = demon_depth_;
+  e.note = std::move(description);
+  return trace_.add(std::move(e));
+}
+
+const Value& WorkingState::read(InstanceId instance, std::uint32_t index, const Filled** filled) {
+  // The instance's own value, then the frame's value, then the if-needed demon or default.
+  const Instance& i = instances_[instance];
+  const Filled& f = i.slots[index];
+  if (f.value) {
+    if (filled != nullptr) *filled = &f;
+    return *f.value;
+  }
+  const EffectiveSlot& s = i.frame->slots()[index];
+  if (s.value != nullptr) return s.value->value->value;
+  const Value& v = fill(instance, index);
+  if (filled != nullptr) *filled = &instances_[instance].slots[index];
+  return v;
+}
+
+const Value& WorkingState::fill(InstanceId instance, std::uint32_t index) {
+  const Instance& i = instances_[instance];
+  const EffectiveSlot& s = i.frame->slots()[index];
+  // A slot already being filled further up is a cycle: name the whole chain.
+  for (const auto& a : active_) {
+    if (a.instance == instance && a.slot == &s && !a.if_added) {
+      Push<std::vector<Activation>, Activation> push(active_, {instance, &s, false, 0});
+      const SourceLocation where = s.if_needed != nullptr ? s.if_needed->if_needed->where : SourceLocation{};
+      throw detail::ChainedError(
+          InputError(where, "demon cycle: slot '" + s.name + "' of " + i.name + " needs its own value",
+                     {"while filling " + chain_text()}));
+    }
+  }
+  Push<std::vector<Activation>, Activation> push(active_, {instance, &s, false, 0});
+  try {
+    // The if-needed demon; when it gives null, or there is none, the default.
+    if (s.if_needed != nullptr) {
+      Value v = run_demon(instance, s, *s.if_needed, *s.if_needed->if_needed, nullptr, cause());
+      if (!v.is_null() || s.default_value == nullptr) {
+        const std::uint64_t by = active_.back().enter_seq;
+        active_.back().enter_seq = 0;  // The store is caused by the demon, not inside it.
+        store(instance, index, std::make_shared<const Value>(std::move(v)), ValueSource::kDemon, s.if_needed,
+              by != 0 ? by : cause(), s.if_needed->if_needed->where, "");
+        return *instances_[instance].slots[index].value;
+      }
+    }
+    if (s.default_value != nullptr) {
+      store(instance, index, std::make_shared<const Value>(s.default_value->default_value->value),
+            ValueSource::kDefault, s.default_value, cause(), s.default_value->default_value->where, "");
+      return *instances_[instance].slots[index].value;
+    }
+    throw InputError(s.first->where, "slot '" + s.name + "' of " + i.name +
+                                         " has no value (no value, if-needed demon or default in frame '" +
+                                         i.frame->name() + "' or its parents)");
+  } catch (const detail::ChainedError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw detail::ChainedError(e.with_context("while filling " + chain_text()));
+  } catch (const std::exception& e) {
+    const SourceLocation where = s.if_needed != nullptr ? s.if_needed->if_needed->where : s.first->where;
+    throw detail::ChainedError(InputError(where, e.what(), {"while filling " + chain_text()}));
+  }
+}
+
+void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_ptr<const Value> value,
+                         ValueSource source, const SlotDefinition* definition, std::uint64_t by,
+                         const SourceLocation& where, std::string note) {
+  Instance& i = instances_[instance];
+  const EffectiveSlot& s = i.frame->slots()[index];
+  // Validate against the slot's type.
+  if (s.type != nullptr && !fits_type(*kb_, s.type->type->value, *value)) {
+    throw InputError(where, "value " + short_text(*value) + " of slot '" + s.name + "' of " + i.name +
+                                " is not of type '" + type_of(s) + "' (type from frame '" +
+                                s.type->frame->name() + "' at " + s.type->type->where.str() + ")");
+  }
+  // Store, keeping the previous state for undo.
+  undo_.push_back({instance, index, std::move(i.slots[index])});
+  Filled& f = i.slots[index];
+  f.value = std::move(value);
+  f.source = source;
+  f.definition = definition;
+  f.seq = 0;
+  if (trace_.enabled()) {
+    TraceEvent e;
+    e.kind = EventKind::kSet;
+    e.cause = by;
+    e.depth = demon_depth_;
+    e.instance = i.name;
+    e.frame = i.frame->name();
+    e.slot = s.name;
+    e.value = f.value;
+    e.source = source;
+    e.definition = source == ValueSource::kDefault ? definition : nullptr;
+    e.note = std::move(note);
+    f.seq = trace_.add(std::move(e));
+  } else {
+    trace_.add({});
+  }
+  // Run the if-added demon.
+  if (s.if_added != nullptr) run_if_added(instance, index);
+}
+
+void WorkingState::run_if_added(InstanceId instance, std::uint32_t index) {
+  const Instance& i = instances_[instance];
+  const EffectiveSlot& s = i.frame->slots()[index];
+  for (const auto& a : active_) {
+    if (a.instance == instance && a.slot == &s && a.if_added) {
+      Push<std::vector<Activation>, Activation> push(active_, {instance, &s, true, 0});
+      throw detail::ChainedError(InputError(
+          s.if_added->if_added->where,
+          "demon cycle: the if-added demon of slot '" + s.name + "' of " + i.name + " sets that slot again",
+          {"while filling " + chain_text()}));
+    }
+  }
+  Push<std::vector<Activation>, Activation> push(active_, {instance, &s, true, 0});
+  try {
+    // The if-added demon is caused by the event that set the value.
+    const std::shared_ptr<const Value> value = i.slots[index].value;
+    const std::uint64_t by = i.slots[index].seq != 0 ? i.slots[index].seq : cause();
+    run_demon(instance, s, *s.if_added, *s.if_added->if_added, value.get(), by);
+  } catch (const detail::ChainedError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw detail::ChainedError(e.with_context("while filling " + chain_text()));
+  } catch (const std::exception& e) {
+    throw detail::ChainedError(
+        InputError(s.if_added->if_added->where, e.what(), {"while filling " + chain_text()}));
+  }
+}
+
+Value WorkingState::run_demon(InstanceId instance, const EffectiveSlot& slot,
+                              const SlotDefinition& definition, const DemonCall& call, const Value* new_value,
+                              std::uint64_t cause_seq) {
+  const Demon* demon = demons_->find(call.demon);
+  if (demon == nullptr) {
+    throw InputError(call.where, "unknown demon '" + call.demon + "' (slot '" + slot.name + "' of frame '" +
+                                     definition.frame->name() + "')");
+  }
+  static const Value null_value;
+  DemonContext context;
+  context.state_ = this;
+  context.instance_ = instance;
+  context.slot_ = &slot;
+  context.definition_ = &definition;
+  context.demon_ = demon;
+  context.new_value_ = new_value != nullptr ? new_value : &null_value;
+  context.if_added_ = new_value != nullptr;
+  // Enter: the event is caused by the enclosing demon.
+  const Instance& i = instances_[instance];
+  TraceEvent enter;
+  if (trace_.enabled()) {
+    enter.kind = EventKind::kDemonEnter;
+    enter.cause = cause_seq;
+    enter.depth = demon_depth_;
+    enter.instance = i.name;
+    enter.frame = i.frame->name();
+    enter.slot = slot.name;
+    enter.demon = demon->name;
+    enter.args = &definition;
+  }
+  const std::uint64_t enter_seq = trace_.add(std::move(enter));
+  active_.back().enter_seq = enter_seq;
+  context.enter_seq_ = enter_seq;
+  ++demon_depth_;
+  const auto start = std::chrono::steady_clock::now();
+  auto leave = [&](EventKind kind, std::shared_ptr<const Value> value, std::string note) {
+    --demon_depth_;
+    if (!trace_.enabled()) {
+      trace_.add({});
+      return;
+    }
+    TraceEvent e;
+    e.kind = kind;
+    e.cause = enter_seq;
+    e.depth = demon_depth_;
+    e.instance = i.name;
+    e.frame = i.frame->name();
+    e.slot = slot.name;
+    e.demon = demon->name;
+    e.value = std::move(value);
+    e.duration = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    e.note = std::move(note);
+    trace_.add(std::move(e));
+  };
+  // Run it; a failure is recorded and passed on.
+  try {
+    Value v = demon->function(context);
+    leave(EventKind::kDemonLeave, trace_.enabled() ? std::make_shared<const Value>(v) : nullptr, "");
+    return v;
+  } catch (const detail::ChainedError& e) {
+    leave(EventKind::kDemonFail, nullptr, e.message());
+    throw;
+  } catch (const InputError& e) {
+    leave(EventKind::kDemonFail, nullptr, e.message());
+    throw;
+  } catch (const std::exception& e) {
+    leave(EventKind::kDemonFail, nullptr, e.what());
+    throw InputError(call.where, "demon '" + demon->name + "' failed: " + e.what());
+  }
+}
+
+// ---- DemonContext ----
+
+const std::string& DemonContext::instance_name() const { return state_->name(instance_); }
+const Frame& DemonContext::frame() const { return state_->frame(instance_); }
+const SourceLocation& DemonContext::where() const {
+  return (if_added_ ? definition_->if_added : definition_->if_needed)->where;
+}
+const KnowledgeBase& DemonContext::kb() const { return state_->kb(); }
+const std::any& DemonContext::environment() const { return state_->environment(); }
+
+bool DemonContext::has_arg(std::string_view name) const {
+  return definition_->arg(name) != nullptr || frame().slot(name) != nullptr;
+}
+
+const Value& DemonContext::arg(std::string_view name) {
+  // A binding in args (a constant or a slot), else the slot of the same name.
+  if (const DemonArgumentBinding* b = definition_->arg(name)) {
+    if (!b->is_slot) return b->constant;
+    if (frame().slot(b->slot) == nullptr) {
+      throw InputError(b->where, "argument '" + std::string(name) + "' of demon '" + demon_->name +
+                                     "' names slot '" + b->slot + "', which frame '" + frame().name() +
+                                     "' does not have");
+    }
+    return slot_value(b->slot);
+  }
+  if (frame().slot(name) != nullptr) return slot_value(name);
+  throw InputError(where(), "demon '" + demon_->name + "' needs argument '" + std::string(name) +
+                                "': no binding in args of slot '" + slot() +
+                                "' and no slot of that name in frame '" + frame().name() + "'");
+}
+
+const Value& DemonContext::slot_value(std::string_view slot_name) { return slot_value(instance_, slot_name); }
+
+const Value& DemonContext::slot_value(InstanceId other, std::string_view slot_name) {
+  WorkingState& s = *state_;
+  const std::uint32_t index = s.slot_index(other, slot_name);
+  const WorkingState::Filled* filled = nullptr;
+  const Value& v = s.transaction([&]() -> const Value& { return s.read(other, index, &filled); });
+  // Record the read, with the event that set the value (or the frame that gives it).
+  if (s.trace_.enabled()) {
+    const auto& inst = s.instances_[other];
+    TraceEvent e;
+    e.kind = EventKind::kRead;
+    e.cause = enter_seq_;
+    e.depth = s.demon_depth_;
+    e.instance = inst.name;
+    e.frame = inst.frame->name();
+    e.slot = inst.frame->slots()[index].name;
+    e.demon = demon_->name;
+    if (filled != nullptr) {
+      e.value = filled->value;
+      e.source = filled->source;
+      e.origin = filled->seq;
+    } else {
+      e.value = std::make_shared<const Value>(v);
+      e.source = ValueSource::kFrame;
+      e.definition = inst.frame->slots()[index].value;
+    }
+    s.trace_.add(std::move(e));
+  }
+  return v;
+}
+
+void DemonContext::set(std::string_view slot_name, Value value) {
+  WorkingState& s = *state_;
+  const std::uint32_t index = s.slot_index(instance_, slot_name);
+  s.transaction([&] {
+    s.store(instance_, index, std::make_shared<const Value>(std::move(value)), ValueSource::kDemon, nullptr,
+            enter_seq_, where(), "");
+    return true;
+  });
+}
+
+void DemonContext::record_input(std::string description) {
+  WorkingState& s = *state_;
+  if (!s.trace_.enabled()) return;
+  TraceEvent e;
+  e.kind = EventKind::kInput;
+  e.cause = enter_seq_;
+  e.depth = s.demon_depth_;
+  e.instance = instance_name();
+  e.slot = slot();
+  e.demon = demon_->name;
+  e.note = std::move(description);
+  s.trace_.add(std::move(e));
+}
+
+void DemonContext::fail(const std::string& message) const {
+  throw InputError(where(), "demon '" + demon_->name + "': " + message);
+}
+
+}  // namespace apo::frames
