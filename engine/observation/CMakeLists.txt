@@ -4,4 +4,6 @@ apo_module(observation
   SOURCES
     png_io.cpp
     ray_caster.cpp
+    capture.cpp
+    sensor_simulator.cpp
   DEPS Eigen3::Eigen embree PNG::PNG yaml-cpp apo::frames)

@@ -1,0 +1,282 @@
+#include "engine/observation/capture.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace apo::observation {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Reads fields of one manifest, naming the file and the node's line and column in every error.
+class ManifestReader {
+ public:
+  explicit ManifestReader(fs::path manifest) : manifest_(std::move(manifest)) {}
+
+  SourceLocation at(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    if (mark.is_null()) return {manifest_.string()};
+    return {manifest_.string(), mark.line + 1, mark.column + 1};
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
+    throw InputError(at(node), message);
+  }
+
+  YAML::Node field(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node value = map[key];
+    if (!value) fail(map, "missing field '" + key + "'");
+    return value;
+  }
+
+  std::string string(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node value = field(map, key);
+    if (!value.IsScalar()) fail(value, "'" + key + "' must be a string");
+    return value.Scalar();
+  }
+
+  double number(const YAML::Node& node, const std::string& what) const {
+    double value = 0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
+      fail(node, what + " must be a finite number, found '" + (node.IsScalar() ? node.Scalar() : "?") + "'");
+    }
+    return value;
+  }
+
+  double positive(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node node = field(map, key);
+    const double value = number(node, "'" + key + "'");
+    if (value <= 0) fail(node, "'" + key + "' must be positive, found " + node.Scalar());
+    return value;
+  }
+
+  int positive_integer(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node node = field(map, key);
+    int value = 0;
+    if (!node.IsScalar() || !YAML::convert<int>::decode(node, value) || value <= 0) {
+      fail(node, "'" + key + "' must be a positive integer, found '" +
+                     (node.IsScalar() ? node.Scalar() : "?") + "'");
+    }
+    return value;
+  }
+
+  Eigen::Vector3d vector3(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node node = field(map, key);
+    if (!node.IsSequence() || node.size() != 3) fail(node, "'" + key + "' must be a list of 3 numbers");
+    return {number(node[0], key), number(node[1], key), number(node[2], key)};
+  }
+
+  // A pose: {position: [x, y, z], rpy: [roll, pitch, yaw] in degrees} or quaternion: [w, x, y, z].
+  Eigen::Isometry3d pose(const YAML::Node& map, const std::string& key) const {
+    const YAML::Node node = field(map, key);
+    if (!node.IsMap()) fail(node, "'" + key + "' must be a map with position and rpy or quaternion");
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = vector3(node, "position");
+    if (node["rpy"] && node["quaternion"]) fail(node, "give either rpy or quaternion, not both");
+    if (node["quaternion"]) {
+      const YAML::Node q = node["quaternion"];
+      if (!q.IsSequence() || q.size() != 4) fail(q, "'quaternion' must be a list of 4 numbers [w, x, y, z]");
+      Eigen::Quaterniond quaternion(number(q[0], "quaternion"), number(q[1], "quaternion"),
+                                    number(q[2], "quaternion"), number(q[3], "quaternion"));
+      if (std::abs(quaternion.norm() - 1) > 1e-3) fail(q, "'quaternion' must have unit norm");
+      X.linear() = quaternion.normalized().toRotationMatrix();
+    } else {
+      const Eigen::Vector3d rpy = vector3(node, "rpy") * (M_PI / 180.0);
+      X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                       .toRotationMatrix();
+    }
+    return X;
+  }
+
+  // A path relative to the manifest's folder, which must name an existing file.
+  fs::path existing_file(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar() || node.Scalar().empty()) fail(node, what + " must be a file path");
+    const fs::path path = manifest_.parent_path() / node.Scalar();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) fail(node, what + " '" + node.Scalar() + "' does not exist");
+    return path;
+  }
+
+ private:
+  fs::path manifest_;
+};
+
+std::string shortest(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+std::string quoted(const std::string& text) {
+  YAML::Emitter out;
+  out << YAML::DoubleQuoted << text;
+  return out.c_str();
+}
+
+std::string relative_to(const fs::path& path, const fs::path& folder) {
+  const fs::path relative = fs::relative(path, folder.empty() ? fs::path(".") : folder);
+  return quoted((relative.empty() ? path : relative).generic_string());
+}
+
+Eigen::Vector3d rpy_degrees(const Eigen::Matrix3d& R) {
+  // R = Rz(yaw) Ry(pitch) Rx(roll).
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  double roll = 0, yaw = 0;
+  if (std::abs(R(2, 0)) < 1 - 1e-12) {
+    roll = std::atan2(R(2, 1), R(2, 2));
+    yaw = std::atan2(R(1, 0), R(0, 0));
+  } else {
+    yaw = std::atan2(-R(0, 1), R(1, 1));
+  }
+  return Eigen::Vector3d(roll, pitch, yaw) * (180.0 / M_PI);
+}
+
+template <class Pixel>
+void check_size(const Image<Pixel>& image, const Camera& camera, const fs::path& path) {
+  if (image.width != camera.width || image.height != camera.height) {
+    throw InputError({path.string()}, "image is " + std::to_string(image.width) + "x" +
+                                          std::to_string(image.height) + " but the camera is " +
+                                          std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  }
+}
+
+}  // namespace
+
+Capture load_capture(const fs::path& manifest) {
+  // Parse the YAML.
+  std::error_code ec;
+  if (!fs::is_regular_file(manifest, ec))
+    throw InputError({manifest.string()}, "capture manifest does not exist");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(manifest.string());
+  } catch (const YAML::ParserException& e) {
+    throw InputError({manifest.string(), e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError({manifest.string()}, std::string("cannot read the capture manifest: ") + e.what());
+  }
+  const ManifestReader read(manifest);
+  if (!root.IsMap()) read.fail(root, "a capture manifest must be a map with 'capture', 'camera', ...");
+
+  Capture capture;
+  capture.manifest = manifest;
+  capture.name = read.string(root, "capture");
+
+  // The camera.
+  const YAML::Node camera = read.field(root, "camera");
+  if (!camera.IsMap()) read.fail(camera, "'camera' must be a map");
+  capture.camera.width = read.positive_integer(camera, "width");
+  capture.camera.height = read.positive_integer(camera, "height");
+  capture.camera.fx = read.positive(camera, "fx");
+  capture.camera.fy = read.positive(camera, "fy");
+  capture.camera.cx = read.number(read.field(camera, "cx"), "'cx'");
+  capture.camera.cy = read.number(read.field(camera, "cy"), "'cy'");
+  capture.camera.X_WC = read.pose(camera, "pose");
+
+  capture.depth_scale = read.positive(root, "depth_scale");
+  capture.fps = read.positive(root, "fps");
+
+  // The brightness frames.
+  const YAML::Node brightness = read.field(root, "brightness");
+  if (!brightness.IsSequence() || brightness.size() == 0) {
+    read.fail(brightness, "'brightness' must be a non-empty list of PNG paths");
+  }
+  for (const YAML::Node& frame : brightness) {
+    capture.brightness.push_back(read.existing_file(frame, "brightness frame"));
+    capture.brightness_where.push_back(read.at(frame));
+  }
+
+  // The range images, each at a frame of the brightness sequence, in time order.
+  const YAML::Node depth = read.field(root, "depth");
+  if (!depth.IsSequence() || depth.size() == 0) {
+    read.fail(depth, "'depth' must be a non-empty list of {frame: N, image: PATH}");
+  }
+  for (const YAML::Node& entry : depth) {
+    if (!entry.IsMap()) read.fail(entry, "a depth entry must be a map {frame: N, image: PATH}");
+    DepthFrame frame;
+    const YAML::Node index = read.field(entry, "frame");
+    if (!index.IsScalar() || !YAML::convert<int>::decode(index, frame.frame) || frame.frame < 0 ||
+        static_cast<std::size_t>(frame.frame) >= capture.brightness.size()) {
+      read.fail(index, "depth 'frame' must be a brightness frame index from 0 to " +
+                           std::to_string(capture.brightness.size() - 1) + ", found '" +
+                           (index.IsScalar() ? index.Scalar() : "?") + "'");
+    }
+    if (!capture.depth.empty() && frame.frame <= capture.depth.back().frame) {
+      read.fail(index, "depth images must be in time order: frame " + std::to_string(frame.frame) +
+                           " after frame " + std::to_string(capture.depth.back().frame));
+    }
+    frame.image = read.existing_file(read.field(entry, "image"), "depth image");
+    frame.where = read.at(entry);
+    capture.depth.push_back(frame);
+  }
+
+  // The world models known a priori.
+  capture.warehouse = read.existing_file(read.field(root, "warehouse"), "warehouse world model");
+  capture.initial = read.existing_file(read.field(root, "initial"), "initial world model");
+  return capture;
+}
+
+std::string capture_to_yaml(const Capture& capture, const fs::path& folder) {
+  const Camera& c = capture.camera;
+  const Eigen::Vector3d p = c.X_WC.translation();
+  const Eigen::Vector3d rpy = rpy_degrees(c.X_WC.linear());
+  std::ostringstream out;
+  out << "capture: " << quoted(capture.name) << "\n";
+  out << "camera:\n";
+  out << "  width: " << c.width << "\n  height: " << c.height << "\n";
+  out << "  fx: " << shortest(c.fx) << "\n  fy: " << shortest(c.fy) << "\n";
+  out << "  cx: " << shortest(c.cx) << "\n  cy: " << shortest(c.cy) << "\n";
+  out << "  pose: {position: [" << shortest(p.x()) << ", " << shortest(p.y()) << ", " << shortest(p.z())
+      << "], rpy: [" << shortest(rpy.x()) << ", " << shortest(rpy.y()) << ", " << shortest(rpy.z()) << "]}\n";
+  out << "depth_scale: " << shortest(capture.depth_scale) << "\n";
+  out << "fps: " << shortest(capture.fps) << "\n";
+  out << "brightness:\n";
+  for (const fs::path& frame : capture.brightness) out << "  - " << relative_to(frame, folder) << "\n";
+  out << "depth:\n";
+  for (const DepthFrame& frame : capture.depth) {
+    out << "  - {frame: " << frame.frame << ", image: " << relative_to(frame.image, folder) << "}\n";
+  }
+  out << "warehouse: " << relative_to(capture.warehouse, folder) << "\n";
+  out << "initial: " << relative_to(capture.initial, folder) << "\n";
+  return out.str();
+}
+
+GreyImage load_brightness_frame(const Capture& capture, std::size_t index) {
+  assert(index < capture.brightness.size());
+  const fs::path& path = capture.brightness[index];
+  try {
+    GreyImage image = read_grey_png(path);
+    check_size(image, capture.camera, path);
+    return image;
+  } catch (const InputError& e) {
+    throw e.with_context("while reading brightness frame " + std::to_string(index) + " named at " +
+                         capture.brightness_where[index].str());
+  }
+}
+
+DepthImage load_depth_frame(const Capture& capture, std::size_t index) {
+  assert(index < capture.depth.size());
+  const DepthFrame& frame = capture.depth[index];
+  try {
+    DepthImage image = read_depth_png(frame.image);
+    check_size(image, capture.camera, frame.image);
+    bool any_return = false;
+    for (const std::uint16_t d : image.pixels) any_return = any_return || d != 0;
+    if (!any_return)
+      throw InputError({frame.image.string()}, "depth image has no return at any pixel (all 0)");
+    return image;
+  } catch (const InputError& e) {
+    throw e.with_context("while reading the depth image of frame " + std::to_string(frame.frame) +
+                         " named at " + frame.where.str());
+  }
+}
+
+}  // namespace apo::observation
