@@ -1,0 +1,57 @@
+#include "engine/geometry/pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace apo::geometry {
+
+namespace {
+constexpr double kDegree = std::numbers::pi / 180.0;
+}  // namespace
+
+Eigen::Isometry3d pose_from_rpy_degrees(const Eigen::Vector3d& p_AoBo_A, const Eigen::Vector3d& rpy_degrees) {
+  if (!p_AoBo_A.allFinite() || !rpy_degrees.allFinite()) {
+    throw std::invalid_argument("pose with a non-finite number");
+  }
+  const Eigen::Vector3d rpy = rpy_degrees * kDegree;
+  Eigen::Isometry3d X_AB = Eigen::Isometry3d::Identity();
+  X_AB.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                   Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                      .toRotationMatrix();
+  X_AB.translation() = p_AoBo_A;
+  return X_AB;
+}
+
+Eigen::Isometry3d pose_from_quaternion(const Eigen::Vector3d& p_AoBo_A, const Eigen::Vector4d& wxyz) {
+  if (!p_AoBo_A.allFinite() || !wxyz.allFinite())
+    throw std::invalid_argument("pose with a non-finite number");
+  const double norm = wxyz.norm();
+  if (std::abs(norm - 1.0) > 1e-3) {
+    throw std::invalid_argument("quaternion of norm " + std::to_string(norm) + ", not 1");
+  }
+  const Eigen::Quaterniond q(wxyz[0] / norm, wxyz[1] / norm, wxyz[2] / norm, wxyz[3] / norm);
+  Eigen::Isometry3d X_AB = Eigen::Isometry3d::Identity();
+  X_AB.linear() = q.toRotationMatrix();
+  X_AB.translation() = p_AoBo_A;
+  return X_AB;
+}
+
+Eigen::Vector3d rpy_degrees_of(const Eigen::Matrix3d& R_AB) {
+  // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin(p), R(2,1) = cos(p) sin(r), R(1,0) = sin(y) cos(p).
+  const double sp = std::clamp(-R_AB(2, 0), -1.0, 1.0);
+  const double pitch = std::asin(sp);
+  double roll = 0.0, yaw = 0.0;
+  if (std::abs(sp) < 1.0 - 1e-12) {
+    roll = std::atan2(R_AB(2, 1), R_AB(2, 2));
+    yaw = std::atan2(R_AB(1, 0), R_AB(0, 0));
+  } else {
+    // Gimbal lock: only yaw - roll (or yaw + roll) is defined; put it all in yaw.
+    yaw = std::atan2(-R_AB(0, 1), R_AB(1, 1));
+  }
+  return Eigen::Vector3d(roll, pitch, yaw) / kDegree;
+}
+
+}  // namespace apo::geometry
