@@ -6,4 +6,5 @@ apo_module(observation
     ray_caster.cpp
     capture.cpp
     sensor_simulator.cpp
+    temporal_segmentation.cpp
   DEPS Eigen3::Eigen embree PNG::PNG yaml-cpp apo::frames)

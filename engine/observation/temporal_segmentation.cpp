@@ -1,0 +1,115 @@
+#include "engine/observation/temporal_segmentation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+
+namespace apo::observation {
+
+double frame_difference(const GreyImage& a, const GreyImage& b, const SegmentationOptions& options) {
+  assert(a.width == b.width && a.height == b.height);
+  const std::size_t n = a.pixels.size();
+  if (n == 0) return 0;
+  const std::uint8_t* pa = a.pixels.data();
+  const std::uint8_t* pb = b.pixels.data();
+
+  // The global gain between the frames (flicker), from their mean brightness.
+  std::uint64_t sum_a = 0, sum_b = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sum_a += pa[i];
+    sum_b += pb[i];
+  }
+  const float gain =
+      sum_a > 0 ? static_cast<float>(static_cast<double>(sum_b) / static_cast<double>(sum_a)) : 1.0f;
+
+  // A histogram of the residuals b - gain a, rounded, in [-511, 511]; four partial histograms so that
+  // consecutive increments rarely hit the same counter.
+  constexpr int kOffset = 512, kBins = 1024;
+  std::array<std::array<std::uint32_t, kBins>, 4> partial{};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    for (int k = 0; k < 4; ++k) {
+      const int r =
+          static_cast<int>(std::lrintf(static_cast<float>(pb[i + k]) - gain * static_cast<float>(pa[i + k])));
+      ++partial[k][static_cast<std::size_t>(std::clamp(r, -511, 511) + kOffset)];
+    }
+  }
+  for (; i < n; ++i) {
+    const int r = static_cast<int>(std::lrintf(static_cast<float>(pb[i]) - gain * static_cast<float>(pa[i])));
+    ++partial[0][static_cast<std::size_t>(std::clamp(r, -511, 511) + kOffset)];
+  }
+  std::array<std::uint64_t, kBins> histogram{};
+  for (int bin = 0; bin < kBins; ++bin) {
+    histogram[bin] = std::uint64_t{partial[0][bin]} + partial[1][bin] + partial[2][bin] + partial[3][bin];
+  }
+
+  // The median residual (what remains of a global change), then the pixels far from it.
+  std::uint64_t below = 0;
+  int median = 0;
+  for (int bin = 0; bin < kBins; ++bin) {
+    below += histogram[bin];
+    if (2 * below >= n) {
+      median = bin;
+      break;
+    }
+  }
+  std::uint64_t changed = 0;
+  for (int bin = 0; bin < kBins; ++bin) {
+    if (std::abs(bin - median) > options.pixel_threshold) changed += histogram[bin];
+  }
+  return static_cast<double>(changed) / static_cast<double>(n);
+}
+
+std::vector<TaskSegment> segment_activity(const std::vector<double>& activity,
+                                          const SegmentationOptions& options) {
+  std::vector<TaskSegment> tasks;
+  const int n = static_cast<int>(activity.size());
+  // Keeps a task that lasts long enough.
+  auto close = [&](int first, int last) {
+    if (last - first + 1 >= options.min_task_frames) tasks.push_back({first, last});
+  };
+  bool in_task = false;
+  int first = 0, last_active = 0, quiet = 0;
+  for (int i = 1; i < n; ++i) {
+    if (!in_task) {
+      // Still: a task starts at a frame that changed by the enter level.
+      if (activity[i] >= options.enter_fraction) {
+        in_task = true;
+        first = last_active = i;
+        quiet = 0;
+      }
+      continue;
+    }
+    // In a task: it ends once the change stayed at the exit level long enough.
+    if (activity[i] > options.exit_fraction) {
+      last_active = i;
+      quiet = 0;
+    } else if (++quiet >= options.min_still_frames) {
+      close(first, last_active - 1);
+      in_task = false;
+    }
+  }
+  if (in_task) close(first, quiet > 0 ? last_active - 1 : n - 1);
+  return tasks;
+}
+
+void TemporalSegmenter::push(const GreyImage& frame) {
+  if (activity_.empty()) {
+    activity_.push_back(0);
+  } else {
+    activity_.push_back(frame_difference(previous_, frame, options_));
+  }
+  previous_ = frame;
+}
+
+std::vector<TaskSegment> segment_tasks(const std::vector<GreyImage>& frames,
+                                       const SegmentationOptions& options) {
+  std::vector<double> activity(frames.size(), 0.0);
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    activity[i] = frame_difference(frames[i - 1], frames[i], options);
+  return segment_activity(activity, options);
+}
+
+}  // namespace apo::observation

@@ -1,0 +1,207 @@
+// Tests of temporal_segmentation: the frame difference against a brute-force computation, its
+// indifference to global flicker, the hysteresis and minimum durations on hand-made activity curves,
+// and the tasks found in simulated demonstrations with noise and flicker against the simulator's truth.
+#include "engine/observation/temporal_segmentation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "engine/observation/sensor_simulator.hpp"
+
+namespace apo::observation {
+namespace {
+
+// The frame difference computed plainly: residuals b - gain a, their median by sorting, the count of
+// those farther than the threshold from it.
+double brute_force_difference(const GreyImage& a, const GreyImage& b, int threshold) {
+  double sum_a = 0, sum_b = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    sum_a += a.pixels[i];
+    sum_b += b.pixels[i];
+  }
+  const float gain = static_cast<float>(sum_b / sum_a);
+  std::vector<int> residuals;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    residuals.push_back(static_cast<int>(std::lrintf(b.pixels[i] - gain * static_cast<float>(a.pixels[i]))));
+  }
+  std::vector<int> sorted = residuals;
+  std::sort(sorted.begin(), sorted.end());
+  const int median = sorted[(sorted.size() - 1) / 2];
+  const auto far = std::count_if(residuals.begin(), residuals.end(),
+                                 [&](int r) { return std::abs(r - median) > threshold; });
+  return static_cast<double>(far) / static_cast<double>(residuals.size());
+}
+
+TEST(TemporalSegmentation, FrameDifferenceMatchesBruteForce) {
+  std::mt19937 rng(17);
+  SegmentationOptions options;
+  for (int trial = 0; trial < 20; ++trial) {
+    GreyImage a(37 + trial, 23), b(37 + trial, 23);
+    std::uniform_int_distribution<int> level(0, 255), noise(-20, 20);
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+      a.pixels[i] = static_cast<std::uint8_t>(level(rng));
+      b.pixels[i] = static_cast<std::uint8_t>(std::clamp(a.pixels[i] + noise(rng) + trial, 0, 255));
+    }
+    // A patch that really changed.
+    for (int v = 2; v < 8; ++v) {
+      for (int u = 3; u < 3 + trial; ++u) b.at(u, v) = static_cast<std::uint8_t>(255 - a.at(u, v));
+    }
+    EXPECT_NEAR(frame_difference(a, b, options), brute_force_difference(a, b, options.pixel_threshold), 1e-12)
+        << "trial " << trial;
+  }
+}
+
+TEST(TemporalSegmentation, GlobalGainAndOffsetAreNotChange) {
+  std::mt19937 rng(2);
+  std::uniform_int_distribution<int> level(20, 200);
+  GreyImage a(200, 100);
+  for (auto& p : a.pixels) p = static_cast<std::uint8_t>(level(rng));
+  for (const double gain : {0.9, 0.95, 1.05, 1.1}) {
+    for (const int offset : {-10, 0, 10}) {
+      GreyImage b = a;
+      for (auto& p : b.pixels)
+        p = static_cast<std::uint8_t>(std::clamp(std::lround(gain * p + offset), 0L, 255L));
+      EXPECT_LT(frame_difference(a, b, {}), 0.001) << gain << " " << offset;
+    }
+  }
+  // Whereas a patch of 2% of the pixels that changed is seen as such.
+  GreyImage c = a;
+  for (int v = 0; v < 20; ++v) {
+    for (int u = 0; u < 20; ++u) c.at(u, v) = static_cast<std::uint8_t>(a.at(u, v) > 128 ? 0 : 255);
+  }
+  EXPECT_NEAR(frame_difference(a, c, {}), 0.02, 0.002);
+}
+
+TEST(TemporalSegmentation, HysteresisAndMinimumDurations) {
+  SegmentationOptions options;
+  options.enter_fraction = 0.1;
+  options.exit_fraction = 0.02;
+  options.min_still_frames = 3;
+  options.min_task_frames = 3;
+  // frame:           0  1  2  3    4    5    6    7  8  9  10 11
+  std::vector<double> a{0, 0, 0, 0.2, 0.2, 0.05, 0.2, 0.2, 0, 0, 0, 0};
+  // The dip to 0.05 (above exit) does not end the task: one task from 3 to the frame before 8.
+  auto tasks = segment_activity(a, options);
+  ASSERT_EQ(tasks.size(), 1u);
+  EXPECT_EQ(tasks[0].first, 3);
+  EXPECT_EQ(tasks[0].last, 6);
+  // A single-frame spike (a flash) is not a task.
+  EXPECT_TRUE(segment_activity({0, 0, 0.9, 0, 0, 0, 0}, options).empty());
+  // Activity between exit and enter never starts a task.
+  EXPECT_TRUE(segment_activity({0, 0.05, 0.05, 0.09, 0.05, 0.05, 0.05}, options).empty());
+  // A still gap shorter than min_still_frames joins two bursts; a longer one separates them.
+  EXPECT_EQ(segment_activity({0, 0.2, 0.2, 0.2, 0.2, 0, 0, 0.2, 0.2, 0.2, 0.2, 0, 0, 0}, options).size(), 1u);
+  tasks = segment_activity({0, 0.2, 0.2, 0.2, 0.2, 0, 0, 0, 0.2, 0.2, 0.2, 0.2, 0, 0, 0}, options);
+  ASSERT_EQ(tasks.size(), 2u);
+  EXPECT_EQ(tasks[0].first, 1);
+  EXPECT_EQ(tasks[0].last, 3);
+  EXPECT_EQ(tasks[1].first, 8);
+  EXPECT_EQ(tasks[1].last, 10);
+  // Three changed differences make a task of two frames in motion: below min_task_frames.
+  EXPECT_TRUE(segment_activity({0, 0.2, 0.2, 0.2, 0, 0, 0}, options).empty());
+  // A task still under way at the end of the sequence ends at the last frame.
+  tasks = segment_activity({0, 0, 0.2, 0.2, 0.2, 0.2}, options);
+  ASSERT_EQ(tasks.size(), 1u);
+  EXPECT_EQ(tasks[0].last, 5);
+  EXPECT_TRUE(segment_activity({}, options).empty());
+}
+
+TriangleMesh box(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  TriangleMesh mesh;
+  for (int i = 0; i < 8; ++i) {
+    mesh.vertices_B.emplace_back((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
+                                 (i & 4) ? max.z() : min.z());
+  }
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    mesh.triangles.emplace_back(q[0], q[1], q[2]);
+    mesh.triangles.emplace_back(q[0], q[2], q[3]);
+  }
+  return mesh;
+}
+
+const TriangleMesh kTable = box({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
+const TriangleMesh kBlock = box({-0.025, -0.025, 0}, {0.025, 0.025, 0.05});
+
+Eigen::Isometry3d at(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+TEST(TemporalSegmentation, NoiseAndFlickerWithoutMotionGiveNoTask) {
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    SensorOptions options;
+    options.camera = oblique_camera(128, 96, Eigen::Vector3d::Zero());
+    options.still_frames = 150;
+    options.brightness_noise = 3;
+    options.flicker = 0.06;
+    options.seed = seed;
+    const std::vector<Scene> worlds = {
+        {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}, {"block", &kBlock, at(0.05, 0, 0), 0.9}}};
+    const SimulatedCapture capture = simulate_capture(worlds, {}, options);
+    EXPECT_TRUE(segment_tasks(capture.brightness).empty()) << "seed " << seed;
+  }
+}
+
+TEST(TemporalSegmentation, EachSimulatedTaskIsFoundWithinTwoFramesOfTheTruth) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 3; ++trial) {
+    // k blocks put on the table one after the other, at random places, with random timing.
+    SensorOptions options;
+    options.camera = oblique_camera(128, 96, Eigen::Vector3d::Zero());
+    options.brightness_noise = 2.5;
+    options.flicker = 0.05;
+    options.seed = 100 + trial;
+    options.still_frames = 8 + trial * 3;
+    options.carry_frames = 20 + trial * 5;
+    const int k = 1 + trial;
+    std::vector<Scene> worlds = {{{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}}};
+    std::vector<TaskMotion> tasks;
+    for (int i = 0; i < k; ++i) {
+      Scene next = worlds.back();
+      const std::string name = "block" + std::to_string(i);
+      const Eigen::Isometry3d X_WB = at(0.1 * u(rng), 0.1 * u(rng), 0);
+      next.push_back({name, &kBlock, X_WB, 0.9});
+      worlds.push_back(next);
+      tasks.push_back({name, start_outside_view(options.camera, kBlock, X_WB)});
+    }
+    const SimulatedCapture capture = simulate_capture(worlds, tasks, options);
+    const std::vector<TaskSegment> found = segment_tasks(capture.brightness);
+    ASSERT_EQ(found.size(), static_cast<std::size_t>(k)) << "trial " << trial;
+    for (int i = 0; i < k; ++i) {
+      EXPECT_NEAR(found[i].first, capture.tasks[i].first_motion, 2) << "trial " << trial << " task " << i;
+      EXPECT_NEAR(found[i].last, capture.tasks[i].last_motion, 2) << "trial " << trial << " task " << i;
+      // Each range image lies in a still period, outside every task found.
+      EXPECT_LT(capture.depth[i].frame, found[i].first);
+      EXPECT_GT(capture.depth[i + 1].frame, found[i].last);
+    }
+  }
+}
+
+TEST(TemporalSegmentation, IncrementalSegmenterAgreesWithWholeSequence) {
+  SensorOptions options;
+  options.camera = oblique_camera(64, 48, Eigen::Vector3d::Zero());
+  const std::vector<Scene> worlds = {
+      {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}},
+      {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}, {"block", &kBlock, at(0, 0, 0), 0.9}}};
+  const SimulatedCapture capture =
+      simulate_capture(worlds, {{"block", start_outside_view(options.camera, kBlock, at(0, 0, 0))}}, options);
+  TemporalSegmenter segmenter;
+  for (const GreyImage& frame : capture.brightness) segmenter.push(frame);
+  const auto whole = segment_tasks(capture.brightness);
+  const auto incremental = segmenter.tasks();
+  ASSERT_EQ(whole.size(), incremental.size());
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_EQ(whole[0].first, incremental[0].first);
+  EXPECT_EQ(whole[0].last, incremental[0].last);
+  EXPECT_EQ(segmenter.activity().size(), capture.brightness.size());
+}
+
+}  // namespace
+}  // namespace apo::observation
