@@ -8,3 +8,8 @@ apo_module(observation
     sensor_simulator.cpp
     temporal_segmentation.cpp
   DEPS Eigen3::Eigen embree PNG::PNG yaml-cpp apo::frames)
+
+# Object recognition and pose fit from range images (range difference, planes, identification, ICP).
+target_sources(apo_observation PRIVATE
+  point_cloud.cpp range_difference.cpp plane_segmentation.cpp pose_fit.cpp model_identification.cpp observer.cpp)
+target_link_libraries(apo_observation PUBLIC nanoflann::nanoflann NLopt::nlopt)

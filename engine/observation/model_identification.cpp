@@ -1,0 +1,67 @@
+#include "engine/observation/model_identification.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace apo::observation {
+
+double free_space_violation(const ModelSurface& model, const Eigen::Isometry3d& X_WB, const Camera& camera,
+                            const RangeImage& after, double tolerance_m) {
+  const auto& samples = model.samples_B();
+  const std::size_t stride = std::max<std::size_t>(1, samples.size() / 1500);
+  const Eigen::Vector3d p_WC = camera.X_WC.translation();
+  int seen = 0, violated = 0;
+  for (std::size_t s = 0; s < samples.size(); s += stride) {
+    // Only samples facing the camera can be seen.
+    const Eigen::Vector3d p_W = X_WB * samples[s];
+    if ((X_WB.linear() * model.sample_normals_B()[s]).dot(p_WC - p_W) <= 0.0) continue;
+    const Eigen::Vector3d uvz = project(camera, p_W);
+    if (uvz.z() <= 0.0) continue;
+    const int u = static_cast<int>(std::lround(uvz.x())), v = static_cast<int>(std::lround(uvz.y()));
+    if (u < 0 || v < 0 || u >= after.width || v >= after.height) continue;
+    const float depth = after.at(u, v);
+    if (!(depth > 0.0f) || !std::isfinite(depth)) continue;
+    // The camera saw farther than the model's surface: it looked through where the model would be.
+    ++seen;
+    if (depth > uvz.z() + tolerance_m) ++violated;
+  }
+  return seen > 0 ? static_cast<double>(violated) / seen : 1.0;
+}
+
+Identification identify(std::span<const ModelSurface> models, const std::vector<Eigen::Vector3d>& points_W,
+                        const std::vector<PlanarRegion>& regions, const Camera& camera,
+                        const RangeImage& after, const IdentificationOptions& options) {
+  Identification result;
+  if (models.empty()) return result;
+  const double tolerance = std::max(4.0 * options.fit.depth_noise_m, 0.005);
+  double best_score = -1e18;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    // Fit the candidate, then score its fit.
+    CandidateScore candidate;
+    candidate.model = models[i].name();
+    candidate.fit = fit_pose(models[i], points_W, regions, camera.X_WC.translation(), options.fit);
+    if (candidate.fit.hypotheses > 0) {
+      candidate.violation = free_space_violation(models[i], candidate.fit.X_WB, camera, after, tolerance);
+      candidate.score = candidate.fit.inlier_fraction - options.violation_weight * candidate.violation;
+    } else {
+      candidate.violation = 1.0;
+    }
+    if (candidate.fit.hypotheses > 0 && candidate.score > best_score) {
+      best_score = candidate.score;
+      result.best = static_cast<int>(i);
+    }
+    result.candidates.push_back(std::move(candidate));
+  }
+  // The best must also fit well enough on its own.
+  if (result.best >= 0) {
+    const CandidateScore& best = result.candidates[result.best];
+    const bool good =
+        best.fit.inlier_fraction >= options.min_inlier_fraction && best.violation <= options.max_violation;
+    result.status = good ? Identification::Status::kIdentified : Identification::Status::kNoFit;
+  } else {
+    result.status = Identification::Status::kNoFit;
+  }
+  return result;
+}
+
+}  // namespace apo::observation

@@ -1,0 +1,77 @@
+#include "engine/observation/observer.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+namespace apo::observation {
+
+std::string status_name(TaskObservation::Status status) {
+  switch (status) {
+    case TaskObservation::Status::kObserved:
+      return "observed";
+    case TaskObservation::Status::kNoChange:
+      return "no-change";
+    case TaskObservation::Status::kUnidentified:
+      return "unidentified";
+  }
+  return "unknown";
+}
+
+TaskObservation observe_task(const Camera& camera, const RangeImage& before, const RangeImage& after,
+                             std::span<const ModelSurface> candidates, const ObserverOptions& options) {
+  check_range_image(camera, before, "before");
+  check_range_image(camera, after, "after");
+  TaskObservation observation;
+
+  // The newly appeared pixels, and their points in the world.
+  RangeDifferenceOptions difference_options = options.difference;
+  difference_options.depth_noise_m = options.depth_noise_m;
+  observation.difference = range_difference(before, after, difference_options);
+  const std::vector<int> pixels = observation.difference.all_pixels();
+  observation.points = back_project(camera, after, pixels);
+  if (static_cast<int>(observation.points.points_W.size()) < options.min_points) {
+    observation.status = TaskObservation::Status::kNoChange;
+    observation.summary = "nothing new appeared between the range images (" +
+                          std::to_string(observation.points.points_W.size()) + " changed points)";
+    return observation;
+  }
+
+  // Planar regions of the new points, normals towards the camera.
+  PlaneSegmentationOptions plane_options = options.planes;
+  plane_options.distance_tolerance_m =
+      std::max(plane_options.distance_tolerance_m, 2.5 * options.depth_noise_m);
+  observation.regions = segment_planes(observation.points.points_W, camera.X_WC.translation(), plane_options);
+
+  // The candidate that fits best, with its pose.
+  IdentificationOptions identification_options = options.identification;
+  identification_options.fit.depth_noise_m = options.depth_noise_m;
+  observation.identification = identify(candidates, observation.points.points_W, observation.regions, camera,
+                                        after, identification_options);
+  std::ostringstream summary;
+  const Identification& identification = observation.identification;
+  if (identification.status == Identification::Status::kIdentified) {
+    const CandidateScore& best = identification.candidates[identification.best];
+    observation.status = TaskObservation::Status::kObserved;
+    observation.model = identification.best;
+    observation.X_WB = best.fit.X_WB;
+    summary << "identified " << best.model << ": ";
+  } else if (identification.status == Identification::Status::kNoCandidate) {
+    observation.status = TaskObservation::Status::kUnidentified;
+    summary << "no candidate model left to place: ";
+  } else {
+    observation.status = TaskObservation::Status::kUnidentified;
+    summary << "no candidate model fits the new points: ";
+  }
+  summary << observation.points.points_W.size() << " new points, " << observation.regions.size() << " planes";
+  for (const CandidateScore& candidate : identification.candidates) {
+    char line[160];
+    std::snprintf(line, sizeof line, "; %s inliers %.2f violation %.2f rms %.2f mm", candidate.model.c_str(),
+                  candidate.fit.inlier_fraction, candidate.violation, candidate.fit.rms_m * 1000.0);
+    summary << line;
+  }
+  observation.summary = summary.str();
+  return observation;
+}
+
+}  // namespace apo::observation

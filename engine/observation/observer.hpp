@@ -1,0 +1,55 @@
+// Observing one task (section IV.B of the paper): from the range images before and after the task,
+// the newly appeared regions, their points in the world, their planar regions, and the candidate model
+// that fits them with its pose. What did not change (the environment) carries over from the previous
+// world model; that is the caller's to keep.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/observation/model_identification.hpp"
+#include "engine/observation/plane_segmentation.hpp"
+#include "engine/observation/point_cloud.hpp"
+#include "engine/observation/range_difference.hpp"
+
+namespace apo::observation {
+
+/// Settings of one observation; `depth_noise_m` is copied into the stages that scale with noise.
+struct ObserverOptions {
+  double depth_noise_m = 0.001;  ///< Standard deviation of the sensor's depth noise, metres.
+  RangeDifferenceOptions difference;
+  PlaneSegmentationOptions planes;
+  IdentificationOptions identification;
+  int min_points = 30;  ///< Fewer new points than this is no change.
+};
+
+/// What one task did to the scene, as the range images show it.
+struct TaskObservation {
+  enum class Status {
+    kObserved,      ///< A candidate fits: `model` and `X_WB` are set.
+    kNoChange,      ///< Nothing new appeared between the images.
+    kUnidentified,  ///< Something appeared but no candidate fits it.
+  };
+  Status status = Status::kNoChange;
+  int model = -1;                                          ///< Index of the identified candidate, or -1.
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< Its pose in the world.
+  PointCloud points;                                       ///< The newly appeared points.
+  std::vector<PlanarRegion> regions;                       ///< Their planar regions.
+  Identification identification;                           ///< Every candidate's fit and score.
+  RangeDifference difference;
+  /// A one-line account ("identified block: 1432 points, 3 planes, inliers 0.97, ...").
+  std::string summary;
+};
+
+/// Observes one task: `before` and `after` are range images (metres) from `camera`, `candidates` the
+/// models that may have been placed (those of the warehouse not yet in the scene). Throws InputError
+/// (message starting with "before"/"after", no file named) when an image has not the camera's size or
+/// has no return at all; an expected non-answer is a status.
+TaskObservation observe_task(const Camera& camera, const RangeImage& before, const RangeImage& after,
+                             std::span<const ModelSurface> candidates, const ObserverOptions& options = {});
+
+/// The name of a status ("observed", "no-change", "unidentified").
+std::string status_name(TaskObservation::Status status);
+
+}  // namespace apo::observation

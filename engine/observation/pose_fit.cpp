@@ -1,0 +1,538 @@
+#include "engine/observation/pose_fit.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nanoflann.hpp>
+#include <nlopt.hpp>
+#include <numeric>
+#include <sstream>
+
+#include "engine/frames/source_error.hpp"
+
+namespace apo::observation {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kNeighbours = 6;
+
+// The nanoflann view of a vector of points.
+struct PointsAdaptor {
+  const std::vector<Eigen::Vector3d>* points = nullptr;
+  std::size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const {
+    return false;
+  }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                                   PointsAdaptor, 3, std::uint32_t>;
+
+// An even subsample of at most `count` indices of `size` items.
+std::vector<int> subsample(std::size_t size, int count) {
+  std::vector<int> indices;
+  const std::size_t n = std::min<std::size_t>(size, static_cast<std::size_t>(std::max(count, 1)));
+  indices.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) indices.push_back(static_cast<int>(i * size / n));
+  return indices;
+}
+
+// The rigid motion exp of a small twist (rotation vector w, then translation v): p -> R(w) p + v.
+Eigen::Isometry3d twist_motion(const Eigen::Vector3d& w, const Eigen::Vector3d& v) {
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  const double angle = w.norm();
+  if (angle > 0.0) motion.linear() = Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+  motion.translation() = v;
+  return motion;
+}
+
+// Scale of the robust cost and the inlier distance, from the depth noise.
+double robust_scale(double noise) { return std::max(2.0 * noise, 0.0015); }
+double inlier_distance(double noise) { return std::max(3.0 * noise, 0.002); }
+
+// The model sample nearest to p_B that faces the viewpoint c_B, or -1 when none of the nearest do.
+int front_nearest(const ModelSurface& model, const Eigen::Vector3d& p_B, const Eigen::Vector3d& c_B,
+                  double* distance_sq) {
+  int indices[kNeighbours];
+  double distances[kNeighbours];
+  const int found = model.nearest(p_B, kNeighbours, indices, distances);
+  const Eigen::Vector3d view = c_B - p_B;
+  for (int i = 0; i < found; ++i) {
+    if (model.sample_normals_B()[indices[i]].dot(view) > 0.0) {
+      *distance_sq = distances[i];
+      return indices[i];
+    }
+  }
+  *distance_sq = found > 0 ? distances[0] : std::numeric_limits<double>::infinity();
+  return -1;
+}
+
+// The robust point-to-surface distance of one point (camera at c_B), and whether it had a front sample.
+double point_distance(const ModelSurface& model, const Eigen::Vector3d& p_B, const Eigen::Vector3d& c_B,
+                      double scale) {
+  double distance_sq = 0.0;
+  const int s = front_nearest(model, p_B, c_B, &distance_sq);
+  if (s < 0) return std::max(std::sqrt(distance_sq), 3.0 * scale);
+  return surface_distance(model, s, p_B);
+}
+
+// Mean robust (Cauchy) cost of the points at pose X_BW.
+double mean_cost(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                 const std::vector<int>& used, const Eigen::Isometry3d& X_BW, const Eigen::Vector3d& p_WC,
+                 double scale) {
+  const Eigen::Vector3d c_B = X_BW * p_WC;
+  double total = 0.0;
+  for (int i : used) {
+    const double d = point_distance(model, X_BW * points_W[i], c_B, scale) / scale;
+    total += std::log1p(d * d);
+  }
+  return used.empty() ? std::numeric_limits<double>::infinity() : total / static_cast<double>(used.size());
+}
+
+// Point-to-plane ICP on the `used` points, from X_BW; returns the refined X_BW.
+Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                      const std::vector<int>& used, Eigen::Isometry3d X_BW, const Eigen::Vector3d& p_WC,
+                      double noise, int iterations) {
+  const double huber = robust_scale(noise);
+  const double far = std::max(0.5 * model.radius(), 0.01);
+  const double near = std::max({5.0 * noise, 0.003, 2.0 * model.sample_spacing()});
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    // Pairs farther than the gate are ignored; the gate closes from far to near.
+    const double fraction = iterations > 1 ? std::min(1.0, iteration / (0.6 * iterations)) : 1.0;
+    const double gate = far * std::pow(near / far, fraction);
+    const Eigen::Vector3d c_B = X_BW * p_WC;
+    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+    int pairs = 0;
+    // Linearised point-to-plane residuals, Huber-weighted.
+    for (int i : used) {
+      const Eigen::Vector3d p_B = X_BW * points_W[i];
+      double distance_sq = 0.0;
+      const int s = front_nearest(model, p_B, c_B, &distance_sq);
+      if (s < 0 || distance_sq > gate * gate) continue;
+      const Eigen::Vector3d& n_B = model.sample_normals_B()[s];
+      const double r = n_B.dot(p_B - model.samples_B()[s]);
+      const double w = std::abs(r) <= huber ? 1.0 : huber / std::abs(r);
+      Eigen::Matrix<double, 6, 1> J;
+      J << p_B.cross(n_B), n_B;
+      H += w * J * J.transpose();
+      g += w * r * J;
+      ++pairs;
+    }
+    if (pairs < 6) break;
+    // Damped normal equations: directions the points do not constrain stay put.
+    const double damping = 1e-6 * H.trace() / 6.0 + 1e-12;
+    H.diagonal().array() += damping;
+    const Eigen::Matrix<double, 6, 1> x = H.ldlt().solve(-g);
+    if (!x.allFinite()) break;
+    X_BW = twist_motion(x.head<3>(), x.tail<3>()) * X_BW;
+    if (x.head<3>().norm() < 1e-6 && x.tail<3>().norm() < 1e-7) break;
+  }
+  return X_BW;
+}
+
+// The data of the NLopt objective.
+struct Objective {
+  const ModelSurface* model;
+  const std::vector<Eigen::Vector3d>* points_W;
+  const std::vector<int>* used;
+  Eigen::Isometry3d X_BW0;
+  Eigen::Vector3d p_WC;
+  double scale;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_x;
+};
+
+// Variables: rotation vector in units of 10 mrad, translation in millimetres, of a motion of B.
+constexpr double kRotationUnit = 0.01;
+constexpr double kTranslationUnit = 0.001;
+
+Eigen::Isometry3d objective_pose(const std::vector<double>& x, const Eigen::Isometry3d& X_BW0) {
+  const Eigen::Vector3d w(x[0] * kRotationUnit, x[1] * kRotationUnit, x[2] * kRotationUnit);
+  const Eigen::Vector3d v(x[3] * kTranslationUnit, x[4] * kTranslationUnit, x[5] * kTranslationUnit);
+  return twist_motion(w, v) * X_BW0;
+}
+
+double objective_value(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
+  auto& objective = *static_cast<Objective*>(data);
+  const double value = mean_cost(*objective.model, *objective.points_W, *objective.used,
+                                 objective_pose(x, objective.X_BW0), objective.p_WC, objective.scale);
+  if (value < objective.best) {
+    objective.best = value;
+    objective.best_x = x;
+  }
+  return value;
+}
+
+// The rotation taking the body pair (m1, m2) onto the world pair (n1, n2), m1 exactly onto n1.
+Eigen::Matrix3d align_pairs(const Eigen::Vector3d& m1, const Eigen::Vector3d& m2, const Eigen::Vector3d& n1,
+                            const Eigen::Vector3d& n2) {
+  const auto frame = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    Eigen::Matrix3d F;
+    F.col(0) = a.normalized();
+    F.col(1) = (b - b.dot(F.col(0)) * F.col(0)).normalized();
+    F.col(2) = F.col(0).cross(F.col(1));
+    return F;
+  };
+  return frame(n1, n2) * frame(m1, m2).transpose();
+}
+
+double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+struct ModelSurface::Data {
+  std::string name;
+  TriangleMesh mesh;
+  std::vector<ModelFace> faces;
+  std::vector<Eigen::Vector3d> samples;
+  std::vector<Eigen::Vector3d> normals;
+  double spacing = 0.0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  PointsAdaptor adaptor;
+  std::unique_ptr<KdTree> tree;
+};
+
+ModelSurface::ModelSurface(std::string name, TriangleMesh mesh_B, double sample_spacing_m) {
+  auto data = std::make_shared<Data>();
+  data->name = std::move(name);
+  data->mesh = std::move(mesh_B);
+  data->spacing = sample_spacing_m;
+  const auto& vertices = data->mesh.vertices_B;
+  const int vertex_count = static_cast<int>(vertices.size());
+
+  // Per face group: member triangles (normal within 1 degree, plane offset within 0.1 mm).
+  struct Group {
+    Eigen::Vector3d normal;
+    double offset;
+    std::vector<int> triangles;
+  };
+  std::vector<Group> groups;
+  double total_area = 0.0;
+  Eigen::Vector3d weighted_centroid = Eigen::Vector3d::Zero();
+  for (int t = 0; t < static_cast<int>(data->mesh.triangles.size()); ++t) {
+    const Eigen::Vector3i& tri = data->mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      if (tri[k] < 0 || tri[k] >= vertex_count) {
+        std::ostringstream message;
+        message << "model " << data->name << ": triangle " << t << " names vertex " << tri[k] << " of "
+                << vertex_count;
+        throw InputError({}, message.str());
+      }
+    }
+    const Eigen::Vector3d& a = vertices[tri[0]];
+    const Eigen::Vector3d& b = vertices[tri[1]];
+    const Eigen::Vector3d& c = vertices[tri[2]];
+    const Eigen::Vector3d cross = (b - a).cross(c - a);
+    const double area = 0.5 * cross.norm();
+    if (!(area > 1e-12)) continue;
+    const Eigen::Vector3d n = cross.normalized();
+    total_area += area;
+    weighted_centroid += area * (a + b + c) / 3.0;
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+      return g.normal.dot(n) > std::cos(kPi / 180.0) && std::abs(g.offset - n.dot(a)) < 1e-4;
+    });
+    if (group == groups.end()) {
+      groups.push_back({n, n.dot(a), {}});
+      group = groups.end() - 1;
+    }
+    group->triangles.push_back(t);
+
+    // Samples: centroids of a k x k subdivision of the triangle.
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int k = std::clamp(static_cast<int>(std::ceil(longest / sample_spacing_m)), 1, 200);
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; i + j < k; ++j) {
+        const double u = (i + 1.0 / 3.0) / k, v = (j + 1.0 / 3.0) / k;
+        data->samples.push_back(a + u * (b - a) + v * (c - a));
+        data->normals.push_back(n);
+        if (i + j < k - 1) {
+          const double u2 = (i + 2.0 / 3.0) / k, v2 = (j + 2.0 / 3.0) / k;
+          data->samples.push_back(a + u2 * (b - a) + v2 * (c - a));
+          data->normals.push_back(n);
+        }
+      }
+    }
+  }
+  if (groups.empty()) {
+    throw InputError({}, "model " + data->name + ": the mesh has no triangle of positive area");
+  }
+  data->centroid = weighted_centroid / total_area;
+  for (const auto& vertex : vertices) data->radius = std::max(data->radius, (vertex - data->centroid).norm());
+
+  // Faces: area, centroid, principal in-plane axes and extents of each group.
+  for (const Group& group : groups) {
+    ModelFace face;
+    face.normal_B = group.normal;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    std::vector<int> corners;
+    for (int t : group.triangles) {
+      const Eigen::Vector3i& tri = data->mesh.triangles[t];
+      const double area =
+          0.5 * (vertices[tri[1]] - vertices[tri[0]]).cross(vertices[tri[2]] - vertices[tri[0]]).norm();
+      face.area_m2 += area;
+      centroid += area * (vertices[tri[0]] + vertices[tri[1]] + vertices[tri[2]]) / 3.0;
+      corners.insert(corners.end(), {tri[0], tri[1], tri[2]});
+    }
+    face.centroid_B = centroid / face.area_m2;
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    // The face's second moment of area about its centroid (as uniform points on it would give):
+    // each triangle contributes A / 12 (sum v v^T + (sum v)(sum v)^T) about the origin.
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (int t : group.triangles) {
+      const Eigen::Vector3i& tri = data->mesh.triangles[t];
+      const Eigen::Vector3d &a = vertices[tri[0]], &b = vertices[tri[1]], &c = vertices[tri[2]];
+      const double area = 0.5 * (b - a).cross(c - a).norm();
+      const Eigen::Vector3d sum = a + b + c;
+      scatter +=
+          area / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose());
+    }
+    scatter -= face.area_m2 * face.centroid_B * face.centroid_B.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+    face.major_axis_B = solver.eigenvectors().col(2);
+    face.minor_axis_B = face.normal_B.cross(face.major_axis_B);
+    double lo_major = std::numeric_limits<double>::infinity(), hi_major = -lo_major;
+    double lo_minor = lo_major, hi_minor = hi_major;
+    for (int v : corners) {
+      const Eigen::Vector3d d = vertices[v] - face.centroid_B;
+      lo_major = std::min(lo_major, d.dot(face.major_axis_B));
+      hi_major = std::max(hi_major, d.dot(face.major_axis_B));
+      lo_minor = std::min(lo_minor, d.dot(face.minor_axis_B));
+      hi_minor = std::max(hi_minor, d.dot(face.minor_axis_B));
+    }
+    face.major_extent_m = hi_major - lo_major;
+    face.minor_extent_m = hi_minor - lo_minor;
+    data->faces.push_back(face);
+  }
+  std::stable_sort(data->faces.begin(), data->faces.end(),
+                   [](const ModelFace& x, const ModelFace& y) { return x.area_m2 > y.area_m2; });
+
+  // The k-d tree over the samples.
+  data->adaptor.points = &data->samples;
+  data->tree = std::make_unique<KdTree>(3, data->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  data_ = std::move(data);
+}
+
+const std::string& ModelSurface::name() const { return data_->name; }
+const TriangleMesh& ModelSurface::mesh() const { return data_->mesh; }
+const std::vector<ModelFace>& ModelSurface::faces() const { return data_->faces; }
+const std::vector<Eigen::Vector3d>& ModelSurface::samples_B() const { return data_->samples; }
+const std::vector<Eigen::Vector3d>& ModelSurface::sample_normals_B() const { return data_->normals; }
+double ModelSurface::sample_spacing() const { return data_->spacing; }
+const Eigen::Vector3d& ModelSurface::centroid_B() const { return data_->centroid; }
+double ModelSurface::radius() const { return data_->radius; }
+
+int ModelSurface::nearest(const Eigen::Vector3d& p_B, int k, int* indices, double* distances_sq) const {
+  std::uint32_t found_indices[16];
+  double found_distances[16];
+  k = std::clamp(k, 1, 16);
+  const double query[3] = {p_B.x(), p_B.y(), p_B.z()};
+  const auto found =
+      data_->tree->knnSearch(query, static_cast<std::size_t>(k), found_indices, found_distances);
+  for (std::size_t i = 0; i < found; ++i) {
+    indices[i] = static_cast<int>(found_indices[i]);
+    distances_sq[i] = found_distances[i];
+  }
+  return static_cast<int>(found);
+}
+
+double surface_distance(const ModelSurface& model, int s, const Eigen::Vector3d& p_B) {
+  const Eigen::Vector3d d = p_B - model.samples_B()[s];
+  const double normal = d.dot(model.sample_normals_B()[s]);
+  const double tangential = (d - normal * model.sample_normals_B()[s]).norm();
+  const double beyond = std::max(0.0, tangential - 0.75 * model.sample_spacing());
+  return std::sqrt(normal * normal + beyond * beyond);
+}
+
+std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
+                                             const std::vector<PlanarRegion>& regions,
+                                             const std::vector<Eigen::Vector3d>& points_W,
+                                             const Eigen::Vector3d& p_WC) {
+  std::vector<Eigen::Isometry3d> poses;
+  if (regions.empty() || points_W.empty()) return poses;
+  const PlanarRegion& first = regions[0];
+  const Eigen::Vector3d& n1 = first.normal_W;
+
+  // A second region at a clear angle to the first fixes the turn about n1.
+  const PlanarRegion* second = nullptr;
+  for (std::size_t i = 1; i < regions.size(); ++i) {
+    const double angle = angle_between(n1, regions[i].normal_W);
+    if (angle > 30.0 * kPi / 180.0 && angle < 150.0 * kPi / 180.0 &&
+        regions[i].members.size() >= std::max<std::size_t>(15, first.members.size() / 10)) {
+      second = &regions[i];
+      break;
+    }
+  }
+
+  // Model faces that the first region may lie on: the region must fit inside the face.
+  const double slack = 0.004 + 2.0 * first.rms_m;
+  std::vector<const ModelFace*> faces;
+  for (const ModelFace& face : model.faces()) {
+    if (first.major_extent_m <= 1.15 * face.major_extent_m + slack &&
+        first.minor_extent_m <= 1.15 * face.minor_extent_m + slack) {
+      faces.push_back(&face);
+    }
+  }
+  if (faces.empty()) {
+    for (const ModelFace& face : model.faces()) faces.push_back(&face);
+  }
+
+  // Rotations: a face on the first region, turned by the second region and by the region's axes.
+  std::vector<std::pair<Eigen::Matrix3d, const ModelFace*>> rotations;
+  for (const ModelFace* face : faces) {
+    if (second != nullptr) {
+      const double observed = angle_between(n1, second->normal_W);
+      for (const ModelFace& other : model.faces()) {
+        if (&other == face) continue;
+        if (std::abs(angle_between(face->normal_B, other.normal_B) - observed) > 15.0 * kPi / 180.0) continue;
+        rotations.emplace_back(align_pairs(face->normal_B, other.normal_B, n1, second->normal_W), face);
+      }
+    }
+    // Turns about n1 in steps of 30 degrees from the one that lays the face's major axis on the region's.
+    const Eigen::Matrix3d R0 = Eigen::Quaterniond::FromTwoVectors(face->normal_B, n1).toRotationMatrix();
+    const Eigen::Vector3d a = R0 * face->major_axis_B;
+    const double base = std::atan2(n1.dot(a.cross(first.major_axis_W)), a.dot(first.major_axis_W));
+    for (int step = 0; step < 12; ++step) {
+      rotations.emplace_back(Eigen::AngleAxisd(base + step * kPi / 6, n1).toRotationMatrix() * R0, face);
+    }
+  }
+
+  // Translation: the centroid of the model's visible samples onto the points' centroid, then the face's
+  // plane onto the region's plane.
+  Eigen::Vector3d observed_centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : points_W) observed_centroid += p;
+  observed_centroid /= static_cast<double>(points_W.size());
+  const std::vector<int> probe = subsample(model.samples_B().size(), 400);
+  for (const auto& [R, face] : rotations) {
+    Eigen::Vector3d t = observed_centroid - R * model.centroid_B();
+    for (int round = 0; round < 2; ++round) {
+      Eigen::Vector3d visible = Eigen::Vector3d::Zero();
+      int count = 0;
+      for (int s : probe) {
+        const Eigen::Vector3d p_W = R * model.samples_B()[s] + t;
+        if ((R * model.sample_normals_B()[s]).dot(p_WC - p_W) > 0.0) {
+          visible += model.samples_B()[s];
+          ++count;
+        }
+      }
+      if (count == 0) break;
+      t = observed_centroid - R * (visible / count);
+    }
+    t += n1 * (n1.dot(first.centroid_W) - n1.dot(R * face->centroid_B + t));
+    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+    X_WB.linear() = R;
+    X_WB.translation() = t;
+    poses.push_back(X_WB);
+  }
+  return poses;
+}
+
+PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                      const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m) {
+  PoseFit fit;
+  fit.X_WB = X_WB;
+  const double scale = robust_scale(depth_noise_m);
+  const double inlier = inlier_distance(depth_noise_m);
+  const Eigen::Isometry3d X_BW = X_WB.inverse();
+  const Eigen::Vector3d c_B = X_BW * p_WC;
+  double cost = 0.0, sum_sq = 0.0;
+  int inliers = 0;
+  for (const auto& p_W : points_W) {
+    const double d = point_distance(model, X_BW * p_W, c_B, scale);
+    cost += std::log1p((d / scale) * (d / scale));
+    if (d <= inlier) {
+      ++inliers;
+      sum_sq += d * d;
+    }
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(points_W.size(), 1));
+  fit.cost = points_W.empty() ? std::numeric_limits<double>::infinity() : cost / n;
+  fit.inlier_fraction = inliers / n;
+  fit.rms_m = inliers > 0 ? std::sqrt(sum_sq / inliers) : std::numeric_limits<double>::infinity();
+  return fit;
+}
+
+PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                    const Eigen::Isometry3d& initial, const Eigen::Vector3d& p_WC,
+                    const PoseFitOptions& options) {
+  const std::vector<int> used = subsample(points_W.size(), options.max_points);
+  Eigen::Isometry3d X_BW =
+      icp(model, points_W, used, initial.inverse(), p_WC, options.depth_noise_m, options.icp_iterations);
+
+  // NLopt: BOBYQA on the robust point-to-surface cost, around the ICP result.
+  if (options.nlopt_refine && used.size() >= 6) {
+    Objective objective{&model,
+                        &points_W,
+                        &used,
+                        X_BW,
+                        p_WC,
+                        robust_scale(options.depth_noise_m),
+                        std::numeric_limits<double>::infinity(),
+                        {}};
+    nlopt::opt optimizer(nlopt::LN_BOBYQA, 6);
+    optimizer.set_lower_bounds(std::vector<double>(6, -10.0));
+    optimizer.set_upper_bounds(std::vector<double>(6, 10.0));
+    optimizer.set_initial_step(0.5);
+    optimizer.set_xtol_abs(1e-3);
+    optimizer.set_maxeval(options.nlopt_max_evaluations);
+    optimizer.set_min_objective(objective_value, &objective);
+    std::vector<double> x(6, 0.0);
+    double minimum = 0.0;
+    try {
+      optimizer.optimize(x, minimum);
+    } catch (const std::exception&) {
+      // Round-off and similar stops keep the best point seen.
+    }
+    if (!objective.best_x.empty()) X_BW = objective_pose(objective.best_x, objective.X_BW0);
+  }
+  return evaluate_pose(model, points_W, X_BW.inverse(), p_WC, options.depth_noise_m);
+}
+
+PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                 const std::vector<PlanarRegion>& regions, const Eigen::Vector3d& p_WC,
+                 const PoseFitOptions& options) {
+  PoseFit best;
+  best.cost = std::numeric_limits<double>::infinity();
+  if (points_W.size() < 3) return best;
+  const std::vector<Eigen::Isometry3d> initial = initial_poses(model, regions, points_W, p_WC);
+  if (initial.empty()) return best;
+  const double scale = robust_scale(options.depth_noise_m);
+
+  // Rank the initial estimates on a few points; a short ICP on the best, ranked again.
+  const std::vector<int> coarse = subsample(points_W.size(), options.coarse_points);
+  std::vector<std::pair<double, Eigen::Isometry3d>> ranked;  // (cost, X_BW)
+  for (const auto& X_WB : initial) {
+    const Eigen::Isometry3d X_BW = X_WB.inverse();
+    ranked.emplace_back(mean_cost(model, points_W, coarse, X_BW, p_WC, scale), X_BW);
+  }
+  const auto by_cost = [](const auto& x, const auto& y) { return x.first < y.first; };
+  std::stable_sort(ranked.begin(), ranked.end(), by_cost);
+  ranked.resize(
+      std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(std::max(options.coarse_keep, 1))));
+  for (auto& [cost, X_BW] : ranked) {
+    X_BW = icp(model, points_W, coarse, X_BW, p_WC, options.depth_noise_m, 8);
+    cost = mean_cost(model, points_W, coarse, X_BW, p_WC, scale);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), by_cost);
+  ranked.resize(
+      std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(std::max(options.fine_keep, 1))));
+
+  // The full refinement of the survivors; the lowest cost wins.
+  for (const auto& [cost, X_BW] : ranked) {
+    PoseFit fit = refine_pose(model, points_W, X_BW.inverse(), p_WC, options);
+    if (fit.cost < best.cost) best = fit;
+  }
+  best.hypotheses = static_cast<int>(initial.size());
+  return best;
+}
+
+}  // namespace apo::observation

@@ -1,0 +1,106 @@
+// The pose of a known model from the points the sensor saw of it: initial estimates from the planar
+// regions (a model face laid on the largest region, turned by the region's axes or by a second region),
+// refined by point-to-plane ICP with nearest neighbours from a k-d tree (nanoflann) over samples of the
+// model's surface, then by NLopt (BOBYQA) on a robust point-to-surface cost.
+//
+// Frames: W the world, B the model's body frame (the frame its mesh is drawn in). Metres, radians.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/observation/plane_segmentation.hpp"
+#include "engine/observation/ray_caster.hpp"
+
+namespace apo::observation {
+
+/// A planar face of a model: coplanar triangles with the same outward normal, merged.
+struct ModelFace {
+  Eigen::Vector3d normal_B;      ///< Outward unit normal.
+  Eigen::Vector3d centroid_B;    ///< Area-weighted centroid.
+  Eigen::Vector3d major_axis_B;  ///< In-plane unit direction of the largest spread.
+  Eigen::Vector3d minor_axis_B;  ///< normal_B x major_axis_B.
+  double area_m2 = 0.0;
+  double major_extent_m = 0.0;  ///< Spread of the vertices along the major axis.
+  double minor_extent_m = 0.0;
+};
+
+/// A model prepared for fitting: its faces and a dense sampling of its surface (points with outward
+/// normals) indexed by a k-d tree. Read-only once built; copies share the data.
+class ModelSurface {
+ public:
+  /// Prepares `mesh_B` with samples about `sample_spacing_m` apart. Throws InputError (no file named)
+  /// when the mesh has no triangle of positive area or an index out of range.
+  ModelSurface(std::string name, TriangleMesh mesh_B, double sample_spacing_m = 0.002);
+
+  const std::string& name() const;
+  const TriangleMesh& mesh() const;
+  const std::vector<ModelFace>& faces() const;
+  const std::vector<Eigen::Vector3d>& samples_B() const;
+  const std::vector<Eigen::Vector3d>& sample_normals_B() const;
+  double sample_spacing() const;
+  /// The area-weighted centroid of the surface.
+  const Eigen::Vector3d& centroid_B() const;
+  /// The largest distance of a vertex from centroid_B().
+  double radius() const;
+
+  /// Indices of the `k` samples nearest to p_B (at most k; nearest first), and their squared distances.
+  int nearest(const Eigen::Vector3d& p_B, int k, int* indices, double* distances_sq) const;
+
+ private:
+  struct Data;
+  std::shared_ptr<const Data> data_;
+};
+
+/// The distance of p_B to the model surface near sample `s`: the normal offset from the sample's tangent
+/// plane combined with the tangential offset beyond half a sample spacing. Metres.
+double surface_distance(const ModelSurface& model, int s, const Eigen::Vector3d& p_B);
+
+/// How a pose is fitted.
+struct PoseFitOptions {
+  double depth_noise_m = 0.001;  ///< Standard deviation of the depth noise; tolerances scale with it.
+  int max_points = 500;          ///< Points used by the refinement (an even subsample).
+  int coarse_points = 120;       ///< Points used to rank initial estimates.
+  int coarse_keep = 8;           ///< Initial estimates refined by a short ICP.
+  int fine_keep = 3;             ///< Of those, how many get the full refinement.
+  int icp_iterations = 25;
+  bool nlopt_refine = true;  ///< Run the NLopt stage after ICP.
+  int nlopt_max_evaluations = 250;
+};
+
+/// A fitted pose and how well it fits.
+struct PoseFit {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  double cost = 0.0;             ///< Mean robust cost over the points used (lower is better).
+  double rms_m = 0.0;            ///< RMS point-to-surface distance of the inliers, metres.
+  double inlier_fraction = 0.0;  ///< Fraction of the points within the inlier distance.
+  int hypotheses = 0;            ///< Initial estimates tried.
+};
+
+/// Initial estimates of X_WB from the planar regions (largest first) of the observed points. The
+/// camera at p_WC decides which model faces can be seen. Empty when there is no region.
+std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
+                                             const std::vector<PlanarRegion>& regions,
+                                             const std::vector<Eigen::Vector3d>& points_W,
+                                             const Eigen::Vector3d& p_WC);
+
+/// Refines X_WB from `initial` by point-to-plane ICP then (when options.nlopt_refine) NLopt, using only
+/// model samples that face the camera at p_WC. Uses at most options.max_points of the points.
+PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                    const Eigen::Isometry3d& initial, const Eigen::Vector3d& p_WC,
+                    const PoseFitOptions& options);
+
+/// Evaluates X_WB against the points: mean robust cost, inlier RMS and fraction (all points used).
+PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                      const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m);
+
+/// The whole fit: initial estimates, ranked on a few points, the best refined by ICP and NLopt. With
+/// no region (or fewer than 3 points) the result has hypotheses == 0 and infinite cost.
+PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                 const std::vector<PlanarRegion>& regions, const Eigen::Vector3d& p_WC,
+                 const PoseFitOptions& options = {});
+
+}  // namespace apo::observation

@@ -1,0 +1,166 @@
+// Tests of engine/observation/pose_fit: the model surface against analytic boxes, and the fitted pose
+// of seeded random resting poses of four models, rendered by the tests' own ray-triangle loop, against
+// the true pose (modulo each model's symmetries) at 0 and 1 mm depth noise.
+#include "engine/observation/pose_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "engine/frames/source_error.hpp"
+#include "engine/observation/plane_segmentation.hpp"
+#include "engine/observation/range_difference.hpp"
+#include "tests/observation/observation_scenes.hpp"
+
+namespace apo::observation {
+namespace {
+
+using namespace testing;
+
+TEST(ModelSurface, BoxHasSixFacesWithTheirAreasAndSamplesOnTheSurface) {
+  const ModelSurface model("box", box_mesh(0.06, 0.04, 0.03));
+  ASSERT_EQ(model.faces().size(), 6u);
+  double area = 0.0;
+  for (const ModelFace& face : model.faces()) area += face.area_m2;
+  EXPECT_NEAR(area, 2 * (0.06 * 0.04 + 0.06 * 0.03 + 0.04 * 0.03), 1e-12);
+  EXPECT_NEAR(model.faces()[0].area_m2, 0.06 * 0.04, 1e-12);
+  EXPECT_NEAR(model.faces()[0].major_extent_m, 0.06, 1e-9);
+  EXPECT_NEAR(model.faces()[0].minor_extent_m, 0.04, 1e-9);
+  EXPECT_LT((model.centroid_B() - Eigen::Vector3d(0, 0, 0.015)).norm(), 1e-12);
+  // Every sample lies on the box's boundary and its normal points out of the box.
+  const Eigen::Vector3d half(0.03, 0.02, 0.015), centre(0, 0, 0.015);
+  ASSERT_GT(model.samples_B().size(), 1000u);
+  for (std::size_t i = 0; i < model.samples_B().size(); ++i) {
+    const Eigen::Vector3d d = model.samples_B()[i] - centre;
+    const double outside = (d.cwiseAbs() - half).maxCoeff();
+    EXPECT_NEAR(outside, 0.0, 1e-12);
+    EXPECT_GT(model.sample_normals_B()[i].dot(d), 0.0);
+  }
+}
+
+TEST(ModelSurface, NearestAgreesWithBruteForce) {
+  const ModelSurface model("l", l_shape_mesh(), 0.004);
+  std::mt19937 random(2);
+  std::uniform_real_distribution<double> coordinate(-0.05, 0.05);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Vector3d p(coordinate(random), coordinate(random), coordinate(random));
+    int index = -1;
+    double distance_sq = 0.0;
+    ASSERT_EQ(model.nearest(p, 1, &index, &distance_sq), 1);
+    double best = 1e9;
+    for (const auto& s : model.samples_B()) best = std::min(best, (s - p).squaredNorm());
+    EXPECT_NEAR(distance_sq, best, 1e-15);
+  }
+}
+
+TEST(ModelSurface, DegenerateMeshIsAnInputError) {
+  TriangleMesh flat;
+  flat.vertices_B = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  flat.triangles = {{0, 1, 2}};
+  EXPECT_THROW(ModelSurface("flat", flat), InputError);
+  TriangleMesh bad_index = flat;
+  bad_index.triangles = {{0, 1, 3}};
+  EXPECT_THROW(ModelSurface("bad", bad_index), InputError);
+}
+
+// The scene: the table, and the model at a seeded random resting pose; the new points are those where
+// the depth decreased.
+struct Observed {
+  std::vector<Eigen::Vector3d> points_W;
+  std::vector<PlanarRegion> regions;
+};
+
+Observed observe(const Camera& camera, const TriangleMesh& mesh, const Eigen::Isometry3d& X_WB, double sigma,
+                 std::uint32_t seed) {
+  static const TriangleMesh table = table_mesh();
+  const RangeImage before =
+      add_noise(render_depth(camera, {{&table, Eigen::Isometry3d::Identity()}}), sigma, 0.01, seed);
+  const RangeImage after =
+      add_noise(render_depth(camera, {{&table, Eigen::Isometry3d::Identity()}, {&mesh, X_WB}}), sigma, 0.01,
+                seed + 1000);
+  RangeDifferenceOptions options;
+  options.depth_noise_m = sigma;
+  const RangeDifference difference = range_difference(before, after, options);
+  Observed observed;
+  observed.points_W = back_project(camera, after, difference.all_pixels()).points_W;
+  PlaneSegmentationOptions plane_options;
+  plane_options.distance_tolerance_m = std::max(0.003, 2.5 * sigma);
+  observed.regions = segment_planes(observed.points_W, camera.X_WC.translation(), plane_options);
+  return observed;
+}
+
+struct Case {
+  const char* name;
+  TriangleMesh mesh;
+};
+
+std::vector<Case> cases() {
+  return {{"box", box_mesh(0.06, 0.04, 0.03)},
+          {"l-shape", l_shape_mesh()},
+          {"block", block_with_hole_mesh()},
+          {"stick", stick_mesh()}};
+}
+
+TEST(PoseFit, SeededRandomRestingPosesAreRecovered) {
+  const Camera camera = test_camera();
+  std::mt19937 random(21);
+  std::uniform_real_distribution<double> yaw(-kPi, kPi), place(-0.08, 0.08);
+  std::uniform_int_distribution<int> face(0, 5);
+  for (const Case& c : cases()) {
+    const ModelSurface model(c.name, c.mesh);
+    for (double sigma : {0.0, 0.001}) {
+      for (int trial = 0; trial < 3; ++trial) {
+        const Eigen::Isometry3d X_WB =
+            resting_pose(c.mesh, face(random), yaw(random), place(random), place(random));
+        SCOPED_TRACE(::testing::Message() << c.name << " sigma " << sigma << " trial " << trial
+                                          << " true position " << X_WB.translation().transpose());
+        const Observed observed = observe(camera, c.mesh, X_WB, sigma, 17 + trial);
+        ASSERT_GT(observed.points_W.size(), 100u);
+        PoseFitOptions options;
+        options.depth_noise_m = sigma;
+        const PoseFit fit =
+            fit_pose(model, observed.points_W, observed.regions, camera.X_WC.translation(), options);
+        ASSERT_GT(fit.hypotheses, 0);
+        const PoseError error = pose_error(c.mesh, fit.X_WB, X_WB);
+        EXPECT_LT(error.position_m, 0.003);
+        EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0);
+        EXPECT_GT(fit.inlier_fraction, 0.85);
+      }
+    }
+  }
+}
+
+TEST(PoseFit, RefineFromAPerturbedTruthConverges) {
+  const Camera camera = test_camera();
+  const TriangleMesh mesh = l_shape_mesh();
+  const ModelSurface model("l-shape", mesh);
+  std::mt19937 random(4);
+  std::normal_distribution<double> small(0.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::Isometry3d X_WB = resting_pose(mesh, trial, 0.4 * trial, 0.02, -0.03);
+    const Observed observed = observe(camera, mesh, X_WB, 0.0005, 5 + trial);
+    // Off by about 5 mm and 5 degrees.
+    Eigen::Isometry3d start = X_WB;
+    const Eigen::Vector3d axis = Eigen::Vector3d(small(random), small(random), small(random)).normalized();
+    start.linear() = Eigen::AngleAxisd(5.0 * kPi / 180.0, axis).toRotationMatrix() * X_WB.linear();
+    start.translation() += 0.005 * Eigen::Vector3d(small(random), small(random), small(random)).normalized();
+    PoseFitOptions options;
+    options.depth_noise_m = 0.0005;
+    const PoseFit fit = refine_pose(model, observed.points_W, start, camera.X_WC.translation(), options);
+    const PoseError before = pose_error(mesh, start, X_WB);
+    const PoseError after = pose_error(mesh, fit.X_WB, X_WB);
+    EXPECT_LT(after.position_m, 0.0015) << "trial " << trial;
+    EXPECT_LT(after.angle_rad, 1.0 * kPi / 180.0) << "trial " << trial;
+    EXPECT_LT(after.max_vertex_m, before.max_vertex_m);
+  }
+}
+
+TEST(PoseFit, NoRegionMeansNoHypothesis) {
+  const ModelSurface model("box", box_mesh(0.06, 0.04, 0.03));
+  const PoseFit fit = fit_pose(model, {}, {}, Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(fit.hypotheses, 0);
+  EXPECT_FALSE(std::isfinite(fit.cost));
+}
+
+}  // namespace
+}  // namespace apo::observation
