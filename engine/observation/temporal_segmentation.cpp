@@ -8,6 +8,12 @@
 
 namespace apo::observation {
 
+namespace {
+// The global gain is a fixed-point number with this many fractional bits.
+constexpr int kGainBits = 12;
+constexpr std::int32_t kGainOne = 1 << kGainBits;
+}  // namespace
+
 double frame_difference(const GreyImage& a, const GreyImage& b, const SegmentationOptions& options) {
   assert(a.width == b.width && a.height == b.height);
   const std::size_t n = a.pixels.size();
@@ -15,31 +21,39 @@ double frame_difference(const GreyImage& a, const GreyImage& b, const Segmentati
   const std::uint8_t* pa = a.pixels.data();
   const std::uint8_t* pb = b.pixels.data();
 
-  // The global gain between the frames (flicker), from their mean brightness.
+  // The global gain between the frames (flicker), from their mean brightness, in units of 1/4096.
+  // (Sums in 32 bits over chunks that cannot overflow them, so that the loop vectorises.)
   std::uint64_t sum_a = 0, sum_b = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sum_a += pa[i];
-    sum_b += pb[i];
+  for (std::size_t chunk = 0; chunk < n; chunk += 65536) {
+    const std::size_t chunk_end = std::min(n, chunk + 65536);
+    std::uint32_t chunk_a = 0, chunk_b = 0;
+    for (std::size_t i = chunk; i < chunk_end; ++i) {
+      chunk_a += pa[i];
+      chunk_b += pb[i];
+    }
+    sum_a += chunk_a;
+    sum_b += chunk_b;
   }
-  const float gain =
-      sum_a > 0 ? static_cast<float>(static_cast<double>(sum_b) / static_cast<double>(sum_a)) : 1.0f;
+  // Clamped to [1/2, 2] (a larger change is no flicker), so that residuals lie in [-510, 255].
+  const std::int32_t gain = sum_a > 0
+                                ? static_cast<std::int32_t>(std::clamp<std::uint64_t>(
+                                      (sum_b * kGainOne + sum_a / 2) / sum_a, kGainOne / 2, 2 * kGainOne))
+                                : kGainOne;
 
-  // A histogram of the residuals b - gain a, rounded, in [-511, 511]; four partial histograms so that
-  // consecutive increments rarely hit the same counter.
+  // A histogram of the residuals b - gain a, rounded; four partial histograms
+  // so that consecutive increments rarely hit the same counter.
   constexpr int kOffset = 512, kBins = 1024;
   std::array<std::array<std::uint32_t, kBins>, 4> partial{};
+  auto bin_of = [gain](std::uint8_t level_a, std::uint8_t level_b) {
+    const std::int32_t r =
+        (std::int32_t{level_b} * kGainOne - gain * std::int32_t{level_a} + kGainOne / 2) >> kGainBits;
+    return static_cast<std::size_t>(r + kOffset);
+  };
   std::size_t i = 0;
   for (; i + 4 <= n; i += 4) {
-    for (int k = 0; k < 4; ++k) {
-      const int r =
-          static_cast<int>(std::lrintf(static_cast<float>(pb[i + k]) - gain * static_cast<float>(pa[i + k])));
-      ++partial[k][static_cast<std::size_t>(std::clamp(r, -511, 511) + kOffset)];
-    }
+    for (int k = 0; k < 4; ++k) ++partial[k][bin_of(pa[i + k], pb[i + k])];
   }
-  for (; i < n; ++i) {
-    const int r = static_cast<int>(std::lrintf(static_cast<float>(pb[i]) - gain * static_cast<float>(pa[i])));
-    ++partial[0][static_cast<std::size_t>(std::clamp(r, -511, 511) + kOffset)];
-  }
+  for (; i < n; ++i) ++partial[0][bin_of(pa[i], pb[i])];
   std::array<std::uint64_t, kBins> histogram{};
   for (int bin = 0; bin < kBins; ++bin) {
     histogram[bin] = std::uint64_t{partial[0][bin]} + partial[1][bin] + partial[2][bin] + partial[3][bin];

@@ -21,8 +21,10 @@ struct SegmentationOptions {
   int min_task_frames = 3;        ///< Shorter bursts of change are noise, not tasks.
 };
 
-/// The fraction of pixels of `b` that differ from `a` by more than options.pixel_threshold after the
-/// median difference is removed. Asserts that the images have the same size.
+/// The fraction of pixels of `b` that differ from `a` by more than options.pixel_threshold once the global
+/// change is removed: with g = sum(b) / sum(a) rounded to a multiple of 1/4096 and clamped to [1/2, 2], the
+/// residual of a pixel is floor(b - g a + 1/2), and a pixel changed when its residual is farther than the
+/// threshold from the median residual. Asserts that the images have the same size.
 double frame_difference(const GreyImage& a, const GreyImage& b, const SegmentationOptions& options);
 
 /// One task found in the sequence, in frame indices.

@@ -14,18 +14,18 @@
 namespace apo::observation {
 namespace {
 
-// The frame difference computed plainly: residuals b - gain a, their median by sorting, the count of
-// those farther than the threshold from it.
+// The frame difference computed plainly, in double: the gain rounded to 1/4096, residuals
+// floor(b - gain a + 1/2), their median by sorting, the count of those farther than the threshold from it.
 double brute_force_difference(const GreyImage& a, const GreyImage& b, int threshold) {
   double sum_a = 0, sum_b = 0;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) {
     sum_a += a.pixels[i];
     sum_b += b.pixels[i];
   }
-  const float gain = static_cast<float>(sum_b / sum_a);
+  const double gain = std::clamp(std::round(sum_b / sum_a * 4096) / 4096, 0.5, 2.0);
   std::vector<int> residuals;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    residuals.push_back(static_cast<int>(std::lrintf(b.pixels[i] - gain * static_cast<float>(a.pixels[i]))));
+    residuals.push_back(static_cast<int>(std::floor(b.pixels[i] - gain * a.pixels[i] + 0.5)));
   }
   std::vector<int> sorted = residuals;
   std::sort(sorted.begin(), sorted.end());

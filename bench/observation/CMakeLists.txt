@@ -1,0 +1,4 @@
+# Benchmarks of the observation module.
+# Temporal segmentation (target: more than 1000 frames a second at 640x480) and simulator rendering.
+apo_benchmark(segmentation_bench SOURCES segmentation_bench.cpp DEPS apo::observation)
+apo_benchmark(render_bench SOURCES render_bench.cpp DEPS apo::observation)
