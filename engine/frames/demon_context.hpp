@@ -38,6 +38,10 @@ class DemonContext {
   /// The value of argument `name`: its constant, or the slot it names (firing that slot's demon).
   /// Throws apo::InputError when it is not bound or the slot has no value.
   const Value& arg(std::string_view name);
+  /// Argument `name` as written in `args`, without reading any slot: the slot's name (a string) for a
+  /// binding to a slot, the constant otherwise, null when unbound. For demons whose argument is a name
+  /// (kb-parameter's `name: approach-distance` names a slot of another frame).
+  Value arg_as_written(std::string_view name) const;
   /// Another slot of the same instance (firing its demon).
   const Value& slot_value(std::string_view slot);
   /// A slot of another instance (firing its demon).

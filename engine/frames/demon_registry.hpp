@@ -10,6 +10,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "engine/frames/value.hpp"
@@ -21,6 +22,9 @@ class DemonContext;
 /// An argument a demon takes. Bound in the frame by `args: {NAME: slot-or-constant}`; an argument not
 /// bound there reads the slot of the same name, if the frame has one.
 struct DemonArgument {
+  DemonArgument(std::string name_, bool required_ = true,
+                std::string doc_ = {})  // NOLINT: implicit from a name
+      : name(std::move(name_)), required(required_), doc(std::move(doc_)) {}
   std::string name;
   bool required = true;
   std::string doc;

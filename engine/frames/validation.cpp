@@ -7,7 +7,8 @@ namespace apo::frames {
 
 namespace {
 
-const char* const kBuiltinTypes[] = {"number", "integer", "string", "boolean", "list", "map", "any", "frame"};
+const char* const kBuiltinTypes[] = {"number", "integer", "string", "boolean", "list",      "map",  "any",
+                                     "frame",  "length",  "path",   "pose",    "direction", "grasp"};
 
 // A slot definition in words, to compare two definitions and to show them in a warning.
 std::string describe(const SlotDefinition& d) {
@@ -46,13 +47,15 @@ class Checker {
     out_.push_back({Diagnostic::Severity::kWarning, where, std::move(message)});
   }
 
-  void check_value(const Frame& f, const SlotDefinition& def, const Located<Value>& v, const char* facet) {
+  void check_value(const Frame& f, const SlotDefinition& def, const Located<Value>& v, const char* facet,
+                   const SourceLocation* at = nullptr) {
     const EffectiveSlot* s = f.slot(def.name);
     if (s == nullptr || s->type == nullptr || !known_type(kb_, s->type->type->value)) return;
     if (fits_type(kb_, s->type->type->value, v.value)) return;
-    error(v.where, std::string(facet) + " " + short_text(v.value) + " of slot '" + def.name + "' in frame '" +
-                       f.name() + "' is not of type '" + s->type->type->value + "' (type from frame '" +
-                       s->type->frame->name() + "')");
+    error(at != nullptr ? *at : v.where, std::string(facet) + " " + short_text(v.value) + " of slot '" +
+                                             def.name + "' in frame '" + f.name() + "' is not of type '" +
+                                             s->type->type->value + "' (type from frame '" +
+                                             s->type->frame->name() + "')");
   }
 
   void check_demon(const Frame& f, const SlotDefinition& def, const DemonCall& call, const Demon** found) {
@@ -101,7 +104,8 @@ class Checker {
       if (def.type && !known_type(kb_, def.type->value)) {
         error(def.type->where,
               "unknown type '" + def.type->value + "' of slot '" + def.name + "' in frame '" + f.name() +
-                  "' (types: number, integer, string, boolean, list, map, any, frame, " + "or a frame name)");
+                  "' (types: number, integer, string, boolean, list, map, any, frame, length, path, pose, " +
+                  "direction, grasp, or a frame name)");
       }
       if (def.value) check_value(f, def, *def.value, "value");
       if (def.default_value) check_value(f, def, *def.default_value, "default");
@@ -109,10 +113,13 @@ class Checker {
     // Inherited values against a type given here, and ambiguous inheritance.
     for (const EffectiveSlot& s : f.slots()) {
       if (s.type != nullptr && s.type->frame == &f) {
-        if (s.value != nullptr && s.value->frame != &f)
-          check_value(f, *s.value, *s.value->value, "inherited value");
+        // Reported where the type is given, since that is what makes the inherited value wrong.
+        const SourceLocation* at = &s.type->type->where;
+        if (s.value != nullptr && s.value->frame != &f) {
+          check_value(f, *s.value, *s.value->value, "inherited value", at);
+        }
         if (s.default_value != nullptr && s.default_value->frame != &f) {
-          check_value(f, *s.default_value, *s.default_value->default_value, "inherited default");
+          check_value(f, *s.default_value, *s.default_value->default_value, "inherited default", at);
         }
       }
       if (s.first->frame != &f) check_ambiguity(f, s);
@@ -158,7 +165,13 @@ bool known_type(const KnowledgeBase& kb, const std::string& type) {
 
 bool fits_type(const KnowledgeBase& kb, const std::string& type, const Value& value) {
   if (value.is_null() || type == "any") return true;  // null: no value yet, for every type.
-  if (type == "number") return value.is_number();
+  if (type == "number" || type == "length") return value.is_number();
+  if (type == "path") return value.is_string();
+  if (type == "pose" || type == "grasp") return value.is_object();
+  if (type == "direction") {
+    return value.is_array() && value.size() == 3 &&
+           std::all_of(value.begin(), value.end(), [](const Value& x) { return x.is_number(); });
+  }
   if (type == "integer") {
     return value.is_number_integer() ||
            (value.is_number_float() && std::floor(value.get<double>()) == value.get<double>());

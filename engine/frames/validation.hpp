@@ -27,7 +27,9 @@ std::vector<Diagnostic> check_directory(const std::filesystem::path& dir, const 
 void sort_by_place(std::vector<Diagnostic>& diagnostics);
 
 /// True when `value` fits type `type`: one of number, integer, string, boolean, list, map, any, frame
-/// (a string naming a frame), or the name of a frame F (a string naming a frame that is-a F).
+/// (a string naming a frame), the shapes other modules store (length: a number; path: a string; pose and
+/// grasp: a map; direction: a list of three numbers), or the name of a frame F (a string naming a frame
+/// that is-a F). Null fits every type (no value yet).
 bool fits_type(const KnowledgeBase& kb, const std::string& type, const Value& value);
 
 /// True when `type` is a type name fits_type() knows.

@@ -414,6 +414,12 @@ const Value& DemonContext::arg(std::string_view name) {
                                 "' and no slot of that name in frame '" + frame().name() + "'");
 }
 
+Value DemonContext::arg_as_written(std::string_view name) const {
+  const DemonArgumentBinding* b = definition_->arg(name);
+  if (b == nullptr) return nullptr;
+  return b->is_slot ? Value(b->slot) : b->constant;
+}
+
 const Value& DemonContext::slot_value(std::string_view slot_name) { return slot_value(instance_, slot_name); }
 
 const Value& DemonContext::slot_value(InstanceId other, std::string_view slot_name) {

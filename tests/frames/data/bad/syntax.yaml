@@ -1,0 +1,4 @@
+frame: broken
+slots:
+  a: [1, 2
+  b: 3

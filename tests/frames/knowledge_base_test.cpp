@@ -1,0 +1,180 @@
+#include "engine/frames/knowledge_base.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace apo::frames {
+namespace {
+
+std::vector<Diagnostic> problems(const std::string& yaml) {
+  std::vector<Diagnostic> d;
+  KnowledgeBase::from_texts({{"kb/x.yaml", yaml}}, d);
+  return d;
+}
+
+std::vector<std::string> strings(const std::vector<Diagnostic>& d) {
+  std::vector<std::string> out;
+  for (const auto& x : d) out.push_back(x.str());
+  return out;
+}
+
+TEST(KnowledgeBase, ReadsFacetsBareValuesAndTypedScalars) {
+  const auto kb = KnowledgeBase::from_text(R"(frame: S-to-A
+doc: Put it down.
+slots:
+  start-relation: S
+  count: 3
+  ratio: 0.5
+  flag: true
+  quoted: "3"
+  nothing:
+  list: [1, two]
+  approach-distance: {default: 0.03, type: number, doc: metres}
+  goal: {if-needed: pose-in-post-world}
+  approach:
+    if-needed: offset-along
+    args: {from: goal, distance: 0.05, label: {value: goal}}
+  map: {value: {position: [0, 0, 1]}}
+)",
+                                           "kb/t.yaml");
+  const Frame& f = kb.frame("S-to-A");
+  EXPECT_EQ(f.doc(), "Put it down.");
+  EXPECT_EQ(f.where().str(), "kb/t.yaml:1:8");
+  EXPECT_EQ(*f.static_value("start-relation"), Value("S"));
+  EXPECT_TRUE(f.static_value("count")->is_number_integer());
+  EXPECT_EQ(*f.static_value("ratio"), Value(0.5));
+  EXPECT_EQ(*f.static_value("flag"), Value(true));
+  EXPECT_EQ(*f.static_value("quoted"), Value("3"));
+  EXPECT_EQ(f.static_value("nothing"), nullptr);
+  ASSERT_NE(f.slot("nothing"), nullptr);
+  EXPECT_EQ(*f.static_value("list"), Value::parse(R"([1, "two"])"));
+  EXPECT_EQ(*f.static_value("approach-distance"), Value(0.03));
+  EXPECT_EQ(*f.static_value("map"), Value::parse(R"({"position": [0, 0, 1]})"));
+  const EffectiveSlot& a = *f.slot("approach");
+  ASSERT_NE(a.if_needed, nullptr);
+  EXPECT_EQ(a.if_needed->if_needed->demon, "offset-along");
+  EXPECT_EQ(a.if_needed->if_needed->where.str(), "kb/t.yaml:14:16");
+  const SlotDefinition& d = *a.if_needed;
+  ASSERT_EQ(d.args.size(), 3u);
+  EXPECT_TRUE(d.arg("from")->is_slot);
+  EXPECT_EQ(d.arg("from")->slot, "goal");
+  EXPECT_FALSE(d.arg("distance")->is_slot);
+  EXPECT_EQ(d.arg("distance")->constant, Value(0.05));
+  EXPECT_FALSE(d.arg("label")->is_slot);
+  EXPECT_EQ(d.arg("label")->constant, Value("goal"));
+  EXPECT_EQ(f.slot("approach-distance")->type->type->value, "number");
+  EXPECT_EQ(f.slot("approach-distance")->doc->doc->value, "metres");
+  EXPECT_EQ(f.slot("approach-distance")->first->where.str(), "kb/t.yaml:11:3");
+}
+
+TEST(KnowledgeBase, OwnSlotsComeFirstThenInheritedInLinearisationOrder) {
+  const auto kb = KnowledgeBase::from_text(R"(
+{frame: base, slots: {a: 1, b: 2}}
+---
+{frame: mid, is-a: base, slots: {c: 3, a: 10}}
+---
+{frame: leaf, is-a: mid, slots: {d: 4}}
+)");
+  std::vector<std::string> order;
+  for (const auto& s : kb.frame("leaf").slots()) order.push_back(s.name);
+  EXPECT_EQ(order, (std::vector<std::string>{"d", "c", "a", "b"}));
+  EXPECT_EQ(*kb.frame("leaf").static_value("a"), Value(10));
+  EXPECT_EQ(kb.frame("leaf").slot("a")->value->frame->name(), "mid");
+  EXPECT_EQ(kb.frame("leaf").slot("b")->value->frame->name(), "base");
+}
+
+TEST(KnowledgeBase, FindsFramesAndDescendantsSortedByName) {
+  const auto kb = KnowledgeBase::from_text(
+      "{frame: t}\n---\n{frame: z, is-a: t}\n---\n{frame: m, is-a: z}\n---\n{frame: o}\n");
+  EXPECT_EQ(kb.size(), 4u);
+  EXPECT_EQ(kb.find("nope"), nullptr);
+  EXPECT_THROW(kb.frame("nope"), InputError);
+  const auto d = kb.descendants(kb.frame("t"));
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0]->name(), "m");
+  EXPECT_EQ(d[1]->name(), "z");
+  EXPECT_EQ(kb.frames().front()->name(), "m");
+}
+
+TEST(KnowledgeBase, YamlSyntaxErrorNamesItsPlace) {
+  EXPECT_EQ(strings(problems("frame: broken\nslots:\n  a: [1, 2\n  b: 3\n")),
+            (std::vector<std::string>{"kb/x.yaml:4:4: YAML syntax error: end of sequence flow not found"}));
+}
+
+TEST(KnowledgeBase, UnknownParentIsReportedAtTheParentName) {
+  EXPECT_EQ(strings(problems("frame: task-model\n---\nframe: S-to-Q\nis-a: [task-model, task-modle]\n")),
+            (std::vector<std::string>{"kb/x.yaml:4:20: unknown parent 'task-modle' of frame 'S-to-Q'"}));
+}
+
+TEST(KnowledgeBase, IsACycleNamesTheWholeChain) {
+  EXPECT_EQ(strings(problems("frame: a\nis-a: c\n---\nframe: b\nis-a: a\n---\nframe: c\nis-a: b\n")),
+            (std::vector<std::string>{"kb/x.yaml:5:7: is-a cycle: a -> c -> b -> a"}));
+  EXPECT_EQ(strings(problems("frame: self\nis-a: self\n")),
+            (std::vector<std::string>{"kb/x.yaml:2:7: is-a cycle: self -> self"}));
+}
+
+TEST(KnowledgeBase, DuplicateFrameNamesTheFirstDefinition) {
+  std::vector<Diagnostic> d;
+  KnowledgeBase::from_texts({{"kb/a.yaml", "frame: block\n"}, {"kb/b.yaml", "doc: x\nframe: block\n"}}, d);
+  EXPECT_EQ(
+      strings(d),
+      (std::vector<std::string>{"kb/b.yaml:2:8: duplicate frame 'block' (first defined at kb/a.yaml:1:8)"}));
+}
+
+TEST(KnowledgeBase, UnknownFacetAndKeyAreReportedWhereWritten) {
+  EXPECT_EQ(
+      strings(problems("frame: f\ncolour: red\nslots:\n  size: {defualt: 2}\n")),
+      (std::vector<std::string>{
+          "kb/x.yaml:2:1: unknown key 'colour' in frame 'f' (keys: frame, is-a, doc, slots)",
+          "kb/x.yaml:4:10: unknown facet 'defualt' in slot 'size' of frame 'f' (facets: value, default, "
+          "if-needed, if-added, type, doc, args; write a map value as {value: {...}})"}));
+}
+
+TEST(KnowledgeBase, BadShapesAreReported) {
+  const auto d = strings(problems(R"(slots: {a: 1}
+---
+frame: f
+is-a: {a: b}
+slots: [1, 2]
+---
+frame: g
+slots:
+  a: {if-needed: [x]}
+  a: 2
+)"));
+  EXPECT_EQ(d, (std::vector<std::string>{
+                   "kb/x.yaml:1:1: a frame document needs 'frame: NAME'",
+                   "kb/x.yaml:4:7: 'is-a' of frame 'f' must be a frame name or a list of names",
+                   "kb/x.yaml:5:8: 'slots' of frame 'f' must be a map SLOT: VALUE-OR-FACETS",
+                   "kb/x.yaml:9:18: facet 'if-needed' of slot 'a' in frame 'g' must name a demon",
+                   "kb/x.yaml:10:3: duplicate slot 'a' in frame 'g'"}));
+}
+
+TEST(KnowledgeBase, LoadThrowsTheFirstProblemAndCountsTheRest) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("apo-kb-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "sub");
+  std::ofstream(dir / "a.yaml") << "frame: a\nis-a: nope\n";
+  std::ofstream(dir / "sub" / "b.yaml") << "frame: b\nis-a: nada\n";
+  std::ofstream(dir / "ignored.txt") << "not yaml: [";
+  try {
+    KnowledgeBase::load(dir);
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().str(), (dir / "a.yaml").string() + ":2:7");
+    EXPECT_EQ(e.message(), "unknown parent 'nope' of frame 'a' (and 1 more problems: run 'apo kb check')");
+  }
+  std::vector<Diagnostic> d;
+  const auto kb = KnowledgeBase::load(dir, d);
+  EXPECT_EQ(d.size(), 2u);
+  EXPECT_EQ(kb.size(), 2u);
+  EXPECT_EQ(kb.files().size(), 2u);
+  EXPECT_THROW(KnowledgeBase::load(dir / "missing"), InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace apo::frames

@@ -1,0 +1,146 @@
+#include "engine/frames/trace.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <tuple>
+
+#include "engine/frames/working_state.hpp"
+#include "tests/frames/test_kb.hpp"
+
+namespace apo::frames {
+namespace {
+
+using Row = std::tuple<std::uint64_t, std::string, std::uint64_t, int,
+                       std::string>;  // seq, event, cause, depth, slot
+
+class TraceTest : public ::testing::Test {
+ protected:
+  KnowledgeBase kb = KnowledgeBase::from_text(testing::kTaskYaml, "kb/task.yaml");
+  testing::DemonCalls calls;
+  DemonRegistry demons = testing::test_demons(&calls);
+  WorkingState state{kb, demons};
+
+  std::vector<Row> rows() const {
+    std::vector<Row> out;
+    for (const auto& e : state.trace().events()) {
+      out.emplace_back(e.seq, to_string(e.kind), e.cause, e.depth, std::string(e.slot));
+    }
+    return out;
+  }
+};
+
+// approach <- offset(from: goal <- goal-pose, along: direction <- normal, distance: default)
+TEST_F(TraceTest, RecordsEveryEventWithItsCauseAndDepth) {
+  const InstanceId t = state.make_instance("task");
+  state.get(t, "approach");
+  EXPECT_EQ(rows(), (std::vector<Row>{
+                        {1, "instance", 0, 0, ""},
+                        {2, "enter", 0, 0, "approach"},
+                        {3, "enter", 2, 1, "goal"},
+                        {4, "leave", 3, 1, "goal"},
+                        {5, "set", 3, 1, "goal"},
+                        {6, "read", 2, 1, "goal"},
+                        {7, "enter", 2, 1, "direction"},
+                        {8, "input", 7, 2, "direction"},
+                        {9, "leave", 7, 1, "direction"},
+                        {10, "set", 7, 1, "direction"},
+                        {11, "read", 2, 1, "direction"},
+                        {12, "set", 2, 1, "distance"},
+                        {13, "read", 2, 1, "distance"},
+                        {14, "leave", 2, 0, "approach"},
+                        {15, "set", 2, 0, "approach"},
+                    }));
+  const Trace& trace = state.trace();
+  // Reads point at the event that set what they read; sets carry source and value.
+  EXPECT_EQ(trace.event(6)->origin, 5u);
+  EXPECT_EQ(trace.event(11)->origin, 10u);
+  EXPECT_EQ(trace.event(12)->source, ValueSource::kDefault);
+  EXPECT_EQ(trace.event(12)->definition->frame->name(), "task");
+  EXPECT_EQ(*trace.event(15)->value, Value::array({0.2, 0.1, 0.03}));
+  EXPECT_EQ(trace.event(15)->source, ValueSource::kDemon);
+  EXPECT_EQ(trace.event(2)->demon, "offset");
+  ASSERT_NE(trace.event(2)->args, nullptr);
+  EXPECT_EQ(trace.event(2)->args->args.size(), 3u);
+  EXPECT_EQ(trace.event(8)->note, "world model post.yaml");
+  EXPECT_GE(trace.event(14)->duration, trace.event(4)->duration);
+  EXPECT_EQ(trace.event(1)->instance, "task#1");
+  EXPECT_EQ(trace.event(99), nullptr);
+}
+
+TEST_F(TraceTest, IfAddedDemonIsCausedByTheSetThatTriggeredIt) {
+  const InstanceId t = state.make_instance("task");
+  state.set(t, "watched", 3);
+  // #2 set watched, #3 enter double-into (cause 2), #4 set doubled (cause 3), #5 leave.
+  EXPECT_EQ(rows(), (std::vector<Row>{{1, "instance", 0, 0, ""},
+                                      {2, "set", 0, 0, "watched"},
+                                      {3, "enter", 2, 0, "watched"},
+                                      {4, "set", 3, 1, "doubled"},
+                                      {5, "leave", 3, 0, "watched"}}));
+}
+
+TEST_F(TraceTest, FailedDemonIsRecordedWithItsError) {
+  const InstanceId t = state.make_instance("task");
+  EXPECT_THROW(state.get(t, "bad"), InputError);
+  const auto& events = state.trace().events();
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.back().kind, EventKind::kDemonFail);
+  EXPECT_EQ(events.back().demon, "fail-after");
+  EXPECT_EQ(events.back().note, "boom");
+}
+
+TEST_F(TraceTest, JsonLinesHoldOneParsableObjectPerEvent) {
+  const InstanceId t = state.make_instance("task");
+  state.get(t, "approach");
+  std::stringstream out;
+  print_trace_json(state.trace(), out);
+  std::string line;
+  int n = 0;
+  while (std::getline(out, line)) {
+    const Value j = Value::parse(line);
+    ++n;
+    EXPECT_EQ(j["seq"], n);
+    for (const char* key : {"cause", "depth", "event"}) EXPECT_TRUE(j.contains(key)) << key << " in " << line;
+    if (j["event"] == "enter") {
+      EXPECT_EQ(j["args"].size(), j["demon"] == "offset" ? 3u : 0u);
+    }
+    if (j["event"] == "leave") {
+      EXPECT_TRUE(j.contains("duration_us"));
+    }
+    if (j["event"] == "read") {
+      EXPECT_TRUE(j.contains("origin"));
+    }
+  }
+  EXPECT_EQ(n, 15);
+}
+
+TEST_F(TraceTest, TreeIndentsByDepth) {
+  const InstanceId t = state.make_instance("task");
+  state.get(t, "approach");
+  std::stringstream out;
+  print_trace_tree(state.trace(), out);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(out, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 15u);
+  EXPECT_EQ(lines[0], "#1 instance task#1 of task");
+  EXPECT_EQ(lines[1], "#2 enter offset for task#1.approach (from=goal, along=direction, distance=distance)");
+  EXPECT_EQ(lines[2], "  #3 enter goal-pose for task#1.goal");
+  EXPECT_EQ(lines[4], "  #5 set task#1.goal = [0.2,0.1,0] [demon]");
+  EXPECT_EQ(lines[5], "  #6 read task#1.goal = [0.2,0.1,0] (from #5)");
+  EXPECT_EQ(lines[7], "    #8 input world model post.yaml (by normal)");
+  EXPECT_EQ(lines[11], "  #12 set task#1.distance = 0.03 [default of task]");
+  EXPECT_EQ(lines[14], "#15 set task#1.approach = [0.2,0.1,0.03] [demon]");
+  EXPECT_EQ(lines[13].rfind("#14 leave offset = [0.2,0.1,0.03] (", 0), 0u) << lines[13];
+}
+
+TEST_F(TraceTest, RecordingCanBeSwitchedOff) {
+  WorkingState quiet(kb, demons, false);
+  const InstanceId t = quiet.make_instance("task");
+  EXPECT_EQ(quiet.get(t, "approach"), Value::array({0.2, 0.1, 0.03}));
+  EXPECT_TRUE(quiet.trace().events().empty());
+  EXPECT_GT(quiet.trace().next_seq(), 1u) << "numbers are still handed out";
+  EXPECT_EQ(quiet.origin(t, "approach")->source, ValueSource::kDemon);
+}
+
+}  // namespace
+}  // namespace apo::frames
