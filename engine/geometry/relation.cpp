@@ -252,6 +252,35 @@ void classify_coplanar(Classification& out, const Vector3d& pole_in, double tol)
   }
 }
 
+// Whether some of the unit directions `n` lie (within `tol`) on a plane whose pole is near `rough` and
+// positively span it (every angular gap between them in the plane below pi - tol), with all the others on
+// the pole's side by more than the tolerance. Returns the pole, oriented towards `rough`.
+std::optional<Vector3d> pole_of_spanned_plane(const std::vector<Vector3d>& n, const Vector3d& rough,
+                                              double tol) {
+  const double sin_tol = std::sin(tol);
+  std::vector<Vector3d> on_plane;
+  for (const auto& m : n) {
+    if (std::abs(m.dot(rough)) <= std::sin(3.0 * tol)) on_plane.push_back(m);
+  }
+  if (on_plane.size() < 3) return std::nullopt;
+  const detail::PlaneFit fit = detail::best_plane(on_plane);
+  if (fit.max_abs_dot > sin_tol) return std::nullopt;
+  const Vector3d pole = fit.pole.dot(rough) >= 0 ? fit.pole : Vector3d(-fit.pole);
+  for (const auto& m : n) {
+    if (std::abs(m.dot(rough)) > std::sin(3.0 * tol) && m.dot(pole) <= sin_tol) return std::nullopt;
+  }
+  // The largest gap between the directions on the plane.
+  const Vector3d e1 = detail::any_perpendicular(pole);
+  const Vector3d e2 = pole.cross(e1);
+  std::vector<double> angles;
+  for (const auto& m : on_plane) angles.push_back(detail::plane_angle(m - m.dot(pole) * pole, e1, e2));
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2.0 * kPi - angles.back();
+  for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+  if (gap >= kPi - tol) return std::nullopt;
+  return pole;
+}
+
 // Rank 3: F, G, H or I, from the admissible vertices of the cone. When the directions span space the
 // admissible cone is pointed, so it is the cone of its extreme rays, each of which lies on two constraint
 // planes: a vertex candidate is +-(n_i x n_j), admissible when no constraint forbids it (within the
@@ -283,17 +312,18 @@ void classify_spatial(Classification& out, double tol) {
     out.region = {RegionKind::kEmpty, Vector3d::Zero(), Vector3d::Zero(), {}};
     return;
   }
-  // One direction (all vertices within the tolerance of their mean): H.
+  // H: near some admissible vertex lies the pole of a plane that some of the directions lie on (within the
+  // tolerance) and positively span, with all the others strictly on the pole's side. The pole is refitted
+  // to those directions: vertices from two close directions are too unsteady to compare with each other.
   Vector3d mean = Vector3d::Zero();
   for (const auto& v : vertices) mean += v;
-  if (mean.norm() > 1e-9) {
-    mean.normalize();
-    const bool point = std::all_of(vertices.begin(), vertices.end(),
-                                   [&](const Vector3d& v) { return v.dot(mean) >= cos_tol; });
-    if (point) {
+  std::vector<Vector3d> rough = vertices;
+  if (mean.norm() > 1e-9) rough.push_back(mean.normalized());
+  for (const Vector3d& v : rough) {
+    if (const auto pole = pole_of_spanned_plane(n, v, tol)) {
       out.relation = Relation::H;
-      out.detaching_basis_W = columns({mean});
-      out.region = {RegionKind::kPole, Vector3d::Zero(), mean, {}};
+      out.detaching_basis_W = columns({*pole});
+      out.region = {RegionKind::kPole, Vector3d::Zero(), *pole, {}};
       return;
     }
   }
@@ -333,7 +363,7 @@ void classify_spatial(Classification& out, double tol) {
     return;
   }
   // A spherical polygon: F. Its vertices in counterclockwise order about their mean.
-  const Vector3d center = mean.norm() > 0.5 ? mean : Vector3d(plane.pole);
+  const Vector3d center = mean.norm() > 1e-9 ? Vector3d(mean.normalized()) : Vector3d(plane.pole);
   const Vector3d e1 = detail::any_perpendicular(center);
   const Vector3d e2 = center.cross(e1);
   std::sort(vertices.begin(), vertices.end(), [&](const Vector3d& x, const Vector3d& y) {

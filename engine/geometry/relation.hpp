@@ -90,8 +90,9 @@ inline constexpr double kDefaultAngleTolerance = 2.0 * 3.14159265358979323846 / 
 /// makes D and G); the directions are coplanar when every one is within t of some plane through the origin
 /// (then C, D or E by the largest angular gap between them in that plane: above pi + t is C, within t of
 /// pi is D, below is E); otherwise the admissible cone is pointed and its vertices +-(N_i x N_j) count as
-/// admissible when every N_k . v >= -sin t; no vertex is I, vertices within t of one direction are H,
-/// vertices within t/2 of one plane are G, else F.
+/// admissible when every N_k . v >= -sin t. No admissible vertex is I; a vertex near the pole of a plane
+/// that some directions lie on (within t) and positively span, the others being on the pole's side, is H;
+/// vertices within t/2 of one plane (the thickness an opposite pair within t leaves) are G; else F.
 Classification classify(std::span<const Eigen::Vector3d> normals_W,
                         double angle_tolerance = kDefaultAngleTolerance);
 
