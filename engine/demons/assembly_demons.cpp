@@ -1,0 +1,360 @@
+#include "engine/demons/assembly_demons.hpp"
+
+#include <cstdio>
+
+#include "engine/demons/pose_value.hpp"
+#include "engine/demons/task_environment.hpp"
+#include "engine/frames/demon_context.hpp"
+#include "engine/frames/knowledge_base.hpp"
+
+namespace apo::demons {
+
+using frames::Demon;
+using frames::DemonContext;
+using frames::Value;
+using geometry::Relation;
+
+namespace {
+
+// The run environment, or a failure saying that the demon needs one.
+TaskEnvironment& env_of(DemonContext& c) {
+  if (!c.environment().has_value() || c.environment().type() != typeid(TaskEnvironment*)) {
+    c.fail(
+        "needs an observed task (pre, post and warehouse world models): run it through apo plan or apo "
+        "recognize");
+  }
+  return *c.environment_as<TaskEnvironment*>();
+}
+
+// The index of the assembly task being filled, or a failure.
+std::size_t assembly_index(DemonContext& c, TaskEnvironment& env) {
+  const int i = env.assembly_index(c.instance());
+  if (i < 0) c.fail("fills slots of assembly tasks only, not of " + c.instance_name());
+  return static_cast<std::size_t>(i);
+}
+
+std::string text(const Eigen::Vector3d& v) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof buffer, "(%.4f, %.4f, %.4f)", v.x() + 0.0, v.y() + 0.0, v.z() + 0.0);
+  return buffer;
+}
+
+std::string letter(Relation r) { return std::string(1, geometry::relation_letter(r)); }
+
+// The contact groups of `end` that `start` does not have, averaged (zero when none).
+Eigen::Vector3d added_normal(const recognition::DisassemblyStage& start,
+                             const recognition::DisassemblyStage& end, double angle) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  const double cos_tol = std::cos(angle);
+  for (const Eigen::Vector3d& n : end.classification.directions_W) {
+    bool had = false;
+    for (const Eigen::Vector3d& m : start.classification.directions_W)
+      had = had || n.normalized().dot(m.normalized()) >= cos_tol;
+    if (!had) sum += n.normalized();
+  }
+  return sum;
+}
+
+Eigen::Isometry3d pose_arg(DemonContext& c, const char* name) {
+  try {
+    return pose_from_value(c.arg(name), std::string("argument '") + name + "'");
+  } catch (const std::invalid_argument& e) {
+    c.fail(e.what());
+  }
+}
+
+Eigen::Vector3d direction_arg(DemonContext& c, const char* name) {
+  try {
+    return direction_from_value(c.arg(name), std::string("argument '") + name + "'");
+  } catch (const std::invalid_argument& e) {
+    c.fail(e.what());
+  }
+}
+
+double number_arg(DemonContext& c, const char* name) {
+  const Value& v = c.arg(name);
+  if (!v.is_number()) c.fail(std::string("argument '") + name + "' must be a number, got " + v.dump());
+  return v.get<double>();
+}
+
+std::string world_name(const std::string& file, const world::World& w) {
+  return file.empty() ? "world model " + w.name : "world model " + file;
+}
+
+// --- the demons ---
+
+Value manipulated_object(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  c.record_input("recognition: " + env.task->manipulated.explanation);
+  return env.task->manipulated.name;
+}
+
+Value goal_pose(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const std::size_t i = assembly_index(c, env);
+  const ObservedTask& t = *env.task;
+  if (i + 1 == t.task_count()) {
+    c.record_input(world_name(env.post_file, *t.post) + ", object " + t.object().name +
+                   " (the last task of the path ends at the observed pose)");
+    return pose_to_value(t.object().X_WB);
+  }
+  const recognition::DisassemblyStage& end = t.end_stage(i);
+  c.record_input("disassembly sweep of " + t.object().name + ": relation " + letter(end.relation) +
+                 " holds at " + text(end.X_WO.translation()) + " (" + end.reason + ")");
+  return pose_to_value(end.X_WO);
+}
+
+Value entry_pose(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const std::size_t i = assembly_index(c, env);
+  if (i == 0) return c.arg("otherwise");
+  return c.slot_value(env.assembly[i - 1], "goal-configuration");
+}
+
+Value offset_along(DemonContext& c) {
+  const Eigen::Isometry3d X_WO = pose_arg(c, "from");
+  const Eigen::Vector3d d_W = direction_arg(c, "along");
+  const double distance = number_arg(c, "distance");
+  return pose_to_value(Eigen::Translation3d(d_W * distance) * X_WO);
+}
+
+Value contact_normal(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const std::size_t i = assembly_index(c, env);
+  const ObservedTask& t = *env.task;
+  const Eigen::Vector3d n = added_normal(t.start_stage(i), t.end_stage(i), env.parameters->contact.angle);
+  if (n.norm() < 1e-9)
+    c.fail("the task adds no contact direction to relation " + letter(t.start_stage(i).relation));
+  c.record_input("contacts added from " + letter(t.start_stage(i).relation) + " to " +
+                 letter(t.end_stage(i).relation) + ": mean normal " + text(n.normalized()));
+  return direction_to_value(n);
+}
+
+Value lateral_direction(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const std::size_t i = assembly_index(c, env);
+  const recognition::DisassemblyStage& end = env.task->end_stage(i);
+  if (end.d_W.norm() < 1e-9)
+    c.fail("the disassembly sweep gives no direction out of relation " + letter(end.relation));
+  c.record_input("disassembly sweep leaves " + letter(end.relation) + " along " + text(end.d_W) + " (" +
+                 end.reason + ")");
+  return direction_to_value(end.d_W);
+}
+
+Value insertion_axis(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const std::size_t i = assembly_index(c, env);
+  const recognition::DisassemblyStage& end = env.task->end_stage(i);
+  Eigen::Vector3d axis = end.classification.region.axis_W;
+  // The axis of E, pointing the way the sweep left the hole.
+  if (axis.norm() < 1e-9) axis = end.d_W;
+  if (axis.norm() < 1e-9) c.fail("relation " + letter(end.relation) + " has no insertion axis");
+  if (end.d_W.norm() > 1e-9 && axis.dot(end.d_W) < 0) axis = -axis;
+  c.record_input("insertion axis of " + letter(end.relation) + " out of the hole: " +
+                 text(axis.normalized()) + (end.reason.empty() ? "" : " (" + end.reason + ")"));
+  return direction_to_value(axis);
+}
+
+Value maintaining_direction(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const std::size_t i = assembly_index(c, env);
+  const recognition::DisassemblyStage& start = env.task->start_stage(i);
+  const recognition::DisassemblyStage& end = env.task->end_stage(i);
+  const Eigen::Vector3d added = added_normal(start, end, env.parameters->contact.angle);
+  Eigen::Vector3d d = end.d_W;
+  if (start.classification.maintaining_basis_W.cols() >= 1) {
+    d = start.classification.maintaining_basis_W.col(0);
+    const Eigen::Vector3d toward = added.norm() > 1e-9 ? added : end.d_W;
+    if (d.dot(toward) < 0) d = -d;
+  }
+  if (d.norm() < 1e-9) c.fail("relation " + letter(start.relation) + " has no maintaining direction");
+  c.record_input("maintaining line of " + letter(start.relation) +
+                 " oriented away from the added contact: " + text(d.normalized()));
+  return direction_to_value(d);
+}
+
+Value constraint_axis(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const std::size_t i = assembly_index(c, env);
+  const Value which = c.arg_as_written("relation");
+  const bool of_start = which.is_string() && which.get<std::string>() == "start-relation";
+  const recognition::DisassemblyStage& stage = of_start ? env.task->start_stage(i) : env.task->end_stage(i);
+  const geometry::AdmissibleRegion& region = stage.classification.region;
+  if (stage.relation != Relation::A && stage.relation != Relation::B) {
+    c.fail("constraint-axis needs relation A or B, but the " + std::string(of_start ? "start" : "end") +
+           " relation is " + letter(stage.relation));
+  }
+  if (region.normal_W.norm() < 1e-9) c.fail("relation " + letter(stage.relation) + " has no constraint axis");
+  c.record_input("constrained direction of " + letter(stage.relation) + ": " +
+                 text(region.normal_W.normalized()));
+  return direction_to_value(region.normal_W);
+}
+
+Value select_grasp(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const std::size_t i = assembly_index(c, env);
+  const ObservedTask& t = *env.task;
+  // One grasp holds the object from pick-up to goal: chosen once, by the first task that asks.
+  if (!env.grasp) {
+    const Eigen::Vector3d approach_W = direction_arg(c, "approach");
+    (void)pose_arg(c, "goal");
+    std::vector<Grasp> candidates;
+    try {
+      candidates = candidate_grasps(t.object(), env.parameters->fingers);
+    } catch (const std::invalid_argument& e) {
+      c.fail("object " + t.object().name + ": " + e.what());
+    }
+    const bool synthesised = !candidates.empty() && candidates.front().synthesised;
+    c.record_input(
+        std::to_string(candidates.size()) + " candidate grasp(s) of " + t.object().name +
+        (synthesised ? ", synthesised from pairs of opposite parallel faces" : ", from its model"));
+    GraspChoice choice = choose_grasp(t, candidates, approach_W, *env.parameters);
+    for (const GraspEvaluation& e : choice.evaluations) {
+      c.record_input("grasp " + e.grasp.name + ": " + (e.feasible ? e.why : "infeasible, " + e.why));
+    }
+    env.grasp = std::move(choice);
+  } else {
+    c.record_input("the grasp already chosen for " + t.object().name + " (held once from pick-up to goal)");
+  }
+  if (!env.grasp->found) {
+    env.no_answer = env.grasp->explanation;
+    c.fail(env.grasp->explanation);
+  }
+  (void)i;
+  return grasp_to_value(env.grasp->grasp);
+}
+
+Value same_grasp(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  if (env.assembly.empty()) c.fail("no assembly task of the same object");
+  return c.slot_value(env.assembly.back(), "grasp");
+}
+
+Value pose_in_warehouse(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const ObservedTask& t = *env.task;
+  const world::World& w = t.pickup_world();
+  c.record_input(world_name(t.manipulated.appeared ? env.warehouse_file : env.pre_file, w) + ", object " +
+                 t.pickup_object().name +
+                 (t.manipulated.appeared ? " (where it waits)" : " (where it was before)"));
+  return pose_to_value(t.pickup_object().X_WB);
+}
+
+Value detach_direction(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  const ObservedTask& t = *env.task;
+  const world::World& w = t.pickup_world();
+  const world::WorldObject& o = t.pickup_object();
+  std::vector<geometry::PlacedPolyhedron> placed;
+  std::vector<std::string> names;
+  for (const world::WorldObject& other : w.objects) {
+    if (other.name == o.name) continue;
+    placed.push_back({other.polyhedron.get(), other.X_WB});
+    names.push_back(other.name);
+  }
+  const geometry::ContactReport report =
+      geometry::find_contacts({o.polyhedron.get(), o.X_WB}, placed, env.parameters->contact);
+  if (report.status == geometry::ContactStatus::kInterpenetrating) {
+    c.fail("object " + o.name + " interpenetrates " + names[static_cast<std::size_t>(report.penetrated)] +
+           " where it is picked up");
+  }
+  const geometry::Classification cl =
+      geometry::classify(geometry::contact_normals(report.pairs), env.parameters->contact.angle);
+  if (cl.relation == Relation::S) {
+    c.record_input(o.name + " touches nothing where it is picked up: detach upwards");
+    return direction_to_value(Eigen::Vector3d::UnitZ());
+  }
+  if (cl.relation != Relation::A) {
+    c.fail("object " + o.name + " is in relation " + letter(cl.relation) +
+           " where it is picked up; A-to-S detaches from one face only (relation A)");
+  }
+  std::string with;
+  for (const auto& p : report.pairs) with = names[static_cast<std::size_t>(p.environment)];
+  c.record_input(o.name + " rests on " + with + ": pure detach along its contact normal " +
+                 text(cl.region.normal_W));
+  return direction_to_value(cl.region.normal_W);
+}
+
+Value departure_pose(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  return c.slot_value(env.detach, "goal-configuration");
+}
+
+Value arrival_pose(DemonContext& c) {
+  TaskEnvironment& env = env_of(c);
+  if (env.assembly.empty()) c.fail("no assembly task of the same object");
+  return c.slot_value(env.assembly.front(), "entry-configuration");
+}
+
+Value transport_path(DemonContext& c) {
+  const Eigen::Isometry3d from = pose_arg(c, "from");
+  const Eigen::Isometry3d to = pose_arg(c, "to");
+  const double height = number_arg(c, "height");
+  // Each end raised to the safe height (never lowered), orientation kept.
+  auto raised = [&](Eigen::Isometry3d X) {
+    X.translation().z() = std::max(X.translation().z(), height);
+    return X;
+  };
+  return Value::array({pose_to_value(raised(from)), pose_to_value(raised(to))});
+}
+
+}  // namespace
+
+void add_assembly_demons(frames::DemonRegistry& registry) {
+  registry.add(
+      {"manipulated-object", {}, "the name of the object recognition found manipulated", manipulated_object});
+  registry.add({"goal-pose",
+                {},
+                "the object's post-world pose (last task of the path) or its pose where the sweep found the "
+                "task's end relation",
+                goal_pose});
+  registry.add({"entry-pose",
+                {{"otherwise", true, "the slot used by the first task of the path"}},
+                "the goal-configuration of the previous task of the path",
+                entry_pose});
+  registry.add({"offset-along",
+                {{"from", true, "a pose"}, {"along", true, "a unit direction"}, {"distance", true, "metres"}},
+                "the pose `from` translated by `distance` along `along`",
+                offset_along});
+  registry.add(
+      {"contact-normal", {}, "the mean contact normal of the contact groups the task adds", contact_normal});
+  registry.add({"lateral-direction",
+                {},
+                "the maintaining direction along which the sweep leaves B",
+                lateral_direction});
+  registry.add({"insertion-axis", {}, "the axis of E pointing out of the hole", insertion_axis});
+  registry.add({"maintaining-direction",
+                {},
+                "the maintaining line of the start relation, oriented away from the added contact",
+                maintaining_direction});
+  registry.add({"constraint-axis",
+                {{"relation", true, "start-relation or end-relation"}},
+                "the constrained direction of that relation (B: its opposite pair's axis, A: its normal)",
+                constraint_axis});
+  registry.add({"select-grasp",
+                {{"goal", true, "the goal configuration"}, {"approach", true, "the approach direction"}},
+                "the best feasible grasp by the evaluation function (fingers checked with FCL at the goals "
+                "and the pick-up pose)",
+                select_grasp});
+  registry.add({"same-grasp", {}, "the grasp chosen by the assembly tasks of the same object", same_grasp});
+  registry.add({"pose-in-warehouse",
+                {},
+                "the object's pose where it waits (warehouse world) or was (pre world)",
+                pose_in_warehouse});
+  registry.add({"detach-direction",
+                {},
+                "the contact normal of the object with the surface it waits on",
+                detach_direction});
+  registry.add(
+      {"departure-pose", {}, "the goal-configuration of the A-to-S task of the same object", departure_pose});
+  registry.add({"arrival-pose",
+                {},
+                "the entry-configuration of the first assembly task of the same object",
+                arrival_pose});
+  registry.add({"transport-path",
+                {{"from", true, "a pose"}, {"to", true, "a pose"}, {"height", true, "metres"}},
+                "`from` raised to `height`, then `to` raised to `height`",
+                transport_path});
+}
+
+}  // namespace apo::demons

@@ -1,0 +1,113 @@
+#include "engine/demons/finger_check.hpp"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <map>
+#include <mutex>
+
+namespace apo::demons {
+
+namespace {
+
+using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
+
+// The FCL hierarchy of a polyhedron, built once. The cache keeps the polyhedron alive so that its
+// address is never reused by another one.
+std::shared_ptr<Bvh> bvh_of(const std::shared_ptr<const geometry::Polyhedron>& poly) {
+  static std::mutex mutex;
+  static std::map<const geometry::Polyhedron*,
+                  std::pair<std::shared_ptr<const geometry::Polyhedron>, std::shared_ptr<Bvh>>>
+      cache;
+  {
+    std::lock_guard lock(mutex);
+    auto it = cache.find(poly.get());
+    if (it != cache.end()) return it->second.second;
+  }
+  auto bvh = std::make_shared<Bvh>();
+  std::vector<fcl::Vector3d> points(poly->mesh.vertices_B.begin(), poly->mesh.vertices_B.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(poly->mesh.triangles.size());
+  for (const auto& t : poly->mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  bvh->addSubModel(points, triangles);
+  bvh->endModel();
+  std::lock_guard lock(mutex);
+  return cache.emplace(poly.get(), std::make_pair(poly, bvh)).first->second.second;
+}
+
+// The world-frame bounding box of a box of `size` at X_WF.
+Eigen::AlignedBox3d box_of(const Eigen::Isometry3d& X_WF, const Eigen::Vector3d& size) {
+  Eigen::AlignedBox3d box;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * size.x(), (c & 2 ? 0.5 : -0.5) * size.y(),
+                                 (c & 4 ? 0.5 : -0.5) * size.z());
+    box.extend(X_WF * corner);
+  }
+  return box;
+}
+
+Eigen::AlignedBox3d box_of(const Obstacle& o) {
+  Eigen::AlignedBox3d box;
+  for (int c = 0; c < 8; ++c) {
+    box.extend(o.X_WB * o.polyhedron->box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  }
+  return box;
+}
+
+}  // namespace
+
+FingerBoxes finger_boxes(const Grasp& grasp, const FingerGeometry& fingers) {
+  FingerBoxes boxes;
+  boxes.size = Eigen::Vector3d(fingers.depth, fingers.width, fingers.length);
+  for (int k = 0; k < 2; ++k) {
+    const double side = k == 0 ? 1.0 : -1.0;
+    boxes.X_GF[static_cast<std::size_t>(k)] =
+        Eigen::Isometry3d(Eigen::Translation3d(side * (0.5 * grasp.width + 0.5 * fingers.depth), 0.0, 0.0));
+  }
+  return boxes;
+}
+
+FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
+                              const Eigen::Isometry3d& X_WO, std::span<const Obstacle> obstacles,
+                              double cap) {
+  FingerClearance result;
+  result.distance = cap;
+  const FingerBoxes boxes = finger_boxes(grasp, fingers);
+  const Eigen::Isometry3d X_WG = X_WO * grasp.X_OG();
+  auto shape = std::make_shared<fcl::Boxd>(boxes.size.x(), boxes.size.y(), boxes.size.z());
+  for (const Eigen::Isometry3d& X_GF : boxes.X_GF) {
+    const Eigen::Isometry3d X_WF = X_WG * X_GF;
+    Eigen::AlignedBox3d near = box_of(X_WF, boxes.size);
+    near.min().array() -= cap;
+    near.max().array() += cap;
+    fcl::CollisionObjectd finger(shape, fcl::Transform3d(X_WF.matrix()));
+    for (const Obstacle& o : obstacles) {
+      // Obstacles farther than the cap by bounding box are not measured.
+      if (!near.intersects(box_of(o))) continue;
+      fcl::CollisionObjectd object(bvh_of(o.polyhedron), fcl::Transform3d(o.X_WB.matrix()));
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd collision;
+      if (fcl::collide(&finger, &object, request, collision) > 0) {
+        result.collides = true;
+        result.distance = 0.0;
+        result.obstacle = o.name;
+        return result;
+      }
+      fcl::DistanceRequestd distance_request;
+      fcl::DistanceResultd distance;
+      fcl::distance(&finger, &object, distance_request, distance);
+      if (distance.min_distance < result.distance) {
+        result.distance = std::max(0.0, distance.min_distance);
+        result.obstacle = o.name;
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace apo::demons

@@ -1,0 +1,50 @@
+// Collision checks of the gripper's fingers against the environment with FCL: each finger is a box
+// (FingerGeometry: depth along the closing direction, width across, length along the approach) whose
+// inner face is the pad touching the object, centred on the grasp point along the approach. The
+// environment objects are triangle meshes (FCL bounding-volume hierarchies, built once per polyhedron).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "engine/demons/grasp.hpp"
+#include "engine/demons/parameters.hpp"
+#include "engine/geometry/polyhedron.hpp"
+
+namespace apo::demons {
+
+/// An environment object for the finger check.
+struct Obstacle {
+  std::string name;
+  std::shared_ptr<const geometry::Polyhedron> polyhedron;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+};
+
+/// The finger boxes' poses in the grasp frame G and their size (x along closing, y across, z along
+/// the approach).
+struct FingerBoxes {
+  std::array<Eigen::Isometry3d, 2> X_GF;
+  Eigen::Vector3d size;
+};
+FingerBoxes finger_boxes(const Grasp& grasp, const FingerGeometry& fingers);
+
+/// The outcome of one check.
+struct FingerClearance {
+  bool collides = false;  ///< A finger touches or enters an obstacle.
+  /// The smallest distance (m) from a finger to an obstacle, capped at `cap` (obstacles farther away by
+  /// bounding box are not measured); 0 when colliding.
+  double distance = std::numeric_limits<double>::infinity();
+  std::string obstacle;  ///< The nearest (or colliding) obstacle, "" when none is near.
+};
+
+/// Checks the fingers of `grasp` with the object O at X_WO against `obstacles`. Distances above `cap`
+/// metres are reported as `cap`.
+FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
+                              const Eigen::Isometry3d& X_WO, std::span<const Obstacle> obstacles,
+                              double cap = 0.05);
+
+}  // namespace apo::demons

@@ -1,0 +1,141 @@
+#include "engine/demons/grasp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/demons/pose_value.hpp"
+
+namespace apo::demons {
+
+using frames::Value;
+
+Eigen::Isometry3d Grasp::X_OG() const {
+  Eigen::Matrix3d R_OG;
+  const Eigen::Vector3d z = approach_O.normalized();
+  const Eigen::Vector3d x = (closing_O - z * z.dot(closing_O)).normalized();
+  R_OG.col(0) = x;
+  R_OG.col(1) = z.cross(x);
+  R_OG.col(2) = z;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R_OG;
+  X.translation() = p_OG;
+  return X;
+}
+
+namespace {
+
+Eigen::Vector3d vector3(const Value& v, const char* field) {
+  if (!v.contains(field)) throw std::invalid_argument(std::string("grasp has no '") + field + "'");
+  const Value& x = v[field];
+  if (!x.is_array() || x.size() != 3 ||
+      !std::all_of(x.begin(), x.end(), [](const Value& c) { return c.is_number(); })) {
+    throw std::invalid_argument(std::string("grasp field '") + field + "' must be [x, y, z], got " +
+                                x.dump());
+  }
+  Eigen::Vector3d out(x[0].get<double>(), x[1].get<double>(), x[2].get<double>());
+  if (!out.allFinite()) throw std::invalid_argument(std::string("grasp field '") + field + "' is not finite");
+  return out;
+}
+
+Value vector_value(const Eigen::Vector3d& v) {
+  return Value::array({rounded(v.x()), rounded(v.y()), rounded(v.z())});
+}
+
+}  // namespace
+
+Grasp grasp_from_value(const Value& value) {
+  if (!value.is_object())
+    throw std::invalid_argument("a grasp must be a map, got " + frames::short_text(value));
+  Grasp g;
+  if (!value.contains("name") || !value["name"].is_string())
+    throw std::invalid_argument("grasp has no 'name'");
+  g.name = value["name"].get<std::string>();
+  g.p_OG = vector3(value, "position");
+  g.approach_O = vector3(value, "approach");
+  g.closing_O = vector3(value, "closing");
+  if (g.approach_O.norm() < 1e-9 || g.closing_O.norm() < 1e-9) {
+    throw std::invalid_argument("grasp " + g.name + ": approach and closing must be non-zero");
+  }
+  g.approach_O.normalize();
+  g.closing_O.normalize();
+  if (std::abs(g.approach_O.dot(g.closing_O)) > std::sin(std::numbers::pi / 180.0)) {
+    throw std::invalid_argument("grasp " + g.name +
+                                ": closing direction is not perpendicular to the approach");
+  }
+  if (!value.contains("width") || !value["width"].is_number() || !(value["width"].get<double>() > 0)) {
+    throw std::invalid_argument("grasp " + g.name + ": 'width' must be a positive number (m)");
+  }
+  g.width = value["width"].get<double>();
+  g.synthesised = value.value("synthesised", false);
+  return g;
+}
+
+Value grasp_to_value(const Grasp& g) {
+  Value v{{"name", g.name},
+          {"position", vector_value(g.p_OG)},
+          {"approach", vector_value(g.approach_O)},
+          {"closing", vector_value(g.closing_O)},
+          {"width", rounded(g.width)}};
+  if (g.synthesised) v["synthesised"] = true;
+  return v;
+}
+
+std::vector<Grasp> synthesise_grasps(const geometry::Polyhedron& poly, const FingerGeometry& fingers) {
+  std::vector<Grasp> out;
+  const double cos_tol = std::cos(std::numbers::pi / 180.0);
+  const auto& faces = poly.faces;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    for (std::size_t j = i + 1; j < faces.size(); ++j) {
+      // An opposite parallel pair whose centroids face each other.
+      const Eigen::Vector3d& n_i = faces[i].n_B;
+      if (n_i.dot(faces[j].n_B) > -cos_tol) continue;
+      const Eigen::Vector3d c_i = faces[i].X_BF.translation();
+      const Eigen::Vector3d c_j = faces[j].X_BF.translation();
+      const double width = n_i.dot(c_i - c_j);
+      if (width < fingers.min_opening || width > fingers.max_opening) continue;
+      const Eigen::Vector3d lateral = (c_i - c_j) - n_i * width;
+      if (lateral.norm() > std::min(faces[i].radius, faces[j].radius)) continue;
+      const Eigen::Vector3d mid = 0.5 * (c_i + c_j);
+      // Each face perpendicular to the closing direction gives an approach against its normal.
+      for (std::size_t k = 0; k < faces.size(); ++k) {
+        const Eigen::Vector3d& n_k = faces[k].n_B;
+        if (std::abs(n_k.dot(n_i)) > std::sin(std::numbers::pi / 180.0)) continue;
+        // Depth of the pads below the approached face: a quarter finger, at most the middle.
+        const double below = n_k.dot(faces[k].X_BF.translation() - mid);
+        if (below <= 0) continue;
+        const double depth = std::min(below, 0.25 * fingers.length);
+        Grasp g;
+        g.name = "faces-" + std::to_string(i) + "-" + std::to_string(j) + "-from-" + std::to_string(k);
+        g.approach_O = -n_k;
+        g.closing_O = n_i;
+        g.width = width;
+        g.p_OG = mid + n_k * (below - depth);
+        g.synthesised = true;
+        out.push_back(std::move(g));
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Grasp& a, const Grasp& b) { return a.name < b.name; });
+  return out;
+}
+
+Eigen::Vector3d centre_of_mass(const geometry::Polyhedron& poly) {
+  // Sum of signed tetrahedra from the origin.
+  double volume = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  const auto& v = poly.mesh.vertices_B;
+  for (const Eigen::Vector3i& t : poly.mesh.triangles) {
+    const Eigen::Vector3d& a = v[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d& b = v[static_cast<std::size_t>(t[1])];
+    const Eigen::Vector3d& c = v[static_cast<std::size_t>(t[2])];
+    const double dv = a.dot(b.cross(c)) / 6.0;
+    volume += dv;
+    moment += dv * (a + b + c) / 4.0;
+  }
+  if (std::abs(volume) < 1e-15) return poly.box_B.center();
+  return moment / volume;
+}
+
+}  // namespace apo::demons

@@ -1,0 +1,50 @@
+// Grasps of a parallel-jaw gripper on a polyhedral object O: the candidates an object frame lists
+// (`grasps:` of DESIGN.md), or, for an object given by `mesh:` with none, grasps synthesised from pairs of
+// opposite parallel faces. A grasp's frame G has its origin midway between the finger pads, z along the
+// approach (the direction in which the gripper moves onto the object) and x along the closing direction.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "engine/demons/parameters.hpp"
+#include "engine/frames/value.hpp"
+#include "engine/geometry/polyhedron.hpp"
+
+namespace apo::demons {
+
+/// One grasp, in the object frame O.
+struct Grasp {
+  std::string name;
+  Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();          ///< Midway between the pads (m).
+  Eigen::Vector3d approach_O = -Eigen::Vector3d::UnitZ();  ///< Unit.
+  Eigen::Vector3d closing_O = Eigen::Vector3d::UnitX();    ///< Unit, perpendicular to the approach.
+  double width = 0.0;                                      ///< Opening across the object at the pads (m).
+  bool synthesised = false;                                ///< Made from the faces, not listed in a frame.
+
+  /// The grasp frame G in O: z = approach, x = closing, y = z cross x.
+  Eigen::Isometry3d X_OG() const;
+};
+
+/// A grasp as written in an object frame: {name, position, approach, closing, width}. Throws
+/// std::invalid_argument naming the field for a missing or malformed one, a closing direction not
+/// perpendicular to the approach (within 1 degree), or a width that is not positive.
+Grasp grasp_from_value(const frames::Value& value);
+
+/// The grasp as a slot value: the fields of grasp_from_value() plus `synthesised` when it is.
+frames::Value grasp_to_value(const Grasp& grasp);
+
+/// Grasps from pairs of opposite parallel faces of `polyhedron` (normals opposite within 1 degree) whose
+/// centroids face each other (each centroid's projection on the other face's plane lies within that
+/// face's bounding radius) and whose distance apart fits the gripper's opening. For each pair the
+/// closing direction is the first face's normal, and each face normal perpendicular to it gives an
+/// approach (onto that face, against its normal); the grasp point is midway between the pair, a quarter
+/// finger length below the approached face (or at the middle when the object is thinner). Sorted by name;
+/// names are "faces-I-J-from-K" (face ids).
+std::vector<Grasp> synthesise_grasps(const geometry::Polyhedron& polyhedron, const FingerGeometry& fingers);
+
+/// The centre of mass of a polyhedron of uniform density, in its body frame (m).
+Eigen::Vector3d centre_of_mass(const geometry::Polyhedron& polyhedron);
+
+}  // namespace apo::demons

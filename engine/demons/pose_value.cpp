@@ -1,0 +1,85 @@
+#include "engine/demons/pose_value.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/geometry/pose.hpp"
+
+namespace apo::demons {
+
+using frames::Value;
+
+double rounded(double x) {
+  const double r = std::round(x * 1e9) / 1e9;
+  return r == 0.0 ? 0.0 : r;
+}
+
+namespace {
+
+Value vector_value(const Eigen::VectorXd& v) {
+  Value out = Value::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(rounded(v[i]));
+  return out;
+}
+
+// Reads `count` finite numbers from a JSON array.
+Eigen::VectorXd numbers(const Value& value, int count, const std::string& what) {
+  if (!value.is_array() || static_cast<int>(value.size()) != count) {
+    throw std::invalid_argument(what + " must be a list of " + std::to_string(count) + " numbers, got " +
+                                value.dump());
+  }
+  Eigen::VectorXd out(count);
+  for (int i = 0; i < count; ++i) {
+    if (!value[static_cast<std::size_t>(i)].is_number()) {
+      throw std::invalid_argument(what + " must be a list of " + std::to_string(count) + " numbers, got " +
+                                  value.dump());
+    }
+    out[i] = value[static_cast<std::size_t>(i)].get<double>();
+    if (!std::isfinite(out[i])) throw std::invalid_argument(what + " has a non-finite number");
+  }
+  return out;
+}
+
+}  // namespace
+
+Value pose_to_value(const Eigen::Isometry3d& X_WO) {
+  Eigen::Quaterniond q(X_WO.rotation());
+  q.normalize();
+  // One sign for the quaternion: w >= 0 (and the first non-zero component positive when w == 0).
+  Eigen::Vector4d wxyz(q.w(), q.x(), q.y(), q.z());
+  for (int i = 0; i < 4; ++i) {
+    if (std::abs(wxyz[i]) > 1e-12) {
+      if (wxyz[i] < 0) wxyz = -wxyz;
+      break;
+    }
+  }
+  return Value{{"position", vector_value(X_WO.translation())}, {"quaternion", vector_value(wxyz)}};
+}
+
+Eigen::Isometry3d pose_from_value(const Value& value, const std::string& what) {
+  if (!value.is_object() || !value.contains("position") || !value.contains("quaternion")) {
+    throw std::invalid_argument(what +
+                                " must be a pose {position: [x, y, z], quaternion: [w, x, y, z]}, got " +
+                                frames::short_text(value));
+  }
+  const Eigen::Vector3d p = numbers(value["position"], 3, what + " position");
+  const Eigen::Vector4d q = numbers(value["quaternion"], 4, what + " quaternion");
+  if (std::abs(q.norm() - 1.0) > 1e-3) {
+    throw std::invalid_argument(what + " quaternion is not of unit length: " + value["quaternion"].dump());
+  }
+  return geometry::pose_from_quaternion(p, q);
+}
+
+Value direction_to_value(const Eigen::Vector3d& d_W) { return vector_value(d_W.normalized()); }
+
+Eigen::Vector3d direction_from_value(const Value& value, const std::string& what) {
+  const Eigen::Vector3d d = numbers(value, 3, what);
+  if (d.norm() < 1e-9) throw std::invalid_argument(what + " has zero length");
+  return d.normalized();
+}
+
+Eigen::Vector3d rpy_degrees(const Eigen::Isometry3d& X_WO) {
+  return geometry::rpy_degrees_of(X_WO.rotation());
+}
+
+}  // namespace apo::demons

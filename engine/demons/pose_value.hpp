@@ -1,0 +1,34 @@
+// Poses, directions and grasps as slot values of the frame engine (engine/frames/value.hpp): a pose is
+// {"position": [x, y, z], "quaternion": [w, x, y, z]} in metres, a direction is [x, y, z] (unit), both in
+// the world frame W. Numbers are rounded to 1e-9 (a nanometre) so that programs print the same on every
+// machine.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "engine/frames/value.hpp"
+
+namespace apo::demons {
+
+/// `x` rounded to 1e-9, with -0 made 0.
+double rounded(double x);
+
+/// The pose X_WO as a slot value.
+frames::Value pose_to_value(const Eigen::Isometry3d& X_WO);
+
+/// A pose slot value back to X_WO. Throws std::invalid_argument (naming `what`) for a value that is not a
+/// pose: missing or non-numeric position or quaternion, or a quaternion whose norm is not within 1e-3 of 1.
+Eigen::Isometry3d pose_from_value(const frames::Value& value, const std::string& what = "pose");
+
+/// The direction d_W as a slot value (normalised first).
+frames::Value direction_to_value(const Eigen::Vector3d& d_W);
+
+/// A direction slot value back to a unit vector. Throws std::invalid_argument for a value that is not
+/// three finite numbers of non-zero length.
+Eigen::Vector3d direction_from_value(const frames::Value& value, const std::string& what = "direction");
+
+/// Roll, pitch, yaw in degrees of a pose's rotation, for printing.
+Eigen::Vector3d rpy_degrees(const Eigen::Isometry3d& X_WO);
+
+}  // namespace apo::demons

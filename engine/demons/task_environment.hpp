@@ -1,0 +1,118 @@
+// The run environment of the assembly demons: one observed task (pre, post and warehouse world models,
+// the manipulated object, the path through the procedure graph that recognition found with the object's
+// configuration at every relation of it), the planning parameters, and the instances made for it. The
+// frame engine hands it to every demon (WorkingState::set_environment, as a TaskEnvironment*).
+//
+//   ObservedTask task = observe_task(pre, post, &warehouse, graph, parameters);  // recognition
+//   TaskEnvironment env{&task, &parameters};
+//   InstantiationResult r = instantiate_task(state, env);                          // instantiation.hpp
+#pragma once
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/demons/finger_check.hpp"
+#include "engine/demons/grasp.hpp"
+#include "engine/demons/parameters.hpp"
+#include "engine/frames/working_state.hpp"
+#include "engine/recognition/disassembly_path.hpp"
+#include "engine/recognition/manipulated_object.hpp"
+#include "engine/recognition/procedure_graph.hpp"
+#include "engine/world/world.hpp"
+
+namespace apo::demons {
+
+/// Whether recognition found a task to instantiate.
+enum class ObservedStatus {
+  kFound,          ///< One manipulated object and a path of task models into its relation.
+  kNoManipulated,  ///< No object, several, or one that disappeared (an expected non-answer).
+  kNoPath,         ///< No chain of task models achieves the observed transition.
+};
+
+/// One observed task: what recognition says about a pair of consecutive world models.
+struct ObservedTask {
+  ObservedStatus status = ObservedStatus::kFound;
+  std::string explanation;  ///< A sentence for every status.
+  const world::World* pre = nullptr;
+  const world::World* post = nullptr;
+  const world::World* warehouse = nullptr;  ///< Where new parts wait (may be null: then none may appear).
+  recognition::ManipulatedObject manipulated;
+  geometry::Relation before = geometry::Relation::S;  ///< Relation of the object in the pre world.
+  geometry::Relation after = geometry::Relation::S;   ///< Observed relation in the post world.
+  recognition::DisassemblyPath path;                  ///< stages[0] is the post configuration.
+
+  /// The manipulated object in the post world (kFound).
+  const world::WorldObject& object() const;
+  /// Where the object is picked up: its warehouse pose when it appeared, its pre-world pose when it moved.
+  const world::World& pickup_world() const;
+  const world::WorldObject& pickup_object() const;
+  /// Number of assembly tasks (arcs of the path).
+  std::size_t task_count() const { return path.arcs.size(); }
+  /// The stage where assembly task `i` (assembly order) starts, and the one where it ends.
+  const recognition::DisassemblyStage& start_stage(std::size_t i) const;
+  const recognition::DisassemblyStage& end_stage(std::size_t i) const;
+};
+
+/// Recognises the task between `pre` and `post`: the manipulated object, its relations before and
+/// after, and the path (engine/recognition). A non-answer is a status, never an exception. Throws
+/// apo::InputError (at the object in the post world file) when the object interpenetrates another, and
+/// when an object that appeared is missing from the warehouse world.
+ObservedTask observe_task(const world::World& pre, const world::World& post, const world::World* warehouse,
+                          const recognition::ProcedureGraph& graph, const PlanningParameters& parameters);
+
+/// The obstacles of a world: every object but `except`.
+std::vector<Obstacle> obstacles_of(const world::World& world, const std::string& except);
+
+/// A grasp candidate as evaluated by choose_grasp().
+struct GraspEvaluation {
+  Grasp grasp;
+  bool feasible = false;
+  std::string why;         ///< Why infeasible, or the terms of the score.
+  double score = 0.0;      ///< The evaluation function (higher is better), 0 for infeasible ones.
+  double alignment = 0.0;  ///< Gripper approach . object's final motion direction, in [-1, 1].
+  double clearance = 0.0;  ///< Smallest finger clearance over the checked poses (m), capped at 0.05.
+  double centring = 0.0;   ///< 1 - distance of the grasp point from the centre of mass / object radius.
+};
+
+/// The grasp chosen for an object, with the evaluation of every candidate.
+struct GraspChoice {
+  bool found = false;
+  Grasp grasp;
+  std::vector<GraspEvaluation> evaluations;
+  std::string explanation;
+};
+
+/// The grasp evaluation function. A candidate is infeasible when its width is outside the gripper's
+/// opening or a finger collides (FCL) with the environment at any of the goal configurations of the
+/// path (post world) or at the pick-up pose (warehouse). A feasible one scores
+///   0.5 * alignment + 0.3 * min(1, clearance / 0.02 m) + 0.2 * centring
+/// where alignment is the cosine between the gripper's approach at the final goal and the object's
+/// final motion (the opposite of the last task's approach direction `approach_W`), so that the gripper
+/// pushes from behind; ties go to the first candidate in order.
+GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& candidates,
+                         const Eigen::Vector3d& approach_W, const PlanningParameters& parameters);
+
+/// The candidate grasps of the manipulated object: its model's `grasps`, or for an object given by
+/// `mesh:` without any, synthesise_grasps(). Throws std::invalid_argument for a malformed grasp.
+std::vector<Grasp> candidate_grasps(const world::WorldObject& object, const FingerGeometry& fingers);
+
+/// The demons' view of one task being instantiated.
+struct TaskEnvironment {
+  const ObservedTask* task = nullptr;
+  const PlanningParameters* parameters = nullptr;
+  std::string pre_file, post_file, warehouse_file;  ///< Names of the world files, for the trace.
+  /// The instances made for the task (instantiation.hpp fills them).
+  frames::InstanceId detach = 0, transport = 0;
+  std::vector<frames::InstanceId> assembly;  ///< In assembly order.
+  /// The grasp held from pick-up to goal, once select-grasp has chosen it.
+  std::optional<GraspChoice> grasp;
+  /// Set by a demon that found no answer (no feasible grasp): instantiation reports it as a non-answer.
+  std::string no_answer;
+
+  /// The index of `instance` in `assembly`, or -1.
+  int assembly_index(frames::InstanceId instance) const;
+};
+
+}  // namespace apo::demons
