@@ -19,7 +19,7 @@ slots:
       The paper's 1 cm: the departure of a detach task (A-to-S) moves the object this far along the detach
       direction before transport; a guarded move may overrun its expected contact by this much.
   safe-height: {value: 0.30, doc: Height (m) above the world's z = 0 above which space is free for transport.}
-  finger-width: {value: 0.02, doc: Width (m) of one finger pad, across the closing direction.}
+  finger-width: {value: 0.02, doc: 'Width (m) of one finger pad, across the closing direction.'}
   finger-depth: {value: 0.01, doc: Thickness (m) of one finger along the closing direction.}
   finger-length: {value: 0.04, doc: Length (m) of a finger along the approach direction.}
   max-opening: {value: 0.12, doc: Widest opening (m) of the gripper.}

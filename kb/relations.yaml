@@ -7,12 +7,12 @@ doc: >-
   An assembly relation: the face-contact relation between the manipulated object and its environment,
   characterised by the admissible translation directions {d : N_i . d >= 0} of its contact normals N_i.
 slots:
-  letter: {type: string, doc: The relation's letter as the paper writes it (S, A, ..., I).}
+  letter: {type: string, doc: 'The letter of the relation as the paper writes it (S, A, ..., I).'}
   dof-maintaining: {type: integer, doc: DOF of the motions that keep every contact (the cone's lineality space).}
   dof-detaching: {type: integer, doc: DOF of the pure detaching motions.}
   dof-constraining: {type: integer, doc: DOF left constrained; maintaining + detaching + constraining = 3.}
   admissible-region: {type: string, doc: The shape of the admissible region on the Gaussian sphere.}
-  contact-directions: {type: string, doc: How many distinct contact directions, and how they lie.}
+  contact-directions: {type: string, doc: 'How many distinct contact directions, and how they lie.'}
 ---
 frame: relation-S
 is-a: relation

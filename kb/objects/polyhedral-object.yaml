@@ -5,7 +5,7 @@
 frame: polyhedral-object
 doc: A rigid polyhedral object with a mesh and candidate grasps.
 slots:
-  mesh: {type: path, doc: The object's closed triangle mesh, relative to this frame file; metres.}
+  mesh: {type: path, doc: 'The closed triangle mesh of the object, relative to this frame file; metres.'}
   grasps: {default: [], type: list, doc: 'Candidate grasps: {name, position, approach, closing, width}.'}
   fixed: {default: false, type: boolean, doc: True for furniture and fixtures that are never manipulated.}
 ---

@@ -1,0 +1,195 @@
+#include "engine/recognition/task_recognition.hpp"
+
+#include <numbers>
+
+#include "engine/frames/source_error.hpp"
+
+namespace apo::recognition {
+
+using geometry::Relation;
+
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+std::string letter(Relation relation) { return std::string(1, geometry::relation_letter(relation)); }
+
+// A positive number from slot `slot` of the `parameters` frame (or a key of a map slot), if present.
+std::optional<double> positive_parameter(const frames::Frame& parameters, const char* slot,
+                                         const char* key = nullptr) {
+  const frames::Value* value = parameters.static_value(slot);
+  if (value == nullptr) return std::nullopt;
+  const frames::Value* number = value;
+  if (key != nullptr) {
+    if (!value->is_object() || !value->contains(key)) return std::nullopt;
+    number = &(*value)[key];
+  }
+  if (!number->is_number() || !(number->get<double>() > 0.0)) {
+    const frames::EffectiveSlot* effective = parameters.slot(slot);
+    const SourceLocation where =
+        effective != nullptr && effective->first != nullptr ? effective->first->where : parameters.where();
+    throw InputError(where, std::string("parameters: slot ") + slot + (key ? std::string(".") + key : "") +
+                                " must be a positive number, found " + number->dump());
+  }
+  return number->get<double>();
+}
+
+// The objects of a world as recognition compares them.
+std::vector<ObjectState> states_of(const world::World& world) {
+  std::vector<ObjectState> states;
+  for (const world::WorldObject& object : world.objects) {
+    states.push_back({object.name, object.model.empty() ? object.mesh_path.string() : object.model, object.X_WB});
+  }
+  return states;
+}
+
+// The environment of object `index` of `world`: every other object, placed.
+struct Environment {
+  std::vector<geometry::PlacedPolyhedron> placed;
+  std::vector<std::string> names;
+};
+Environment environment_of(const world::World& world, int index) {
+  Environment environment;
+  for (int k = 0; k < static_cast<int>(world.objects.size()); ++k) {
+    if (k == index) continue;
+    environment.placed.push_back({world.objects[static_cast<std::size_t>(k)].polyhedron.get(),
+                                  world.objects[static_cast<std::size_t>(k)].X_WB});
+    environment.names.push_back(world.objects[static_cast<std::size_t>(k)].name);
+  }
+  return environment;
+}
+
+}  // namespace
+
+RecognitionOptions RecognitionOptions::from_knowledge_base(const frames::KnowledgeBase& kb) {
+  RecognitionOptions options;
+  if (const frames::Frame* parameters = kb.find("parameters")) {
+    if (auto v = positive_parameter(*parameters, "contact-distance-tolerance")) options.contact.distance = *v;
+    if (auto v = positive_parameter(*parameters, "contact-angle-tolerance")) options.contact.angle = *v * kDegree;
+    if (auto v = positive_parameter(*parameters, "contact-min-area")) options.contact.min_area = *v;
+    if (auto v = positive_parameter(*parameters, "pose-change-tolerance", "position")) options.pose.position = *v;
+    if (auto v = positive_parameter(*parameters, "pose-change-tolerance", "angle")) options.pose.angle = *v * kDegree;
+  }
+  options.sweep.contact = options.contact;
+  return options;
+}
+
+const char* status_name(RecognitionStatus status) {
+  switch (status) {
+    case RecognitionStatus::kRecognized:
+      return "recognized";
+    case RecognitionStatus::kNoManipulatedObject:
+      return "no-manipulated-object";
+    case RecognitionStatus::kSeveralManipulatedObjects:
+      return "several-manipulated-objects";
+    case RecognitionStatus::kObjectRemoved:
+      return "object-removed";
+    case RecognitionStatus::kInterpenetrating:
+      return "interpenetrating";
+    case RecognitionStatus::kNoTaskModel:
+      return "no-task-model";
+  }
+  return "?";
+}
+
+Recognition recognize(const world::World& pre, const world::World& post, const ProcedureGraph& graph,
+                      const RecognitionOptions& options) {
+  Recognition result;
+  DisassemblyOptions sweep = options.sweep;
+  sweep.contact = options.contact;
+
+  // The manipulated object.
+  const std::vector<ObjectState> pre_states = states_of(pre), post_states = states_of(post);
+  result.manipulated = find_manipulated_object(pre_states, post_states, options.pose);
+  result.notes.push_back(result.manipulated.explanation);
+  switch (result.manipulated.status) {
+    case ManipulatedStatus::kFound:
+      break;
+    case ManipulatedStatus::kNone:
+      result.status = RecognitionStatus::kNoManipulatedObject;
+      result.explanation = result.manipulated.explanation;
+      return result;
+    case ManipulatedStatus::kSeveral:
+      result.status = RecognitionStatus::kSeveralManipulatedObjects;
+      result.explanation = result.manipulated.explanation;
+      return result;
+    case ManipulatedStatus::kDisappeared:
+      result.status = RecognitionStatus::kObjectRemoved;
+      result.explanation = result.manipulated.explanation;
+      return result;
+  }
+  const std::string& name = result.manipulated.name;
+  const int post_index = post.index_of(name);
+  const world::WorldObject& object = post.objects[static_cast<std::size_t>(post_index)];
+  result.X_WO_post = object.X_WB;
+
+  // The relation before: S for a new object, else its relation in the pre world.
+  if (!result.manipulated.appeared) {
+    const int pre_index = pre.index_of(name);
+    const world::WorldObject& before = pre.objects[static_cast<std::size_t>(pre_index)];
+    result.X_WO_pre = before.X_WB;
+    const Environment environment = environment_of(pre, pre_index);
+    const DisassemblyPath at_rest =
+        find_disassembly_path({before.polyhedron.get(), before.X_WB}, environment.placed, environment.names, graph,
+                              Relation::S, sweep);
+    if (at_rest.status == DisassemblyStatus::kInterpenetrating) {
+      result.status = RecognitionStatus::kInterpenetrating;
+      result.explanation = name + " in the pre world: " + at_rest.explanation;
+      return result;
+    }
+    result.before = at_rest.stages.empty() ? Relation::S : at_rest.stages.front().relation;
+  }
+
+  // The relation after, and the path into it from the relation before.
+  const Environment environment = environment_of(post, post_index);
+  result.contact_with = environment.names;
+  const DisassemblyPath path = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed,
+                                                     environment.names, graph, result.before, sweep);
+  for (const std::string& note : path.notes) result.notes.push_back(note);
+  if (path.status == DisassemblyStatus::kInterpenetrating) {
+    result.status = RecognitionStatus::kInterpenetrating;
+    result.explanation = name + ": " + path.explanation;
+    return result;
+  }
+  const DisassemblyStage& observed = path.stages.front();
+  result.after = observed.relation;
+  result.after_classification = observed.classification;
+  result.contacts_after = observed.contacts;
+  const std::string transition = letter(result.before) + " to " + letter(result.after);
+  if (path.status != DisassemblyStatus::kFound) {
+    result.status = RecognitionStatus::kNoTaskModel;
+    result.explanation = name + " went from " + transition + ": " + path.explanation;
+    return result;
+  }
+  if (path.arcs.empty()) {
+    result.status = RecognitionStatus::kNoTaskModel;
+    result.explanation =
+        result.after == Relation::S
+            ? name + " ends in free space (relation S): no assembly task model ends there"
+            : name + " keeps relation " + letter(result.after) +
+                  ": it was moved elsewhere, which is a detach and a transport, not an assembly task model";
+    return result;
+  }
+
+  // The tasks in assembly order, each with the configuration where its end relation holds.
+  const std::size_t n = path.stages.size();
+  for (std::size_t i = 0; i < path.arcs.size(); ++i) {
+    const TaskArc* arc = path.arcs[i];
+    const DisassemblyStage& goal = path.stages[n - 2 - i];
+    RecognizedTask task;
+    task.task_model = arc->task_model;
+    task.start = arc->start;
+    task.end = arc->end;
+    task.action = arc->action;
+    task.X_WO_goal = goal.X_WO;
+    task.d_W = goal.d_W;
+    task.distance = goal.distance;
+    task.contact_directions_W = goal.classification.directions_W;
+    task.reason = goal.reason;
+    result.tasks.push_back(std::move(task));
+  }
+  result.explanation = name + " went from " + transition + " through " + path.explanation;
+  return result;
+}
+
+}  // namespace apo::recognition

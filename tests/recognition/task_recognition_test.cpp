@@ -1,0 +1,246 @@
+#include "engine/recognition/task_recognition.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "engine/frames/knowledge_base.hpp"
+#include "engine/world/kb_models.hpp"
+#include "engine/world/world_file.hpp"
+
+namespace apo::recognition {
+namespace {
+
+using geometry::Relation;
+
+struct Fixture {
+  frames::KnowledgeBase kb = frames::KnowledgeBase::load(APO_SOURCE_DIR "/kb");
+  ProcedureGraph graph = ProcedureGraph::from_knowledge_base(kb);
+  RecognitionOptions options = RecognitionOptions::from_knowledge_base(kb);
+  world::ModelCache cache;
+  world::ModelResolver resolver = world::kb_model_resolver(kb);
+
+  world::World load(const std::filesystem::path& file) { return world::load_world(file, resolver, cache); }
+  Recognition run(const std::string& pre, const std::string& post) {
+    return recognize(load(APO_SOURCE_DIR "/examples/" + pre), load(APO_SOURCE_DIR "/examples/" + post), graph,
+                     options);
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+std::string spelled(const Recognition& r) {
+  std::string text;
+  for (const RecognizedTask& task : r.tasks) text += (text.empty() ? "" : " ") + task.task_model;
+  return text;
+}
+
+std::string trace(const Recognition& r) {
+  std::string text = r.explanation + "\n";
+  for (const std::string& note : r.notes) text += note + "\n";
+  return text;
+}
+
+// Every observed task of examples/ (README.md): pre, post, manipulated object, relation after, path.
+struct ExampleTask {
+  const char* pre;
+  const char* post;
+  const char* manipulated;
+  char after;
+  const char* path;
+};
+const ExampleTask kExampleTasks[] = {
+    {"paper/before.yaml", "paper/after-castle.yaml", "castle1", 'A', "S-to-A"},
+    {"paper/after-castle.yaml", "paper/after-block.yaml", "block1", 'A', "S-to-A"},
+    {"paper/after-block.yaml", "paper/after-stick.yaml", "stick1", 'E', "S-to-E"},
+    {"corner/before.yaml", "corner/after.yaml", "cube1", 'F', "S-to-A A-to-C C-to-F"},
+    {"channel/before.yaml", "channel/after-middle.yaml", "cube1", 'D', "S-to-B B-to-D"},
+    {"channel/after-middle.yaml", "channel/after-end.yaml", "cube2", 'G', "S-to-B B-to-D D-to-G"},
+    {"plates/before.yaml", "plates/after.yaml", "cube1", 'B', "S-to-A A-to-B"},
+    {"blind-hole/before.yaml", "blind-hole/after.yaml", "stick1", 'H', "S-to-E E-to-H"},
+    {"stepped-holes/before.yaml", "stepped-holes/after-1.yaml", "stick1", 'E', "S-to-A A-to-E"},
+    {"stepped-holes/after-1.yaml", "stepped-holes/after-2.yaml", "stick2", 'E', "S-to-B B-to-E"},
+    {"stepped-holes/after-2.yaml", "stepped-holes/after-3.yaml", "stick3", 'E', "S-to-A A-to-C C-to-E"},
+    {"stepped-holes/after-3.yaml", "stepped-holes/after-4.yaml", "stick4", 'E', "S-to-B B-to-D D-to-E"},
+};
+
+class ExampleTasks : public ::testing::TestWithParam<ExampleTask> {};
+
+TEST_P(ExampleTasks, RecognisesTheManipulatedObjectRelationsAndPath) {
+  const ExampleTask& example = GetParam();
+  const Recognition r = fixture().run(example.pre, example.post);
+  ASSERT_EQ(r.status, RecognitionStatus::kRecognized) << trace(r);
+  EXPECT_EQ(r.manipulated.name, example.manipulated);
+  EXPECT_TRUE(r.manipulated.appeared);
+  EXPECT_EQ(r.before, Relation::S);
+  EXPECT_EQ(geometry::relation_letter(r.after), example.after);
+  EXPECT_EQ(spelled(r), example.path) << trace(r);
+}
+
+TEST_P(ExampleTasks, TheLastGoalIsThePostPoseAndTheTasksChain) {
+  const ExampleTask& example = GetParam();
+  const Recognition r = fixture().run(example.pre, example.post);
+  ASSERT_EQ(r.status, RecognitionStatus::kRecognized) << trace(r);
+  ASSERT_FALSE(r.tasks.empty());
+  EXPECT_TRUE(r.tasks.back().X_WO_goal.isApprox(r.X_WO_post));
+  EXPECT_EQ(r.tasks.front().start, Relation::S);
+  EXPECT_EQ(r.tasks.back().end, r.after);
+  for (std::size_t i = 0; i < r.tasks.size(); ++i) {
+    const RecognizedTask& task = r.tasks[i];
+    if (i > 0) {
+      EXPECT_EQ(r.tasks[i - 1].end, task.start);
+    }
+    // Each goal is the next one moved back along the next task's approach direction (a translation).
+    if (i + 1 < r.tasks.size()) {
+      const RecognizedTask& next = r.tasks[i + 1];
+      EXPECT_TRUE(task.X_WO_goal.translation().isApprox(
+          next.X_WO_goal.translation() + next.d_W * next.distance, 1e-12));
+    }
+    EXPECT_NEAR(task.d_W.norm(), 1.0, 1e-12);
+    EXPECT_FALSE(task.action.empty());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ExampleTasks, ::testing::ValuesIn(kExampleTasks));
+
+// The thirteen task models of Table I are all used by the examples.
+TEST(TaskRecognition, TheExamplesUseAllThirteenTaskModels) {
+  std::set<std::string> used;
+  for (const ExampleTask& example : kExampleTasks) {
+    for (const RecognizedTask& task : fixture().run(example.pre, example.post).tasks) used.insert(task.task_model);
+  }
+  EXPECT_EQ(used.size(), 13u);
+  EXPECT_EQ(used.size(), fixture().graph.arcs().size());
+}
+
+TEST(TaskRecognition, TheSameWorldTwiceHasNoManipulatedObject) {
+  const Recognition r = fixture().run("paper/after-castle.yaml", "paper/after-castle.yaml");
+  EXPECT_EQ(r.status, RecognitionStatus::kNoManipulatedObject);
+  EXPECT_FALSE(r.explanation.empty());
+}
+
+TEST(TaskRecognition, TwoNewObjectsAreSeveralAndNamed) {
+  const Recognition r = fixture().run("paper/before.yaml", "paper/after-block.yaml");
+  EXPECT_EQ(r.status, RecognitionStatus::kSeveralManipulatedObjects);
+  EXPECT_NE(r.explanation.find("castle1 appeared"), std::string::npos) << r.explanation;
+  EXPECT_NE(r.explanation.find("block1 appeared"), std::string::npos) << r.explanation;
+}
+
+TEST(TaskRecognition, AnObjectTakenAwayIsADisassembly) {
+  const Recognition r = fixture().run("paper/after-castle.yaml", "paper/before.yaml");
+  EXPECT_EQ(r.status, RecognitionStatus::kObjectRemoved);
+  EXPECT_NE(r.explanation.find("castle1"), std::string::npos);
+}
+
+// World files written for one test, in a fresh folder.
+class WorldFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("apo-recognition-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path write(const std::string& name, const std::string& objects) {
+    const std::filesystem::path file = dir_ / name;
+    std::ofstream(file) << "world: " << name << "\nobjects:\n" << objects;
+    return file;
+  }
+  Recognition run(const std::filesystem::path& pre, const std::filesystem::path& post) {
+    return recognize(fixture().load(pre), fixture().load(post), fixture().graph, fixture().options);
+  }
+  std::filesystem::path dir_;
+};
+
+const char* kTable = "  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n";
+
+TEST_F(WorldFiles, ACastleSunkIntoTheTableIsInterpenetrating) {
+  const auto pre = write("pre.yaml", kTable);
+  const auto post = write("post.yaml", std::string(kTable) +
+                                           "  - {name: castle1, model: castle, pose: {position: [0, 0, -0.01], "
+                                           "rpy: [0, 0, 0]}}\n");
+  const Recognition r = run(pre, post);
+  EXPECT_EQ(r.status, RecognitionStatus::kInterpenetrating);
+  EXPECT_NE(r.explanation.find("table"), std::string::npos) << r.explanation;
+}
+
+TEST_F(WorldFiles, AStickLockedBetweenTwoHoleBottomsIsIAndNoTaskModelReachesIt) {
+  //   upper socket, upside down, its hole's bottom on the stick's top; the stick on the lower hole's bottom
+  const std::string sockets =
+      "  - {name: lower, model: socket, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n"
+      "  - {name: upper, model: socket, pose: {position: [0, 0, 0.10], rpy: [180, 0, 0]}}\n";
+  const auto pre = write("pre.yaml", sockets);
+  const auto post = write(
+      "post.yaml", sockets + "  - {name: stick1, model: stick, pose: {position: [0, 0, 0.01], rpy: [0, 0, 0]}}\n");
+  const Recognition r = run(pre, post);
+  EXPECT_EQ(r.status, RecognitionStatus::kNoTaskModel) << trace(r);
+  EXPECT_EQ(r.after, Relation::I);
+  EXPECT_NE(r.explanation.find("relation I"), std::string::npos) << r.explanation;
+}
+
+TEST_F(WorldFiles, AnObjectLeftInTheAirHasNoTaskModel) {
+  const auto pre = write("pre.yaml", kTable);
+  const auto post = write("post.yaml", std::string(kTable) +
+                                           "  - {name: cube1, model: cube, pose: {position: [0, 0, 0.2], "
+                                           "rpy: [0, 0, 0]}}\n");
+  const Recognition r = run(pre, post);
+  EXPECT_EQ(r.status, RecognitionStatus::kNoTaskModel);
+  EXPECT_EQ(r.after, Relation::S);
+}
+
+TEST_F(WorldFiles, ACubeSlidAlongTheTableKeepsAAndIsNoAssemblyTask) {
+  const auto pre = write("pre.yaml", std::string(kTable) +
+                                         "  - {name: cube1, model: cube, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
+  const auto post = write("post.yaml", std::string(kTable) +
+                                           "  - {name: cube1, model: cube, pose: {position: [0.1, 0, 0], "
+                                           "rpy: [0, 0, 0]}}\n");
+  const Recognition r = run(pre, post);
+  EXPECT_EQ(r.status, RecognitionStatus::kNoTaskModel);
+  EXPECT_FALSE(r.manipulated.appeared);
+  EXPECT_EQ(r.before, Relation::A);
+  EXPECT_EQ(r.after, Relation::A);
+}
+
+TEST_F(WorldFiles, ACubeSlidOnTheTableIntoTheCornerOfTwoPlatesIsAToC) {
+  // A cube already on the table is pushed against a plate standing on it: A before, C after (A-to-C).
+  const std::string plate = "  - {name: plate1, model: plate-tall, pose: {position: [0.05, 0, 0], rpy: [0, 0, 0]}}\n";
+  const auto pre = write("pre.yaml", std::string(kTable) + plate +
+                                         "  - {name: cube1, model: cube, pose: {position: [-0.1, 0, 0], rpy: [0, 0, 0]}}\n");
+  const auto post = write("post.yaml", std::string(kTable) + plate +
+                                           "  - {name: cube1, model: cube, pose: {position: [0.02, 0, 0], "
+                                           "rpy: [0, 0, 0]}}\n");
+  const Recognition r = run(pre, post);
+  ASSERT_EQ(r.status, RecognitionStatus::kRecognized) << trace(r);
+  EXPECT_EQ(r.before, Relation::A);
+  EXPECT_EQ(r.after, Relation::C);
+  EXPECT_EQ(spelled(r), "A-to-C");
+}
+
+TEST(TaskRecognition, ParametersComeFromTheKnowledgeBase) {
+  const RecognitionOptions& options = fixture().options;
+  EXPECT_DOUBLE_EQ(options.contact.distance, 0.001);
+  EXPECT_NEAR(options.contact.angle, 2.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  EXPECT_DOUBLE_EQ(options.contact.min_area, 1.0e-6);
+  EXPECT_DOUBLE_EQ(options.pose.position, 0.001);
+}
+
+TEST(TaskRecognition, ANonPositiveToleranceIsAnInputErrorAtItsSlot) {
+  const frames::KnowledgeBase kb = frames::KnowledgeBase::from_text(
+      "frame: parameters\nslots:\n  contact-distance-tolerance: -1\n", "parameters.yaml");
+  try {
+    RecognitionOptions::from_knowledge_base(kb);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.where().file, "parameters.yaml");
+    EXPECT_EQ(error.where().line, 3);
+  }
+}
+
+}  // namespace
+}  // namespace apo::recognition
