@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace apo::observation {
 
@@ -19,11 +20,20 @@ double free_space_violation(const ModelSurface& model, const Eigen::Isometry3d& 
     if (uvz.z() <= 0.0) continue;
     const int u = static_cast<int>(std::lround(uvz.x())), v = static_cast<int>(std::lround(uvz.y()));
     if (u < 0 || v < 0 || u >= after.width || v >= after.height) continue;
-    const float depth = after.at(u, v);
-    if (!(depth > 0.0f) || !std::isfinite(depth)) continue;
+    // The nearest return around the pixel (a one-pixel margin absorbs the rounding at silhouettes).
+    float nearest = std::numeric_limits<float>::infinity();
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) {
+        const int nu = u + du, nv = v + dv;
+        if (nu < 0 || nv < 0 || nu >= after.width || nv >= after.height) continue;
+        const float depth = after.at(nu, nv);
+        if (depth > 0.0f && std::isfinite(depth)) nearest = std::min(nearest, depth);
+      }
+    }
+    if (!std::isfinite(nearest)) continue;
     // The camera saw farther than the model's surface: it looked through where the model would be.
     ++seen;
-    if (depth > uvz.z() + tolerance_m) ++violated;
+    if (nearest > uvz.z() + tolerance_m) ++violated;
   }
   return seen > 0 ? static_cast<double>(violated) / seen : 1.0;
 }
@@ -42,7 +52,8 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
     candidate.fit = fit_pose(models[i], points_W, regions, camera.X_WC.translation(), options.fit);
     if (candidate.fit.hypotheses > 0) {
       candidate.violation = free_space_violation(models[i], candidate.fit.X_WB, camera, after, tolerance);
-      candidate.score = candidate.fit.inlier_fraction - options.violation_weight * candidate.violation;
+      candidate.score = candidate.fit.inlier_fraction - options.violation_weight * candidate.violation -
+                        options.cost_weight * candidate.fit.cost;
     } else {
       candidate.violation = 1.0;
     }

@@ -17,8 +17,9 @@ namespace apo::observation {
 struct IdentificationOptions {
   PoseFitOptions fit;
   double violation_weight = 1.5;     ///< Weight of the free-space violation fraction in the score.
-  double min_inlier_fraction = 0.6;  ///< Below this the best candidate is still no answer.
-  double max_violation = 0.35;       ///< Above this the best candidate is still no answer.
+  double cost_weight = 1.0;          ///< Weight of the fit's mean robust cost in the score.
+  double min_inlier_fraction = 0.8;  ///< Below this the best candidate is still no answer.
+  double max_violation = 0.15;       ///< Above this the best candidate is still no answer.
 };
 
 /// One candidate's fit and score.
@@ -26,7 +27,8 @@ struct CandidateScore {
   std::string model;
   PoseFit fit;
   double violation = 0.0;  ///< Fraction of the model's camera-facing surface the camera saw through.
-  double score = -1e9;     ///< inlier_fraction - violation_weight * violation (higher is better).
+  /// inlier_fraction - violation_weight * violation - cost_weight * fit.cost (higher is better).
+  double score = -1e9;
 };
 
 /// The outcome of identification.
@@ -38,8 +40,8 @@ struct Identification {
 };
 
 /// The fraction of the model's surface samples that face the camera, project inside the image where
-/// `after` has a return, and lie in front of what the camera saw by more than `tolerance_m` (the camera
-/// saw through where the model's surface would be).
+/// `after` has a return, and lie in front of what the camera saw by more than `tolerance_m` at the pixel
+/// and its eight neighbours (the camera saw through where the model's surface would be).
 double free_space_violation(const ModelSurface& model, const Eigen::Isometry3d& X_WB, const Camera& camera,
                             const RangeImage& after, double tolerance_m);
 

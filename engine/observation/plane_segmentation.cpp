@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <nanoflann.hpp>
 #include <random>
 
 namespace apo::observation {
@@ -17,6 +18,20 @@ double robust_extent(std::vector<double> values) {
   const auto at = [&](double q) { return values[static_cast<std::size_t>(q * (values.size() - 1) + 0.5)]; };
   return at(0.98) - at(0.02);
 }
+
+// The nanoflann view of a vector of points.
+struct PointsAdaptor {
+  const std::vector<Eigen::Vector3d>* points = nullptr;
+  std::size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const {
+    return false;
+  }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                                   PointsAdaptor, 3, std::uint32_t>;
 
 }  // namespace
 
@@ -60,87 +75,151 @@ std::vector<PlanarRegion> segment_planes(const std::vector<Eigen::Vector3d>& poi
                                          const Eigen::Vector3d& p_WV,
                                          const PlaneSegmentationOptions& options) {
   std::vector<PlanarRegion> regions;
-  std::vector<int> remaining(points_W.size());
-  for (std::size_t i = 0; i < points_W.size(); ++i) remaining[i] = static_cast<int>(i);
-  std::mt19937 random(options.seed);
+  const int n = static_cast<int>(points_W.size());
+  if (n < std::max(3, options.min_points)) return regions;
   const double tolerance = options.distance_tolerance_m;
 
-  // Inliers among `remaining` of the plane (n, c).
-  const auto inliers_of = [&](const Eigen::Vector3d& n, const Eigen::Vector3d& c) {
-    std::vector<int> inliers;
-    for (int i : remaining) {
-      if (std::abs(n.dot(points_W[i] - c)) <= tolerance) inliers.push_back(i);
+  // Neighbours of each point: those within a few times the typical spacing of the points.
+  const PointsAdaptor adaptor{&points_W};
+  const KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  std::vector<double> spacings;
+  for (int i = 0; i < n; i += std::max(1, n / 200)) {
+    std::uint32_t index[2];
+    double distance_sq[2];
+    if (tree.knnSearch(points_W[i].data(), 2, index, distance_sq) == 2)
+      spacings.push_back(std::sqrt(distance_sq[1]));
+  }
+  std::nth_element(spacings.begin(), spacings.begin() + spacings.size() / 2, spacings.end());
+  const double spacing = spacings.empty() ? tolerance : spacings[spacings.size() / 2];
+  const double link_radius = std::max(4.0 * spacing, tolerance);
+  const double sample_radius = std::max(6.0 * spacing, 3.0 * tolerance);
+  std::vector<std::vector<int>> neighbours(n);
+  std::vector<std::pair<std::uint32_t, double>> found;
+  for (int i = 0; i < n; ++i) {
+    found.clear();
+    tree.radiusSearch(points_W[i].data(), link_radius * link_radius, found,
+                      nanoflann::SearchParams(32, 0, false));
+    for (const auto& [j, d] : found) {
+      if (static_cast<int>(j) != i) neighbours[i].push_back(static_cast<int>(j));
     }
-    return inliers;
+  }
+
+  std::vector<char> free(n, 1);
+  int free_count = n;
+  std::mt19937 random(options.seed);
+
+  // The largest connected set of free points within `tolerance` of the plane (normal, point).
+  std::vector<int> mark(n, -1);
+  int stamp = 0;
+  const auto component = [&](const Eigen::Vector3d& normal, const Eigen::Vector3d& point) {
+    ++stamp;
+    std::vector<int> best, current, stack;
+    for (int start = 0; start < n; ++start) {
+      if (!free[start] || mark[start] == stamp || std::abs(normal.dot(points_W[start] - point)) > tolerance)
+        continue;
+      current.clear();
+      stack.assign(1, start);
+      mark[start] = stamp;
+      while (!stack.empty()) {
+        const int i = stack.back();
+        stack.pop_back();
+        current.push_back(i);
+        for (int j : neighbours[i]) {
+          if (!free[j] || mark[j] == stamp || std::abs(normal.dot(points_W[j] - point)) > tolerance) continue;
+          mark[j] = stamp;
+          stack.push_back(j);
+        }
+      }
+      if (current.size() > best.size()) best = current;
+    }
+    std::sort(best.begin(), best.end());
+    return best;
   };
 
+  std::vector<int> free_list;
+  std::vector<std::pair<std::uint32_t, double>> local;
   while (static_cast<int>(regions.size()) < options.max_planes &&
-         static_cast<int>(remaining.size()) >= std::max(3, options.min_points)) {
-    // RANSAC: the plane through three sampled points with the most inliers.
-    std::uniform_int_distribution<std::size_t> pick(0, remaining.size() - 1);
-    int best_count = 0;
-    Eigen::Vector3d best_n = Eigen::Vector3d::UnitZ(), best_c = Eigen::Vector3d::Zero();
+         free_count >= std::max(3, options.min_points)) {
+    free_list.clear();
+    for (int i = 0; i < n; ++i) {
+      if (free[i]) free_list.push_back(i);
+    }
+    // RANSAC with local samples: a seed point and two points near it; planes ranked by inlier count.
+    std::uniform_int_distribution<std::size_t> pick(0, free_list.size() - 1);
+    std::vector<std::pair<int, std::pair<Eigen::Vector3d, Eigen::Vector3d>>> candidates;  // (count, (n, c))
     for (int iteration = 0; iteration < options.iterations; ++iteration) {
-      const Eigen::Vector3d& a = points_W[remaining[pick(random)]];
-      const Eigen::Vector3d& b = points_W[remaining[pick(random)]];
-      const Eigen::Vector3d& c = points_W[remaining[pick(random)]];
+      const int seed = free_list[pick(random)];
+      local.clear();
+      tree.radiusSearch(points_W[seed].data(), sample_radius * sample_radius, local,
+                        nanoflann::SearchParams(32, 0, false));
+      std::vector<int> near;
+      for (const auto& [j, d] : local) {
+        if (free[j] && static_cast<int>(j) != seed) near.push_back(static_cast<int>(j));
+      }
+      if (near.size() < 2) continue;
+      std::uniform_int_distribution<std::size_t> pick_near(0, near.size() - 1);
+      const Eigen::Vector3d& a = points_W[seed];
+      const Eigen::Vector3d& b = points_W[near[pick_near(random)]];
+      const Eigen::Vector3d& c = points_W[near[pick_near(random)]];
       const Eigen::Vector3d cross = (b - a).cross(c - a);
       const double norm = cross.norm();
       if (norm < 1e-12) continue;
-      const Eigen::Vector3d n = cross / norm;
+      const Eigen::Vector3d normal = cross / norm;
       int count = 0;
-      for (int i : remaining) count += std::abs(n.dot(points_W[i] - a)) <= tolerance ? 1 : 0;
-      if (count > best_count) {
-        best_count = count;
-        best_n = n;
-        best_c = a;
-      }
+      for (int i : free_list) count += std::abs(normal.dot(points_W[i] - a)) <= tolerance ? 1 : 0;
+      candidates.push_back({count, {normal, a}});
     }
-    if (best_count < std::max(3, options.min_points)) break;
-
-    // Least-squares refit to the inliers, twice, gathering the inliers of the refitted plane.
-    std::vector<int> members = inliers_of(best_n, best_c);
+    if (candidates.empty()) break;
+    // The few best by count are judged by their largest connected part.
+    std::sort(candidates.begin(), candidates.end(),
+              [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::vector<int> members;
+    for (std::size_t k = 0; k < std::min<std::size_t>(candidates.size(), 5); ++k) {
+      std::vector<int> part = component(candidates[k].second.first, candidates[k].second.second);
+      if (part.size() > members.size()) members = std::move(part);
+    }
+    // Least-squares refit to the connected inliers, twice.
     for (int round = 0; round < 2 && static_cast<int>(members.size()) >= 3; ++round) {
       const PlanarRegion fitted = fit_plane(points_W, members, p_WV);
-      std::vector<int> refit = inliers_of(fitted.normal_W, fitted.centroid_W);
+      std::vector<int> refit = component(fitted.normal_W, fitted.centroid_W);
       if (refit.size() < 3) break;
       members = std::move(refit);
     }
-    if (static_cast<int>(members.size()) < options.min_points) break;
+    if (static_cast<int>(members.size()) < std::max(3, options.min_points)) break;
     PlanarRegion region = fit_plane(points_W, members, p_WV);
     region.members = members;
-
-    // The members leave the pool.
-    std::vector<int> rest;
-    rest.reserve(remaining.size() - members.size());
-    std::set_difference(remaining.begin(), remaining.end(), members.begin(), members.end(),
-                        std::back_inserter(rest));
-    remaining = std::move(rest);
+    for (int i : members) free[i] = 0;
+    free_count -= static_cast<int>(members.size());
     regions.push_back(std::move(region));
   }
-  // Points near the edge between two faces went to whichever plane was found first: give each member
-  // to the region whose plane is nearest, then refit.
+
+  // Points near the edge between two faces went to whichever plane was found first: give each member to
+  // the adjacent region whose plane is nearest, then refit.
   if (regions.size() > 1) {
-    std::vector<std::vector<int>> members(regions.size());
+    std::vector<int> owner(n, -1);
     for (std::size_t r = 0; r < regions.size(); ++r) {
-      for (int i : regions[r].members) {
-        std::size_t nearest = r;
-        double best = std::abs(regions[r].normal_W.dot(points_W[i] - regions[r].centroid_W));
-        for (std::size_t other = 0; other < regions.size(); ++other) {
-          const double distance =
-              std::abs(regions[other].normal_W.dot(points_W[i] - regions[other].centroid_W));
-          if (distance < best) {
-            best = distance;
-            nearest = other;
-          }
+      for (int i : regions[r].members) owner[i] = static_cast<int>(r);
+    }
+    std::vector<std::vector<int>> members(regions.size());
+    for (int i = 0; i < n; ++i) {
+      if (owner[i] < 0) continue;
+      int nearest = owner[i];
+      double best = std::abs(regions[nearest].normal_W.dot(points_W[i] - regions[nearest].centroid_W));
+      for (int j : neighbours[i]) {
+        const int other = owner[j];
+        if (other < 0 || other == nearest) continue;
+        const double distance =
+            std::abs(regions[other].normal_W.dot(points_W[i] - regions[other].centroid_W));
+        if (distance < best) {
+          best = distance;
+          nearest = other;
         }
-        members[nearest].push_back(i);
       }
+      members[nearest].push_back(i);
     }
     std::vector<PlanarRegion> reassigned;
     for (auto& list : members) {
       if (static_cast<int>(list.size()) < std::max(3, options.min_points)) continue;
-      std::sort(list.begin(), list.end());
       PlanarRegion region = fit_plane(points_W, list, p_WV);
       region.members = std::move(list);
       reassigned.push_back(std::move(region));

@@ -60,12 +60,14 @@ TEST(ModelIdentification, PlacedModelIsIdentifiedAmongFourCandidates) {
             identify(models, points.points_W, regions, camera, after, options);
         ::testing::Message scores;
         for (const auto& c : identification.candidates)
-          scores << c.model << " " << c.fit.inlier_fraction << "/" << c.violation << "  ";
+          scores << c.model << " inliers " << c.fit.inlier_fraction << " violation " << c.violation
+                 << " cost " << c.fit.cost << " score " << c.score << "; ";
         ASSERT_EQ(identification.status, Identification::Status::kIdentified) << scores;
         EXPECT_EQ(identification.best, static_cast<int>(placed)) << scores;
         const PoseError error =
             pose_error(all[placed], identification.candidates[identification.best].fit.X_WB, X_WB);
         EXPECT_LT(error.position_m, 0.003) << scores;
+        EXPECT_LT(error.max_vertex_m, 0.005) << scores;
         EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0) << scores;
       }
     }

@@ -44,6 +44,7 @@ TEST(Observer, TwoTasksOnAStillEnvironmentGiveTheRightPartsAndPoses) {
     EXPECT_EQ(first.model, 0) << first.summary;
     PoseError error = pose_error(block, first.X_WB, X_WBlock);
     EXPECT_LT(error.position_m, 0.003) << first.summary;
+    EXPECT_LT(error.max_vertex_m, 0.005) << first.summary;
     EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0) << first.summary;
 
     // Task 2: the stick lies across the block; the block is no longer a candidate.
@@ -53,6 +54,7 @@ TEST(Observer, TwoTasksOnAStillEnvironmentGiveTheRightPartsAndPoses) {
     EXPECT_EQ(second.model, 0) << second.summary;
     error = pose_error(stick, second.X_WB, X_WStick);
     EXPECT_LT(error.position_m, 0.003) << second.summary;
+    EXPECT_LT(error.max_vertex_m, 0.005) << second.summary;
     EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0) << second.summary;
   }
 }

@@ -123,6 +123,7 @@ TEST(PoseFit, SeededRandomRestingPosesAreRecovered) {
         ASSERT_GT(fit.hypotheses, 0);
         const PoseError error = pose_error(c.mesh, fit.X_WB, X_WB);
         EXPECT_LT(error.position_m, 0.003);
+        EXPECT_LT(error.max_vertex_m, 0.005);
         EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0);
         EXPECT_GT(fit.inlier_fraction, 0.85);
       }
