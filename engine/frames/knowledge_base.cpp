@@ -180,22 +180,20 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
     // Effective slots: own slots first, then inherited ones; each facet from the first frame giving it.
     for (const Frame* a : f.linearisation_) {
       for (const SlotDefinition& def : a->own_slots_) {
-        auto it = std::find_if(f.slots_.begin(), f.slots_.end(),
-                               [&](const EffectiveSlot& s) { return s.name == def.name; });
-        if (it == f.slots_.end()) {
+        auto [at, added] = f.slot_index_.emplace(def.name, static_cast<std::uint32_t>(f.slots_.size()));
+        if (added) {
           f.slots_.push_back(EffectiveSlot{def.name});
-          it = f.slots_.end() - 1;
-          it->first = &def;
+          f.slots_.back().first = &def;
         }
-        if (def.value && !it->value) it->value = &def;
-        if (def.default_value && !it->default_value) it->default_value = &def;
-        if (def.if_needed && !it->if_needed) it->if_needed = &def;
-        if (def.if_added && !it->if_added) it->if_added = &def;
-        if (def.type && !it->type) it->type = &def;
-        if (def.doc && !it->doc) it->doc = &def;
+        EffectiveSlot& e = f.slots_[at->second];
+        if (def.value && !e.value) e.value = &def;
+        if (def.default_value && !e.default_value) e.default_value = &def;
+        if (def.if_needed && !e.if_needed) e.if_needed = &def;
+        if (def.if_added && !e.if_added) e.if_added = &def;
+        if (def.type && !e.type) e.type = &def;
+        if (def.doc && !e.doc) e.doc = &def;
       }
     }
-    for (std::uint32_t i = 0; i < f.slots_.size(); ++i) f.slot_index_.emplace(f.slots_[i].first->name, i);
   }
 
   // The name-sorted view.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -69,7 +70,7 @@ class Trace {
   void set_enabled(bool on) { enabled_ = on; }
   /// Appends `event` with the next sequence number, which it returns.
   std::uint64_t add(TraceEvent event);
-  const std::vector<TraceEvent>& events() const { return events_; }
+  const std::deque<TraceEvent>& events() const { return events_; }
   /// The event numbered `seq`, or nullptr (unknown, or recorded while disabled).
   const TraceEvent* event(std::uint64_t seq) const;
   /// The next sequence number add() will hand out.
@@ -78,7 +79,7 @@ class Trace {
  private:
   bool enabled_ = true;
   std::uint64_t next_seq_ = 1;
-  std::vector<TraceEvent> events_;
+  std::deque<TraceEvent> events_;  // A deque: appending never moves the events already recorded.
 };
 
 /// One event as a JSON object: {"seq", "cause", "depth", "event", "instance", "frame", "slot", "demon",

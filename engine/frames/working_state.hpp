@@ -133,7 +133,7 @@ class WorkingState {
   Trace trace_;
   std::any environment_;
   std::deque<Instance> instances_;
-  std::vector<std::vector<InstanceId>> by_frame_;  // Per FrameId, instance N at index N-1.
+  std::vector<std::deque<InstanceId>> by_frame_;  // Per FrameId, instance N at index N-1.
   std::vector<Activation> active_;
   std::vector<Undo> undo_;
   int api_depth_ = 0;
