@@ -1,0 +1,26 @@
+// Exporters of the robot program: JSON (the canonical form, program.hpp), plain text for people, and
+// URScript for a Universal Robots arm. In URScript every object pose X_WO of a command becomes the tool
+// pose X_WG = X_WO * X_OG of the task's grasp (tool z along the grasp's approach, x along its closing),
+// written p[x, y, z, rx, ry, rz] in metres and axis-angle radians in the robot's base frame (taken to be
+// the world frame). Position-controlled moves are movel; guarded moves run a movel in a thread that is
+// stopped at the first contact force; align and insert run under force_mode, compliant along the
+// directions the macro names.
+#pragma once
+
+#include <string>
+
+#include "engine/planning/program.hpp"
+
+namespace apo::planning {
+
+/// The canonical JSON text (two-space indented, newline-terminated).
+std::string export_json(const Program& program);
+
+/// One line per command, grouped by task, poses as position (m) and roll, pitch, yaw (degrees).
+std::string export_text(const Program& program);
+
+/// A URScript program: one function `apo_program()` calling the commands in order. Throws
+/// apo::InputError when a task has no grasp or a command lacks a pose it needs.
+std::string export_urscript(const Program& program);
+
+}  // namespace apo::planning

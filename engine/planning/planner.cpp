@@ -1,0 +1,76 @@
+#include "engine/planning/planner.hpp"
+
+#include "engine/demons/instantiation.hpp"
+#include "engine/planning/macro_expansion.hpp"
+
+namespace apo::planning {
+
+using frames::Value;
+
+ProgramTask program_task(frames::WorkingState& state, frames::InstanceId instance, int observation) {
+  ProgramTask t;
+  const frames::Frame& frame = state.frame(instance);
+  t.instance = state.name(instance);
+  t.task_model = frame.name();
+  t.observation = observation;
+  for (const std::string& slot : demons::fillable_slots(frame)) t.slots[slot] = state.get(instance, slot);
+  if (t.slots.contains("kind") && t.slots["kind"].is_string()) t.kind = t.slots["kind"].get<std::string>();
+  if (t.slots.contains("manipulated-object") && t.slots["manipulated-object"].is_string()) {
+    t.object = t.slots["manipulated-object"].get<std::string>();
+  }
+  t.commands = expand_macro(state.kb(), frame, t.slots);
+  return t;
+}
+
+PlanResult plan_demonstration(const Demonstration& d, frames::WorkingState& state,
+                              const demons::PlanningParameters& parameters,
+                              const recognition::ProcedureGraph& graph) {
+  PlanResult result;
+  result.program.name = d.name;
+  for (std::size_t k = 1; k < d.observations.size(); ++k) {
+    const int observation = static_cast<int>(k);
+    // Recognition of the task between observations k-1 and k.
+    state.record_input("observation " + std::to_string(k) + ": " +
+                       d.observation_files[k - 1].filename().string() + " -> " +
+                       d.observation_files[k].filename().string());
+    demons::ObservedTask& task = result.observed.emplace_back(
+        demons::observe_task(d.observations[k - 1], d.observations[k], &d.warehouse, graph, parameters));
+    if (task.status != demons::ObservedStatus::kFound) {
+      result.found = false;
+      result.failed_observation = observation;
+      result.no_answer = "observation " + std::to_string(k) + " (" +
+                         d.observation_files[k].filename().string() + "): " + task.explanation;
+      return result;
+    }
+    // Instantiation in the paper's reverse order.
+    demons::TaskEnvironment env;
+    env.task = &task;
+    env.parameters = &parameters;
+    env.pre_file = d.observation_files[k - 1].filename().string();
+    env.post_file = d.observation_files[k].filename().string();
+    env.warehouse_file = d.warehouse_file.filename().string();
+    const demons::InstantiationResult instances = demons::instantiate_task(state, env);
+    if (!instances.found) {
+      state.set_environment({});
+      result.found = false;
+      result.failed_observation = observation;
+      result.no_answer = "observation " + std::to_string(k) + " (" +
+                         d.observation_files[k].filename().string() + "): " + instances.no_answer;
+      return result;
+    }
+    // The program tasks in execution order, with the gripper commands.
+    const std::size_t first = result.program.tasks.size();
+    for (frames::InstanceId id : instances.tasks)
+      result.program.tasks.push_back(program_task(state, id, observation));
+    state.set_environment({});
+    ProgramTask& detach = result.program.tasks[first];
+    detach.commands.insert(
+        detach.commands.begin(),
+        Value{{"command", "grasp"}, {"object", detach.object}, {"grasp", detach.slots["grasp"]}});
+    ProgramTask& last = result.program.tasks.back();
+    last.commands.push_back(Value{{"command", "release"}, {"object", last.object}});
+  }
+  return result;
+}
+
+}  // namespace apo::planning

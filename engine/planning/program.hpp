@@ -1,0 +1,50 @@
+// The robot program (section III.D): a list of tasks, each the instance of a task model with its filled
+// slots and the primitive commands its motion macro expanded into, in execution order. Its canonical
+// form is JSON:
+//   {"program": NAME, "tasks": [{"instance": "S-to-A#1", "task-model": "S-to-A", "kind": "assembly",
+//     "object": "castle1", "observation": 1, "slots": {...}, "commands": [{"command": "move", ...}]}]}
+// Commands: move {from, via, to}, guarded-move {from, direction, until, max-distance}, align {to, comply,
+// mode}, insert {from, direction, to, comply, until}, grasp {object, grasp}, release {object}. Poses are
+// object poses in the world {position (m), quaternion [w, x, y, z]}; `direction` is the unit direction
+// of motion; comply lists unit directions or is "perpendicular" (to the motion).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/frames/source_error.hpp"
+#include "engine/frames/value.hpp"
+
+namespace apo::planning {
+
+/// One task of the program.
+struct ProgramTask {
+  std::string instance;    ///< "S-to-A#1".
+  std::string task_model;  ///< "S-to-A".
+  std::string kind;        ///< assembly, transport or disassembly.
+  std::string object;      ///< The manipulated object.
+  int observation = 0;     ///< The index (1-based) of the observation the task achieves.
+  frames::Value slots = frames::Value::object();  ///< Every filled slot, by name.
+  std::vector<frames::Value> commands;
+  std::vector<SourceLocation> command_where;  ///< Where each command is written (a loaded program).
+  SourceLocation where;                       ///< Where the task is written (a loaded program).
+};
+
+/// A robot program.
+struct Program {
+  std::string name;  ///< The demonstration's name.
+  std::vector<ProgramTask> tasks;
+};
+
+/// The canonical JSON form.
+frames::Value program_to_json(const Program& program);
+
+/// Reads a program in its JSON form (any YAML superset of it too), keeping where each task and command is
+/// written. Throws apo::InputError at `file:line:column` for a syntax error or a missing or malformed
+/// field.
+Program parse_program(const std::string& text, const std::string& file);
+
+/// Reads a program file; throws apo::InputError when it cannot be read or is malformed.
+Program load_program(const std::string& path);
+
+}  // namespace apo::planning
