@@ -1,6 +1,7 @@
 #include "engine/recognition/task_recognition.hpp"
 
 #include <numbers>
+#include <optional>
 
 #include "engine/frames/source_error.hpp"
 
@@ -38,7 +39,8 @@ std::optional<double> positive_parameter(const frames::Frame& parameters, const 
 std::vector<ObjectState> states_of(const world::World& world) {
   std::vector<ObjectState> states;
   for (const world::WorldObject& object : world.objects) {
-    states.push_back({object.name, object.model.empty() ? object.mesh_path.string() : object.model, object.X_WB});
+    states.push_back(
+        {object.name, object.model.empty() ? object.mesh_path.string() : object.model, object.X_WB});
   }
   return states;
 }
@@ -65,10 +67,13 @@ RecognitionOptions RecognitionOptions::from_knowledge_base(const frames::Knowled
   RecognitionOptions options;
   if (const frames::Frame* parameters = kb.find("parameters")) {
     if (auto v = positive_parameter(*parameters, "contact-distance-tolerance")) options.contact.distance = *v;
-    if (auto v = positive_parameter(*parameters, "contact-angle-tolerance")) options.contact.angle = *v * kDegree;
+    if (auto v = positive_parameter(*parameters, "contact-angle-tolerance"))
+      options.contact.angle = *v * kDegree;
     if (auto v = positive_parameter(*parameters, "contact-min-area")) options.contact.min_area = *v;
-    if (auto v = positive_parameter(*parameters, "pose-change-tolerance", "position")) options.pose.position = *v;
-    if (auto v = positive_parameter(*parameters, "pose-change-tolerance", "angle")) options.pose.angle = *v * kDegree;
+    if (auto v = positive_parameter(*parameters, "pose-change-tolerance", "position"))
+      options.pose.position = *v;
+    if (auto v = positive_parameter(*parameters, "pose-change-tolerance", "angle"))
+      options.pose.angle = *v * kDegree;
   }
   options.sweep.contact = options.contact;
   return options;
@@ -130,8 +135,8 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
     result.X_WO_pre = before.X_WB;
     const Environment environment = environment_of(pre, pre_index);
     const DisassemblyPath at_rest =
-        find_disassembly_path({before.polyhedron.get(), before.X_WB}, environment.placed, environment.names, graph,
-                              Relation::S, sweep);
+        find_disassembly_path({before.polyhedron.get(), before.X_WB}, environment.placed, environment.names,
+                              graph, Relation::S, sweep);
     if (at_rest.status == DisassemblyStatus::kInterpenetrating) {
       result.status = RecognitionStatus::kInterpenetrating;
       result.explanation = name + " in the pre world: " + at_rest.explanation;
@@ -143,8 +148,9 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
   // The relation after, and the path into it from the relation before.
   const Environment environment = environment_of(post, post_index);
   result.contact_with = environment.names;
-  const DisassemblyPath path = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed,
-                                                     environment.names, graph, result.before, sweep);
+  const DisassemblyPath path =
+      find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed, environment.names,
+                            graph, result.before, sweep);
   for (const std::string& note : path.notes) result.notes.push_back(note);
   if (path.status == DisassemblyStatus::kInterpenetrating) {
     result.status = RecognitionStatus::kInterpenetrating;

@@ -41,12 +41,12 @@ struct RecognitionOptions {
 };
 
 enum class RecognitionStatus {
-  kRecognized,         ///< `tasks` holds the path of task models.
+  kRecognized,  ///< `tasks` holds the path of task models.
   kNoManipulatedObject,
   kSeveralManipulatedObjects,
-  kObjectRemoved,      ///< An object disappeared: a disassembly.
-  kInterpenetrating,   ///< The manipulated object interpenetrates the environment (before or after).
-  kNoTaskModel,        ///< No chain of task models achieves the observed transition.
+  kObjectRemoved,     ///< An object disappeared: a disassembly.
+  kInterpenetrating,  ///< The manipulated object interpenetrates the environment (before or after).
+  kNoTaskModel,       ///< No chain of task models achieves the observed transition.
 };
 
 /// The name of a status as the JSON output spells it ("recognized", "no-manipulated-object", ...).

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -113,7 +114,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExampleTasks, ::testing::ValuesIn(kExampleTas
 TEST(TaskRecognition, TheExamplesUseAllThirteenTaskModels) {
   std::set<std::string> used;
   for (const ExampleTask& example : kExampleTasks) {
-    for (const RecognizedTask& task : fixture().run(example.pre, example.post).tasks) used.insert(task.task_model);
+    for (const RecognizedTask& task : fixture().run(example.pre, example.post).tasks)
+      used.insert(task.task_model);
   }
   EXPECT_EQ(used.size(), 13u);
   EXPECT_EQ(used.size(), fixture().graph.arcs().size());
@@ -142,8 +144,9 @@ TEST(TaskRecognition, AnObjectTakenAwayIsADisassembly) {
 class WorldFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("apo-recognition-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ =
+        std::filesystem::temp_directory_path() /
+        ("apo-recognition-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -162,9 +165,10 @@ const char* kTable = "  - {name: table, model: table, pose: {position: [0, 0, 0]
 
 TEST_F(WorldFiles, ACastleSunkIntoTheTableIsInterpenetrating) {
   const auto pre = write("pre.yaml", kTable);
-  const auto post = write("post.yaml", std::string(kTable) +
-                                           "  - {name: castle1, model: castle, pose: {position: [0, 0, -0.01], "
-                                           "rpy: [0, 0, 0]}}\n");
+  const auto post =
+      write("post.yaml", std::string(kTable) +
+                             "  - {name: castle1, model: castle, pose: {position: [0, 0, -0.01], "
+                             "rpy: [0, 0, 0]}}\n");
   const Recognition r = run(pre, post);
   EXPECT_EQ(r.status, RecognitionStatus::kInterpenetrating);
   EXPECT_NE(r.explanation.find("table"), std::string::npos) << r.explanation;
@@ -176,8 +180,9 @@ TEST_F(WorldFiles, AStickLockedBetweenTwoHoleBottomsIsIAndNoTaskModelReachesIt) 
       "  - {name: lower, model: socket, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n"
       "  - {name: upper, model: socket, pose: {position: [0, 0, 0.10], rpy: [180, 0, 0]}}\n";
   const auto pre = write("pre.yaml", sockets);
-  const auto post = write(
-      "post.yaml", sockets + "  - {name: stick1, model: stick, pose: {position: [0, 0, 0.01], rpy: [0, 0, 0]}}\n");
+  const auto post =
+      write("post.yaml",
+            sockets + "  - {name: stick1, model: stick, pose: {position: [0, 0, 0.01], rpy: [0, 0, 0]}}\n");
   const Recognition r = run(pre, post);
   EXPECT_EQ(r.status, RecognitionStatus::kNoTaskModel) << trace(r);
   EXPECT_EQ(r.after, Relation::I);
@@ -195,8 +200,9 @@ TEST_F(WorldFiles, AnObjectLeftInTheAirHasNoTaskModel) {
 }
 
 TEST_F(WorldFiles, ACubeSlidAlongTheTableKeepsAAndIsNoAssemblyTask) {
-  const auto pre = write("pre.yaml", std::string(kTable) +
-                                         "  - {name: cube1, model: cube, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
+  const auto pre =
+      write("pre.yaml", std::string(kTable) +
+                            "  - {name: cube1, model: cube, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
   const auto post = write("post.yaml", std::string(kTable) +
                                            "  - {name: cube1, model: cube, pose: {position: [0.1, 0, 0], "
                                            "rpy: [0, 0, 0]}}\n");
@@ -209,9 +215,11 @@ TEST_F(WorldFiles, ACubeSlidAlongTheTableKeepsAAndIsNoAssemblyTask) {
 
 TEST_F(WorldFiles, ACubeSlidOnTheTableIntoTheCornerOfTwoPlatesIsAToC) {
   // A cube already on the table is pushed against a plate standing on it: A before, C after (A-to-C).
-  const std::string plate = "  - {name: plate1, model: plate-tall, pose: {position: [0.05, 0, 0], rpy: [0, 0, 0]}}\n";
-  const auto pre = write("pre.yaml", std::string(kTable) + plate +
-                                         "  - {name: cube1, model: cube, pose: {position: [-0.1, 0, 0], rpy: [0, 0, 0]}}\n");
+  const std::string plate =
+      "  - {name: plate1, model: plate-tall, pose: {position: [0.05, 0, 0], rpy: [0, 0, 0]}}\n";
+  const auto pre = write(
+      "pre.yaml", std::string(kTable) + plate +
+                      "  - {name: cube1, model: cube, pose: {position: [-0.1, 0, 0], rpy: [0, 0, 0]}}\n");
   const auto post = write("post.yaml", std::string(kTable) + plate +
                                            "  - {name: cube1, model: cube, pose: {position: [0.02, 0, 0], "
                                            "rpy: [0, 0, 0]}}\n");
