@@ -6,8 +6,8 @@ frame: task-model
 doc: An abstract task model; its instances carry the motion parameters of one observed task.
 slots:
   kind: {type: string, doc: 'assembly (an arc of the procedure graph), transport or disassembly.'}
-  start-relation: {type: relation, doc: The relation (letter) between object and environment before the task.}
-  end-relation: {type: relation, doc: The relation (letter) after the task.}
+  start-relation: {type: string, doc: 'The letter (S, A, ..., I) of the relation before the task; frame relation-X describes it.'}
+  end-relation: {type: string, doc: 'The letter of the relation after the task.'}
   action: {type: motion-macro, doc: The motion macro that performs the task.}
   manipulated-object:
     if-needed: manipulated-object
