@@ -1,0 +1,170 @@
+// `apo recognize PRE POST [--json] [--trace]`: the task recognition module on two world models (section IV
+// of the paper): the manipulated object, its relations before and after, and the path of task models
+// (assembly order) that the disassembly sweep of the post world picks, with the configuration where each
+// task's end relation holds. Exit 0 when a path is found; 1, with a sentence, when the input is sound but
+// there is no answer (nothing or several objects changed, a disassembly, interpenetrating objects, a
+// transition no task model achieves); 2 for bad input.
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/cli/command.hpp"
+#include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/pose.hpp"
+#include "engine/recognition/procedure_graph.hpp"
+#include "engine/recognition/task_recognition.hpp"
+#include "engine/world/kb_models.hpp"
+#include "engine/world/world_file.hpp"
+
+namespace {
+
+using nlohmann::json;
+namespace rec = apo::recognition;
+
+struct RecognizeOptions {
+  apo::cli::CommonOptions common;
+  std::string pre;
+  std::string post;
+};
+
+// Numbers rounded to 1e-9 (no -0), so that outputs compare exactly across runs and machines.
+double tidy(double x) {
+  const double rounded = std::round(x * 1e9) / 1e9;
+  return rounded == 0.0 ? 0.0 : rounded;
+}
+
+json vector_json(const Eigen::Vector3d& v) { return json::array({tidy(v.x()), tidy(v.y()), tidy(v.z())}); }
+
+json pose_json(const Eigen::Isometry3d& X) {
+  return {{"position", vector_json(X.translation())},
+          {"rpy", vector_json(apo::geometry::rpy_degrees_of(X.rotation()))}};
+}
+
+std::string letter(apo::geometry::Relation relation) {
+  return std::string(1, apo::geometry::relation_letter(relation));
+}
+
+std::string vector_text(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  s << "(" << tidy(v.x()) << ", " << tidy(v.y()) << ", " << tidy(v.z()) << ")";
+  return s.str();
+}
+
+json result_json(const rec::Recognition& r, bool with_trace) {
+  json out;
+  out["status"] = rec::status_name(r.status);
+  out["explanation"] = r.explanation;
+  const bool found = r.manipulated.status == rec::ManipulatedStatus::kFound;
+  out["manipulated"] = found ? json(r.manipulated.name) : json(nullptr);
+  if (found) out["appeared"] = r.manipulated.appeared;
+  out["before"] = found ? json(letter(r.before)) : json(nullptr);
+  const bool has_after = found && r.status != rec::RecognitionStatus::kInterpenetrating;
+  out["after"] = has_after ? json(letter(r.after)) : json(nullptr);
+  if (has_after) {
+    const auto& dof = r.after_classification.dof;
+    out["dof"] = {
+        {"maintaining", dof.maintaining}, {"detaching", dof.detaching}, {"constraining", dof.constraining}};
+    json contacts = json::array();
+    for (const auto& pair : r.contacts_after) {
+      contacts.push_back({{"with", r.contact_with[static_cast<std::size_t>(pair.environment)]},
+                          {"object_face", pair.face_manipulated},
+                          {"with_face", pair.face_environment},
+                          {"normal", vector_json(pair.n_W)},
+                          {"area", tidy(pair.area)}});
+    }
+    out["contacts"] = contacts;
+    out["pose"] = pose_json(r.X_WO_post);
+  }
+  json tasks = json::array(), path = json::array();
+  for (const auto& task : r.tasks) {
+    tasks.push_back(task.task_model);
+    json directions = json::array();
+    for (const auto& d : task.contact_directions_W) directions.push_back(vector_json(d.normalized()));
+    path.push_back({{"task-model", task.task_model},
+                    {"start-relation", letter(task.start)},
+                    {"end-relation", letter(task.end)},
+                    {"action", task.action},
+                    {"goal-configuration", pose_json(task.X_WO_goal)},
+                    {"approach-direction", vector_json(task.d_W)},
+                    {"sweep-distance", tidy(task.distance)},
+                    {"contact-directions", directions},
+                    {"reason", task.reason}});
+  }
+  out["tasks"] = tasks;
+  out["path"] = path;
+  if (r.status != rec::RecognitionStatus::kRecognized) out["reason"] = r.explanation;
+  if (with_trace) out["trace"] = r.notes;
+  return out;
+}
+
+void print_text(const rec::Recognition& r, bool with_trace) {
+  if (r.manipulated.status == rec::ManipulatedStatus::kFound) {
+    std::cout << "manipulated: " << r.manipulated.name
+              << (r.manipulated.appeared ? " (appeared)" : " (moved)") << "\n";
+    if (r.status != rec::RecognitionStatus::kInterpenetrating) {
+      std::cout << "relation: " << letter(r.before) << " before, " << letter(r.after) << " after ("
+                << r.contacts_after.size() << " contact face pairs)\n";
+    }
+  }
+  if (r.status == rec::RecognitionStatus::kRecognized) {
+    std::string names;
+    for (const auto& task : r.tasks) names += (names.empty() ? "" : ", ") + task.task_model;
+    std::cout << "path: " << names << "\n";
+    int k = 1;
+    for (const auto& task : r.tasks) {
+      std::cout << "  " << k++ << ". " << task.task_model << " (" << task.action << "): goal at "
+                << vector_text(task.X_WO_goal.translation()) << ", rpy "
+                << vector_text(apo::geometry::rpy_degrees_of(task.X_WO_goal.rotation()))
+                << " deg, approach along -" << vector_text(task.d_W) << "\n";
+    }
+  } else {
+    std::cout << "no task: " << r.explanation << "\n";
+  }
+  if (with_trace) {
+    std::cout << "trace:\n";
+    for (const auto& note : r.notes) std::cout << "  " << note << "\n";
+  }
+}
+
+void run_recognize(const RecognizeOptions& options, apo::cli::Context& context) {
+  // The knowledge base, its procedure graph and tolerances, then the two world models.
+  const apo::frames::KnowledgeBase kb =
+      apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(options.common));
+  const rec::ProcedureGraph graph = rec::ProcedureGraph::from_knowledge_base(kb);
+  const rec::RecognitionOptions recognition_options = rec::RecognitionOptions::from_knowledge_base(kb);
+  apo::world::ModelCache cache;
+  const apo::world::ModelResolver resolver = apo::world::kb_model_resolver(kb);
+  const apo::world::World pre = apo::world::load_world(options.pre, resolver, cache);
+  const apo::world::World post = apo::world::load_world(options.post, resolver, cache);
+
+  // Recognition, printed.
+  const rec::Recognition result = rec::recognize(pre, post, graph, recognition_options);
+  const bool with_trace = !options.common.trace.empty();
+  if (options.common.json || options.common.trace == "json") {
+    std::cout << result_json(result, with_trace).dump(2) << "\n";
+  } else {
+    print_text(result, with_trace);
+  }
+  if (result.status != rec::RecognitionStatus::kRecognized) {
+    if (options.common.json) std::cerr << result.explanation << "\n";
+    context.exit_code = apo::cli::kNoAnswer;
+  }
+}
+
+void setup_recognize(CLI::App& apo, apo::cli::Context& context) {
+  auto options = std::make_shared<RecognizeOptions>();
+  auto* sub = apo.add_subcommand("recognize",
+                                 "the task between two world models: manipulated object, relations before "
+                                 "and after, path of task models");
+  sub->add_option("pre", options->pre, "the world model before the task (YAML)")->required();
+  sub->add_option("post", options->post, "the world model after the task (YAML)")->required();
+  apo::cli::add_common_options(*sub, options->common);
+  sub->callback([options, &context] { run_recognize(*options, context); });
+}
+
+APO_REGISTER_COMMAND(setup_recognize);
+
+}  // namespace
