@@ -25,24 +25,6 @@ TriangleMesh box_mesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
   return mesh;
 }
 
-// Whether any vertex of the mesh placed at X_WB is in front of the camera and projects inside its image
-// (with a margin of a few pixels).
-bool in_view(const Camera& camera, const TriangleMesh& mesh, const Eigen::Isometry3d& X_WB) {
-  const Eigen::Isometry3d X_CB = camera.X_WC.inverse() * X_WB;
-  const double margin = 4;
-  for (const Eigen::Vector3d& p_B : mesh.vertices_B) {
-    const Eigen::Vector3d p_C = X_CB * p_B;
-    if (p_C.z() <= 1e-6) return true;  // Beside or behind the camera: treat as in the way.
-    const Eigen::Vector2d uv = camera.project(p_C);
-    if (uv.x() > -margin && uv.x() < camera.width + margin && uv.y() > -margin &&
-        uv.y() < camera.height + margin) {
-      return true;
-    }
-  }
-  // A mesh can also cover the view entirely with its vertices outside: test the image centre's ray.
-  return false;
-}
-
 // A position along the polyline `points` at fraction s in [0, 1] of its length.
 Eigen::Vector3d along(const std::vector<Eigen::Vector3d>& points, double s) {
   double total = 0;
@@ -169,6 +151,21 @@ GreyImage sense_brightness(const View& view, double gain, const SensorOptions& o
   return image;
 }
 
+bool mesh_in_view(const Camera& camera, const TriangleMesh& mesh, const Eigen::Isometry3d& X_WB) {
+  const Eigen::Isometry3d X_CB = camera.X_WC.inverse() * X_WB;
+  const double margin = 4;
+  for (const Eigen::Vector3d& p_B : mesh.vertices_B) {
+    const Eigen::Vector3d p_C = X_CB * p_B;
+    if (p_C.z() <= 1e-6) return true;  // Beside or behind the camera: treat as in the way.
+    const Eigen::Vector2d uv = camera.project(p_C);
+    if (uv.x() > -margin && uv.x() < camera.width + margin && uv.y() > -margin &&
+        uv.y() < camera.height + margin) {
+      return true;
+    }
+  }
+  return false;
+}
+
 Eigen::Isometry3d start_outside_view(const Camera& camera, const TriangleMesh& mesh,
                                      const Eigen::Isometry3d& X_WB_goal) {
   // Try growing offsets along the horizontal directions, the one away from the camera first.
@@ -181,7 +178,7 @@ Eigen::Isometry3d start_outside_view(const Camera& camera, const TriangleMesh& m
     for (const Eigen::Vector3d& direction : directions) {
       Eigen::Isometry3d X_WB = X_WB_goal;
       X_WB.translation() += distance * direction;
-      if (!in_view(camera, mesh, X_WB)) return X_WB;
+      if (!mesh_in_view(camera, mesh, X_WB)) return X_WB;
     }
   }
   Eigen::Isometry3d X_WB = X_WB_goal;

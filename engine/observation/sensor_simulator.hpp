@@ -103,6 +103,10 @@ struct SimulatedCapture {
 SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::vector<TaskMotion>& tasks,
                                   const SensorOptions& options);
 
+/// Whether any vertex of `mesh` placed at X_WB projects inside the camera's image (with a margin of 4
+/// pixels) or lies beside or behind the camera.
+bool mesh_in_view(const Camera& camera, const TriangleMesh& mesh, const Eigen::Isometry3d& X_WB);
+
 /// A pose of `mesh`, translated from X_WB_goal along a horizontal direction, at which no vertex of the
 /// mesh projects inside the camera's image (or lies in front of the camera): a start outside the view.
 Eigen::Isometry3d start_outside_view(const Camera& camera, const TriangleMesh& mesh,

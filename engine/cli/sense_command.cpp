@@ -1,0 +1,258 @@
+// `apo sense DEMONSTRATION --out DIR [--noise MM] [--seed N] [--width W --height H]`: renders a sensor
+// capture (docs/capture.md) of a demonstration with the simulated sensor of engine/observation: brightness
+// frames in which a hand carries each part to its observed pose, and a range image in each still period.
+// The capture is written to a temporary folder beside DIR and renamed to DIR at the end, so that either
+// all of it is there or nothing; DIR must not exist or be empty, and may not lie in the demonstration's
+// folder. Exit 0 done, 2 bad input.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "engine/cli/command.hpp"
+#include "engine/frames/knowledge_base.hpp"
+#include "engine/observation/capture.hpp"
+#include "engine/observation/sensor_simulator.hpp"
+#include "engine/planning/demonstration.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace ob = apo::observation;
+
+struct SenseOptions {
+  apo::cli::CommonOptions common;
+  std::string demonstration;
+  std::string out;
+  double noise_mm = 0;
+  std::uint64_t seed = 1;
+  int width = 640;
+  int height = 480;
+};
+
+// The world's axis-aligned box of an object's mesh.
+Eigen::AlignedBox3d world_box(const ob::TriangleMesh& mesh, const Eigen::Isometry3d& X_WB) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p_B : mesh.vertices_B) box.extend(X_WB * p_B);
+  return box;
+}
+
+// Which object task k moves: the one that appears or changes pose from observation k to k + 1.
+std::string carried_object(const apo::world::World& before, const apo::world::World& after, std::size_t k,
+                           const apo::planning::Demonstration& demonstration) {
+  std::vector<std::string> changed;
+  for (const apo::world::WorldObject& object : after.objects) {
+    const apo::world::WorldObject* old = before.find(object.name);
+    if (old == nullptr || !old->X_WB.isApprox(object.X_WB, 1e-9) ||
+        (old->X_WB.translation() - object.X_WB.translation()).norm() > 1e-9) {
+      changed.push_back(object.name);
+    }
+  }
+  const std::string where = demonstration.observation_files[k + 1].string();
+  if (changed.empty()) {
+    throw apo::InputError({where}, "no object appears or moves since the previous observation (" +
+                                       demonstration.observation_files[k].string() +
+                                       "): there is no task to render");
+  }
+  if (changed.size() > 1) {
+    std::string names;
+    for (const auto& name : changed) names += (names.empty() ? "" : ", ") + name;
+    throw apo::InputError({where}, "several objects appear or move at once (" + names +
+                                       "): the simulator renders one part carried per task");
+  }
+  for (const apo::world::WorldObject& object : before.objects) {
+    if (after.find(object.name) == nullptr) {
+      throw apo::InputError(
+          {where}, "object " + object.name + " disappears: the simulator renders parts put down only");
+    }
+  }
+  return changed.front();
+}
+
+// Writes `bytes` to `path`, throwing InputError when it cannot.
+void write_file(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw apo::InputError({path.string()}, "cannot write the output file");
+}
+
+std::string numbered(const std::string& stem, std::size_t i) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%s-%04zu.png", stem.c_str(), i);
+  return buffer;
+}
+
+// Refuses output folders that would write over inputs or leave a mix of old and new files.
+void check_output_folder(const fs::path& out, const fs::path& demonstration_file) {
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(fs::absolute(out), ec);
+  const fs::path source = fs::weakly_canonical(fs::absolute(demonstration_file).parent_path(), ec);
+  const auto [end, _] = std::mismatch(source.begin(), source.end(), target.begin(), target.end());
+  if (end == source.end()) {
+    throw apo::InputError({out.string()}, "refusing to write the capture into the demonstration's folder " +
+                                              source.string() + " (give --out elsewhere)");
+  }
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec)) throw apo::InputError({out.string()}, "--out exists and is not a folder");
+    if (!fs::is_empty(out, ec)) {
+      throw apo::InputError({out.string()}, "--out folder exists and is not empty; give a new folder");
+    }
+  }
+}
+
+void run_sense(const SenseOptions& o, apo::cli::Context&) {
+  // Load the demonstration with its world models.
+  const auto kb = apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
+  apo::world::ModelCache cache;
+  const apo::planning::Demonstration demonstration =
+      apo::planning::load_demonstration(o.demonstration, kb, cache);
+  const fs::path out = o.out;
+  check_output_folder(out, demonstration.file);
+
+  // The meshes of the models, once each.
+  std::map<const apo::geometry::Polyhedron*, ob::TriangleMesh> meshes;
+  auto mesh_of = [&](const apo::world::WorldObject& object) -> const ob::TriangleMesh* {
+    auto [it, added] = meshes.try_emplace(object.polyhedron.get());
+    if (added) it->second = {object.polyhedron->mesh.vertices_B, object.polyhedron->mesh.triangles};
+    return &it->second;
+  };
+
+  // The tasks: which part each one carries.
+  const auto& observations = demonstration.observations;
+  std::vector<std::string> carried;
+  for (std::size_t k = 0; k + 1 < observations.size(); ++k) {
+    carried.push_back(carried_object(observations[k], observations[k + 1], k, demonstration));
+  }
+
+  // The camera looks obliquely at where the carried parts end up.
+  Eigen::AlignedBox3d parts;
+  for (const std::string& name : carried) {
+    const apo::world::WorldObject& object = *observations.back().find(name);
+    parts.extend(world_box(*mesh_of(object), object.X_WB));
+  }
+  const Eigen::Vector3d target(parts.center().x(), parts.center().y(), parts.min().z());
+  const double extent = 0.5 * Eigen::Vector2d(parts.sizes().x(), parts.sizes().y()).norm();
+  const double distance = std::max(0.45, 1.6 * (extent + 0.05) / std::tan(23.0 * M_PI / 180.0));
+  ob::SensorOptions options;
+  options.camera = ob::oblique_camera(o.width, o.height, target, distance);
+  options.depth_noise = o.noise_mm / 1000.0;
+  options.seed = o.seed;
+
+  // The scenes: every observation as posed meshes, with a shade per object.
+  std::vector<ob::Scene> worlds;
+  for (const apo::world::World& world : observations) {
+    ob::Scene scene;
+    for (std::size_t i = 0; i < world.objects.size(); ++i) {
+      const apo::world::WorldObject& object = world.objects[i];
+      const double albedo = i == 0 ? 0.55 : 0.7 + 0.05 * static_cast<double>(i % 4);
+      scene.push_back({object.name, mesh_of(object), object.X_WB, albedo});
+    }
+    worlds.push_back(std::move(scene));
+  }
+  // Each part starts where it was, or in the warehouse when that is out of view, or just out of view.
+  std::vector<ob::TaskMotion> tasks;
+  for (std::size_t k = 0; k < carried.size(); ++k) {
+    const apo::world::WorldObject& goal = *observations[k + 1].find(carried[k]);
+    const ob::TriangleMesh& mesh = *mesh_of(goal);
+    Eigen::Isometry3d X_WB_start = ob::start_outside_view(options.camera, mesh, goal.X_WB);
+    if (const auto* before = observations[k].find(carried[k])) {
+      X_WB_start = before->X_WB;
+    } else if (const auto* waiting = demonstration.warehouse.find(carried[k]);
+               waiting != nullptr && !ob::mesh_in_view(options.camera, mesh, waiting->X_WB)) {
+      X_WB_start = waiting->X_WB;
+    }
+    tasks.push_back({carried[k], X_WB_start});
+  }
+  const ob::SimulatedCapture simulated = ob::simulate_capture(worlds, tasks, options);
+
+  // The manifest, with the paths the files will have in DIR.
+  ob::Capture capture;
+  capture.name = demonstration.name;
+  capture.camera = options.camera;
+  capture.depth_scale = options.depth_scale;
+  capture.fps = options.fps;
+  for (std::size_t i = 0; i < simulated.brightness.size(); ++i) {
+    capture.brightness.push_back(out / "brightness" / numbered("frame", i));
+  }
+  for (std::size_t i = 0; i < simulated.depth.size(); ++i) {
+    capture.depth.push_back({simulated.depth[i].frame, out / "depth" / numbered("depth", i), {}});
+  }
+  capture.warehouse = demonstration.warehouse_file;
+  capture.initial = demonstration.observation_files.front();
+  nlohmann::json truth = {{"demonstration", fs::relative(demonstration.file, out).generic_string()},
+                          {"noise_mm", o.noise_mm},
+                          {"seed", o.seed},
+                          {"tasks", nlohmann::json::array()}};
+  for (const ob::SimulatedTask& task : simulated.tasks) {
+    truth["tasks"].push_back({{"object", task.object},
+                              {"first_motion", task.first_motion},
+                              {"last_motion", task.last_motion},
+                              {"begin", task.begin},
+                              {"end", task.end}});
+  }
+
+  // Write everything into a temporary folder beside DIR, then rename it to DIR.
+  fs::path parent = fs::absolute(out).parent_path();
+  fs::create_directories(parent);
+  const fs::path staging = parent / (out.filename().string() + ".partial-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(staging, ec);
+  try {
+    fs::create_directories(staging / "brightness");
+    fs::create_directories(staging / "depth");
+    for (std::size_t i = 0; i < simulated.brightness.size(); ++i) {
+      write_file(staging / "brightness" / numbered("frame", i), ob::encode_png(simulated.brightness[i]));
+    }
+    for (std::size_t i = 0; i < simulated.depth.size(); ++i) {
+      write_file(staging / "depth" / numbered("depth", i), ob::encode_png(simulated.depth[i].image));
+    }
+    write_file(staging / "capture.yaml", ob::capture_to_yaml(capture, out));
+    write_file(staging / "truth.yaml", truth.dump(2) + "\n");  // JSON is YAML.
+    if (fs::exists(out)) fs::remove(out);                      // Checked empty above.
+    fs::rename(staging, out);
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+
+  // Report.
+  if (o.common.json) {
+    std::cout << nlohmann::json{{"capture", (out / "capture.yaml").generic_string()},
+                                {"frames", simulated.brightness.size()},
+                                {"depth_images", simulated.depth.size()},
+                                {"tasks", truth["tasks"]}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << "capture " << capture.name << ": " << simulated.brightness.size() << " frames, "
+              << simulated.depth.size() << " depth images, " << simulated.tasks.size() << " tasks -> "
+              << (out / "capture.yaml").generic_string() << "\n";
+  }
+}
+
+void setup_sense(CLI::App& apo, apo::cli::Context& context) {
+  auto options = std::make_shared<SenseOptions>();
+  auto* sub = apo.add_subcommand(
+      "sense", "render a simulated sensor capture (brightness frames, depth images) of a demonstration");
+  sub->add_option("DEMONSTRATION", options->demonstration, "the demonstration file")->required();
+  sub->add_option("--out", options->out, "the capture folder to create (new or empty)")->required();
+  sub->add_option("--noise", options->noise_mm,
+                  "standard deviation of the depth noise, millimetres (default 0)")
+      ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--seed", options->seed, "seed of the sensor noise (default 1)");
+  sub->add_option("--width", options->width, "image width, pixels (default 640)")
+      ->check(CLI::Range(16, 4096));
+  sub->add_option("--height", options->height, "image height, pixels (default 480)")
+      ->check(CLI::Range(16, 4096));
+  apo::cli::add_common_options(*sub, options->common);
+  sub->callback([options, &context] { run_sense(*options, context); });
+}
+
+}  // namespace
+APO_REGISTER_COMMAND(setup_sense);
