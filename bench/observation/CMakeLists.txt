@@ -2,3 +2,5 @@
 # Temporal segmentation (target: more than 1000 frames a second at 640x480) and simulator rendering.
 apo_benchmark(segmentation_bench SOURCES segmentation_bench.cpp DEPS apo::observation)
 apo_benchmark(render_bench SOURCES render_bench.cpp DEPS apo::observation)
+# Recognition and pose fit from two 640x480 range images (target: one task under 100 ms).
+apo_benchmark(pose_fit_bench SOURCES pose_fit_bench.cpp DEPS apo::observation)

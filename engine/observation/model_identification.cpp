@@ -45,15 +45,20 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
   if (models.empty()) return result;
   const double tolerance = std::max(4.0 * options.fit.depth_noise_m, 0.005);
   double best_score = -1e18;
+  PoseFitOptions without_nlopt = options.fit;
+  without_nlopt.nlopt_refine = false;
+  const auto score_of = [&](const CandidateScore& candidate) {
+    return candidate.fit.inlier_fraction - options.violation_weight * candidate.violation -
+           options.cost_weight * candidate.fit.cost;
+  };
   for (std::size_t i = 0; i < models.size(); ++i) {
     // Fit the candidate, then score its fit.
     CandidateScore candidate;
     candidate.model = models[i].name();
-    candidate.fit = fit_pose(models[i], points_W, regions, camera.X_WC.translation(), options.fit);
+    candidate.fit = fit_pose(models[i], points_W, regions, camera.X_WC.translation(), without_nlopt);
     if (candidate.fit.hypotheses > 0) {
       candidate.violation = free_space_violation(models[i], candidate.fit.X_WB, camera, after, tolerance);
-      candidate.score = candidate.fit.inlier_fraction - options.violation_weight * candidate.violation -
-                        options.cost_weight * candidate.fit.cost;
+      candidate.score = score_of(candidate);
     } else {
       candidate.violation = 1.0;
     }
@@ -62,6 +67,17 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
       result.best = static_cast<int>(i);
     }
     result.candidates.push_back(std::move(candidate));
+  }
+  // Only the best candidate's pose gets the NLopt refinement.
+  if (result.best >= 0 && options.fit.nlopt_refine) {
+    CandidateScore& best = result.candidates[result.best];
+    CandidateScore refined = best;
+    refined.fit =
+        refine_pose(models[result.best], points_W, best.fit.X_WB, camera.X_WC.translation(), options.fit);
+    refined.fit.hypotheses = best.fit.hypotheses;
+    refined.violation = free_space_violation(models[result.best], refined.fit.X_WB, camera, after, tolerance);
+    refined.score = score_of(refined);
+    if (refined.fit.cost <= best.fit.cost) best = refined;
   }
   // The best must also fit well enough on its own.
   if (result.best >= 0) {

@@ -45,8 +45,9 @@ struct Identification {
 double free_space_violation(const ModelSurface& model, const Eigen::Isometry3d& X_WB, const Camera& camera,
                             const RangeImage& after, double tolerance_m);
 
-/// Fits and scores every model against the points (world frame) and their planar regions; `after` is
-/// the range image they came from. Status kNoCandidate when `models` is empty, kNoFit when no
+/// Fits (by ICP) and scores every model against the points (world frame) and their planar regions, and
+/// refines the best one's pose with NLopt when options.fit.nlopt_refine; `after` is the range image
+/// they came from. Status kNoCandidate when `models` is empty, kNoFit when no
 /// candidate reaches the inlier and violation limits.
 Identification identify(std::span<const ModelSurface> models, const std::vector<Eigen::Vector3d>& points_W,
                         const std::vector<PlanarRegion>& regions, const Camera& camera,

@@ -37,11 +37,21 @@ TaskObservation observe_task(const Camera& camera, const RangeImage& before, con
     return observation;
   }
 
+  // An even subsample of the new points (in pixel order, so spread over the image) for the fit.
+  std::vector<Eigen::Vector3d>& used = observation.fit_points;
+  used = observation.points.points_W;
+  if (static_cast<int>(used.size()) > options.max_points) {
+    used.clear();
+    const std::size_t n = observation.points.points_W.size();
+    for (int i = 0; i < options.max_points; ++i)
+      used.push_back(observation.points.points_W[i * n / options.max_points]);
+  }
+
   // Planar regions of the new points, normals towards the camera.
   PlaneSegmentationOptions plane_options = options.planes;
   plane_options.distance_tolerance_m =
       std::max(plane_options.distance_tolerance_m, 2.5 * options.depth_noise_m);
-  observation.regions = segment_planes(observation.points.points_W, camera.X_WC.translation(), plane_options);
+  observation.regions = segment_planes(used, camera.X_WC.translation(), plane_options);
 
   // The candidate that fits best, with its pose.
   IdentificationOptions identification_options = options.identification;

@@ -21,7 +21,8 @@ struct ObserverOptions {
   RangeDifferenceOptions difference;
   PlaneSegmentationOptions planes;
   IdentificationOptions identification;
-  int min_points = 30;  ///< Fewer new points than this is no change.
+  int min_points = 30;    ///< Fewer new points than this is no change.
+  int max_points = 1000;  ///< Planes and fits use an even subsample of at most this many points.
 };
 
 /// What one task did to the scene, as the range images show it.
@@ -35,8 +36,9 @@ struct TaskObservation {
   int model = -1;                                          ///< Index of the identified candidate, or -1.
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< Its pose in the world.
   PointCloud points;                                       ///< The newly appeared points.
-  std::vector<PlanarRegion> regions;                       ///< Their planar regions.
-  Identification identification;                           ///< Every candidate's fit and score.
+  std::vector<Eigen::Vector3d> fit_points;  ///< The even subsample of them used for planes and fits.
+  std::vector<PlanarRegion> regions;        ///< Planar regions of fit_points (members index it).
+  Identification identification;            ///< Every candidate's fit and score.
   RangeDifference difference;
   /// A one-line account ("identified block: 1432 points, 3 planes, inliers 0.97, ...").
   std::string summary;

@@ -526,10 +526,16 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
   ranked.resize(
       std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(std::max(options.fine_keep, 1))));
 
-  // The full refinement of the survivors; the lowest cost wins.
+  // A full ICP of the survivors; the lowest cost wins and alone gets the NLopt stage.
+  PoseFitOptions icp_only = options;
+  icp_only.nlopt_refine = false;
   for (const auto& [cost, X_BW] : ranked) {
-    PoseFit fit = refine_pose(model, points_W, X_BW.inverse(), p_WC, options);
+    PoseFit fit = refine_pose(model, points_W, X_BW.inverse(), p_WC, icp_only);
     if (fit.cost < best.cost) best = fit;
+  }
+  if (options.nlopt_refine) {
+    const PoseFit refined = refine_pose(model, points_W, best.X_WB, p_WC, options);
+    if (refined.cost <= best.cost) best = refined;
   }
   best.hypotheses = static_cast<int>(initial.size());
   return best;

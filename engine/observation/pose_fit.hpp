@@ -62,13 +62,13 @@ double surface_distance(const ModelSurface& model, int s, const Eigen::Vector3d&
 /// How a pose is fitted.
 struct PoseFitOptions {
   double depth_noise_m = 0.001;  ///< Standard deviation of the depth noise; tolerances scale with it.
-  int max_points = 500;          ///< Points used by the refinement (an even subsample).
+  int max_points = 300;          ///< Points used by the refinement (an even subsample).
   int coarse_points = 120;       ///< Points used to rank initial estimates.
   int coarse_keep = 8;           ///< Initial estimates refined by a short ICP.
-  int fine_keep = 3;             ///< Of those, how many get the full refinement.
-  int icp_iterations = 25;
+  int fine_keep = 2;             ///< Of those, how many get the full refinement.
+  int icp_iterations = 15;
   bool nlopt_refine = true;  ///< Run the NLopt stage after ICP.
-  int nlopt_max_evaluations = 250;
+  int nlopt_max_evaluations = 100;
 };
 
 /// A fitted pose and how well it fits.
@@ -97,7 +97,8 @@ PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d
 PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                       const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m);
 
-/// The whole fit: initial estimates, ranked on a few points, the best refined by ICP and NLopt. With
+/// The whole fit: initial estimates, ranked on a few points, the best few refined by ICP and the very
+/// best by NLopt. With
 /// no region (or fewer than 3 points) the result has hypotheses == 0 and infinite cost.
 PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                  const std::vector<PlanarRegion>& regions, const Eigen::Vector3d& p_WC,

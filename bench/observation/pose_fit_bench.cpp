@@ -1,0 +1,132 @@
+// Benchmarks of recognition from range images: observing one task (range difference, planes, four
+// candidate models fitted and scored) from two 640x480 depth images (target: under 100 ms), and the
+// accuracy sweep against depth noise (right model rate, pose error before any contact-based correction).
+//
+//   build-observe/bench/observation/pose_fit_bench
+//   build-observe/bench/observation/pose_fit_bench --benchmark_filter=Accuracy
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "engine/observation/observer.hpp"
+#include "tests/observation/observation_scenes.hpp"
+
+namespace apo::observation {
+namespace {
+
+using namespace testing;
+
+const std::vector<TriangleMesh>& meshes() {
+  static const std::vector<TriangleMesh> all = {box_mesh(0.06, 0.04, 0.03), l_shape_mesh(),
+                                                block_with_hole_mesh(), stick_mesh()};
+  return all;
+}
+
+const std::vector<ModelSurface>& candidates() {
+  static const std::vector<ModelSurface> models = [] {
+    const char* const names[] = {"box", "l-shape", "block", "stick"};
+    std::vector<ModelSurface> list;
+    for (std::size_t i = 0; i < meshes().size(); ++i) list.emplace_back(names[i], meshes()[i]);
+    return list;
+  }();
+  return models;
+}
+
+// One task at 640x480: the box already on the table, the block placed beside it.
+void BM_ObserveTask640x480(benchmark::State& state) {
+  const double sigma = state.range(0) * 1e-6;
+  const Camera camera = test_camera(640, 480);
+  static const TriangleMesh table = table_mesh();
+  const auto& all = meshes();
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d X_WBox = resting_pose(all[0], 0, 0.3, 0.09, 0.06);
+  const Eigen::Isometry3d X_WBlock = resting_pose(all[2], 0, -0.2, -0.03, -0.02);
+  const RangeImage before =
+      add_noise(render_depth(camera, {{&table, I}, {&all[0], X_WBox}}), sigma, 0.002, 1);
+  const RangeImage after =
+      add_noise(render_depth(camera, {{&table, I}, {&all[0], X_WBox}, {&all[2], X_WBlock}}), sigma, 0.002, 2);
+  ObserverOptions options;
+  options.depth_noise_m = sigma;
+  TaskObservation observation;
+  for (auto _ : state) {
+    observation = observe_task(camera, before, after, candidates(), options);
+    benchmark::DoNotOptimize(observation.X_WB);
+  }
+  const PoseError error = pose_error(all[2], observation.X_WB, X_WBlock);
+  state.counters["right_model"] = observation.model == 2 ? 1 : 0;
+  state.counters["points"] = static_cast<double>(observation.points.points_W.size());
+  state.counters["position_mm"] = error.position_m * 1000;
+  state.counters["angle_deg"] = error.angle_rad * 180 / kPi;
+}
+BENCHMARK(BM_ObserveTask640x480)->Arg(0)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// Accuracy against depth noise (micrometres): each model at four seeded resting poses on the table,
+// among the four candidates. Reports the right-model rate and the pose error (mean and worst, modulo
+// symmetry) of the fit before any contact-based correction.
+void BM_Accuracy(benchmark::State& state) {
+  const double sigma = state.range(0) * 1e-6;
+  const Camera camera = test_camera(640, 480);
+  static const TriangleMesh table = table_mesh();
+  const auto& all = meshes();
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  // The clean scenes are rendered once for every noise level.
+  struct Scene {
+    int model;
+    Eigen::Isometry3d X_WB;
+    RangeImage after;
+  };
+  static const RangeImage empty = render_depth(camera, {{&table, I}});
+  static const std::vector<Scene> scenes = [&] {
+    std::vector<Scene> list;
+    std::mt19937 random(99);
+    std::uniform_real_distribution<double> yaw(-kPi, kPi), place(-0.08, 0.08);
+    std::uniform_int_distribution<int> face(0, 5);
+    for (int model = 0; model < 4; ++model) {
+      for (int k = 0; k < 4; ++k) {
+        const int down = model == 2 ? 0 : face(random);
+        const double a = yaw(random), x = place(random), y = place(random);
+        const Eigen::Isometry3d X_WB = resting_pose(all[model], down, a, x, y);
+        list.push_back({model, X_WB, render_depth(camera, {{&table, I}, {&all[model], X_WB}})});
+      }
+    }
+    return list;
+  }();
+  ObserverOptions options;
+  options.depth_noise_m = sigma;
+  double right = 0, position_sum = 0, angle_sum = 0, position_max = 0, angle_max = 0, milliseconds = 0;
+  for (auto _ : state) {
+    right = position_sum = angle_sum = position_max = angle_max = milliseconds = 0;
+    std::uint32_t seed = 1;
+    for (const Scene& scene : scenes) {
+      const RangeImage before = add_noise(empty, sigma, 0.002, seed++);
+      const RangeImage after = add_noise(scene.after, sigma, 0.002, seed++);
+      const TaskObservation observation = observe_task(camera, before, after, candidates(), options);
+      if (observation.model != scene.model) continue;
+      right += 1;
+      const PoseError error = pose_error(all[scene.model], observation.X_WB, scene.X_WB);
+      // The worst vertex displacement is the position error that survives symmetric equivalents.
+      position_sum += error.max_vertex_m * 1000;
+      angle_sum += error.angle_rad * 180 / kPi;
+      position_max = std::max(position_max, error.max_vertex_m * 1000);
+      angle_max = std::max(angle_max, error.angle_rad * 180 / kPi);
+    }
+  }
+  state.counters["right_model_rate"] = right / scenes.size();
+  state.counters["mean_vertex_error_mm"] = right > 0 ? position_sum / right : 0;
+  state.counters["max_vertex_error_mm"] = position_max;
+  state.counters["mean_angle_deg"] = right > 0 ? angle_sum / right : 0;
+  state.counters["max_angle_deg"] = angle_max;
+}
+BENCHMARK(BM_Accuracy)
+    ->Arg(0)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace apo::observation
+
+BENCHMARK_MAIN();
