@@ -1,7 +1,8 @@
 // The pose of a known model from the points the sensor saw of it: initial estimates from the planar
-// regions (a model face laid on the largest region, turned by the region's axes or by a second region),
-// refined by point-to-plane ICP with nearest neighbours from a k-d tree (nanoflann) over samples of the
-// model's surface, then by NLopt (BOBYQA) on a robust point-to-surface cost.
+// regions (a model face laid on the largest region, turned in 30-degree steps from the region's major
+// axis, and turned by a second region), refined by point-to-plane ICP with nearest neighbours from a k-d
+// tree (nanoflann) over samples of the model's surface, then by NLopt (BOBYQA) on a robust
+// point-to-surface cost.
 //
 // Frames: W the world, B the model's body frame (the frame its mesh is drawn in). Metres, radians.
 #pragma once
