@@ -75,7 +75,7 @@ InstanceId WorkingState::make_instance(const Frame& f) {
   instance.name += f.name();
   instance.name += '#';
   instance.name += std::to_string(of_frame.size() + 1);
-  instance.slots.resize(f.slots().size());
+  // The slot table is allocated on the first write: many instances are only ever read.
   of_frame.push_back(id);
   if (trace_.enabled()) {
     TraceEvent e;
@@ -154,7 +154,7 @@ const Value& WorkingState::get(InstanceId instance, std::string_view slot) {
 const Value* WorkingState::peek(InstanceId instance, std::string_view slot) const {
   const std::uint32_t index = slot_index(instance, slot);
   const Instance& i = instances_[instance];
-  if (i.slots[index].value) return i.slots[index].value.get();
+  if (!i.slots.empty() && i.slots[index].value) return i.slots[index].value.get();
   const EffectiveSlot& s = i.frame->slots()[index];
   return s.value != nullptr ? &s.value->value->value : nullptr;
 }
@@ -162,8 +162,10 @@ const Value* WorkingState::peek(InstanceId instance, std::string_view slot) cons
 std::optional<SlotOrigin> WorkingState::origin(InstanceId instance, std::string_view slot) const {
   const std::uint32_t index = slot_index(instance, slot);
   const Instance& i = instances_[instance];
-  const Filled& f = i.slots[index];
-  if (f.value) return SlotOrigin{f.source, f.seq, f.definition};
+  if (!i.slots.empty() && i.slots[index].value) {
+    const Filled& f = i.slots[index];
+    return SlotOrigin{f.source, f.seq, f.definition};
+  }
   const EffectiveSlot& s = i.frame->slots()[index];
   if (s.value != nullptr) return SlotOrigin{ValueSource::kFrame, 0, s.value};
   return std::nullopt;
@@ -190,8 +192,8 @@ std::uint64_t WorkingState::record_input(std::string description) {
 const Value& WorkingState::read(InstanceId instance, std::uint32_t index, const Filled** filled) {
   // The instance's own value, then the frame's value, then the if-needed demon or default.
   const Instance& i = instances_[instance];
-  const Filled& f = i.slots[index];
-  if (f.value) {
+  if (!i.slots.empty() && i.slots[index].value) {
+    const Filled& f = i.slots[index];
     if (filled != nullptr) *filled = &f;
     return *f.value;
   }
@@ -258,6 +260,7 @@ void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_p
                                 s.type->frame->name() + "' at " + s.type->type->where.str() + ")");
   }
   // Store, keeping the previous state for undo.
+  if (i.slots.empty()) i.slots.resize(i.frame->slots().size());
   undo_.push_back({instance, index, std::move(i.slots[index])});
   Filled& f = i.slots[index];
   f.value = std::move(value);

@@ -100,7 +100,7 @@ class WorkingState {
   struct Instance {
     const Frame* frame = nullptr;
     std::string name;
-    std::vector<Filled> slots;  // Indexed like frame->slots().
+    std::vector<Filled> slots;  // Indexed like frame->slots(); empty until the first write.
   };
   struct Activation {  // A slot being filled, or an if-added demon running.
     InstanceId instance;
