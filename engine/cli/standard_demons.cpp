@@ -1,0 +1,66 @@
+#include "engine/cli/standard_demons.hpp"
+
+#include "engine/demons/assembly_demons.hpp"
+#include "engine/frames/demon_context.hpp"
+#include "engine/frames/knowledge_base.hpp"
+
+namespace apo::cli {
+
+using apo::frames::Demon;
+using apo::frames::DemonContext;
+using apo::frames::Value;
+
+void add_generic_demons(apo::frames::DemonRegistry& registry) {
+  auto add = [&](Demon demon) {
+    if (registry.find(demon.name) == nullptr) registry.add(std::move(demon));
+  };
+  add({"copy",
+       {{"from", true, "the slot to copy"}},
+       "the value of the slot named by `from`",
+       [](DemonContext& c) { return c.arg("from"); }});
+  add({"sum",
+       {{"of", true, "a list of slot names or numbers"}},
+       "the sum of the numbers in `of`, each a number or the name of a numeric slot of the same instance",
+       [](DemonContext& c) {
+         const Value& of = c.arg("of");
+         if (!of.is_array())
+           c.fail("argument 'of' must be a list of slot names or numbers, got " + of.dump());
+         double total = 0;
+         for (const Value& term : of) {
+           const Value& v = term.is_string() ? c.slot_value(term.get<std::string>()) : term;
+           if (!v.is_number()) c.fail("term " + term.dump() + " is not a number: " + v.dump());
+           total += v.get<double>();
+         }
+         return Value(total);
+       }});
+  add({"kb-parameter",
+       {{"name", true, "the slot of the parameters frame"},
+        {"frame", false, "the frame to read (parameters)"}},
+       "the value of slot `name` of frame `parameters` (or of `frame`)",
+       [](DemonContext& c) {
+         const Value name = c.arg_as_written("name");
+         if (!name.is_string()) c.fail("argument 'name' must name a slot, got " + name.dump());
+         Value frame_name = c.arg_as_written("frame");
+         if (frame_name.is_null()) frame_name = "parameters";
+         if (!frame_name.is_string()) c.fail("argument 'frame' must name a frame, got " + frame_name.dump());
+         const apo::frames::Frame* f = c.kb().find(frame_name.get<std::string>());
+         if (f == nullptr) c.fail("no frame '" + frame_name.get<std::string>() + "' in the knowledge base");
+         const Value* v = f->static_value(name.get<std::string>());
+         if (v == nullptr)
+           c.fail("frame '" + f->name() + "' has no value for slot '" + name.get<std::string>() + "'");
+         return *v;
+       }});
+}
+
+apo::frames::DemonRegistry& standard_demons() {
+  static apo::frames::DemonRegistry registry = [] {
+    apo::frames::DemonRegistry r;
+    // The assembly demons of engine/demons (kb/DEMONS.md), then the generic ones.
+    apo::demons::add_assembly_demons(r);
+    add_generic_demons(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace apo::cli
