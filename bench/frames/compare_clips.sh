@@ -1,6 +1,6 @@
 #!/bin/sh
 # Runs the frame benchmarks and the same work in CLIPS 6.30 (Debian package `clips`), and prints our time
-# per operation as a ratio of CLIPS's (below 1: we are faster).
+# per operation (CPU time) as a ratio of CLIPS's (timed by (time) inside CLIPS; below 1: we are faster).
 #   bench/frames/compare_clips.sh [BUILD_DIR]      (default build-frames; run from the source root)
 set -eu
 build=${1:-build-frames}
@@ -16,7 +16,7 @@ clips = dict((l.split()[0], float(l.split()[1])) for l in open(sys.argv[2]))
 def ns(name, per=1):
     b = ours[name]
     scale = {"ns": 1, "us": 1e3, "ms": 1e6}[b["time_unit"]]
-    return b["real_time"] * scale / per
+    return b["cpu_time"] * scale / per  # CPU time: the machine may be shared.
 rows = [("slot read, 5 levels", ns("BM_SlotReadThroughFiveLevels"), clips["read_ns"]),
         ("15-slot instance + 10 demons", ns("BM_InstantiateAndFireTenDemons/1"), clips["instantiate_ns"])]
 for n in (1000, 10000, 100000, 1000000):
