@@ -1,0 +1,63 @@
+// End-to-end tests of `apo replay`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_apo.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using apo::testing::run_apo;
+
+const std::string kExamples = std::string(APO_SOURCE_DIR) + "/examples/";
+
+TEST(ReplayCommand, EveryGoldenProgramReproducesItsDemonstration) {
+  for (const char* name : {"paper", "corner", "channel", "plates", "blind-hole", "stepped-holes"}) {
+    const auto r = run_apo({"replay", kExamples + name + "/expected/program.json",
+                            kExamples + name + "/demonstration.yaml", "--json"});
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.out << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["reproduced"], true) << name;
+  }
+}
+
+TEST(ReplayCommand, TamperedProgramFailsWithAReason) {
+  auto program = nlohmann::json::parse(apo::testing::read_text(kExamples + "paper/expected/program.json"));
+  // The castle's goal 2 cm down, into the table.
+  for (auto& task : program["tasks"]) {
+    if (task["task-model"] != "S-to-A" || task["object"] != "castle1") continue;
+    for (auto& command : task["commands"]) {
+      if (command["command"] == "align") command["to"]["position"][2] = -0.005;
+    }
+  }
+  const fs::path file = fs::temp_directory_path() / ("apo-replay-" + std::to_string(::getpid()) + ".json");
+  std::ofstream(file) << program.dump(2);
+  const auto r = run_apo({"replay", file.string(), kExamples + "paper/demonstration.yaml", "--json"});
+  fs::remove(file);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out["reproduced"], false);
+  EXPECT_NE(out["reason"].get<std::string>().find("enters table"), std::string::npos) << out["reason"];
+}
+
+TEST(ReplayCommand, ProgramOfAnotherDemonstrationDoesNotReproduce) {
+  const auto r =
+      run_apo({"replay", kExamples + "corner/expected/program.json", kExamples + "paper/demonstration.yaml"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("not reproduced: "), std::string::npos) << r.out;
+}
+
+TEST(ReplayCommand, MalformedProgramIsBadInputWithItsPlace) {
+  const fs::path file =
+      fs::temp_directory_path() / ("apo-replay-bad-" + std::to_string(::getpid()) + ".json");
+  std::ofstream(file) << "{\"program\": \"x\",\n \"tasks\": [{\"instance\": 3}]}\n";
+  const auto r = run_apo({"replay", file.string(), kExamples + "paper/demonstration.yaml"});
+  fs::remove(file);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(file.filename().string() + ":2:"), std::string::npos) << r.err;
+  EXPECT_EQ(run_apo({"replay", "/nonexistent.json", kExamples + "paper/demonstration.yaml"}).exit_code, 2);
+}
+
+}  // namespace

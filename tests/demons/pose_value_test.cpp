@@ -1,0 +1,50 @@
+#include "engine/demons/pose_value.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace apo::demons {
+namespace {
+
+TEST(PoseValue, RandomPosesRoundTripWithinRounding) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() =
+        Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    X.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const frames::Value v = pose_to_value(X);
+    const Eigen::Isometry3d Y = pose_from_value(v);
+    EXPECT_LT((X.translation() - Y.translation()).norm(), 1e-8);
+    EXPECT_LT((X.linear() - Y.linear()).norm(), 1e-7);
+    EXPECT_GE(v["quaternion"][0].get<double>(), 0.0);  // One sign for the quaternion.
+  }
+}
+
+TEST(PoseValue, IdentityIsExact) {
+  const frames::Value v = pose_to_value(Eigen::Isometry3d(Eigen::Translation3d(0.1, 0.05, 0.03)));
+  EXPECT_EQ(v.dump(), R"({"position":[0.1,0.05,0.03],"quaternion":[1.0,0.0,0.0,0.0]})");
+}
+
+TEST(PoseValue, MalformedPosesAreRejected) {
+  EXPECT_THROW(pose_from_value(frames::Value{{"position", {0, 0}}, {"quaternion", {1, 0, 0, 0}}}),
+               std::invalid_argument);
+  EXPECT_THROW(pose_from_value(frames::Value{{"position", {0, 0, 0}}, {"quaternion", {2, 0, 0, 0}}}),
+               std::invalid_argument);
+  EXPECT_THROW(pose_from_value(frames::Value("pose")), std::invalid_argument);
+  EXPECT_THROW(direction_from_value(frames::Value::array({0, 0, 0})), std::invalid_argument);
+  EXPECT_THROW(direction_from_value(frames::Value::array({0, "x", 0})), std::invalid_argument);
+}
+
+TEST(PoseValue, DirectionsAreNormalised) {
+  const Eigen::Vector3d d = direction_from_value(direction_to_value(Eigen::Vector3d(0, 3, 4)));
+  EXPECT_NEAR(d.y(), 0.6, 1e-9);
+  EXPECT_NEAR(d.z(), 0.8, 1e-9);
+  EXPECT_EQ(rounded(-1e-12), 0.0);
+  EXPECT_FALSE(std::signbit(rounded(-1e-12)));
+}
+
+}  // namespace
+}  // namespace apo::demons

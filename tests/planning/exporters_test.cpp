@@ -1,0 +1,68 @@
+#include "engine/planning/exporters.hpp"
+
+#include <gtest/gtest.h>
+
+#include "engine/demons/pose_value.hpp"
+
+namespace apo::planning {
+namespace {
+
+// A cube at (0.1, 0, 0) held from the top: approach -z, closing x, grasp point 0.03 above its origin.
+Program one_move() {
+  Program p;
+  p.name = "one";
+  ProgramTask t;
+  t.instance = "S-to-S#1";
+  t.task_model = "S-to-S";
+  t.kind = "transport";
+  t.object = "cube1";
+  t.observation = 1;
+  t.slots["grasp"] = frames::Value::parse(
+      R"({"name": "top-x", "position": [0, 0, 0.03], "approach": [0, 0, -1], "closing": [1, 0, 0], "width": 0.04})");
+  const frames::Value from = demons::pose_to_value(Eigen::Isometry3d(Eigen::Translation3d(0.0, 0, 0)));
+  const frames::Value to = demons::pose_to_value(Eigen::Isometry3d(Eigen::Translation3d(0.1, 0, 0)));
+  t.slots["entry-configuration"] = from;
+  t.commands.push_back(
+      frames::Value{{"command", "move"}, {"from", from}, {"via", frames::Value::array()}, {"to", to}});
+  t.commands.push_back(frames::Value{{"command", "insert"},
+                                     {"from", to},
+                                     {"direction", {0, 0, -1}},
+                                     {"to", to},
+                                     {"comply", "perpendicular"},
+                                     {"until", "goal"}});
+  p.tasks.push_back(t);
+  return p;
+}
+
+TEST(Exporters, UrscriptToolPoseIsObjectPoseTimesGrasp) {
+  const std::string script = export_urscript(one_move());
+  // Tool frame: x = (1,0,0), z = (0,0,-1), so y = (0,-1,0): a half turn about x.
+  EXPECT_NE(script.find("movel(p[0.100000, 0.000000, 0.030000, 3.141593, 0.000000, 0.000000]"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("force_mode("), std::string::npos);
+  EXPECT_NE(script.find("end_force_mode()"), std::string::npos);
+  EXPECT_NE(script.find("def apo_program():"), std::string::npos);
+}
+
+TEST(Exporters, TextHasOneLinePerCommand) {
+  const std::string text = export_text(one_move());
+  EXPECT_NE(text.find("S-to-S#1  transport of cube1"), std::string::npos) << text;
+  EXPECT_NE(text.find("  move (0.0000, 0.0000, 0.0000) m"), std::string::npos) << text;
+  EXPECT_NE(text.find("to (0.1000, 0.0000, 0.0000) m rpy (0.0, 0.0, 0.0) deg"), std::string::npos) << text;
+  EXPECT_NE(text.find("  insert from"), std::string::npos);
+}
+
+TEST(Exporters, JsonIsTheCanonicalForm) {
+  const Program p = one_move();
+  EXPECT_EQ(export_json(p), program_to_json(p).dump(2) + "\n");
+}
+
+TEST(Exporters, UrscriptNeedsAGrasp) {
+  Program p = one_move();
+  p.tasks[0].slots.erase("grasp");
+  EXPECT_THROW(export_urscript(p), InputError);
+}
+
+}  // namespace
+}  // namespace apo::planning

@@ -1,0 +1,129 @@
+#include "engine/planning/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "engine/demons/pose_value.hpp"
+#include "engine/planning/exporters.hpp"
+#include "engine/planning/replay.hpp"
+#include "tests/planning/plan_fixture.hpp"
+
+namespace apo::planning {
+namespace {
+
+using testing::plan_example;
+using testing::Shipped;
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const char* const kExamples[] = {"paper", "corner", "channel", "plates", "blind-hole", "stepped-holes"};
+
+// Every example plans, its program equals the golden file exactly, and it replays. Set
+// APO_UPDATE_GOLDEN=1 to rewrite the golden files after a reviewed change.
+TEST(Planner, EveryExampleMatchesItsGoldenProgramAndReplays) {
+  for (const char* name : kExamples) {
+    SCOPED_TRACE(name);
+    testing::Planned p = plan_example(name);
+    ASSERT_TRUE(p.result.found) << p.result.no_answer;
+    const std::string json = export_json(p.result.program);
+    const std::string golden = std::string(APO_SOURCE_DIR) + "/examples/" + name + "/expected/program.json";
+    if (std::getenv("APO_UPDATE_GOLDEN") != nullptr) std::ofstream(golden, std::ios::binary) << json;
+    EXPECT_EQ(json, read(golden)) << "program differs from " << golden;
+    const ReplayResult r = replay(p.result.program, p.demonstration, Shipped::get().parameters);
+    EXPECT_TRUE(r.reproduced) << r.reason;
+  }
+}
+
+// The paths of examples/README.md, in assembly order.
+TEST(Planner, ExamplesFollowTheDocumentedPaths) {
+  const std::map<std::string, std::vector<std::vector<std::string>>> expected{
+      {"paper", {{"S-to-A"}, {"S-to-A"}, {"S-to-E"}}},
+      {"corner", {{"S-to-A", "A-to-C", "C-to-F"}}},
+      {"channel", {{"S-to-B", "B-to-D"}, {"S-to-B", "B-to-D", "D-to-G"}}},
+      {"plates", {{"S-to-A", "A-to-B"}}},
+      {"blind-hole", {{"S-to-E", "E-to-H"}}},
+      {"stepped-holes",
+       {{"S-to-A", "A-to-E"},
+        {"S-to-B", "B-to-E"},
+        {"S-to-A", "A-to-C", "C-to-E"},
+        {"S-to-B", "B-to-D", "D-to-E"}}},
+  };
+  for (const auto& [name, paths] : expected) {
+    SCOPED_TRACE(name);
+    testing::Planned p = plan_example(name);
+    ASSERT_TRUE(p.result.found) << p.result.no_answer;
+    std::vector<std::vector<std::string>> got(paths.size());
+    for (const ProgramTask& t : p.result.program.tasks) {
+      ASSERT_GE(t.observation, 1);
+      ASSERT_LE(static_cast<std::size_t>(t.observation), paths.size());
+      if (t.kind == "assembly") got[static_cast<std::size_t>(t.observation - 1)].push_back(t.task_model);
+    }
+    EXPECT_EQ(got, paths);
+  }
+}
+
+// Each observation: detach (A-to-S), transport (S-to-S), then the assembly tasks; one grasp throughout.
+TEST(Planner, TasksComeInExecutionOrderWithOneGraspPerObject) {
+  testing::Planned p = plan_example("stepped-holes");
+  ASSERT_TRUE(p.result.found);
+  const auto& tasks = p.result.program.tasks;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const bool first_of_observation = i == 0 || tasks[i - 1].observation != tasks[i].observation;
+    if (first_of_observation) {
+      EXPECT_EQ(tasks[i].task_model, "A-to-S");
+      ASSERT_LT(i + 1, tasks.size());
+      EXPECT_EQ(tasks[i + 1].task_model, "S-to-S");
+      EXPECT_EQ(tasks[i].commands.front()["command"], "grasp");
+    }
+    if (!first_of_observation) {
+      EXPECT_EQ(tasks[i].slots["grasp"], tasks[i - 1].slots["grasp"]) << tasks[i].instance;
+    }
+    const bool last_of_observation =
+        i + 1 == tasks.size() || tasks[i + 1].observation != tasks[i].observation;
+    EXPECT_EQ(last_of_observation, tasks[i].commands.back()["command"] == "release") << tasks[i].instance;
+  }
+}
+
+TEST(Planner, TransportRunsAtTheSafeHeightFromDepartureToArrival) {
+  testing::Planned p = plan_example("paper");
+  ASSERT_TRUE(p.result.found);
+  for (std::size_t i = 0; i + 2 < p.result.program.tasks.size(); ++i) {
+    const ProgramTask& detach = p.result.program.tasks[i];
+    if (detach.task_model != "A-to-S") continue;
+    const ProgramTask& transport = p.result.program.tasks[i + 1];
+    const ProgramTask& assembly = p.result.program.tasks[i + 2];
+    EXPECT_EQ(transport.slots["entry-configuration"], detach.slots["goal-configuration"]);
+    EXPECT_EQ(transport.slots["goal-configuration"], assembly.slots["entry-configuration"]);
+    ASSERT_EQ(transport.slots["via-configurations"].size(), 2u);
+    for (const auto& via : transport.slots["via-configurations"])
+      EXPECT_DOUBLE_EQ(via["position"][2].get<double>(), 0.30);
+    // The detach is the paper's 1 cm up from the warehouse pose.
+    const Eigen::Isometry3d entry = demons::pose_from_value(detach.slots["entry-configuration"]);
+    const Eigen::Isometry3d goal = demons::pose_from_value(detach.slots["goal-configuration"]);
+    EXPECT_TRUE((goal.translation() - entry.translation()).isApprox(Eigen::Vector3d(0, 0, 0.01), 1e-9));
+  }
+}
+
+TEST(Planner, TraceShowsEveryDemonFiringOfTheGraspChoice) {
+  testing::Planned p = plan_example("plates");
+  ASSERT_TRUE(p.result.found);
+  int grasp_inputs = 0;
+  bool select = false;
+  for (const frames::TraceEvent& e : p.state->trace().events()) {
+    if (e.kind == frames::EventKind::kDemonEnter && e.demon == "select-grasp") select = true;
+    if (e.kind == frames::EventKind::kInput && e.demon == "select-grasp") ++grasp_inputs;
+  }
+  EXPECT_TRUE(select);
+  EXPECT_GT(grasp_inputs, 2);  // The candidates' count and each candidate's evaluation.
+}
+
+}  // namespace
+}  // namespace apo::planning
