@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 
@@ -116,6 +117,24 @@ PlaneFit best_plane(std::span<const Vector3d> directions) {
     }
   }
   return best;
+}
+
+std::optional<PlaneFit> plane_within(std::span<const Vector3d> directions, double max_abs_dot) {
+  if (directions.size() <= 2) return best_plane(directions);
+  // The least-squares plane first: often good enough, and its sum of squares bounds the minimax from
+  // below (minimax >= largest |n . pole| of the least-squares plane / sqrt(k)), which rejects most sets.
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& n : directions) scatter += n * n.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(scatter);
+  const Vector3d pole = eigen.eigenvectors().col(0).normalized();
+  double worst = 0.0;
+  for (const auto& n : directions) worst = std::max(worst, std::abs(n.dot(pole)));
+  if (worst <= max_abs_dot) return PlaneFit{pole, worst};
+  if (worst > max_abs_dot * std::sqrt(static_cast<double>(directions.size()))) return std::nullopt;
+  const PlaneFit fit = best_plane(directions);
+  if (fit.max_abs_dot <= max_abs_dot) return fit;
+  return std::nullopt;
 }
 
 std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, double angle_tolerance,
@@ -263,9 +282,9 @@ std::optional<Vector3d> pole_of_spanned_plane(const std::vector<Vector3d>& n, co
     if (std::abs(m.dot(rough)) <= std::sin(3.0 * tol)) on_plane.push_back(m);
   }
   if (on_plane.size() < 3) return std::nullopt;
-  const detail::PlaneFit fit = detail::best_plane(on_plane);
-  if (fit.max_abs_dot > sin_tol) return std::nullopt;
-  const Vector3d pole = fit.pole.dot(rough) >= 0 ? fit.pole : Vector3d(-fit.pole);
+  const auto fit = detail::plane_within(on_plane, sin_tol);
+  if (!fit) return std::nullopt;
+  const Vector3d pole = fit->pole.dot(rough) >= 0 ? fit->pole : Vector3d(-fit->pole);
   for (const auto& m : n) {
     if (std::abs(m.dot(rough)) > std::sin(3.0 * tol) && m.dot(pole) <= sin_tol) return std::nullopt;
   }
@@ -319,7 +338,14 @@ void classify_spatial(Classification& out, double tol) {
   for (const auto& v : vertices) mean += v;
   std::vector<Vector3d> rough = vertices;
   if (mean.norm() > 1e-9) rough.push_back(mean.normalized());
+  std::vector<std::uint64_t> tried;  // the sets of directions near each rough pole already tried
   for (const Vector3d& v : rough) {
+    std::uint64_t near = 0;
+    for (std::size_t i = 0; i < n.size() && i < 64; ++i) {
+      if (std::abs(n[i].dot(v)) <= std::sin(3.0 * tol)) near |= std::uint64_t{1} << i;
+    }
+    if (n.size() <= 64 && std::find(tried.begin(), tried.end(), near) != tried.end()) continue;
+    tried.push_back(near);
     if (const auto pole = pole_of_spanned_plane(n, v, tol)) {
       out.relation = Relation::H;
       out.detaching_basis_W = columns({*pole});
@@ -329,8 +355,8 @@ void classify_spatial(Classification& out, double tol) {
   }
   // An arc of a great circle (all vertices within half the tolerance of one plane, as an opposite pair
   // within the tolerance makes): G. Its ends are the two vertices farthest apart.
-  const detail::PlaneFit plane = detail::best_plane(vertices);
-  if (plane.max_abs_dot <= std::sin(0.5 * tol)) {
+  const auto plane = detail::plane_within(vertices, std::sin(0.5 * tol));
+  if (plane) {
     std::size_t s = 0, e = 0;
     double smallest = 2.0;
     for (std::size_t i = 0; i < vertices.size(); ++i) {
@@ -342,7 +368,7 @@ void classify_spatial(Classification& out, double tol) {
         }
       }
     }
-    const Vector3d q = plane.pole;
+    const Vector3d q = plane->pole;
     auto onto_plane = [&](const Vector3d& v) -> Vector3d { return (v - v.dot(q) * q).normalized(); };
     const Vector3d start = onto_plane(vertices[s]);
     const Vector3d end = onto_plane(vertices[e]);
@@ -363,7 +389,8 @@ void classify_spatial(Classification& out, double tol) {
     return;
   }
   // A spherical polygon: F. Its vertices in counterclockwise order about their mean.
-  const Vector3d center = mean.norm() > 1e-9 ? Vector3d(mean.normalized()) : Vector3d(plane.pole);
+  const Vector3d center =
+      mean.norm() > 1e-9 ? Vector3d(mean.normalized()) : detail::any_perpendicular(vertices[0]);
   const Vector3d e1 = detail::any_perpendicular(center);
   const Vector3d e2 = center.cross(e1);
   std::sort(vertices.begin(), vertices.end(), [&](const Vector3d& x, const Vector3d& y) {
@@ -404,8 +431,8 @@ Classification classify(std::span<const Eigen::Vector3d> normals_W, double angle
     // Distinct groups are more than the tolerance apart, so only one group, or an opposite pair, is
     // collinear.
     classify_collinear(out);
-  } else if (const detail::PlaneFit plane = detail::best_plane(n); plane.max_abs_dot <= std::sin(tol)) {
-    classify_coplanar(out, plane.pole, tol);
+  } else if (const auto plane = detail::plane_within(n, std::sin(tol))) {
+    classify_coplanar(out, plane->pole, tol);
   } else {
     classify_spatial(out, tol);
   }

@@ -112,6 +112,10 @@ struct PlaneFit {
 /// plane): found among the planes through two directions and those equidistant from three.
 PlaneFit best_plane(std::span<const Eigen::Vector3d> directions);
 
+/// A plane through the origin with every unit direction within `max_abs_dot` of it (|n . pole|), or
+/// nullopt when there is none; cheaper than best_plane() when the answer is clear.
+std::optional<PlaneFit> plane_within(std::span<const Eigen::Vector3d> directions, double max_abs_dot);
+
 /// Groups unit directions: each joins the first group whose mean is within `angle_tolerance`, and groups
 /// whose means come within the tolerance are merged. Returns the unit group means in first-seen order and
 /// sets `group_of_input[i]` to the group of direction i.
