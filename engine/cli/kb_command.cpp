@@ -226,11 +226,12 @@ void run_graph(const KbOptions& o) {
   const std::string root = o.is_a.empty() ? "task-model" : o.is_a;
   const auto tasks = kb.descendants(kb.frame(root));
   auto text = [](const Value* v) { return v == nullptr ? std::string("?") : fr::short_text(*v, 1000); };
-  auto quote = [](const std::string& s) {
-    std::string out = "\"";
+  auto escape = [](const std::string& s) {
+    std::string out;
     for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-    return out + "\"";
+    return out;
   };
+  auto quote = [&](const std::string& s) { return "\"" + escape(s) + "\""; };
   std::set<std::string> nodes;
   std::vector<std::string> edges;
   for (const fr::Frame* t : tasks) {
@@ -239,8 +240,8 @@ void run_graph(const KbOptions& o) {
     if (start == nullptr || end == nullptr) continue;
     nodes.insert(text(start));
     nodes.insert(text(end));
-    edges.push_back("  " + quote(text(start)) + " -> " + quote(text(end)) +
-                    " [label=" + quote(t->name() + "\\n" + text(t->static_value("action"))) + "];");
+    edges.push_back("  " + quote(text(start)) + " -> " + quote(text(end)) + " [label=\"" + escape(t->name()) +
+                    "\\n" + escape(text(t->static_value("action"))) + "\"];");
   }
   std::cout << "digraph procedure {\n";
   for (const auto& n : nodes) std::cout << "  " << quote(n) << ";\n";

@@ -68,7 +68,7 @@ Value args_json(const SlotDefinition& def) {
 std::string args_text(const SlotDefinition& def) {
   std::string out;
   for (const auto& a : def.args) {
-    out += (out.empty() ? "" : ", ") + a.name + "=" + (a.is_slot ? a.slot : short_text(a.constant, 30));
+    out += (out.empty() ? "" : ", ") + a.name + "=" + (a.is_slot ? a.slot : short_text(a.constant));
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include "engine/frames/why.hpp"
 
+#include <algorithm>
 #include <ostream>
 
 namespace apo::frames {
@@ -57,6 +58,11 @@ WhyNode from_set_event(const Trace& trace, std::uint64_t seq, int depth_left) {
     if (e.seq <= enter->seq || e.cause != enter->seq) continue;
     if (e.kind == EventKind::kInput) node.inputs.push_back(e.note);
     if (e.kind != EventKind::kRead) continue;
+    // A slot read twice is explained once.
+    const bool seen = std::any_of(node.uses.begin(), node.uses.end(), [&](const WhyNode& u) {
+      return u.instance == e.instance && u.slot == e.slot;
+    });
+    if (seen) continue;
     if (e.origin != 0) {
       node.uses.push_back(from_set_event(trace, e.origin, depth_left - 1));
     } else {
