@@ -1,0 +1,262 @@
+// `apo observe CAPTURE --out DIR [--noise MM] [--json]`: sensor data to world models and a demonstration
+// file (paper section IV). The brightness frames are segmented in time and the segmentation must agree
+// with the range images (one range image in the still period before the first task and after each task);
+// each consecutive pair of range images is observed with the warehouse's parts not yet placed as the
+// candidates; the environment carries over and the identified part is added at its fitted pose under its
+// warehouse name. DIR receives warehouse.yaml, world-0000.yaml (the initial world), world-NNNN.yaml after
+// each task and demonstration.yaml, all at once or not at all; DIR may not be or lie in the capture's
+// folder. Exit 0 done, 1 a task with no change or an unidentified part (nothing written), 2 bad input.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/cli/command.hpp"
+#include "engine/frames/knowledge_base.hpp"
+#include "engine/observation/capture.hpp"
+#include "engine/observation/observer.hpp"
+#include "engine/observation/temporal_segmentation.hpp"
+#include "engine/world/kb_models.hpp"
+#include "engine/world/world_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace ob = apo::observation;
+
+struct ObserveOptions {
+  apo::cli::CommonOptions common;
+  std::string capture;
+  std::string out;
+  double noise_mm = 1.0;
+};
+
+// True when `inner` is `outer` or lies inside it (both made absolute and canonical as far as they exist).
+bool is_within(const fs::path& inner, const fs::path& outer) {
+  std::error_code ec;
+  const fs::path a = fs::weakly_canonical(fs::absolute(inner), ec);
+  const fs::path b = fs::weakly_canonical(fs::absolute(outer), ec);
+  const auto [end, _] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
+  return end == b.end();
+}
+
+// Refuses an output folder in the capture's folder, or one that exists and is not empty.
+void check_output_folder(const fs::path& out, const fs::path& manifest) {
+  const fs::path source = fs::absolute(manifest).parent_path();
+  if (is_within(out, source)) {
+    throw apo::InputError({out.string()}, "refusing to write into the capture's folder " +
+                                              fs::weakly_canonical(source).string() +
+                                              " (give --out elsewhere)");
+  }
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec)) throw apo::InputError({out.string()}, "--out exists and is not a folder");
+    if (!fs::is_empty(out, ec)) {
+      throw apo::InputError({out.string()}, "--out folder exists and is not empty; give a new folder");
+    }
+  }
+}
+
+// A world model whose mesh references are rewritten relative to `folder`, where it will be written.
+apo::world::World relocated(apo::world::World world, const fs::path& folder) {
+  for (apo::world::WorldObject& object : world.objects) {
+    if (object.model.empty()) {
+      object.mesh_as_written =
+          fs::relative(fs::absolute(object.mesh_path), fs::absolute(folder)).generic_string();
+    }
+  }
+  return world;
+}
+
+std::string numbered(const char* stem, std::size_t i) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%s-%04zu.yaml", stem, i);
+  return buffer;
+}
+
+// Checks that the brightness frames show one task between each pair of consecutive range images, and
+// that every range image is taken while the scene is still. Throws InputError at the manifest otherwise.
+std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture) {
+  ob::TemporalSegmenter segmenter;
+  for (std::size_t i = 0; i < capture.brightness.size(); ++i) {
+    segmenter.push(ob::load_brightness_frame(capture, i));
+  }
+  const std::vector<ob::TaskSegment> tasks = segmenter.tasks();
+  const std::string manifest = capture.manifest.string();
+  const std::size_t images = capture.depth.size();
+  if (images < 2) {
+    throw apo::InputError({manifest}, "the capture has " + std::to_string(images) +
+                                          " range image(s); observing needs one before the first task and "
+                                          "one after each task");
+  }
+  if (tasks.size() + 1 != images) {
+    throw apo::InputError({manifest}, "the brightness frames show " + std::to_string(tasks.size()) +
+                                          " task(s) but there are " + std::to_string(images) +
+                                          " range images (expected one more than the tasks)");
+  }
+  for (std::size_t k = 0; k < images; ++k) {
+    const int frame = capture.depth[k].frame;
+    const bool after_previous = k == 0 || frame > tasks[k - 1].last;
+    const bool before_next = k == tasks.size() || frame < tasks[k].first;
+    if (!after_previous || !before_next) {
+      std::ostringstream what;
+      what << "range image " << k << " (frame " << frame << ") is not in the still period ";
+      if (k == 0) {
+        what << "before the first task (frames " << tasks[0].first << ".." << tasks[0].last << ")";
+      } else {
+        what << "after task " << k << " (frames " << tasks[k - 1].first << ".." << tasks[k - 1].last << ")";
+      }
+      throw apo::InputError(capture.depth[k].where, what.str());
+    }
+  }
+  return tasks;
+}
+
+void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
+  // Load the capture, the knowledge base and the world models known a priori.
+  const ob::Capture capture = ob::load_capture(o.capture);
+  const fs::path out = o.out;
+  check_output_folder(out, capture.manifest);
+  const auto kb = apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
+  const apo::world::ModelResolver resolver = apo::world::kb_model_resolver(kb);
+  apo::world::ModelCache cache;
+  const apo::world::World warehouse = apo::world::load_world(capture.warehouse, resolver, cache);
+  const apo::world::World initial = apo::world::load_world(capture.initial, resolver, cache);
+
+  // The tasks from the brightness frames, checked against the range images.
+  const std::vector<ob::TaskSegment> segments = check_segmentation(capture);
+
+  // The candidate surfaces: every warehouse object not already in the initial world.
+  std::vector<ob::ModelSurface> surfaces;
+  std::vector<int> surface_object;  // Index in warehouse.objects.
+  for (std::size_t i = 0; i < warehouse.objects.size(); ++i) {
+    const apo::world::WorldObject& object = warehouse.objects[i];
+    if (initial.find(object.name) != nullptr) continue;
+    surfaces.emplace_back(
+        object.name, ob::TriangleMesh{object.polyhedron->mesh.vertices_B, object.polyhedron->mesh.triangles});
+    surface_object.push_back(static_cast<int>(i));
+  }
+
+  // Observe each task: the pair of range images around it, with the parts not yet placed.
+  ob::ObserverOptions options;
+  options.depth_noise_m = o.noise_mm / 1000.0;
+  std::vector<apo::world::World> worlds = {initial};
+  std::vector<bool> placed(surfaces.size(), false);
+  nlohmann::json report = nlohmann::json::array();
+  ob::RangeImage before = ob::to_metres(ob::load_depth_frame(capture, 0), capture.depth_scale);
+  for (std::size_t k = 0; k + 1 < capture.depth.size(); ++k) {
+    const ob::RangeImage after = ob::to_metres(ob::load_depth_frame(capture, k + 1), capture.depth_scale);
+    std::vector<ob::ModelSurface> candidates;
+    std::vector<int> candidate_surface;
+    for (std::size_t s = 0; s < surfaces.size(); ++s) {
+      if (placed[s]) continue;
+      candidates.push_back(surfaces[s]);
+      candidate_surface.push_back(static_cast<int>(s));
+    }
+    const ob::TaskObservation observation =
+        ob::observe_task(capture.camera, before, after, candidates, options);
+    const std::string frames =
+        "frames " + std::to_string(segments[k].first) + ".." + std::to_string(segments[k].last);
+    if (observation.status != ob::TaskObservation::Status::kObserved) {
+      const std::string sentence =
+          observation.status == ob::TaskObservation::Status::kNoChange
+              ? "task " + std::to_string(k + 1) + " (" + frames +
+                    "): the range images before and after it show no change"
+              : "task " + std::to_string(k + 1) + " (" + frames +
+                    "): a part appeared but none of the warehouse's remaining parts fits it";
+      if (o.common.json) {
+        std::cout << nlohmann::json{{"observed", false},
+                                    {"task", k + 1},
+                                    {"status", ob::status_name(observation.status)},
+                                    {"reason", sentence},
+                                    {"summary", observation.summary}}
+                         .dump(2)
+                  << "\n";
+      } else {
+        std::cout << sentence << "; nothing written.\n  " << observation.summary << "\n";
+      }
+      context.exit_code = apo::cli::kNoAnswer;
+      return;
+    }
+    // The environment carries over; the part joins it at its fitted pose under its warehouse name.
+    const int s = candidate_surface[static_cast<std::size_t>(observation.model)];
+    placed[static_cast<std::size_t>(s)] = true;
+    apo::world::WorldObject part = warehouse.objects[static_cast<std::size_t>(surface_object[s])];
+    part.X_WB = observation.X_WB;
+    part.where = {};
+    apo::world::World next = worlds.back();
+    next.name = capture.name + "/after-" + part.name;
+    next.file.clear();
+    next.objects.push_back(part);
+    worlds.push_back(std::move(next));
+    report.push_back(
+        {{"task", k + 1},
+         {"first", segments[k].first},
+         {"last", segments[k].last},
+         {"object", part.name},
+         {"position",
+          {part.X_WB.translation().x(), part.X_WB.translation().y(), part.X_WB.translation().z()}},
+         {"summary", observation.summary}});
+    before = after;
+  }
+
+  // The output files, paths relative to DIR.
+  std::vector<std::pair<fs::path, std::string>> files;
+  apo::world::World warehouse_out = relocated(warehouse, out);
+  files.emplace_back(out / "warehouse.yaml", apo::world::world_to_yaml(warehouse_out));
+  std::string observations;
+  for (std::size_t k = 0; k < worlds.size(); ++k) {
+    const std::string name = numbered("world", k);
+    files.emplace_back(out / name, apo::world::world_to_yaml(relocated(worlds[k], out)));
+    observations += (k == 0 ? "" : ", ") + name;
+  }
+  files.emplace_back(out / "demonstration.yaml", "demonstration: " + capture.name +
+                                                     "\nwarehouse: warehouse.yaml\nobservations: [" +
+                                                     observations + "]\n");
+
+  // Write them all at once; remove the folder again if it was made here and writing failed.
+  std::error_code ec;
+  const bool made = !fs::exists(out, ec);
+  fs::create_directories(out, ec);
+  if (ec) throw apo::InputError({out.string()}, "cannot create the output folder: " + ec.message());
+  try {
+    apo::cli::write_files_atomically(files, {capture.manifest, capture.warehouse, capture.initial});
+  } catch (...) {
+    if (made) fs::remove_all(out, ec);
+    throw;
+  }
+
+  // Report.
+  const fs::path demonstration = out / "demonstration.yaml";
+  if (o.common.json) {
+    std::cout << nlohmann::json{{"observed", true},
+                                {"demonstration", demonstration.generic_string()},
+                                {"tasks", report}}
+                     .dump(2)
+              << "\n";
+  } else {
+    for (const auto& task : report) {
+      std::cout << "task " << task["task"].get<int>() << " (frames " << task["first"].get<int>() << ".."
+                << task["last"].get<int>() << "): " << task["summary"].get<std::string>() << "\n";
+    }
+    std::cout << "demonstration " << capture.name << ": " << worlds.size() << " world models -> "
+              << demonstration.generic_string() << "\n";
+  }
+}
+
+void setup_observe(CLI::App& apo, apo::cli::Context& context) {
+  auto options = std::make_shared<ObserveOptions>();
+  auto* sub = apo.add_subcommand("observe", "turn a sensor capture into world models and a demonstration");
+  sub->add_option("CAPTURE", options->capture, "the capture manifest (capture.yaml)")->required();
+  sub->add_option("--out", options->out, "the folder to write (new or empty, outside the capture's folder)")
+      ->required();
+  sub->add_option("--noise", options->noise_mm,
+                  "standard deviation of the sensor's depth noise, millimetres (default 1)")
+      ->check(CLI::Range(0.0, 100.0));
+  apo::cli::add_common_options(*sub, options->common);
+  sub->callback([options, &context] { run_observe(*options, context); });
+}
+
+}  // namespace
+APO_REGISTER_COMMAND(setup_observe);
