@@ -1,7 +1,9 @@
 // Whether two placed polyhedra interpenetrate beyond a tolerance. FCL's mesh-mesh collision query gives
-// the pairs of crossing triangles; the depth of a pair is how far each triangle reaches behind the other
-// within the other's prism (the smaller of the two), so that faces merely touching, side by side or
-// edge on face, have depth zero.
+// the pairs of crossing triangles; they propose points that may lie inside the other solid (a vertex
+// behind the other triangle, the middle of an edge between two crossings), and each proposed point is
+// checked exactly: inside the other solid (ray parity) and how far from its surface. Faces that merely
+// touch, side by side or edge on face, give points on the surface: depth zero. With no crossing at all,
+// a vertex of each is tested, which finds one solid wholly inside the other.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -17,11 +19,11 @@ struct Penetration {
   bool penetrating = false;                       ///< depth > the tolerance given.
   double depth = 0.0;                             ///< Metres; 0 when no triangles cross.
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< A point of the deepest crossing, world frame.
-  int triangle_a = -1, triangle_b = -1;           ///< The crossing triangles (mesh indices).
 };
 
 /// Tests polyhedron `a` at pose X_WA against `b` at X_WB; `tolerance` in metres. At most 200000 crossing
-/// triangle pairs are examined (FCL's contact limit), which bounds the time on huge touching meshes.
+/// triangle pairs are examined (FCL's contact limit) and the 64 most promising points checked exactly,
+/// which bounds the time on huge touching meshes.
 Penetration find_penetration(const Polyhedron& a, const Eigen::Isometry3d& X_WA, const Polyhedron& b,
                              const Eigen::Isometry3d& X_WB, double tolerance);
 

@@ -40,11 +40,12 @@ Eigen::Isometry3d pose_from_quaternion(const Eigen::Vector3d& p_AoBo_A, const Ei
 }
 
 Eigen::Vector3d rpy_degrees_of(const Eigen::Matrix3d& R_AB) {
-  // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin(p), R(2,1) = cos(p) sin(r), R(1,0) = sin(y) cos(p).
-  const double sp = std::clamp(-R_AB(2, 0), -1.0, 1.0);
-  const double pitch = std::asin(sp);
+  // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin(p), R(0,0) = cos(p) cos(y), R(1,0) = cos(p) sin(y),
+  // R(2,1) = cos(p) sin(r), R(2,2) = cos(p) cos(r).
+  const double cos_pitch = std::hypot(R_AB(0, 0), R_AB(1, 0));
+  const double pitch = std::atan2(-R_AB(2, 0), cos_pitch);
   double roll = 0.0, yaw = 0.0;
-  if (std::abs(sp) < 1.0 - 1e-12) {
+  if (cos_pitch > 1e-9) {
     roll = std::atan2(R_AB(2, 1), R_AB(2, 2));
     yaw = std::atan2(R_AB(1, 0), R_AB(0, 0));
   } else {

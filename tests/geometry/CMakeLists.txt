@@ -1,3 +1,10 @@
 # One test program per file of engine/geometry.
 apo_test(relation_test SOURCES relation_test.cpp DEPS apo::geometry)
 apo_test(sweep_test SOURCES sweep_test.cpp DEPS apo::geometry)
+apo_test(pose_test SOURCES pose_test.cpp DEPS apo::geometry)
+apo_test(mesh_test SOURCES mesh_test.cpp DEPS apo::geometry)
+apo_test(broad_phase_test SOURCES broad_phase_test.cpp DEPS apo::geometry)
+apo_test(polyhedron_test SOURCES polyhedron_test.cpp DEPS apo::geometry)
+target_compile_options(polyhedron_test PRIVATE -Wno-maybe-uninitialized)  # Boost.Geometry false positives
+apo_test(penetration_test SOURCES penetration_test.cpp DEPS apo::geometry)
+apo_test(contact_test SOURCES contact_test.cpp DEPS apo::geometry)

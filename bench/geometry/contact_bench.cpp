@@ -1,0 +1,136 @@
+// Contact extraction speed: two interlocking ridged plates of about 100,000 triangles each, the paper's
+// scene (stick into block on castle on table, from the shipped models), and FCL's mesh-mesh collision
+// query with contacts on the same ridged pair as the baseline (report the ratio of the two times).
+//
+//   build/bench/geometry/contact_bench --benchmark_filter=Ridged
+#include <benchmark/benchmark.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <filesystem>
+
+#include "engine/geometry/contact.hpp"
+#include "engine/geometry/relation.hpp"
+#include "engine/world/kb_models.hpp"
+#include "engine/world/world_file.hpp"
+#include "tests/geometry/geometry_test_util.hpp"
+
+namespace {
+
+using namespace apo::geometry;
+using apo::testing::VoxelSolid;
+
+//  top plate:    ######################
+//                #  #  #  #  #  #  #  #     ridges of the top plate fill the grooves of the bottom one:
+//  bottom plate:  ##  ##  ##  ##  ##  ##    every ridge top, groove floor and ridge side is a contact
+//                ######################
+struct RidgedPair {
+  std::shared_ptr<const Polyhedron> bottom, top;
+  RidgedPair() {
+    const int ridges = 100, length = 42;  // about 100,000 triangles each
+    VoxelSolid b, t;
+    b.h = t.h = 0.001;
+    b.fill(0, 2 * ridges, 0, length, -1, 0);
+    t.fill(0, 2 * ridges, 0, length, 1, 2);
+    for (int i = 0; i < 2 * ridges; ++i) (i % 2 == 0 ? b : t).fill(i, i + 1, 0, length, 0, 1);
+    bottom = apo::testing::polyhedron_of(b);
+    top = apo::testing::polyhedron_of(t);
+  }
+};
+
+const RidgedPair& ridged() {
+  static const RidgedPair pair;
+  return pair;
+}
+
+void BM_RidgedContactPairs(benchmark::State& state) {
+  const auto& pair = ridged();
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  std::size_t count = 0;
+  for (auto _ : state) {
+    auto pairs = contact_pairs({pair.top.get(), I}, {pair.bottom.get(), I}, ContactTolerances{});
+    count = pairs.size();
+    benchmark::DoNotOptimize(pairs);
+  }
+  state.counters["triangles"] = static_cast<double>(pair.top->mesh.triangles.size());
+  state.counters["faces"] = static_cast<double>(pair.top->faces.size());
+  state.counters["pairs"] = static_cast<double>(count);
+}
+BENCHMARK(BM_RidgedContactPairs)->Unit(benchmark::kMillisecond);
+
+// With the interpenetration check (FCL crossing triangles) as `apo contacts` runs it.
+void BM_RidgedFindContacts(benchmark::State& state) {
+  const auto& pair = ridged();
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  const std::vector<PlacedPolyhedron> environment{{pair.bottom.get(), I}};
+  for (auto _ : state) {
+    auto report = find_contacts({pair.top.get(), I}, environment, ContactTolerances{});
+    benchmark::DoNotOptimize(report);
+  }
+}
+BENCHMARK(BM_RidgedFindContacts)->Unit(benchmark::kMillisecond);
+
+// The baseline: FCL's mesh-mesh collision with contacts on the same pair of meshes.
+void BM_RidgedFclCollideWithContacts(benchmark::State& state) {
+  const auto& pair = ridged();
+  auto model = [](const Polyhedron& p) {
+    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+    std::vector<fcl::Vector3d> points(p.mesh.vertices_B.begin(), p.mesh.vertices_B.end());
+    std::vector<fcl::Triangle> triangles;
+    for (const auto& t : p.mesh.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+    bvh->beginModel();
+    bvh->addSubModel(points, triangles);
+    bvh->endModel();
+    return bvh;
+  };
+  fcl::CollisionObjectd a(model(*pair.top)), b(model(*pair.bottom));
+  std::size_t contacts = 0;
+  for (auto _ : state) {
+    fcl::CollisionRequestd request(1000000, true);
+    fcl::CollisionResultd result;
+    fcl::collide(&a, &b, request, result);
+    contacts = result.numContacts();
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["contacts"] = static_cast<double>(contacts);
+}
+BENCHMARK(BM_RidgedFclCollideWithContacts)->Unit(benchmark::kMillisecond);
+
+void BM_RidgedBuildPolyhedron(benchmark::State& state) {
+  const auto& pair = ridged();
+  for (auto _ : state) benchmark::DoNotOptimize(build_polyhedron(pair.top->mesh));
+}
+BENCHMARK(BM_RidgedBuildPolyhedron)->Unit(benchmark::kMillisecond);
+
+// The paper's scene after the stick is inserted: the stick's contacts with block, castle and table, and
+// its relation.
+void BM_PaperSceneStickContactsAndRelation(benchmark::State& state) {
+  const std::filesystem::path source(APO_SOURCE_DIR);
+  if (!std::filesystem::exists(source / "examples/paper/after-stick.yaml")) {
+    state.SkipWithError("no examples/paper");
+    return;
+  }
+  const auto kb = apo::frames::KnowledgeBase::load(source / "kb");
+  apo::world::ModelCache cache;
+  const auto world = apo::world::load_world(source / "examples/paper/after-stick.yaml",
+                                            apo::world::kb_model_resolver(kb), cache);
+  const int stick = world.index_of("stick1");
+  std::vector<PlacedPolyhedron> environment;
+  for (int k = 0; k < static_cast<int>(world.objects.size()); ++k)
+    if (k != stick) environment.push_back({world.objects[k].polyhedron.get(), world.objects[k].X_WB});
+  const PlacedPolyhedron manipulated{world.objects[stick].polyhedron.get(), world.objects[stick].X_WB};
+  char letter = '?';
+  for (auto _ : state) {
+    const auto report = find_contacts(manipulated, environment, ContactTolerances{});
+    letter = relation_letter(classify(contact_normals(report.pairs)).relation);
+    benchmark::DoNotOptimize(letter);
+  }
+  state.SetLabel(std::string("relation ") + letter);
+}
+BENCHMARK(BM_PaperSceneStickContactsAndRelation)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,180 @@
+// `apo contacts` end to end: world files and meshes written by the test, the JSON contract, the text
+// output, tolerance flags, models from a knowledge base, and the exit codes of bad input (2) and of
+// interpenetrating objects (1).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_apo.hpp"
+#include "tests/geometry/test_solids.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using apo::testing::run_apo;
+using apo::testing::VoxelSolid;
+using nlohmann::json;
+
+class ContactsCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("apo-contacts-test-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    // Meshes in their own body frames, 1 cm cells: slab 6 x 6 x 1 with its top at z = 0, a 2 cm cube,
+    // a block with a 1 cm square through hole and a 1 x 1 x 4 stick.
+    apo::testing::write_obj(VoxelSolid{}.fill(0, 6, 0, 6, -1, 0).mesh(), file("slab.obj"));
+    apo::testing::write_obj(VoxelSolid{}.fill(0, 2, 0, 2, 0, 2).mesh(), file("cube.obj"));
+    apo::testing::write_obj(VoxelSolid{}.fill(0, 3, 0, 3, 0, 2).carve(1, 2, 1, 2, 0, 2).mesh(),
+                            file("block.obj"));
+    apo::testing::write_obj(VoxelSolid{}.fill(0, 1, 0, 1, 0, 4).mesh(), file("stick.obj"));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  std::string world(const std::string& name, const std::string& objects) const {
+    std::ofstream(file(name)) << "world: " << name << "\nobjects:\n" << objects;
+    return file(name);
+  }
+  std::string cube_on_slab(double height) const {
+    return world("cube-on-slab.yaml",
+                 "  - {name: slab, mesh: slab.obj, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n"
+                 "  - {name: cube, mesh: cube.obj, pose: {position: [0.02, 0.01, " +
+                     std::to_string(height) + "], rpy: [0, 0, 15]}}\n");
+  }
+  fs::path dir_;
+};
+
+TEST_F(ContactsCommand, CubeOnSlabIsAWithOneContact) {
+  const auto r = run_apo({"contacts", cube_on_slab(0.0), "--object", "cube", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["object"], "cube");
+  EXPECT_EQ(j["relation"], "A");
+  EXPECT_EQ(j["dof"]["maintaining"], 2);
+  EXPECT_EQ(j["dof"]["detaching"], 1);
+  EXPECT_EQ(j["dof"]["constraining"], 0);
+  ASSERT_EQ(j["contacts"].size(), 1u);
+  const json& c = j["contacts"][0];
+  EXPECT_EQ(c["with"], "slab");
+  EXPECT_TRUE(c.contains("object_face") && c.contains("with_face"));
+  EXPECT_NEAR(c["normal"][2].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(c["area"].get<double>(), 4e-4, 1e-10);
+  EXPECT_EQ(j["region"]["kind"], "hemisphere");
+}
+
+TEST_F(ContactsCommand, TextOutputNamesTheRelation) {
+  const auto r = run_apo({"contacts", cube_on_slab(0.0), "--object", "cube"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("cube: relation A (maintaining 2, detaching 1, constraining 0)"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("of slab"), std::string::npos) << r.out;
+}
+
+TEST_F(ContactsCommand, StickThroughHoleIsEAndEveryObjectIsListedWithoutObject) {
+  const std::string w =
+      world("stick.yaml",
+            "  - {name: block, mesh: block.obj, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n"
+            "  - {name: stick, mesh: stick.obj, pose: {position: [0.01, 0.01, -0.01], rpy: [0, 0, 0]}}\n");
+  const auto one = run_apo({"contacts", w, "--object", "stick", "--json"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(json::parse(one.out)["relation"], "E");
+  EXPECT_EQ(json::parse(one.out)["contacts"].size(), 4u);
+  const auto all = run_apo({"contacts", w, "--json"});
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const json j = json::parse(all.out);
+  ASSERT_TRUE(j.is_array());
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["object"], "block");
+  EXPECT_EQ(j[0]["relation"], "E");  // the block about the stick: the same four walls, turned over
+}
+
+TEST_F(ContactsCommand, DistanceToleranceFlagInMetres) {
+  const std::string w = cube_on_slab(0.0015);
+  EXPECT_EQ(json::parse(run_apo({"contacts", w, "--object", "cube", "--json"}).out)["relation"], "S");
+  const auto r = run_apo({"contacts", w, "--object", "cube", "--json", "--distance-tolerance", "0.002"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["relation"], "A");
+  EXPECT_EQ(run_apo({"contacts", w, "--object", "cube", "--distance-tolerance", "-1"}).exit_code, 2);
+}
+
+TEST_F(ContactsCommand, InterpenetrationExitsOneWithASentence) {
+  const auto r = run_apo({"contacts", cube_on_slab(-0.004), "--object", "cube"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("interpenetrate"), std::string::npos) << r.out;
+  const auto j = run_apo({"contacts", cube_on_slab(-0.004), "--object", "cube", "--json"});
+  EXPECT_EQ(j.exit_code, 1);
+  EXPECT_EQ(json::parse(j.out)["status"], "interpenetrating");
+}
+
+TEST_F(ContactsCommand, MissingWorldFileExitsTwoAndNamesIt) {
+  const auto r = run_apo({"contacts", file("no-such-world.yaml"), "--object", "cube", "--json"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no-such-world.yaml"), std::string::npos) << r.err;
+}
+
+TEST_F(ContactsCommand, MalformedPoseExitsTwoAtItsLine) {
+  const std::string w =
+      world("bad.yaml", "  - {name: a, mesh: slab.obj, pose: {position: [0, 0], rpy: [0, 0, 0]}}\n");
+  const auto r = run_apo({"contacts", w, "--object", "a", "--json"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.yaml:3:"), std::string::npos) << r.err;
+}
+
+TEST_F(ContactsCommand, UnknownObjectExitsTwo) {
+  const auto r = run_apo({"contacts", cube_on_slab(0.0), "--object", "sphere"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no object 'sphere'"), std::string::npos) << r.err;
+}
+
+TEST_F(ContactsCommand, ModelsComeFromTheKnowledgeBase) {
+  fs::create_directories(dir_ / "kb" / "objects");
+  std::ofstream(dir_ / "kb" / "objects" / "cube.yaml") << "frame: cube\nslots:\n  mesh: ../../cube.obj\n";
+  std::ofstream(dir_ / "kb" / "parameters.yaml")
+      << "frame: parameters\nslots:\n  contact-distance-tolerance: {value: 0.002}\n";
+  const std::string w = world("models.yaml",
+                              "  - {name: slab, mesh: slab.obj, pose: {position: [0, 0, 0]}}\n"
+                              "  - {name: cube1, model: cube, pose: {position: [0.01, 0.01, 0.0015]}}\n");
+  // The KB's 2 mm tolerance makes the 1.5 mm gap a contact.
+  const auto r = run_apo({"contacts", w, "--object", "cube1", "--json", "--kb", (dir_ / "kb").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["relation"], "A");
+  const std::string unknown =
+      world("unknown.yaml", "  - {name: ball, model: sphere, pose: {position: [0, 0, 0]}}\n");
+  const auto u = run_apo({"contacts", unknown, "--object", "ball", "--kb", (dir_ / "kb").string()});
+  EXPECT_EQ(u.exit_code, 2);
+  EXPECT_NE(u.err.find("unknown.yaml:3:"), std::string::npos) << u.err;
+  EXPECT_NE(u.err.find("sphere"), std::string::npos) << u.err;
+}
+
+// The shared sample of the contract check, when it is there: the cube on the slab, turned 15 degrees.
+TEST(ContactsSample, CubeOnSlabSampleIsA) {
+  const fs::path sample = "/work/shared/tools/sample/after.yaml";
+  if (!fs::exists(sample)) GTEST_SKIP() << "no sample at " << sample;
+  const auto r = run_apo({"contacts", sample.string(), "--object", "cube", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["relation"], "A");
+}
+
+}  // namespace
+
+// The shipped examples against the relations their README states (with the shipped knowledge base).
+TEST(ContactsExamples, RelationsOfTheShippedExamples) {
+  const fs::path examples = fs::path(APO_SOURCE_DIR) / "examples";
+  const fs::path kb = fs::path(APO_SOURCE_DIR) / "kb";
+  if (!fs::exists(examples / "paper")) GTEST_SKIP() << "no examples at " << examples;
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"paper/after-castle.yaml", "castle1", "A"},   {"paper/after-block.yaml", "block1", "A"},
+      {"paper/after-stick.yaml", "stick1", "E"},     {"corner/after.yaml", "cube1", "F"},
+      {"channel/after-middle.yaml", "cube1", "D"},   {"channel/after-end.yaml", "cube2", "G"},
+      {"plates/after.yaml", "cube1", "B"},           {"blind-hole/after.yaml", "stick1", "H"},
+      {"stepped-holes/after-4.yaml", "stick4", "E"},
+  };
+  for (const auto& [file, object, relation] : cases) {
+    const auto r =
+        run_apo({"contacts", (examples / file).string(), "--object", object, "--json", "--kb", kb.string()});
+    ASSERT_EQ(r.exit_code, 0) << file << ": " << r.err;
+    EXPECT_EQ(json::parse(r.out)["relation"], relation) << file << " " << object;
+  }
+}

@@ -1,0 +1,2 @@
+# One test program per file of engine/world.
+apo_test(world_file_test SOURCES world_file_test.cpp DEPS apo::world)
