@@ -7,4 +7,4 @@ build=${APO_BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 cmake --build "$build" -j"$(nproc)" --target apo
 "$build/engine/cli/apo" kb check
-"$build/engine/cli/apo" kb show S-to-A
+"$build/engine/cli/apo" plan examples/paper/demonstration.yaml --format text

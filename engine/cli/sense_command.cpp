@@ -183,8 +183,8 @@ void run_sense(const SenseOptions& o, apo::cli::Context&) {
   for (std::size_t i = 0; i < simulated.depth.size(); ++i) {
     capture.depth.push_back({simulated.depth[i].frame, out / "depth" / numbered("depth", i), {}});
   }
-  capture.warehouse = demonstration.warehouse_file;
-  capture.initial = demonstration.observation_files.front();
+  capture.warehouse = fs::absolute(demonstration.warehouse_file);
+  capture.initial = fs::absolute(demonstration.observation_files.front());
   nlohmann::json truth = {{"demonstration", fs::relative(demonstration.file, out).generic_string()},
                           {"noise_mm", o.noise_mm},
                           {"seed", o.seed},
