@@ -1,0 +1,162 @@
+// End-to-end tests of `apo recognize`: the golden recognition results of examples/, the JSON contract,
+// and the exit status with its message for every kind of bad or answerless input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/cli/run_apo.hpp"
+
+namespace {
+
+using apo::testing::run_apo;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::string kExamples = APO_SOURCE_DIR "/examples/";
+
+// Each observed task of examples/: the folder, the world before and the world after.
+struct ExampleTask {
+  const char* folder;
+  const char* pre;
+  const char* post;
+};
+const ExampleTask kTasks[] = {
+    {"paper", "before", "after-castle"},     {"paper", "after-castle", "after-block"},
+    {"paper", "after-block", "after-stick"}, {"corner", "before", "after"},
+    {"channel", "before", "after-middle"},   {"channel", "after-middle", "after-end"},
+    {"plates", "before", "after"},           {"blind-hole", "before", "after"},
+    {"stepped-holes", "before", "after-1"},  {"stepped-holes", "after-1", "after-2"},
+    {"stepped-holes", "after-2", "after-3"}, {"stepped-holes", "after-3", "after-4"},
+};
+
+class Golden : public ::testing::TestWithParam<ExampleTask> {};
+
+TEST_P(Golden, RecognitionMatchesTheExpectedResult) {
+  const ExampleTask& task = GetParam();
+  const std::string dir = kExamples + task.folder + "/";
+  const auto result = run_apo({"recognize", dir + task.pre + ".yaml", dir + task.post + ".yaml", "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const fs::path golden = dir + "expected/recognize-" + task.post + ".json";
+  ASSERT_TRUE(fs::exists(golden)) << golden;
+  EXPECT_EQ(json::parse(result.out), json::parse(apo::testing::read_text(golden)))
+      << "regenerate with examples/regenerate-recognition.sh if the change is intended";
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, Golden, ::testing::ValuesIn(kTasks));
+
+TEST(RecognizeCommand, JsonHasTheContractKeys) {
+  const auto result = run_apo(
+      {"recognize", kExamples + "paper/after-block.yaml", kExamples + "paper/after-stick.yaml", "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json out = json::parse(result.out);
+  EXPECT_EQ(out["manipulated"], "stick1");
+  EXPECT_EQ(out["before"], "S");
+  EXPECT_EQ(out["after"], "E");
+  EXPECT_EQ(out["tasks"], json::array({"S-to-E"}));
+  EXPECT_EQ(out["path"][0]["action"], "insert-into");
+  EXPECT_EQ(out["path"][0]["approach-direction"], json::array({0.0, 0.0, 1.0}));
+}
+
+TEST(RecognizeCommand, TextNamesThePathAndTraceShowsWhy) {
+  const auto result = run_apo({"recognize", kExamples + "stepped-holes/after-3.yaml",
+                               kExamples + "stepped-holes/after-4.yaml", "--trace"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("manipulated: stick4"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("path: S-to-B, B-to-D, D-to-E"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("chosen:"), std::string::npos) << result.out;
+}
+
+TEST(RecognizeCommand, NothingChangedExitsOneWithASentence) {
+  const auto result = run_apo(
+      {"recognize", kExamples + "paper/after-castle.yaml", kExamples + "paper/after-castle.yaml", "--json"});
+  EXPECT_EQ(result.exit_code, 1);
+  const json out = json::parse(result.out);
+  EXPECT_EQ(out["status"], "no-manipulated-object");
+  EXPECT_TRUE(out["manipulated"].is_null());
+  EXPECT_FALSE(out["reason"].get<std::string>().empty());
+}
+
+TEST(RecognizeCommand, SeveralChangedObjectsExitOneNamingThem) {
+  const auto result =
+      run_apo({"recognize", kExamples + "paper/before.yaml", kExamples + "paper/after-block.yaml"});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.out.find("castle1 appeared"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("block1 appeared"), std::string::npos) << result.out;
+}
+
+TEST(RecognizeCommand, AMissingFileExitsTwoNamingIt) {
+  const auto result =
+      run_apo({"recognize", kExamples + "paper/before.yaml", kExamples + "paper/no-such.yaml"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("no-such.yaml"), std::string::npos) << result.err;
+}
+
+class Files : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("apo-recognize-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  fs::path dir_;
+};
+
+const std::string kTableWorld =
+    "world: w\nobjects:\n  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n";
+
+TEST_F(Files, AnUnknownModelExitsTwoAtItsLine) {
+  const std::string pre = write("pre.yaml", kTableWorld);
+  const std::string post = write(
+      "post.yaml",
+      kTableWorld + "  - {name: x, model: no-such-model, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
+  const auto result = run_apo({"recognize", pre, post});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("post.yaml:4"), std::string::npos) << result.err;
+}
+
+TEST_F(Files, AMalformedPoseExitsTwoAtItsLine) {
+  const std::string pre = write("pre.yaml", kTableWorld);
+  const std::string post = write(
+      "post.yaml", kTableWorld + "  - {name: c, model: castle, pose: {position: [0, 0], rpy: [0, 0, 0]}}\n");
+  const auto result = run_apo({"recognize", pre, post});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("post.yaml:4"), std::string::npos) << result.err;
+}
+
+TEST_F(Files, InterpenetratingObjectsExitOneSayingSo) {
+  const std::string pre = write("pre.yaml", kTableWorld);
+  const std::string post =
+      write("post.yaml",
+            kTableWorld + "  - {name: c, model: castle, pose: {position: [0, 0, -0.02], rpy: [0, 0, 0]}}\n");
+  const auto result = run_apo({"recognize", pre, post, "--json"});
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_EQ(json::parse(result.out)["status"], "interpenetrating");
+  EXPECT_NE(result.err.find("table"), std::string::npos) << result.err;
+}
+
+TEST_F(Files, AnUnachievableTransitionExitsOne) {
+  // A stick locked between the bottoms of two blind holes: relation I, which no task model reaches.
+  const std::string sockets =
+      "world: w\nobjects:\n"
+      "  - {name: lower, model: socket, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n"
+      "  - {name: upper, model: socket, pose: {position: [0, 0, 0.10], rpy: [180, 0, 0]}}\n";
+  const std::string pre = write("pre.yaml", sockets);
+  const std::string post = write(
+      "post.yaml", sockets + "  - {name: s, model: stick, pose: {position: [0, 0, 0.01], rpy: [0, 0, 0]}}\n");
+  const auto result = run_apo({"recognize", pre, post, "--json"});
+  EXPECT_EQ(result.exit_code, 1);
+  const json out = json::parse(result.out);
+  EXPECT_EQ(out["status"], "no-task-model");
+  EXPECT_EQ(out["after"], "I");
+  EXPECT_EQ(out["tasks"], json::array());
+}
+
+}  // namespace
