@@ -8,3 +8,4 @@ apo_test(polyhedron_test SOURCES polyhedron_test.cpp DEPS apo::geometry)
 target_compile_options(polyhedron_test PRIVATE -Wno-maybe-uninitialized)  # Boost.Geometry false positives
 apo_test(penetration_test SOURCES penetration_test.cpp DEPS apo::geometry)
 apo_test(contact_test SOURCES contact_test.cpp DEPS apo::geometry)
+apo_test(pose_correction_test SOURCES pose_correction_test.cpp DEPS apo::geometry)
