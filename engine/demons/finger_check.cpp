@@ -66,8 +66,10 @@ FingerBoxes finger_boxes(const Grasp& grasp, const FingerGeometry& fingers) {
   boxes.size = Eigen::Vector3d(fingers.depth, fingers.width, fingers.length);
   for (int k = 0; k < 2; ++k) {
     const double side = k == 0 ? 1.0 : -1.0;
-    boxes.X_GF[static_cast<std::size_t>(k)] =
-        Eigen::Isometry3d(Eigen::Translation3d(side * (0.5 * grasp.width + 0.5 * fingers.depth), 0.0, 0.0));
+    // The fingertip reaches half a finger depth beyond the grasp point along the approach.
+    const double tip = 0.5 * fingers.depth;
+    boxes.X_GF[static_cast<std::size_t>(k)] = Eigen::Isometry3d(Eigen::Translation3d(
+        side * (0.5 * grasp.width + 0.5 * fingers.depth), 0.0, tip - 0.5 * fingers.length));
   }
   return boxes;
 }

@@ -1,7 +1,8 @@
 // Collision checks of the gripper's fingers against the environment with FCL: each finger is a box
 // (FingerGeometry: depth along the closing direction, width across, length along the approach) whose
-// inner face is the pad touching the object, centred on the grasp point along the approach. The
-// environment objects are triangle meshes (FCL bounding-volume hierarchies, built once per polyhedron).
+// inner face is the pad touching the object; its tip reaches half a finger depth beyond the grasp point
+// along the approach, the rest of its length lies back towards the gripper.
+// The environment objects are triangle meshes (FCL bounding-volume hierarchies, built once per polyhedron).
 #pragma once
 
 #include <Eigen/Geometry>

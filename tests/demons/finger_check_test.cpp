@@ -32,15 +32,15 @@ Grasp top_grasp() {
 }
 
 //        z
-//        |   [F]  object  [F]      fingers: x in +-[0.02, 0.03], y in [-0.01, 0.01], z in [0.01, 0.05]
+//        |   [F]  object  [F]      fingers: x in +-[0.02, 0.03], y in [-0.01, 0.01], z in [0.025, 0.065]
 //        |   [F]          [F]
 //        +------------------ x     a 0.04 m cube obstacle placed at random around them
 TEST(FingerCheck, DistanceToRandomBoxesMatchesAxisAlignedComputation) {
   const auto cube = geometry::load_polyhedron(std::string(APO_SOURCE_DIR) + "/models/cube.obj");
   const FingerGeometry fingers;
   const Grasp g = top_grasp();
-  const Eigen::AlignedBox3d left(Eigen::Vector3d(-0.03, -0.01, 0.01), Eigen::Vector3d(-0.02, 0.01, 0.05));
-  const Eigen::AlignedBox3d right(Eigen::Vector3d(0.02, -0.01, 0.01), Eigen::Vector3d(0.03, 0.01, 0.05));
+  const Eigen::AlignedBox3d left(Eigen::Vector3d(-0.03, -0.01, 0.025), Eigen::Vector3d(-0.02, 0.01, 0.065));
+  const Eigen::AlignedBox3d right(Eigen::Vector3d(0.02, -0.01, 0.025), Eigen::Vector3d(0.03, 0.01, 0.065));
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-0.12, 0.12);
   const double cap = 0.05;
@@ -90,6 +90,7 @@ TEST(FingerCheck, FingerBoxesSitOutsideThePads) {
   const FingerBoxes boxes = finger_boxes(top_grasp(), FingerGeometry{});
   EXPECT_NEAR(boxes.X_GF[0].translation().x(), 0.025, 1e-12);
   EXPECT_NEAR(boxes.X_GF[1].translation().x(), -0.025, 1e-12);
+  EXPECT_NEAR(boxes.X_GF[0].translation().z(), -0.015, 1e-12);  // Tip 5 mm past the grasp point.
   EXPECT_TRUE(boxes.size.isApprox(Eigen::Vector3d(0.01, 0.02, 0.04)));
 }
 

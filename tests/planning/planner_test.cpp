@@ -73,7 +73,7 @@ TEST(Planner, ExamplesFollowTheDocumentedPaths) {
 // Each observation: detach (A-to-S), transport (S-to-S), then the assembly tasks; one grasp throughout.
 TEST(Planner, TasksComeInExecutionOrderWithOneGraspPerObject) {
   testing::Planned p = plan_example("stepped-holes");
-  ASSERT_TRUE(p.result.found);
+  ASSERT_TRUE(p.result.found) << p.result.no_answer;
   const auto& tasks = p.result.program.tasks;
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const bool first_of_observation = i == 0 || tasks[i - 1].observation != tasks[i].observation;
