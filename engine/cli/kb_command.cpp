@@ -6,10 +6,6 @@
 #include "engine/cli/standard_demons.hpp"
 #include "engine/frames/frames.hpp"
 
-// engine/cli/CMakeLists.txt compiles only *_command.cpp besides main.cpp and command.cpp; until it lists
-// standard_demons.cpp, its definitions are compiled here.
-#include "engine/cli/standard_demons.cpp"  // NOLINT(bugprone-suspicious-include)
-
 namespace {
 
 namespace fr = apo::frames;
