@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 build=${APO_BUILD_DIR:-build}
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+bash scripts/configure.sh
 cmake --build "$build" -j"$(nproc)" --target apo
 "$build/engine/cli/apo" kb check
 "$build/engine/cli/apo" plan examples/paper/demonstration.yaml --format text

@@ -3,9 +3,11 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iostream>
 #include <system_error>
 
 #include "engine/frames/source_error.hpp"
+#include "engine/frames/trace.hpp"
 
 namespace apo::cli {
 
@@ -14,10 +16,20 @@ namespace fs = std::filesystem;
 void add_common_options(CLI::App& subcommand, CommonOptions& options) {
   subcommand.add_option("--kb", options.kb_dir, "knowledge base folder (default: the shipped kb/)");
   subcommand.add_flag("--json", options.json, "machine output (JSON)");
-  subcommand.add_flag("--trace{tree}", options.trace,
-                      "print demon firing on standard error: --trace (tree) or --trace=json")
+  subcommand
+      .add_flag(
+          "--trace{tree}", options.trace,
+          "print demon firing on standard error as it happens: --trace (tree), --trace=json or --trace json")
       ->check(CLI::IsMember({"tree", "json"}));
   subcommand.add_option("--why", options.why, "print the chain that produced INSTANCE.SLOT");
+}
+
+void stream_trace(const CommonOptions& options, apo::frames::Trace& trace) {
+  if (options.trace == "json") {
+    trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_json(e, std::cerr); });
+  } else if (!options.trace.empty()) {
+    trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_tree(e, std::cerr); });
+  }
 }
 
 fs::path resolve_kb_dir(const CommonOptions& options) {
@@ -82,6 +94,22 @@ void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>&
 }
 
 namespace detail {
+
+std::vector<std::string> join_trace_value(int argc, const char* const* argv) {
+  std::vector<std::string> args;
+  if (argc > 0) args.emplace_back(argv[0]);
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--trace" && i + 1 < argc &&
+        (std::string(argv[i + 1]) == "json" || std::string(argv[i + 1]) == "tree")) {
+      args.push_back("--trace=" + std::string(argv[++i]));
+    } else {
+      args.push_back(arg);
+    }
+  }
+  return args;
+}
+
 std::vector<SetupFunction>& registry() {
   static std::vector<SetupFunction> functions;
   return functions;

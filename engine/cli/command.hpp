@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+namespace apo::frames {
+class Trace;
+}
+
 namespace apo::cli {
 
 /// Exit statuses of DESIGN.md.
@@ -21,10 +25,10 @@ enum ExitCode : int { kDone = 0, kNoAnswer = 1, kBadInput = 2, kInternalError = 
 
 /// Options shared by every subcommand.
 struct CommonOptions {
-  std::string kb_dir;             ///< --kb DIR; empty means the default knowledge base.
-  bool json = false;              ///< --json: machine output.
-  std::string trace;              ///< "" (off), "tree" (--trace) or "json" (--trace=json).
-  std::vector<std::string> why;   ///< --why INSTANCE.SLOT, repeatable.
+  std::string kb_dir;            ///< --kb DIR; empty means the default knowledge base.
+  bool json = false;             ///< --json: machine output.
+  std::string trace;             ///< "" (off), "tree" (--trace) or "json" (--trace=json).
+  std::vector<std::string> why;  ///< --why INSTANCE.SLOT, repeatable.
 };
 
 /// State of one run of the command.
@@ -37,6 +41,11 @@ using SetupFunction = void (*)(CLI::App& apo, Context& context);
 /// Adds --kb, --json, --trace[=json] and --why to a subcommand, storing into `options`.
 void add_common_options(CLI::App& subcommand, CommonOptions& options);
 
+/// Prints every event of `trace` to standard error as it happens, as a tree line (--trace) or a JSON
+/// line (--trace=json or --trace json); does nothing when --trace was not given. Call it right after
+/// making the run's working state, so that a run that fails or hangs still shows what it did.
+void stream_trace(const CommonOptions& options, apo::frames::Trace& trace);
+
 /// The knowledge base folder: --kb if given, else the installed one beside the executable
 /// (../share/apo/kb), else the source tree's kb/. Throws InputError when the folder does not exist.
 std::filesystem::path resolve_kb_dir(const CommonOptions& options);
@@ -48,6 +57,11 @@ void write_files_atomically(const std::vector<std::pair<std::filesystem::path, s
                             const std::vector<std::filesystem::path>& inputs = {});
 
 namespace detail {
+/// Rewrites `--trace json` and `--trace tree` (the value as a separate word) into `--trace=json`, which
+/// is what CLI11 parses for a flag with an optional value. Other words after --trace are left alone.
+/// Returns all of argv, argv[0] included.
+std::vector<std::string> join_trace_value(int argc, const char* const* argv);
+
 struct Registrar {
   explicit Registrar(SetupFunction setup);
 };

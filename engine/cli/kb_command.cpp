@@ -23,15 +23,6 @@ struct KbOptions {
   std::vector<std::string> get;
 };
 
-// The trace printer chosen by --trace, to standard error.
-void print_trace(const CommonOptions& options, const fr::Trace& trace) {
-  if (options.trace == "json") {
-    fr::print_trace_json(trace, std::cerr);
-  } else if (!options.trace.empty()) {
-    fr::print_trace_tree(trace, std::cerr);
-  }
-}
-
 std::vector<std::string> split_commas(const std::vector<std::string>& items) {
   std::vector<std::string> out;
   for (const auto& item : items) {
@@ -157,9 +148,10 @@ void run_query(const KbOptions& o) {
 void run_instantiate(const KbOptions& o) {
   const auto kb = fr::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
   fr::WorkingState state(kb, apo::cli::standard_demons());
+  apo::cli::stream_trace(o.common, state.trace());
   Value slots = Value::object();
   std::string name;
-  try {
+  {
     // Make the instance, set what was asked, then read.
     const fr::InstanceId id = state.make_instance(o.frame);
     name = state.name(id);
@@ -176,11 +168,7 @@ void run_instantiate(const KbOptions& o) {
         fr::print_why(node, std::cerr);
       }
     }
-  } catch (const apo::InputError&) {
-    print_trace(o.common, state.trace());
-    throw;
   }
-  print_trace(o.common, state.trace());
   if (o.common.json) {
     std::cout << Value{{"instance", name}, {"slots", slots}}.dump(2) << "\n";
     return;

@@ -44,9 +44,13 @@ const char* to_string(EventKind kind) {
 
 std::uint64_t Trace::add(TraceEvent event) {
   const std::uint64_t seq = next_seq_++;
-  if (!enabled_) return seq;
   event.seq = seq;
+  if (!enabled_) {
+    if (listener_) listener_(event);
+    return seq;
+  }
   events_.push_back(std::move(event));
+  if (listener_) listener_(events_.back());
   return seq;
 }
 
@@ -107,52 +111,56 @@ Value to_json(const TraceEvent& e) {
   return j;
 }
 
-void print_trace_tree(const Trace& trace, std::ostream& out) {
-  for (const auto& e : trace.events()) {
-    out << std::string(static_cast<std::size_t>(2 * e.depth), ' ') << '#' << e.seq << ' ' << to_string(e.kind)
-        << ' ';
-    switch (e.kind) {
-      case EventKind::kInstance:
-        out << e.instance << " of " << e.frame;
-        break;
-      case EventKind::kSet:
-        out << place_of(e) << " = " << (e.value ? short_text(*e.value) : "?") << " [" << to_string(e.source);
-        if (e.definition != nullptr && e.definition->frame != nullptr)
-          out << " of " << e.definition->frame->name();
-        if (!e.note.empty()) out << ", " << e.note;
-        out << ']';
-        break;
-      case EventKind::kRead:
-        out << place_of(e) << " = " << (e.value ? short_text(*e.value) : "?");
-        if (e.origin != 0) {
-          out << " (from #" << e.origin << ')';
-        } else if (e.definition != nullptr && e.definition->frame != nullptr) {
-          out << " (value of frame " << e.definition->frame->name() << ')';
-        }
-        break;
-      case EventKind::kDemonEnter:
-        out << e.demon << " for " << place_of(e);
-        if (e.args != nullptr && !e.args->args.empty()) out << " (" << args_text(*e.args) << ')';
-        break;
-      case EventKind::kDemonLeave:
-        out << e.demon << " = " << (e.value ? short_text(*e.value) : "?") << " (" << milliseconds(e.duration)
-            << ')';
-        break;
-      case EventKind::kDemonFail:
-        out << e.demon << ": " << e.note.substr(0, e.note.find('\n')) << " (" << milliseconds(e.duration)
-            << ')';
-        break;
-      case EventKind::kInput:
-        out << e.note;
-        if (!e.demon.empty()) out << " (by " << e.demon << ')';
-        break;
-    }
-    out << '\n';
+void print_trace_tree(const TraceEvent& e, std::ostream& out) {
+  out << std::string(static_cast<std::size_t>(2 * e.depth), ' ') << '#' << e.seq << ' ' << to_string(e.kind)
+      << ' ';
+  switch (e.kind) {
+    case EventKind::kInstance:
+      out << e.instance << " of " << e.frame;
+      break;
+    case EventKind::kSet:
+      out << place_of(e) << " = " << (e.value ? short_text(*e.value) : "?") << " [" << to_string(e.source);
+      if (e.definition != nullptr && e.definition->frame != nullptr)
+        out << " of " << e.definition->frame->name();
+      if (!e.note.empty()) out << ", " << e.note;
+      out << ']';
+      break;
+    case EventKind::kRead:
+      out << place_of(e) << " = " << (e.value ? short_text(*e.value) : "?");
+      if (e.origin != 0) {
+        out << " (from #" << e.origin << ')';
+      } else if (e.definition != nullptr && e.definition->frame != nullptr) {
+        out << " (value of frame " << e.definition->frame->name() << ')';
+      }
+      break;
+    case EventKind::kDemonEnter:
+      out << e.demon << " for " << place_of(e);
+      if (e.args != nullptr && !e.args->args.empty()) out << " (" << args_text(*e.args) << ')';
+      break;
+    case EventKind::kDemonLeave:
+      out << e.demon << " = " << (e.value ? short_text(*e.value) : "?") << " (" << milliseconds(e.duration)
+          << ')';
+      break;
+    case EventKind::kDemonFail:
+      out << e.demon << ": " << e.note.substr(0, e.note.find('\n')) << " (" << milliseconds(e.duration)
+          << ')';
+      break;
+    case EventKind::kInput:
+      out << e.note;
+      if (!e.demon.empty()) out << " (by " << e.demon << ')';
+      break;
   }
+  out << '\n';
 }
 
+void print_trace_tree(const Trace& trace, std::ostream& out) {
+  for (const auto& e : trace.events()) print_trace_tree(e, out);
+}
+
+void print_trace_json(const TraceEvent& event, std::ostream& out) { out << to_json(event).dump() << '\n'; }
+
 void print_trace_json(const Trace& trace, std::ostream& out) {
-  for (const auto& e : trace.events()) out << to_json(e).dump() << '\n';
+  for (const auto& e : trace.events()) print_trace_json(e, out);
 }
 
 }  // namespace apo::frames

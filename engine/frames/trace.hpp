@@ -1,11 +1,13 @@
 // The causal trace of a run: every event (instance made, slot set, slot read by a demon, demon entered,
 // left or failed, outside input read by a demon) with its sequence number, the number of the event that
 // caused it, its depth, instance, slot, demon, arguments, value and duration. Printers: an indented tree
-// (`--trace`) and one JSON object a line (`--trace=json`).
+// (`--trace`) and one JSON object a line (`--trace=json`), for a whole trace or one event at a time as
+// it happens (a listener).
 #pragma once
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -75,8 +77,13 @@ class Trace {
   const TraceEvent* event(std::uint64_t seq) const;
   /// The next sequence number add() will hand out.
   std::uint64_t next_seq() const { return next_seq_; }
+  /// A function called with every event as it is added, recorded or not (empty: none). It must not
+  /// add events to this trace.
+  using Listener = std::function<void(const TraceEvent&)>;
+  void set_listener(Listener listener) { listener_ = std::move(listener); }
 
  private:
+  Listener listener_;
   bool enabled_ = true;
   std::uint64_t next_seq_ = 1;
   std::deque<TraceEvent> events_;  // A deque: appending never moves the events already recorded.
@@ -86,9 +93,15 @@ class Trace {
 /// "args", "value", "source", "origin", "duration_us", "note"} (absent fields are left out).
 Value to_json(const TraceEvent& event);
 
-/// The trace as an indented tree, one line an event, indented two spaces per depth:
+/// One event as a line of the tree, indented two spaces per depth, with its newline:
 ///   #3 enter offset-along for approach-configuration of S-to-A#1 (from=goal-configuration, ...)
+void print_trace_tree(const TraceEvent& event, std::ostream& out);
+
+/// The trace as an indented tree, one line an event.
 void print_trace_tree(const Trace& trace, std::ostream& out);
+
+/// One event as a JSON line: its to_json() object and a newline.
+void print_trace_json(const TraceEvent& event, std::ostream& out);
 
 /// The trace as JSON lines: one to_json() object a line.
 void print_trace_json(const Trace& trace, std::ostream& out);

@@ -139,6 +139,38 @@ TEST(KbCommand, TraceTreeJsonAndWhyGoToStandardError) {
             "(tests/frames/data/sound/tasks.yaml:15:3)");
 }
 
+TEST(KbCommand, TraceJsonMayBeGivenAsASeparateWord) {
+  const auto joined =
+      run_apo({"kb", "instantiate", "S-to-A", "--kb", kSound, "--get", "twice", "--trace=json"});
+  const auto spaced =
+      run_apo({"kb", "instantiate", "S-to-A", "--trace", "json", "--kb", kSound, "--get", "twice"});
+  ASSERT_EQ(spaced.exit_code, 0) << spaced.err;
+  ASSERT_EQ(joined.exit_code, 0) << joined.err;
+  EXPECT_EQ(spaced.out, joined.out);
+  // Durations differ from run to run: compare the events without them.
+  const auto strip = [](const std::string& err) {
+    std::vector<json> events;
+    for (const auto& line : lines(err)) {
+      json e = json::parse(line);
+      e.erase("duration_us");
+      events.push_back(e);
+    }
+    return events;
+  };
+  EXPECT_EQ(strip(spaced.err), strip(joined.err));
+  EXPECT_FALSE(strip(spaced.err).empty());
+}
+
+TEST(KbCommand, TraceIsPrintedAsItHappensSoAFailedRunStillShowsIt) {
+  const auto r =
+      run_apo({"kb", "instantiate", "S-to-A", "--kb", kSound, "--set", "approach-distance=far", "--trace"});
+  EXPECT_EQ(r.exit_code, 2);
+  const auto l = lines(r.err);
+  ASSERT_GE(l.size(), 2u) << r.err;
+  EXPECT_EQ(l.front(), "#1 instance S-to-A#1 of S-to-A");
+  EXPECT_EQ(l.back().rfind("--set approach-distance=far: value far", 0), 0u) << l.back();
+}
+
 TEST(KbCommand, CheckOfASoundKbIsSilentButOneSummaryLine) {
   const auto r = run_apo({"kb", "check", "--kb", kSound});
   EXPECT_EQ(r.exit_code, 0) << r.err;

@@ -142,5 +142,38 @@ TEST_F(TraceTest, RecordingCanBeSwitchedOff) {
   EXPECT_EQ(quiet.origin(t, "approach")->source, ValueSource::kDemon);
 }
 
+TEST_F(TraceTest, ListenerSeesEachEventWhenItHappensAndPrintsAsTheWholeTraceDoes) {
+  // At each call the event just added is the last one recorded: nothing is held back.
+  std::ostringstream streamed;
+  std::vector<std::uint64_t> seen;
+  state.trace().set_listener([&](const TraceEvent& e) {
+    seen.push_back(e.seq);
+    EXPECT_EQ(state.trace().events().back().seq, e.seq);
+    print_trace_tree(e, streamed);
+  });
+  const InstanceId t = state.make_instance("task");
+  state.get(t, "approach");
+  ASSERT_EQ(seen.size(), 15u);
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], i + 1);
+  std::ostringstream whole;
+  print_trace_tree(state.trace(), whole);
+  EXPECT_EQ(streamed.str(), whole.str());
+}
+
+TEST_F(TraceTest, ListenerIsCalledWhileRecordingIsOff) {
+  WorkingState quiet(kb, demons, false);
+  std::ostringstream streamed;
+  quiet.trace().set_listener([&](const TraceEvent& e) { print_trace_json(e, streamed); });
+  quiet.get(quiet.make_instance("task"), "approach");
+  EXPECT_TRUE(quiet.trace().events().empty());
+  std::istringstream in(streamed.str());
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) EXPECT_EQ(Value::parse(line)["seq"], ++n) << line;
+  // Every number handed out reached the listener (a quiet state skips the read events).
+  EXPECT_EQ(static_cast<std::uint64_t>(n), quiet.trace().next_seq() - 1);
+  EXPECT_GE(n, 10);
+}
+
 }  // namespace
 }  // namespace apo::frames
