@@ -15,8 +15,7 @@ using apo::testing::run_apo;
 const std::string kExamples = std::string(APO_SOURCE_DIR) + "/examples/";
 
 TEST(ReplayCommand, EveryGoldenProgramReproducesItsDemonstration) {
-  // stepped-holes does not plan yet (no feasible grasp, see Planner.DISABLED_SteppedHolesPlans).
-  for (const char* name : {"paper", "corner", "channel", "plates", "blind-hole"}) {
+  for (const char* name : {"paper", "corner", "channel", "plates", "blind-hole", "stepped-holes"}) {
     const auto r = run_apo({"replay", kExamples + name + "/expected/program.json",
                             kExamples + name + "/demonstration.yaml", "--json"});
     EXPECT_EQ(r.exit_code, 0) << name << ": " << r.out << r.err;

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/demons/finger_check.hpp"
 #include "engine/demons/pose_value.hpp"
+#include "engine/demons/task_environment.hpp"
 #include "engine/planning/exporters.hpp"
 #include "engine/planning/replay.hpp"
 #include "tests/planning/plan_fixture.hpp"
@@ -24,8 +26,7 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-// stepped-holes is left out until it plans: see DISABLED_SteppedHolesPlans below.
-const char* const kExamples[] = {"paper", "corner", "channel", "plates", "blind-hole"};
+const char* const kExamples[] = {"paper", "corner", "channel", "plates", "blind-hole", "stepped-holes"};
 
 // Every example plans, its program equals the golden file exactly, and it replays. Set
 // APO_UPDATE_GOLDEN=1 to rewrite the golden files after a reviewed change.
@@ -51,6 +52,11 @@ TEST(Planner, ExamplesFollowTheDocumentedPaths) {
       {"channel", {{"S-to-B", "B-to-D"}, {"S-to-B", "B-to-D", "D-to-G"}}},
       {"plates", {{"S-to-A", "A-to-B"}}},
       {"blind-hole", {{"S-to-E", "E-to-H"}}},
+      {"stepped-holes",
+       {{"S-to-A", "A-to-E"},
+        {"S-to-B", "B-to-E"},
+        {"S-to-A", "A-to-C", "C-to-E"},
+        {"S-to-B", "B-to-D", "D-to-E"}}},
   };
   for (const auto& [name, paths] : expected) {
     SCOPED_TRACE(name);
@@ -88,11 +94,32 @@ TEST(Planner, TasksComeInExecutionOrderWithOneGraspPerObject) {
   }
 }
 
-// Known failure: every candidate grasp of stick1 collides with the taller walls of hole1 at the goal of
-// A-to-E ("no grasp of stick1 is feasible"). The recognised paths are right (tests/recognition).
-TEST(Planner, DISABLED_SteppedHolesPlans) {
+// The walls of the stepped holes rise 0.06 m above the stick's bottom at the goal: the grasps at 0.065 m
+// put the fingertips (0.005 m below the grasp point) on the wall tops, which is a collision, so the
+// stick is held by an end grasp (0.07 m), and every finger keeps clear of every wall at every goal.
+//
+//        |F|  |F|     fingertips at 0.075 m (world)
+//   _____|F|__|F|_____ walls end at 0.07 m
+//   |wall|  stick |   |
+TEST(Planner, SteppedHolesHoldEachStickAboveTheTallestWall) {
   testing::Planned p = plan_example("stepped-holes");
   ASSERT_TRUE(p.result.found) << p.result.no_answer;
+  const demons::FingerGeometry& fingers = Shipped::get().parameters.fingers;
+  for (const ProgramTask& t : p.result.program.tasks) {
+    if (t.kind != "assembly") continue;
+    SCOPED_TRACE(t.instance);
+    const demons::Grasp g = demons::grasp_from_value(t.slots["grasp"]);
+    const world::World& post = p.demonstration.observations[static_cast<std::size_t>(t.observation)];
+    const Eigen::Isometry3d X_WO = demons::pose_from_value(t.slots["goal-configuration"]);
+    const demons::FingerClearance c =
+        demons::check_fingers(g, fingers, X_WO, demons::obstacles_of(post, t.object));
+    EXPECT_FALSE(c.collides) << g.name << " touches " << c.obstacle;
+    // Independently: a grasp from above has its fingertips lowest; their height against the tallest
+    // wall (0.07 m).
+    ASSERT_TRUE((X_WO.linear() * g.approach_O).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9)) << g.name;
+    const Eigen::Vector3d tip_W = X_WO * (g.p_OG + 0.5 * fingers.depth * g.approach_O);
+    EXPECT_GT(tip_W.z(), 0.07 + 1e-3) << g.name;
+  }
 }
 
 TEST(Planner, TransportRunsAtTheSafeHeightFromDepartureToArrival) {
