@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <set>
+
+#include "tests/geometry/test_solids.hpp"
 
 namespace apo::demons {
 namespace {
@@ -73,10 +76,53 @@ TEST(Grasp, NothingFitsAGripperThatOpensTooLittle) {
   EXPECT_TRUE(synthesise_grasps(*load("cube.obj"), narrow).empty());
 }
 
-// Known failure, not yet understood: centre_of_mass of the loaded cube is not (0, 0, 0.02).
-TEST(Grasp, DISABLED_CentreOfMassOfCubeAndStick) {
-  EXPECT_TRUE(centre_of_mass(*load("cube.obj")).isApprox(Eigen::Vector3d(0, 0, 0.02), 1e-9));
-  EXPECT_TRUE(centre_of_mass(*load("stick.obj")).isApprox(Eigen::Vector3d(0, 0, 0.04), 1e-9));
+// The shipped meshes go through assimp, which reads coordinates as single-precision floats: 0.04 becomes
+// 0.039999999105930328, so the centre comes out 4.5e-10 m low. The bound is float precision on these
+// sizes (1e-7 m), not a relative 1e-9, which no float-read mesh can meet.
+TEST(Grasp, CentreOfMassOfCubeAndStickWithinFloatPrecisionOfTheMeshFile) {
+  const Eigen::Vector3d cube = centre_of_mass(*load("cube.obj"));
+  const Eigen::Vector3d stick = centre_of_mass(*load("stick.obj"));
+  EXPECT_LT((cube - Eigen::Vector3d(0, 0, 0.02)).norm(), 1e-7) << cube.transpose();
+  EXPECT_LT((stick - Eigen::Vector3d(0, 0, 0.04)).norm(), 1e-7) << stick.transpose();
+}
+
+// Seeded random L shapes (voxel solids of tests/geometry/test_solids.hpp, two boxes of cells), built in
+// double precision, each moved by a random rigid motion: the centre of mass equals the mean of the
+// voxel centres (an independent count), moved by the same motion.
+//
+//   +--+
+//   |  |        a column of cells on a slab of cells; cell size h
+//   |  +-----+
+//   +--------+
+TEST(Grasp, CentreOfMassOfRandomVoxelSolidsIsTheMeanOfTheirCellCentres) {
+  std::mt19937 rng(20261213);
+  std::uniform_int_distribution<int> cells(1, 4);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    SCOPED_TRACE(trial);
+    testing::VoxelSolid solid;
+    solid.h = 0.01;
+    const int nx = cells(rng) + 1, ny = cells(rng), nz = cells(rng);
+    solid.fill(0, nx, 0, ny, 0, 1).fill(0, 1, 0, ny, 1, 1 + nz);
+    // The mean of the cell centres.
+    Eigen::Vector3d expected_B = Eigen::Vector3d::Zero();
+    for (const testing::Cell& c : solid.cells) {
+      expected_B += solid.h * (Eigen::Vector3d(c[0], c[1], c[2]) + Eigen::Vector3d::Constant(0.5));
+    }
+    expected_B /= static_cast<double>(solid.cells.size());
+    // The mesh moved by X.
+    const Eigen::Isometry3d X =
+        Eigen::Translation3d(0.1 * unit(rng), 0.1 * unit(rng), 0.1 * unit(rng)) *
+        Eigen::AngleAxisd(3.0 * unit(rng), Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized());
+    const testing::SimpleMesh simple = solid.mesh();
+    geometry::TriangleMesh mesh;
+    for (const auto& v : simple.vertices) mesh.vertices_B.push_back(X * Eigen::Vector3d(v[0], v[1], v[2]));
+    for (const auto& t : simple.triangles) mesh.triangles.emplace_back(t[0], t[1], t[2]);
+    const auto polyhedron = geometry::build_polyhedron(std::move(mesh));
+    const Eigen::Vector3d got = centre_of_mass(*polyhedron);
+    EXPECT_LT((got - X * expected_B).norm(), 1e-12)
+        << got.transpose() << " vs " << (X * expected_B).transpose();
+  }
 }
 
 }  // namespace
