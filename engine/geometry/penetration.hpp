@@ -1,9 +1,18 @@
-// Whether two placed polyhedra interpenetrate beyond a tolerance. FCL's mesh-mesh collision query gives
-// the pairs of crossing triangles; they propose points that may lie inside the other solid (a vertex
-// behind the other triangle, the middle of an edge between two crossings), and each proposed point is
-// checked exactly: inside the other solid (ray parity) and how far from its surface. Faces that merely
-// touch, side by side or edge on face, give points on the surface: depth zero. With no crossing at all,
-// a vertex of each is tested, which finds one solid wholly inside the other.
+// Whether two placed polyhedra interpenetrate beyond a tolerance, and how deep.
+//
+// The depth of an overlap is the diameter of the largest ball inside both solids (the thickness of their
+// common volume): 0 for solids that only touch (face on face, edge on face, vertex on face), the sunk
+// distance for a box pressed into a slab, the plate's thickness for a stick crossing a plate. It never
+// exceeds the shortest translation that separates the two, and equals it for those cases.
+//
+// Two solids overlap by more than t exactly when their erosions by t/2 meet. So both meshes are eroded by
+// half the tolerance (each vertex moved inwards so that every face plane through it moves by that
+// distance; cached per polyhedron and tolerance), and FCL's mesh-mesh collision query finds where the
+// eroded surfaces cross (or, with no crossing, a vertex of one eroded solid inside the other). Touching
+// faces are then a tolerance apart and never cross. Each crossing proposes a point and the direction into
+// both solids; from there the deepest point along that ray is searched, and it is certified exactly on
+// the original meshes: inside both (ray parity) and at distances dA, dB from their surfaces; its depth is
+// 2 min(dA, dB). A depth is therefore always attained by a real ball in the overlap: no false penetration.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -14,22 +23,47 @@
 
 namespace apo::geometry {
 
-/// The deepest crossing found between two polyhedra.
+/// The deepest overlap found between two polyhedra.
 struct Penetration {
-  bool penetrating = false;                       ///< depth > the tolerance given.
-  double depth = 0.0;                             ///< Metres; 0 when no triangles cross.
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< A point of the deepest crossing, world frame.
+  bool penetrating = false;  ///< depth > the tolerance given.
+  /// Metres: the diameter of the largest ball found inside both solids; 0 when the overlap is no thicker
+  /// than the tolerance (overlaps within the tolerance are contact, and their depth is not measured).
+  double depth = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< The centre of that ball, world frame.
 };
 
-/// Tests polyhedron `a` at pose X_WA against `b` at X_WB; `tolerance` in metres. At most 200000 crossing
-/// triangle pairs are examined (FCL's contact limit) and the 64 most promising points checked exactly,
-/// which bounds the time on huge touching meshes.
+/// Tests polyhedron `a` at pose X_WA against `b` at X_WB; `tolerance` in metres (> 0, else
+/// std::invalid_argument). At most 64 crossings of the eroded surfaces are examined, which bounds the
+/// time; the depth is the deepest of them (a lower bound of the true thickness, exact for slabs and
+/// crossing bars).
 Penetration find_penetration(const Polyhedron& a, const Eigen::Isometry3d& X_WA, const Polyhedron& b,
                              const Eigen::Isometry3d& X_WB, double tolerance);
 
+/// Whether find_penetration() would report `penetrating`, stopping at the first certified overlap
+/// (cheaper when the answer is yes).
+bool penetrates(const Polyhedron& a, const Eigen::Isometry3d& X_WA, const Polyhedron& b,
+                const Eigen::Isometry3d& X_WB, double tolerance);
+
 namespace detail {
-/// The FCL bounding-volume hierarchy of a mesh (built once per polyhedron).
+
+/// The FCL bounding-volume hierarchy of a mesh, a box tree for exact distance and inside queries, and
+/// the eroded meshes (built once per polyhedron, and once per tolerance).
 std::shared_ptr<const CollisionModel> make_collision_model(const TriangleMesh& mesh);
+
+/// The vertices of `mesh` moved inwards so that each face plane through a vertex moves by `distance`
+/// (metres): the least-squares (minimum-norm) displacement d with n_i . d = -distance over the distinct
+/// face normals n_i around the vertex, never longer than 4 distance.
+std::vector<Eigen::Vector3d> eroded_vertices(const TriangleMesh& mesh, double distance);
+
+/// The distance (metres) from p_B to the mesh's surface, through the model's box tree.
+double distance_to_surface(const CollisionModel& model, const Eigen::Vector3d& p_B);
+
+/// The distance (metres) from p_B to the mesh's surface, and the nearest surface point q_B.
+double nearest_on_surface(const CollisionModel& model, const Eigen::Vector3d& p_B, Eigen::Vector3d& q_B);
+
+/// Whether p_B is inside the closed mesh (parity of ray crossings, the majority of three rays).
+bool inside(const CollisionModel& model, const Eigen::Vector3d& p_B);
+
 }  // namespace detail
 
 }  // namespace apo::geometry

@@ -170,9 +170,9 @@ TEST(Contact, InterpenetrationBeyondToleranceIsReported) {
   EXPECT_EQ(relation_letter(classify(contact_normals(pressed.pairs)).relation), 'A');
 }
 
-// A stick crossing a plate sideways, no vertex of either inside the other. Known to fail: the crossing
-// points fall on lattice vertices of the plate's triangulation and no candidate point is found there yet.
-TEST(Contact, DISABLED_CrossingWithoutAVertexInsideIsReported) {
+// A stick crossing a plate sideways, no vertex of either inside the other (the crossings lie on lattice
+// vertices of both triangulations).
+TEST(Contact, CrossingWithoutAVertexInsideIsReported) {
   const Built cross =
       build({"cross", VoxelSolid{}.fill(-2, 4, 0, 1, 0, 1), {VoxelSolid{}.fill(0, 1, -2, 3, -1, 2)}, 'S'});
   EXPECT_EQ(contacts(cross, Eigen::Isometry3d::Identity(), {Eigen::Isometry3d::Identity()}).status,
