@@ -1,6 +1,8 @@
-// Loading a knowledge base of 10,000 frames from 100 files (target: under 1 s).
+// Loading a knowledge base of 10,000 frames from 100 files (target: under 1 s), against the baseline of
+// yaml-cpp parsing the same files into nodes and doing nothing else, in the same run.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
@@ -42,6 +44,20 @@ void BM_LoadTenThousandFrames(benchmark::State& st) {
   fs::remove_all(dir);
 }
 BENCHMARK(BM_LoadTenThousandFrames)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_YamlCppParseOnlyBaseline(benchmark::State& st) {
+  const fs::path dir = write_kb();
+  for (auto _ : st) {
+    std::size_t documents = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      for (const auto& node : YAML::LoadAllFromFile(entry.path().string())) documents += node.IsMap() ? 1 : 0;
+    }
+    benchmark::DoNotOptimize(documents);
+    if (documents != 10001) st.SkipWithError("wrong document count");
+  }
+  fs::remove_all(dir);
+}
+BENCHMARK(BM_YamlCppParseOnlyBaseline)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace apo::frames

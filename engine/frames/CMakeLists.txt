@@ -4,6 +4,7 @@ apo_module(frames
     value.cpp
     diagnostic.cpp
     frame.cpp
+    yaml_tree.cpp
     frame_loader.cpp
     inheritance.cpp
     knowledge_base.cpp

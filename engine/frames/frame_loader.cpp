@@ -1,10 +1,11 @@
 #include "engine/frames/frame_loader.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include <yaml-cpp/exceptions.h>
 
 #include <algorithm>
 #include <cstdlib>
-#include <regex>
+
+#include "engine/frames/yaml_tree.hpp"
 
 namespace apo::frames {
 
@@ -22,9 +23,13 @@ struct FrameBuilder {
 namespace detail {
 namespace {
 
-SourceLocation place(const std::string& file, const YAML::Mark& mark) {
-  if (mark.line < 0) return {file};
-  return {file, mark.line + 1, mark.column + 1};
+SourceLocation place(const std::string& file, int line, int column) {
+  if (line < 0) return {file};
+  return {file, line + 1, column + 1};
+}
+
+SourceLocation place(const std::string& file, const YamlNode& node) {
+  return place(file, node.line(), node.column());
 }
 
 class Parser {
@@ -32,81 +37,82 @@ class Parser {
   Parser(const std::string& file, std::vector<Diagnostic>& diagnostics)
       : file_(file), diagnostics_(diagnostics) {}
 
-  void error(const YAML::Node& node, std::string message) {
-    diagnostics_.push_back({Diagnostic::Severity::kError, place(file_, node.Mark()), std::move(message)});
+  void error(const YamlNode& node, std::string message) {
+    diagnostics_.push_back({Diagnostic::Severity::kError, place(file_, node), std::move(message)});
   }
 
-  Value to_value(const YAML::Node& node) { return yaml_to_value(node); }
+  Value to_value(const YamlNode& node) { return yaml_to_value(node); }
 
-  std::optional<DemonCall> demon_call(const YAML::Node& node, const std::string& facet,
-                                      const std::string& slot, const std::string& frame) {
+  std::optional<DemonCall> demon_call(const YamlNode& node, const std::string& facet, const std::string& slot,
+                                      const std::string& frame) {
     if (!node.IsScalar() || node.Scalar().empty()) {
       error(node, "facet '" + facet + "' of slot '" + slot + "' in frame '" + frame + "' must name a demon");
       return std::nullopt;
     }
-    return DemonCall{node.Scalar(), place(file_, node.Mark())};
+    return DemonCall{node.Scalar(), place(file_, node)};
   }
 
-  void parse_args(const YAML::Node& node, SlotDefinition& def, const std::string& frame) {
+  void parse_args(const YamlNode& node, SlotDefinition& def, const std::string& frame) {
     if (!node.IsMap()) {
       error(node,
             "'args' of slot '" + def.name + "' in frame '" + frame + "' must be a map NAME: SLOT-OR-VALUE");
       return;
     }
-    for (const auto& kv : node) {
+    for (const auto& [key, value] : node.pairs()) {
       DemonArgumentBinding b;
-      b.name = kv.first.Scalar();
-      b.where = place(file_, kv.second.Mark());
+      b.name = key->Scalar();
+      b.where = place(file_, *value);
       if (def.arg(b.name) != nullptr) {
-        error(kv.first,
+        error(*key,
               "argument '" + b.name + "' bound twice in slot '" + def.name + "' of frame '" + frame + "'");
         continue;
       }
       // A string names a slot; {value: X} or any other value is a constant.
-      if (kv.second.IsScalar() && to_value(kv.second).is_string()) {
+      if (value->IsScalar() && to_value(*value).is_string()) {
         b.is_slot = true;
-        b.slot = kv.second.Scalar();
-      } else if (kv.second.IsMap() && kv.second.size() == 1 && kv.second["value"]) {
-        b.constant = to_value(kv.second["value"]);
+        b.slot = value->Scalar();
+      } else if (value->IsMap() && value->size() == 1 && value->find("value") != nullptr) {
+        b.constant = to_value(*value->find("value"));
       } else {
-        b.constant = to_value(kv.second);
+        b.constant = to_value(*value);
       }
       def.args.push_back(std::move(b));
     }
   }
 
-  SlotDefinition parse_slot(const YAML::Node& key, const YAML::Node& node, const std::string& frame) {
+  SlotDefinition parse_slot(const YamlNode& key, const YamlNode& node, const std::string& frame) {
     SlotDefinition def;
     def.name = key.Scalar();
-    def.where = place(file_, key.Mark());
+    def.where = place(file_, key);
     // A map is a set of facets; anything else is the slot's value; nothing declares the slot only.
     if (node.IsNull()) return def;
     if (!node.IsMap()) {
-      def.value = Located<Value>{to_value(node), place(file_, node.Mark())};
+      def.value = Located<Value>{to_value(node), place(file_, node)};
       return def;
     }
-    for (const auto& kv : node) {
-      const std::string facet = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-      const SourceLocation at = place(file_, kv.second.Mark());
+    for (const auto& [facet_key, facet_value] : node.pairs()) {
+      const YamlNode& fv = *facet_value;
+      const std::string facet = facet_key->IsScalar() ? facet_key->Scalar() : std::string("?");
+      const SourceLocation at = place(file_, fv);
       if (facet == "value") {
-        def.value = Located<Value>{to_value(kv.second), at};
+        def.value = Located<Value>{to_value(fv), at};
       } else if (facet == "default") {
-        def.default_value = Located<Value>{to_value(kv.second), at};
+        def.default_value = Located<Value>{to_value(fv), at};
       } else if (facet == "if-needed") {
-        def.if_needed = demon_call(kv.second, facet, def.name, frame);
+        def.if_needed = demon_call(fv, facet, def.name, frame);
       } else if (facet == "if-added") {
-        def.if_added = demon_call(kv.second, facet, def.name, frame);
+        def.if_added = demon_call(fv, facet, def.name, frame);
       } else if (facet == "type" || facet == "doc") {
-        if (!kv.second.IsScalar()) {
-          error(kv.second,
+        if (!fv.IsScalar()) {
+          error(fv,
                 "facet '" + facet + "' of slot '" + def.name + "' in frame '" + frame + "' must be a string");
           continue;
         }
-        (facet == "type" ? def.type : def.doc) = Located<std::string>{kv.second.Scalar(), at};
+        (facet == "type" ? def.type : def.doc) = Located<std::string>{fv.Scalar(), at};
       } else if (facet == "args") {
-        parse_args(kv.second, def, frame);
+        parse_args(fv, def, frame);
       } else {
-        error(kv.first,
+        error(*facet_key,
               "unknown facet '" + facet + "' in slot '" + def.name + "' of frame '" + frame +
                   "' (facets: value, default, if-needed, if-added, type, doc, args; write a map value "
                   "as {value: {...}})");
@@ -115,38 +121,40 @@ class Parser {
     return def;
   }
 
-  std::unique_ptr<Frame> parse_document(const YAML::Node& doc) {
+  std::unique_ptr<Frame> parse_document(const YamlNode& doc) {
     if (!doc.IsMap()) {
       error(doc, "a frame document must be a map with keys frame, is-a, doc, slots");
       return nullptr;
     }
-    const YAML::Node name = doc["frame"];
-    if (!name || !name.IsScalar() || name.Scalar().empty()) {
-      error(name ? name : doc, "a frame document needs 'frame: NAME'");
+    const YamlNode* name_node = doc.find("frame");
+    if (name_node == nullptr || !name_node->IsScalar() || name_node->Scalar().empty()) {
+      error(name_node != nullptr ? *name_node : doc, "a frame document needs 'frame: NAME'");
       return nullptr;
     }
+    const YamlNode& name = *name_node;
     auto frame = FrameBuilder::make();
     const std::string& frame_name = name.Scalar();
     FrameBuilder::name(*frame) = frame_name;
-    FrameBuilder::where(*frame) = place(file_, name.Mark());
+    FrameBuilder::where(*frame) = place(file_, name);
     if (frame_name.find('#') != std::string::npos || frame_name.find_first_of(" \t") != std::string::npos) {
       error(name, "frame name '" + frame_name + "' must not contain '#' or spaces");
     }
-    for (const auto& kv : doc) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string("?");
-      const YAML::Node& v = kv.second;
+    for (const auto& [key_node, value_node] : doc.pairs()) {
+      const std::string key = key_node->IsScalar() ? key_node->Scalar() : std::string("?");
+      const YamlNode& v = *value_node;
       if (key == "frame") continue;
       if (key == "is-a") {
         // A name or a list of names.
-        std::vector<YAML::Node> items;
+        std::vector<const YamlNode*> items;
         if (v.IsScalar()) {
-          items.push_back(v);
+          items.push_back(&v);
         } else if (v.IsSequence()) {
-          for (const auto& item : v) items.push_back(item);
+          items = v.items();
         } else if (!v.IsNull()) {
           error(v, "'is-a' of frame '" + frame_name + "' must be a frame name or a list of names");
         }
-        for (const auto& item : items) {
+        for (const YamlNode* item_node : items) {
+          const YamlNode& item = *item_node;
           if (!item.IsScalar() || item.Scalar().empty()) {
             error(item, "'is-a' of frame '" + frame_name + "' must list frame names");
             continue;
@@ -157,7 +165,7 @@ class Parser {
             continue;
           }
           names.push_back(item.Scalar());
-          FrameBuilder::parent_where(*frame).push_back(place(file_, item.Mark()));
+          FrameBuilder::parent_where(*frame).push_back(place(file_, item));
         }
       } else if (key == "doc") {
         if (v.IsScalar()) {
@@ -172,22 +180,22 @@ class Parser {
           continue;
         }
         auto& slots = FrameBuilder::own_slots(*frame);
-        for (const auto& skv : v) {
-          if (!skv.first.IsScalar() || skv.first.Scalar().empty()) {
-            error(skv.first, "a slot name in frame '" + frame_name + "' must be a string");
+        for (const auto& [slot_key, slot_value] : v.pairs()) {
+          if (!slot_key->IsScalar() || slot_key->Scalar().empty()) {
+            error(*slot_key, "a slot name in frame '" + frame_name + "' must be a string");
             continue;
           }
-          const std::string& slot = skv.first.Scalar();
+          const std::string& slot = slot_key->Scalar();
           if (std::any_of(slots.begin(), slots.end(),
                           [&](const SlotDefinition& s) { return s.name == slot; })) {
-            error(skv.first, "duplicate slot '" + slot + "' in frame '" + frame_name + "'");
+            error(*slot_key, "duplicate slot '" + slot + "' in frame '" + frame_name + "'");
             continue;
           }
-          slots.push_back(parse_slot(skv.first, skv.second, frame_name));
+          slots.push_back(parse_slot(*slot_key, *slot_value, frame_name));
           slots.back().frame = frame.get();
         }
       } else {
-        error(kv.first,
+        error(*key_node,
               "unknown key '" + key + "' in frame '" + frame_name + "' (keys: frame, is-a, doc, slots)");
       }
     }
@@ -201,23 +209,67 @@ class Parser {
 
 }  // namespace
 
+namespace {
+
+// The plain scalars read as numbers: [-+]?[0-9]+ (integer) and
+// [-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)? (real), matched by hand: std::regex made loading
+// a large knowledge base twice as slow.
+std::size_t skip_digits(std::string_view s, std::size_t i) {
+  while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+  return i;
+}
+
+std::size_t skip_sign(std::string_view s, std::size_t i) {
+  return i < s.size() && (s[i] == '-' || s[i] == '+') ? i + 1 : i;
+}
+
+bool is_integer_text(std::string_view s) {
+  const std::size_t start = skip_sign(s, 0);
+  const std::size_t end = skip_digits(s, start);
+  return end > start && end == s.size();
+}
+
+bool is_real_text(std::string_view s) {
+  std::size_t i = skip_sign(s, 0);
+  // Mantissa: digits with an optional fraction, or a fraction alone.
+  const std::size_t integer_end = skip_digits(s, i);
+  bool digits = integer_end > i;
+  i = integer_end;
+  if (i < s.size() && s[i] == '.') {
+    const std::size_t fraction_end = skip_digits(s, i + 1);
+    if (!digits && fraction_end == i + 1) return false;
+    digits = true;
+    i = fraction_end;
+  }
+  if (!digits) return false;
+  // Exponent.
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    const std::size_t exponent_start = skip_sign(s, i + 1);
+    const std::size_t exponent_end = skip_digits(s, exponent_start);
+    if (exponent_end == exponent_start) return false;
+    i = exponent_end;
+  }
+  return i == s.size();
+}
+
+}  // namespace
+
 // A YAML node as a Value: plain scalars are typed (null, bool, integer, float), quoted ones are strings.
-Value yaml_to_value(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
+Value yaml_to_value(const YamlNode& node) {
+  switch (node.kind()) {
+    case YamlNode::Kind::kNull:
       return nullptr;
-    case YAML::NodeType::Sequence: {
+    case YamlNode::Kind::kSequence: {
       Value list = Value::array();
-      for (const auto& item : node) list.push_back(yaml_to_value(item));
+      for (const YamlNode* item : node.items()) list.push_back(yaml_to_value(*item));
       return list;
     }
-    case YAML::NodeType::Map: {
+    case YamlNode::Kind::kMap: {
       Value map = Value::object();
-      for (const auto& kv : node) map[kv.first.Scalar()] = yaml_to_value(kv.second);
+      for (const auto& [key, value] : node.pairs()) map[key->Scalar()] = yaml_to_value(*value);
       return map;
     }
-    case YAML::NodeType::Scalar:
+    case YamlNode::Kind::kScalar:
       break;
   }
   const std::string& s = node.Scalar();
@@ -225,15 +277,13 @@ Value yaml_to_value(const YAML::Node& node) {
   if (s == "~" || s == "null" || s == "Null" || s == "NULL") return nullptr;
   if (s == "true" || s == "True" || s == "TRUE") return true;
   if (s == "false" || s == "False" || s == "FALSE") return false;
-  static const std::regex integer(R"([-+]?[0-9]+)");
-  static const std::regex real(R"([-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?)");
-  if (std::regex_match(s, integer)) {
+  if (is_integer_text(s)) {
     errno = 0;
     const long long v = std::strtoll(s.c_str(), nullptr, 10);
     if (errno == 0) return v;
     return std::strtod(s.c_str(), nullptr);
   }
-  if (std::regex_match(s, real)) return std::strtod(s.c_str(), nullptr);
+  if (is_real_text(s)) return std::strtod(s.c_str(), nullptr);
   return s;
 }
 
@@ -245,18 +295,19 @@ const std::vector<std::string>& facet_names() {
 
 std::vector<std::unique_ptr<Frame>> parse_frames(std::string_view text, const std::string& file,
                                                  std::vector<Diagnostic>& diagnostics) {
-  std::vector<YAML::Node> documents;
+  YamlTree tree;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    tree = YamlTree::parse(text);
   } catch (const YAML::Exception& e) {
-    diagnostics.push_back({Diagnostic::Severity::kError, place(file, e.mark), "YAML syntax error: " + e.msg});
+    diagnostics.push_back({Diagnostic::Severity::kError, place(file, e.mark.line, e.mark.column),
+                           "YAML syntax error: " + e.msg});
     return {};
   }
   Parser parser(file, diagnostics);
   std::vector<std::unique_ptr<Frame>> frames;
-  for (const auto& doc : documents) {
-    if (doc.IsNull()) continue;  // An empty document (a file of comments, a trailing ---).
-    if (auto frame = parser.parse_document(doc)) frames.push_back(std::move(frame));
+  for (const YamlNode* doc : tree.documents()) {
+    if (doc->IsNull()) continue;  // An empty document (a file of comments, a trailing ---).
+    if (auto frame = parser.parse_document(*doc)) frames.push_back(std::move(frame));
   }
   return frames;
 }

@@ -10,14 +10,12 @@
 #include "engine/frames/diagnostic.hpp"
 #include "engine/frames/frame.hpp"
 
-namespace YAML {
-class Node;
-}
-
 namespace apo::frames::detail {
 
+class YamlNode;
+
 /// A YAML node as a Value: plain scalars typed (null, true/false, integers, reals), quoted ones strings.
-Value yaml_to_value(const YAML::Node& node);
+Value yaml_to_value(const YamlNode& node);
 
 /// Parses `text` (file `file`), one frame per YAML document. A document with errors in its shape still
 /// yields the frame when its name could be read (its bad parts left out).

@@ -1,8 +1,9 @@
 #include "engine/frames/query.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include <yaml-cpp/exceptions.h>
 
 #include "engine/frames/frame_loader.hpp"
+#include "engine/frames/yaml_tree.hpp"
 
 namespace apo::frames {
 
@@ -38,7 +39,8 @@ std::vector<QueryRow> run_query(const KnowledgeBase& kb, const FrameQuery& query
 
 Value parse_value(const std::string& text, const std::string& where) {
   try {
-    return detail::yaml_to_value(YAML::Load(text));
+    const detail::YamlTree tree = detail::YamlTree::parse(text);
+    return tree.documents().empty() ? Value() : detail::yaml_to_value(*tree.documents().front());
   } catch (const YAML::Exception& e) {
     throw InputError({where}, "cannot read value '" + text + "': " + e.msg);
   }

@@ -1,0 +1,69 @@
+// A read-only YAML document tree built from yaml-cpp's event parser, for the frame loader. yaml-cpp's own
+// node graph (YAML::Load) costs two thirds of the time of loading a large knowledge base; this tree holds
+// only what the loader reads: the kind, the scalar text and tag, the place, and the children.
+#pragma once
+
+#include <deque>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace apo::frames::detail {
+
+/// One node. Maps keep their pairs in file order (duplicate keys included).
+class YamlNode {
+ public:
+  enum class Kind { kNull, kScalar, kSequence, kMap };
+
+  Kind kind() const { return kind_; }
+  bool IsNull() const { return kind_ == Kind::kNull; }
+  bool IsScalar() const { return kind_ == Kind::kScalar; }
+  bool IsSequence() const { return kind_ == Kind::kSequence; }
+  bool IsMap() const { return kind_ == Kind::kMap; }
+  /// The text of a scalar ("" for other kinds).
+  const std::string& Scalar() const { return scalar_; }
+  /// The tag: "!" for a quoted scalar, "" for a plain one, else what the file wrote.
+  const std::string& Tag() const { return tag_; }
+  /// Line and column from 0 (-1 when unknown), as yaml-cpp's Mark.
+  int line() const { return line_; }
+  int column() const { return column_; }
+  /// Items of a sequence.
+  const std::vector<const YamlNode*>& items() const { return items_; }
+  /// Key-value pairs of a map.
+  const std::vector<std::pair<const YamlNode*, const YamlNode*>>& pairs() const { return pairs_; }
+  /// Number of items or pairs.
+  std::size_t size() const { return IsMap() ? pairs_.size() : items_.size(); }
+  /// The value of the first pair whose key is the scalar `key`, or nullptr.
+  const YamlNode* find(std::string_view key) const;
+
+  /// A scalar node (for tests and callers that hold a bare string).
+  static YamlNode scalar(std::string text, std::string tag = {});
+
+ private:
+  friend class YamlTreeBuilder;
+  Kind kind_ = Kind::kNull;
+  std::string scalar_;
+  std::string tag_;
+  int line_ = -1;
+  int column_ = -1;
+  std::vector<const YamlNode*> items_;
+  std::vector<std::pair<const YamlNode*, const YamlNode*>> pairs_;
+};
+
+/// The documents of one YAML text. Owns its nodes; documents() point into it.
+class YamlTree {
+ public:
+  /// Parses `text`. Throws YAML::ParserException (with its mark) on a syntax error, as YAML::LoadAll.
+  static YamlTree parse(std::string_view text);
+
+  /// One root a document, in order; an empty document is a null node.
+  const std::vector<const YamlNode*>& documents() const { return documents_; }
+
+ private:
+  friend class YamlTreeBuilder;
+  std::deque<YamlNode> nodes_;  // A deque: adding nodes never moves those already made.
+  std::vector<const YamlNode*> documents_;
+};
+
+}  // namespace apo::frames::detail
