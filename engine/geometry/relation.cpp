@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <boost/container/small_vector.hpp>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -82,8 +83,11 @@ double plane_angle(const Vector3d& v, const Vector3d& e1, const Vector3d& e2) {
 
 }  // namespace
 
-PlaneFit best_plane(std::span<const Vector3d> directions) {
-  PlaneFit best;
+namespace {
+
+// best_plane() for at least two directions, starting from a given candidate (the least-squares plane).
+PlaneFit best_plane_from(std::span<const Vector3d> directions, const PlaneFit& start) {
+  PlaneFit best = start;
   auto consider = [&](const Vector3d& candidate) {
     const double norm = candidate.norm();
     if (!(norm > 1e-12)) return;
@@ -93,14 +97,6 @@ PlaneFit best_plane(std::span<const Vector3d> directions) {
     if (worst < best.max_abs_dot) best = {pole, worst};
   };
   const std::size_t k = directions.size();
-  if (k == 0) return {Vector3d::UnitZ(), 0.0};
-  if (k == 1) return {any_perpendicular(directions[0]), 0.0};
-  // The least-squares plane: the eigenvector of the smallest eigenvalue of sum n n^T.
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& n : directions) scatter += n * n.transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-  eigen.computeDirect(scatter);
-  consider(eigen.eigenvectors().col(0));
   // The minimax plane is the plane through two of the directions, or one equidistant from three of them
   // (with some choice of sides); enumerate both kinds while that stays cheap.
   for (std::size_t i = 0; i < k; ++i) {
@@ -119,20 +115,56 @@ PlaneFit best_plane(std::span<const Vector3d> directions) {
   return best;
 }
 
-std::optional<PlaneFit> plane_within(std::span<const Vector3d> directions, double max_abs_dot) {
-  if (directions.size() <= 2) return best_plane(directions);
-  // The least-squares plane first: often good enough, and its sum of squares bounds the minimax from
-  // below (minimax >= largest |n . pole| of the least-squares plane / sqrt(k)), which rejects most sets.
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& n : directions) scatter += n * n.transpose();
+// The least-squares plane of the directions: the eigenvector of the smallest eigenvalue of `scatter`
+// (sum n n^T), with its largest |n . pole|.
+PlaneFit least_squares_plane(std::span<const Vector3d> directions, const Eigen::Matrix3d& scatter) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
   eigen.computeDirect(scatter);
   const Vector3d pole = eigen.eigenvectors().col(0).normalized();
   double worst = 0.0;
   for (const auto& n : directions) worst = std::max(worst, std::abs(n.dot(pole)));
-  if (worst <= max_abs_dot) return PlaneFit{pole, worst};
-  if (worst > max_abs_dot * std::sqrt(static_cast<double>(directions.size()))) return std::nullopt;
-  const PlaneFit fit = best_plane(directions);
+  if (!pole.allFinite()) return {};
+  return {pole, worst};
+}
+
+Eigen::Matrix3d scatter_of(std::span<const Vector3d> directions) {
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& n : directions) scatter.selfadjointView<Eigen::Upper>().rankUpdate(n);
+  return scatter.selfadjointView<Eigen::Upper>();
+}
+
+}  // namespace
+
+PlaneFit best_plane(std::span<const Vector3d> directions) {
+  const std::size_t k = directions.size();
+  if (k == 0) return {Vector3d::UnitZ(), 0.0};
+  if (k == 1) return {any_perpendicular(directions[0]), 0.0};
+  if (k == 2) {
+    // The plane through both, unless they are parallel (then any plane along them).
+    const Vector3d cross = directions[0].cross(directions[1]);
+    if (cross.norm() > 1e-12) return {cross.normalized(), 0.0};
+    const Vector3d pole = any_perpendicular(directions[0]);
+    return {pole, std::max(std::abs(directions[0].dot(pole)), std::abs(directions[1].dot(pole)))};
+  }
+  return best_plane_from(directions, least_squares_plane(directions, scatter_of(directions)));
+}
+
+std::optional<PlaneFit> plane_within(std::span<const Vector3d> directions, double max_abs_dot) {
+  const std::size_t k = directions.size();
+  if (k <= 2) return best_plane(directions);
+  // A quick rejection: a plane with every |n . pole| <= m has sum (n . pole)^2 <= k m^2, which bounds the
+  // smallest eigenvalue of the scatter sum n n^T, itself at least 4 det / trace^2.
+  const Eigen::Matrix3d scatter = scatter_of(directions);
+  const double trace = scatter.trace();
+  if (4.0 * scatter.determinant() > static_cast<double>(k) * max_abs_dot * max_abs_dot * trace * trace) {
+    return std::nullopt;
+  }
+  // The least-squares plane next: often good enough, and its sum of squares bounds the minimax from
+  // below (minimax >= largest |n . pole| of the least-squares plane / sqrt(k)), which rejects most sets.
+  const PlaneFit least_squares = least_squares_plane(directions, scatter);
+  if (least_squares.max_abs_dot <= max_abs_dot) return least_squares;
+  if (least_squares.max_abs_dot > max_abs_dot * std::sqrt(static_cast<double>(k))) return std::nullopt;
+  const PlaneFit fit = best_plane_from(directions, least_squares);
   if (fit.max_abs_dot <= max_abs_dot) return fit;
   return std::nullopt;
 }
@@ -140,8 +172,9 @@ std::optional<PlaneFit> plane_within(std::span<const Vector3d> directions, doubl
 std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, double angle_tolerance,
                                        std::vector<int>& group_of_input) {
   const double cos_tol = std::cos(angle_tolerance);
-  std::vector<Vector3d> sums;
+  boost::container::small_vector<Vector3d, 8> sums;
   std::vector<Vector3d> means;
+  means.reserve(unit_normals.size());
   group_of_input.assign(unit_normals.size(), -1);
   // Each direction joins the first group whose mean is within the tolerance, else starts a group.
   for (std::size_t i = 0; i < unit_normals.size(); ++i) {
@@ -192,15 +225,26 @@ namespace {
 using detail::kPi;
 using Eigen::Vector3d;
 
-Eigen::Matrix3Xd columns(std::initializer_list<Vector3d> vectors) {
-  Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(vectors.size()));
+// The angle tolerance and the trigonometric values of it that the tests use, computed once.
+struct Tolerance {
+  explicit Tolerance(double tol)
+      : angle(tol),
+        sin(std::sin(tol)),
+        cos(std::cos(tol)),
+        sin_triple(std::sin(3.0 * tol)),
+        sin_half(std::sin(0.5 * tol)) {}
+  double angle, sin, cos, sin_triple, sin_half;
+};
+
+DirectionBasis columns(std::initializer_list<Vector3d> vectors) {
+  DirectionBasis m(3, static_cast<Eigen::Index>(vectors.size()));
   Eigen::Index c = 0;
   for (const auto& v : vectors) m.col(c++) = v;
   return m;
 }
 
 // Orthonormal basis of the plane perpendicular to the unit vector `pole`.
-Eigen::Matrix3Xd plane_basis(const Vector3d& pole) {
+DirectionBasis plane_basis(const Vector3d& pole) {
   const Vector3d e1 = detail::any_perpendicular(pole);
   return columns({e1, pole.cross(e1)});
 }
@@ -215,7 +259,7 @@ void classify_collinear(Classification& out) {
     out.region = {RegionKind::kHemisphere, n, Vector3d::Zero(), {}};
   } else {
     out.relation = Relation::B;
-    out.detaching_basis_W = Eigen::Matrix3Xd(3, 0);
+    out.detaching_basis_W = DirectionBasis(3, 0);
     out.region = {RegionKind::kGreatCircle, n, Vector3d::Zero(), {}};
   }
 }
@@ -229,8 +273,7 @@ void classify_coplanar(Classification& out, const Vector3d& pole_in, double tol)
   const Vector3d e1 = detail::any_perpendicular(pole);
   const Vector3d e2 = pole.cross(e1);
   // Angles of the directions projected on the plane, sorted.
-  std::vector<double> angles;
-  angles.reserve(out.directions_W.size());
+  boost::container::small_vector<double, 16> angles;
   for (const auto& n : out.directions_W) {
     angles.push_back(detail::plane_angle(n - n.dot(pole) * pole, e1, e2));
   }
@@ -266,7 +309,7 @@ void classify_coplanar(Classification& out, const Vector3d& pole_in, double tol)
     out.region.normal_W = middle;
   } else {
     out.relation = Relation::E;
-    out.detaching_basis_W = Eigen::Matrix3Xd(3, 0);
+    out.detaching_basis_W = DirectionBasis(3, 0);
     out.region.kind = RegionKind::kPolePair;
   }
 }
@@ -275,23 +318,23 @@ void classify_coplanar(Classification& out, const Vector3d& pole_in, double tol)
 // positively span it (every angular gap between them in the plane below pi - tol), with all the others on
 // the pole's side by more than the tolerance. Returns the pole, oriented towards `rough`.
 std::optional<Vector3d> pole_of_spanned_plane(const std::vector<Vector3d>& n, const Vector3d& rough,
-                                              double tol) {
-  const double sin_tol = std::sin(tol);
-  std::vector<Vector3d> on_plane;
+                                              const Tolerance& t) {
+  const double tol = t.angle, sin_tol = t.sin, sin_3tol = t.sin_triple;
+  boost::container::small_vector<Vector3d, 16> on_plane;
   for (const auto& m : n) {
-    if (std::abs(m.dot(rough)) <= std::sin(3.0 * tol)) on_plane.push_back(m);
+    if (std::abs(m.dot(rough)) <= sin_3tol) on_plane.push_back(m);
   }
   if (on_plane.size() < 3) return std::nullopt;
-  const auto fit = detail::plane_within(on_plane, sin_tol);
+  const auto fit = detail::plane_within({on_plane.data(), on_plane.size()}, sin_tol);
   if (!fit) return std::nullopt;
   const Vector3d pole = fit->pole.dot(rough) >= 0 ? fit->pole : Vector3d(-fit->pole);
   for (const auto& m : n) {
-    if (std::abs(m.dot(rough)) > std::sin(3.0 * tol) && m.dot(pole) <= sin_tol) return std::nullopt;
+    if (std::abs(m.dot(rough)) > sin_3tol && m.dot(pole) <= sin_tol) return std::nullopt;
   }
   // The largest gap between the directions on the plane.
   const Vector3d e1 = detail::any_perpendicular(pole);
   const Vector3d e2 = pole.cross(e1);
-  std::vector<double> angles;
+  boost::container::small_vector<double, 16> angles;
   for (const auto& m : on_plane) angles.push_back(detail::plane_angle(m - m.dot(pole) * pole, e1, e2));
   std::sort(angles.begin(), angles.end());
   double gap = angles.front() + 2.0 * kPi - angles.back();
@@ -304,12 +347,11 @@ std::optional<Vector3d> pole_of_spanned_plane(const std::vector<Vector3d>& n, co
 // admissible cone is pointed, so it is the cone of its extreme rays, each of which lies on two constraint
 // planes: a vertex candidate is +-(n_i x n_j), admissible when no constraint forbids it (within the
 // tolerance). The dimension of what they span is the detaching DOF.
-void classify_spatial(Classification& out, double tol) {
+void classify_spatial(Classification& out, const Tolerance& t) {
   const auto& n = out.directions_W;
-  const double sin_tol = std::sin(tol);
-  const double cos_tol = std::cos(tol);
+  const double sin_tol = t.sin, cos_tol = t.cos;
   // The admissible vertex candidates, without near-duplicates.
-  std::vector<Vector3d> vertices;
+  boost::container::small_vector<Vector3d, 16> vertices;
   for (std::size_t i = 0; i < n.size(); ++i) {
     for (std::size_t j = i + 1; j < n.size(); ++j) {
       const Vector3d cross = n[i].cross(n[j]);
@@ -324,10 +366,10 @@ void classify_spatial(Classification& out, double tol) {
       }
     }
   }
-  out.maintaining_basis_W = Eigen::Matrix3Xd(3, 0);
+  out.maintaining_basis_W = DirectionBasis(3, 0);
   if (vertices.empty()) {
     out.relation = Relation::I;
-    out.detaching_basis_W = Eigen::Matrix3Xd(3, 0);
+    out.detaching_basis_W = DirectionBasis(3, 0);
     out.region = {RegionKind::kEmpty, Vector3d::Zero(), Vector3d::Zero(), {}};
     return;
   }
@@ -336,17 +378,17 @@ void classify_spatial(Classification& out, double tol) {
   // to those directions: vertices from two close directions are too unsteady to compare with each other.
   Vector3d mean = Vector3d::Zero();
   for (const auto& v : vertices) mean += v;
-  std::vector<Vector3d> rough = vertices;
+  boost::container::small_vector<Vector3d, 16> rough(vertices.begin(), vertices.end());
   if (mean.norm() > 1e-9) rough.push_back(mean.normalized());
-  std::vector<std::uint64_t> tried;  // the sets of directions near each rough pole already tried
+  boost::container::small_vector<std::uint64_t, 16> tried;  // sets of directions near each rough pole tried
   for (const Vector3d& v : rough) {
     std::uint64_t near = 0;
     for (std::size_t i = 0; i < n.size() && i < 64; ++i) {
-      if (std::abs(n[i].dot(v)) <= std::sin(3.0 * tol)) near |= std::uint64_t{1} << i;
+      if (std::abs(n[i].dot(v)) <= t.sin_triple) near |= std::uint64_t{1} << i;
     }
     if (n.size() <= 64 && std::find(tried.begin(), tried.end(), near) != tried.end()) continue;
     tried.push_back(near);
-    if (const auto pole = pole_of_spanned_plane(n, v, tol)) {
+    if (const auto pole = pole_of_spanned_plane(n, v, t)) {
       out.relation = Relation::H;
       out.detaching_basis_W = columns({*pole});
       out.region = {RegionKind::kPole, Vector3d::Zero(), *pole, {}};
@@ -355,7 +397,7 @@ void classify_spatial(Classification& out, double tol) {
   }
   // An arc of a great circle (all vertices within half the tolerance of one plane, as an opposite pair
   // within the tolerance makes): G. Its ends are the two vertices farthest apart.
-  const auto plane = detail::plane_within(vertices, std::sin(0.5 * tol));
+  const auto plane = detail::plane_within({vertices.data(), vertices.size()}, t.sin_half);
   if (plane) {
     std::size_t s = 0, e = 0;
     double smallest = 2.0;
@@ -398,7 +440,8 @@ void classify_spatial(Classification& out, double tol) {
   });
   out.relation = Relation::F;
   out.detaching_basis_W = Eigen::Matrix3d::Identity();
-  out.region = {RegionKind::kTriangle, Vector3d::Zero(), Vector3d::Zero(), std::move(vertices)};
+  out.region = {
+      RegionKind::kTriangle, Vector3d::Zero(), Vector3d::Zero(), {vertices.begin(), vertices.end()}};
 }
 
 }  // namespace
@@ -408,8 +451,7 @@ Classification classify(std::span<const Eigen::Vector3d> normals_W, double angle
     throw std::invalid_argument("classify: the angle tolerance must be in [0, 45) degrees");
   }
   // Unit directions; zero or non-finite normals are the caller's error.
-  std::vector<Vector3d> unit;
-  unit.reserve(normals_W.size());
+  boost::container::small_vector<Vector3d, 16> unit;
   for (const auto& n : normals_W) {
     const double norm = n.norm();
     if (!n.allFinite() || !(norm > 0.0)) {
@@ -418,23 +460,25 @@ Classification classify(std::span<const Eigen::Vector3d> normals_W, double angle
     unit.push_back(n / norm);
   }
   Classification out;
-  out.directions_W = detail::group_directions(unit, angle_tolerance, out.group_of_input);
+  out.directions_W =
+      detail::group_directions({unit.data(), unit.size()}, angle_tolerance, out.group_of_input);
   const auto& n = out.directions_W;
   const double tol = angle_tolerance;
+  const Tolerance t(tol);
   // No contact: S.
   if (n.empty()) {
     out.relation = Relation::S;
     out.maintaining_basis_W = Eigen::Matrix3d::Identity();
-    out.detaching_basis_W = Eigen::Matrix3Xd(3, 0);
+    out.detaching_basis_W = DirectionBasis(3, 0);
     out.region = {RegionKind::kSphere, Vector3d::Zero(), Vector3d::Zero(), {}};
-  } else if (n.size() == 1 || (n.size() == 2 && n[0].dot(-n[1]) >= std::cos(tol))) {
+  } else if (n.size() == 1 || (n.size() == 2 && n[0].dot(-n[1]) >= t.cos)) {
     // Distinct groups are more than the tolerance apart, so only one group, or an opposite pair, is
     // collinear.
     classify_collinear(out);
-  } else if (const auto plane = detail::plane_within(n, std::sin(tol))) {
+  } else if (const auto plane = detail::plane_within(n, t.sin)) {
     classify_coplanar(out, plane->pole, tol);
   } else {
-    classify_spatial(out, tol);
+    classify_spatial(out, t);
   }
   out.dof = relation_dof(out.relation);
   assert(out.maintaining_basis_W.cols() == out.dof.maintaining);

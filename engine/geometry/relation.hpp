@@ -60,6 +60,10 @@ struct AdmissibleRegion {
   std::vector<Eigen::Vector3d> arc;  ///< Extreme directions of the region where it has any.
 };
 
+/// Up to three orthonormal directions as columns, stored inline (no heap allocation); converts to
+/// Eigen::Matrix3Xd.
+using DirectionBasis = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, 3>;
+
 /// The result of classifying one set of contact directions.
 struct Classification {
   Relation relation = Relation::S;
@@ -70,10 +74,10 @@ struct Classification {
   /// For each input normal, the index of its group in `directions_W`.
   std::vector<int> group_of_input;
   /// Orthonormal basis (columns) of the maintaining directions (the lineality space of the cone).
-  Eigen::Matrix3Xd maintaining_basis_W;
+  DirectionBasis maintaining_basis_W;
   /// Orthonormal basis (columns) of the pure detaching directions (the cone's span, orthogonal to the
   /// maintaining space).
-  Eigen::Matrix3Xd detaching_basis_W;
+  DirectionBasis detaching_basis_W;
   AdmissibleRegion region;
 };
 

@@ -583,13 +583,14 @@ TEST(Relation, DofSumsToThreeAndBasesMatchIt) {
       expect_orthonormal_columns(c.maintaining_basis_W);
       expect_orthonormal_columns(c.detaching_basis_W);
       // Maintaining directions keep every contact; detaching ones are orthogonal to them.
+      const Eigen::Matrix3Xd maintaining = c.maintaining_basis_W, detaching = c.detaching_basis_W;
       for (const auto& m : n) {
-        if (c.maintaining_basis_W.cols() > 0) {
-          EXPECT_LT((m.transpose() * c.maintaining_basis_W).cwiseAbs().maxCoeff(), 1e-9);
+        if (maintaining.cols() > 0) {
+          EXPECT_LT((m.transpose() * maintaining).cwiseAbs().maxCoeff(), 1e-9);
         }
       }
-      if (c.maintaining_basis_W.cols() > 0 && c.detaching_basis_W.cols() > 0) {
-        EXPECT_LT((c.maintaining_basis_W.transpose() * c.detaching_basis_W).cwiseAbs().maxCoeff(), 1e-9);
+      if (maintaining.cols() > 0 && detaching.cols() > 0) {
+        EXPECT_LT((maintaining.transpose() * detaching).cwiseAbs().maxCoeff(), 1e-9);
       }
       // Every input belongs to a group within the tolerance of it.
       ASSERT_EQ(c.group_of_input.size(), n.size());
