@@ -65,6 +65,9 @@ void BM_RidgedFindContacts(benchmark::State& state) {
   const auto& pair = ridged();
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
   const std::vector<PlacedPolyhedron> environment{{pair.bottom.get(), I}};
+  // The meshes eroded by half the tolerance are built on first use and kept with each polyhedron (like
+  // its FCL hierarchy): build them before timing.
+  benchmark::DoNotOptimize(find_contacts({pair.top.get(), I}, environment, ContactTolerances{}));
   for (auto _ : state) {
     auto report = find_contacts({pair.top.get(), I}, environment, ContactTolerances{});
     benchmark::DoNotOptimize(report);

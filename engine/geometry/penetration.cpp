@@ -407,7 +407,7 @@ Found line_search(const Placed& a, const Placed& b, const Found& start, const Ei
   constexpr double kGolden = 0.6180339887498949;
   double x1 = hi - kGolden * (hi - lo), x2 = lo + kGolden * (hi - lo);
   double f1 = clearance(x1), f2 = clearance(x2);
-  for (int i = 0; i < 60 && hi - lo > 1e-10 * min_step; ++i) {
+  for (int i = 0; i < 60 && hi - lo > 1e-6 * min_step; ++i) {
     if (f1 < f2) {
       lo = x1;
       x1 = x2;
@@ -543,17 +543,19 @@ Penetration search(const Polyhedron& a, const Eigen::Isometry3d& X_WA, const Pol
     return f.clearance > 0.0 && detail::inside(placed_a.model, placed_a.X_PW * f.p_W) &&
            detail::inside(placed_b.model, placed_b.X_PW * f.p_W);
   };
-  // The deepest point along each probe's ray.
+  // The deepest point along each probe's ray, kept when inside both solids (the march never leaves the
+  // region it starts in, so a point outside means a probe that did not start inside both).
   std::vector<Found> found;
   for (const Probe& probe : probes(a, X_WA, *eroded_a, b, X_WB, *eroded_b)) {
     if (probe.u_W.norm() < 0.5) continue;
     const Found start{probe.x_W, clearance_at(placed_a, placed_b, probe.x_W)};
-    found.push_back(line_search(placed_a, placed_b, start, probe.u_W, min_step));
-    if (stop_at_first && 2.0 * found.back().clearance > tolerance && certified(found.back())) {
-      return {true, 2.0 * found.back().clearance, found.back().p_W};
-    }
+    if (!certified(start)) continue;
+    const Found along = line_search(placed_a, placed_b, start, probe.u_W, min_step);
+    if (!certified(along)) continue;
+    found.push_back(along);
+    if (stop_at_first && 2.0 * along.clearance > tolerance) return {true, 2.0 * along.clearance, along.p_W};
   }
-  // The best few climbed to a local maximum, and certified.
+  // The best few climbed to a local maximum, and certified again.
   std::sort(found.begin(), found.end(),
             [](const Found& x, const Found& y) { return x.clearance > y.clearance; });
   Penetration result;

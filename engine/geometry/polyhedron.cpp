@@ -117,6 +117,34 @@ double ring_signed_area(const std::vector<Point2>& ring) {
   return 0.5 * twice;
 }
 
+// Removes the corners of a closed ring (first point not repeated) that lie within `tolerance` (metres) of
+// the line through their neighbours: the T-junction points along a straight edge, which would only slow
+// every polygon operation down.
+void drop_collinear(std::vector<Point2>& ring, double tolerance) {
+  auto off_line = [&](const Point2& p, const Point2& a, const Point2& b) {
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
+    const double length = std::hypot(dx, dy);
+    if (!(length > 0.0)) return std::hypot(p.x() - a.x(), p.y() - a.y());
+    return std::abs(dx * (p.y() - a.y()) - dy * (p.x() - a.x())) / length;
+  };
+  for (bool removed = true; removed && ring.size() > 3;) {
+    removed = false;
+    std::vector<Point2> kept;
+    kept.reserve(ring.size());
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2& prev = kept.empty() ? ring[n - 1] : kept.back();
+      const Point2& next = ring[(i + 1) % n];
+      if (n - (i - kept.size()) > 3 && off_line(ring[i], prev, next) <= tolerance) {
+        removed = true;
+        continue;
+      }
+      kept.push_back(ring[i]);
+    }
+    ring = std::move(kept);
+  }
+}
+
 // The union of the face's triangles in F's plane, cascaded pairwise (the fallback when the boundary
 // loops do not make a valid polygon).
 MultiPolygon2 union_of_triangles(const std::vector<std::vector<Point2>>& triangles) {
@@ -257,6 +285,7 @@ std::shared_ptr<const Polyhedron> build_polyhedron(TriangleMesh mesh, const Merg
     for (const auto& loop : loops) {
       std::vector<Point2> ring;
       for (int v : loop) ring.push_back(to_plane(v));
+      drop_collinear(ring, 1e-9 * diagonal);
       const double a = ring_signed_area(ring);
       if (a > min_ring_area) {
         outers.push_back(std::move(ring));
