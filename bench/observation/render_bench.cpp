@@ -3,28 +3,16 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/observation/sensor_simulator.hpp"
+#include "tests/observation/simulated_scene.hpp"
 
 namespace apo::observation {
 namespace {
 
-TriangleMesh box(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
-  TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices_B.emplace_back((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
-                                 (i & 4) ? max.z() : min.z());
-  }
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.emplace_back(q[0], q[1], q[2]);
-    mesh.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return mesh;
-}
+using namespace testing;
 
 struct Fixture {
-  TriangleMesh table = box({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
-  TriangleMesh block = box({-0.03, -0.03, 0}, {0.03, 0.03, 0.06});
+  TriangleMesh table = box_between({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
+  TriangleMesh block = box_between({-0.03, -0.03, 0}, {0.03, 0.03, 0.06});
   Scene scene;
   SensorOptions options;
   Fixture() {

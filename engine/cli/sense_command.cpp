@@ -88,24 +88,6 @@ std::string numbered(const std::string& stem, std::size_t i) {
   return buffer;
 }
 
-// Refuses output folders that would write over inputs or leave a mix of old and new files.
-void check_output_folder(const fs::path& out, const fs::path& demonstration_file) {
-  std::error_code ec;
-  const fs::path target = fs::weakly_canonical(fs::absolute(out), ec);
-  const fs::path source = fs::weakly_canonical(fs::absolute(demonstration_file).parent_path(), ec);
-  const auto [end, _] = std::mismatch(source.begin(), source.end(), target.begin(), target.end());
-  if (end == source.end()) {
-    throw apo::InputError({out.string()}, "refusing to write the capture into the demonstration's folder " +
-                                              source.string() + " (give --out elsewhere)");
-  }
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec)) throw apo::InputError({out.string()}, "--out exists and is not a folder");
-    if (!fs::is_empty(out, ec)) {
-      throw apo::InputError({out.string()}, "--out folder exists and is not empty; give a new folder");
-    }
-  }
-}
-
 void run_sense(const SenseOptions& o, apo::cli::Context&) {
   // Load the demonstration with its world models.
   const auto kb = apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
@@ -113,14 +95,11 @@ void run_sense(const SenseOptions& o, apo::cli::Context&) {
   const apo::planning::Demonstration demonstration =
       apo::planning::load_demonstration(o.demonstration, kb, cache);
   const fs::path out = o.out;
-  check_output_folder(out, demonstration.file);
+  ob::check_output_folder(out, demonstration.file, "demonstration's");
 
-  // The meshes of the models, once each.
-  std::map<const apo::geometry::Polyhedron*, ob::TriangleMesh> meshes;
-  auto mesh_of = [&](const apo::world::WorldObject& object) -> const ob::TriangleMesh* {
-    auto [it, added] = meshes.try_emplace(object.polyhedron.get());
-    if (added) it->second = {object.polyhedron->mesh.vertices_B, object.polyhedron->mesh.triangles};
-    return &it->second;
+  // The mesh of an object's model (shared by the objects of one model).
+  auto mesh_of = [](const apo::world::WorldObject& object) -> const ob::TriangleMesh* {
+    return &object.polyhedron->mesh;
   };
 
   // The tasks: which part each one carries.

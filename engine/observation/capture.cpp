@@ -8,6 +8,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/geometry/pose.hpp"
+
 namespace apo::observation {
 
 namespace fs = std::filesystem;
@@ -76,24 +78,17 @@ class ManifestReader {
   Eigen::Isometry3d pose(const YAML::Node& map, const std::string& key) const {
     const YAML::Node node = field(map, key);
     if (!node.IsMap()) fail(node, "'" + key + "' must be a map with position and rpy or quaternion");
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.translation() = vector3(node, "position");
+    const Eigen::Vector3d position = vector3(node, "position");
     if (node["rpy"] && node["quaternion"]) fail(node, "give either rpy or quaternion, not both");
     if (node["quaternion"]) {
       const YAML::Node q = node["quaternion"];
       if (!q.IsSequence() || q.size() != 4) fail(q, "'quaternion' must be a list of 4 numbers [w, x, y, z]");
-      Eigen::Quaterniond quaternion(number(q[0], "quaternion"), number(q[1], "quaternion"),
-                                    number(q[2], "quaternion"), number(q[3], "quaternion"));
-      if (std::abs(quaternion.norm() - 1) > 1e-3) fail(q, "'quaternion' must have unit norm");
-      X.linear() = quaternion.normalized().toRotationMatrix();
-    } else {
-      const Eigen::Vector3d rpy = vector3(node, "rpy") * (M_PI / 180.0);
-      X.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                       .toRotationMatrix();
+      const Eigen::Vector4d wxyz(number(q[0], "quaternion"), number(q[1], "quaternion"),
+                                 number(q[2], "quaternion"), number(q[3], "quaternion"));
+      if (std::abs(wxyz.norm() - 1) > 1e-3) fail(q, "'quaternion' must have unit norm");
+      return geometry::pose_from_quaternion(position, wxyz);
     }
-    return X;
+    return geometry::pose_from_rpy_degrees(position, vector3(node, "rpy"));
   }
 
   // A path relative to the manifest's folder, which must name an existing file.
@@ -124,19 +119,6 @@ std::string quoted(const std::string& text) {
 std::string relative_to(const fs::path& path, const fs::path& folder) {
   const fs::path relative = fs::relative(path, folder.empty() ? fs::path(".") : folder);
   return quoted((relative.empty() ? path : relative).generic_string());
-}
-
-Eigen::Vector3d rpy_degrees(const Eigen::Matrix3d& R) {
-  // R = Rz(yaw) Ry(pitch) Rx(roll).
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  double roll = 0, yaw = 0;
-  if (std::abs(R(2, 0)) < 1 - 1e-12) {
-    roll = std::atan2(R(2, 1), R(2, 2));
-    yaw = std::atan2(R(1, 0), R(0, 0));
-  } else {
-    yaw = std::atan2(-R(0, 1), R(1, 1));
-  }
-  return Eigen::Vector3d(roll, pitch, yaw) * (180.0 / M_PI);
 }
 
 template <class Pixel>
@@ -227,7 +209,7 @@ Capture load_capture(const fs::path& manifest) {
 std::string capture_to_yaml(const Capture& capture, const fs::path& folder) {
   const Camera& c = capture.camera;
   const Eigen::Vector3d p = c.X_WC.translation();
-  const Eigen::Vector3d rpy = rpy_degrees(c.X_WC.linear());
+  const Eigen::Vector3d rpy = geometry::rpy_degrees_of(c.X_WC.linear());
   std::ostringstream out;
   out << "capture: " << quoted(capture.name) << "\n";
   out << "camera:\n";
@@ -276,6 +258,25 @@ DepthImage load_depth_frame(const Capture& capture, std::size_t index) {
   } catch (const InputError& e) {
     throw e.with_context("while reading the depth image of frame " + std::to_string(frame.frame) +
                          " named at " + frame.where.str());
+  }
+}
+
+void check_output_folder(const fs::path& out, const fs::path& input, const std::string& input_kind) {
+  // Not the input's folder, nor inside it.
+  std::error_code ec;
+  const fs::path target = fs::weakly_canonical(fs::absolute(out), ec);
+  const fs::path source = fs::weakly_canonical(fs::absolute(input).parent_path(), ec);
+  const auto [end, _] = std::mismatch(source.begin(), source.end(), target.begin(), target.end());
+  if (end == source.end()) {
+    throw InputError({out.string()}, "refusing to write into the " + input_kind + " folder " +
+                                         source.string() + " (give --out elsewhere)");
+  }
+  // A new folder, or an empty one.
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec)) throw InputError({out.string()}, "--out exists and is not a folder");
+    if (!fs::is_empty(out, ec)) {
+      throw InputError({out.string()}, "--out folder exists and is not empty; give a new folder");
+    }
   }
 }
 

@@ -75,4 +75,10 @@ GreyImage load_brightness_frame(const Capture& capture, std::size_t index);
 /// return. Throws InputError as load_brightness_frame, and for an all-empty image.
 DepthImage load_depth_frame(const Capture& capture, std::size_t index);
 
+/// Checks a folder that a command is about to fill from the input file `input`: it must not be the
+/// input's folder nor lie inside it (`input_kind` names that folder in the message, e.g. "capture's"),
+/// and if it exists it must be an empty folder. Throws InputError at `out` otherwise.
+void check_output_folder(const std::filesystem::path& out, const std::filesystem::path& input,
+                         const std::string& input_kind);
+
 }  // namespace apo::observation

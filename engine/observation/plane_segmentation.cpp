@@ -4,8 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
-#include <nanoflann.hpp>
 #include <random>
+
+#include "engine/observation/kd_tree.hpp"
 
 namespace apo::observation {
 
@@ -19,19 +20,8 @@ double robust_extent(std::vector<double> values) {
   return at(0.98) - at(0.02);
 }
 
-// The nanoflann view of a vector of points.
-struct PointsAdaptor {
-  const std::vector<Eigen::Vector3d>* points = nullptr;
-  std::size_t kdtree_get_point_count() const { return points->size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const {
-    return false;
-  }
-};
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
-                                                   PointsAdaptor, 3, std::uint32_t>;
+using detail::KdTree;
+using detail::PointsAdaptor;
 
 }  // namespace
 

@@ -10,14 +10,13 @@
 #include <optional>
 #include <vector>
 
+#include "engine/geometry/mesh.hpp"
+
 namespace apo::observation {
 
-/// A triangle mesh in its body frame B: vertices in metres, triangles as vertex indices, counter-
-/// clockwise seen from outside.
-struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices_B;
-  std::vector<Eigen::Vector3i> triangles;
-};
+/// A triangle mesh in its body frame B (engine/geometry's): vertices in metres, triangles as vertex
+/// indices, counter-clockwise seen from outside.
+using TriangleMesh = geometry::TriangleMesh;
 
 /// A mesh placed in the world: its vertices are X_WB * vertices_B. `id` is returned with every hit.
 struct PosedMesh {

@@ -8,24 +8,12 @@
 #include <cmath>
 #include <random>
 
+#include "tests/observation/simulated_scene.hpp"
+
 namespace apo::observation {
 namespace {
 
-// A box [min, max] as 12 outward triangles.
-TriangleMesh box(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
-  TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices_B.emplace_back((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
-                                 (i & 4) ? max.z() : min.z());
-  }
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.emplace_back(q[0], q[1], q[2]);
-    mesh.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return mesh;
-}
+using namespace testing;
 
 // A camera 1 m above the world origin looking straight down: C's x along W's x, C's y along -y.
 Camera camera_looking_down(int width, int height) {
@@ -40,14 +28,7 @@ Camera camera_looking_down(int width, int height) {
   return camera;
 }
 
-Eigen::Isometry3d at(double x, double y, double z, double yaw = 0) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
-
-const TriangleMesh kTable = box({-1, -1, -0.05}, {1, 1, 0});  // Top face at z = 0.
+const TriangleMesh kTable = box_between({-1, -1, -0.05}, {1, 1, 0});  // Top face at z = 0.
 
 //        camera (z = 1), looking down
 //              |
@@ -62,7 +43,7 @@ TEST(SensorSimulator, DepthAndShadingOfBoxOnTableMatchAnalyticValues) {
   for (int trial = 0; trial < 5; ++trial) {
     // A block of random size, position and yaw standing on the table.
     const Eigen::Vector3d half(0.04 + 0.03 * u(rng), 0.04 + 0.03 * u(rng), 0.05 + 0.04 * u(rng));
-    const TriangleMesh block = box({-half.x(), -half.y(), 0}, {half.x(), half.y(), 2 * half.z()});
+    const TriangleMesh block = box_between({-half.x(), -half.y(), 0}, {half.x(), half.y(), 2 * half.z()});
     const Eigen::Isometry3d X_WB = at(0.1 * u(rng), 0.1 * u(rng), 0, M_PI * u(rng));
     const Scene scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6},
                          {"block", &block, X_WB, 0.8}};
@@ -156,7 +137,7 @@ TEST(SensorSimulator, BrightnessGainAndNoiseAreApplied) {
 
 // A demonstration of one task: a block is carried onto the table.
 struct OneTask {
-  TriangleMesh block = box({-0.03, -0.03, 0}, {0.03, 0.03, 0.06});
+  TriangleMesh block = box_between({-0.03, -0.03, 0}, {0.03, 0.03, 0.06});
   std::vector<Scene> worlds;
   std::vector<TaskMotion> tasks;
   SensorOptions options;
@@ -265,7 +246,7 @@ TEST(SensorSimulator, StartOutsideViewProjectsNoVertexIntoTheImage) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-1, 1);
   const Camera camera = oblique_camera(160, 120, Eigen::Vector3d::Zero());
-  const TriangleMesh block = box({-0.05, -0.05, 0}, {0.05, 0.05, 0.1});
+  const TriangleMesh block = box_between({-0.05, -0.05, 0}, {0.05, 0.05, 0.1});
   for (int trial = 0; trial < 10; ++trial) {
     const Eigen::Isometry3d X_WB =
         start_outside_view(camera, block, at(0.1 * u(rng), 0.1 * u(rng), 0, u(rng)));

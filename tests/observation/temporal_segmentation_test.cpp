@@ -10,9 +10,12 @@
 #include <random>
 
 #include "engine/observation/sensor_simulator.hpp"
+#include "tests/observation/simulated_scene.hpp"
 
 namespace apo::observation {
 namespace {
+
+using namespace testing;
 
 // The frame difference computed plainly, in double: the gain rounded to 1/4096, residuals
 // floor(b - gain a + 1/2), their median by sorting, the count of those farther than the threshold from it.
@@ -109,29 +112,8 @@ TEST(TemporalSegmentation, HysteresisAndMinimumDurations) {
   EXPECT_TRUE(segment_activity({}, options).empty());
 }
 
-TriangleMesh box(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
-  TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices_B.emplace_back((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
-                                 (i & 4) ? max.z() : min.z());
-  }
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.emplace_back(q[0], q[1], q[2]);
-    mesh.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return mesh;
-}
-
-const TriangleMesh kTable = box({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
-const TriangleMesh kBlock = box({-0.025, -0.025, 0}, {0.025, 0.025, 0.05});
-
-Eigen::Isometry3d at(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
+const TriangleMesh kTable = box_between({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
+const TriangleMesh kBlock = box_between({-0.025, -0.025, 0}, {0.025, 0.025, 0.05});
 
 TEST(TemporalSegmentation, NoiseAndFlickerWithoutMotionGiveNoTask) {
   for (const std::uint64_t seed : {1, 2, 3}) {
@@ -161,17 +143,10 @@ TEST(TemporalSegmentation, EachSimulatedTaskIsFoundWithinTwoFramesOfTheTruth) {
     options.still_frames = 8 + trial * 3;
     options.carry_frames = 20 + trial * 5;
     const int k = 1 + trial;
-    std::vector<Scene> worlds = {{{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}}};
-    std::vector<TaskMotion> tasks;
-    for (int i = 0; i < k; ++i) {
-      Scene next = worlds.back();
-      const std::string name = "block" + std::to_string(i);
-      const Eigen::Isometry3d X_WB = at(0.1 * u(rng), 0.1 * u(rng), 0);
-      next.push_back({name, &kBlock, X_WB, 0.9});
-      worlds.push_back(next);
-      tasks.push_back({name, start_outside_view(options.camera, kBlock, X_WB)});
-    }
-    const SimulatedCapture capture = simulate_capture(worlds, tasks, options);
+    std::vector<Eigen::Isometry3d> X_WB;
+    for (int i = 0; i < k; ++i) X_WB.push_back(at(0.1 * u(rng), 0.1 * u(rng), 0));
+    const SimulatedDemonstration demonstration = blocks_onto_table(options.camera, kTable, kBlock, X_WB);
+    const SimulatedCapture capture = simulate_capture(demonstration.worlds, demonstration.tasks, options);
     const std::vector<TaskSegment> found = segment_tasks(capture.brightness);
     ASSERT_EQ(found.size(), static_cast<std::size_t>(k)) << "trial " << trial;
     for (int i = 0; i < k; ++i) {
