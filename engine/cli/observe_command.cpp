@@ -1,11 +1,13 @@
 // `apo observe CAPTURE --out DIR [--noise MM] [--json]`: sensor data to world models and a demonstration
 // file (paper section IV). The brightness frames are segmented in time and the segmentation must agree
 // with the range images (one range image in the still period before the first task and after each task);
-// each consecutive pair of range images is observed with the warehouse's parts not yet placed as the
-// candidates; the environment carries over and the identified part is added at its fitted pose under its
-// warehouse name. DIR receives warehouse.yaml, world-0000.yaml (the initial world), world-NNNN.yaml after
-// each task and demonstration.yaml, all at once or not at all; DIR may not be or lie in the capture's
-// folder. Exit 0 done, 1 a task with no change or an unidentified part (nothing written), 2 bad input.
+// each consecutive pair of range images is observed (capture_observer.hpp) with the warehouse's parts not
+// yet placed as the candidates; the environment carries over and the identified part is added at its
+// fitted pose (of its symmetric equivalents, the one nearest its warehouse orientation), corrected from
+// its contacts by Part II unless --no-correction, under its warehouse name. DIR receives warehouse.yaml,
+// world-0000.yaml (the initial world), world-NNNN.yaml after each task and demonstration.yaml, all at once or
+// not at all; DIR may not be or lie in the capture's folder. Exit 0 done, 1 a task with no change or an
+// unidentified part (nothing written), 2 bad input.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -13,9 +15,11 @@
 #include <sstream>
 
 #include "engine/cli/command.hpp"
+#include "engine/demons/parameters.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/pose.hpp"
 #include "engine/observation/capture.hpp"
-#include "engine/observation/observer.hpp"
+#include "engine/observation/capture_observer.hpp"
 #include "engine/observation/temporal_segmentation.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
@@ -30,33 +34,8 @@ struct ObserveOptions {
   std::string capture;
   std::string out;
   double noise_mm = 1.0;
+  bool no_correction = false;
 };
-
-// True when `inner` is `outer` or lies inside it (both made absolute and canonical as far as they exist).
-bool is_within(const fs::path& inner, const fs::path& outer) {
-  std::error_code ec;
-  const fs::path a = fs::weakly_canonical(fs::absolute(inner), ec);
-  const fs::path b = fs::weakly_canonical(fs::absolute(outer), ec);
-  const auto [end, _] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
-  return end == b.end();
-}
-
-// Refuses an output folder in the capture's folder, or one that exists and is not empty.
-void check_output_folder(const fs::path& out, const fs::path& manifest) {
-  const fs::path source = fs::absolute(manifest).parent_path();
-  if (is_within(out, source)) {
-    throw apo::InputError({out.string()}, "refusing to write into the capture's folder " +
-                                              fs::weakly_canonical(source).string() +
-                                              " (give --out elsewhere)");
-  }
-  std::error_code ec;
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec)) throw apo::InputError({out.string()}, "--out exists and is not a folder");
-    if (!fs::is_empty(out, ec)) {
-      throw apo::InputError({out.string()}, "--out folder exists and is not empty; give a new folder");
-    }
-  }
-}
 
 // A world model whose mesh references are rewritten relative to `folder`, where it will be written.
 apo::world::World relocated(apo::world::World world, const fs::path& folder) {
@@ -117,7 +96,7 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
   // Load the capture, the knowledge base and the world models known a priori.
   const ob::Capture capture = ob::load_capture(o.capture);
   const fs::path out = o.out;
-  check_output_folder(out, capture.manifest);
+  ob::check_output_folder(out, capture.manifest, "capture's");
   const auto kb = apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
   const apo::world::ModelResolver resolver = apo::world::kb_model_resolver(kb);
   apo::world::ModelCache cache;
@@ -127,78 +106,63 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
   // The tasks from the brightness frames, checked against the range images.
   const std::vector<ob::TaskSegment> segments = check_segmentation(capture);
 
-  // The candidate surfaces: every warehouse object not already in the initial world.
-  std::vector<ob::ModelSurface> surfaces;
-  std::vector<int> surface_object;  // Index in warehouse.objects.
-  for (std::size_t i = 0; i < warehouse.objects.size(); ++i) {
-    const apo::world::WorldObject& object = warehouse.objects[i];
-    if (initial.find(object.name) != nullptr) continue;
-    surfaces.emplace_back(
-        object.name, ob::TriangleMesh{object.polyhedron->mesh.vertices_B, object.polyhedron->mesh.triangles});
-    surface_object.push_back(static_cast<int>(i));
+  // Every range image, read and checked before any work is done.
+  std::vector<ob::RangeImage> range_images;
+  for (std::size_t k = 0; k < capture.depth.size(); ++k) {
+    range_images.push_back(ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale));
   }
 
   // Observe each task: the pair of range images around it, with the parts not yet placed.
-  ob::ObserverOptions options;
-  options.depth_noise_m = o.noise_mm / 1000.0;
-  std::vector<apo::world::World> worlds = {initial};
-  std::vector<bool> placed(surfaces.size(), false);
-  nlohmann::json report = nlohmann::json::array();
-  ob::RangeImage before = ob::to_metres(ob::load_depth_frame(capture, 0), capture.depth_scale);
-  for (std::size_t k = 0; k + 1 < capture.depth.size(); ++k) {
-    const ob::RangeImage after = ob::to_metres(ob::load_depth_frame(capture, k + 1), capture.depth_scale);
-    std::vector<ob::ModelSurface> candidates;
-    std::vector<int> candidate_surface;
-    for (std::size_t s = 0; s < surfaces.size(); ++s) {
-      if (placed[s]) continue;
-      candidates.push_back(surfaces[s]);
-      candidate_surface.push_back(static_cast<int>(s));
-    }
-    const ob::TaskObservation observation =
-        ob::observe_task(capture.camera, before, after, candidates, options);
+  ob::CaptureObserverOptions options;
+  options.task.depth_noise_m = o.noise_mm / 1000.0;
+  options.correct = !o.no_correction;
+  options.contact = apo::demons::parameters_from_kb(kb).contact;
+  const ob::CaptureObservation observed =
+      ob::observe_capture(capture.camera, range_images, warehouse, initial, capture.name, options);
+  if (observed.status != ob::CaptureObservation::Status::kObserved) {
+    const std::size_t k = static_cast<std::size_t>(observed.failed_task);
+    const ob::TaskObservation& observation = observed.tasks.back().observation;
     const std::string frames =
         "frames " + std::to_string(segments[k].first) + ".." + std::to_string(segments[k].last);
-    if (observation.status != ob::TaskObservation::Status::kObserved) {
-      const std::string sentence =
-          observation.status == ob::TaskObservation::Status::kNoChange
-              ? "task " + std::to_string(k + 1) + " (" + frames +
-                    "): the range images before and after it show no change"
-              : "task " + std::to_string(k + 1) + " (" + frames +
-                    "): a part appeared but none of the warehouse's remaining parts fits it";
-      if (o.common.json) {
-        std::cout << nlohmann::json{{"observed", false},
-                                    {"task", k + 1},
-                                    {"status", ob::status_name(observation.status)},
-                                    {"reason", sentence},
-                                    {"summary", observation.summary}}
-                         .dump(2)
-                  << "\n";
-      } else {
-        std::cout << sentence << "; nothing written.\n  " << observation.summary << "\n";
-      }
-      context.exit_code = apo::cli::kNoAnswer;
-      return;
+    const std::string sentence =
+        observed.status == ob::CaptureObservation::Status::kNoChange
+            ? "task " + std::to_string(k + 1) + " (" + frames +
+                  "): the range images before and after it show no change"
+            : "task " + std::to_string(k + 1) + " (" + frames +
+                  "): a part appeared but none of the warehouse's remaining parts fits it";
+    if (o.common.json) {
+      std::cout << nlohmann::json{{"observed", false},
+                                  {"task", k + 1},
+                                  {"status", ob::status_name(observed.status)},
+                                  {"reason", sentence},
+                                  {"summary", observation.summary}}
+                       .dump(2)
+                << "\n";
+    } else {
+      std::cout << sentence << "; nothing written.\n  " << observation.summary << "\n";
     }
-    // The environment carries over; the part joins it at its fitted pose under its warehouse name.
-    const int s = candidate_surface[static_cast<std::size_t>(observation.model)];
-    placed[static_cast<std::size_t>(s)] = true;
-    apo::world::WorldObject part = warehouse.objects[static_cast<std::size_t>(surface_object[s])];
-    part.X_WB = observation.X_WB;
-    part.where = {};
-    apo::world::World next = worlds.back();
-    next.name = capture.name + "/after-" + part.name;
-    next.file.clear();
-    next.objects.push_back(part);
-    worlds.push_back(std::move(next));
+    context.exit_code = apo::cli::kNoAnswer;
+    return;
+  }
+  const std::vector<apo::world::World>& worlds = observed.worlds;
+  nlohmann::json report = nlohmann::json::array();
+  for (std::size_t k = 0; k < observed.tasks.size(); ++k) {
+    const ob::ObservedTask& task = observed.tasks[k];
+    const Eigen::Vector3d p_W = task.X_WB.translation();
+    const Eigen::Vector3d rpy = apo::geometry::rpy_degrees_of(task.X_WB.linear());
     report.push_back(
         {{"task", k + 1},
          {"first", segments[k].first},
          {"last", segments[k].last},
-         {"object", part.name},
-         {"position",
-          {part.X_WB.translation().x(), part.X_WB.translation().y(), part.X_WB.translation().z()}},
-         {"summary", observation.summary}});
-    before = after;
+         {"object", task.object},
+         {"position", {p_W.x(), p_W.y(), p_W.z()}},
+         {"rpy", {rpy.x(), rpy.y(), rpy.z()}},
+         {"symmetries", task.symmetries},
+         {"corrected", task.corrected},
+         {"contacts", task.contacts},
+         {"constrained_dof", task.constrained_dof},
+         {"correction_mm", (task.X_WB.translation() - task.X_WB_fit.translation()).norm() * 1000.0},
+         {"summary", task.observation.summary}});
   }
 
   // The output files, paths relative to DIR.
@@ -254,6 +218,8 @@ void setup_observe(CLI::App& apo, apo::cli::Context& context) {
   sub->add_option("--noise", options->noise_mm,
                   "standard deviation of the sensor's depth noise, millimetres (default 1)")
       ->check(CLI::Range(0.0, 100.0));
+  sub->add_flag("--no-correction", options->no_correction,
+                "write the fitted poses as they are, without Part II's correction from the contacts");
   apo::cli::add_common_options(*sub, options->common);
   sub->callback([options, &context] { run_observe(*options, context); });
 }

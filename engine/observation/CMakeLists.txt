@@ -7,9 +7,9 @@ apo_module(observation
     capture.cpp
     sensor_simulator.cpp
     temporal_segmentation.cpp
-  DEPS Eigen3::Eigen embree PNG::PNG yaml-cpp apo::frames)
+  DEPS Eigen3::Eigen embree PNG::PNG yaml-cpp apo::frames apo::geometry)
 
 # Object recognition and pose fit from range images (range difference, planes, identification, ICP).
 target_sources(apo_observation PRIVATE
-  point_cloud.cpp range_difference.cpp plane_segmentation.cpp pose_fit.cpp model_identification.cpp observer.cpp)
-target_link_libraries(apo_observation PUBLIC nanoflann::nanoflann NLopt::nlopt)
+  point_cloud.cpp range_difference.cpp plane_segmentation.cpp pose_fit.cpp model_symmetry.cpp model_identification.cpp observer.cpp capture_observer.cpp)
+target_link_libraries(apo_observation PUBLIC nanoflann::nanoflann NLopt::nlopt apo::world)

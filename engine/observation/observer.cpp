@@ -56,8 +56,8 @@ TaskObservation observe_task(const Camera& camera, const RangeImage& before, con
   // The candidate that fits best, with its pose.
   IdentificationOptions identification_options = options.identification;
   identification_options.fit.depth_noise_m = options.depth_noise_m;
-  observation.identification = identify(candidates, observation.points.points_W, observation.regions, camera,
-                                        after, identification_options);
+  observation.identification =
+      identify(candidates, used, observation.regions, camera, after, identification_options);
   std::ostringstream summary;
   const Identification& identification = observation.identification;
   if (identification.status == Identification::Status::kIdentified) {

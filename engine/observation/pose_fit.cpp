@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <nanoflann.hpp>
 #include <nlopt.hpp>
 #include <numeric>
 #include <sstream>
 
 #include "engine/frames/source_error.hpp"
+#include "engine/observation/kd_tree.hpp"
 
 namespace apo::observation {
 
@@ -19,19 +19,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kNeighbours = 6;
 
-// The nanoflann view of a vector of points.
-struct PointsAdaptor {
-  const std::vector<Eigen::Vector3d>* points = nullptr;
-  std::size_t kdtree_get_point_count() const { return points->size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return (*points)[i][static_cast<int>(dim)]; }
-  template <class BBox>
-  bool kdtree_get_bbox(BBox&) const {
-    return false;
-  }
-};
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
-                                                   PointsAdaptor, 3, std::uint32_t>;
+using detail::KdTree;
+using detail::PointsAdaptor;
 
 // An even subsample of at most `count` indices of `size` items.
 std::vector<int> subsample(std::size_t size, int count) {
@@ -169,7 +158,14 @@ double objective_value(const std::vector<double>& x, std::vector<double>& /*grad
   return value;
 }
 
-// The rotation taking the body pair (m1, m2) onto the world pair (n1, n2), m1 exactly onto n1.
+double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+namespace detail {
+
 Eigen::Matrix3d align_pairs(const Eigen::Vector3d& m1, const Eigen::Vector3d& m2, const Eigen::Vector3d& n1,
                             const Eigen::Vector3d& n2) {
   const auto frame = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -182,11 +178,9 @@ Eigen::Matrix3d align_pairs(const Eigen::Vector3d& m1, const Eigen::Vector3d& m2
   return frame(n1, n2) * frame(m1, m2).transpose();
 }
 
-double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b));
-}
+}  // namespace detail
 
-}  // namespace
+using detail::align_pairs;
 
 struct ModelSurface::Data {
   std::string name;
@@ -387,14 +381,20 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
   }
 
   // Rotations: a face on the first region, turned by the second region and by the region's axes.
-  std::vector<std::pair<Eigen::Matrix3d, const ModelFace*>> rotations;
+  struct Rotation {
+    Eigen::Matrix3d R;
+    const ModelFace* face;   // On the first region.
+    const ModelFace* other;  // On the second region, or null.
+  };
+  std::vector<Rotation> rotations;
   for (const ModelFace* face : faces) {
     if (second != nullptr) {
       const double observed = angle_between(n1, second->normal_W);
       for (const ModelFace& other : model.faces()) {
         if (&other == face) continue;
         if (std::abs(angle_between(face->normal_B, other.normal_B) - observed) > 15.0 * kPi / 180.0) continue;
-        rotations.emplace_back(align_pairs(face->normal_B, other.normal_B, n1, second->normal_W), face);
+        rotations.push_back(
+            {align_pairs(face->normal_B, other.normal_B, n1, second->normal_W), face, &other});
       }
     }
     // Turns about n1 in steps of 30 degrees from the one that lays the face's major axis on the region's.
@@ -402,17 +402,19 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
     const Eigen::Vector3d a = R0 * face->major_axis_B;
     const double base = std::atan2(n1.dot(a.cross(first.major_axis_W)), a.dot(first.major_axis_W));
     for (int step = 0; step < 12; ++step) {
-      rotations.emplace_back(Eigen::AngleAxisd(base + step * kPi / 6, n1).toRotationMatrix() * R0, face);
+      rotations.push_back(
+          {Eigen::AngleAxisd(base + step * kPi / 6, n1).toRotationMatrix() * R0, face, nullptr});
     }
   }
 
   // Translation: the centroid of the model's visible samples onto the points' centroid, then the face's
-  // plane onto the region's plane.
+  // plane onto the region's plane, and the second face's plane onto the second region's (moving within
+  // the first plane: a part partly hidden, say standing in a hole, is placed by the faces seen).
   Eigen::Vector3d observed_centroid = Eigen::Vector3d::Zero();
   for (const auto& p : points_W) observed_centroid += p;
   observed_centroid /= static_cast<double>(points_W.size());
   const std::vector<int> probe = subsample(model.samples_B().size(), 400);
-  for (const auto& [R, face] : rotations) {
+  for (const auto& [R, face, other] : rotations) {
     Eigen::Vector3d t = observed_centroid - R * model.centroid_B();
     for (int round = 0; round < 2; ++round) {
       Eigen::Vector3d visible = Eigen::Vector3d::Zero();
@@ -428,6 +430,11 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
       t = observed_centroid - R * (visible / count);
     }
     t += n1 * (n1.dot(first.centroid_W) - n1.dot(R * face->centroid_B + t));
+    if (other != nullptr) {
+      const Eigen::Vector3d& n2 = second->normal_W;
+      const Eigen::Vector3d along = (n2 - n2.dot(n1) * n1).normalized();
+      t += along * (n2.dot(second->centroid_W) - n2.dot(R * other->centroid_B + t)) / n2.dot(along);
+    }
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
     X_WB.linear() = R;
     X_WB.translation() = t;

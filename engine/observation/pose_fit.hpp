@@ -105,4 +105,13 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
                  const std::vector<PlanarRegion>& regions, const Eigen::Vector3d& p_WC,
                  const PoseFitOptions& options = {});
 
+namespace detail {
+
+/// The rotation taking the pair of directions (m1, m2) onto (n1, n2): m1 exactly onto n1, m2 into the
+/// half plane of n2 beside n1. The pairs must not be parallel.
+Eigen::Matrix3d align_pairs(const Eigen::Vector3d& m1, const Eigen::Vector3d& m2, const Eigen::Vector3d& n1,
+                            const Eigen::Vector3d& n2);
+
+}  // namespace detail
+
 }  // namespace apo::observation

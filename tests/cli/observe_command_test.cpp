@@ -34,6 +34,49 @@ std::map<std::string, Eigen::Vector3d> positions(const fs::path& file) {
   return result;
 }
 
+// A 16-bit grey PNG of the given size with every pixel 0 (no return), written independently of apo:
+// zlib with stored (uncompressed) deflate blocks, CRC-32 and Adler-32 computed here.
+std::string empty_depth_png(int width, int height) {
+  const auto crc32 = [](const std::string& bytes) {
+    std::uint32_t crc = 0xFFFFFFFFu;
+    for (unsigned char c : bytes) {
+      crc ^= c;
+      for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return crc ^ 0xFFFFFFFFu;
+  };
+  const auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+  };
+  // Each row: filter byte 0, then width 16-bit zeros.
+  const std::string raw(static_cast<std::size_t>(height) * (1 + 2 * width), '\0');
+  std::string zlib = "\x78\x01";
+  for (std::size_t at = 0; at < raw.size(); at += 65535) {
+    const std::size_t n = std::min<std::size_t>(65535, raw.size() - at);
+    zlib += static_cast<char>(at + n == raw.size() ? 1 : 0);
+    zlib += static_cast<char>(n & 0xFF);
+    zlib += static_cast<char>(n >> 8);
+    zlib += static_cast<char>(~n & 0xFF);
+    zlib += static_cast<char>((~n >> 8) & 0xFF);
+    zlib += raw.substr(at, n);
+  }
+  std::uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521;
+    b = (b + a) % 65521;
+  }
+  zlib += be32((b << 16) | a);
+  const std::string header = be32(static_cast<std::uint32_t>(width)) +
+                             be32(static_cast<std::uint32_t>(height)) +
+                             std::string{16, 0, 0, 0, 0};  // Bit depth 16, grey, no interlace.
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", header) + chunk("IDAT", zlib) +
+         chunk("IEND", "");
+}
+
 // One capture of the paper's demonstration, rendered once for the whole suite (160x120 pixels).
 class ObserveCommand : public ::testing::Test {
  protected:
@@ -41,8 +84,7 @@ class ObserveCommand : public ::testing::Test {
     root_ = fs::temp_directory_path() / ("apo-observe-test-" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
-    // The castle and the block of the paper's demonstration (the stick, hidden in the block's hole, is
-    // not identified by the observer yet: see the disabled test below).
+    // The castle and the block of the paper's demonstration (the whole of it is the last test's).
     fs::copy(kExamples, root_ / "example", fs::copy_options::recursive);
     std::ofstream(root_ / "example/demonstration.yaml")
         << "demonstration: castle-block\nwarehouse: warehouse.yaml\n"
@@ -78,9 +120,8 @@ TEST_F(ObserveCommand, RecoversThePartsInOrderAtTheirPoses) {
   EXPECT_EQ(report["tasks"][0]["object"], "castle1");
   EXPECT_EQ(report["tasks"][1]["object"], "block1");
 
-  // Every observed world holds what the demonstration's world holds, each object within 4 mm.
-  // Only x and y are compared: the observer may fit a part turned upside down about a horizontal axis of
-  // symmetry, which moves its body origin vertically (a known observer ambiguity, reported).
+  // Every observed world holds what the demonstration's world holds, each object within 3 mm (the
+  // observer takes, of a symmetric part's equivalent poses, the upright one it had in the warehouse).
   const std::vector<std::string> truth = {"before.yaml", "after-castle.yaml", "after-block.yaml"};
   for (std::size_t k = 0; k < truth.size(); ++k) {
     char name[32];
@@ -90,7 +131,7 @@ TEST_F(ObserveCommand, RecoversThePartsInOrderAtTheirPoses) {
     ASSERT_EQ(observed.size(), expected.size()) << name << "\n" << read_text(out / name);
     for (const auto& [object, p_W] : expected) {
       ASSERT_TRUE(observed.count(object)) << object << " missing from " << name;
-      EXPECT_LT((observed.at(object) - p_W).head<2>().norm(), 0.004)
+      EXPECT_LT((observed.at(object) - p_W).norm(), 0.003)
           << object << " in " << name << " at " << observed.at(object).transpose();
     }
   }
@@ -105,18 +146,54 @@ TEST_F(ObserveCommand, RecoversThePartsInOrderAtTheirPoses) {
   EXPECT_FALSE(fs::exists(root_ / "capture" / "demonstration.yaml"));
 }
 
-// The whole paper demonstration, with `apo plan` on the result. Disabled: the stick, seen only above the
-// block's hole, is not identified by observe_task (exit 1 at task 3), and the castle may be fitted upside
-// down, for which plan finds no grasp.
-TEST_F(ObserveCommand, DISABLED_WholePaperDemonstrationObservesAndPlans) {
-  const auto s = run_apo({"sense", (kExamples / "demonstration.yaml").string(), "--out",
-                          (dir_ / "capture").string(), "--width", "160", "--height", "120"});
-  ASSERT_EQ(s.exit_code, 0) << s.err;
-  const auto r =
-      run_apo({"observe", (dir_ / "capture/capture.yaml").string(), "--out", (dir_ / "o").string()});
-  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
-  const auto plan = run_apo({"plan", (dir_ / "o/demonstration.yaml").string(), "--format", "json"});
-  EXPECT_EQ(plan.exit_code, 0) << plan.err << plan.out;
+// The whole paper demonstration (castle, block on it, stick into the block's hole, seen only above the
+// block), at 0 and 1 mm depth noise: the observed world models are the true ones (positions within 3 mm,
+// rotations within 2 degrees: of a part's symmetric poses the observer takes the one nearest its
+// warehouse orientation, here upright), `apo plan` writes a program for the observed demonstration and
+// `apo replay` finds that it reproduces both the observed and the true assembly.
+TEST_F(ObserveCommand, WholePaperDemonstrationObservesPlansAndReplays) {
+  for (const std::string noise : {"0", "1"}) {
+    SCOPED_TRACE("noise " + noise + " mm");
+    const fs::path dir = dir_ / ("noise-" + noise);
+    const auto s =
+        run_apo({"sense", (kExamples / "demonstration.yaml").string(), "--out", (dir / "capture").string(),
+                 "--width", "160", "--height", "120", "--noise", noise});
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    const auto r = run_apo({"observe", (dir / "capture/capture.yaml").string(), "--out", (dir / "o").string(),
+                            "--noise", noise == "0" ? "0.5" : noise, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    const auto report = nlohmann::json::parse(r.out);
+    ASSERT_EQ(report["tasks"].size(), 3u) << r.out;
+    const std::vector<std::string> parts = {"castle1", "block1", "stick1"};
+    const std::vector<std::string> truth = {"after-castle.yaml", "after-block.yaml", "after-stick.yaml"};
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      const auto& task = report["tasks"][k];
+      EXPECT_EQ(task["object"], parts[k]) << r.out;
+      // Every world in the paper's demonstration is upright (rpy 0 0 0).
+      const Eigen::Vector3d rpy(task["rpy"][0].get<double>(), task["rpy"][1].get<double>(),
+                                task["rpy"][2].get<double>());
+      EXPECT_LT(rpy.cwiseAbs().maxCoeff(), 2.0) << parts[k] << " rpy " << rpy.transpose();
+      char name[32];
+      std::snprintf(name, sizeof(name), "world-%04zu.yaml", k + 1);
+      const auto expected = positions(kExamples / truth[k]);
+      const auto observed = positions(dir / "o" / name);
+      ASSERT_EQ(observed.size(), expected.size()) << name;
+      for (const auto& [object, p_W] : expected) {
+        ASSERT_TRUE(observed.count(object)) << object << " missing from " << name;
+        EXPECT_LT((observed.at(object) - p_W).norm(), 0.003)
+            << object << " in " << name << " at " << observed.at(object).transpose();
+      }
+    }
+    const fs::path program = dir / "program.json";
+    const auto plan = run_apo({"plan", (dir / "o/demonstration.yaml").string(), "--out", program.string()});
+    ASSERT_EQ(plan.exit_code, 0) << plan.err << plan.out;
+    for (const fs::path& demonstration : {dir / "o/demonstration.yaml", kExamples / "demonstration.yaml"}) {
+      const auto replay = run_apo({"replay", program.string(), demonstration.string(), "--json"});
+      EXPECT_EQ(replay.exit_code, 0) << replay.err << replay.out;
+      EXPECT_EQ(nlohmann::json::parse(replay.out).value("reproduced", false), true) << demonstration << "\n"
+                                                                                    << replay.out;
+    }
+  }
 }
 
 TEST_F(ObserveCommand, OutputInsideTheCaptureFolderIsRefused) {
@@ -162,6 +239,17 @@ TEST_F(ObserveCommand, ImageOfTheWrongSizeExitsTwoNamingIt) {
   const auto r = run_apo({"observe", manifest.string(), "--out", (dir_ / "observed").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("depth-0002.png"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "observed"));
+}
+
+TEST_F(ObserveCommand, AllEmptyDepthImageExitsTwoNamingItAndWritesNothing) {
+  const fs::path manifest = copy_capture();
+  const fs::path image = manifest.parent_path() / "depth/depth-0001.png";
+  { std::ofstream(image, std::ios::binary | std::ios::trunc) << empty_depth_png(160, 120); }
+  const auto r = run_apo({"observe", manifest.string(), "--out", (dir_ / "observed").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_NE(r.err.find("depth-0001.png"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no return"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "observed"));
 }
 

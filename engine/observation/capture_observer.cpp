@@ -1,0 +1,148 @@
+#include "engine/observation/capture_observer.hpp"
+
+#include <algorithm>
+
+#include "engine/geometry/pose_correction.hpp"
+#include "engine/observation/model_symmetry.hpp"
+
+namespace apo::observation {
+
+namespace {
+
+// The world's axis-aligned box of an object's mesh.
+Eigen::AlignedBox3d world_box(const world::WorldObject& object) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p_B : object.polyhedron->mesh.vertices_B) box.extend(object.X_WB * p_B);
+  return box;
+}
+
+}  // namespace
+
+std::string status_name(CaptureObservation::Status status) {
+  switch (status) {
+    case CaptureObservation::Status::kObserved:
+      return "observed";
+    case CaptureObservation::Status::kNoChange:
+      return "no-change";
+    case CaptureObservation::Status::kUnidentified:
+      return "unidentified";
+  }
+  return "unknown";
+}
+
+std::vector<int> candidate_parts(const world::World& warehouse, const world::World& initial) {
+  std::vector<Eigen::AlignedBox3d> boxes;
+  for (const world::WorldObject& object : warehouse.objects) boxes.push_back(world_box(object));
+  std::vector<int> parts;
+  for (std::size_t i = 0; i < warehouse.objects.size(); ++i) {
+    if (initial.find(warehouse.objects[i].name) != nullptr) continue;
+    // Something resting on it makes it the warehouse's support, not a part.
+    bool supports = false;
+    for (std::size_t j = 0; j < boxes.size() && !supports; ++j) {
+      if (j == i) continue;
+      const bool touching = std::abs(boxes[j].min().z() - boxes[i].max().z()) <= 0.001;
+      const bool over = boxes[j].min().x() < boxes[i].max().x() && boxes[j].max().x() > boxes[i].min().x() &&
+                        boxes[j].min().y() < boxes[i].max().y() && boxes[j].max().y() > boxes[i].min().y();
+      supports = touching && over;
+    }
+    if (!supports) parts.push_back(static_cast<int>(i));
+  }
+  return parts;
+}
+
+CaptureObservation observe_capture(const Camera& camera, const std::vector<RangeImage>& range_images,
+                                   const world::World& warehouse, const world::World& initial,
+                                   const std::string& name, const CaptureObserverOptions& options) {
+  // Every image is checked before any work is done.
+  if (range_images.size() < 2) {
+    throw InputError({}, "range images: " + std::to_string(range_images.size()) +
+                             " given; observing needs one before the first task and one after each task");
+  }
+  for (std::size_t k = 0; k < range_images.size(); ++k) {
+    check_range_image(camera, range_images[k], "range image " + std::to_string(k));
+  }
+
+  // The candidate surfaces, with their symmetries.
+  struct Part {
+    int object;  // Index in warehouse.objects.
+    ModelSurface surface;
+    std::vector<Eigen::Isometry3d> symmetries;
+    bool placed = false;
+  };
+  std::vector<Part> parts;
+  for (int i : candidate_parts(warehouse, initial)) {
+    const world::WorldObject& object = warehouse.objects[static_cast<std::size_t>(i)];
+    ModelSurface surface(object.name, object.polyhedron->mesh);
+    std::vector<Eigen::Isometry3d> symmetries = model_symmetries(surface);
+    parts.push_back({i, std::move(surface), std::move(symmetries)});
+  }
+
+  // Each task: the pair of images around it, with the parts not yet placed.
+  CaptureObservation result;
+  result.worlds = {initial};
+  for (std::size_t k = 0; k + 1 < range_images.size(); ++k) {
+    std::vector<ModelSurface> candidates;
+    std::vector<std::size_t> candidate_part;
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      if (parts[p].placed) continue;
+      candidates.push_back(parts[p].surface);
+      candidate_part.push_back(p);
+    }
+    ObservedTask task;
+    task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates, options.task);
+    if (task.observation.status != TaskObservation::Status::kObserved) {
+      result.status = task.observation.status == TaskObservation::Status::kNoChange
+                          ? CaptureObservation::Status::kNoChange
+                          : CaptureObservation::Status::kUnidentified;
+      result.failed_task = static_cast<int>(k);
+      result.tasks.push_back(std::move(task));
+      return result;
+    }
+
+    // Of the symmetric equivalents of the fit, the one nearest to the part's warehouse orientation.
+    Part& part = parts[candidate_part[static_cast<std::size_t>(task.observation.model)]];
+    part.placed = true;
+    const world::WorldObject& waiting = warehouse.objects[static_cast<std::size_t>(part.object)];
+    task.object = waiting.name;
+    task.symmetries = static_cast<int>(part.symmetries.size());
+    task.X_WB_fit = nearest_symmetric_pose(task.observation.X_WB, part.symmetries, waiting.X_WB.linear());
+    task.X_WB = task.X_WB_fit;
+
+    // Part II: the contacts with the environment, within the sensor's noise, made exact.
+    if (options.correct) {
+      std::vector<geometry::PlacedPolyhedron> environment;
+      for (const world::WorldObject& other : result.worlds.back().objects) {
+        environment.push_back({other.polyhedron.get(), other.X_WB});
+      }
+      geometry::ContactTolerances tolerances = options.contact;
+      tolerances.distance = std::max(tolerances.distance, options.noise_factor * options.task.depth_noise_m);
+      tolerances.angle = std::max(tolerances.angle, options.min_angle_rad);
+      const geometry::PlacedPolyhedron manipulated{waiting.polyhedron.get(), task.X_WB_fit};
+      const geometry::ContactReport report = geometry::find_contacts(manipulated, environment, tolerances);
+      if (report.status == geometry::ContactStatus::kOk && !report.pairs.empty()) {
+        task.contacts = static_cast<int>(report.pairs.size());
+        const geometry::PoseCorrection correction =
+            geometry::correct_pose(manipulated, environment, report.pairs);
+        if (correction.status == geometry::PoseCorrectionStatus::kExact) {
+          task.X_WB = correction.X_WM;
+          task.corrected = true;
+          task.constrained_dof = correction.constrained_dof();
+        }
+      }
+    }
+
+    // The environment carries over; the part joins it under its warehouse name.
+    world::WorldObject placed = waiting;
+    placed.X_WB = task.X_WB;
+    placed.where = {};
+    world::World next = result.worlds.back();
+    next.name = name + "/after-" + placed.name;
+    next.file.clear();
+    next.objects.push_back(std::move(placed));
+    result.worlds.push_back(std::move(next));
+    result.tasks.push_back(std::move(task));
+  }
+  return result;
+}
+
+}  // namespace apo::observation

@@ -1,0 +1,77 @@
+// Observing a whole capture (section IV of the paper): the range images taken in the still periods, one
+// before the first task and one after each task, are observed pair by pair (observer.hpp) with the parts
+// of the warehouse not yet placed as the candidates. The environment carries over from world model to
+// world model; the identified part joins it at its fitted pose under its warehouse name. Of the poses
+// that the part's symmetries make indistinguishable (model_symmetry.hpp), the one nearest to its
+// orientation in the warehouse is taken. Then Part II's correction (geometry::correct_pose) makes the
+// part's contacts with the environment exact: its contact face pairs, found with tolerances widened to
+// the sensor's noise, are made coplanar by changing only the degrees of freedom they constrain.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/geometry/contact.hpp"
+#include "engine/observation/observer.hpp"
+#include "engine/world/world.hpp"
+
+namespace apo::observation {
+
+/// One observed task.
+struct ObservedTask {
+  TaskObservation observation;  ///< What observe_task saw (its X_WB is the raw fit).
+  std::string object;           ///< The warehouse name of the part placed ("" when not identified).
+  /// The part's pose in the world: the fit, turned by the model symmetry nearest to the warehouse's
+  /// orientation of the part.
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  int symmetries = 1;  ///< The order of the part's rotational symmetry group (1: none but the identity).
+  /// The pose before Part II's correction (the symmetric fit); X_WB is the corrected one.
+  Eigen::Isometry3d X_WB_fit = Eigen::Isometry3d::Identity();
+  int contacts = 0;         ///< Contact face pairs found with the environment.
+  int constrained_dof = 0;  ///< Degrees of freedom the correction fixed (0 when not corrected).
+  bool corrected = false;   ///< Whether the correction was applied (contacts found, consistent).
+};
+
+/// Settings of a capture's observation.
+struct CaptureObserverOptions {
+  ObserverOptions task;  ///< For each task; task.depth_noise_m is the sensor's noise.
+  bool correct = true;   ///< Apply Part II's correction to each placed part.
+  /// Contact tolerances of the correction (those of kb/parameters.yaml); the distance is widened to
+  /// `noise_factor` times the depth noise and the angle to `min_angle_rad` at least.
+  geometry::ContactTolerances contact;
+  double noise_factor = 3.0;
+  double min_angle_rad = 3.0 * 3.14159265358979323846 / 180.0;
+};
+
+/// The outcome of observing a capture.
+struct CaptureObservation {
+  enum class Status {
+    kObserved,      ///< Every task was observed: `worlds` has one more entry than `tasks`.
+    kNoChange,      ///< Task `failed_task` shows no change; `tasks` ends with it.
+    kUnidentified,  ///< Task `failed_task` shows a part that no remaining candidate fits.
+  };
+  Status status = Status::kObserved;
+  int failed_task = -1;              ///< 0-based index of the task that failed, or -1.
+  std::vector<world::World> worlds;  ///< The initial world, then the world after each observed task.
+  std::vector<ObservedTask> tasks;   ///< In order; the last one is the failed one when status fails.
+};
+
+/// The indices of the warehouse's objects that may be placed: those not in `initial` and not
+/// supporting another warehouse object (the warehouse's table, on which the parts wait, is no part).
+/// Support: the other object's lowest point within 1 mm of this one's highest, over its footprint
+/// (axis-aligned boxes in the world).
+std::vector<int> candidate_parts(const world::World& warehouse, const world::World& initial);
+
+/// Observes every task of a capture: `range_images` (metres, from `camera`) in time order, the first
+/// before the first task. World models are named "<name>/after-<part>". Throws InputError (message
+/// starting with "range image K", no file named) when an image has not the camera's size or no return
+/// at all, and when fewer than two images are given; a task with no change or an unidentified part is a
+/// status.
+CaptureObservation observe_capture(const Camera& camera, const std::vector<RangeImage>& range_images,
+                                   const world::World& warehouse, const world::World& initial,
+                                   const std::string& name, const CaptureObserverOptions& options = {});
+
+/// The name of a status ("observed", "no-change", "unidentified").
+std::string status_name(CaptureObservation::Status status);
+
+}  // namespace apo::observation

@@ -1,0 +1,165 @@
+// Tests of engine/observation/capture_observer: the warehouse's parts (not its table) are the candidates;
+// a capture of two tasks (a box, then a square stick standing beside it) rendered by the independent
+// renderer of observation_scenes.hpp at seeded random poses is observed at 0 and 1 mm noise with each
+// part at its true pose, upright as it waited in the warehouse although a half turn fits as well, and
+// corrected from its contact with the table (z, roll and pitch exact; x, y, yaw kept); a task
+// with no change and a part that no candidate fits are statuses; bad images throw InputError.
+#include "engine/observation/capture_observer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "engine/geometry/polyhedron.hpp"
+#include "engine/observation/model_symmetry.hpp"
+#include "tests/observation/observation_scenes.hpp"
+
+namespace apo::observation {
+namespace {
+
+using namespace testing;
+
+// A world object of the given mesh at X_WB.
+world::WorldObject object(const std::string& name, const TriangleMesh& mesh, const Eigen::Isometry3d& X_WB) {
+  world::WorldObject o;
+  o.name = name;
+  o.model = name;
+  o.X_WB = X_WB;
+  o.polyhedron = geometry::build_polyhedron(mesh);
+  return o;
+}
+
+Eigen::Isometry3d at(double x, double y, double z, double yaw = 0.0) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+//   warehouse (x = 1 m):   box  stick        work table (x = 0): the camera's view
+//                        ===============      ===========================
+struct Workshop {
+  TriangleMesh table = table_mesh();
+  TriangleMesh box = box_mesh(0.06, 0.04, 0.03);
+  TriangleMesh stick = box_mesh(0.02, 0.02, 0.07);
+  world::World warehouse, initial;
+  Workshop() {
+    warehouse.objects = {object("warehouse-table", table, at(1.0, 0.0, 0.0)),
+                         object("box1", box, at(0.9, 0.1, 0.0)), object("stick1", stick, at(1.1, 0.1, 0.0))};
+    initial.objects = {object("table", table, Eigen::Isometry3d::Identity())};
+  }
+};
+
+TEST(CaptureObserver, CandidatesAreTheWarehousePartsNotItsTableNorWhatIsPlaced) {
+  Workshop setup;
+  EXPECT_EQ(candidate_parts(setup.warehouse, setup.initial), (std::vector<int>{1, 2}));
+  // A part already on the work table is no candidate.
+  setup.initial.objects.push_back(object("box1", setup.box, at(0.0, 0.0, 0.0)));
+  EXPECT_EQ(candidate_parts(setup.warehouse, setup.initial), (std::vector<int>{2}));
+  // With nothing resting on it, the table is a candidate too.
+  setup.warehouse.objects[1].X_WB = at(3.0, 0.0, 0.5);
+  setup.warehouse.objects[2].X_WB = at(3.5, 0.0, 0.5);
+  EXPECT_EQ(candidate_parts(setup.warehouse, setup.initial), (std::vector<int>{0, 2}));
+}
+
+TEST(CaptureObserver, TwoTasksAreObservedAtTheirTruePosesUpright) {
+  const Workshop setup;
+  const Camera camera = test_camera();
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> yaw(-0.7, 0.7), place(-0.05, 0.05);
+  for (double sigma : {0.0, 0.001}) {
+    for (int trial = 0; trial < 2; ++trial) {
+      SCOPED_TRACE(::testing::Message() << "sigma " << sigma << " trial " << trial);
+      // The box on the table, then the stick standing 8 cm beside it (yaws under 45 degrees: the upright
+      // pose nearest the warehouse's is the true one).
+      const Eigen::Isometry3d X_WBox = at(place(random), place(random), 0.0, yaw(random));
+      const Eigen::Isometry3d X_WStick =
+          at(X_WBox.translation().x() + 0.08, X_WBox.translation().y(), 0.0, yaw(random));
+      const Placed table{&setup.table, Eigen::Isometry3d::Identity()};
+      const std::vector<RangeImage> images = {
+          add_noise(render_depth(camera, {table}), sigma, 0.01, 1 + trial),
+          add_noise(render_depth(camera, {table, {&setup.box, X_WBox}}), sigma, 0.01, 2 + trial),
+          add_noise(render_depth(camera, {table, {&setup.box, X_WBox}, {&setup.stick, X_WStick}}), sigma,
+                    0.01, 3 + trial)};
+      CaptureObserverOptions options;
+      options.task.depth_noise_m = std::max(sigma, 0.0005);
+      const CaptureObservation result =
+          observe_capture(camera, images, setup.warehouse, setup.initial, "two", options);
+      ASSERT_EQ(result.status, CaptureObservation::Status::kObserved)
+          << result.tasks.back().observation.summary;
+      ASSERT_EQ(result.tasks.size(), 2u);
+      ASSERT_EQ(result.worlds.size(), 3u);
+      EXPECT_EQ(result.tasks[0].object, "box1");
+      EXPECT_EQ(result.tasks[1].object, "stick1");
+      EXPECT_EQ(result.tasks[0].symmetries, 4);
+      EXPECT_EQ(result.tasks[1].symmetries, 8);
+      const Eigen::Isometry3d truth[] = {X_WBox, X_WStick};
+      for (int k = 0; k < 2; ++k) {
+        const Eigen::Isometry3d& X_WB = result.tasks[k].X_WB;
+        EXPECT_LT((X_WB.translation() - truth[k].translation()).norm(), 0.003) << k;
+        EXPECT_LT(rotation_angle(X_WB.linear(), truth[k].linear()), 2.0 * kPi / 180.0) << k;
+        // Part II: resting on the table fixes z, roll and pitch exactly and keeps the fit's x, y and yaw.
+        const Eigen::Isometry3d& X_WB_fit = result.tasks[k].X_WB_fit;
+        ASSERT_TRUE(result.tasks[k].corrected) << k;
+        EXPECT_EQ(result.tasks[k].constrained_dof, 3) << k;
+        EXPECT_NEAR(X_WB.translation().z(), 0.0, 1e-9) << k;
+        EXPECT_NEAR(X_WB.linear().col(2).z(), 1.0, 1e-12) << k;
+        EXPECT_LT((X_WB.translation() - X_WB_fit.translation()).head<2>().norm(), 1e-4) << k;
+        const Eigen::Vector3d x_fit = X_WB_fit.linear().col(0), x = X_WB.linear().col(0);
+        EXPECT_NEAR(std::atan2(x.y(), x.x()), std::atan2(x_fit.y(), x_fit.x()), 1e-3) << k;
+      }
+      // The environment carries over, and each world is named after the part placed.
+      EXPECT_EQ(result.worlds[1].name, "two/after-box1");
+      ASSERT_EQ(result.worlds[2].objects.size(), 3u);
+      EXPECT_EQ(result.worlds[2].objects[0].name, "table");
+      EXPECT_TRUE(result.worlds[2].objects[1].X_WB.isApprox(result.tasks[0].X_WB));
+      EXPECT_EQ(result.worlds[2].objects[2].name, "stick1");
+    }
+  }
+}
+
+TEST(CaptureObserver, NoChangeAndAnUnknownPartAreStatuses) {
+  const Workshop setup;
+  const Camera camera = test_camera(160, 120);
+  const Placed table{&setup.table, Eigen::Isometry3d::Identity()};
+  const RangeImage empty_table = render_depth(camera, {table});
+  // The second task shows nothing new: the first one's part stays observed.
+  const RangeImage with_box = render_depth(camera, {table, {&setup.box, at(0.0, 0.0, 0.0, 0.2)}});
+  const CaptureObservation same =
+      observe_capture(camera, {empty_table, with_box, with_box}, setup.warehouse, setup.initial, "same");
+  EXPECT_EQ(same.status, CaptureObservation::Status::kNoChange);
+  EXPECT_EQ(same.failed_task, 1);
+  ASSERT_EQ(same.tasks.size(), 2u);
+  EXPECT_EQ(same.tasks[0].object, "box1");
+  EXPECT_EQ(same.worlds.size(), 2u);
+  // An L-shaped part that is not in the warehouse.
+  const TriangleMesh l_shape = l_shape_mesh();
+  const CaptureObservation unknown = observe_capture(
+      camera, {empty_table, render_depth(camera, {table, {&l_shape, at(0.0, 0.0, 0.0, 0.4)}})},
+      setup.warehouse, setup.initial, "unknown");
+  EXPECT_EQ(unknown.status, CaptureObservation::Status::kUnidentified);
+  EXPECT_EQ(unknown.failed_task, 0);
+  EXPECT_EQ(status_name(unknown.status), "unidentified");
+}
+
+TEST(CaptureObserver, BadImagesThrowInputErrorNamingTheImage) {
+  const Workshop setup;
+  const Camera camera = test_camera(160, 120);
+  const RangeImage good = render_depth(camera, {{&setup.table, Eigen::Isometry3d::Identity()}});
+  const auto message = [&](const std::vector<RangeImage>& images) -> std::string {
+    try {
+      observe_capture(camera, images, setup.warehouse, setup.initial, "bad");
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(message({good}).find("1 given"), std::string::npos) << message({good});
+  EXPECT_NE(message({good, RangeImage(80, 60, 0.5f)}).find("range image 1: image is 80x60"),
+            std::string::npos);
+  EXPECT_NE(message({RangeImage(160, 120, 0.0f), good}).find("range image 0: the depth image is empty"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace apo::observation
