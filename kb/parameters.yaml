@@ -19,6 +19,12 @@ slots:
       The paper's 1 cm: the departure of a detach task (A-to-S) moves the object this far along the detach
       direction before transport; a guarded move may overrun its expected contact by this much.
   safe-height: {value: 0.30, doc: Height (m) above the world's z = 0 above which space is free for transport.}
+  pose-correction-threshold:
+    value: 1.0e-6
+    doc: >-
+      Part II: an observed pose whose contact face pairs are all coplanar within this (m, and rad for
+      the normals) is used as observed; above it the goal configuration is the corrected pose. Mesh files
+      are read in single precision, so smaller residuals are the files' rounding, not observation error.
   finger-width: {value: 0.02, doc: 'Width (m) of one finger pad, across the closing direction.'}
   finger-depth: {value: 0.01, doc: Thickness (m) of one finger along the closing direction.}
   finger-length: {value: 0.04, doc: Length (m) of a finger along the approach direction.}

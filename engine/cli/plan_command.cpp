@@ -1,15 +1,14 @@
 // `apo plan DEMONSTRATION [--format json|text|urscript] [--out FILE]`: the robot program of a
 // demonstration. For each consecutive pair of observations: recognise the task, instantiate its task
 // frames with the demons, expand the motion macros. Exit 0 with the program, 1 when some transition has
-// no answer (said on standard output), 2 for bad input. --trace prints every demon firing to standard
-// error.
+// no answer (said on standard output; interpenetrating objects among them, as for `apo recognize`), 2 for
+// bad input. --trace streams every demon firing to standard error as it happens.
 #include <iostream>
 
 #include "engine/cli/command.hpp"
 #include "engine/cli/standard_demons.hpp"
 #include "engine/demons/parameters.hpp"
 #include "engine/frames/knowledge_base.hpp"
-#include "engine/frames/trace.hpp"
 #include "engine/frames/working_state.hpp"
 #include "engine/planning/exporters.hpp"
 #include "engine/planning/planner.hpp"
@@ -34,21 +33,10 @@ void run_plan(const PlanOptions& o, apo::cli::Context& context) {
   const apo::planning::Demonstration demonstration =
       apo::planning::load_demonstration(o.demonstration, kb, cache);
   fr::WorkingState state(kb, apo::cli::standard_demons(), !o.common.trace.empty());
-  // Plan; the trace goes to standard error whatever the outcome.
-  apo::planning::PlanResult result;
-  try {
-    result = apo::planning::plan_demonstration(demonstration, state, parameters, graph);
-  } catch (...) {
-    if (o.common.trace == "json")
-      fr::print_trace_json(state.trace(), std::cerr);
-    else if (!o.common.trace.empty())
-      fr::print_trace_tree(state.trace(), std::cerr);
-    throw;
-  }
-  if (o.common.trace == "json")
-    fr::print_trace_json(state.trace(), std::cerr);
-  else if (!o.common.trace.empty())
-    fr::print_trace_tree(state.trace(), std::cerr);
+  // Plan; the trace streams to standard error as it happens, whatever the outcome.
+  apo::cli::stream_trace(o.common, state.trace());
+  const apo::planning::PlanResult result =
+      apo::planning::plan_demonstration(demonstration, state, parameters, graph);
   if (!result.found) {
     if (o.common.json) {
       std::cout << fr::Value{{"planned", false},

@@ -1,9 +1,12 @@
 // `apo recognize PRE POST [--json] [--trace]`: the task recognition module on two world models (section IV
 // of the paper): the manipulated object, its relations before and after, and the path of task models
 // (assembly order) that the disassembly sweep of the post world picks, with the configuration where each
-// task's end relation holds. Exit 0 when a path is found; 1, with a sentence, when the input is sound but
+// task's end relation holds, and the path's task frames instantiated by the demons (as `apo plan` makes
+// them, through the same recognize(); without a warehouse there is no detach or transport, and grasps are
+// checked at the goals only). Exit 0 when a path is found; 1, with a sentence, when the input is sound but
 // there is no answer (nothing or several objects changed, a disassembly, interpenetrating objects, a
-// transition no task model achieves); 2 for bad input.
+// transition no task model achieves); 2 for bad input. --trace streams the reasoning and every demon
+// firing to standard error as it happens.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -12,7 +15,11 @@
 #include <sstream>
 
 #include "engine/cli/command.hpp"
+#include "engine/cli/standard_demons.hpp"
+#include "engine/demons/instantiation.hpp"
+#include "engine/demons/task_environment.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/frames/working_state.hpp"
 #include "engine/geometry/pose.hpp"
 #include "engine/recognition/procedure_graph.hpp"
 #include "engine/recognition/task_recognition.hpp"
@@ -53,7 +60,45 @@ std::string vector_text(const Eigen::Vector3d& v) {
   return s.str();
 }
 
-json result_json(const rec::Recognition& r, bool with_trace) {
+// The task frames instantiated for a recognised path.
+struct Instances {
+  bool made = false;            ///< False when there is no path, or instantiation found no answer.
+  std::string no_answer;        ///< Why not, when there was a path.
+  json frames = json::array();  ///< {instance, task-model, slots} in assembly order.
+};
+
+Instances instantiate(const rec::Recognition& r, const apo::world::World& pre, const apo::world::World& post,
+                      apo::frames::WorkingState& state, const apo::demons::PlanningParameters& parameters) {
+  Instances out;
+  if (r.status != rec::RecognitionStatus::kRecognized) return out;
+  const apo::demons::ObservedTask task = apo::demons::observed_task(r, pre, post, nullptr);
+  if (task.status != apo::demons::ObservedStatus::kFound) {
+    out.no_answer = task.explanation;
+    return out;
+  }
+  apo::demons::TaskEnvironment env;
+  env.task = &task;
+  env.parameters = &parameters;
+  env.pre_file = pre.file.filename().string();
+  env.post_file = post.file.filename().string();
+  const apo::demons::InstantiationResult made = apo::demons::instantiate_assembly(state, env);
+  state.set_environment({});
+  if (!made.found) {
+    out.no_answer = made.no_answer;
+    return out;
+  }
+  out.made = true;
+  for (apo::frames::InstanceId id : made.tasks) {
+    json slots = json::object();
+    for (const std::string& slot : apo::demons::fillable_slots(state.frame(id)))
+      slots[slot] = state.get(id, slot);
+    out.frames.push_back(
+        {{"instance", state.name(id)}, {"task-model", state.frame(id).name()}, {"slots", slots}});
+  }
+  return out;
+}
+
+json result_json(const rec::Recognition& r, const Instances& instances) {
   json out;
   out["status"] = rec::status_name(r.status);
   out["explanation"] = r.explanation;
@@ -95,12 +140,17 @@ json result_json(const rec::Recognition& r, bool with_trace) {
   }
   out["tasks"] = tasks;
   out["path"] = path;
+  out["instances"] = instances.frames;
+  if (r.status == rec::RecognitionStatus::kRecognized && !instances.made)
+    out["instantiation"] = instances.no_answer;
   if (r.status != rec::RecognitionStatus::kRecognized) out["reason"] = r.explanation;
-  if (with_trace) out["trace"] = r.notes;
   return out;
 }
 
-void print_text(const rec::Recognition& r, bool with_trace) {
+// A slot value on one line, numbers as JSON prints them.
+std::string slot_text(const apo::frames::Value& v) { return v.dump(); }
+
+void print_text(const rec::Recognition& r, const Instances& instances) {
   if (r.manipulated.status == rec::ManipulatedStatus::kFound) {
     std::cout << "manipulated: " << r.manipulated.name
               << (r.manipulated.appeared ? " (appeared)" : " (moved)") << "\n";
@@ -120,12 +170,18 @@ void print_text(const rec::Recognition& r, bool with_trace) {
                 << vector_text(apo::geometry::rpy_degrees_of(task.X_WO_goal.rotation()))
                 << " deg, approach along -" << vector_text(task.d_W) << "\n";
     }
+    if (instances.made) {
+      std::cout << "task frames:\n";
+      for (const json& frame : instances.frames) {
+        std::cout << "  " << frame["instance"].get<std::string>() << "\n";
+        for (const auto& [slot, value] : frame["slots"].items())
+          std::cout << "    " << slot << ": " << slot_text(value) << "\n";
+      }
+    } else {
+      std::cout << "task frames: not instantiated: " << instances.no_answer << "\n";
+    }
   } else {
     std::cout << "no task: " << r.explanation << "\n";
-  }
-  if (with_trace) {
-    std::cout << "trace:\n";
-    for (const auto& note : r.notes) std::cout << "  " << note << "\n";
   }
 }
 
@@ -140,13 +196,21 @@ void run_recognize(const RecognizeOptions& options, apo::cli::Context& context) 
   const apo::world::World pre = apo::world::load_world(options.pre, resolver, cache);
   const apo::world::World post = apo::world::load_world(options.post, resolver, cache);
 
-  // Recognition, printed.
+  // The run's working state, its trace streamed to standard error as it happens.
+  const apo::demons::PlanningParameters parameters = apo::demons::parameters_from_kb(kb);
+  apo::frames::WorkingState state(kb, apo::cli::standard_demons(), !options.common.trace.empty());
+  apo::cli::stream_trace(options.common, state.trace());
+
+  // Recognition, its reasoning into the trace, and the path's task frames instantiated.
   const rec::Recognition result = rec::recognize(pre, post, graph, recognition_options);
-  const bool with_trace = !options.common.trace.empty();
-  if (options.common.json || options.common.trace == "json") {
-    std::cout << result_json(result, with_trace).dump(2) << "\n";
+  for (const std::string& note : result.notes) state.record_input("recognition: " + note);
+  const Instances instances = instantiate(result, pre, post, state, parameters);
+
+  // Printed.
+  if (options.common.json) {
+    std::cout << result_json(result, instances).dump(2) << "\n";
   } else {
-    print_text(result, with_trace);
+    print_text(result, instances);
   }
   if (result.status != rec::RecognitionStatus::kRecognized) {
     if (options.common.json) std::cerr << result.explanation << "\n";

@@ -89,19 +89,31 @@ Value manipulated_object(DemonContext& c) {
   return env.task->manipulated.name;
 }
 
+// The Part II correction of the post-world pose, computed once per task and recorded in the trace.
+const ObservedPoseCorrection& corrected_post_pose(DemonContext& c, TaskEnvironment& env) {
+  if (!env.correction) env.correction = correct_observed_pose(*env.task, *env.parameters);
+  c.record_input(env.correction->sentence(env.task->object().name));
+  return *env.correction;
+}
+
 Value goal_pose(DemonContext& c) {
   TaskEnvironment& env = env_of(c);
   const std::size_t i = assembly_index(c, env);
   const ObservedTask& t = *env.task;
+  const ObservedPoseCorrection& corrected = corrected_post_pose(c, env);
   if (i + 1 == t.task_count()) {
     c.record_input(world_name(env.post_file, *t.post) + ", object " + t.object().name +
-                   " (the last task of the path ends at the observed pose)");
-    return pose_to_value(t.object().X_WB);
+                   " (the last task of the path ends at the observed pose" +
+                   (corrected.applied ? ", corrected)" : ")"));
+    return pose_to_value(corrected.X_WO);
   }
+  // A sweep configuration is the observed pose moved; it moves the corrected pose the same way.
   const recognition::DisassemblyStage& end = t.end_stage(i);
   c.record_input("disassembly sweep of " + t.object().name + ": relation " + letter(end.relation) +
-                 " holds at " + text(end.X_WO.translation()) + " (" + end.reason + ")");
-  return pose_to_value(end.X_WO);
+                 " holds at " + text(end.X_WO.translation()) + " (" + end.reason + ")" +
+                 (corrected.applied ? ", moved with the corrected pose" : ""));
+  if (!corrected.applied) return pose_to_value(end.X_WO);
+  return pose_to_value(end.X_WO * corrected.X_WO_observed.inverse() * corrected.X_WO);
 }
 
 Value entry_pose(DemonContext& c) {
@@ -305,8 +317,8 @@ void add_assembly_demons(frames::DemonRegistry& registry) {
       {"manipulated-object", {}, "the name of the object recognition found manipulated", manipulated_object});
   registry.add({"goal-pose",
                 {},
-                "the object's post-world pose (last task of the path) or its pose where the sweep found the "
-                "task's end relation",
+                "the object's post-world pose corrected by Part II (last task of the path) or its pose "
+                "where the sweep found the task's end relation, moved with the same correction",
                 goal_pose});
   registry.add({"entry-pose",
                 {{"otherwise", true, "the slot used by the first task of the path"}},

@@ -15,6 +15,40 @@ std::vector<std::string> fillable_slots(const frames::Frame& frame) {
   return out;
 }
 
+namespace {
+
+// Fills every fillable slot of `order`'s instances in turn; a demon's no-answer becomes the result's.
+void fill_in_order(frames::WorkingState& state, TaskEnvironment& env,
+                   const std::vector<frames::InstanceId>& order, InstantiationResult& result) {
+  try {
+    for (frames::InstanceId id : order) {
+      for (const std::string& slot : fillable_slots(state.frame(id))) state.get(id, slot);
+    }
+  } catch (const InputError&) {
+    if (env.no_answer.empty()) throw;
+    result.found = false;
+    result.no_answer = env.no_answer;
+  }
+}
+
+}  // namespace
+
+InstantiationResult instantiate_assembly(frames::WorkingState& state, TaskEnvironment& env) {
+  if (env.task == nullptr || env.task->status != ObservedStatus::kFound) {
+    throw std::logic_error("instantiate_assembly: the observed task has no path to instantiate");
+  }
+  InstantiationResult result;
+  state.set_environment(std::any(&env));
+  env.assembly.clear();
+  for (const recognition::TaskArc* arc : env.task->path.arcs)
+    env.assembly.push_back(state.make_instance(arc->task_model));
+  result.tasks = env.assembly;
+  // The last task first, as the paper fills them.
+  fill_in_order(state, env, std::vector<frames::InstanceId>(env.assembly.rbegin(), env.assembly.rend()),
+                result);
+  return result;
+}
+
 InstantiationResult instantiate_task(frames::WorkingState& state, TaskEnvironment& env,
                                      const std::string& detach_model, const std::string& transport_model) {
   if (env.task == nullptr || env.task->status != ObservedStatus::kFound) {
@@ -35,15 +69,7 @@ InstantiationResult instantiate_task(frames::WorkingState& state, TaskEnvironmen
   std::vector<frames::InstanceId> order(env.assembly.rbegin(), env.assembly.rend());
   order.push_back(env.transport);
   order.push_back(env.detach);
-  try {
-    for (frames::InstanceId id : order) {
-      for (const std::string& slot : fillable_slots(state.frame(id))) state.get(id, slot);
-    }
-  } catch (const InputError&) {
-    if (env.no_answer.empty()) throw;
-    result.found = false;
-    result.no_answer = env.no_answer;
-  }
+  fill_in_order(state, env, order, result);
   return result;
 }
 

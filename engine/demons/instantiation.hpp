@@ -31,4 +31,9 @@ InstantiationResult instantiate_task(frames::WorkingState& state, TaskEnvironmen
                                      const std::string& detach_model = "A-to-S",
                                      const std::string& transport_model = "S-to-S");
 
+/// Instantiates only the assembly task models of `env.task`'s path, in the paper's reverse order (no
+/// detach and no transport): the task frames `apo recognize` shows. `env.task->warehouse` may be null;
+/// then the grasp is checked at the goals only. Same exceptions and non-answers as instantiate_task().
+InstantiationResult instantiate_assembly(frames::WorkingState& state, TaskEnvironment& env);
+
 }  // namespace apo::demons

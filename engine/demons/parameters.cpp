@@ -60,6 +60,7 @@ PlanningParameters parameters_from_kb(const frames::KnowledgeBase& kb) {
   read_number(*f, "approach-distance", p.approach_distance);
   read_number(*f, "start-distance", p.start_distance);
   read_number(*f, "safe-height", p.safe_height);
+  read_number(*f, "pose-correction-threshold", p.correction_threshold);
   read_number(*f, "finger-width", p.fingers.width);
   read_number(*f, "finger-depth", p.fingers.depth);
   read_number(*f, "finger-length", p.fingers.length);

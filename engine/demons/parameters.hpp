@@ -25,6 +25,9 @@ struct PlanningParameters {
   double approach_distance = 0.03;  ///< The paper's 3 cm.
   double start_distance = 0.01;     ///< The paper's 1 cm.
   double safe_height = 0.30;        ///< Free space above this height (m).
+  /// Part II: an observed pose whose contact residuals (m and rad) all lie below this is left as
+  /// observed; it is the precision of the mesh files (read as floats), not an observation error.
+  double correction_threshold = 1e-6;
   FingerGeometry fingers;
 };
 

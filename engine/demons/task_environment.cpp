@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/frames/source_error.hpp"
+#include "engine/recognition/task_recognition.hpp"
 
 namespace apo::demons {
 
@@ -12,31 +13,10 @@ using geometry::Relation;
 
 namespace {
 
-std::vector<recognition::ObjectState> states_of(const world::World& w) {
-  std::vector<recognition::ObjectState> out;
-  out.reserve(w.objects.size());
-  for (const world::WorldObject& o : w.objects) {
-    out.push_back({o.name, o.model.empty() ? "mesh:" + o.mesh_path.string() : o.model, o.X_WB});
-  }
-  return out;
-}
-
 std::string fixed(double x, const char* format = "%.3f") {
   char buffer[48];
   std::snprintf(buffer, sizeof buffer, format, x);
   return buffer;
-}
-
-// The relation of object `index` of `w` with the others (S when it touches none).
-Relation relation_in(const world::World& w, int index, const geometry::ContactTolerances& tolerances) {
-  std::vector<geometry::PlacedPolyhedron> env;
-  for (int k = 0; k < static_cast<int>(w.objects.size()); ++k) {
-    if (k != index) env.push_back({w.objects[k].polyhedron.get(), w.objects[k].X_WB});
-  }
-  const world::WorldObject& o = w.objects[static_cast<std::size_t>(index)];
-  const geometry::ContactReport report =
-      geometry::find_contacts({o.polyhedron.get(), o.X_WB}, env, tolerances);
-  return geometry::classify(geometry::contact_normals(report.pairs), tolerances.angle).relation;
 }
 
 }  // namespace
@@ -71,68 +51,107 @@ const recognition::DisassemblyStage& ObservedTask::end_stage(std::size_t i) cons
   return path.stages.at(path.stages.size() - 2 - i);
 }
 
+bool ObservedTask::has_pickup() const {
+  if (!manipulated.appeared) return true;
+  return warehouse != nullptr && warehouse->find(manipulated.name) != nullptr;
+}
+
 ObservedTask observe_task(const world::World& pre, const world::World& post, const world::World* warehouse,
                           const recognition::ProcedureGraph& graph, const PlanningParameters& parameters) {
+  // The one recognition, with the planning tolerances.
+  recognition::RecognitionOptions options;
+  options.contact = parameters.contact;
+  options.pose = parameters.pose_change;
+  options.sweep.contact = parameters.contact;
+  return observed_task(recognition::recognize(pre, post, graph, options), pre, post, warehouse);
+}
+
+ObservedTask observed_task(recognition::Recognition r, const world::World& pre, const world::World& post,
+                           const world::World* warehouse) {
   ObservedTask task;
   task.pre = &pre;
   task.post = &post;
   task.warehouse = warehouse;
-  // The manipulated object.
-  const auto pre_states = states_of(pre);
-  const auto post_states = states_of(post);
-  task.manipulated = recognition::find_manipulated_object(pre_states, post_states, parameters.pose_change);
-  if (task.manipulated.status != recognition::ManipulatedStatus::kFound) {
-    task.status = ObservedStatus::kNoManipulated;
-    task.explanation = task.manipulated.explanation;
-    return task;
+  task.manipulated = r.manipulated;
+  task.before = r.before;
+  task.after = r.after;
+  task.explanation = r.explanation;
+  task.notes = std::move(r.notes);
+  switch (r.status) {
+    case recognition::RecognitionStatus::kRecognized:
+      break;
+    case recognition::RecognitionStatus::kNoManipulatedObject:
+    case recognition::RecognitionStatus::kSeveralManipulatedObjects:
+    case recognition::RecognitionStatus::kObjectRemoved:
+      task.status = ObservedStatus::kNoManipulated;
+      return task;
+    case recognition::RecognitionStatus::kInterpenetrating:
+      task.status = ObservedStatus::kInterpenetrating;
+      return task;
+    case recognition::RecognitionStatus::kNoTaskModel:
+      task.status = ObservedStatus::kNoPath;
+      return task;
   }
-  const int index = post.index_of(task.manipulated.name);
-  const world::WorldObject& object = post.objects[static_cast<std::size_t>(index)];
   // Where it is picked up must be known.
-  if (task.manipulated.appeared && (warehouse == nullptr || warehouse->find(object.name) == nullptr)) {
-    throw InputError(object.where,
-                     "object " + object.name + " appears in " + post.file.filename().string() +
-                         " but the warehouse world" +
-                         (warehouse ? " " + warehouse->file.filename().string() : std::string()) +
-                         " has no object of that name (where it waits before it is used)");
+  const world::WorldObject& object = task.object();
+  if (task.manipulated.appeared && warehouse != nullptr && warehouse->find(object.name) == nullptr) {
+    throw InputError(object.where, "object " + object.name + " appears in " + post.file.filename().string() +
+                                       " but the warehouse world " + warehouse->file.filename().string() +
+                                       " has no object of that name (where it waits before it is used)");
   }
-  // The relation before.
-  if (!task.manipulated.appeared) {
-    task.before = relation_in(pre, pre.index_of(object.name), parameters.contact);
-  }
-  // The path of task models, from free space into the observed relation.
-  std::vector<geometry::PlacedPolyhedron> env;
-  std::vector<std::string> names;
-  for (int k = 0; k < static_cast<int>(post.objects.size()); ++k) {
-    if (k == index) continue;
-    env.push_back({post.objects[static_cast<std::size_t>(k)].polyhedron.get(),
-                   post.objects[static_cast<std::size_t>(k)].X_WB});
-    names.push_back(post.objects[static_cast<std::size_t>(k)].name);
-  }
-  recognition::DisassemblyOptions options;
-  options.contact = parameters.contact;
-  task.path = recognition::find_disassembly_path({object.polyhedron.get(), object.X_WB}, env, names, graph,
-                                                 Relation::S, options);
-  if (task.path.status == recognition::DisassemblyStatus::kInterpenetrating) {
-    throw InputError(object.where, "object " + object.name + ": " + task.path.explanation);
-  }
-  if (!task.path.stages.empty()) task.after = task.path.stages.front().relation;
-  if (task.path.status != recognition::DisassemblyStatus::kFound) {
+  // The planner lifts every part: a path must start in free space.
+  if (r.tasks.front().start != Relation::S) {
     task.status = ObservedStatus::kNoPath;
-    task.explanation = "no task model achieves the observed transition of " + object.name +
-                       " into relation " + std::string(1, geometry::relation_letter(task.after)) + ": " +
-                       task.path.explanation;
+    task.explanation = r.explanation + "; the path starts in relation " +
+                       std::string(1, geometry::relation_letter(r.tasks.front().start)) + " (" + object.name +
+                       " slid while in contact), but the planner detaches and transports every part "
+                       "through free space, so it plans paths from S only";
     return task;
   }
-  if (task.path.arcs.empty()) {
-    task.status = ObservedStatus::kNoPath;
-    task.explanation = "object " + object.name +
-                       " ends in free space (relation S, touching nothing): no assembly "
-                       "task model achieves the transition from S to S";
-    return task;
-  }
-  task.explanation = task.manipulated.explanation + "; " + task.path.explanation;
+  task.path = std::move(r.path);
   return task;
+}
+
+ObservedPoseCorrection correct_observed_pose(const ObservedTask& task, const PlanningParameters& parameters) {
+  ObservedPoseCorrection out;
+  const world::WorldObject& object = task.object();
+  out.X_WO_observed = object.X_WB;
+  out.X_WO = object.X_WB;
+  // The environment as recognition placed it: every other post-world object, in order.
+  std::vector<geometry::PlacedPolyhedron> environment;
+  for (const world::WorldObject& other : task.post->objects) {
+    if (other.name != object.name) environment.push_back({other.polyhedron.get(), other.X_WB});
+  }
+  const std::vector<geometry::ContactPair>& pairs = task.path.stages.front().contacts;
+  out.pairs = pairs.size();
+  out.correction = geometry::correct_pose({object.polyhedron.get(), object.X_WB}, environment, pairs);
+  // Applied only above the files' own precision.
+  if (out.correction.max_residual_before < parameters.correction_threshold) return out;
+  out.applied = true;
+  out.X_WO = out.correction.X_WM;
+  out.moved = (out.X_WO.translation() - out.X_WO_observed.translation()).norm();
+  out.turned = Eigen::AngleAxisd(out.X_WO.linear() * out.X_WO_observed.linear().transpose()).angle();
+  return out;
+}
+
+std::string ObservedPoseCorrection::sentence(const std::string& object) const {
+  const double degree = 180.0 / 3.14159265358979323846;
+  const std::string residuals = "largest residual " + fixed(correction.max_residual_before * 1000, "%.4f") +
+                                " before, " + fixed(correction.max_residual_after * 1000, "%.6f") +
+                                " after (mm or mrad)";
+  if (!applied) {
+    return "Part II correction of " + object + ": none, its " + std::to_string(pairs) +
+           " contact pair(s) are coplanar within the threshold (" + residuals + ")";
+  }
+  const Eigen::Vector3d dp = X_WO.translation() - X_WO_observed.translation();
+  return "Part II correction of " + object + " from " + std::to_string(pairs) + " contact pair(s): moved " +
+         fixed(moved * 1000, "%.3f") + " mm (" + fixed(dp.x() * 1000, "%.3f") + ", " +
+         fixed(dp.y() * 1000, "%.3f") + ", " + fixed(dp.z() * 1000, "%.3f") + "), turned " +
+         fixed(turned * degree, "%.3f") + " deg; constrained DOF " + std::to_string(correction.rotation_dof) +
+         " rotation + " + std::to_string(correction.translation_dof) + " translation; " + residuals +
+         (correction.status == geometry::PoseCorrectionStatus::kInconsistent
+              ? "; the contacts are inconsistent, least-squares compromise"
+              : "");
 }
 
 std::vector<Obstacle> obstacles_of(const world::World& w, const std::string& except) {
@@ -157,8 +176,10 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
   GraspChoice choice;
   const world::WorldObject& object = task.object();
   const std::vector<Obstacle> post_obstacles = obstacles_of(*task.post, object.name);
-  const std::vector<Obstacle> pickup_obstacles = obstacles_of(task.pickup_world(), object.name);
-  const Eigen::Isometry3d X_WO_pickup = task.pickup_object().X_WB;
+  const bool pickup = task.has_pickup();
+  const std::vector<Obstacle> pickup_obstacles =
+      pickup ? obstacles_of(task.pickup_world(), object.name) : std::vector<Obstacle>{};
+  const Eigen::Isometry3d X_WO_pickup = pickup ? task.pickup_object().X_WB : Eigen::Isometry3d::Identity();
   const Eigen::Vector3d c_O = centre_of_mass(*object.polyhedron);
   const double radius = std::max(1e-6, 0.5 * object.polyhedron->box_B.diagonal().norm());
   const Eigen::Vector3d motion_W = -approach_W.normalized();
@@ -184,7 +205,7 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
             "a finger collides with " + f.obstacle + " at the goal of " + task.path.arcs[i]->task_model;
       clearance = std::min(clearance, f.distance);
     }
-    if (collision.empty()) {
+    if (collision.empty() && pickup) {
       const FingerClearance f = check_fingers(g, fingers, X_WO_pickup, pickup_obstacles);
       if (f.collides) collision = "a finger collides with " + f.obstacle + " at the pick-up pose";
       clearance = std::min(clearance, f.distance);

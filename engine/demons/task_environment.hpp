@@ -17,18 +17,21 @@
 #include "engine/demons/grasp.hpp"
 #include "engine/demons/parameters.hpp"
 #include "engine/frames/working_state.hpp"
+#include "engine/geometry/pose_correction.hpp"
 #include "engine/recognition/disassembly_path.hpp"
 #include "engine/recognition/manipulated_object.hpp"
 #include "engine/recognition/procedure_graph.hpp"
+#include "engine/recognition/task_recognition.hpp"
 #include "engine/world/world.hpp"
 
 namespace apo::demons {
 
 /// Whether recognition found a task to instantiate.
 enum class ObservedStatus {
-  kFound,          ///< One manipulated object and a path of task models into its relation.
-  kNoManipulated,  ///< No object, several, or one that disappeared (an expected non-answer).
-  kNoPath,         ///< No chain of task models achieves the observed transition.
+  kFound,             ///< One manipulated object and a path of task models into its relation.
+  kNoManipulated,     ///< No object, several, or one that disappeared (an expected non-answer).
+  kNoPath,            ///< No chain of task models achieves the observed transition (or not from S).
+  kInterpenetrating,  ///< The manipulated object interpenetrates the environment (before or after).
 };
 
 /// One observed task: what recognition says about a pair of consecutive world models.
@@ -42,6 +45,9 @@ struct ObservedTask {
   geometry::Relation before = geometry::Relation::S;  ///< Relation of the object in the pre world.
   geometry::Relation after = geometry::Relation::S;   ///< Observed relation in the post world.
   recognition::DisassemblyPath path;                  ///< stages[0] is the post configuration.
+  std::vector<std::string> notes;                     ///< Recognition's reasoning, line by line.
+  /// True when the pickup pose is known: the object moved, or it appeared and the warehouse holds it.
+  bool has_pickup() const;
 
   /// The manipulated object in the post world (kFound).
   const world::WorldObject& object() const;
@@ -55,12 +61,20 @@ struct ObservedTask {
   const recognition::DisassemblyStage& end_stage(std::size_t i) const;
 };
 
-/// Recognises the task between `pre` and `post`: the manipulated object, its relations before and
-/// after, and the path (engine/recognition). A non-answer is a status, never an exception. Throws
-/// apo::InputError (at the object in the post world file) when the object interpenetrates another, and
-/// when an object that appeared is missing from the warehouse world.
+/// Recognises the task between `pre` and `post` by recognition::recognize() (the same recognition as
+/// `apo recognize`, tolerances from `parameters`): the manipulated object, its relations before and
+/// after, and the path. A non-answer is a status with a sentence, never an exception: nothing or several
+/// objects changed, interpenetrating objects, no task model, and a path that does not start in free
+/// space (an object slid while in contact: the planner detaches and transports every part). Throws
+/// apo::InputError (at the object in the post world file) when an object that appeared is missing from
+/// a given warehouse world.
 ObservedTask observe_task(const world::World& pre, const world::World& post, const world::World* warehouse,
                           const recognition::ProcedureGraph& graph, const PlanningParameters& parameters);
+
+/// The observed task of a recognition already made by recognition::recognize() on `pre` and `post`
+/// (what observe_task() does after recognising); the same statuses and exceptions.
+ObservedTask observed_task(recognition::Recognition recognition, const world::World& pre,
+                           const world::World& post, const world::World* warehouse);
 
 /// The obstacles of a world: every object but `except`.
 std::vector<Obstacle> obstacles_of(const world::World& world, const std::string& except);
@@ -86,7 +100,8 @@ struct GraspChoice {
 
 /// The grasp evaluation function. A candidate is infeasible when its width is outside the gripper's
 /// opening or a finger collides (FCL) with the environment at any of the goal configurations of the
-/// path (post world) or at the pick-up pose (warehouse). A feasible one scores
+/// path (post world) or at the pick-up pose (warehouse; not checked when it is unknown, as for `apo
+/// recognize`, which has no warehouse). A feasible one scores
 ///   0.5 * alignment + 0.3 * min(1, clearance / 0.02 m) + 0.2 * centring
 /// where alignment is the cosine between the gripper's approach at the final goal and the object's
 /// final motion (the opposite of the last task's approach direction `approach_W`), so that the gripper
@@ -98,6 +113,24 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
 /// `mesh:` without any, synthesise_grasps(). Throws std::invalid_argument for a malformed grasp.
 std::vector<Grasp> candidate_grasps(const world::WorldObject& object, const FingerGeometry& fingers);
 
+/// Part II's correction of the observed post-world pose of the manipulated object (kFound tasks): its
+/// contact face pairs with the other post-world objects made exactly coplanar by
+/// geometry::correct_pose(), changing only the constrained DOF. `applied` is false when every residual
+/// lies below `parameters.correction_threshold` (then X_WO is the observed pose).
+struct ObservedPoseCorrection {
+  bool applied = false;
+  Eigen::Isometry3d X_WO_observed = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< The pose the goals use.
+  geometry::PoseCorrection correction;
+  double moved = 0.0;   ///< |translation change| (m).
+  double turned = 0.0;  ///< Rotation angle of the change (rad).
+  std::size_t pairs = 0;
+
+  /// A sentence in mm and degrees: what was corrected, the constrained DOF, the residuals.
+  std::string sentence(const std::string& object) const;
+};
+ObservedPoseCorrection correct_observed_pose(const ObservedTask& task, const PlanningParameters& parameters);
+
 /// The demons' view of one task being instantiated.
 struct TaskEnvironment {
   const ObservedTask* task = nullptr;
@@ -108,6 +141,8 @@ struct TaskEnvironment {
   std::vector<frames::InstanceId> assembly;  ///< In assembly order.
   /// The grasp held from pick-up to goal, once select-grasp has chosen it.
   std::optional<GraspChoice> grasp;
+  /// The post-world pose corrected (Part II), once a goal demon has asked for it.
+  std::optional<ObservedPoseCorrection> correction;
   /// Set by a demon that found no answer (no feasible grasp): instantiation reports it as a non-answer.
   std::string no_answer;
 

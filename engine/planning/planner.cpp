@@ -35,6 +35,7 @@ PlanResult plan_demonstration(const Demonstration& d, frames::WorkingState& stat
                        d.observation_files[k].filename().string());
     demons::ObservedTask& task = result.observed.emplace_back(
         demons::observe_task(d.observations[k - 1], d.observations[k], &d.warehouse, graph, parameters));
+    for (const std::string& note : task.notes) state.record_input("recognition: " + note);
     if (task.status != demons::ObservedStatus::kFound) {
       result.found = false;
       result.failed_observation = observation;

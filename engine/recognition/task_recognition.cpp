@@ -148,10 +148,21 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
   // The relation after, and the path into it from the relation before.
   const Environment environment = environment_of(post, post_index);
   result.contact_with = environment.names;
-  const DisassemblyPath path =
-      find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed, environment.names,
-                            graph, result.before, sweep);
+  DisassemblyPath path = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed,
+                                               environment.names, graph, result.before, sweep);
   for (const std::string& note : path.notes) result.notes.push_back(note);
+  // No path from the relation before, but the object may have been lifted out of it first.
+  if (path.status == DisassemblyStatus::kMissedStart && result.before != Relation::S) {
+    result.notes.push_back("no path starts at " + letter(result.before) +
+                           ": trying the object lifted (detached) into free space first");
+    DisassemblyPath lifted = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed,
+                                                   environment.names, graph, Relation::S, sweep);
+    for (const std::string& note : lifted.notes) result.notes.push_back(note);
+    if (lifted.status == DisassemblyStatus::kFound && !lifted.arcs.empty()) {
+      path = std::move(lifted);
+      result.lifted = true;
+    }
+  }
   if (path.status == DisassemblyStatus::kInterpenetrating) {
     result.status = RecognitionStatus::kInterpenetrating;
     result.explanation = name + ": " + path.explanation;
@@ -194,7 +205,9 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
     task.reason = goal.reason;
     result.tasks.push_back(std::move(task));
   }
-  result.explanation = name + " went from " + transition + " through " + path.explanation;
+  result.explanation = name + " went from " + transition + (result.lifted ? " (lifted first)" : "") +
+                       " through " + path.explanation;
+  result.path = std::move(path);
   return result;
 }
 

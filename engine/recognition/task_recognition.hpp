@@ -6,7 +6,11 @@
 //   - the path of assembly task models from the relation before to the one after, through the procedure
 //     graph of the knowledge base (procedure_graph.hpp), chosen by the disassembly sweep of the post world
 //     where several paths exist (disassembly_path.hpp), with the object's configuration at each relation
-//     of the path: the goal of each task.
+//     of the path: the goal of each task. A moved object's path starts at its relation before; when no
+//     path starts there but one starts in free space, the object was lifted (detached) first, and the path
+//     runs from S.
+// This is the one recognition of the project: `apo recognize`, and `apo plan` through
+// demons::observe_task(), both call recognize().
 // An expected non-answer (nothing or several objects changed, a disassembly, interpenetrating objects, a
 // transition no task model achieves) is a status with a sentence, never an exception.
 //
@@ -83,6 +87,11 @@ struct Recognition {
   std::vector<geometry::ContactPair> contacts_after;  ///< `environment` indexes `contact_with`.
   std::vector<std::string> contact_with;              ///< The environment objects' names.
   std::vector<RecognizedTask> tasks;                  ///< Assembly order.
+  /// The path as the sweep found it (stages[0] is the post configuration): what the demons read.
+  DisassemblyPath path;
+  /// True when the object moved, no path starts at its relation before, and `tasks` start from S: it was
+  /// detached (lifted) first.
+  bool lifted = false;
   /// The manipulated object's pose in the pre world (when it moved) and in the post world.
   Eigen::Isometry3d X_WO_pre = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d X_WO_post = Eigen::Isometry3d::Identity();

@@ -100,14 +100,19 @@ TEST_F(PlanScratch, UnknownObjectModelIsBadInputAtItsPlace) {
   EXPECT_NE(r.err.find("dodecahedron"), std::string::npos) << r.err;
 }
 
-TEST_F(PlanScratch, InterpenetratingObjectsAreBadInput) {
-  const auto r = run_apo(
-      {"plan",
-       demonstration(std::string(kTable) +
-                     "  - {name: cube1, model: cube, pose: {position: [0, 0, -0.01], rpy: [0, 0, 0]}}\n")});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("after.yaml:4:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("table"), std::string::npos) << r.err;
+// Interpenetrating objects are a sound input without an answer, as for `apo recognize`: exit 1, said.
+TEST_F(PlanScratch, InterpenetratingObjectsExitOneAsRecognizeDoes) {
+  const std::string demo =
+      demonstration(std::string(kTable) +
+                    "  - {name: cube1, model: cube, pose: {position: [0, 0, -0.01], rpy: [0, 0, 0]}}\n");
+  const auto r = run_apo({"plan", demo});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("observation 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("reaches into table"), std::string::npos) << r.out;
+  const auto recognized =
+      run_apo({"recognize", (dir_ / "before.yaml").string(), (dir_ / "after.yaml").string()});
+  EXPECT_EQ(recognized.exit_code, 1) << recognized.err;
+  EXPECT_NE(recognized.out.find("reaches into table"), std::string::npos) << recognized.out;
 }
 
 TEST_F(PlanScratch, NoManipulatedObjectIsNoAnswer) {
@@ -125,7 +130,7 @@ TEST_F(PlanScratch, ObjectLeftInFreeSpaceIsAnUnachievableTransition) {
        demonstration(std::string(kTable) +
                      "  - {name: cube1, model: cube, pose: {position: [0, 0, 0.2], rpy: [0, 0, 0]}}\n")});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.out.find("no assembly task model achieves"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no assembly task model"), std::string::npos) << r.out;
 }
 
 TEST_F(PlanScratch, PartMissingFromTheWarehouseIsBadInput) {

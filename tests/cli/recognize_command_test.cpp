@@ -58,6 +58,34 @@ TEST(RecognizeCommand, JsonHasTheContractKeys) {
   EXPECT_EQ(out["tasks"], json::array({"S-to-E"}));
   EXPECT_EQ(out["path"][0]["action"], "insert-into");
   EXPECT_EQ(out["path"][0]["approach-direction"], json::array({0.0, 0.0, 1.0}));
+  // The instantiated task frames: one per task of the path, slots filled by the demons.
+  ASSERT_EQ(out["instances"].size(), 1u) << out.dump(2);
+  const json& frame = out["instances"][0];
+  EXPECT_EQ(frame["instance"], "S-to-E#1");
+  EXPECT_EQ(frame["task-model"], "S-to-E");
+  EXPECT_EQ(frame["slots"]["manipulated-object"], "stick1");
+  EXPECT_EQ(frame["slots"]["approach-direction"], json::array({0.0, 0.0, 1.0}));
+  EXPECT_EQ(frame["slots"]["goal-configuration"]["position"], json::array({0.1, 0.05, 0.07}));
+  EXPECT_TRUE(frame["slots"]["grasp"].contains("name")) << frame.dump(2);
+}
+
+// The instances are those apo plan makes for the same task (one recognition, the same demons).
+TEST(RecognizeCommand, InstancesAgreeWithThePlannedProgram) {
+  const auto recognized =
+      run_apo({"recognize", kExamples + "corner/before.yaml", kExamples + "corner/after.yaml", "--json"});
+  ASSERT_EQ(recognized.exit_code, 0) << recognized.err;
+  const json instances = json::parse(recognized.out)["instances"];
+  const json program = json::parse(apo::testing::read_text(kExamples + "corner/expected/program.json"));
+  std::vector<std::string> names;
+  for (const json& frame : instances) {
+    names.push_back(frame["instance"]);
+    for (const json& task : program["tasks"]) {
+      if (task["instance"] != frame["instance"]) continue;
+      for (const char* slot : {"goal-configuration", "approach-direction", "approach-configuration", "grasp"})
+        EXPECT_EQ(frame["slots"][slot], task["slots"][slot]) << frame["instance"] << " " << slot;
+    }
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"S-to-A#1", "A-to-C#1", "C-to-F#1"}));
 }
 
 TEST(RecognizeCommand, TextNamesThePathAndTraceShowsWhy) {
@@ -66,7 +94,10 @@ TEST(RecognizeCommand, TextNamesThePathAndTraceShowsWhy) {
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("manipulated: stick4"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("path: S-to-B, B-to-D, D-to-E"), std::string::npos) << result.out;
-  EXPECT_NE(result.out.find("chosen:"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("task frames:"), std::string::npos) << result.out;
+  // The reasoning and the demons' firing stream to standard error.
+  EXPECT_NE(result.err.find("chosen:"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("select-grasp"), std::string::npos) << result.err;
 }
 
 TEST(RecognizeCommand, NothingChangedExitsOneWithASentence) {

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
+#include "engine/demons/instantiation.hpp"
 #include "engine/demons/pose_value.hpp"
+#include "engine/demons/task_environment.hpp"
 #include "engine/frames/validation.hpp"
 #include "tests/planning/plan_fixture.hpp"
 
@@ -81,6 +85,78 @@ TEST(AssemblyDemons, DemonWithoutAnObservedTaskFailsWithASentence) {
     EXPECT_NE(std::string(e.what()).find("needs an observed task"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("goal-configuration of S-to-A#1"), std::string::npos) << e.what();
   }
+}
+
+// Part II. The paper's stick observed in block1's hole 0.6 mm off along x and tilted 0.3 degree about y
+// (a noisy observation: the stick fits the hole exactly). The goal configuration must be the pose at
+// which the four wall pairs are coplanar, with the observed depth and yaw kept, and the trace must say
+// what was corrected.
+//
+//        0.09   0.11   (hole walls in x, world)
+//          |  /  |     observed: leaning 0.3 deg, origin 0.6 mm towards +x
+//          | /   |     corrected: upright, origin at x = 0.10, same height
+TEST(AssemblyDemons, GoalOfANoisyStickIsCorrectedOntoTheHoleWallsAtTheObservedDepth) {
+  auto& s = planning::testing::Shipped::get();
+  const planning::Demonstration d = s.example("paper");
+  const world::World& pre = d.observations[2];
+  world::World post = d.observations[3];
+  world::WorldObject& stick = post.objects[static_cast<std::size_t>(post.index_of("stick1"))];
+  const Eigen::Isometry3d X_WO_true = stick.X_WB;
+  const Eigen::Isometry3d X_WO_observed =
+      Eigen::Translation3d(0.0006, 0, 0) * X_WO_true *
+      Eigen::AngleAxisd(0.3 * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY());
+  stick.X_WB = X_WO_observed;
+
+  // Recognised and instantiated as apo plan does.
+  const ObservedTask observed = observe_task(pre, post, &d.warehouse, s.graph, s.parameters);
+  ASSERT_EQ(observed.status, ObservedStatus::kFound) << observed.explanation;
+  frames::WorkingState state(s.kb, cli::standard_demons(), true);
+  TaskEnvironment env;
+  env.task = &observed;
+  env.parameters = &s.parameters;
+  const InstantiationResult made = instantiate_task(state, env);
+  ASSERT_TRUE(made.found) << made.no_answer;
+  const frames::InstanceId insert = env.assembly.back();
+  const Eigen::Isometry3d X_WO = pose_from_value(state.get(insert, "goal-configuration"));
+  state.set_environment({});
+
+  // Independently: every vertex of the stick on the walls' planes x in {0.09, 0.11}, y in {0.04, 0.06}
+  // (block1 at (0.1, 0.05) with its 0.02 m hole), or strictly between them.
+  const Eigen::Vector3d p_hole(0.1, 0.05, 0);
+  for (const Eigen::Vector3d& v_O : stick.polyhedron->mesh.vertices_B) {
+    const Eigen::Vector3d v_W = X_WO * v_O - p_hole;
+    EXPECT_NEAR(std::abs(v_W.x()), 0.01, 1e-6) << v_W.transpose();
+    EXPECT_NEAR(std::abs(v_W.y()), 0.01, 1e-6) << v_W.transpose();
+  }
+  // Upright, the yaw as observed (zero), at the observed depth.
+  EXPECT_LT(Eigen::AngleAxisd(X_WO.linear() * X_WO_true.linear().transpose()).angle(), 1e-6);
+  EXPECT_NEAR(X_WO.translation().z(), X_WO_observed.translation().z(), 1e-9);
+  EXPECT_GT(std::abs(X_WO_observed.translation().x() - 0.1), 5e-4);  // The observation was off.
+
+  // The trace shows the correction in mm and degrees.
+  bool said = false;
+  for (const frames::TraceEvent& e : state.trace().events()) {
+    if (e.kind != frames::EventKind::kInput || e.demon != "goal-pose") continue;
+    said = said || (e.note.find("Part II correction of stick1 from 4 contact pair(s): moved 0.600 mm") !=
+                        std::string::npos &&
+                    e.note.find("turned 0.300 deg") != std::string::npos);
+  }
+  EXPECT_TRUE(said);
+}
+
+// The examples' poses are exact: the correction is below the files' float precision and not applied, and
+// the trace says so.
+TEST(AssemblyDemons, ExactObservationIsLeftAsObserved) {
+  auto p = plan_example("paper");
+  ASSERT_TRUE(p.result.found) << p.result.no_answer;
+  const auto& stick = task(p.result.program, "S-to-E#1");
+  EXPECT_EQ(stick.slots["goal-configuration"],
+            pose_to_value(p.demonstration.observations[3].find("stick1")->X_WB));
+  int none = 0;
+  for (const frames::TraceEvent& e : p.state->trace().events()) {
+    if (e.kind == frames::EventKind::kInput && e.note.find("Part II correction of stick1: none") == 0) ++none;
+  }
+  EXPECT_GE(none, 1);
 }
 
 TEST(AssemblyDemons, EveryDemonOfTheKnowledgeBaseIsRegistered) {
