@@ -4,3 +4,7 @@ apo_benchmark(segmentation_bench SOURCES segmentation_bench.cpp DEPS apo::observ
 apo_benchmark(render_bench SOURCES render_bench.cpp DEPS apo::observation)
 # Recognition and pose fit from two 640x480 range images (target: one task under 100 ms).
 apo_benchmark(pose_fit_bench SOURCES pose_fit_bench.cpp DEPS apo::observation)
+# The noise sweep's comparison of observed and true world models (run by noise_sweep.sh, by hand).
+add_executable(observed_world_errors observed_world_errors.cpp)
+target_link_libraries(observed_world_errors PRIVATE apo::planning apo::geometry nlohmann_json::nlohmann_json)
+apo_warnings(observed_world_errors)

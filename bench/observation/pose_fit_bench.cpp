@@ -2,13 +2,16 @@
 // candidate models fitted and scored) from two 640x480 depth images (target: under 100 ms), and the
 // accuracy sweep against depth noise (right model rate, pose error before any contact-based correction).
 //
-//   build-observe/bench/observation/pose_fit_bench
+//   build-observe/bench/observation/pose_fit_bench --benchmark_filter='ObserveTask|Baseline'
 //   build-observe/bench/observation/pose_fit_bench --benchmark_filter=Accuracy
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "engine/observation/observer.hpp"
+#include "engine/observation/png_io.hpp"
 #include "tests/observation/observation_scenes.hpp"
 
 namespace apo::observation {
@@ -59,6 +62,51 @@ void BM_ObserveTask640x480(benchmark::State& state) {
   state.counters["angle_deg"] = error.angle_rad * 180 / kPi;
 }
 BENCHMARK(BM_ObserveTask640x480)->Arg(0)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// Baselines measured in the same run, to report BM_ObserveTask640x480 as a ratio on a loaded machine:
+// reading the two 640x480 16-bit depth PNGs of the task from files, and their range difference alone.
+void BM_BaselineReadTwoDepthPngs640x480(benchmark::State& state) {
+  const Camera camera = test_camera(640, 480);
+  static const TriangleMesh table = table_mesh();
+  const auto& all = meshes();
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  const auto raw = [](const RangeImage& image) {
+    DepthImage depth(image.width, image.height, 0);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+      depth.pixels[i] = static_cast<std::uint16_t>(std::lround(image.pixels[i] / 0.0001));
+    return depth;
+  };
+  const std::string before = encode_png(raw(add_noise(render_depth(camera, {{&table, I}}), 0.001, 0.002, 1)));
+  const std::string after = encode_png(raw(
+      add_noise(render_depth(camera, {{&table, I}, {&all[2], resting_pose(all[2], 0, -0.2, -0.03, -0.02)}}),
+                0.001, 0.002, 2)));
+  const std::filesystem::path folder = std::filesystem::temp_directory_path();
+  const std::filesystem::path a = folder / "apo-bench-before.png", b = folder / "apo-bench-after.png";
+  std::ofstream(a, std::ios::binary) << before;
+  std::ofstream(b, std::ios::binary) << after;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(read_depth_png(a));
+    benchmark::DoNotOptimize(read_depth_png(b));
+  }
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+BENCHMARK(BM_BaselineReadTwoDepthPngs640x480)->Unit(benchmark::kMillisecond);
+
+void BM_BaselineRangeDifference640x480(benchmark::State& state) {
+  const Camera camera = test_camera(640, 480);
+  static const TriangleMesh table = table_mesh();
+  const auto& all = meshes();
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  const RangeImage before = add_noise(render_depth(camera, {{&table, I}}), 0.001, 0.002, 1);
+  const RangeImage after =
+      add_noise(render_depth(camera, {{&table, I}, {&all[2], resting_pose(all[2], 0, -0.2, -0.03, -0.02)}}),
+                0.001, 0.002, 2);
+  RangeDifferenceOptions options;
+  options.depth_noise_m = 0.001;
+  for (auto _ : state) benchmark::DoNotOptimize(range_difference(before, after, options));
+}
+BENCHMARK(BM_BaselineRangeDifference640x480)->Unit(benchmark::kMillisecond);
 
 // Accuracy against depth noise (micrometres): each model at four seeded resting poses on the table,
 // among the four candidates. Reports the right-model rate and the pose error (mean and worst, modulo

@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <random>
 
 #include "engine/observation/temporal_segmentation.hpp"
@@ -38,6 +39,25 @@ void BM_FrameDifference(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FrameDifference)->Args({640, 480})->Args({320, 240})->Unit(benchmark::kMicrosecond);
+
+// Baseline measured in the same run: a plain loop summing the absolute differences of two frames (the
+// least any frame difference must do), to report the segmentation rate as a ratio on a loaded machine.
+void BM_BaselineAbsoluteDifferenceSum(benchmark::State& state) {
+  const std::vector<GreyImage> frames = noisy_frames(640, 480, 8);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& a = frames[i % 8].pixels;
+    const auto& b = frames[(i + 1) % 8].pixels;
+    std::uint64_t sum = 0;
+    for (std::size_t p = 0; p < a.size(); ++p)
+      sum += static_cast<std::uint64_t>(std::abs(int(a[p]) - int(b[p])));
+    benchmark::DoNotOptimize(sum);
+    ++i;
+  }
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BaselineAbsoluteDifferenceSum)->Unit(benchmark::kMicrosecond);
 
 void BM_SegmentSequence(benchmark::State& state) {
   // A whole sequence of 200 frames through the incremental segmenter.

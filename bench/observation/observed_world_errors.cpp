@@ -1,0 +1,113 @@
+// A measurement program of the noise sweep (bench/observation/noise_sweep.sh runs it; not a unit test):
+// compares the world models `apo observe` wrote with the true ones of the demonstration that `apo sense`
+// rendered. For each task it prints, as one JSON object a line: whether the right part was identified,
+// whether the relation of the part with the rest (geometry contacts then classify) is the true one, and
+// the pose error of the part (mm, degrees) before and after Part II's correction: FITTED is what
+// `apo observe --no-correction` wrote, OBSERVED what `apo observe` wrote (corrected from the contacts).
+//
+//   observed_world_errors KB_DIR TRUE_DEMONSTRATION FITTED_DEMONSTRATION OBSERVED_DEMONSTRATION
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "engine/demons/parameters.hpp"
+#include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/contact.hpp"
+#include "engine/geometry/relation.hpp"
+#include "engine/planning/demonstration.hpp"
+
+namespace {
+
+namespace geo = apo::geometry;
+
+// The object of `after` that is not in `before` (the part placed by the task), or -1.
+int placed_object(const apo::world::World& before, const apo::world::World& after) {
+  for (std::size_t i = 0; i < after.objects.size(); ++i) {
+    if (before.find(after.objects[i].name) == nullptr) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// The contacts of object `m` of `world` with all the others.
+geo::ContactReport contacts(const apo::world::World& world, int m, const geo::ContactTolerances& tolerances,
+                            std::vector<geo::PlacedPolyhedron>& environment) {
+  environment.clear();
+  for (std::size_t i = 0; i < world.objects.size(); ++i) {
+    if (static_cast<int>(i) == m) continue;
+    environment.push_back({world.objects[i].polyhedron.get(), world.objects[i].X_WB});
+  }
+  const auto& object = world.objects[static_cast<std::size_t>(m)];
+  return geo::find_contacts({object.polyhedron.get(), object.X_WB}, environment, tolerances);
+}
+
+std::string relation_of(const geo::ContactReport& report) {
+  if (report.status != geo::ContactStatus::kOk) return "interpenetrating";
+  return std::string(1, geo::relation_letter(geo::classify(geo::contact_normals(report.pairs)).relation));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 5) {
+    std::cerr << "usage: observed_world_errors KB_DIR TRUE_DEMONSTRATION FITTED_DEMONSTRATION "
+                 "OBSERVED_DEMONSTRATION\n";
+    return 2;
+  }
+  try {
+    const auto kb = apo::frames::KnowledgeBase::load(argv[1]);
+    apo::world::ModelCache cache;
+    const auto truth = apo::planning::load_demonstration(argv[2], kb, cache);
+    const auto fitted = apo::planning::load_demonstration(argv[3], kb, cache);
+    const auto observed = apo::planning::load_demonstration(argv[4], kb, cache);
+    const geo::ContactTolerances tolerances = apo::demons::parameters_from_kb(kb).contact;
+    for (std::size_t k = 0; k + 1 < truth.observations.size(); ++k) {
+      nlohmann::json line = {{"task", k + 1}};
+      const int m = placed_object(truth.observations[k], truth.observations[k + 1]);
+      const auto& part = truth.observations[k + 1].objects[static_cast<std::size_t>(m)];
+      line["object"] = part.name;
+      if (k + 1 >= observed.observations.size()) {
+        line["right_model"] = false;
+        std::cout << line.dump() << "\n";
+        continue;
+      }
+      const apo::world::World& post = observed.observations[k + 1];
+      const int o = placed_object(observed.observations[k], post);
+      line["right_model"] = o >= 0 && post.objects[static_cast<std::size_t>(o)].name == part.name &&
+                            post.objects[static_cast<std::size_t>(o)].polyhedron == part.polyhedron;
+      if (!line["right_model"].get<bool>()) {
+        std::cout << line.dump() << "\n";
+        continue;
+      }
+      // The relations, true and observed.
+      std::vector<geo::PlacedPolyhedron> environment;
+      const geo::ContactReport true_contacts =
+          contacts(truth.observations[k + 1], m, tolerances, environment);
+      const geo::ContactReport seen = contacts(post, o, tolerances, environment);
+      line["relation_true"] = relation_of(true_contacts);
+      line["relation_observed"] = relation_of(seen);
+      line["right_relation"] = line["relation_true"] == line["relation_observed"];
+      // The pose errors, before and after the correction from the observed contacts.
+      const auto error = [&](const Eigen::Isometry3d& X_WB) {
+        const double mm = (X_WB.translation() - part.X_WB.translation()).norm() * 1000.0;
+        const double degrees =
+            Eigen::AngleAxisd(X_WB.linear().transpose() * part.X_WB.linear()).angle() * 180.0 / M_PI;
+        return std::pair{mm, degrees};
+      };
+      const auto [mm_after, degrees_after] = error(post.objects[static_cast<std::size_t>(o)].X_WB);
+      line["position_mm_after"] = mm_after;
+      line["angle_deg_after"] = degrees_after;
+      if (k + 1 < fitted.observations.size()) {
+        if (const auto* fit = fitted.observations[k + 1].find(part.name)) {
+          const auto [mm_before, degrees_before] = error(fit->X_WB);
+          line["position_mm_before"] = mm_before;
+          line["angle_deg_before"] = degrees_before;
+        }
+      }
+      std::cout << line.dump() << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
