@@ -1,6 +1,8 @@
 // Planning speed. Targets (issue 4): recognising and planning one paper task under 5 ms in process; a
-// 100-task demonstration under 1 s. Baseline in the same run: recognition alone (observe_task), to show
-// what instantiation, grasp checks and macro expansion add.
+// 100-task demonstration under 1 s. Baselines in the same run, so that figures on a loaded machine
+// compare as ratios: one find_contacts call (the block on the castle, the geometry kernel's unit of
+// work), and recognition alone (observe_task), to show what instantiation, grasp checks and macro
+// expansion add.
 //   build-plan/bench/planning/planner_bench
 #include <benchmark/benchmark.h>
 
@@ -11,6 +13,7 @@
 #include "engine/demons/task_environment.hpp"
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/frames/working_state.hpp"
+#include "engine/geometry/contact.hpp"
 #include "engine/planning/demonstration.hpp"
 #include "engine/planning/planner.hpp"
 #include "engine/recognition/procedure_graph.hpp"
@@ -73,6 +76,22 @@ Setup& setup() {
   return s;
 }
 
+void BM_FindContactsOfTheBlockOnTheCastle_Baseline(benchmark::State& state) {
+  Setup& s = setup();
+  const world::World& post = s.paper.observations[2];
+  const world::WorldObject& block = *post.find("block1");
+  std::vector<geometry::PlacedPolyhedron> environment;
+  for (const world::WorldObject& o : post.objects) {
+    if (o.name != block.name) environment.push_back({o.polyhedron.get(), o.X_WB});
+  }
+  for (auto _ : state) {
+    const geometry::ContactReport report =
+        geometry::find_contacts({block.polyhedron.get(), block.X_WB}, environment, s.parameters.contact);
+    benchmark::DoNotOptimize(report.pairs.size());
+  }
+}
+BENCHMARK(BM_FindContactsOfTheBlockOnTheCastle_Baseline)->Unit(benchmark::kMicrosecond);
+
 void BM_RecogniseOnePaperTask_Baseline(benchmark::State& state) {
   Setup& s = setup();
   const planning::Demonstration d = s.paper_task();
@@ -95,6 +114,33 @@ void BM_RecogniseAndPlanOnePaperTask(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RecogniseAndPlanOnePaperTask)->Unit(benchmark::kMillisecond);
+
+// Recognition alone of the paper's stick task.
+void BM_RecogniseThePaperStickTask_Baseline(benchmark::State& state) {
+  Setup& s = setup();
+  const world::World& pre = s.paper.observations[2];
+  const world::World& post = s.paper.observations[3];
+  for (auto _ : state) {
+    demons::ObservedTask t = demons::observe_task(pre, post, &s.paper.warehouse, s.graph, s.parameters);
+    benchmark::DoNotOptimize(t.path.arcs.size());
+  }
+}
+BENCHMARK(BM_RecogniseThePaperStickTask_Baseline)->Unit(benchmark::kMillisecond);
+
+// The paper's stick into the block's hole (observations 2 -> 3): relation E, four wall pairs.
+void BM_RecogniseAndPlanThePaperStickTask(benchmark::State& state) {
+  Setup& s = setup();
+  planning::Demonstration d = s.paper_task();
+  d.observations = {s.paper.observations[2], s.paper.observations[3]};
+  d.observation_files = {s.paper.observation_files[2], s.paper.observation_files[3]};
+  for (auto _ : state) {
+    frames::WorkingState ws(s.kb, cli::standard_demons(), false);
+    planning::PlanResult r = planning::plan_demonstration(d, ws, s.parameters, s.graph);
+    if (!r.found) state.SkipWithError(r.no_answer.c_str());
+    benchmark::DoNotOptimize(r.program.tasks.size());
+  }
+}
+BENCHMARK(BM_RecogniseAndPlanThePaperStickTask)->Unit(benchmark::kMillisecond);
 
 void BM_PlanHundredTaskDemonstration(benchmark::State& state) {
   Setup& s = setup();
