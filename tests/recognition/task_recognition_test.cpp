@@ -230,6 +230,30 @@ TEST_F(WorldFiles, ACubeSlidOnTheTableIntoTheCornerOfTwoPlatesIsAToC) {
   EXPECT_EQ(spelled(r), "A-to-C");
 }
 
+// A stick standing on the table (A) is put into a block's through hole, hanging on nothing (E): no path
+// of task models starts at A (the sweep leaves E straight into free space), so the stick was lifted
+// first, and the path is S-to-E from free space.
+//
+//   pre:  |s|   [block]        post:  [bl|s|ck]
+//   ======================     ======================
+TEST_F(WorldFiles, AStickMovedFromTheTableIntoAHoleWasLiftedFirst) {
+  const std::string block =
+      "  - {name: block1, model: block, pose: {position: [0.1, 0.05, 0], rpy: [0, 0, 0]}}\n";
+  const auto pre = write(
+      "pre.yaml", std::string(kTable) + block +
+                      "  - {name: stick1, model: stick, pose: {position: [-0.2, 0, 0], rpy: [0, 0, 0]}}\n");
+  const auto post = write("post.yaml", std::string(kTable) + block +
+                                           "  - {name: stick1, model: stick, pose: {position: [0.1, 0.05, "
+                                           "0.01], rpy: [0, 0, 0]}}\n");
+  const Recognition r = run(pre, post);
+  ASSERT_EQ(r.status, RecognitionStatus::kRecognized) << trace(r);
+  EXPECT_EQ(r.before, Relation::A);
+  EXPECT_EQ(r.after, Relation::E);
+  EXPECT_TRUE(r.lifted);
+  EXPECT_EQ(spelled(r), "S-to-E");
+  EXPECT_NE(r.explanation.find("lifted first"), std::string::npos) << r.explanation;
+}
+
 TEST(TaskRecognition, ParametersComeFromTheKnowledgeBase) {
   const RecognitionOptions& options = fixture().options;
   EXPECT_DOUBLE_EQ(options.contact.distance, 0.001);
