@@ -285,7 +285,6 @@ std::shared_ptr<const Polyhedron> build_polyhedron(TriangleMesh mesh, const Merg
     for (const auto& loop : loops) {
       std::vector<Point2> ring;
       for (int v : loop) ring.push_back(to_plane(v));
-      drop_collinear(ring, 1e-9 * diagonal);
       const double a = ring_signed_area(ring);
       if (a > min_ring_area) {
         outers.push_back(std::move(ring));
@@ -333,6 +332,18 @@ std::shared_ptr<const Polyhedron> build_polyhedron(TriangleMesh mesh, const Merg
     }
     face.polygon_F = std::move(region);
     face.area = bg::area(face.polygon_F);
+    // The rings without their collinear corners (the area, which orders the faces, is kept as computed).
+    auto simplify_ring = [&](Polygon2::ring_type& ring) {
+      if (ring.size() < 5) return;
+      std::vector<Point2> open(ring.begin(), ring.end() - 1);
+      drop_collinear(open, 1e-9 * diagonal);
+      ring.assign(open.begin(), open.end());
+      ring.push_back(open.front());
+    };
+    for (auto& polygon : face.polygon_F) {
+      simplify_ring(polygon.outer());
+      for (auto& inner : polygon.inners()) simplify_ring(inner);
+    }
 
     // Corners in B, box and radius.
     auto add_ring = [&](const Polygon2::ring_type& ring) {
