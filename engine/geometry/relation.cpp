@@ -128,9 +128,19 @@ PlaneFit least_squares_plane(std::span<const Vector3d> directions, const Eigen::
 }
 
 Eigen::Matrix3d scatter_of(std::span<const Vector3d> directions) {
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& n : directions) scatter.selfadjointView<Eigen::Upper>().rankUpdate(n);
-  return scatter.selfadjointView<Eigen::Upper>();
+  // The six distinct entries, summed by hand (Eigen's rank update goes through a generic kernel).
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  for (const auto& n : directions) {
+    xx += n.x() * n.x();
+    xy += n.x() * n.y();
+    xz += n.x() * n.z();
+    yy += n.y() * n.y();
+    yz += n.y() * n.z();
+    zz += n.z() * n.z();
+  }
+  Eigen::Matrix3d scatter;
+  scatter << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  return scatter;
 }
 
 }  // namespace
