@@ -1,4 +1,4 @@
-// Contact extraction speed: two interlocking ridged plates of about 100,000 triangles each, the paper's
+// Contact extraction speed: two interlocking ridged plates of 101,000 triangles each, the paper's
 // scene (stick into block on castle on table, from the shipped models), and FCL's mesh-mesh collision
 // query with contacts on the same ridged pair as the baseline (report the ratio of the two times).
 //
@@ -29,7 +29,7 @@ using apo::testing::VoxelSolid;
 struct RidgedPair {
   std::shared_ptr<const Polyhedron> bottom, top;
   RidgedPair() {
-    const int ridges = 100, length = 42;  // about 100,000 triangles each
+    const int ridges = 100, length = 83;  // 101,000 triangles each (see the counter)
     VoxelSolid b, t;
     b.h = t.h = 0.001;
     b.fill(0, 2 * ridges, 0, length, -1, 0);
