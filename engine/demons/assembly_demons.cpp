@@ -197,9 +197,16 @@ Value constraint_axis(DemonContext& c) {
            " relation is " + letter(stage.relation));
   }
   if (region.normal_W.norm() < 1e-9) c.fail("relation " + letter(stage.relation) + " has no constraint axis");
-  c.record_input("constrained direction of " + letter(stage.relation) + ": " +
-                 text(region.normal_W.normalized()));
-  return direction_to_value(region.normal_W);
+  Eigen::Vector3d axis = region.normal_W.normalized();
+  // B's axis has no sign of its own (two opposite faces): its largest component is made positive, so that
+  // the program does not depend on the order in which the geometry lists the faces.
+  if (stage.relation == Relation::B) {
+    Eigen::Index largest = 0;
+    axis.cwiseAbs().maxCoeff(&largest);
+    if (axis[largest] < 0) axis = -axis;
+  }
+  c.record_input("constrained direction of " + letter(stage.relation) + ": " + text(axis));
+  return direction_to_value(axis);
 }
 
 Value select_grasp(DemonContext& c) {

@@ -159,6 +159,22 @@ TEST(AssemblyDemons, ExactObservationIsLeftAsObserved) {
   EXPECT_GE(none, 1);
 }
 
+// B's constraint axis (two opposite walls) has no sign of its own: it comes out with its largest
+// component positive, whatever order the geometry lists the faces in. Both stepped holes with opposite
+// walls at -x and +x give +x.
+TEST(AssemblyDemons, ConstraintAxisOfBHasACanonicalSign) {
+  auto p = plan_example("stepped-holes");
+  ASSERT_TRUE(p.result.found) << p.result.no_answer;
+  int seen = 0;
+  for (const planning::ProgramTask& t : p.result.program.tasks) {
+    if (t.slots["start-relation"] != "B" && t.slots["end-relation"] != "B") continue;
+    if (!t.slots.contains("constraint-direction")) continue;
+    EXPECT_TRUE(dir(t.slots["constraint-direction"]).isApprox(Eigen::Vector3d::UnitX(), 1e-9)) << t.instance;
+    ++seen;
+  }
+  EXPECT_GE(seen, 3);  // S-to-B#1, B-to-E#1, S-to-B#2 (and B-to-D#1 when it names one).
+}
+
 TEST(AssemblyDemons, EveryDemonOfTheKnowledgeBaseIsRegistered) {
   auto& s = planning::testing::Shipped::get();
   const auto diagnostics = frames::check(s.kb, cli::standard_demons());
