@@ -49,8 +49,14 @@ int front_nearest(const ModelSurface& model, const Eigen::Vector3d& p_B, const E
                   double* distance_sq) {
   int indices[kNeighbours];
   double distances[kNeighbours];
-  const int found = model.nearest(p_B, kNeighbours, indices, distances);
   const Eigen::Vector3d view = c_B - p_B;
+  // The nearest sample alone first: it faces the viewpoint for most points, and the answer is the same.
+  if (model.nearest(p_B, 1, indices, distances) == 1 &&
+      model.sample_normals_B()[indices[0]].dot(view) > 0.0) {
+    *distance_sq = distances[0];
+    return indices[0];
+  }
+  const int found = model.nearest(p_B, kNeighbours, indices, distances);
   for (int i = 0; i < found; ++i) {
     if (model.sample_normals_B()[indices[i]].dot(view) > 0.0) {
       *distance_sq = distances[i];
