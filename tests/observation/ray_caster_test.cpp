@@ -6,24 +6,13 @@
 
 #include <random>
 
+#include "tests/observation/simulated_scene.hpp"
+
 namespace apo::observation {
 namespace {
 
-// A box [-h, h] as 12 outward triangles, built here independently of the simulator's helper.
-TriangleMesh box(const Eigen::Vector3d& h) {
-  TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices_B.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
-                                 (i & 4) ? h.z() : -h.z());
-  }
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.emplace_back(q[0], q[1], q[2]);
-    mesh.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return mesh;
-}
+// A box [-h, h] as 12 outward triangles (the reference below is the slab method, not this mesh).
+TriangleMesh box(const Eigen::Vector3d& h) { return testing::box_between(-h, h); }
 
 struct SlabHit {
   double t;
