@@ -18,18 +18,6 @@ Eigen::AlignedBox3d world_box(const world::WorldObject& object) {
 
 }  // namespace
 
-std::string status_name(CaptureObservation::Status status) {
-  switch (status) {
-    case CaptureObservation::Status::kObserved:
-      return "observed";
-    case CaptureObservation::Status::kNoChange:
-      return "no-change";
-    case CaptureObservation::Status::kUnidentified:
-      return "unidentified";
-  }
-  return "unknown";
-}
-
 std::vector<int> candidate_parts(const world::World& warehouse, const world::World& initial) {
   std::vector<Eigen::AlignedBox3d> boxes;
   for (const world::WorldObject& object : warehouse.objects) boxes.push_back(world_box(object));
@@ -91,9 +79,7 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
     ObservedTask task;
     task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates, options.task);
     if (task.observation.status != TaskObservation::Status::kObserved) {
-      result.status = task.observation.status == TaskObservation::Status::kNoChange
-                          ? CaptureObservation::Status::kNoChange
-                          : CaptureObservation::Status::kUnidentified;
+      result.status = task.observation.status;
       result.failed_task = static_cast<int>(k);
       result.tasks.push_back(std::move(task));
       return result;

@@ -45,11 +45,10 @@ struct CaptureObserverOptions {
 
 /// The outcome of observing a capture.
 struct CaptureObservation {
-  enum class Status {
-    kObserved,      ///< Every task was observed: `worlds` has one more entry than `tasks`.
-    kNoChange,      ///< Task `failed_task` shows no change; `tasks` ends with it.
-    kUnidentified,  ///< Task `failed_task` shows a part that no remaining candidate fits.
-  };
+  /// The status of the last task observed: kObserved when every task was (`worlds` has one more entry
+  /// than `tasks`), else that of task `failed_task` (no change, or a part no remaining candidate fits),
+  /// with which `tasks` ends. Named by status_name(TaskObservation::Status).
+  using Status = TaskObservation::Status;
   Status status = Status::kObserved;
   int failed_task = -1;              ///< 0-based index of the task that failed, or -1.
   std::vector<world::World> worlds;  ///< The initial world, then the world after each observed task.
@@ -70,8 +69,5 @@ std::vector<int> candidate_parts(const world::World& warehouse, const world::Wor
 CaptureObservation observe_capture(const Camera& camera, const std::vector<RangeImage>& range_images,
                                    const world::World& warehouse, const world::World& initial,
                                    const std::string& name, const CaptureObserverOptions& options = {});
-
-/// The name of a status ("observed", "no-change", "unidentified").
-std::string status_name(CaptureObservation::Status status);
 
 }  // namespace apo::observation
