@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <string_view>
 #include <system_error>
 
 #include "engine/frames/source_error.hpp"
@@ -99,12 +100,13 @@ std::vector<std::string> join_trace_value(int argc, const char* const* argv) {
   std::vector<std::string> args;
   if (argc > 0) args.emplace_back(argv[0]);
   for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--trace" && i + 1 < argc &&
-        (std::string(argv[i + 1]) == "json" || std::string(argv[i + 1]) == "tree")) {
-      args.push_back("--trace=" + std::string(argv[++i]));
+    const std::string_view arg = argv[i];
+    const std::string_view next = i + 1 < argc ? argv[i + 1] : "";
+    if (arg == "--trace" && (next == "json" || next == "tree")) {
+      args.push_back("--trace=" + std::string(next));
+      ++i;
     } else {
-      args.push_back(arg);
+      args.emplace_back(arg);
     }
   }
   return args;

@@ -149,24 +149,21 @@ void run_instantiate(const KbOptions& o) {
   const auto kb = fr::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
   fr::WorkingState state(kb, apo::cli::standard_demons());
   apo::cli::stream_trace(o.common, state.trace());
+  // Make the instance, set what was asked, then read.
+  const fr::InstanceId id = state.make_instance(o.frame);
+  const std::string name = state.name(id);
+  for (const auto& s : o.set) {
+    const auto c = fr::parse_condition(s, "--set");
+    state.set(id, c.slot, c.value, {fr::ValueSource::kUser, {"--set " + s}});
+  }
   Value slots = Value::object();
-  std::string name;
-  {
-    // Make the instance, set what was asked, then read.
-    const fr::InstanceId id = state.make_instance(o.frame);
-    name = state.name(id);
-    for (const auto& s : o.set) {
-      const auto c = fr::parse_condition(s, "--set");
-      state.set(id, c.slot, c.value, {fr::ValueSource::kUser, {"--set " + s}});
-    }
-    for (const auto& slot : split_commas(o.get)) slots[slot] = state.get(id, slot);
-    for (const auto& w : o.common.why) {
-      const auto node = fr::why(state, w);
-      if (o.common.json) {
-        std::cerr << fr::to_json(node).dump() << "\n";
-      } else {
-        fr::print_why(node, std::cerr);
-      }
+  for (const auto& slot : split_commas(o.get)) slots[slot] = state.get(id, slot);
+  for (const auto& w : o.common.why) {
+    const auto node = fr::why(state, w);
+    if (o.common.json) {
+      std::cerr << fr::to_json(node).dump() << "\n";
+    } else {
+      fr::print_why(node, std::cerr);
     }
   }
   if (o.common.json) {
