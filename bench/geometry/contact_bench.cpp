@@ -3,6 +3,9 @@
 // query with contacts on the same ridged pair as the baseline (report the ratio of the two times).
 //
 //   build/bench/geometry/contact_bench --benchmark_filter=Ridged
+//
+// find_contacts' interpenetration check erodes and crosses each polyhedron's coarse surface (a few
+// triangles a planar face, built with the polyhedron: BM_RidgedBuildPolyhedron includes it).
 #include <benchmark/benchmark.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -65,15 +68,34 @@ void BM_RidgedFindContacts(benchmark::State& state) {
   const auto& pair = ridged();
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
   const std::vector<PlacedPolyhedron> environment{{pair.bottom.get(), I}};
-  // The meshes eroded by half the tolerance are built on first use and kept with each polyhedron (like
-  // its FCL hierarchy): build them before timing.
+  // The coarse surfaces eroded by half the tolerance are built on first use and kept with each
+  // polyhedron: build them before timing (the first call is BM_RidgedFindContactsCold).
   benchmark::DoNotOptimize(find_contacts({pair.top.get(), I}, environment, ContactTolerances{}));
   for (auto _ : state) {
     auto report = find_contacts({pair.top.get(), I}, environment, ContactTolerances{});
     benchmark::DoNotOptimize(report);
   }
+  state.counters["surface_triangles"] =
+      static_cast<double>(detail::eroded_surface(*pair.top->collision).triangles.size());
 }
 BENCHMARK(BM_RidgedFindContacts)->Unit(benchmark::kMillisecond);
+
+// The first call on freshly built polyhedra: it erodes both coarse surfaces (kept with each polyhedron
+// for later calls) before the query. Building the polyhedra themselves, with their coarse surfaces, is
+// BM_RidgedBuildPolyhedron.
+void BM_RidgedFindContactsCold(benchmark::State& state) {
+  const auto& pair = ridged();
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  for (auto _ : state) {
+    state.PauseTiming();
+    const auto top = build_polyhedron(pair.top->mesh), bottom = build_polyhedron(pair.bottom->mesh);
+    const std::vector<PlacedPolyhedron> environment{{bottom.get(), I}};
+    state.ResumeTiming();
+    auto report = find_contacts({top.get(), I}, environment, ContactTolerances{});
+    benchmark::DoNotOptimize(report);
+  }
+}
+BENCHMARK(BM_RidgedFindContactsCold)->Unit(benchmark::kMillisecond);
 
 // The baseline: FCL's mesh-mesh collision with contacts on the same pair of meshes.
 void BM_RidgedFclCollideWithContacts(benchmark::State& state) {

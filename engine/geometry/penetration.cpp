@@ -202,18 +202,18 @@ class TriangleTree {
   std::vector<Triangle3> triangles_;
 };
 
-// A mesh eroded by a distance: its moved vertices and their FCL hierarchy.
+// A surface eroded by a distance: its moved vertices, its triangles and their FCL hierarchy.
 struct ErodedModel {
   double distance = 0.0;
   std::vector<Eigen::Vector3d> vertices_B;
   std::vector<Eigen::Vector3d> inwards_B;  // unit direction each vertex moved in (zero if it did not)
+  const std::vector<Eigen::Vector3i>* triangles = nullptr;  // the surface's, which the model outlives
   std::shared_ptr<Bvh> bvh;
 };
 
 struct CollisionModel {
-  std::shared_ptr<Bvh> bvh;
-  TriangleMesh mesh;  // a copy: the model may be shared by copies of the polyhedron
-  std::unique_ptr<TriangleTree> tree;
+  TriangleMesh surface;                // the coarse surface, eroded on demand
+  std::unique_ptr<TriangleTree> tree;  // over the full mesh, for the exact queries
   // Eroded meshes, by distance, made on first use.
   mutable std::mutex mutex;
   mutable std::vector<std::shared_ptr<const ErodedModel>> eroded;
@@ -225,13 +225,14 @@ struct CollisionModel {
     }
     auto model = std::make_shared<ErodedModel>();
     model->distance = distance;
-    model->vertices_B = eroded_vertices(mesh, distance);
-    model->inwards_B.resize(mesh.vertices_B.size(), Eigen::Vector3d::Zero());
-    for (std::size_t v = 0; v < mesh.vertices_B.size(); ++v) {
-      const Eigen::Vector3d moved = model->vertices_B[v] - mesh.vertices_B[v];
+    model->vertices_B = eroded_vertices(surface, distance);
+    model->inwards_B.resize(surface.vertices_B.size(), Eigen::Vector3d::Zero());
+    for (std::size_t v = 0; v < surface.vertices_B.size(); ++v) {
+      const Eigen::Vector3d moved = model->vertices_B[v] - surface.vertices_B[v];
       if (moved.norm() > 0.0) model->inwards_B[v] = moved.normalized();
     }
-    model->bvh = make_bvh(model->vertices_B, mesh);
+    model->triangles = &surface.triangles;
+    model->bvh = make_bvh(model->vertices_B, surface);
     // A few tolerances at most are ever used; keep the cache small all the same.
     if (eroded.size() >= 4) eroded.erase(eroded.begin());
     eroded.push_back(model);
@@ -239,14 +240,19 @@ struct CollisionModel {
   }
 };
 
-std::shared_ptr<const CollisionModel> make_collision_model(const TriangleMesh& mesh) {
+std::shared_ptr<const CollisionModel> make_collision_model(const TriangleMesh& mesh, TriangleMesh surface) {
   auto model = std::make_shared<CollisionModel>();
-  model->bvh = make_bvh(mesh.vertices_B, mesh);
-  model->mesh.vertices_B = mesh.vertices_B;
-  model->mesh.triangles = mesh.triangles;
+  model->surface = std::move(surface);
+  model->surface.notes.clear();
   model->tree = std::make_unique<TriangleTree>(mesh);
   return model;
 }
+
+std::shared_ptr<const CollisionModel> make_collision_model(const TriangleMesh& mesh) {
+  return make_collision_model(mesh, mesh);
+}
+
+const TriangleMesh& eroded_surface(const CollisionModel& model) { return model.surface; }
 
 std::vector<Eigen::Vector3d> eroded_vertices(const TriangleMesh& mesh, double distance) {
   // The distinct unit face normals around each vertex.
@@ -492,8 +498,8 @@ std::vector<Probe> probes(const Polyhedron& a, const Eigen::Isometry3d& X_WA, co
   fcl::CollisionRequestd request(kMaxProbes, false);
   fcl::CollisionResultd collisions;
   fcl::collide(&object_a, &object_b, request, collisions);
-  auto triangle = [](const Polyhedron& p, const ErodedModel& e, const Eigen::Isometry3d& X_WP, int t) {
-    const auto& tri = p.mesh.triangles[static_cast<std::size_t>(t)];
+  auto triangle = [](const ErodedModel& e, const Eigen::Isometry3d& X_WP, int t) {
+    const auto& tri = (*e.triangles)[static_cast<std::size_t>(t)];
     return Triangle3{X_WP * e.vertices_B[tri[0]], X_WP * e.vertices_B[tri[1]], X_WP * e.vertices_B[tri[2]]};
   };
   auto normal = [](const Triangle3& t) -> Eigen::Vector3d {
@@ -501,8 +507,8 @@ std::vector<Probe> probes(const Polyhedron& a, const Eigen::Isometry3d& X_WA, co
   };
   for (std::size_t k = 0; k < collisions.numContacts(); ++k) {
     const fcl::Contactd& contact = collisions.getContact(k);
-    const Triangle3 ta = triangle(a, eroded_a, X_WA, static_cast<int>(contact.b1));
-    const Triangle3 tb = triangle(b, eroded_b, X_WB, static_cast<int>(contact.b2));
+    const Triangle3 ta = triangle(eroded_a, X_WA, static_cast<int>(contact.b1));
+    const Triangle3 tb = triangle(eroded_b, X_WB, static_cast<int>(contact.b2));
     const Eigen::Vector3d n_a = normal(ta), n_b = normal(tb);
     if (!n_a.allFinite() || !n_b.allFinite()) continue;
     const Eigen::Vector3d into = -(n_a + n_b);

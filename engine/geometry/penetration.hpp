@@ -5,14 +5,17 @@
 // distance for a box pressed into a slab, the plate's thickness for a stick crossing a plate. It never
 // exceeds the shortest translation that separates the two, and equals it for those cases.
 //
-// Two solids overlap by more than t exactly when their erosions by t/2 meet. So both meshes are eroded by
+// Two solids overlap by more than t exactly when their erosions by t/2 meet. So both surfaces are eroded by
 // half the tolerance (each vertex moved inwards so that every face plane through it moves by that
 // distance; cached per polyhedron and tolerance), and FCL's mesh-mesh collision query finds where the
-// eroded surfaces cross (or, with no crossing, a vertex of one eroded solid inside the other). Touching
-// faces are then a tolerance apart and never cross. Each crossing proposes a point and the direction into
-// both solids; from there the deepest point along that ray is searched, and it is certified exactly on
-// the original meshes: inside both (ray parity) and at distances dA, dB from their surfaces; its depth is
-// 2 min(dA, dB). A depth is therefore always attained by a real ball in the overlap: no false penetration.
+// eroded surfaces cross (or, with no crossing, a vertex of one eroded solid inside the other). The
+// surfaces eroded are the coarse ones (coarse_surface.hpp: a few triangles a planar face, the same
+// solid), so that the query does not descend to every small triangle where two large meshes lie a
+// tolerance apart. Touching faces are then a tolerance apart and never cross. Each crossing proposes a point
+// and the direction into both solids; from there the deepest point along that ray is searched, and it is
+// certified exactly on the original meshes: inside both (ray parity) and at distances dA, dB from their
+// surfaces; its depth is 2 min(dA, dB). A depth is therefore always attained by a real ball in the overlap:
+// no false penetration.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -46,9 +49,16 @@ bool penetrates(const Polyhedron& a, const Eigen::Isometry3d& X_WA, const Polyhe
 
 namespace detail {
 
-/// The FCL bounding-volume hierarchy of a mesh, a box tree for exact distance and inside queries, and
-/// the eroded meshes (built once per polyhedron, and once per tolerance).
+/// A box tree over `mesh` for exact distance and inside queries, and the meshes eroded from `surface`
+/// (the same solid, as coarse_surface() makes it) with their FCL bounding-volume hierarchies, made once
+/// per tolerance on first use.
+std::shared_ptr<const CollisionModel> make_collision_model(const TriangleMesh& mesh, TriangleMesh surface);
+
+/// make_collision_model(mesh, mesh): the mesh eroded as it is.
 std::shared_ptr<const CollisionModel> make_collision_model(const TriangleMesh& mesh);
+
+/// The surface that the model erodes (the `surface` given to make_collision_model()).
+const TriangleMesh& eroded_surface(const CollisionModel& model);
 
 /// The vertices of `mesh` moved inwards so that each face plane through a vertex moves by `distance`
 /// (metres): the least-squares (minimum-norm) displacement d with n_i . d = -distance over the distinct

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
-#include <cstdint>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
-#include <unordered_map>
 
+#include "engine/geometry/coarse_surface.hpp"
 #include "engine/geometry/penetration.hpp"
 
 namespace bg = boost::geometry;
@@ -16,96 +15,6 @@ namespace bg = boost::geometry;
 namespace apo::geometry {
 
 namespace {
-
-struct DirectedEdge {
-  int a, b;
-};
-
-std::uint64_t edge_key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
-
-// The boundary of a set of triangles: half-edges whose reverse is not in the set, after splitting at
-// T-junction vertices that lie on other boundary edges.
-std::vector<DirectedEdge> boundary_edges(const TriangleMesh& mesh, const std::vector<int>& triangles,
-                                         double tolerance) {
-  std::unordered_map<std::uint64_t, int> count;
-  count.reserve(3 * triangles.size());
-  for (int t : triangles)
-    for (int c = 0; c < 3; ++c) ++count[edge_key(mesh.triangles[t][c], mesh.triangles[t][(c + 1) % 3])];
-  auto cancel = [](std::unordered_map<std::uint64_t, int>& counts) {
-    std::vector<DirectedEdge> left;
-    for (const auto& [key, n] : counts) {
-      const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
-      const auto reverse = counts.find(edge_key(b, a));
-      const int net = n - (reverse == counts.end() ? 0 : reverse->second);
-      for (int k = 0; k < net; ++k) left.push_back({a, b});
-    }
-    return left;
-  };
-  std::vector<DirectedEdge> left = cancel(count);
-  // T-junctions: split each remaining edge at remaining end points lying on it, then cancel again.
-  std::vector<int> ends;
-  for (const auto& e : left) {
-    ends.push_back(e.a);
-    ends.push_back(e.b);
-  }
-  std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  if (left.size() > 4000) return left;  // No T-junction search on huge boundaries (kept as they are).
-  bool split_any = false;
-  std::unordered_map<std::uint64_t, int> pieces;
-  for (const auto& e : left) {
-    const Eigen::Vector3d p = mesh.vertices_B[e.a], pq = mesh.vertices_B[e.b] - p;
-    std::vector<std::pair<double, int>> inside;
-    for (int v : ends) {
-      if (v == e.a || v == e.b) continue;
-      const double t = (mesh.vertices_B[v] - p).dot(pq) / pq.squaredNorm();
-      if (t > 1e-9 && t < 1.0 - 1e-9 && (p + t * pq - mesh.vertices_B[v]).norm() <= tolerance) {
-        inside.push_back({t, v});
-      }
-    }
-    std::sort(inside.begin(), inside.end());
-    split_any = split_any || !inside.empty();
-    int from = e.a;
-    for (const auto& [t, v] : inside) {
-      ++pieces[edge_key(from, v)];
-      from = v;
-    }
-    ++pieces[edge_key(from, e.b)];
-  }
-  return split_any ? cancel(pieces) : left;
-}
-
-// Chains directed edges into closed loops of vertex ids; false when some edge cannot be closed.
-bool chain_loops(const std::vector<DirectedEdge>& edges, std::vector<std::vector<int>>& loops) {
-  std::unordered_map<int, std::vector<int>> outgoing;  // vertex -> indices of edges leaving it
-  for (int i = 0; i < static_cast<int>(edges.size()); ++i) outgoing[edges[i].a].push_back(i);
-  std::vector<bool> used(edges.size(), false);
-  for (int start = 0; start < static_cast<int>(edges.size()); ++start) {
-    if (used[start]) continue;
-    std::vector<int> loop;
-    int e = start;
-    while (true) {
-      used[e] = true;
-      loop.push_back(edges[e].a);
-      const int next_vertex = edges[e].b;
-      if (next_vertex == edges[start].a) break;
-      auto it = outgoing.find(next_vertex);
-      if (it == outgoing.end()) return false;
-      int next = -1;
-      for (int candidate : it->second)
-        if (!used[candidate]) {
-          next = candidate;
-          break;
-        }
-      if (next < 0) return false;
-      e = next;
-    }
-    loops.push_back(std::move(loop));
-  }
-  return true;
-}
 
 double ring_signed_area(const std::vector<Point2>& ring) {
   double twice = 0.0;
@@ -235,6 +144,8 @@ std::shared_ptr<const Polyhedron> build_polyhedron(TriangleMesh mesh, const Merg
   }
 
   // Each group becomes a face: mean plane, frame, boundary polygon.
+  std::vector<FaceBoundary> boundaries;
+  boundaries.reserve(groups.size());
   for (auto& members : groups) {
     PlanarFace face;
     Eigen::Vector3d weighted_normal = Eigen::Vector3d::Zero(), weighted_centroid = Eigen::Vector3d::Zero();
@@ -250,8 +161,8 @@ std::shared_ptr<const Polyhedron> build_polyhedron(TriangleMesh mesh, const Merg
 
     // Boundary loops of the group (vertex ids).
     std::vector<std::vector<int>> loops;
-    const std::vector<DirectedEdge> edges = boundary_edges(mesh, members, 1e-7 * diagonal);
-    bool loops_ok = chain_loops(edges, loops);
+    const std::vector<detail::DirectedEdge> edges = detail::boundary_edges(mesh, members, 1e-7 * diagonal);
+    bool loops_ok = detail::chain_loops(edges, loops);
 
     // The face frame: z the normal, x along the longest boundary edge (so that it turns with the body).
     Eigen::Vector3d x_B = Eigen::Vector3d::Zero();
@@ -359,15 +270,20 @@ std::shared_ptr<const Polyhedron> build_polyhedron(TriangleMesh mesh, const Merg
       for (const auto& inner : polygon.inners()) add_ring(inner);
     }
     face.triangles = std::move(members);
+    boundaries.push_back({{}, face.X_BF, loops_ok ? std::move(loops) : std::vector<std::vector<int>>{}});
     polyhedron->faces.push_back(std::move(face));
   }
+  // The same surface with a few triangles a face, for the interpenetration test.
+  for (std::size_t f = 0; f < boundaries.size(); ++f)
+    boundaries[f].triangles = polyhedron->faces[f].triangles;
+  TriangleMesh surface = coarse_surface(mesh, boundaries);
 
   // Faces by decreasing area (ties by their first triangle), so that ids do not depend on hash order.
   std::stable_sort(polyhedron->faces.begin(), polyhedron->faces.end(),
                    [](const PlanarFace& a, const PlanarFace& b) { return a.area > b.area; });
   polyhedron->plane_index = FacePlaneIndex(polyhedron->faces, 0.2);
   polyhedron->volume = signed_volume(mesh);
-  polyhedron->collision = detail::make_collision_model(mesh);
+  polyhedron->collision = detail::make_collision_model(mesh, std::move(surface));
   polyhedron->mesh = std::move(mesh);
   return polyhedron;
 }

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
+#include <limits>
 #include <random>
 
 #include "tests/geometry/geometry_test_util.hpp"
@@ -226,6 +228,122 @@ TEST(Penetration, RandomBoxesAgreeWithTheLargestCommonBall) {
   // Nearly all random overlaps are found to their full depth (97 of 104 when written).
   EXPECT_GT(penetrating, 40);
   EXPECT_GE(found_in_full, penetrating * 9 / 10) << found_in_full << " of " << penetrating;
+}
+
+// The distance (metres) from p_B to the surface of a voxel solid, brute force over its boundary squares,
+// and whether p_B is inside (its cell filled): independent of the meshes.
+struct VoxelClearance {
+  const VoxelSolid& solid;
+  std::vector<VoxelSolid::Square> squares = solid.boundary();
+  bool inside(const Eigen::Vector3d& p_B) const {
+    const Eigen::Vector3d c = p_B / solid.h;
+    return solid.filled({static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y())),
+                         static_cast<int>(std::floor(c.z()))});
+  }
+  double operator()(const Eigen::Vector3d& p_B) const {
+    const Eigen::Vector3d c = p_B / solid.h;
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& s : squares) {
+      // The square: cell face on plane `axis` = cell + (sign > 0), spanning one cell in the other two.
+      Eigen::Vector3d q;
+      for (int i = 0; i < 3; ++i) {
+        const double lo = s.cell[i], hi = s.cell[i] + 1.0;
+        q[i] = i == s.axis ? (s.sign > 0 ? hi : lo) : std::clamp(c[i], lo, hi);
+      }
+      best = std::min(best, (c - q).norm());
+    }
+    return best * solid.h;
+  }
+};
+
+// Random non-convex voxel solids (boxes with a notch and a slot cut) in random overlapping poses, against
+// dense sampling of the overlap at 1 mm: the clearance is 1-Lipschitz, so the true depth lies between
+// twice the best sample's clearance and that plus a sample spacing's diagonal. An overlap clearly beyond
+// the tolerance is found nearly in full, and a depth found is a real ball inside both (overlaps within
+// the tolerance: StaircaseInterfacesTouchWithoutPenetrating).
+TEST(Penetration, RandomNonConvexSolidsAgreeWithDenseSampling) {
+  std::mt19937 rng(2025);
+  std::uniform_int_distribution<int> cell(0, 3);
+  std::uniform_real_distribution<double> shift(-0.012, 0.012);
+  constexpr double kSpacing = 0.001;
+  const double slack = kSpacing * std::sqrt(3.0);  // twice the half diagonal of a sample cell
+  int deep = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    VoxelSolid solids[2];
+    std::shared_ptr<const Polyhedron> polyhedra[2];
+    Eigen::Isometry3d X_WB[2];
+    for (int k = 0; k < 2; ++k) {
+      solids[k].fill(0, 4, 0, 3, 0, 3);
+      const int x = cell(rng), y = cell(rng) % 3;
+      solids[k].carve(x, x + 1, 0, 3, 1 + cell(rng) % 2, 3).carve(0, 4, y, y + 1, 2, 3);
+      polyhedra[k] = testing::polyhedron_of(solids[k]);
+      X_WB[k] = testing::random_pose(rng, 0.0);
+      X_WB[k].translation() = -(X_WB[k].linear() * Eigen::Vector3d(0.02, 0.015, 0.015));
+    }
+    X_WB[1].translation() += Eigen::Vector3d(shift(rng), shift(rng), shift(rng));
+    const VoxelClearance clearance[2] = {{solids[0]}, {solids[1]}};
+    // The clearance of a point inside both, else a negative number.
+    auto common = [&](const Eigen::Vector3d& p_W) {
+      const Eigen::Vector3d p_0 = X_WB[0].inverse() * p_W, p_1 = X_WB[1].inverse() * p_W;
+      if (!clearance[0].inside(p_0) || !clearance[1].inside(p_1)) return -1.0;
+      return std::min(clearance[0](p_0), clearance[1](p_1));
+    };
+    // The best sample over the two world boxes' intersection.
+    Eigen::AlignedBox3d box[2];
+    for (int k = 0; k < 2; ++k)
+      for (int c = 0; c < 8; ++c)
+        box[k].extend(X_WB[k] * polyhedra[k]->box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    const Eigen::AlignedBox3d overlap = box[0].intersection(box[1]);
+    double sampled = 0.0;
+    if (!overlap.isEmpty())
+      for (double x = overlap.min().x(); x <= overlap.max().x(); x += kSpacing)
+        for (double y = overlap.min().y(); y <= overlap.max().y(); y += kSpacing)
+          for (double z = overlap.min().z(); z <= overlap.max().z(); z += kSpacing) {
+            sampled = std::max(sampled, common(Eigen::Vector3d(x, y, z)));
+          }
+    const double lower = 2.0 * sampled, upper = 2.0 * sampled + slack;
+    const Penetration p = find_penetration(*polyhedra[0], X_WB[0], *polyhedra[1], X_WB[1], kTolerance);
+    SCOPED_TRACE(::testing::Message()
+                 << "trial " << trial << ": depth in [" << lower << ", " << upper << "], found " << p.depth);
+    EXPECT_LE(p.depth, upper + 1e-9);
+    if (lower > 1.5 * kTolerance) {
+      ++deep;
+      EXPECT_TRUE(p.penetrating);
+      EXPECT_GE(p.depth, 0.9 * lower);
+    }
+    if (p.penetrating) {
+      EXPECT_GE(2.0 * common(p.p_W), p.depth - 1e-9);
+    }
+  }
+  EXPECT_GT(deep, 10) << "of 24";
+}
+
+//  +--+  +--+      a box of voxels cut in two along a random staircase (a height per column): the two
+//  |B +--+  |      pieces touch over every step, under random rigid motions of the whole; pushed 2 mm
+//  +--+  +--+      into each other they penetrate
+//  |   A    |
+//  +--------+
+TEST(Penetration, StaircaseInterfacesTouchWithoutPenetrating) {
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> height(1, 3);
+  for (int trial = 0; trial < 8; ++trial) {
+    VoxelSolid a, b;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const int z = height(rng);
+        a.fill(i, i + 1, j, j + 1, 0, z);
+        b.fill(i, i + 1, j, j + 1, z, 4);
+      }
+    const auto pa = testing::polyhedron_of(a), pb = testing::polyhedron_of(b);
+    const Eigen::Isometry3d X = testing::random_pose(rng, 1.0);
+    SCOPED_TRACE(::testing::Message() << "trial " << trial);
+    EXPECT_FALSE(find_penetration(*pa, X, *pb, X, kTolerance).penetrating);
+    EXPECT_FALSE(find_penetration(*pb, X, *pa, X, kTolerance).penetrating);
+    EXPECT_FALSE(find_penetration(*pb, X * translation(0, 0, -0.0005), *pa, X, kTolerance).penetrating);
+    const Penetration pushed = find_penetration(*pb, X * translation(0, 0, -0.002), *pa, X, kTolerance);
+    EXPECT_TRUE(pushed.penetrating);
+    EXPECT_NEAR(pushed.depth, 0.002, 1e-6);
+  }
 }
 
 // Moving the whole scene rigidly changes nothing.
