@@ -99,6 +99,50 @@ TEST_F(ContactsCommand, DistanceToleranceFlagInMetres) {
   EXPECT_EQ(run_apo({"contacts", w, "--object", "cube", "--distance-tolerance", "-1"}).exit_code, 2);
 }
 
+//      ____
+//  ___/    |    the cube tilted 2.5 degrees about its bottom edge: its face is within 1 mm of the slab
+//  =========    everywhere (0.87 mm at the far edge) but beyond the 2 degree angle tolerance
+TEST_F(ContactsCommand, AngleAndAreaFlagsDecideThePair) {
+  const std::string tilted =
+      world("tilted.yaml",
+            "  - {name: slab, mesh: slab.obj, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n"
+            "  - {name: cube, mesh: cube.obj, pose: {position: [0.02, 0.01, 0], rpy: [0, -2.5, 0]}}\n");
+  EXPECT_EQ(json::parse(run_apo({"contacts", tilted, "--object", "cube", "--json"}).out)["relation"], "S");
+  const auto wide = run_apo({"contacts", tilted, "--object", "cube", "--json", "--angle-tolerance", "3"});
+  ASSERT_EQ(wide.exit_code, 0) << wide.err;
+  EXPECT_EQ(json::parse(wide.out)["relation"], "A");
+  // The flat cube overlaps the slab by 4 cm^2: no pair when 5 cm^2 are asked for.
+  const std::string flat = cube_on_slab(0.0);
+  EXPECT_EQ(
+      json::parse(
+          run_apo({"contacts", flat, "--object", "cube", "--json", "--min-area", "5e-4"}).out)["relation"],
+      "S");
+  EXPECT_EQ(
+      json::parse(
+          run_apo({"contacts", flat, "--object", "cube", "--json", "--min-area", "3e-4"}).out)["relation"],
+      "A");
+  EXPECT_EQ(run_apo({"contacts", flat, "--object", "cube", "--angle-tolerance", "90"}).exit_code, 2);
+  EXPECT_EQ(run_apo({"contacts", flat, "--object", "cube", "--min-area", "-1"}).exit_code, 2);
+}
+
+// A duplicate object name and a mesh that is not there: exit 2 at the line and column of the entry.
+TEST_F(ContactsCommand, BadWorldEntriesExitTwoAtTheirPlace) {
+  const std::string duplicate = world("duplicate.yaml",
+                                      "  - {name: cube, mesh: cube.obj, pose: {position: [0, 0, 0]}}\n"
+                                      "  - {name: cube, mesh: cube.obj, pose: {position: [0.1, 0, 0]}}\n");
+  const auto d = run_apo({"contacts", duplicate, "--object", "cube", "--json"});
+  EXPECT_EQ(d.exit_code, 2);
+  EXPECT_NE(d.err.find("duplicate.yaml:4:"), std::string::npos) << d.err;
+  EXPECT_NE(d.err.find("duplicate object name 'cube'"), std::string::npos) << d.err;
+  EXPECT_TRUE(d.out.empty()) << d.out;
+  const std::string missing =
+      world("missing.yaml", "  - {name: cube, mesh: no-such-mesh.obj, pose: {position: [0, 0, 0]}}\n");
+  const auto m = run_apo({"contacts", missing, "--object", "cube"});
+  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_NE(m.err.find("missing.yaml:3:"), std::string::npos) << m.err;
+  EXPECT_NE(m.err.find("no-such-mesh.obj"), std::string::npos) << m.err;
+}
+
 TEST_F(ContactsCommand, InterpenetrationExitsOneWithASentence) {
   const auto r = run_apo({"contacts", cube_on_slab(-0.004), "--object", "cube"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
