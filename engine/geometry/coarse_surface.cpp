@@ -8,6 +8,15 @@
 
 namespace apo::geometry {
 
+namespace {
+
+// Twice the signed area of the triangle o a b (positive when counter-clockwise).
+double orient(const Point2& o, const Point2& a, const Point2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+}  // namespace
+
 namespace detail {
 
 namespace {
@@ -36,36 +45,13 @@ std::vector<DirectedEdge> boundary_edges(const TriangleMesh& mesh, std::span<con
   };
   std::vector<DirectedEdge> left = cancel(count);
   // T-junctions: split each remaining edge at remaining end points lying on it, then cancel again.
-  std::vector<int> ends;
-  for (const auto& e : left) {
-    ends.push_back(e.a);
-    ends.push_back(e.b);
-  }
-  std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
   if (left.size() > 4000) return left;  // No T-junction search on huge boundaries (kept as they are).
-  bool split_any = false;
+  std::vector<int> origin;
+  const std::vector<DirectedEdge> split = split_at_t_junctions(left, mesh.vertices_B, tolerance, origin);
+  if (split.size() == left.size()) return left;
   std::unordered_map<std::uint64_t, int> pieces;
-  for (const auto& e : left) {
-    const Eigen::Vector3d p = mesh.vertices_B[e.a], pq = mesh.vertices_B[e.b] - p;
-    std::vector<std::pair<double, int>> inside;
-    for (int v : ends) {
-      if (v == e.a || v == e.b) continue;
-      const double t = (mesh.vertices_B[v] - p).dot(pq) / pq.squaredNorm();
-      if (t > 1e-9 && t < 1.0 - 1e-9 && (p + t * pq - mesh.vertices_B[v]).norm() <= tolerance) {
-        inside.push_back({t, v});
-      }
-    }
-    std::sort(inside.begin(), inside.end());
-    split_any = split_any || !inside.empty();
-    int from = e.a;
-    for (const auto& [t, v] : inside) {
-      ++pieces[edge_key(from, v)];
-      from = v;
-    }
-    ++pieces[edge_key(from, e.b)];
-  }
-  return split_any ? cancel(pieces) : left;
+  for (const auto& e : split) ++pieces[edge_key(e.a, e.b)];
+  return cancel(pieces);
 }
 
 bool chain_loops(const std::vector<DirectedEdge>& edges, std::vector<std::vector<int>>& loops) {
@@ -96,9 +82,6 @@ bool chain_loops(const std::vector<DirectedEdge>& edges, std::vector<std::vector
   }
   return true;
 }
-
-// Twice the signed area of the triangle o a b (positive when counter-clockwise).
-double orient(const Point2& o, const Point2& a, const Point2& b);
 
 namespace {
 
@@ -151,8 +134,13 @@ struct Corner {
 
 }  // namespace
 
-double orient(const Point2& o, const Point2& a, const Point2& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+double ring_signed_area(const std::vector<Point2>& ring) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 &p = ring[i], &q = ring[(i + 1) % ring.size()];
+    twice += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * twice;
 }
 
 std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygon(
@@ -310,15 +298,6 @@ bool between(const Eigen::Vector3d& u, const Eigen::Vector3d& v, const Eigen::Ve
   return t > 0.0 && t < 1.0 && ((v - u) - t * d).norm() <= tolerance;
 }
 
-double ring_area(const std::vector<Point2>& ring) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2 &p = ring[i], &q = ring[(i + 1) % ring.size()];
-    twice += p.x() * q.y() - q.x() * p.y();
-  }
-  return 0.5 * twice;
-}
-
 // Whether p is inside the ring (crossing number).
 bool in_ring(const std::vector<Point2>& ring, const Point2& p) {
   bool inside = false;
@@ -355,7 +334,7 @@ std::optional<std::vector<Eigen::Vector3i>> triangulate_face(const TriangleMesh&
     if (ring.ids.size() < 3) return std::nullopt;
     for (std::size_t i = 0; i < ring.ids.size(); ++i)
       add_edge(chain, ring.ids[i], ring.ids[(i + 1) % ring.ids.size()], -1);
-    ring.area = ring_area(ring.points);
+    ring.area = detail::ring_signed_area(ring.points);
     if (ring.area > 0.0) {
       outers.push_back(std::move(ring));
     } else if (ring.area < 0.0) {
@@ -401,7 +380,7 @@ std::optional<std::vector<Eigen::Vector3i>> triangulate_face(const TriangleMesh&
       const double longest = std::max({std::hypot(p[1].x() - p[0].x(), p[1].y() - p[0].y()),
                                        std::hypot(p[2].x() - p[1].x(), p[2].y() - p[1].y()),
                                        std::hypot(p[0].x() - p[2].x(), p[0].y() - p[2].y())});
-      if (!(detail::orient(p[0], p[1], p[2]) > 1e-12 * longest * longest)) return std::nullopt;
+      if (!(orient(p[0], p[1], p[2]) > 1e-12 * longest * longest)) return std::nullopt;
       add_boundary(chain, t, +1);
       triangles.push_back(t);
     }

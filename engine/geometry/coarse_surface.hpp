@@ -33,11 +33,6 @@ TriangleMesh coarse_surface(const TriangleMesh& mesh, std::span<const FaceBounda
 
 namespace detail {
 
-/// A directed edge of a mesh, between vertex ids.
-struct DirectedEdge {
-  int a, b;
-};
-
 /// The boundary of a set of triangles: half-edges whose reverse is not in the set, after splitting at
 /// T-junction vertices that lie within `tolerance` (metres) on other boundary edges.
 std::vector<DirectedEdge> boundary_edges(const TriangleMesh& mesh, std::span<const int> triangles,
@@ -45,6 +40,9 @@ std::vector<DirectedEdge> boundary_edges(const TriangleMesh& mesh, std::span<con
 
 /// Chains directed edges into closed loops of vertex ids; false when some edge cannot be closed.
 bool chain_loops(const std::vector<DirectedEdge>& edges, std::vector<std::vector<int>>& loops);
+
+/// The signed area of a ring of points (first point not repeated), positive when counter-clockwise.
+double ring_signed_area(const std::vector<Point2>& ring);
 
 /// Triangulates a polygon with holes given as rings of points (the outer ring counter-clockwise, holes
 /// clockwise and inside it, none closed by a repeated point). A triangle is three (ring, index) pairs,

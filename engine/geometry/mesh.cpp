@@ -73,38 +73,60 @@ std::vector<HalfEdge> match_half_edges(std::vector<HalfEdge> half_edges, std::ve
 // T-junctions of CAD exports), so that the pieces can be matched.
 std::vector<HalfEdge> split_at_t_junctions(const std::vector<HalfEdge>& unmatched,
                                            const std::vector<Eigen::Vector3d>& vertices, double tolerance) {
-  std::vector<int> ends;
-  for (const auto& h : unmatched) {
-    ends.push_back(h.a);
-    ends.push_back(h.b);
-  }
-  std::sort(ends.begin(), ends.end());
-  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  std::vector<detail::DirectedEdge> edges;
+  edges.reserve(unmatched.size());
+  for (const auto& h : unmatched) edges.push_back({h.a, h.b});
+  std::vector<int> origin;
   std::vector<HalfEdge> pieces;
-  for (const auto& h : unmatched) {
-    const Eigen::Vector3d p = vertices[h.a], q = vertices[h.b];
-    const Eigen::Vector3d pq = q - p;
-    const double length2 = pq.squaredNorm();
-    // The vertices strictly inside the segment, by their parameter along it.
-    std::vector<std::pair<double, int>> inside;
-    for (int v : ends) {
-      if (v == h.a || v == h.b) continue;
-      const double t = (vertices[v] - p).dot(pq) / length2;
-      if (t <= 1e-9 || t >= 1.0 - 1e-9) continue;
-      if ((p + t * pq - vertices[v]).norm() <= tolerance) inside.push_back({t, v});
-    }
-    std::sort(inside.begin(), inside.end());
-    int from = h.a;
-    for (const auto& [t, v] : inside) {
-      pieces.push_back({from, v, h.triangle});
-      from = v;
-    }
-    pieces.push_back({from, h.b, h.triangle});
-  }
+  const auto split = detail::split_at_t_junctions(edges, vertices, tolerance, origin);
+  pieces.reserve(split.size());
+  for (std::size_t k = 0; k < split.size(); ++k)
+    pieces.push_back({split[k].a, split[k].b, unmatched[origin[k]].triangle});
   return pieces;
 }
 
 }  // namespace
+
+namespace detail {
+
+std::vector<DirectedEdge> split_at_t_junctions(const std::vector<DirectedEdge>& edges,
+                                               const std::vector<Eigen::Vector3d>& vertices_B,
+                                               double tolerance, std::vector<int>& origin) {
+  std::vector<int> ends;
+  for (const auto& e : edges) {
+    ends.push_back(e.a);
+    ends.push_back(e.b);
+  }
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  std::vector<DirectedEdge> pieces;
+  origin.clear();
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const DirectedEdge& e = edges[i];
+    const Eigen::Vector3d p = vertices_B[e.a], pq = vertices_B[e.b] - p;
+    const double length2 = pq.squaredNorm();
+    // The end points strictly inside the segment, by their parameter along it.
+    std::vector<std::pair<double, int>> inside;
+    for (int v : ends) {
+      if (v == e.a || v == e.b) continue;
+      const double t = (vertices_B[v] - p).dot(pq) / length2;
+      if (t <= 1e-9 || t >= 1.0 - 1e-9) continue;
+      if ((p + t * pq - vertices_B[v]).norm() <= tolerance) inside.push_back({t, v});
+    }
+    std::sort(inside.begin(), inside.end());
+    int from = e.a;
+    for (const auto& [t, v] : inside) {
+      pieces.push_back({from, v});
+      origin.push_back(static_cast<int>(i));
+      from = v;
+    }
+    pieces.push_back({from, e.b});
+    origin.push_back(static_cast<int>(i));
+  }
+  return pieces;
+}
+
+}  // namespace detail
 
 int weld_vertices(TriangleMesh& mesh, double tolerance) {
   const int n = static_cast<int>(mesh.vertices_B.size());

@@ -41,4 +41,20 @@ double signed_volume(const TriangleMesh& mesh);
 /// The total area of the mesh's triangles, in square metres.
 double surface_area(const TriangleMesh& mesh);
 
+namespace detail {
+
+/// A directed edge of a mesh, between vertex ids.
+struct DirectedEdge {
+  int a, b;
+};
+
+/// The T-junctions of CAD exports: each edge split at the end points of the edges given that lie strictly
+/// inside it, within `tolerance` (metres), in order along it. `origin[k]` is the index of the edge that
+/// piece k comes from.
+std::vector<DirectedEdge> split_at_t_junctions(const std::vector<DirectedEdge>& edges,
+                                               const std::vector<Eigen::Vector3d>& vertices_B,
+                                               double tolerance, std::vector<int>& origin);
+
+}  // namespace detail
+
 }  // namespace apo::geometry

@@ -16,16 +16,6 @@ namespace apo::geometry {
 
 namespace {
 
-double ring_signed_area(const std::vector<Point2>& ring) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2& p = ring[i];
-    const Point2& q = ring[(i + 1) % ring.size()];
-    twice += p.x() * q.y() - q.x() * p.y();
-  }
-  return 0.5 * twice;
-}
-
 // Removes the corners of a closed ring (first point not repeated) that lie within `tolerance` (metres) of
 // the line through their neighbours: the T-junction points along a straight edge, which would only slow
 // every polygon operation down.
@@ -196,7 +186,7 @@ std::shared_ptr<const Polyhedron> build_polyhedron(TriangleMesh mesh, const Merg
     for (const auto& loop : loops) {
       std::vector<Point2> ring;
       for (int v : loop) ring.push_back(to_plane(v));
-      const double a = ring_signed_area(ring);
+      const double a = detail::ring_signed_area(ring);
       if (a > min_ring_area) {
         outers.push_back(std::move(ring));
       } else if (a < -min_ring_area) {
