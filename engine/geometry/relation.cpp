@@ -181,7 +181,13 @@ std::optional<PlaneFit> plane_within(std::span<const Vector3d> directions, doubl
 
 std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, double angle_tolerance,
                                        std::vector<int>& group_of_input) {
-  const double cos_tol = std::cos(angle_tolerance);
+  // The cosine of the last tolerance seen (one tolerance serves a whole run).
+  thread_local double last_tolerance = 0.0, last_cos = 1.0;
+  if (angle_tolerance != last_tolerance) {
+    last_tolerance = angle_tolerance;
+    last_cos = std::cos(angle_tolerance);
+  }
+  const double cos_tol = last_cos;
   boost::container::small_vector<Vector3d, 8> sums;
   std::vector<Vector3d> means;
   means.reserve(unit_normals.size());
@@ -245,6 +251,13 @@ struct Tolerance {
         sin_half(std::sin(0.5 * tol)) {}
   double angle, sin, cos, sin_triple, sin_half;
 };
+
+// The trigonometry of the last tolerance seen, kept per thread (one tolerance serves a whole run).
+const Tolerance& tolerance_of(double tol) {
+  thread_local Tolerance last(0.0);
+  if (last.angle != tol) last = Tolerance(tol);
+  return last;
+}
 
 DirectionBasis columns(std::initializer_list<Vector3d> vectors) {
   DirectionBasis m(3, static_cast<Eigen::Index>(vectors.size()));
@@ -474,7 +487,7 @@ Classification classify(std::span<const Eigen::Vector3d> normals_W, double angle
       detail::group_directions({unit.data(), unit.size()}, angle_tolerance, out.group_of_input);
   const auto& n = out.directions_W;
   const double tol = angle_tolerance;
-  const Tolerance t(tol);
+  const Tolerance& t = tolerance_of(tol);
   // No contact: S.
   if (n.empty()) {
     out.relation = Relation::S;
