@@ -8,3 +8,7 @@ apo_benchmark(pose_fit_bench SOURCES pose_fit_bench.cpp DEPS apo::observation)
 add_executable(observed_world_errors observed_world_errors.cpp)
 target_link_libraries(observed_world_errors PRIVATE apo::planning apo::geometry nlohmann_json::nlohmann_json)
 apo_warnings(observed_world_errors)
+# Development harness: observe a capture with settings given on the command line (by hand).
+add_executable(observe_experiment observe_experiment.cpp)
+target_link_libraries(observe_experiment PRIVATE apo::observation apo::planning apo::demons)
+apo_warnings(observe_experiment)

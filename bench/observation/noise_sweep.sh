@@ -8,9 +8,18 @@
 #
 #   bench/observation/noise_sweep.sh BUILD_DIR [SEEDS] [WIDTH HEIGHT] [EXAMPLES...]
 #   e.g. bench/observation/noise_sweep.sh build-observe 3 320 240 paper corner
+# SEEDS is a count N (seeds 1..N) or a range A-B (seeds A..B: tune on one range, report another).
+# Environment: NOISES (default "0 0.5 1 2 4") the noise levels in mm; KEEP a folder that receives the
+# per-task rows (rows-NOISE.jsonl) and each failing run's observe output, to look at every failing task.
 set -eu
 build=$(cd "$1" && pwd)
 seeds=${2:-3}
+case "$seeds" in
+  *-*) first_seed=${seeds%-*}; last_seed=${seeds#*-} ;;
+  *) first_seed=1; last_seed=$seeds ;;
+esac
+noises=${NOISES:-"0 0.5 1 2 4"}
+keep=${KEEP:-}
 width=${3:-320}
 height=${4:-240}
 shift $(($# < 4 ? $# : 4))
@@ -23,13 +32,13 @@ trap 'rm -rf "$work"' EXIT
 
 printf '%-8s %6s %8s %8s %8s %10s %10s %10s %10s\n' noise_mm tasks model relation replay \
   mm_before deg_before mm_after deg_after
-for noise in 0 0.5 1 2 4; do
+for noise in $noises; do
   rows="$work/rows-$noise.jsonl"
   : > "$rows"
   for example in $examples; do
     demonstration="$source_dir/examples/$example/demonstration.yaml"
-    seed=1
-    while [ "$seed" -le "$seeds" ]; do
+    seed=$first_seed
+    while [ "$seed" -le "$last_seed" ]; do
       run="$work/$example-$noise-$seed"
       mkdir -p "$run"
       "$apo" sense "$demonstration" --out "$run/capture" --width "$width" --height "$height" \
@@ -55,9 +64,14 @@ print(len(re.search(r'observations:\s*\[([^]]*)\]', t).group(1).split(','))-1)" 
           t=$((t + 1))
         done
       fi
+      if [ -n "$keep" ] && [ "$replayed" = false ]; then
+        mkdir -p "$keep"
+        cp "$run/observe.txt" "$keep/observe-$example-$noise-$seed.txt"
+      fi
       seed=$((seed + 1))
     done
   done
+  if [ -n "$keep" ]; then mkdir -p "$keep" && cp "$rows" "$keep/"; fi
   python3 - "$rows" "$noise" <<'EOF'
 import json, sys
 rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]

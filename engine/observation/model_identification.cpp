@@ -40,7 +40,8 @@ double free_space_violation(const ModelSurface& model, const Eigen::Isometry3d& 
 
 Identification identify(std::span<const ModelSurface> models, const std::vector<Eigen::Vector3d>& points_W,
                         const std::vector<PlanarRegion>& regions, const Camera& camera,
-                        const RangeImage& after, const IdentificationOptions& options) {
+                        const RangeImage& after, const IdentificationOptions& options,
+                        const Silhouette* silhouette) {
   Identification result;
   if (models.empty()) return result;
   const double tolerance = std::max(4.0 * options.fit.depth_noise_m, 0.005);
@@ -55,7 +56,8 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
     // Fit the candidate, then score its fit.
     CandidateScore candidate;
     candidate.model = models[i].name();
-    candidate.fit = fit_pose(models[i], points_W, regions, camera.X_WC.translation(), without_nlopt);
+    candidate.fit =
+        fit_pose(models[i], points_W, regions, camera.X_WC.translation(), without_nlopt, silhouette);
     if (candidate.fit.hypotheses > 0) {
       candidate.violation = free_space_violation(models[i], candidate.fit.X_WB, camera, after, tolerance);
       candidate.score = score_of(candidate);
@@ -72,8 +74,8 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
   if (result.best >= 0 && options.fit.nlopt_refine) {
     CandidateScore& best = result.candidates[result.best];
     CandidateScore refined = best;
-    refined.fit =
-        refine_pose(models[result.best], points_W, best.fit.X_WB, camera.X_WC.translation(), options.fit);
+    refined.fit = refine_pose(models[result.best], points_W, best.fit.X_WB, camera.X_WC.translation(),
+                              options.fit, silhouette);
     refined.fit.hypotheses = best.fit.hypotheses;
     refined.violation = free_space_violation(models[result.best], refined.fit.X_WB, camera, after, tolerance);
     refined.score = score_of(refined);

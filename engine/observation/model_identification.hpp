@@ -10,6 +10,7 @@
 #include "engine/observation/plane_segmentation.hpp"
 #include "engine/observation/point_cloud.hpp"
 #include "engine/observation/pose_fit.hpp"
+#include "engine/observation/silhouette.hpp"
 
 namespace apo::observation {
 
@@ -47,10 +48,12 @@ double free_space_violation(const ModelSurface& model, const Eigen::Isometry3d& 
 
 /// Fits (by ICP) and scores every model against the points (world frame) and their planar regions, and
 /// refines the best one's pose with NLopt when options.fit.nlopt_refine; `after` is the range image
-/// they came from. Status kNoCandidate when `models` is empty, kNoFit when no
+/// they came from. With a `silhouette` of the new points (built on `camera` and `after`), the fits
+/// keep the models inside it (pose_fit.hpp). Status kNoCandidate when `models` is empty, kNoFit when no
 /// candidate reaches the inlier and violation limits.
 Identification identify(std::span<const ModelSurface> models, const std::vector<Eigen::Vector3d>& points_W,
                         const std::vector<PlanarRegion>& regions, const Camera& camera,
-                        const RangeImage& after, const IdentificationOptions& options = {});
+                        const RangeImage& after, const IdentificationOptions& options = {},
+                        const Silhouette* silhouette = nullptr);
 
 }  // namespace apo::observation

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "engine/observation/silhouette.hpp"
+
 namespace apo::observation {
 
 std::string status_name(TaskObservation::Status status) {
@@ -53,11 +55,14 @@ TaskObservation observe_task(const Camera& camera, const RangeImage& before, con
       std::max(plane_options.distance_tolerance_m, 2.5 * options.depth_noise_m);
   observation.regions = segment_planes(used, camera.X_WC.translation(), plane_options);
 
-  // The candidate that fits best, with its pose.
+  // The candidate that fits best, with its pose, kept inside what the camera saw of the new points.
   IdentificationOptions identification_options = options.identification;
   identification_options.fit.depth_noise_m = options.depth_noise_m;
+  const Silhouette silhouette(camera, after, observation.difference.appeared,
+                              std::max(4.0 * options.depth_noise_m, 0.005));
   observation.identification =
-      identify(candidates, used, observation.regions, camera, after, identification_options);
+      identify(candidates, used, observation.regions, camera, after, identification_options,
+               options.use_silhouette ? &silhouette : nullptr);
   std::ostringstream summary;
   const Identification& identification = observation.identification;
   if (identification.status == Identification::Status::kIdentified) {

@@ -23,6 +23,8 @@ struct ObserverOptions {
   IdentificationOptions identification;
   int min_points = 30;    ///< Fewer new points than this is no change.
   int max_points = 1000;  ///< Planes and fits use an even subsample of at most this many points.
+  /// Keep the fits inside the silhouette of the new points (silhouette.hpp).
+  bool use_silhouette = true;
 };
 
 /// What one task did to the scene, as the range images show it.

@@ -11,6 +11,7 @@
 
 #include "engine/frames/source_error.hpp"
 #include "engine/observation/kd_tree.hpp"
+#include "engine/observation/silhouette.hpp"
 
 namespace apo::observation {
 
@@ -18,6 +19,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kNeighbours = 6;
+// Model samples probed against the silhouette at each pose.
+constexpr int kSilhouetteProbes = 400;
 
 using detail::KdTree;
 using detail::PointsAdaptor;
@@ -76,23 +79,65 @@ double point_distance(const ModelSurface& model, const Eigen::Vector3d& p_B, con
   return surface_distance(model, s, p_B);
 }
 
-// Mean robust (Cauchy) cost of the points at pose X_BW.
+// What the fit knows of the view: the camera's position and, when given, the silhouette with the model
+// samples probed against it (an even subsample of the model's).
+struct View {
+  Eigen::Vector3d p_WC;
+  const Silhouette* silhouette = nullptr;
+  std::vector<int> probe;
+};
+
+View make_view(const ModelSurface& model, const Eigen::Vector3d& p_WC, const Silhouette* silhouette) {
+  View view{p_WC, silhouette, {}};
+  if (silhouette != nullptr) view.probe = subsample(model.samples_B().size(), kSilhouetteProbes);
+  return view;
+}
+
+// The silhouette's share of the cost at pose X_BW: the mean robust cost of the pulls of the probed
+// samples that face the camera (a sample the camera did not see through costs nothing), so that an
+// overhang costs what the same area of points off the model would.
+double silhouette_cost(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const View& view,
+                       double scale) {
+  if (view.silhouette == nullptr) return 0.0;
+  const Eigen::Isometry3d X_WB = X_BW.inverse();
+  double total = 0.0;
+  int facing = 0;
+  Eigen::Vector3d target_W;
+  for (int s : view.probe) {
+    const Eigen::Vector3d p_W = X_WB * model.samples_B()[s];
+    if ((X_WB.linear() * model.sample_normals_B()[s]).dot(view.p_WC - p_W) <= 0.0) continue;
+    ++facing;
+    if (!view.silhouette->seen_through(p_W, &target_W)) continue;
+    const double d = (target_W - p_W).norm() / scale;
+    total += std::log1p(d * d);
+  }
+  return facing > 0 ? total / facing : 0.0;
+}
+
+// Mean robust (Cauchy) cost of the points at pose X_BW, plus the silhouette's. Stops early, returning
+// a value above `bound`, once the cost is sure to exceed it.
 double mean_cost(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
-                 const std::vector<int>& used, const Eigen::Isometry3d& X_BW, const Eigen::Vector3d& p_WC,
-                 double scale) {
-  const Eigen::Vector3d c_B = X_BW * p_WC;
+                 const std::vector<int>& used, const Eigen::Isometry3d& X_BW, const View& view, double scale,
+                 double bound = std::numeric_limits<double>::infinity()) {
+  if (used.empty()) return std::numeric_limits<double>::infinity();
+  const double n = static_cast<double>(used.size());
+  const double base = silhouette_cost(model, X_BW, view, scale);
+  const double limit = (bound - base) * n;
+  const Eigen::Vector3d c_B = X_BW * view.p_WC;
   double total = 0.0;
   for (int i : used) {
     const double d = point_distance(model, X_BW * points_W[i], c_B, scale) / scale;
     total += std::log1p(d * d);
+    if (total > limit) return base + total / n;
   }
-  return used.empty() ? std::numeric_limits<double>::infinity() : total / static_cast<double>(used.size());
+  return base + total / n;
 }
 
 // Point-to-plane ICP on the `used` points, from X_BW; returns the refined X_BW.
 Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
-                      const std::vector<int>& used, Eigen::Isometry3d X_BW, const Eigen::Vector3d& p_WC,
-                      double noise, int iterations) {
+                      const std::vector<int>& used, Eigen::Isometry3d X_BW, const View& view, double noise,
+                      int iterations) {
+  const Eigen::Vector3d& p_WC = view.p_WC;
   const double huber = robust_scale(noise);
   const double far = std::max(0.5 * model.radius(), 0.01);
   const double near = std::max({5.0 * noise, 0.003, 2.0 * model.sample_spacing()});
@@ -120,6 +165,32 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
       ++pairs;
     }
     if (pairs < 6) break;
+    // The silhouette's pulls: each sample the camera saw through is drawn towards its target as a point
+    // would be, weighted so that the facing samples count as much as the points.
+    if (view.silhouette != nullptr) {
+      const Eigen::Isometry3d X_WB = X_BW.inverse();
+      std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pulls;  // (sample in B, target in B)
+      int facing = 0;
+      Eigen::Vector3d target_W;
+      for (int s : view.probe) {
+        const Eigen::Vector3d p_W = X_WB * model.samples_B()[s];
+        if ((X_WB.linear() * model.sample_normals_B()[s]).dot(p_WC - p_W) <= 0.0) continue;
+        ++facing;
+        if (view.silhouette->seen_through(p_W, &target_W))
+          pulls.emplace_back(model.samples_B()[s], X_BW * target_W);
+      }
+      const double weight = facing > 0 ? static_cast<double>(pairs) / facing : 0.0;
+      for (const auto& [s_B, q_B] : pulls) {
+        const double r = (q_B - s_B).norm();
+        if (r <= 0.0) continue;
+        const Eigen::Vector3d e_B = (q_B - s_B) / r;
+        const double w = weight * (r <= huber ? 1.0 : huber / r);
+        Eigen::Matrix<double, 6, 1> J;
+        J << q_B.cross(e_B), e_B;
+        H += w * J * J.transpose();
+        g += w * r * J;
+      }
+    }
     // Damped normal equations: directions the points do not constrain stay put.
     const double damping = 1e-6 * H.trace() / 6.0 + 1e-12;
     H.diagonal().array() += damping;
@@ -137,7 +208,7 @@ struct Objective {
   const std::vector<Eigen::Vector3d>* points_W;
   const std::vector<int>* used;
   Eigen::Isometry3d X_BW0;
-  Eigen::Vector3d p_WC;
+  const View* view;
   double scale;
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
@@ -156,7 +227,7 @@ Eigen::Isometry3d objective_pose(const std::vector<double>& x, const Eigen::Isom
 double objective_value(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
   auto& objective = *static_cast<Objective*>(data);
   const double value = mean_cost(*objective.model, *objective.points_W, *objective.used,
-                                 objective_pose(x, objective.X_BW0), objective.p_WC, objective.scale);
+                                 objective_pose(x, objective.X_BW0), *objective.view, objective.scale);
   if (value < objective.best) {
     objective.best = value;
     objective.best_x = x;
@@ -450,7 +521,8 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
 }
 
 PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
-                      const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m) {
+                      const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m,
+                      const Silhouette* silhouette) {
   PoseFit fit;
   fit.X_WB = X_WB;
   const double scale = robust_scale(depth_noise_m);
@@ -468,7 +540,8 @@ PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector
     }
   }
   const double n = static_cast<double>(std::max<std::size_t>(points_W.size(), 1));
-  fit.cost = points_W.empty() ? std::numeric_limits<double>::infinity() : cost / n;
+  fit.silhouette_cost = silhouette_cost(model, X_BW, make_view(model, p_WC, silhouette), scale);
+  fit.cost = points_W.empty() ? std::numeric_limits<double>::infinity() : cost / n + fit.silhouette_cost;
   fit.inlier_fraction = inliers / n;
   fit.rms_m = inliers > 0 ? std::sqrt(sum_sq / inliers) : std::numeric_limits<double>::infinity();
   return fit;
@@ -476,18 +549,19 @@ PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector
 
 PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                     const Eigen::Isometry3d& initial, const Eigen::Vector3d& p_WC,
-                    const PoseFitOptions& options) {
+                    const PoseFitOptions& options, const Silhouette* silhouette) {
+  const View view = make_view(model, p_WC, silhouette);
   const std::vector<int> used = subsample(points_W.size(), options.max_points);
   Eigen::Isometry3d X_BW =
-      icp(model, points_W, used, initial.inverse(), p_WC, options.depth_noise_m, options.icp_iterations);
+      icp(model, points_W, used, initial.inverse(), view, options.depth_noise_m, options.icp_iterations);
 
-  // NLopt: BOBYQA on the robust point-to-surface cost, around the ICP result.
+  // NLopt: BOBYQA on the robust point-to-surface (and silhouette) cost, around the ICP result.
   if (options.nlopt_refine && used.size() >= 6) {
     Objective objective{&model,
                         &points_W,
                         &used,
                         X_BW,
-                        p_WC,
+                        &view,
                         robust_scale(options.depth_noise_m),
                         std::numeric_limits<double>::infinity(),
                         {}};
@@ -507,33 +581,38 @@ PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d
     }
     if (!objective.best_x.empty()) X_BW = objective_pose(objective.best_x, objective.X_BW0);
   }
-  return evaluate_pose(model, points_W, X_BW.inverse(), p_WC, options.depth_noise_m);
+  return evaluate_pose(model, points_W, X_BW.inverse(), p_WC, options.depth_noise_m, silhouette);
 }
 
 PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                  const std::vector<PlanarRegion>& regions, const Eigen::Vector3d& p_WC,
-                 const PoseFitOptions& options) {
+                 const PoseFitOptions& options, const Silhouette* silhouette) {
   PoseFit best;
   best.cost = std::numeric_limits<double>::infinity();
   if (points_W.size() < 3) return best;
   const std::vector<Eigen::Isometry3d> initial = initial_poses(model, regions, points_W, p_WC);
   if (initial.empty()) return best;
   const double scale = robust_scale(options.depth_noise_m);
+  const View view = make_view(model, p_WC, silhouette);
 
-  // Rank the initial estimates on a few points; a short ICP on the best, ranked again.
+  // Rank the initial estimates on a few points, keeping the best few (a cost sure to exceed the worst
+  // kept one is not finished); a short ICP on those, ranked again.
   const std::vector<int> coarse = subsample(points_W.size(), options.coarse_points);
-  std::vector<std::pair<double, Eigen::Isometry3d>> ranked;  // (cost, X_BW)
+  const std::size_t keep = static_cast<std::size_t>(std::max(options.coarse_keep, 1));
+  std::vector<std::pair<double, Eigen::Isometry3d>> ranked;  // (cost, X_BW), lowest first
+  const auto by_cost = [](const auto& x, const auto& y) { return x.first < y.first; };
   for (const auto& X_WB : initial) {
     const Eigen::Isometry3d X_BW = X_WB.inverse();
-    ranked.emplace_back(mean_cost(model, points_W, coarse, X_BW, p_WC, scale), X_BW);
+    const double bound = ranked.size() < keep ? std::numeric_limits<double>::infinity() : ranked.back().first;
+    const double cost = mean_cost(model, points_W, coarse, X_BW, view, scale, bound);
+    if (cost >= bound) continue;
+    const auto at = std::upper_bound(ranked.begin(), ranked.end(), std::pair{cost, X_BW}, by_cost);
+    ranked.insert(at, {cost, X_BW});
+    if (ranked.size() > keep) ranked.pop_back();
   }
-  const auto by_cost = [](const auto& x, const auto& y) { return x.first < y.first; };
-  std::stable_sort(ranked.begin(), ranked.end(), by_cost);
-  ranked.resize(
-      std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(std::max(options.coarse_keep, 1))));
   for (auto& [cost, X_BW] : ranked) {
-    X_BW = icp(model, points_W, coarse, X_BW, p_WC, options.depth_noise_m, 8);
-    cost = mean_cost(model, points_W, coarse, X_BW, p_WC, scale);
+    X_BW = icp(model, points_W, coarse, X_BW, view, options.depth_noise_m, 8);
+    cost = mean_cost(model, points_W, coarse, X_BW, view, scale);
   }
   std::stable_sort(ranked.begin(), ranked.end(), by_cost);
   ranked.resize(
@@ -543,11 +622,11 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
   PoseFitOptions icp_only = options;
   icp_only.nlopt_refine = false;
   for (const auto& [cost, X_BW] : ranked) {
-    PoseFit fit = refine_pose(model, points_W, X_BW.inverse(), p_WC, icp_only);
+    PoseFit fit = refine_pose(model, points_W, X_BW.inverse(), p_WC, icp_only, silhouette);
     if (fit.cost < best.cost) best = fit;
   }
   if (options.nlopt_refine) {
-    const PoseFit refined = refine_pose(model, points_W, best.X_WB, p_WC, options);
+    const PoseFit refined = refine_pose(model, points_W, best.X_WB, p_WC, options, silhouette);
     if (refined.cost <= best.cost) best = refined;
   }
   best.hypotheses = static_cast<int>(initial.size());

@@ -18,6 +18,8 @@
 
 namespace apo::observation {
 
+class Silhouette;
+
 /// A planar face of a model: coplanar triangles with the same outward normal, merged.
 struct ModelFace {
   Eigen::Vector3d normal_B;      ///< Outward unit normal.
@@ -75,7 +77,11 @@ struct PoseFitOptions {
 /// A fitted pose and how well it fits.
 struct PoseFit {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  double cost = 0.0;             ///< Mean robust cost over the points used (lower is better).
+  /// Mean robust cost over the points used, plus silhouette_cost (lower is better).
+  double cost = 0.0;
+  /// The mean robust cost of the pulls of the model's camera-facing samples that the camera saw
+  /// through (silhouette.hpp); 0 without a silhouette.
+  double silhouette_cost = 0.0;
   double rms_m = 0.0;            ///< RMS point-to-surface distance of the inliers, metres.
   double inlier_fraction = 0.0;  ///< Fraction of the points within the inlier distance.
   int hypotheses = 0;            ///< Initial estimates tried.
@@ -89,21 +95,26 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
                                              const Eigen::Vector3d& p_WC);
 
 /// Refines X_WB from `initial` by point-to-plane ICP then (when options.nlopt_refine) NLopt, using only
-/// model samples that face the camera at p_WC. Uses at most options.max_points of the points.
+/// model samples that face the camera at p_WC. Uses at most options.max_points of the points. With a
+/// `silhouette` (whose camera is at p_WC), the model's camera-facing samples that the camera saw
+/// through are drawn back to the silhouette as well: the points place the model's surface, the
+/// silhouette bounds it.
 PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                     const Eigen::Isometry3d& initial, const Eigen::Vector3d& p_WC,
-                    const PoseFitOptions& options);
+                    const PoseFitOptions& options, const Silhouette* silhouette = nullptr);
 
-/// Evaluates X_WB against the points: mean robust cost, inlier RMS and fraction (all points used).
+/// Evaluates X_WB against the points: mean robust cost (plus the silhouette's, when given), inlier
+/// RMS and fraction (all points used).
 PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
-                      const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m);
+                      const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m,
+                      const Silhouette* silhouette = nullptr);
 
-/// The whole fit: initial estimates, ranked on a few points, the best few refined by ICP and the very
-/// best by NLopt. With
-/// no region (or fewer than 3 points) the result has hypotheses == 0 and infinite cost.
+/// The whole fit: initial estimates, ranked on a few points (and the silhouette, when given), the best
+/// few refined by ICP and the very best by NLopt. With no region (or fewer than 3 points) the result
+/// has hypotheses == 0 and infinite cost.
 PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                  const std::vector<PlanarRegion>& regions, const Eigen::Vector3d& p_WC,
-                 const PoseFitOptions& options = {});
+                 const PoseFitOptions& options = {}, const Silhouette* silhouette = nullptr);
 
 namespace detail {
 
