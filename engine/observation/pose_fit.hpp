@@ -66,8 +66,8 @@ double surface_distance(const ModelSurface& model, int s, const Eigen::Vector3d&
 struct PoseFitOptions {
   double depth_noise_m = 0.001;  ///< Standard deviation of the depth noise; tolerances scale with it.
   int max_points = 300;          ///< Points used by the refinement (an even subsample).
-  int coarse_points = 120;       ///< Points used to rank initial estimates.
-  int coarse_keep = 8;           ///< Initial estimates refined by a short ICP.
+  int coarse_points = 60;        ///< Points used to rank initial estimates.
+  int coarse_keep = 4;           ///< Initial estimates refined by a short ICP.
   int fine_keep = 2;             ///< Of those, how many get the full refinement.
   int icp_iterations = 15;
   bool nlopt_refine = true;  ///< Run the NLopt stage after ICP.
