@@ -1,9 +1,10 @@
 // The surface of a polyhedron with as few triangles as its planar faces need: each exactly planar face's
-// triangles replaced by a triangulation of its boundary loops (ear clipping, holes bridged), keeping only
-// the boundary vertices where the surface turns, so that two ridged plates of 100,000 triangles become a
-// few hundred triangles each. It bounds the same solid (every vertex is a vertex of the mesh, every
-// vertex dropped lies within 1e-10 of the bounding diagonal of the surface kept), is closed wherever the
-// mesh is, and is what the interpenetration test erodes and crosses (penetration.hpp).
+// triangles replaced by a triangulation of its boundary loops (ear clipping, holes bridged), keeping only the
+// boundary vertices where the surface turns, so that a ridged plate of 101,000 triangles (contact_bench)
+// becomes 1,600. It bounds the same solid (every vertex is a vertex of the mesh; a vertex dropped lies within
+// 1e-9 of the bounding diagonal of the surface kept: inside a face on its plane, or on an edge within 1e-10
+// of the straight edge kept), is closed wherever the mesh is, and is what the interpenetration test erodes
+// and crosses (penetration.hpp).
 #pragma once
 
 #include <Eigen/Geometry>
