@@ -297,6 +297,30 @@ TEST(CoarseSurface, FacesWithHolesAreTriangulated) {
   EXPECT_NEAR(signed_volume(coarse), polyhedron->volume, 1e-15);
 }
 
+// T-junctions as CAD exports have them: the face loops, split at them, close the coarse surface (a box
+// of 12 triangles), and the penetration test on it tells touching from sinking.
+TEST(CoarseSurface, TJunctionBoxBecomesAClosedBox) {
+  TriangleMesh mesh = testing::t_junction_box();
+  validate_solid(mesh, "t-junction");
+  EXPECT_FALSE(closed(mesh));
+  const auto box = build_polyhedron(mesh);
+  const TriangleMesh& coarse = surface_of(*box);
+  EXPECT_EQ(coarse.triangles.size(), 12u);
+  EXPECT_TRUE(closed(coarse));
+  EXPECT_NEAR(signed_volume(coarse), 2e-6, 1e-15);
+  const auto slab = testing::polyhedron_of(VoxelSolid{}.fill(-2, 4, -2, 3, -1, 0));
+  std::mt19937 rng(35);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::Isometry3d X = testing::random_pose(rng, 1.0);
+    Eigen::Isometry3d sunk = X;
+    sunk.translate(Eigen::Vector3d(0, 0, -0.002));
+    EXPECT_FALSE(find_penetration(*box, X, *slab, X, 1e-3).penetrating);
+    const Penetration p = find_penetration(*box, sunk, *slab, X, 1e-3);
+    EXPECT_TRUE(p.penetrating);
+    EXPECT_NEAR(p.depth, 0.002, 1e-7);
+  }
+}
+
 // The shipped models and the real CAD exports (when the shared data is there): each coarse surface is
 // closed where its mesh is, of the same volume, and every point of a sample inside it exactly
 // when inside the mesh (brute-force parity on both).

@@ -113,39 +113,9 @@ TEST(Polyhedron, NormalsPointOutOfTheSolid) {
   }
 }
 
-//  top face of a 2 x 1 box:   +-------+---+
-//                             |       |   |   the left square is two triangles; the right square is
-//                             |       +---+   split in two, so (1, 0.5, 1) is a T-junction on the
-//                             |       |   |   left square's edge
-//                             +-------+---+
+// The 2 x 1 x 1 box of testing::t_junction_box(), with T-junctions on its top face.
 TEST(Polyhedron, TJunctionDoesNotSplitAFace) {
-  TriangleMesh mesh;
-  auto v = [&](double x, double y, double z) {
-    mesh.vertices_B.emplace_back(0.01 * x, 0.01 * y, 0.01 * z);
-    return static_cast<int>(mesh.vertices_B.size()) - 1;
-  };
-  auto quad = [&](int a, int b, int c, int d) {  // counter-clockwise seen from outside
-    mesh.triangles.emplace_back(a, b, c);
-    mesh.triangles.emplace_back(a, c, d);
-  };
-  const int b00 = v(0, 0, 0), b20 = v(2, 0, 0), b21 = v(2, 1, 0), b01 = v(0, 1, 0);
-  const int t00 = v(0, 0, 1), t10 = v(1, 0, 1), t20 = v(2, 0, 1), t21 = v(2, 1, 1), t11 = v(1, 1, 1),
-            t01 = v(0, 1, 1), tm = v(1, 0.5, 1), t2m = v(2, 0.5, 1);
-  quad(b00, b01, b21, b20);  // bottom
-  quad(t00, t10, t11, t01);  // top, left square (its edge t10-t11 holds the T-junction tm)
-  quad(t10, t20, t2m, tm);   // top, right square, lower half
-  quad(tm, t2m, t21, t11);   // top, right square, upper half
-  // Sides: front (y = 0) is b00 b20 t20 t10 t00; the others plain quads.
-  mesh.triangles.emplace_back(b00, b20, t20);
-  mesh.triangles.emplace_back(b00, t20, t10);
-  mesh.triangles.emplace_back(b00, t10, t00);
-  mesh.triangles.emplace_back(b21, b01, t01);
-  mesh.triangles.emplace_back(b21, t01, t11);
-  mesh.triangles.emplace_back(b21, t11, t21);
-  quad(b01, b00, t00, t01);                    // x = 0
-  mesh.triangles.emplace_back(b20, b21, t21);  // x = 2, with t2m on its edge t20-t21 as well
-  mesh.triangles.emplace_back(b20, t21, t2m);
-  mesh.triangles.emplace_back(b20, t2m, t20);
+  TriangleMesh mesh = testing::t_junction_box();
   ASSERT_NO_THROW(validate_solid(mesh, "t-junction"));
   const auto p = build_polyhedron(mesh);
   ASSERT_EQ(p->faces.size(), 6u);
