@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
       }
       show("fit", task.X_WB_fit);
       show("corr", task.X_WB);
-      std::printf(" dof %d contacts %d corrected %d\n    %s\n", task.constrained_dof, task.contacts,
-                  task.corrected ? 1 : 0, task.observation.summary.c_str());
+      std::printf(" dof %d contacts %d corrected %d widened %d\n    %s\n", task.constrained_dof, task.contacts,
+                  task.corrected ? 1 : 0, task.widened ? 1 : 0, task.observation.summary.c_str());
     }
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";

@@ -9,6 +9,7 @@
 // not at all; DIR may not be or lie in the capture's folder. Exit 0 done, 1 a task with no change or an
 // unidentified part (nothing written), 2 bad input.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -161,7 +162,10 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
          {"corrected", task.corrected},
          {"contacts", task.contacts},
          {"constrained_dof", task.constrained_dof},
+         {"widened", task.widened},
          {"correction_mm", (task.X_WB.translation() - task.X_WB_fit.translation()).norm() * 1000.0},
+         {"correction_deg",
+          Eigen::AngleAxisd(task.X_WB_fit.linear().transpose() * task.X_WB.linear()).angle() * 180.0 / M_PI},
          {"summary", task.observation.summary}});
   }
 
@@ -203,6 +207,22 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
     for (const auto& task : report) {
       std::cout << "task " << task["task"].get<int>() << " (frames " << task["first"].get<int>() << ".."
                 << task["last"].get<int>() << "): " << task["summary"].get<std::string>() << "\n";
+      // Part II's correction of the fitted pose, as the trace of what the contacts changed.
+      char correction[200];
+      if (task["corrected"].get<bool>()) {
+        std::snprintf(correction, sizeof correction,
+                      "  Part II: %s corrected from %d contact pair(s)%s, %d DOF constrained, moved %.2f mm "
+                      "and %.2f deg\n",
+                      task["object"].get<std::string>().c_str(), task["contacts"].get<int>(),
+                      task["widened"].get<bool>() ? " found within the fit's uncertainty" : "",
+                      task["constrained_dof"].get<int>(), task["correction_mm"].get<double>(),
+                      task["correction_deg"].get<double>());
+      } else {
+        std::snprintf(correction, sizeof correction,
+                      "  Part II: %s not corrected (%d contact pair(s) found)\n",
+                      task["object"].get<std::string>().c_str(), task["contacts"].get<int>());
+      }
+      if (!o.no_correction) std::cout << correction;
     }
     std::cout << "demonstration " << capture.name << ": " << worlds.size() << " world models -> "
               << demonstration.generic_string() << "\n";

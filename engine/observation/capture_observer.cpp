@@ -1,6 +1,8 @@
 #include "engine/observation/capture_observer.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 
 #include "engine/geometry/pose_correction.hpp"
 #include "engine/observation/model_symmetry.hpp"
@@ -14,6 +16,36 @@ Eigen::AlignedBox3d world_box(const world::WorldObject& object) {
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& p_B : object.polyhedron->mesh.vertices_B) box.extend(object.X_WB * p_B);
   return box;
+}
+
+// The tolerances of a second search for contacts, widened to the fit's own uncertainty: three standard
+// deviations of its rotation (from the points' information, with a weak prior where they say nothing)
+// and the displacement that gives the part's farthest vertex, added to the noise's tolerances; at most
+// 10 degrees and 10 mm.
+geometry::ContactTolerances widened_tolerances(const geometry::ContactTolerances& base,
+                                               const Eigen::Matrix<double, 6, 6>& information,
+                                               double radius) {
+  Eigen::Matrix<double, 6, 6> regularised = information;
+  regularised.diagonal().head<3>().array() += 1.0;           // Rotation: 1 rad a priori.
+  regularised.diagonal().tail<3>().array() += 1.0 / 0.0025;  // Translation: 50 mm a priori.
+  const Eigen::Matrix3d rotation = regularised.inverse().topLeftCorner<3, 3>();
+  const double sigma = std::sqrt(
+      std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(rotation).eigenvalues().maxCoeff()));
+  geometry::ContactTolerances wide = base;
+  wide.angle = std::clamp(3.0 * sigma, base.angle, 10.0 * 3.14159265358979323846 / 180.0);
+  wide.distance = std::clamp(base.distance + 3.0 * sigma * radius, base.distance, 0.010);
+  return wide;
+}
+
+// The squared Mahalanobis distance, under the fit's information, of moving the part from X_WB_fit to
+// X_WB: how far the points say the move is, in standard deviations.
+double mahalanobis_sq(const Eigen::Matrix<double, 6, 6>& information, const Eigen::Isometry3d& X_WB_fit,
+                      const Eigen::Isometry3d& X_WB) {
+  const Eigen::Isometry3d motion = X_WB.inverse() * X_WB_fit;  // Of the points, in B.
+  const Eigen::AngleAxisd turn(motion.linear());
+  Eigen::Matrix<double, 6, 1> x;
+  x << turn.angle() * turn.axis(), motion.translation();
+  return x.dot(information * x);
 }
 
 }  // namespace
@@ -113,6 +145,37 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
           task.X_WB = correction.X_WM;
           task.corrected = true;
           task.constrained_dof = correction.constrained_dof();
+        }
+      }
+      // A part seen by few points is fitted less surely than the noise alone says (a stick seen by its
+      // end face tilts by degrees): it penetrates what it stands in, or its contacts lie beyond the
+      // noise's tolerances. The contacts are then looked for within the fit's own uncertainty, and the
+      // correction they give is kept when it penetrates nothing and the points allow it (within the
+      // 99% ellipsoid of their information, chi-square of 6 degrees of freedom).
+      if (!task.corrected) {
+        const Eigen::Matrix<double, 6, 6> information =
+            pose_information(part.surface, task.observation.fit_points, task.X_WB_fit,
+                             camera.X_WC.translation(), options.task.depth_noise_m);
+        const geometry::ContactTolerances wide =
+            widened_tolerances(tolerances, information, part.surface.radius());
+        if (wide.angle > tolerances.angle || wide.distance > tolerances.distance) {
+          const geometry::ContactReport near = geometry::find_contacts(manipulated, environment, wide);
+          if (near.status == geometry::ContactStatus::kOk && !near.pairs.empty()) {
+            const geometry::PoseCorrection correction =
+                geometry::correct_pose(manipulated, environment, near.pairs);
+            const bool sound =
+                correction.status == geometry::PoseCorrectionStatus::kExact &&
+                mahalanobis_sq(information, task.X_WB_fit, correction.X_WM) <= 16.81 &&
+                geometry::find_contacts({waiting.polyhedron.get(), correction.X_WM}, environment, tolerances)
+                        .status == geometry::ContactStatus::kOk;
+            if (sound) {
+              task.X_WB = correction.X_WM;
+              task.corrected = true;
+              task.widened = true;
+              task.contacts = static_cast<int>(near.pairs.size());
+              task.constrained_dof = correction.constrained_dof();
+            }
+          }
         }
       }
     }

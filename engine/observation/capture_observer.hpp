@@ -5,7 +5,11 @@
 // that the part's symmetries make indistinguishable (model_symmetry.hpp), the one nearest to its
 // orientation in the warehouse is taken. Then Part II's correction (geometry::correct_pose) makes the
 // part's contacts with the environment exact: its contact face pairs, found with tolerances widened to
-// the sensor's noise, are made coplanar by changing only the degrees of freedom they constrain.
+// the sensor's noise, are made coplanar by changing only the degrees of freedom they constrain. A part
+// whose fit penetrates the environment or has no contact within the noise (seen by few points, its
+// fit less sure than the noise says) has its contacts looked for within the fit's own uncertainty (from
+// the information of its points), and that correction is kept when it penetrates nothing and the points
+// allow it (inside their 99% ellipsoid).
 #pragma once
 
 #include <string>
@@ -30,6 +34,9 @@ struct ObservedTask {
   int contacts = 0;         ///< Contact face pairs found with the environment.
   int constrained_dof = 0;  ///< Degrees of freedom the correction fixed (0 when not corrected).
   bool corrected = false;   ///< Whether the correction was applied (contacts found, consistent).
+  /// Whether its contacts were found only within the fit's own uncertainty (a part seen by few points
+  /// fits less surely than the sensor's noise says): see observe_capture().
+  bool widened = false;
 };
 
 /// Settings of a capture's observation.

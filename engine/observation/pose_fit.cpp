@@ -547,6 +547,28 @@ PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector
   return fit;
 }
 
+Eigen::Matrix<double, 6, 6> pose_information(const ModelSurface& model,
+                                             const std::vector<Eigen::Vector3d>& points_W,
+                                             const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC,
+                                             double depth_noise_m) {
+  const double sigma = std::max(depth_noise_m, 0.0005);
+  const double inlier = inlier_distance(depth_noise_m);
+  const Eigen::Isometry3d X_BW = X_WB.inverse();
+  const Eigen::Vector3d c_B = X_BW * p_WC;
+  Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const auto& p_W : points_W) {
+    const Eigen::Vector3d p_B = X_BW * p_W;
+    double distance_sq = 0.0;
+    const int s = front_nearest(model, p_B, c_B, &distance_sq);
+    if (s < 0 || surface_distance(model, s, p_B) > inlier) continue;
+    const Eigen::Vector3d& n_B = model.sample_normals_B()[s];
+    Eigen::Matrix<double, 6, 1> J;
+    J << p_B.cross(n_B), n_B;
+    information += J * J.transpose();
+  }
+  return information / (sigma * sigma);
+}
+
 PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                     const Eigen::Isometry3d& initial, const Eigen::Vector3d& p_WC,
                     const PoseFitOptions& options, const Silhouette* silhouette) {

@@ -109,6 +109,17 @@ PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector
                       const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m,
                       const Silhouette* silhouette = nullptr);
 
+/// The information (inverse covariance) of the pose X_WB given the points: the sum, over the points
+/// within the inlier distance of the model's camera-facing surface, of J J^T / depth_noise^2 with
+/// J = (p_B x n_B, n_B), p_B the point in B and n_B the normal of its nearest sample. It weighs a small
+/// motion x = (w, v) of the points in B (p_B -> p_B + w x p_B + v, as the ICP moves them): x^T I x is
+/// the rise of the points' sum of squared residuals over the noise variance. Directions the points do
+/// not constrain (a face seen edge-on) have no information. depth_noise_m is floored at 0.5 mm.
+Eigen::Matrix<double, 6, 6> pose_information(const ModelSurface& model,
+                                             const std::vector<Eigen::Vector3d>& points_W,
+                                             const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC,
+                                             double depth_noise_m);
+
 /// The whole fit: initial estimates, ranked on a few points (and the silhouette, when given), the best
 /// few refined by ICP and the very best by NLopt. With no region (or fewer than 3 points) the result
 /// has hypotheses == 0 and infinite cost.
