@@ -156,6 +156,9 @@ std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygo
   if (rings.empty() || total > 4000) return std::nullopt;
   const double scale = box.diagonal().norm();
   const double eps = 1e-14 * scale * scale;  // zero for twice-areas
+  // The edges and corners tested so far, bounded so that no polygon takes long (about 0.1 s).
+  std::int64_t work = 0;
+  constexpr std::int64_t kMaxWork = 30'000'000;
 
   // The outer ring, then each hole spliced in through a bridge from its rightmost corner to the nearest
   // corner it sees (Eberly, "Triangulation by ear clipping"), rightmost holes first.
@@ -183,6 +186,7 @@ std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygo
     // Whether the segment M p crosses no edge of the polygon so far or of the holes still apart.
     auto visible = [&](const Point2& p) {
       const int n = static_cast<int>(polygon.size());
+      work += n;
       for (int i = 0; i < n; ++i)
         if (segments_meet(M, p, polygon[i].p, polygon[(i + 1) % n].p, eps)) return false;
       for (std::size_t k = h; k < holes.size(); ++k) {
@@ -206,6 +210,7 @@ std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygo
       if (same(P, M)) continue;
       if (!in_wedge(polygon[(i + n - 1) % n].p, P, polygon[(i + 1) % n].p, M)) continue;
       if (!in_wedge(M_prev, M, M_next, P)) continue;
+      if (work > kMaxWork) return std::nullopt;
       if (!visible(P)) continue;
       bridge = i;
       break;
@@ -240,6 +245,7 @@ std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygo
     if (!convex(a, b, c)) return false;
     const Point2 &pa = polygon[a].p, &pb = polygon[b].p, &pc = polygon[c].p;
     for (int w = next[c]; w != a; w = next[w]) {
+      ++work;
       const Point2& p = polygon[w].p;
       if (same(p, pa) || same(p, pb) || same(p, pc)) continue;
       if (orient(pa, pb, p) >= -eps && orient(pb, pc, p) >= -eps && orient(pc, pa, p) >= -eps) return false;
@@ -262,6 +268,7 @@ std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygo
       v = next[v];
       if (++stalled > count) return std::nullopt;
     }
+    if (work > kMaxWork) return std::nullopt;
   }
   if (!convex(prev[v], v, next[v])) return std::nullopt;
   triangles.push_back({polygon[prev[v]].id, polygon[v].id, polygon[next[v]].id});

@@ -48,7 +48,7 @@ double ring_signed_area(const std::vector<Point2>& ring);
 /// Triangulates a polygon with holes given as rings of points (the outer ring counter-clockwise, holes
 /// clockwise and inside it, none closed by a repeated point). A triangle is three (ring, index) pairs,
 /// counter-clockwise. Every ring corner is used, collinear ones too. nullopt when it cannot (rings that
-/// cross, no ear left, more than 4,000 corners).
+/// cross, no ear left, more than 4,000 corners, or too long a search for ears).
 std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygon(
     const std::vector<std::vector<Point2>>& rings);
 

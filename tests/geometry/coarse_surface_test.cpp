@@ -171,6 +171,23 @@ TEST(CoarseSurface, CrossingRingsAreRefused) {
   EXPECT_FALSE(detail::triangulate_polygon({{Point2(0, 0), Point2(1, 0)}}).has_value());
 }
 
+// A fine circle of 3,000 corners triangulates (n - 2 triangles); past 4,000 corners a face keeps its own
+// triangles instead.
+TEST(CoarseSurface, LargeRingsTriangulateOrAreLeftAlone) {
+  auto circle = [](int n) {
+    std::vector<Point2> ring;
+    for (int k = 0; k < n; ++k) {
+      const double angle = 2.0 * std::numbers::pi * k / n;
+      ring.push_back(Point2(std::cos(angle), std::sin(angle)));
+    }
+    return std::vector<std::vector<Point2>>{ring};
+  };
+  const auto triangles = detail::triangulate_polygon(circle(3000));
+  ASSERT_TRUE(triangles.has_value());
+  EXPECT_EQ(triangles->size(), 2998u);
+  EXPECT_FALSE(detail::triangulate_polygon(circle(4001)).has_value());
+}
+
 // The coarse surface of a polyhedron, through the model that penetration tests erode.
 const TriangleMesh& surface_of(const Polyhedron& p) { return detail::eroded_surface(*p.collision); }
 
