@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 
@@ -13,6 +14,7 @@
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/capture_observer.hpp"
+#include "engine/observation/temporal_segmentation.hpp"
 #include "engine/planning/demonstration.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
@@ -29,6 +31,15 @@ int main(int argc, char** argv) {
     const apo::world::ModelResolver resolver = apo::world::kb_model_resolver(kb);
     const auto warehouse = apo::world::load_world(capture.warehouse, resolver, cache);
     const auto initial = apo::world::load_world(capture.initial, resolver, cache);
+    if (std::getenv("ACTIVITY") != nullptr) {
+      ob::TemporalSegmenter segmenter;
+      for (std::size_t i = 0; i < capture.brightness.size(); ++i)
+        segmenter.push(ob::load_brightness_frame(capture, i));
+      for (std::size_t i = 0; i < segmenter.activity().size(); ++i)
+        std::printf("%zu %.5f\n", i, segmenter.activity()[i]);
+      for (const auto& t : segmenter.tasks()) std::printf("task %d..%d\n", t.first, t.last);
+      return 0;
+    }
     std::vector<ob::RangeImage> images;
     for (std::size_t k = 0; k < capture.depth.size(); ++k)
       images.push_back(ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale));
@@ -98,8 +109,9 @@ int main(int argc, char** argv) {
       }
       show("fit", task.X_WB_fit);
       show("corr", task.X_WB);
-      std::printf(" dof %d contacts %d corrected %d widened %d\n    %s\n", task.constrained_dof, task.contacts,
-                  task.corrected ? 1 : 0, task.widened ? 1 : 0, task.observation.summary.c_str());
+      std::printf(" dof %d contacts %d corrected %d widened %d\n    %s\n", task.constrained_dof,
+                  task.contacts, task.corrected ? 1 : 0, task.widened ? 1 : 0,
+                  task.observation.summary.c_str());
     }
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";

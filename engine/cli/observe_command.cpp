@@ -62,7 +62,10 @@ std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture) {
   for (std::size_t i = 0; i < capture.brightness.size(); ++i) {
     segmenter.push(ob::load_brightness_frame(capture, i));
   }
-  const std::vector<ob::TaskSegment> tasks = segmenter.tasks();
+  // Bursts of motion with no range image between them are one task (a hand that slows mid-task).
+  std::vector<int> still_frames;
+  for (const ob::DepthFrame& depth : capture.depth) still_frames.push_back(depth.frame);
+  const std::vector<ob::TaskSegment> tasks = ob::join_unseparated(segmenter.tasks(), still_frames);
   const std::string manifest = capture.manifest.string();
   const std::size_t images = capture.depth.size();
   if (images < 2) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/geometry/penetration.hpp"
 #include "engine/geometry/pose_correction.hpp"
 #include "engine/observation/model_symmetry.hpp"
 
@@ -108,8 +109,28 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
       candidates.push_back(parts[p].surface);
       candidate_part.push_back(p);
     }
+    // A part cannot be inside the environment: pose estimates that penetrate it deeper than they may be
+    // off (a stick lying across the hole it stands in) are not refined.
+    std::vector<geometry::PlacedPolyhedron> scene;
+    for (const world::WorldObject& other : result.worlds.back().objects) {
+      scene.push_back({other.polyhedron.get(), other.X_WB});
+    }
+    ObserverOptions task_options = options.task;
+    task_options.identification.fit.admissible_depth_m =
+        std::max(options.admissible_depth_m, 5.0 * options.task.depth_noise_m);
+    task_options.identification.fit.admissible = [&](const ModelSurface& model, const Eigen::Isometry3d& X_WB,
+                                                     double depth) {
+      const auto part = std::find_if(parts.begin(), parts.end(),
+                                     [&](const Part& p) { return p.surface.name() == model.name(); });
+      if (part == parts.end()) return true;
+      const geometry::Polyhedron& polyhedron =
+          *warehouse.objects[static_cast<std::size_t>(part->object)].polyhedron;
+      return std::none_of(scene.begin(), scene.end(), [&](const geometry::PlacedPolyhedron& other) {
+        return geometry::penetrates(polyhedron, X_WB, *other.polyhedron, other.X_WB, depth);
+      });
+    };
     ObservedTask task;
-    task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates, options.task);
+    task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates, task_options);
     if (task.observation.status != TaskObservation::Status::kObserved) {
       result.status = task.observation.status;
       result.failed_task = static_cast<int>(k);

@@ -1,6 +1,7 @@
 // Observing a whole capture (section IV of the paper): the range images taken in the still periods, one
 // before the first task and one after each task, are observed pair by pair (observer.hpp) with the parts
-// of the warehouse not yet placed as the candidates. The environment carries over from world model to
+// of the warehouse not yet placed as the candidates, and the initial pose estimates that would put the
+// part inside the environment set aside. The environment carries over from world model to
 // world model; the identified part joins it at its fitted pose under its warehouse name. Of the poses
 // that the part's symmetries make indistinguishable (model_symmetry.hpp), the one nearest to its
 // orientation in the warehouse is taken. Then Part II's correction (geometry::correct_pose) makes the
@@ -47,6 +48,10 @@ struct CaptureObserverOptions {
   /// `noise_factor` times the depth noise and the angle to `min_angle_rad` at least.
   geometry::ContactTolerances contact;
   double noise_factor = 3.0;
+  /// Pose estimates refined by the short ICP that penetrate the environment deeper than this (or five
+  /// times the depth noise) are set aside (pose_fit.hpp, PoseFitOptions::admissible): an estimate may be
+  /// off by that much, a part cannot be inside another.
+  double admissible_depth_m = 0.005;
   double min_angle_rad = 3.0 * 3.14159265358979323846 / 180.0;
 };
 

@@ -617,8 +617,8 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
   const double scale = robust_scale(options.depth_noise_m);
   const View view = make_view(model, p_WC, silhouette);
 
-  // Rank the initial estimates on a few points, keeping the best few (a cost sure to exceed the worst
-  // kept one is not finished); a short ICP on those, ranked again.
+  // Rank the initial estimates on a few points, keeping the best few that the scene admits (a cost sure
+  // to exceed the worst kept one is not finished); a short ICP on those, ranked again.
   const std::vector<int> coarse = subsample(points_W.size(), options.coarse_points);
   const std::size_t keep = static_cast<std::size_t>(std::max(options.coarse_keep, 1));
   std::vector<std::pair<double, Eigen::Isometry3d>> ranked;  // (cost, X_BW), lowest first
@@ -637,6 +637,14 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
     cost = mean_cost(model, points_W, coarse, X_BW, view, scale);
   }
   std::stable_sort(ranked.begin(), ranked.end(), by_cost);
+  if (options.admissible) {
+    std::vector<std::pair<double, Eigen::Isometry3d>> inside;
+    for (const auto& entry : ranked) {
+      if (options.admissible(model, entry.second.inverse(), options.admissible_depth_m))
+        inside.push_back(entry);
+    }
+    if (!inside.empty()) ranked = std::move(inside);
+  }
   ranked.resize(
       std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(std::max(options.fine_keep, 1))));
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,6 +73,11 @@ struct PoseFitOptions {
   int icp_iterations = 15;
   bool nlopt_refine = true;  ///< Run the NLopt stage after ICP.
   int nlopt_max_evaluations = 100;
+  /// When set, the scene's constraint on where the part can be: whether the model at X_WB penetrates
+  /// nothing deeper than the tolerance given (metres). Of the estimates refined by the short ICP, those
+  /// penetrating deeper than admissible_depth_m are dropped unless none is left.
+  std::function<bool(const ModelSurface&, const Eigen::Isometry3d&, double)> admissible;
+  double admissible_depth_m = 0.005;
 };
 
 /// A fitted pose and how well it fits.

@@ -126,4 +126,21 @@ std::vector<TaskSegment> segment_tasks(const std::vector<GreyImage>& frames,
   return segment_activity(activity, options);
 }
 
+std::vector<TaskSegment> join_unseparated(const std::vector<TaskSegment>& segments,
+                                          const std::vector<int>& still_frames) {
+  std::vector<TaskSegment> joined;
+  for (const TaskSegment& segment : segments) {
+    const bool separated =
+        joined.empty() || std::any_of(still_frames.begin(), still_frames.end(), [&](int frame) {
+          return frame > joined.back().last && frame < segment.first;
+        });
+    if (separated) {
+      joined.push_back(segment);
+    } else {
+      joined.back().last = std::max(joined.back().last, segment.last);
+    }
+  }
+  return joined;
+}
+
 }  // namespace apo::observation

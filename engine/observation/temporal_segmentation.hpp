@@ -40,6 +40,14 @@ struct TaskSegment {
 std::vector<TaskSegment> segment_activity(const std::vector<double>& activity,
                                           const SegmentationOptions& options);
 
+/// Joins consecutive segments that no still frame of `still_frames` (frame indices: say, those at which
+/// range images were taken) separates: a hand that slows to a near stop mid-task (easing into the goal)
+/// leaves a short lull that is no still period between tasks, as only a still period has a range image.
+/// A still frame separates two segments when it lies after the first's last frame and before the
+/// second's first. The segments must be in order.
+std::vector<TaskSegment> join_unseparated(const std::vector<TaskSegment>& segments,
+                                          const std::vector<int>& still_frames);
+
 /// Incremental segmentation: frames are pushed one at a time and only the previous one is kept, so a
 /// long sequence need not be held in memory.
 class TemporalSegmenter {

@@ -118,6 +118,51 @@ TEST(CaptureObserver, TwoTasksAreObservedAtTheirTruePosesUpright) {
   }
 }
 
+//   stick 20 x 20 mm, 2 mm proud      the camera sees its end face alone (about 60 points at
+//        +--+                          320 x 240), which fits the stick lying on the fixture as well
+//   +----+  +----+  (its top 2 mm above the fixture's, nothing seen through): only the fixture it would
+//   |    |  |    |  be inside rules that out. Fixture 60 x 60 x 40 mm with an exact 20 x 20 mm hole:
+//   =====+==+=====  the stick touches its four walls and the table, which fix all six DOF.
+// DISABLED, a known failure: the fit keeps the best four initial estimates by the points and the
+// silhouette, which cannot tell the stick standing in its hole from the stick lying on the fixture's
+// top (2 mm above it: nothing is seen through), so all four kept are lying; the environment check
+// (PoseFitOptions::admissible) then finds none of them admissible and keeps them. Checking every
+// initial estimate against the environment rejects the standing one too (its first in-plane placement
+// is off by most of the stick's width, into the walls) and costs a penetration test per estimate.
+TEST(CaptureObserver, DISABLED_AStickSeenByItsEndFaceAloneIsCorrectedIntoItsExactHole) {
+  const TriangleMesh table = table_mesh();
+  const TriangleMesh fixture = voxel_mesh({-0.03, -0.01, 0.01, 0.03}, {-0.03, -0.01, 0.01, 0.03}, {0.0, 0.04},
+                                          [](int i, int j, int) { return !(i == 1 && j == 1); });
+  const TriangleMesh stick = box_mesh(0.02, 0.02, 0.042);
+  world::World warehouse, initial;
+  warehouse.objects = {object("warehouse-table", table, at(1.0, 0.0, 0.0)),
+                       object("stick1", stick, at(1.0, 0.0, 0.0))};
+  const Camera camera = test_camera();
+  const double sigma = 0.001;
+  for (int trial = 0; trial < 4; ++trial) {
+    SCOPED_TRACE(::testing::Message() << "trial " << trial);
+    const Eigen::Isometry3d X_WF = at(-0.04 + 0.03 * trial, 0.02, 0.0);
+    initial.objects = {object("table", table, Eigen::Isometry3d::Identity()),
+                       object("fixture", fixture, X_WF)};
+    const Placed scene[] = {{&table, Eigen::Isometry3d::Identity()}, {&fixture, X_WF}, {&stick, X_WF}};
+    const std::vector<RangeImage> images = {
+        add_noise(render_depth(camera, {scene[0], scene[1]}), sigma, 0.01, 60 + 2 * trial),
+        add_noise(render_depth(camera, {scene[0], scene[1], scene[2]}), sigma, 0.01, 61 + 2 * trial)};
+    CaptureObserverOptions options;
+    options.task.depth_noise_m = sigma;
+    const CaptureObservation result = observe_capture(camera, images, warehouse, initial, "hole", options);
+    ASSERT_EQ(result.status, CaptureObservation::Status::kObserved)
+        << result.tasks.back().observation.summary;
+    const ObservedTask& task = result.tasks[0];
+    EXPECT_LT(task.observation.points.points_W.size(), 120u);
+    // Corrected onto the only pose the hole allows, whatever the fit's tilt.
+    ASSERT_TRUE(task.corrected) << task.observation.summary;
+    EXPECT_EQ(task.constrained_dof, 6);
+    EXPECT_LT((task.X_WB.translation() - X_WF.translation()).norm(), 1e-6);
+    EXPECT_LT(rotation_angle(task.X_WB.linear(), Eigen::Matrix3d::Identity()), 1e-6);
+  }
+}
+
 TEST(CaptureObserver, NoChangeAndAnUnknownPartAreStatuses) {
   const Workshop setup;
   const Camera camera = test_camera(160, 120);

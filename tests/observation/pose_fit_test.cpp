@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <random>
 
 #include "engine/frames/source_error.hpp"
@@ -154,6 +155,37 @@ TEST(PoseFit, RefineFromAPerturbedTruthConverges) {
     EXPECT_LT(after.angle_rad, 1.0 * kPi / 180.0) << "trial " << trial;
     EXPECT_LT(after.max_vertex_m, before.max_vertex_m);
   }
+}
+
+TEST(PoseFit, InformationIsNoneAlongAFaceSeenEdgeOnAndScalesWithTheNoise) {
+  // A box square to the test camera (in the y-z plane): its +-x faces are edge-on, so its points say
+  // nothing of x; its top and -y faces fix y, z and every rotation.
+  const Camera camera = test_camera();
+  const TriangleMesh mesh = box_mesh(0.06, 0.04, 0.03);
+  const ModelSurface model("box", mesh);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.01, -0.02, 0.0);
+  const Observed observed = observe(camera, mesh, X_WB, 0.0, 3);
+  const Eigen::Matrix<double, 6, 6> I1 =
+      pose_information(model, observed.points_W, X_WB, camera.X_WC.translation(), 0.001);
+  const Eigen::Matrix<double, 6, 6> I2 =
+      pose_information(model, observed.points_W, X_WB, camera.X_WC.translation(), 0.002);
+  // Symmetric, positive semi-definite, and a quarter as much at twice the noise.
+  EXPECT_LT((I1 - I1.transpose()).norm(), 1e-9 * I1.norm());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> solver(I1);
+  EXPECT_GT(solver.eigenvalues().minCoeff(), -1e-6 * solver.eigenvalues().maxCoeff());
+  EXPECT_LT((I2 * 4.0 - I1).norm(), 1e-9 * I1.norm());
+  // x of B (its origin moving along W's x) has no information; y and z have plenty: every point
+  // contributes (n . d)^2 / sigma^2 for a translation d.
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  const auto along = [&](const Eigen::Vector3d& d) { return d.dot(I1.bottomRightCorner<3, 3>() * d); };
+  EXPECT_LT(along(x), 1e-6 * along(z));
+  EXPECT_GT(along(y), 100.0 / (0.001 * 0.001));
+  EXPECT_GT(along(z), 100.0 / (0.001 * 0.001));
+  // The rotation block has full rank: the two faces' normals are not parallel.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> rotation(I1.topLeftCorner<3, 3>());
+  EXPECT_GT(rotation.eigenvalues().minCoeff(), 1.0);
 }
 
 TEST(PoseFit, NoRegionMeansNoHypothesis) {

@@ -178,5 +178,25 @@ TEST(TemporalSegmentation, IncrementalSegmenterAgreesWithWholeSequence) {
   EXPECT_EQ(segmenter.activity().size(), capture.brightness.size());
 }
 
+// Frames:   0 .... 10-20 .. 24-30 ...... 40 ...... 50-60 ... 70
+//  bursts:         [  a  ]   [ b ]                 [ c ]
+//  stills:  5                        40                        70
+// a and b have no still frame between them: one task; c is another.
+TEST(TemporalSegmentation, BurstsWithNoStillFrameBetweenThemAreOneTask) {
+  const std::vector<TaskSegment> bursts = {{10, 20}, {24, 30}, {50, 60}};
+  const std::vector<TaskSegment> joined = join_unseparated(bursts, {5, 40, 70});
+  ASSERT_EQ(joined.size(), 2u);
+  EXPECT_EQ(joined[0].first, 10);
+  EXPECT_EQ(joined[0].last, 30);
+  EXPECT_EQ(joined[1].first, 50);
+  EXPECT_EQ(joined[1].last, 60);
+  // A still frame in the lull keeps them apart; with no still frame at all everything is one task.
+  EXPECT_EQ(join_unseparated(bursts, {5, 22, 40, 70}).size(), 3u);
+  EXPECT_EQ(join_unseparated(bursts, {}).size(), 1u);
+  EXPECT_TRUE(join_unseparated({}, {1, 2}).empty());
+  // A still frame on a burst's own frames separates nothing.
+  EXPECT_EQ(join_unseparated(bursts, {20, 24}).size(), 1u);
+}
+
 }  // namespace
 }  // namespace apo::observation
