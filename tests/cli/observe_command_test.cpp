@@ -146,6 +146,31 @@ TEST_F(ObserveCommand, RecoversThePartsInOrderAtTheirPoses) {
   EXPECT_FALSE(fs::exists(root_ / "capture" / "demonstration.yaml"));
 }
 
+// Part II's correction is the trace of what the contacts changed: each task's line says which pairs
+// fixed how many degrees of freedom and how far the pose moved; --no-correction leaves the fits alone.
+TEST_F(ObserveCommand, EachTasksCorrectionIsReported) {
+  const auto text =
+      run_apo({"observe", (root_ / "capture/capture.yaml").string(), "--out", (dir_ / "t").string()});
+  ASSERT_EQ(text.exit_code, 0) << text.err << text.out;
+  // The castle rests on the table (z, roll, pitch), the block on the castle.
+  EXPECT_NE(text.out.find("Part II: castle1 corrected from 1 contact pair(s), 3 DOF constrained, moved"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("Part II: block1 corrected from"), std::string::npos) << text.out;
+  const auto json = run_apo({"observe", (root_ / "capture/capture.yaml").string(), "--out",
+                             (dir_ / "j").string(), "--json", "--no-correction"});
+  ASSERT_EQ(json.exit_code, 0) << json.err << json.out;
+  const auto report = nlohmann::json::parse(json.out);
+  for (const auto& task : report["tasks"]) {
+    EXPECT_FALSE(task["corrected"].get<bool>()) << task;
+    EXPECT_EQ(task["correction_mm"].get<double>(), 0.0) << task;
+    EXPECT_EQ(task["correction_deg"].get<double>(), 0.0) << task;
+  }
+  const auto again = run_apo({"observe", (root_ / "capture/capture.yaml").string(), "--out",
+                              (dir_ / "k").string(), "--no-correction"});
+  EXPECT_EQ(again.out.find("Part II"), std::string::npos) << again.out;
+}
+
 // The whole paper demonstration (castle, block on it, stick into the block's hole, seen only above the
 // block), at 0 and 1 mm depth noise: the observed world models are the true ones (positions within 3 mm,
 // rotations within 2 degrees: of a part's symmetric poses the observer takes the one nearest its
