@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <nlopt.hpp>
 #include <numeric>
 #include <sstream>
@@ -163,6 +164,16 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
       H += w * J * J.transpose();
       g += w * r * J;
       ++pairs;
+      // A point beyond the boundary of the face sampled is drawn back across it, as surface_distance()
+      // scores it: a face's points alone would leave it free to slide in its own plane.
+      const double beyond = model.beyond_edge(s, p_B);
+      if (beyond > 0.0) {
+        const Eigen::Vector3d& e_B = model.edge_out_B(s);
+        const double w_beyond = beyond <= huber ? 1.0 : huber / beyond;
+        J << p_B.cross(e_B), e_B;
+        H += w_beyond * J * J.transpose();
+        g += w_beyond * beyond * J;
+      }
     }
     if (pairs < 6) break;
     // The silhouette's pulls: each sample the camera saw through is drawn towards its target as a point
@@ -265,6 +276,10 @@ struct ModelSurface::Data {
   std::vector<ModelFace> faces;
   std::vector<Eigen::Vector3d> samples;
   std::vector<Eigen::Vector3d> normals;
+  // Per sample near its face's boundary (a crease of the mesh): the outward in-plane direction of the
+  // nearest boundary edge and the sample's distance to it; zero and infinity for the others.
+  std::vector<Eigen::Vector3d> edge_out;
+  std::vector<double> edge_depth;
   double spacing = 0.0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double radius = 0.0;
@@ -287,6 +302,8 @@ ModelSurface::ModelSurface(std::string name, TriangleMesh mesh_B, double sample_
     std::vector<int> triangles;
   };
   std::vector<Group> groups;
+  std::vector<int> group_of_triangle(data->mesh.triangles.size(), -1);
+  std::vector<int> triangle_of_sample;
   double total_area = 0.0;
   Eigen::Vector3d weighted_centroid = Eigen::Vector3d::Zero();
   for (int t = 0; t < static_cast<int>(data->mesh.triangles.size()); ++t) {
@@ -316,6 +333,7 @@ ModelSurface::ModelSurface(std::string name, TriangleMesh mesh_B, double sample_
       group = groups.end() - 1;
     }
     group->triangles.push_back(t);
+    group_of_triangle[t] = static_cast<int>(group - groups.begin());
 
     // Samples: centroids of a k x k subdivision of the triangle.
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
@@ -325,10 +343,12 @@ ModelSurface::ModelSurface(std::string name, TriangleMesh mesh_B, double sample_
         const double u = (i + 1.0 / 3.0) / k, v = (j + 1.0 / 3.0) / k;
         data->samples.push_back(a + u * (b - a) + v * (c - a));
         data->normals.push_back(n);
+        triangle_of_sample.push_back(t);
         if (i + j < k - 1) {
           const double u2 = (i + 2.0 / 3.0) / k, v2 = (j + 2.0 / 3.0) / k;
           data->samples.push_back(a + u2 * (b - a) + v2 * (c - a));
           data->normals.push_back(n);
+          triangle_of_sample.push_back(t);
         }
       }
     }
@@ -387,6 +407,55 @@ ModelSurface::ModelSurface(std::string name, TriangleMesh mesh_B, double sample_
   std::stable_sort(data->faces.begin(), data->faces.end(),
                    [](const ModelFace& x, const ModelFace& y) { return x.area_m2 > y.area_m2; });
 
+  // The boundary edges of each face: edges whose other triangles all lie on other faces (an edge with no
+  // other triangle, a T-junction, is not taken for a boundary), with their outward in-plane directions.
+  struct BoundaryEdge {
+    Eigen::Vector3d p0, p1, out;
+  };
+  std::vector<std::vector<BoundaryEdge>> boundary(groups.size());
+  std::map<std::pair<int, int>, std::vector<int>> triangles_of_edge;
+  for (int t = 0; t < static_cast<int>(data->mesh.triangles.size()); ++t) {
+    if (group_of_triangle[t] < 0) continue;
+    const Eigen::Vector3i& tri = data->mesh.triangles[t];
+    for (int e = 0; e < 3; ++e) triangles_of_edge[std::minmax(tri[e], tri[(e + 1) % 3])].push_back(t);
+  }
+  for (int t = 0; t < static_cast<int>(data->mesh.triangles.size()); ++t) {
+    const int g = group_of_triangle[t];
+    if (g < 0) continue;
+    const Eigen::Vector3i& tri = data->mesh.triangles[t];
+    for (int e = 0; e < 3; ++e) {
+      const auto& sharing = triangles_of_edge[std::minmax(tri[e], tri[(e + 1) % 3])];
+      if (sharing.size() < 2) continue;
+      if (std::any_of(sharing.begin(), sharing.end(),
+                      [&](int o) { return o != t && group_of_triangle[o] == g; }))
+        continue;
+      const Eigen::Vector3d &p0 = vertices[tri[e]], &p1 = vertices[tri[(e + 1) % 3]];
+      const Eigen::Vector3d& opposite = vertices[tri[(e + 2) % 3]];
+      Eigen::Vector3d out = (p1 - p0).cross(groups[g].normal);
+      if (!(out.norm() > 1e-12)) continue;
+      out.normalize();
+      if (out.dot(opposite - p0) > 0.0) out = -out;
+      boundary[g].push_back({p0, p1, out});
+    }
+  }
+  // Each sample within two spacings of its face's boundary keeps the nearest boundary edge.
+  data->edge_out.assign(data->samples.size(), Eigen::Vector3d::Zero());
+  data->edge_depth.assign(data->samples.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < data->samples.size(); ++i) {
+    const Eigen::Vector3d& q = data->samples[i];
+    double best = 2.0 * sample_spacing_m;
+    for (const BoundaryEdge& edge : boundary[group_of_triangle[triangle_of_sample[i]]]) {
+      const Eigen::Vector3d d = edge.p1 - edge.p0;
+      const double u = std::clamp((q - edge.p0).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      const double distance = (edge.p0 + u * d - q).norm();
+      if (distance < best) {
+        best = distance;
+        data->edge_out[i] = edge.out;
+        data->edge_depth[i] = edge.out.dot(edge.p0 - q);
+      }
+    }
+  }
+
   // The k-d tree over the samples.
   data->adaptor.points = &data->samples;
   data->tree = std::make_unique<KdTree>(3, data->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
@@ -420,9 +489,16 @@ double surface_distance(const ModelSurface& model, int s, const Eigen::Vector3d&
   const Eigen::Vector3d d = p_B - model.samples_B()[s];
   const double normal = d.dot(model.sample_normals_B()[s]);
   const double tangential = (d - normal * model.sample_normals_B()[s]).norm();
-  const double beyond = std::max(0.0, tangential - 0.75 * model.sample_spacing());
+  const double beyond =
+      std::max({0.0, tangential - 0.75 * model.sample_spacing(), model.beyond_edge(s, p_B)});
   return std::sqrt(normal * normal + beyond * beyond);
 }
+
+double ModelSurface::beyond_edge(int s, const Eigen::Vector3d& p_B) const {
+  return data_->edge_out[s].dot(p_B - data_->samples[s]) - data_->edge_depth[s];
+}
+
+const Eigen::Vector3d& ModelSurface::edge_out_B(int s) const { return data_->edge_out[s]; }
 
 std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
                                              const std::vector<PlanarRegion>& regions,

@@ -46,6 +46,12 @@ class ModelSurface {
   const std::vector<Eigen::Vector3d>& samples_B() const;
   const std::vector<Eigen::Vector3d>& sample_normals_B() const;
   double sample_spacing() const;
+  /// How far p_B lies beyond the boundary of sample `s`'s face, measured across the boundary edge
+  /// nearest to the sample (metres; negative inside). -infinity for samples more than two spacings
+  /// from their face's boundary.
+  double beyond_edge(int s, const Eigen::Vector3d& p_B) const;
+  /// The outward in-plane direction of that edge (zero for samples far from the boundary).
+  const Eigen::Vector3d& edge_out_B(int s) const;
   /// The area-weighted centroid of the surface.
   const Eigen::Vector3d& centroid_B() const;
   /// The largest distance of a vertex from centroid_B().
@@ -60,7 +66,8 @@ class ModelSurface {
 };
 
 /// The distance of p_B to the model surface near sample `s`: the normal offset from the sample's tangent
-/// plane combined with the tangential offset beyond half a sample spacing. Metres.
+/// plane combined with the tangential offset beyond 0.75 sample spacing or beyond the face's nearest
+/// boundary edge, whichever is larger. Metres.
 double surface_distance(const ModelSurface& model, int s, const Eigen::Vector3d& p_B);
 
 /// How a pose is fitted.
