@@ -14,4 +14,5 @@ apo_module(frames
     why.cpp
     query.cpp
     validation.cpp
+    suggest.cpp
   DEPS yaml-cpp nlohmann_json::nlohmann_json)

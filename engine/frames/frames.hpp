@@ -4,6 +4,7 @@
 //  - WorkingState (working_state.hpp): per-run instances, slot reads firing demons, one write path.
 //  - Trace (trace.hpp) and why() (why.hpp): the causal trace and its printers.
 //  - run_query (query.hpp), check (validation.hpp): queries and `apo kb check`.
+//  - did_you_mean (suggest.hpp): the nearest known names, for messages about unknown ones.
 #pragma once
 
 #include "engine/frames/demon_context.hpp"
@@ -12,6 +13,7 @@
 #include "engine/frames/frame.hpp"
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/frames/query.hpp"
+#include "engine/frames/suggest.hpp"
 #include "engine/frames/trace.hpp"
 #include "engine/frames/validation.hpp"
 #include "engine/frames/value.hpp"
