@@ -55,7 +55,9 @@ struct SlotDefinition {
   std::optional<DemonCall> if_added;
   std::optional<Located<std::string>> type;
   std::optional<Located<std::string>> doc;
-  std::vector<DemonArgumentBinding> args;  ///< In the order written; for this slot's demons.
+  std::optional<Located<bool>> required;      ///< `required: true`: a concrete frame must fill it.
+  std::optional<Located<std::string>> units;  ///< `units: m`, say; documentation, not converted.
+  std::vector<DemonArgumentBinding> args;     ///< In the order written; for this slot's demons.
 
   /// The binding of argument `name`, or nullptr.
   const DemonArgumentBinding* arg(std::string_view name) const;
@@ -72,6 +74,8 @@ struct EffectiveSlot {
   const SlotDefinition* if_added = nullptr;
   const SlotDefinition* type = nullptr;
   const SlotDefinition* doc = nullptr;
+  const SlotDefinition* required = nullptr;
+  const SlotDefinition* units = nullptr;
   const SlotDefinition* first = nullptr;  ///< The most specific definition of the slot.
 };
 
@@ -83,6 +87,9 @@ class Frame {
   /// Where `frame: NAME` is written.
   const SourceLocation& where() const { return where_; }
   const std::string& doc() const { return doc_; }
+  /// True when the frame says `abstract: true`: it is not instantiated itself, so `kb check` does not
+  /// ask it for its required slots even when no frame is-a it.
+  bool is_abstract() const { return abstract_; }
   /// The direct parents, as written under `is-a` (unknown parents are left out).
   const std::vector<const Frame*>& parents() const { return parents_; }
   /// The C3 linearisation: this frame first, then its ancestors, most specific first.
@@ -114,6 +121,7 @@ class Frame {
   std::string name_;
   SourceLocation where_;
   std::string doc_;
+  bool abstract_ = false;
   std::vector<std::string> parent_names_;
   std::vector<SourceLocation> parent_where_;
   std::vector<const Frame*> parents_;

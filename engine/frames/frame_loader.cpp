@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "engine/frames/suggest.hpp"
 #include "engine/frames/yaml_tree.hpp"
 
 namespace apo::frames {
@@ -15,6 +16,7 @@ struct FrameBuilder {
   static std::string& name(Frame& f) { return f.name_; }
   static SourceLocation& where(Frame& f) { return f.where_; }
   static std::string& doc(Frame& f) { return f.doc_; }
+  static bool& abstract(Frame& f) { return f.abstract_; }
   static std::vector<std::string>& parent_names(Frame& f) { return f.parent_names_; }
   static std::vector<SourceLocation>& parent_where(Frame& f) { return f.parent_where_; }
   static std::vector<SlotDefinition>& own_slots(Frame& f) { return f.own_slots_; }
@@ -102,20 +104,32 @@ class Parser {
         def.if_needed = demon_call(fv, facet, def.name, frame);
       } else if (facet == "if-added") {
         def.if_added = demon_call(fv, facet, def.name, frame);
-      } else if (facet == "type" || facet == "doc") {
+      } else if (facet == "type" || facet == "doc" || facet == "units") {
         if (!fv.IsScalar()) {
           error(fv,
                 "facet '" + facet + "' of slot '" + def.name + "' in frame '" + frame + "' must be a string");
           continue;
         }
-        (facet == "type" ? def.type : def.doc) = Located<std::string>{fv.Scalar(), at};
+        (facet == "type"  ? def.type
+         : facet == "doc" ? def.doc
+                          : def.units) = Located<std::string>{fv.Scalar(), at};
+      } else if (facet == "required") {
+        const Value flag = fv.IsScalar() ? to_value(fv) : Value();
+        if (!flag.is_boolean()) {
+          error(fv, "facet 'required' of slot '" + def.name + "' in frame '" + frame +
+                        "' must be true or false, got " + short_text(to_value(fv)));
+          continue;
+        }
+        def.required = Located<bool>{flag.get<bool>(), at};
       } else if (facet == "args") {
         parse_args(fv, def, frame);
       } else {
-        error(*facet_key,
-              "unknown facet '" + facet + "' in slot '" + def.name + "' of frame '" + frame +
-                  "' (facets: value, default, if-needed, if-added, type, doc, args; write a map value "
-                  "as {value: {...}})");
+        std::string hint = did_you_mean(facet, facet_names());
+        if (hint.empty()) hint = "; write a map value as {value: {...}}";
+        error(*facet_key, "unknown facet '" + facet + "' in slot '" + def.name + "' of frame '" + frame +
+                              "' (facets: value, default, if-needed, if-added, type, doc, required, units, "
+                              "args)" +
+                              hint);
       }
     }
     return def;
@@ -173,6 +187,13 @@ class Parser {
         } else {
           error(v, "'doc' of frame '" + frame_name + "' must be a string");
         }
+      } else if (key == "abstract") {
+        const Value flag = v.IsScalar() ? to_value(v) : Value();
+        if (flag.is_boolean()) {
+          FrameBuilder::abstract(*frame) = flag.get<bool>();
+        } else {
+          error(v, "'abstract' of frame '" + frame_name + "' must be true or false");
+        }
       } else if (key == "slots") {
         if (v.IsNull()) continue;
         if (!v.IsMap()) {
@@ -195,8 +216,9 @@ class Parser {
           slots.back().frame = frame.get();
         }
       } else {
-        error(*key_node,
-              "unknown key '" + key + "' in frame '" + frame_name + "' (keys: frame, is-a, doc, slots)");
+        static const std::vector<std::string> keys{"frame", "is-a", "doc", "abstract", "slots"};
+        error(*key_node, "unknown key '" + key + "' in frame '" + frame_name +
+                             "' (keys: frame, is-a, doc, abstract, slots)" + did_you_mean(key, keys));
       }
     }
     return frame;
@@ -288,8 +310,8 @@ Value yaml_to_value(const YamlNode& node) {
 }
 
 const std::vector<std::string>& facet_names() {
-  static const std::vector<std::string> names{"value", "default", "if-needed", "if-added",
-                                              "type",  "doc",     "args"};
+  static const std::vector<std::string> names{"value", "default",  "if-needed", "if-added", "type",
+                                              "doc",   "required", "units",     "args"};
   return names;
 }
 

@@ -6,6 +6,7 @@
 
 #include "engine/frames/frame_loader.hpp"
 #include "engine/frames/inheritance.hpp"
+#include "engine/frames/suggest.hpp"
 
 namespace apo::frames {
 
@@ -110,7 +111,8 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
       auto it = by_name_.find(f->parent_names_[i]);
       if (it == by_name_.end()) {
         diagnostics.push_back({Diagnostic::Severity::kError, f->parent_where_[i],
-                               "unknown parent '" + f->parent_names_[i] + "' of frame '" + f->name() + "'"});
+                               "unknown parent '" + f->parent_names_[i] + "' of frame '" + f->name() + "'" +
+                                   did_you_mean(f->parent_names_[i], names())});
         continue;
       }
       parents[f->id_].push_back(it->second);
@@ -192,6 +194,8 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
         if (def.if_added && !e.if_added) e.if_added = &def;
         if (def.type && !e.type) e.type = &def;
         if (def.doc && !e.doc) e.doc = &def;
+        if (def.required && !e.required) e.required = &def;
+        if (def.units && !e.units) e.units = &def;
       }
     }
   }
@@ -210,8 +214,17 @@ const Frame* KnowledgeBase::find(std::string_view name) const {
 
 const Frame& KnowledgeBase::frame(std::string_view name) const {
   const Frame* f = find(name);
-  if (f == nullptr) throw InputError({}, "unknown frame '" + std::string(name) + "'");
+  if (f == nullptr)
+    throw InputError({}, "unknown frame '" + std::string(name) + "'" + did_you_mean(name, names()));
   return *f;
+}
+
+std::vector<std::string> KnowledgeBase::names() const {
+  std::vector<std::string> out;
+  out.reserve(frames_.size());
+  for (const auto& f : frames_) out.push_back(f->name());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::vector<const Frame*> KnowledgeBase::descendants(const Frame& ancestor) const {

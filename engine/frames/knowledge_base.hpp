@@ -54,6 +54,8 @@ class KnowledgeBase {
   /// Every frame, sorted by name.
   const std::vector<const Frame*>& frames() const { return sorted_; }
   std::size_t size() const { return frames_.size(); }
+  /// The names of every frame, sorted (for suggestions).
+  std::vector<std::string> names() const;
   /// The frames that are (transitively) is-a `ancestor`, without `ancestor` itself, sorted by name.
   std::vector<const Frame*> descendants(const Frame& ancestor) const;
   /// The files loaded, in load order.

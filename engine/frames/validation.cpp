@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/frames/suggest.hpp"
+
 namespace apo::frames {
 
 namespace {
@@ -23,6 +25,38 @@ std::string describe(const SlotDefinition& d) {
   return out.empty() ? "declared only" : out;
 }
 
+// The names of the frame's slots that some frame declares with a type (for suggestions).
+std::vector<std::string> declared_slots(const Frame& f, std::string_view except) {
+  std::vector<std::string> out;
+  for (const EffectiveSlot& s : f.slots()) {
+    if (s.type != nullptr && s.name != except) out.push_back(s.name);
+  }
+  return out;
+}
+
+std::vector<std::string> slot_names(const Frame& f) {
+  std::vector<std::string> out;
+  for (const EffectiveSlot& s : f.slots()) out.push_back(s.name);
+  return out;
+}
+
+// True when a frame of f's linearisation other than f itself writes slot `name`.
+bool inherits_slot(const Frame& f, std::string_view name) {
+  for (const Frame* a : f.linearisation()) {
+    if (a == &f) continue;
+    for (const SlotDefinition& d : a->own_slots()) {
+      if (d.name == name) return true;
+    }
+  }
+  return false;
+}
+
+std::string join(const Value& values) {
+  std::string out;
+  for (const Value& v : values) out += (out.empty() ? "" : ", ") + short_text(v);
+  return out;
+}
+
 std::string argument_list(const Demon& demon) {
   std::string out;
   for (const auto& a : demon.arguments) out += (out.empty() ? "" : ", ") + a.name;
@@ -34,6 +68,12 @@ class Checker {
   Checker(const KnowledgeBase& kb, const DemonRegistry& demons) : kb_(kb), demons_(demons) {}
 
   std::vector<Diagnostic> run() {
+    // A frame some frame is-a is not concrete: its descendants are what gets instantiated.
+    has_child_.assign(kb_.size(), false);
+    for (FrameId id = 0; id < kb_.size(); ++id) {
+      for (const Frame* p : kb_.frame(id).parents()) has_child_[p->id()] = true;
+    }
+    for (const Demon* d : demons_.all()) demon_names_.push_back(d->name);
     for (FrameId id = 0; id < kb_.size(); ++id) check_frame(kb_.frame(id));
     sort_by_place(out_);
     return std::move(out_);
@@ -51,18 +91,65 @@ class Checker {
                    const SourceLocation* at = nullptr) {
     const EffectiveSlot* s = f.slot(def.name);
     if (s == nullptr || s->type == nullptr || !known_type(kb_, s->type->type->value)) return;
-    if (fits_type(kb_, s->type->type->value, v.value)) return;
+    const std::string& type = s->type->type->value;
+    if (fits_type(kb_, type, v.value)) {
+      if (type == "path") check_path(f, def, v, at);
+      return;
+    }
+    std::string allowed;
+    if (const Value* values = enumeration_values(kb_, type)) allowed = "; one of: " + join(*values);
     error(at != nullptr ? *at : v.where, std::string(facet) + " " + short_text(v.value) + " of slot '" +
                                              def.name + "' in frame '" + f.name() + "' is not of type '" +
-                                             s->type->type->value + "' (type from frame '" +
-                                             s->type->frame->name() + "')");
+                                             type + "' (type from frame '" + s->type->frame->name() + "')" +
+                                             allowed);
+  }
+
+  // A path names a regular file relative to the file of the frame that writes it.
+  void check_path(const Frame& f, const SlotDefinition& def, const Located<Value>& v,
+                  const SourceLocation* inherited_at) {
+    if (inherited_at != nullptr || !v.value.is_string()) return;  // Checked in the frame that wrote it.
+    const std::filesystem::path written = v.value.get<std::string>();
+    const std::filesystem::path resolved =
+        (std::filesystem::path(v.where.file).parent_path() / written).lexically_normal();
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(resolved, ec)) return;
+    error(v.where, "file '" + written.string() + "' of slot '" + def.name + "' in frame '" + f.name() +
+                       "' does not exist (looked for " + resolved.string() +
+                       ", relative to the frame's file)");
+  }
+
+  // A slot no frame of the linearisation writes before this one is introduced here and must be declared
+  // here with a type; otherwise it is most likely a misspelt inherited slot.
+  void check_declared(const Frame& f, const SlotDefinition& def) {
+    if (def.type || inherits_slot(f, def.name)) return;
+    std::string chain;
+    for (std::size_t i = 1; i < f.linearisation().size(); ++i)
+      chain += (chain.empty() ? "" : ", ") + f.linearisation()[i]->name();
+    error(def.where, "slot '" + def.name + "' of frame '" + f.name() + "' is declared nowhere: no frame of " +
+                         (chain.empty() ? std::string("its is-a chain") : "its is-a chain (" + chain + ")") +
+                         " gives it a type; declare it with type and doc in the frame that introduces it" +
+                         did_you_mean(def.name, declared_slots(f, def.name)));
+  }
+
+  // A concrete frame (no frame is-a it, not `abstract: true`) fills every required slot somehow.
+  void check_required(const Frame& f) {
+    if (f.is_abstract() || has_child_[f.id()]) return;
+    for (const EffectiveSlot& s : f.slots()) {
+      if (s.required == nullptr || !s.required->required->value) continue;
+      if (s.value != nullptr || s.default_value != nullptr || s.if_needed != nullptr) continue;
+      error(f.where(), "frame '" + f.name() + "' does not fill required slot '" + s.name +
+                           "' (required by frame '" + s.required->frame->name() + "' at " +
+                           s.required->required->where.str() +
+                           "): give it a value, a default or an if-needed demon, or mark the frame "
+                           "'abstract: true'");
+    }
   }
 
   void check_demon(const Frame& f, const SlotDefinition& def, const DemonCall& call, const Demon** found) {
     *found = demons_.find(call.demon);
     if (*found == nullptr) {
-      error(call.where,
-            "unknown demon '" + call.demon + "' (slot '" + def.name + "' of frame '" + f.name() + "')");
+      error(call.where, "unknown demon '" + call.demon + "' (slot '" + def.name + "' of frame '" + f.name() +
+                            "')" + did_you_mean_or_list(call.demon, demon_names_, "registered demons"));
       return;
     }
     // Every required argument is bound in args or found as a slot of the same name.
@@ -75,7 +162,9 @@ class Checker {
   }
 
   void check_frame(const Frame& f) {
+    check_required(f);
     for (const SlotDefinition& def : f.own_slots()) {
+      check_declared(f, def);
       // Demons named by the facets, and their arguments.
       const Demon* needed = nullptr;
       const Demon* added = nullptr;
@@ -88,7 +177,8 @@ class Checker {
       for (const auto& b : def.args) {
         if (b.is_slot && f.slot(b.slot) == nullptr) {
           error(b.where, "argument '" + b.name + "' of slot '" + def.name + "' in frame '" + f.name() +
-                             "' names '" + b.slot + "', which is no slot of frame '" + f.name() + "'");
+                             "' names '" + b.slot + "', which is no slot of frame '" + f.name() + "'" +
+                             did_you_mean(b.slot, slot_names(f)));
         }
         const bool known_demons =
             (def.if_needed ? needed != nullptr : true) && (def.if_added ? added != nullptr : true);
@@ -105,7 +195,7 @@ class Checker {
         error(def.type->where,
               "unknown type '" + def.type->value + "' of slot '" + def.name + "' in frame '" + f.name() +
                   "' (types: number, integer, string, boolean, list, map, any, frame, length, path, pose, " +
-                  "direction, grasp, or a frame name)");
+                  "direction, grasp, or a frame name)" + did_you_mean(def.type->value, type_names()));
       }
       if (def.value) check_value(f, def, *def.value, "value");
       if (def.default_value) check_value(f, def, *def.default_value, "default");
@@ -151,8 +241,17 @@ class Checker {
     }
   }
 
+  std::vector<std::string> type_names() const {
+    std::vector<std::string> out(std::begin(kBuiltinTypes), std::end(kBuiltinTypes));
+    const auto frames = kb_.names();
+    out.insert(out.end(), frames.begin(), frames.end());
+    return out;
+  }
+
   const KnowledgeBase& kb_;
   const DemonRegistry& demons_;
+  std::vector<bool> has_child_;
+  std::vector<std::string> demon_names_;
   std::vector<Diagnostic> out_;
 };
 
@@ -161,6 +260,15 @@ class Checker {
 bool known_type(const KnowledgeBase& kb, const std::string& type) {
   return std::find(std::begin(kBuiltinTypes), std::end(kBuiltinTypes), type) != std::end(kBuiltinTypes) ||
          kb.find(type) != nullptr;
+}
+
+const Value* enumeration_values(const KnowledgeBase& kb, const std::string& type) {
+  const Frame* of = kb.find(type);
+  const Frame* enumeration = kb.find(kEnumerationFrame);
+  if (of == nullptr || enumeration == nullptr || of == enumeration || !of->is_a(*enumeration)) return nullptr;
+  const Value* values = of->static_value("values");
+  static const Value kNone = Value::array();
+  return values != nullptr && values->is_array() ? values : &kNone;
 }
 
 bool fits_type(const KnowledgeBase& kb, const std::string& type, const Value& value) {
@@ -180,6 +288,10 @@ bool fits_type(const KnowledgeBase& kb, const std::string& type, const Value& va
   if (type == "boolean") return value.is_boolean();
   if (type == "list") return value.is_array();
   if (type == "map") return value.is_object();
+  // An enumeration: one of its values; any other frame type: a string naming a frame that is-a it.
+  if (const Value* values = enumeration_values(kb, type)) {
+    return std::any_of(values->begin(), values->end(), [&](const Value& v) { return same_value(v, value); });
+  }
   if (!value.is_string()) return false;
   const Frame* named = kb.find(value.get_ref<const std::string&>());
   if (type == "frame") return named != nullptr;

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chrono>
 
+#include "engine/frames/suggest.hpp"
 #include "engine/frames/validation.hpp"
 
 namespace apo::frames {
@@ -119,8 +120,10 @@ std::uint32_t WorkingState::slot_index(InstanceId instance, std::string_view slo
   const Instance& i = instances_.at(instance);
   const int index = i.frame->slot_index(slot);
   if (index < 0) {
+    std::vector<std::string> names;
+    for (const EffectiveSlot& s : i.frame->slots()) names.push_back(s.name);
     throw InputError({}, "frame '" + i.frame->name() + "' has no slot '" + std::string(slot) +
-                             "' (instance " + i.name + ")");
+                             "' (instance " + i.name + ")" + did_you_mean(slot, names));
   }
   return static_cast<std::uint32_t>(index);
 }
@@ -248,6 +251,19 @@ const Value& WorkingState::fill(InstanceId instance, std::uint32_t index) {
   }
 }
 
+namespace {
+
+// "; one of: S, A, ..." for an enumerated type, else "".
+std::string allowed_values(const KnowledgeBase& kb, const std::string& type) {
+  const Value* values = enumeration_values(kb, type);
+  if (values == nullptr) return {};
+  std::string out;
+  for (const Value& v : *values) out += (out.empty() ? "; one of: " : ", ") + short_text(v);
+  return out;
+}
+
+}  // namespace
+
 void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_ptr<const Value> value,
                          ValueSource source, const SlotDefinition* definition, std::uint64_t by,
                          const SourceLocation& where, std::string note) {
@@ -257,7 +273,8 @@ void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_p
   if (s.type != nullptr && !fits_type(*kb_, s.type->type->value, *value)) {
     throw InputError(where, "value " + short_text(*value) + " of slot '" + s.name + "' of " + i.name +
                                 " is not of type '" + type_of(s) + "' (type from frame '" +
-                                s.type->frame->name() + "' at " + s.type->type->where.str() + ")");
+                                s.type->frame->name() + "' at " + s.type->type->where.str() + ")" +
+                                allowed_values(*kb_, s.type->type->value));
   }
   // Store, keeping the previous state for undo.
   if (i.slots.empty()) i.slots.resize(i.frame->slots().size());

@@ -5,10 +5,10 @@
 frame: task-model
 doc: An abstract task model; its instances carry the motion parameters of one observed task.
 slots:
-  kind: {type: string, doc: 'assembly (an arc of the procedure graph), transport or disassembly.'}
-  start-relation: {type: string, doc: 'The letter (S, A, ..., I) of the relation before the task; frame relation-X describes it.'}
-  end-relation: {type: string, doc: 'The letter of the relation after the task.'}
-  action: {type: motion-macro, doc: The motion macro that performs the task.}
+  kind: {type: task-kind, required: true, doc: 'assembly (an arc of the procedure graph), transport or disassembly.'}
+  start-relation: {type: relation-letter, required: true, doc: 'The letter (S, A, ..., I) of the relation before the task; frame relation-X describes it.'}
+  end-relation: {type: relation-letter, required: true, doc: 'The letter of the relation after the task.'}
+  action: {type: motion-macro, required: true, doc: The motion macro that performs the task.}
   manipulated-object:
     if-needed: manipulated-object
     type: string
@@ -23,16 +23,23 @@ slots:
       normal, the pure detach direction or the insertion axis pointing out); the object moves along its
       opposite.
   via-configurations: {default: [], type: list, doc: Intermediate poses of a move (transport through free space).}
+  constraint-direction:
+    type: direction
+    doc: >-
+      Unit direction in the world that the insert-between macro complies along: the constrained direction
+      of the relation it fits the object across (filled only by the task models that use insert-between).
   grasp: {type: grasp, doc: The grasp of the object (one of its candidates or a synthesised one).}
   approach-distance:
     if-needed: kb-parameter
     args: {name: approach-distance}
     type: length
+    units: m
     doc: The paper's 3 cm offset of the approach configuration.
   start-distance:
     if-needed: kb-parameter
     args: {name: start-distance}
     type: length
+    units: m
     doc: The paper's 1 cm offset of the departure and overrun of a guarded move.
 ---
 frame: assembly-task-model
@@ -54,6 +61,7 @@ slots:
     if-needed: sum
     args: {of: [approach-distance, start-distance]}
     type: length
+    units: m
     doc: The longest a guarded move may run before it must have met its contact.
   grasp:
     if-needed: select-grasp

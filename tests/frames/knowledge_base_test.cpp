@@ -106,7 +106,8 @@ TEST(KnowledgeBase, YamlSyntaxErrorNamesItsPlace) {
 
 TEST(KnowledgeBase, UnknownParentIsReportedAtTheParentName) {
   EXPECT_EQ(strings(problems("frame: task-model\n---\nframe: S-to-Q\nis-a: [task-model, task-modle]\n")),
-            (std::vector<std::string>{"kb/x.yaml:4:20: unknown parent 'task-modle' of frame 'S-to-Q'"}));
+            (std::vector<std::string>{
+                "kb/x.yaml:4:20: unknown parent 'task-modle' of frame 'S-to-Q'; did you mean task-model?"}));
 }
 
 TEST(KnowledgeBase, IsACycleNamesTheWholeChain) {
@@ -128,9 +129,54 @@ TEST(KnowledgeBase, UnknownFacetAndKeyAreReportedWhereWritten) {
   EXPECT_EQ(
       strings(problems("frame: f\ncolour: red\nslots:\n  size: {defualt: 2}\n")),
       (std::vector<std::string>{
-          "kb/x.yaml:2:1: unknown key 'colour' in frame 'f' (keys: frame, is-a, doc, slots)",
+          "kb/x.yaml:2:1: unknown key 'colour' in frame 'f' (keys: frame, is-a, doc, abstract, slots)",
           "kb/x.yaml:4:10: unknown facet 'defualt' in slot 'size' of frame 'f' (facets: value, default, "
-          "if-needed, if-added, type, doc, args; write a map value as {value: {...}})"}));
+          "if-needed, if-added, type, doc, required, units, args); did you mean default?"}));
+  // Nothing near: the hint on map values instead.
+  EXPECT_EQ(
+      strings(problems("frame: f\nslots:\n  pose: {position: [0, 0, 0]}\n")),
+      (std::vector<std::string>{
+          "kb/x.yaml:3:10: unknown facet 'position' in slot 'pose' of frame 'f' (facets: value, default, "
+          "if-needed, if-added, type, doc, required, units, args); write a map value as {value: {...}}"}));
+}
+
+TEST(KnowledgeBase, RequiredUnitsAndAbstractAreRead) {
+  const auto kb = KnowledgeBase::from_text(R"(frame: task-model
+abstract: true
+slots:
+  end-relation: {type: string, required: true}
+  speed: {type: number, units: m/s, default: 0.01}
+---
+{frame: S-to-E, is-a: task-model, slots: {end-relation: E}}
+)");
+  EXPECT_TRUE(kb.frame("task-model").is_abstract());
+  EXPECT_FALSE(kb.frame("S-to-E").is_abstract()) << "abstract is not inherited";
+  const EffectiveSlot* end = kb.frame("S-to-E").slot("end-relation");
+  ASSERT_NE(end->required, nullptr);
+  EXPECT_TRUE(end->required->required->value);
+  EXPECT_EQ(end->required->frame->name(), "task-model");
+  const EffectiveSlot* speed = kb.frame("S-to-E").slot("speed");
+  ASSERT_NE(speed->units, nullptr);
+  EXPECT_EQ(speed->units->units->value, "m/s");
+  EXPECT_EQ(speed->required, nullptr);
+  EXPECT_EQ(
+      strings(problems("frame: f\nabstract: maybe\nslots:\n  x: {required: yes-please}\n")),
+      (std::vector<std::string>{"kb/x.yaml:2:11: 'abstract' of frame 'f' must be true or false",
+                                "kb/x.yaml:4:17: facet 'required' of slot 'x' in frame 'f' must be true "
+                                "or false, got yes-please"}));
+}
+
+TEST(KnowledgeBase, UnknownParentAndFrameSuggestTheNearestName) {
+  EXPECT_EQ(strings(problems("frame: task-model\n---\nframe: S-to-E\nis-a: task-modle\n")),
+            (std::vector<std::string>{
+                "kb/x.yaml:4:7: unknown parent 'task-modle' of frame 'S-to-E'; did you mean task-model?"}));
+  const auto kb = KnowledgeBase::from_text("frame: S-to-E\n---\nframe: S-to-A\n");
+  try {
+    kb.frame("S-to-F");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown frame 'S-to-F'; did you mean S-to-A or S-to-E?");
+  }
 }
 
 TEST(KnowledgeBase, BadShapesAreReported) {

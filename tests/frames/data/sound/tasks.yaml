@@ -13,7 +13,7 @@ slots:
   end-relation: {type: relation}
   action: {type: motion-macro}
   approach-distance: {default: 0.03, type: number}
-  goal: {if-needed: copy, args: {from: start-relation}}
+  goal: {if-needed: copy, args: {from: start-relation}, type: string}
 ---
 frame: S-to-A
 is-a: task-model
@@ -23,6 +23,7 @@ slots:
   end-relation: A
   action: move-to-contact
   twice:
+    type: number
     if-needed: sum
     args: {of: [approach-distance, approach-distance]}
 ---
