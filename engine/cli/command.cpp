@@ -22,6 +22,8 @@ void add_common_options(CLI::App& subcommand, CommonOptions& options) {
           "--trace{tree}", options.trace,
           "print demon firing on standard error as it happens: --trace (tree), --trace=json or --trace json")
       ->check(CLI::IsMember({"tree", "json"}));
+  subcommand.add_option("--trace-width", options.trace_width,
+                        "cut each value of the --trace tree to N characters (default: never cut)");
   subcommand.add_option("--why", options.why, "print the chain that produced INSTANCE.SLOT");
 }
 
@@ -29,7 +31,9 @@ void stream_trace(const CommonOptions& options, apo::frames::Trace& trace) {
   if (options.trace == "json") {
     trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_json(e, std::cerr); });
   } else if (!options.trace.empty()) {
-    trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_tree(e, std::cerr); });
+    trace.set_listener([width = options.trace_width](const apo::frames::TraceEvent& e) {
+      apo::frames::print_trace_tree(e, std::cerr, width);
+    });
   }
 }
 

@@ -28,6 +28,7 @@ struct CommonOptions {
   std::string kb_dir;            ///< --kb DIR; empty means the default knowledge base.
   bool json = false;             ///< --json: machine output.
   std::string trace;             ///< "" (off), "tree" (--trace) or "json" (--trace=json).
+  std::size_t trace_width = 0;   ///< --trace-width N: cut tree values to N characters; 0 never cuts.
   std::vector<std::string> why;  ///< --why INSTANCE.SLOT, repeatable.
 };
 
@@ -38,11 +39,12 @@ struct Context {
 
 using SetupFunction = void (*)(CLI::App& apo, Context& context);
 
-/// Adds --kb, --json, --trace[=json] and --why to a subcommand, storing into `options`.
+/// Adds --kb, --json, --trace[=json], --trace-width and --why to a subcommand, storing into `options`.
 void add_common_options(CLI::App& subcommand, CommonOptions& options);
 
 /// Prints every event of `trace` to standard error as it happens, as a tree line (--trace) or a JSON
-/// line (--trace=json or --trace json); does nothing when --trace was not given. Call it right after
+/// line (--trace=json or --trace json); does nothing when --trace was not given. Tree values are whole
+/// unless --trace-width N was given; JSON values always are. Call it right after
 /// making the run's working state, so that a run that fails or hangs still shows what it did.
 void stream_trace(const CommonOptions& options, apo::frames::Trace& trace);
 

@@ -22,6 +22,7 @@ void fill_in_order(frames::WorkingState& state, TaskEnvironment& env,
                    const std::vector<frames::InstanceId>& order, InstantiationResult& result) {
   try {
     for (frames::InstanceId id : order) {
+      const frames::TraceReason reason(state.trace(), "instantiating the path's task frame " + state.name(id));
       for (const std::string& slot : fillable_slots(state.frame(id))) state.get(id, slot);
     }
   } catch (const InputError&) {

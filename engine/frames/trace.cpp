@@ -45,6 +45,8 @@ const char* to_string(EventKind kind) {
 std::uint64_t Trace::add(TraceEvent event) {
   const std::uint64_t seq = next_seq_++;
   event.seq = seq;
+  if (current_reason_ != 0 && event.depth == 0 && event.cause == 0)
+    event.reason = reasons_[current_reason_ - 1];
   if (!enabled_) {
     if (listener_) listener_(event);
     return seq;
@@ -53,6 +55,21 @@ std::uint64_t Trace::add(TraceEvent event) {
   if (listener_) listener_(events_.back());
   return seq;
 }
+
+void Trace::set_reason(std::string reason) {
+  if (reason.empty()) {
+    current_reason_ = 0;
+    return;
+  }
+  reasons_.push_back(std::move(reason));
+  current_reason_ = reasons_.size();
+}
+
+TraceReason::TraceReason(Trace& trace, std::string reason) : trace_(trace), previous_(trace.current_reason_) {
+  trace_.set_reason(std::move(reason));
+}
+
+TraceReason::~TraceReason() { trace_.current_reason_ = previous_; }
 
 const TraceEvent* Trace::event(std::uint64_t seq) const {
   // Sequence numbers increase along events_ (with gaps where recording was off).
@@ -69,10 +86,15 @@ Value args_json(const SlotDefinition& def) {
   return args;
 }
 
-std::string args_text(const SlotDefinition& def) {
+// A value as the tree prints it: whole when width is 0.
+std::string text_of(const Value& value, std::size_t width) {
+  return short_text(value, width == 0 ? std::string::npos : width);
+}
+
+std::string args_text(const SlotDefinition& def, std::size_t width) {
   std::string out;
   for (const auto& a : def.args) {
-    out += (out.empty() ? "" : ", ") + a.name + "=" + (a.is_slot ? a.slot : short_text(a.constant));
+    out += (out.empty() ? "" : ", ") + a.name + "=" + (a.is_slot ? a.slot : text_of(a.constant, width));
   }
   return out;
 }
@@ -108,10 +130,11 @@ Value to_json(const TraceEvent& e) {
   if (e.kind == EventKind::kDemonLeave || e.kind == EventKind::kDemonFail)
     j["duration_us"] = e.duration * 1e6;
   if (!e.note.empty()) j["note"] = e.note;
+  if (!e.reason.empty()) j["reason"] = std::string(e.reason);
   return j;
 }
 
-void print_trace_tree(const TraceEvent& e, std::ostream& out) {
+void print_trace_tree(const TraceEvent& e, std::ostream& out, std::size_t width) {
   out << std::string(static_cast<std::size_t>(2 * e.depth), ' ') << '#' << e.seq << ' ' << to_string(e.kind)
       << ' ';
   switch (e.kind) {
@@ -119,14 +142,15 @@ void print_trace_tree(const TraceEvent& e, std::ostream& out) {
       out << e.instance << " of " << e.frame;
       break;
     case EventKind::kSet:
-      out << place_of(e) << " = " << (e.value ? short_text(*e.value) : "?") << " [" << to_string(e.source);
+      out << place_of(e) << " = " << (e.value ? text_of(*e.value, width) : "?") << " ["
+          << to_string(e.source);
       if (e.definition != nullptr && e.definition->frame != nullptr)
         out << " of " << e.definition->frame->name();
       if (!e.note.empty()) out << ", " << e.note;
       out << ']';
       break;
     case EventKind::kRead:
-      out << place_of(e) << " = " << (e.value ? short_text(*e.value) : "?");
+      out << place_of(e) << " = " << (e.value ? text_of(*e.value, width) : "?");
       if (e.origin != 0) {
         out << " (from #" << e.origin << ')';
       } else if (e.definition != nullptr && e.definition->frame != nullptr) {
@@ -135,11 +159,11 @@ void print_trace_tree(const TraceEvent& e, std::ostream& out) {
       break;
     case EventKind::kDemonEnter:
       out << e.demon << " for " << place_of(e);
-      if (e.args != nullptr && !e.args->args.empty()) out << " (" << args_text(*e.args) << ')';
+      if (e.args != nullptr && !e.args->args.empty()) out << " (" << args_text(*e.args, width) << ')';
       break;
     case EventKind::kDemonLeave:
-      out << e.demon << " = " << (e.value ? short_text(*e.value) : "?") << " (" << milliseconds(e.duration)
-          << ')';
+      out << e.demon << " = " << (e.value ? text_of(*e.value, width) : "?") << " ("
+          << milliseconds(e.duration) << ')';
       break;
     case EventKind::kDemonFail:
       out << e.demon << ": " << e.note.substr(0, e.note.find('\n')) << " (" << milliseconds(e.duration)
@@ -150,11 +174,12 @@ void print_trace_tree(const TraceEvent& e, std::ostream& out) {
       if (!e.demon.empty()) out << " (by " << e.demon << ')';
       break;
   }
+  if (!e.reason.empty()) out << "  [for: " << e.reason << ']';
   out << '\n';
 }
 
-void print_trace_tree(const Trace& trace, std::ostream& out) {
-  for (const auto& e : trace.events()) print_trace_tree(e, out);
+void print_trace_tree(const Trace& trace, std::ostream& out, std::size_t width) {
+  for (const auto& e : trace.events()) print_trace_tree(e, out, width);
 }
 
 void print_trace_json(const TraceEvent& event, std::ostream& out) { out << to_json(event).dump() << '\n'; }

@@ -1,8 +1,10 @@
 // The causal trace of a run: every event (instance made, slot set, slot read by a demon, demon entered,
 // left or failed, outside input read by a demon) with its sequence number, the number of the event that
-// caused it, its depth, instance, slot, demon, arguments, value and duration. Printers: an indented tree
-// (`--trace`) and one JSON object a line (`--trace=json`), for a whole trace or one event at a time as
-// it happens (a listener).
+// caused it, its depth, instance, slot, demon, arguments, value and duration. An event at the top level
+// (depth 0, no cause) also carries the reason the caller gave for its reads (TraceReason: "kb instantiate
+// --get grasp", "instantiating S-to-E#1"). Printers: an indented tree (`--trace`; values whole unless a
+// width is given) and one JSON object a line (`--trace=json`; values whole), for a whole trace or one
+// event at a time as it happens (a listener).
 #pragma once
 
 #include <cstdint>
@@ -61,7 +63,8 @@ struct TraceEvent {
   std::uint64_t origin = 0;                 ///< kRead: the kSet event of the value read (0: a frame's value).
   const SlotDefinition* definition = nullptr;  ///< kRead/kSet of a frame value or default: its definition.
   double duration = 0;                         ///< kDemonLeave, kDemonFail: seconds spent in the demon.
-  std::string note;  ///< kInput: what was read; kDemonFail: the error; kSet from a file: the place.
+  std::string note;         ///< kInput: what was read; kDemonFail: the error; kSet from a file: the place.
+  std::string_view reason;  ///< At the top level: what the caller said it was doing (may be empty).
 };
 
 /// The events of one working state, in order.
@@ -81,24 +84,49 @@ class Trace {
   /// add events to this trace.
   using Listener = std::function<void(const TraceEvent&)>;
   void set_listener(Listener listener) { listener_ = std::move(listener); }
+  /// The reason given to the top-level events added from now on (depth 0, cause 0); "" for none. Prefer
+  /// TraceReason, which restores the previous reason when it goes out of scope.
+  void set_reason(std::string reason);
+  std::string_view reason() const { return reasons_.empty() ? std::string_view() : reasons_.back(); }
 
  private:
+  friend class TraceReason;
   Listener listener_;
+  std::deque<std::string> reasons_;  // Every reason given, the current one last; kept for the views.
+  std::size_t current_reason_ = 0;   // 1 + index in reasons_ of the current reason, 0 for none.
   bool enabled_ = true;
   std::uint64_t next_seq_ = 1;
   std::deque<TraceEvent> events_;  // A deque: appending never moves the events already recorded.
 };
 
+/// States, for as long as it lives, why the caller reads slots from outside a demon: the top-level
+/// events meanwhile carry `reason`. The previous reason is restored when it is destroyed.
+///   TraceReason why(state.trace(), "kb instantiate --get grasp");
+class TraceReason {
+ public:
+  TraceReason(Trace& trace, std::string reason);
+  ~TraceReason();
+  TraceReason(const TraceReason&) = delete;
+  TraceReason& operator=(const TraceReason&) = delete;
+
+ private:
+  Trace& trace_;
+  std::size_t previous_;
+};
+
 /// One event as a JSON object: {"seq", "cause", "depth", "event", "instance", "frame", "slot", "demon",
-/// "args", "value", "source", "origin", "duration_us", "note"} (absent fields are left out).
+/// "args", "value", "source", "origin", "duration_us", "note", "reason"} (absent fields are left out).
+/// Values are never cut.
 Value to_json(const TraceEvent& event);
 
 /// One event as a line of the tree, indented two spaces per depth, with its newline:
 ///   #3 enter offset-along for approach-configuration of S-to-A#1 (from=goal-configuration, ...)
-void print_trace_tree(const TraceEvent& event, std::ostream& out);
+/// A top-level event with a reason ends in "  [for: REASON]". Values (and arguments) are printed whole
+/// when `width` is 0, else cut to `width` characters.
+void print_trace_tree(const TraceEvent& event, std::ostream& out, std::size_t width = 0);
 
 /// The trace as an indented tree, one line an event.
-void print_trace_tree(const Trace& trace, std::ostream& out);
+void print_trace_tree(const Trace& trace, std::ostream& out, std::size_t width = 0);
 
 /// One event as a JSON line: its to_json() object and a newline.
 void print_trace_json(const TraceEvent& event, std::ostream& out);

@@ -13,6 +13,7 @@ ProgramTask program_task(frames::WorkingState& state, frames::InstanceId instanc
   t.instance = state.name(instance);
   t.task_model = frame.name();
   t.observation = observation;
+  const frames::TraceReason reason(state.trace(), "expanding " + t.instance + "'s macro");
   for (const std::string& slot : demons::fillable_slots(frame)) t.slots[slot] = state.get(instance, slot);
   if (t.slots.contains("kind") && t.slots["kind"].is_string()) t.kind = t.slots["kind"].get<std::string>();
   if (t.slots.contains("manipulated-object") && t.slots["manipulated-object"].is_string()) {

@@ -175,5 +175,58 @@ TEST_F(TraceTest, ListenerIsCalledWhileRecordingIsOff) {
   EXPECT_GE(n, 10);
 }
 
+// A value of 120 characters: the tree prints it whole unless a width is given; JSON always whole.
+TEST_F(TraceTest, TreeValuesAreWholeUnlessAWidthIsGivenAndJsonValuesAlways) {
+  const InstanceId t = state.make_instance("task");
+  const std::string long_text(120, 'x');
+  state.set(t, "empty", Value(long_text));
+  std::ostringstream whole, cut, json;
+  print_trace_tree(state.trace(), whole);
+  print_trace_tree(state.trace(), cut, 20);
+  print_trace_json(state.trace(), json);
+  EXPECT_NE(whole.str().find("#2 set task#1.empty = " + long_text + " [user]\n"), std::string::npos)
+      << whole.str();
+  EXPECT_NE(cut.str().find("#2 set task#1.empty = " + std::string(17, 'x') + "... [user]\n"),
+            std::string::npos)
+      << cut.str();
+  EXPECT_NE(json.str().find("\"value\":\"" + long_text + "\""), std::string::npos) << json.str();
+}
+
+// Only top-level events carry the reason; it ends with its scope and nested reasons restore the outer.
+TEST_F(TraceTest, TopLevelEventsCarryTheReasonTheCallerGave) {
+  const InstanceId t = state.make_instance("task");
+  {
+    const TraceReason outer(state.trace(), "kb instantiate --get approach");
+    state.get(t, "approach");
+    {
+      const TraceReason inner(state.trace(), "expanding task#1's macro");
+      state.get(t, "scaled");
+    }
+    state.set(t, "empty", Value(1));
+  }
+  state.set(t, "empty", Value(2));
+  std::vector<std::pair<std::string, std::string>> roots;  // (event, reason) at depth 0, cause 0
+  for (const auto& e : state.trace().events()) {
+    if (e.depth == 0 && e.cause == 0) roots.emplace_back(to_string(e.kind), std::string(e.reason));
+    if (e.depth > 0) {
+      EXPECT_TRUE(e.reason.empty()) << "event #" << e.seq;
+    }
+  }
+  EXPECT_EQ(roots,
+            (std::vector<std::pair<std::string, std::string>>{{"instance", ""},
+                                                              {"enter", "kb instantiate --get approach"},
+                                                              {"enter", "expanding task#1's macro"},
+                                                              {"set", "kb instantiate --get approach"},
+                                                              {"set", ""}}));
+  std::ostringstream tree, json;
+  print_trace_tree(state.trace(), tree);
+  print_trace_json(state.trace(), json);
+  EXPECT_NE(tree.str().find(" for task#1.approach (from=goal, along=direction, distance=distance)  [for: kb "
+                            "instantiate --get approach]\n"),
+            std::string::npos)
+      << tree.str();
+  EXPECT_NE(json.str().find("\"reason\":\"expanding task#1's macro\""), std::string::npos) << json.str();
+}
+
 }  // namespace
 }  // namespace apo::frames
