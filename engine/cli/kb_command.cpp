@@ -1,5 +1,6 @@
-// `apo kb list/show/query/instantiate/check/graph`: the knowledge base from the command line.
+// `apo kb list/show/query/instantiate/check/graph/tree/demons`: the knowledge base from the command line.
 #include <iostream>
+#include <map>
 #include <set>
 
 #include "engine/cli/command.hpp"
@@ -21,7 +22,27 @@ struct KbOptions {
   std::vector<std::string> select;
   std::vector<std::string> set;
   std::vector<std::string> get;
+  std::string uses_demon;
+  std::string has_facet;
+  bool all = false;
+  bool markdown = false;
+  std::string demon;
 };
+
+const char* const kQueryHelp =
+    "frames is-a F whose slots have given values, or that use a demon or a facet. Every condition "
+    "must hold:\n"
+    "  --is-a F            frames that are (transitively) is-a F\n"
+    "  --where SLOT=VALUE  the slot's static value (its value, else its default, inherited or not) equals "
+    "VALUE\n"
+    "  --uses-demon NAME   a slot, own or inherited, names demon NAME in if-needed or if-added\n"
+    "  --has-facet FACET   a slot, own or inherited, gives FACET (value, default, if-needed, if-added, "
+    "type, doc, required, units, args)\n"
+    "Output: one line per frame, FRAME then a tab-separated column per --select slot (its static value, "
+    "else the facet a read would use: 'if-needed DEMON'), then, with --uses-demon or --has-facet, the "
+    "matching slots separated by commas. With --json, an array of {frame, SLOT: value, ..., slots}; a "
+    "selected slot that only a demon fills is {\"if-needed\": DEMON}. A slot or facet that nothing "
+    "declares is bad input (exit 2) with the nearest name.";
 
 std::vector<std::string> split_commas(const std::vector<std::string>& items) {
   std::vector<std::string> out;
@@ -81,6 +102,8 @@ Value show_slot(const fr::EffectiveSlot& s) {
     j["default-value"] = s.default_value->default_value->value;
   if (s.if_added != nullptr) j["if-added"] = s.if_added->if_added->demon;
   if (s.type != nullptr) j["type"] = s.type->type->value;
+  if (s.units != nullptr) j["units"] = s.units->units->value;
+  if (s.required != nullptr && s.required->required->value) j["required"] = true;
   if (s.doc != nullptr) j["doc"] = s.doc->doc->value;
   return j;
 }
@@ -95,6 +118,7 @@ void run_show(const KbOptions& o) {
     for (const auto& s : f.slots()) slots[s.name] = show_slot(s);
     Value out = {
         {"frame", f.name()}, {"is-a", lin}, {"doc", f.doc()}, {"where", f.where().str()}, {"slots", slots}};
+    if (f.is_abstract()) out["abstract"] = true;
     std::cout << out.dump(2) << "\n";
     return;
   }
@@ -103,6 +127,7 @@ void run_show(const KbOptions& o) {
   for (std::size_t i = 1; i < f.linearisation().size(); ++i) std::cout << " " << f.linearisation()[i]->name();
   std::cout << "\n";
   if (!f.doc().empty()) std::cout << "doc: " << f.doc() << "\n";
+  if (f.is_abstract()) std::cout << "abstract: true\n";
   std::cout << "slots:\n";
   for (const auto& s : f.slots()) {
     const Value j = show_slot(s);
@@ -115,6 +140,8 @@ void run_show(const KbOptions& o) {
     if (j.contains("default")) what = "default " + fr::short_text(j["default"]);
     if (what.empty()) what = "(no value)";
     if (j.contains("type")) what += "  type " + j["type"].get<std::string>();
+    if (j.contains("units")) what += "  units " + j["units"].get<std::string>();
+    if (j.contains("required")) what += "  required";
     if (j.contains("if-added")) what += "  if-added " + j["if-added"].get<std::string>();
     std::cout << "  " << s.name << ": " << what << "  from " << j["from"].get<std::string>() << " ("
               << j["where"].get<std::string>() << ")\n";
@@ -127,12 +154,29 @@ void run_query(const KbOptions& o) {
   q.is_a = o.is_a;
   for (const auto& w : o.where) q.where.push_back(fr::parse_condition(w));
   q.select = split_commas(o.select);
+  q.has_facet = o.has_facet;
+  q.uses_demon = o.uses_demon;
+  // A demon is known when it is registered or some frame names it.
+  if (!q.uses_demon.empty() && apo::cli::standard_demons().find(q.uses_demon) == nullptr) {
+    std::vector<std::string> names;
+    for (const fr::Demon* d : apo::cli::standard_demons().all()) names.push_back(d->name);
+    throw apo::InputError({"--uses-demon"},
+                          "unknown demon '" + q.uses_demon + "'" +
+                              fr::did_you_mean_or_list(q.uses_demon, names, "registered demons"));
+  }
+  const bool matching = !q.uses_demon.empty() || !q.has_facet.empty();
   const auto rows = fr::run_query(kb, q);
   if (o.common.json) {
     Value out = Value::array();
     for (const auto& r : rows) {
       Value row = {{"frame", r.frame->name()}};
-      for (std::size_t i = 0; i < q.select.size(); ++i) row[q.select[i]] = r.selected[i];
+      for (std::size_t i = 0; i < q.select.size(); ++i) {
+        row[q.select[i]] =
+            r.selected_facet[i].empty()
+                ? r.selected[i]
+                : Value{{"if-needed", r.selected_facet[i].substr(std::string("if-needed ").size())}};
+      }
+      if (matching) row["slots"] = r.matched_slots;
       out.push_back(row);
     }
     std::cout << out.dump(2) << "\n";
@@ -140,7 +184,14 @@ void run_query(const KbOptions& o) {
   }
   for (const auto& r : rows) {
     std::cout << r.frame->name();
-    for (const auto& v : r.selected) std::cout << "\t" << fr::short_text(v);
+    for (std::size_t i = 0; i < r.selected.size(); ++i)
+      std::cout << "\t"
+                << (r.selected_facet[i].empty() ? fr::short_text(r.selected[i]) : r.selected_facet[i]);
+    if (matching) {
+      std::string slots;
+      for (const auto& m : r.matched_slots) slots += (slots.empty() ? "" : ",") + m;
+      std::cout << "\t" << slots;
+    }
     std::cout << "\n";
   }
 }
@@ -150,14 +201,21 @@ void run_instantiate(const KbOptions& o) {
   fr::WorkingState state(kb, apo::cli::standard_demons());
   apo::cli::stream_trace(o.common, state.trace());
   // Make the instance, set what was asked, then read.
-  const fr::InstanceId id = state.make_instance(o.frame);
+  const fr::InstanceId id = [&] {
+    const fr::TraceReason reason(state.trace(), "kb instantiate " + o.frame);
+    return state.make_instance(o.frame);
+  }();
   const std::string name = state.name(id);
   for (const auto& s : o.set) {
+    const fr::TraceReason reason(state.trace(), "kb instantiate --set " + s);
     const auto c = fr::parse_condition(s, "--set");
     state.set(id, c.slot, c.value, {fr::ValueSource::kUser, {"--set " + s}});
   }
   Value slots = Value::object();
-  for (const auto& slot : split_commas(o.get)) slots[slot] = state.get(id, slot);
+  for (const auto& slot : split_commas(o.get)) {
+    const fr::TraceReason reason(state.trace(), "kb instantiate --get " + slot);
+    slots[slot] = state.get(id, slot);
+  }
   for (const auto& w : o.common.why) {
     const auto node = fr::why(state, w);
     if (o.common.json) {
@@ -201,39 +259,203 @@ void run_check(const KbOptions& o, apo::cli::Context& context) {
   if (errors > 0) context.exit_code = apo::cli::kBadInput;
 }
 
-// The procedure graph: one node per relation met as start or end of a task model, one edge per task model.
+// One arc of the procedure graph: a task model with its start and end relations.
+struct GraphEdge {
+  const fr::Frame* task = nullptr;
+  std::string start, end, action, kind;
+};
+
+// The procedure graph: one node per relation met as start or end of a task model, one edge per task
+// model. Transport and disassembly models (kind other than assembly) only with --all.
 void run_graph(const KbOptions& o) {
   const auto kb = fr::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
   const std::string root = o.is_a.empty() ? "task-model" : o.is_a;
   const auto tasks = kb.descendants(kb.frame(root));
-  auto text = [](const Value* v) { return v == nullptr ? std::string("?") : fr::short_text(*v, 1000); };
+  auto text = [](const Value* v) {
+    return v == nullptr ? std::string() : fr::short_text(*v, std::string::npos);
+  };
+  std::set<std::string> nodes;
+  std::vector<GraphEdge> edges;
+  for (const fr::Frame* t : tasks) {
+    const Value* start = t->static_value("start-relation");
+    const Value* end = t->static_value("end-relation");
+    if (start == nullptr || end == nullptr) continue;
+    GraphEdge e{t, text(start), text(end), text(t->static_value("action")), text(t->static_value("kind"))};
+    if (!o.all && !e.kind.empty() && e.kind != "assembly") continue;
+    nodes.insert(e.start);
+    nodes.insert(e.end);
+    edges.push_back(std::move(e));
+  }
+  if (o.common.json) {
+    Value out = {{"nodes", Value::array()}, {"edges", Value::array()}};
+    for (const auto& n : nodes) out["nodes"].push_back(n);
+    for (const auto& e : edges) {
+      out["edges"].push_back({{"task-model", e.task->name()},
+                              {"start", e.start},
+                              {"end", e.end},
+                              {"action", e.action},
+                              {"kind", e.kind}});
+    }
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
   auto escape = [](const std::string& s) {
     std::string out;
     for (char c : s) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
     return out;
   };
   auto quote = [&](const std::string& s) { return "\"" + escape(s) + "\""; };
-  std::set<std::string> nodes;
-  std::vector<std::string> edges;
-  for (const fr::Frame* t : tasks) {
-    const Value* start = t->static_value("start-relation");
-    const Value* end = t->static_value("end-relation");
-    if (start == nullptr || end == nullptr) continue;
-    nodes.insert(text(start));
-    nodes.insert(text(end));
-    edges.push_back("  " + quote(text(start)) + " -> " + quote(text(end)) + " [label=\"" + escape(t->name()) +
-                    "\\n" + escape(text(t->static_value("action"))) + "\"];");
-  }
   std::cout << "digraph procedure {\n";
   for (const auto& n : nodes) std::cout << "  " << quote(n) << ";\n";
-  for (const auto& e : edges) std::cout << e << "\n";
+  for (const auto& e : edges) {
+    std::cout << "  " << quote(e.start) << " -> " << quote(e.end) << " [label=\"" << escape(e.task->name())
+              << "\\n"
+              << escape(e.action.empty() ? "?" : e.action) << "\"];\n";
+  }
   std::cout << "}\n";
+}
+
+// A frame's doc on one line (a literal block's line breaks become spaces).
+std::string one_line(const std::string& doc) {
+  std::string line = doc;
+  while (!line.empty() && line.back() == '\n') line.pop_back();
+  for (char& c : line) {
+    if (c == '\n') c = ' ';
+  }
+  return line;
+}
+
+// The is-a hierarchy below `root` (or below every frame without parents), as browse-classes shows it:
+// a frame with several parents appears under each, marked '*'.
+void run_tree(const KbOptions& o) {
+  const auto kb = fr::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
+  std::map<const fr::Frame*, std::vector<const fr::Frame*>> children;
+  std::vector<const fr::Frame*> roots;
+  for (const fr::Frame* f : kb.frames()) {
+    for (const fr::Frame* p : f->parents()) children[p].push_back(f);
+    if (f->parents().empty()) roots.push_back(f);
+  }
+  if (!o.is_a.empty()) roots = {&kb.frame(o.is_a)};
+  auto json_of = [&](auto&& self, const fr::Frame* f) -> Value {
+    Value j = {{"frame", f->name()}, {"doc", one_line(f->doc())}, {"children", Value::array()}};
+    for (const fr::Frame* c : children[f]) j["children"].push_back(self(self, c));
+    return j;
+  };
+  auto print = [&](auto&& self, const fr::Frame* f, int depth) -> void {
+    std::cout << std::string(static_cast<std::size_t>(2 * depth), ' ') << f->name()
+              << (f->parents().size() > 1 ? "*" : "");
+    const std::string doc = one_line(f->doc());
+    if (!doc.empty()) std::cout << "  -- " << doc;
+    std::cout << "\n";
+    for (const fr::Frame* c : children[f]) self(self, c, depth + 1);
+  };
+  if (o.common.json) {
+    Value out = Value::array();
+    for (const fr::Frame* r : roots) out.push_back(json_of(json_of, r));
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  for (const fr::Frame* r : roots) print(print, r, 0);
+}
+
+// The argument list of a demon as the Markdown table prints it.
+std::string markdown_args(const fr::Demon& d) {
+  std::string out;
+  for (const auto& a : d.arguments) {
+    out += (out.empty() ? "" : "; ") + ("`" + a.name + "`") + " (" + a.type +
+           (a.required ? "" : ", optional") + "): " + a.doc;
+  }
+  return out;
+}
+
+std::string markdown_cell(std::string text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+// kb/DEMONS.md: the registry as a Markdown table.
+std::string demons_markdown(const apo::frames::DemonRegistry& registry) {
+  std::string out =
+      "# The demons the knowledge base names\n"
+      "\n"
+      "Generated by `apo kb demons --markdown` from the demon registry (engine/demons/assembly_demons.cpp,\n"
+      "engine/cli/standard_demons.cpp): do not edit by hand; a test fails when this file differs from the\n"
+      "registry. Every `if-needed` or `if-added` facet in `kb/` names one of these demons. `args` values "
+      "that\n"
+      "name a slot of the same frame are read from that slot (which may fire its own demon); other values "
+      "are\n"
+      "constants; an argument of type `slot` is read as written (the slot's name). Poses are object poses "
+      "in\n"
+      "the world (`X_WO`), directions unit vectors in the world, lengths metres. \"The run\" is one\n"
+      "recognition or planning run: its pre, post and warehouse world models, the manipulated object, and "
+      "the\n"
+      "path of task models recognition found.\n"
+      "\n"
+      "| demon | args | returns | meaning |\n"
+      "|---|---|---|---|\n";
+  for (const apo::frames::Demon* d : registry.all()) {
+    out += "| `" + d->name + "` | " + markdown_cell(markdown_args(*d)) + " | " + d->returns.type +
+           (d->returns.doc.empty() ? "" : ": " + markdown_cell(d->returns.doc)) + " | " +
+           markdown_cell(d->doc) + " |\n";
+  }
+  return out;
+}
+
+Value demon_json(const fr::Demon& d) {
+  Value args = Value::array();
+  for (const auto& a : d.arguments)
+    args.push_back({{"name", a.name}, {"type", a.type}, {"required", a.required}, {"doc", a.doc}});
+  return {{"demon", d.name},
+          {"args", args},
+          {"returns", {{"type", d.returns.type}, {"doc", d.returns.doc}}},
+          {"doc", d.doc}};
+}
+
+void print_demon(const fr::Demon& d) {
+  std::cout << d.name << " -> " << d.returns.type << "\n  " << d.doc << "\n";
+  for (const auto& a : d.arguments) {
+    std::cout << "  arg " << a.name << " (" << a.type << (a.required ? ", required" : ", optional") << ")"
+              << (a.doc.empty() ? "" : ": " + a.doc) << "\n";
+  }
+  std::cout << "  returns " << d.returns.type << (d.returns.doc.empty() ? "" : ": " + d.returns.doc) << "\n";
+}
+
+void run_demons(const KbOptions& o) {
+  const fr::DemonRegistry& registry = apo::cli::standard_demons();
+  if (o.markdown) {
+    std::cout << demons_markdown(registry);
+    return;
+  }
+  std::vector<const fr::Demon*> demons = registry.all();
+  if (!o.demon.empty()) {
+    const fr::Demon* d = registry.find(o.demon);
+    if (d == nullptr) {
+      std::vector<std::string> names;
+      for (const fr::Demon* x : demons) names.push_back(x->name);
+      throw apo::InputError({}, "unknown demon '" + o.demon + "'" +
+                                    fr::did_you_mean_or_list(o.demon, names, "registered demons"));
+    }
+    demons = {d};
+  }
+  if (o.common.json) {
+    Value out = Value::array();
+    for (const fr::Demon* d : demons) out.push_back(demon_json(*d));
+    std::cout << (o.demon.empty() ? out : out.front()).dump(2) << "\n";
+    return;
+  }
+  for (std::size_t i = 0; i < demons.size(); ++i) {
+    if (i > 0) std::cout << "\n";
+    print_demon(*demons[i]);
+  }
 }
 
 void setup_kb(CLI::App& apo, apo::cli::Context& context) {
   static KbOptions o;
   auto* kb =
-      apo.add_subcommand("kb", "list, show, query, check the knowledge base; draw the procedure graph");
+      apo.add_subcommand("kb",
+                         "list, show, query, check the knowledge base; draw the procedure graph and the "
+                         "is-a tree; list the demons");
   kb->require_subcommand(1);
 
   auto* list = kb->add_subcommand("list", "list the frames");
@@ -246,11 +468,15 @@ void setup_kb(CLI::App& apo, apo::cli::Context& context) {
   show->add_option("frame", o.frame, "the frame")->required();
   show->callback([] { run_show(o); });
 
-  auto* query = kb->add_subcommand("query", "frames is-a F whose slots have given values");
+  auto* query = kb->add_subcommand("query", kQueryHelp);
   apo::cli::add_common_options(*query, o.common);
   query->add_option("--is-a", o.is_a, "frames that are (transitively) is-a this frame");
   query->add_option("--where", o.where, "SLOT=VALUE (repeatable; inherited values and defaults count)");
   query->add_option("--select", o.select, "SLOT,... to print for each frame");
+  query->add_option("--uses-demon", o.uses_demon,
+                    "only frames with a slot (own or inherited) naming this demon");
+  query->add_option("--has-facet", o.has_facet,
+                    "only frames with a slot (own or inherited) giving this facet");
   query->callback([] { run_query(o); });
 
   auto* inst = kb->add_subcommand("instantiate", "make an instance by hand and read slots, firing demons");
@@ -264,10 +490,29 @@ void setup_kb(CLI::App& apo, apo::cli::Context& context) {
   apo::cli::add_common_options(*check, o.common);
   check->callback([&context] { run_check(o, context); });
 
-  auto* graph = kb->add_subcommand("graph", "the procedure graph of the task models, as Graphviz DOT");
+  auto* graph = kb->add_subcommand(
+      "graph",
+      "the procedure graph of the task models, as Graphviz DOT (--json: {nodes, edges: [{task-model, start, "
+      "end, action, kind}]}); the assembly arcs only, unless --all");
   apo::cli::add_common_options(*graph, o.common);
   graph->add_option("--is-a", o.is_a, "the root of the task models (default task-model)");
+  graph->add_flag("--all", o.all,
+                  "also the transport and disassembly task models (kind other than assembly)");
   graph->callback([] { run_graph(o); });
+
+  auto* tree = kb->add_subcommand("tree",
+                                  "the is-a hierarchy, indented, each frame with its doc ('*': a frame "
+                                  "with several parents, shown under each)");
+  apo::cli::add_common_options(*tree, o.common);
+  tree->add_option("--is-a", o.is_a, "the root to start from (default: every frame without parents)");
+  tree->callback([] { run_tree(o); });
+
+  auto* demons = kb->add_subcommand(
+      "demons", "the registered demons: arguments (type, required, doc), what each returns, and its doc");
+  apo::cli::add_common_options(*demons, o.common);
+  demons->add_option("name", o.demon, "only this demon");
+  demons->add_flag("--markdown", o.markdown, "print kb/DEMONS.md, the table generated from the registry");
+  demons->callback([] { run_demons(o); });
 }
 
 }  // namespace

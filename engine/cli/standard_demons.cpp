@@ -15,11 +15,12 @@ void add_generic_demons(apo::frames::DemonRegistry& registry) {
     if (registry.find(demon.name) == nullptr) registry.add(std::move(demon));
   };
   add({"copy",
-       {{"from", true, "the slot to copy"}},
-       "the value of the slot named by `from`",
-       [](DemonContext& c) { return c.arg("from"); }});
+       {{"from", true, "the value to copy: usually the name of another slot of the instance", "any"}},
+       "the value of `from` (of the slot it names, firing that slot's demon if needed)",
+       [](DemonContext& c) { return c.arg("from"); },
+       {"any", "the value of `from`, unchanged"}});
   add({"sum",
-       {{"of", true, "a list of slot names or numbers"}},
+       {{"of", true, "a list of slot names or numbers", "list"}},
        "the sum of the numbers in `of`, each a number or the name of a numeric slot of the same instance",
        [](DemonContext& c) {
          const Value& of = c.arg("of");
@@ -32,10 +33,11 @@ void add_generic_demons(apo::frames::DemonRegistry& registry) {
            total += v.get<double>();
          }
          return Value(total);
-       }});
+       },
+       {"number", "the sum"}});
   add({"kb-parameter",
-       {{"name", true, "the slot of the parameters frame"},
-        {"frame", false, "the frame to read (parameters)"}},
+       {{"name", true, "the slot to read, as written", "slot"},
+        {"frame", false, "the frame to read (default parameters)", "frame"}},
        "the value of slot `name` of frame `parameters` (or of `frame`)",
        [](DemonContext& c) {
          const Value name = c.arg_as_written("name");
@@ -49,7 +51,8 @@ void add_generic_demons(apo::frames::DemonRegistry& registry) {
          if (v == nullptr)
            c.fail("frame '" + f->name() + "' has no value for slot '" + name.get<std::string>() + "'");
          return *v;
-       }});
+       },
+       {"any", "the slot's static value (its value facet, else its default) in that frame"}});
 }
 
 apo::frames::DemonRegistry& standard_demons() {

@@ -320,60 +320,114 @@ Value transport_path(DemonContext& c) {
 }  // namespace
 
 void add_assembly_demons(frames::DemonRegistry& registry) {
-  registry.add(
-      {"manipulated-object", {}, "the name of the object recognition found manipulated", manipulated_object});
+  registry.add({"manipulated-object",
+                {},
+                "the name of the object recognition found manipulated",
+                manipulated_object,
+                {"string", "the object's name in the world models"}});
   registry.add({"goal-pose",
                 {},
-                "the object's post-world pose corrected by Part II (last task of the path) or its pose "
-                "where the sweep found the task's end relation, moved with the same correction",
-                goal_pose});
+                "the object's pose in the post world, corrected by Part II (its contact face pairs made "
+                "coplanar, only the constrained DOF changed; above `pose-correction-threshold`; the trace "
+                "gives the correction in mm and degrees), when the task is the last of its path; otherwise "
+                "the pose where the disassembly sweep of recognition found this task's end relation, moved "
+                "with the same correction",
+                goal_pose,
+                {"pose", "the object's pose in the world at the end of the task"}});
   registry.add({"entry-pose",
-                {{"otherwise", true, "the slot used by the first task of the path"}},
-                "the goal-configuration of the previous task of the path",
-                entry_pose});
+                {{"otherwise", true,
+                  "the pose the first task of the path starts from (a slot, usually "
+                  "approach-configuration, where transport delivers the object)",
+                  "pose"}},
+                "the goal-configuration of the previous task of the path; for the first task (from S) the "
+                "value of `otherwise`",
+                entry_pose,
+                {"pose", "the object's pose in the world where the task starts"}});
   registry.add({"offset-along",
-                {{"from", true, "a pose"}, {"along", true, "a unit direction"}, {"distance", true, "metres"}},
-                "the pose `from` translated by `distance` along `along`",
-                offset_along});
-  registry.add(
-      {"contact-normal", {}, "the mean contact normal of the contact groups the task adds", contact_normal});
+                {{"from", true, "the pose to move", "pose"},
+                 {"along", true, "the unit direction to move along, in the world", "direction"},
+                 {"distance", true, "how far to move, metres", "length"}},
+                "the pose `from` translated by `distance` along the direction `along` (orientation kept)",
+                offset_along,
+                {"pose", "`from` moved by `distance` along `along`"}});
+  registry.add({"contact-normal",
+                {},
+                "the mean contact normal (environment to object) of the contact groups the task adds: those "
+                "of the end relation at the goal that the start relation does not have",
+                contact_normal,
+                {"direction", "a unit vector in the world"}});
   registry.add({"lateral-direction",
                 {},
-                "the maintaining direction along which the sweep leaves B",
-                lateral_direction});
-  registry.add({"insertion-axis", {}, "the axis of E pointing out of the hole", insertion_axis});
+                "the maintaining direction of the end relation B along which the disassembly sweep leaves "
+                "the opposite pair (pointing out, towards where the object came from)",
+                lateral_direction,
+                {"direction", "a unit vector in the world"}});
+  registry.add({"insertion-axis",
+                {},
+                "the axis of the E relation pointing out of the hole: the direction along which the "
+                "disassembly sweep leaves it",
+                insertion_axis,
+                {"direction", "a unit vector in the world"}});
   registry.add({"maintaining-direction",
                 {},
-                "the maintaining line of the start relation, oriented away from the added contact",
-                maintaining_direction});
+                "the maintaining line of the start relation, oriented away from the contact the task adds "
+                "(the object moves along its opposite into the new contact)",
+                maintaining_direction,
+                {"direction", "a unit vector in the world"}});
   registry.add({"constraint-axis",
-                {{"relation", true, "start-relation or end-relation"}},
-                "the constrained direction of that relation (B: its opposite pair's axis, A: its normal)",
-                constraint_axis});
+                {{"relation", true,
+                  "which relation: the slot name start-relation or end-relation, read as "
+                  "written",
+                  "slot"}},
+                "the constrained direction of that relation, which must be A or B: for B the axis of the "
+                "opposite pair (its largest component positive), for A its contact normal",
+                constraint_axis,
+                {"direction", "a unit vector in the world"}});
   registry.add({"select-grasp",
-                {{"goal", true, "the goal configuration"}, {"approach", true, "the approach direction"}},
-                "the best feasible grasp by the evaluation function (fingers checked with FCL at the goals "
-                "and the pick-up pose)",
-                select_grasp});
-  registry.add({"same-grasp", {}, "the grasp chosen by the assembly tasks of the same object", same_grasp});
+                {{"goal", true, "the goal configuration (read so that it is filled first)", "pose"},
+                 {"approach", true, "the approach direction of the task, in the world", "direction"}},
+                "the object's candidate grasps (or, for an object given by `mesh:` with none, grasps "
+                "synthesised from pairs of opposite parallel faces), placed at the goal and at the pick-up "
+                "pose in the warehouse, fingers collision-checked with FCL against the environment; the best "
+                "by the documented evaluation function, chosen once per object",
+                select_grasp,
+                {"grasp", "the chosen grasp: {name, position, approach, closing, width} in the object"}});
+  registry.add({"same-grasp",
+                {},
+                "the grasp chosen by the assembly tasks of the same object, so that the object is held once "
+                "from pick-up to goal",
+                same_grasp,
+                {"grasp", "the grasp of the last assembly task of the object"}});
   registry.add({"pose-in-warehouse",
                 {},
-                "the object's pose where it waits (warehouse world) or was (pre world)",
-                pose_in_warehouse});
+                "the object's pose in the warehouse world (where it waits, known a priori), or in the pre "
+                "world when the object was already there",
+                pose_in_warehouse,
+                {"pose", "the object's pose in the world where it is picked up"}});
   registry.add({"detach-direction",
                 {},
-                "the contact normal of the object with the surface it waits on",
-                detach_direction});
-  registry.add(
-      {"departure-pose", {}, "the goal-configuration of the A-to-S task of the same object", departure_pose});
+                "the contact normal of the object with the surface it waits on (its pure detach direction; "
+                "straight up when it touches nothing); fails unless that relation is A or S",
+                detach_direction,
+                {"direction", "a unit vector in the world"}});
+  registry.add({"departure-pose",
+                {},
+                "the goal-configuration of the A-to-S task of the same object",
+                departure_pose,
+                {"pose", "the object's pose in the world where transport begins"}});
   registry.add({"arrival-pose",
                 {},
                 "the entry-configuration of the first assembly task of the same object",
-                arrival_pose});
+                arrival_pose,
+                {"pose", "the object's pose in the world where transport ends"}});
   registry.add({"transport-path",
-                {{"from", true, "a pose"}, {"to", true, "a pose"}, {"height", true, "metres"}},
-                "`from` raised to `height`, then `to` raised to `height`",
-                transport_path});
+                {{"from", true, "where transport begins", "pose"},
+                 {"to", true, "where transport ends", "pose"},
+                 {"height", true, "the safe height, metres above the world's z = 0", "length"}},
+                "`from` raised to `height`, then `to` raised to `height` (never lowered, orientation kept): "
+                "the paper's path through free space above a certain height",
+                transport_path,
+                {"list", "two poses in the world: the via configurations of the move"}});
 }
 
 }  // namespace apo::demons

@@ -1,5 +1,6 @@
 // Queries over the knowledge base's frames (not instances): the frames that are (transitively) is-a a
-// frame and whose slots have given values, inherited values and defaults counting.
+// frame, whose slots have given values (inherited values and defaults counting), and that have a slot
+// giving a facet (`if-needed`, `units`...) or naming a demon, own or inherited.
 #pragma once
 
 #include <string>
@@ -22,15 +23,24 @@ struct FrameQuery {
   std::string is_a;
   std::vector<SlotCondition> where;
   std::vector<std::string> select;  ///< Slots to report for each frame.
+  std::string uses_demon = {};  ///< Non-empty: only frames with a slot whose if-needed or if-added names it.
+  std::string has_facet = {};   ///< Non-empty: only frames with a slot giving this facet (facet_names()).
 };
 
 /// One frame found, with the static value (value, else default; null when none) of each selected slot.
 struct QueryRow {
   const Frame* frame = nullptr;
   std::vector<Value> selected;  ///< In the order of FrameQuery::select.
+  /// For each selected slot with no static value, the facet a read would use ("if-needed insertion-axis"),
+  /// else "". In the order of FrameQuery::select.
+  std::vector<std::string> selected_facet;
+  /// The frame's slots that made it match uses_demon / has_facet (empty when neither is given).
+  std::vector<std::string> matched_slots;
 };
 
-/// Runs `query`, rows sorted by frame name. Throws apo::InputError when `is_a` names no frame.
+/// Runs `query`, rows sorted by frame name. Throws apo::InputError when `is_a` names no frame, when a
+/// slot of `where` or `select` is declared (with a type) by no frame, or when `has_facet` is no facet;
+/// each with the nearest known name.
 std::vector<QueryRow> run_query(const KnowledgeBase& kb, const FrameQuery& query);
 
 /// Parses "SLOT=VALUE" from the command line; VALUE is read as a YAML scalar or flow value (`3` is a

@@ -1,7 +1,10 @@
 // End-to-end tests of `apo kb` against the fixture knowledge bases of tests/frames/data.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "tests/cli/run_apo.hpp"
@@ -13,6 +16,7 @@ namespace {
 
 const std::string kSound = "tests/frames/data/sound";
 const std::string kBad = "tests/frames/data/bad";
+const std::string kShipped = "kb";
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -32,7 +36,7 @@ TEST(KbCommand, ListPrintsFrameNamesSorted) {
   const auto j = run_apo({"kb", "list", "--kb", kSound, "--is-a", "A-to-B", "--json"});
   ASSERT_EQ(j.exit_code, 0) << j.err;
   EXPECT_EQ(json::parse(j.out), json::parse(R"([{"frame": "A-to-A-slide", "is-a": ["A-to-B"],
-                                               "where": "tests/frames/data/sound/tasks.yaml:36:8"}])"));
+                                               "where": "tests/frames/data/sound/tasks.yaml:37:8"}])"));
 }
 
 TEST(KbCommand, ShowJsonGivesLinearisationAndWhereEachSlotComesFrom) {
@@ -119,8 +123,10 @@ TEST(KbCommand, TraceTreeJsonAndWhyGoToStandardError) {
   ASSERT_EQ(tree.exit_code, 0) << tree.err;
   const auto tl = lines(tree.err);
   ASSERT_GE(tl.size(), 4u) << tree.err;
-  EXPECT_EQ(tl[0], "#1 instance S-to-A#1 of S-to-A");
-  EXPECT_EQ(tl[1], "#2 enter sum for S-to-A#1.twice (of=[\"approach-distance\",\"approach-distance\"])");
+  EXPECT_EQ(tl[0], "#1 instance S-to-A#1 of S-to-A  [for: kb instantiate S-to-A]");
+  EXPECT_EQ(tl[1],
+            "#2 enter sum for S-to-A#1.twice (of=[\"approach-distance\",\"approach-distance\"])  [for: kb "
+            "instantiate --get twice]");
   EXPECT_EQ(tl[2], "  #3 set S-to-A#1.approach-distance = 0.03 [default of task-model]");
   const auto js = run_apo({"kb", "instantiate", "S-to-A", "--kb", kSound, "--get", "twice", "--trace=json"});
   ASSERT_EQ(js.exit_code, 0) << js.err;
@@ -167,7 +173,7 @@ TEST(KbCommand, TraceIsPrintedAsItHappensSoAFailedRunStillShowsIt) {
   EXPECT_EQ(r.exit_code, 2);
   const auto l = lines(r.err);
   ASSERT_GE(l.size(), 2u) << r.err;
-  EXPECT_EQ(l.front(), "#1 instance S-to-A#1 of S-to-A");
+  EXPECT_EQ(l.front(), "#1 instance S-to-A#1 of S-to-A  [for: kb instantiate S-to-A]");
   EXPECT_EQ(l.back().rfind("--set approach-distance=far: value far", 0), 0u) << l.back();
 }
 
@@ -182,23 +188,23 @@ TEST(KbCommand, CheckReportsEveryProblemWithItsPlaceAndExitsTwo) {
   const auto r = run_apo({"kb", "check", "--kb", kBad});
   EXPECT_EQ(r.exit_code, 2);
   const auto l = lines(r.err);
-  ASSERT_EQ(l.size(), 12u) << r.err;
+  ASSERT_EQ(l.size(), 17u) << r.err;
   EXPECT_EQ(l[0].rfind("tests/frames/data/bad/frames.yaml:5:16: unknown type 'strng'", 0), 0u) << l[0];
-  EXPECT_EQ(l[3], "tests/frames/data/bad/frames.yaml:19:7: is-a cycle: loop-a -> loop-b -> loop-a");
+  EXPECT_EQ(l[4], "tests/frames/data/bad/frames.yaml:19:7: is-a cycle: loop-a -> loop-b -> loop-a");
   EXPECT_EQ(
-      l[8],
+      l[11],
       "tests/frames/data/bad/frames.yaml:29:34: demon 'copy' takes no argument 'extra' (it takes: from)");
-  EXPECT_EQ(l[10].rfind("tests/frames/data/bad/more.yaml:12:8: warning: frame 'both' inherits slot 'x'", 0),
+  EXPECT_EQ(l[15].rfind("tests/frames/data/bad/more.yaml:12:8: warning: frame 'both' inherits slot 'x'", 0),
             0u);
-  EXPECT_EQ(l[11],
+  EXPECT_EQ(l[16],
             "tests/frames/data/bad/syntax.yaml:4:4: YAML syntax error: end of sequence flow not found");
   const auto j = run_apo({"kb", "check", "--kb", kBad, "--json"});
   EXPECT_EQ(j.exit_code, 2);
   const json a = json::parse(j.out);
-  ASSERT_EQ(a.size(), 12u);
+  ASSERT_EQ(a.size(), 17u);
   EXPECT_EQ(a[1], json::parse(R"({"file": "tests/frames/data/bad/frames.yaml", "line": 8, "column": 7,
     "severity": "error", "message": "unknown parent 'task-modle' of frame 'child'"})"));
-  EXPECT_EQ(a[10]["severity"], "warning");
+  EXPECT_EQ(a[15]["severity"], "warning");
 }
 
 TEST(KbCommand, GraphDrawsOneEdgePerTaskModel) {
@@ -213,6 +219,285 @@ TEST(KbCommand, GraphDrawsOneEdgePerTaskModel) {
             "  \"A\" -> \"B\" [label=\"A-to-B\\nmove\"];\n"
             "  \"S\" -> \"A\" [label=\"S-to-A\\nmove-to-contact\"];\n"
             "}\n");
+}
+
+TEST(KbCommand, ShippedKbChecksClean) {
+  const auto r = run_apo({"kb", "check", "--kb", kShipped});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find(", 0 warnings\n"), std::string::npos) << r.out;
+}
+
+// The issue's new user: kb/ copied elsewhere (without models/), a variant with a misspelt slot, a task
+// model without end-relation, one with end-relation Q. Every problem in one run, each where it is written.
+TEST(KbCommand, CheckOfACopiedKbRefusesMisspeltSlotMissingRequiredUnknownLetterAndMissingMesh) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "kb_command_copied_kb";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy(kShipped, dir / "kb", fs::copy_options::recursive);
+  std::ofstream(dir / "kb" / "tasks" / "variants.yaml") << R"(frame: S-to-E-deep
+is-a: S-to-E
+slots:
+  aproach-distance: 0.05
+---
+frame: S-to-F
+is-a: assembly-task-model
+slots:
+  start-relation: S
+  action: move-to-contact
+---
+frame: S-to-Q
+is-a: assembly-task-model
+slots:
+  start-relation: S
+  end-relation: Q
+  action: move-to-contact
+)";
+  const std::string variants = (dir / "kb" / "tasks" / "variants.yaml").string();
+  const auto r = run_apo({"kb", "check", "--kb", (dir / "kb").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  const std::string stick = (dir / "kb" / "objects" / "stick.yaml").string();
+  EXPECT_NE(r.err.find(stick + ":9:9: file '../../models/stick.obj' of slot 'mesh' in frame 'stick' does not "
+                               "exist"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(variants + ":4:3: slot 'aproach-distance' of frame 'S-to-E-deep' is declared nowhere"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("; did you mean approach-distance"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(variants + ":6:8: frame 'S-to-F' does not fill required slot 'end-relation'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(
+      r.err.find(variants + ":16:17: value Q of slot 'end-relation' in frame 'S-to-Q' is not of type "
+                            "'relation-letter' (type from frame 'task-model'); one of: S, A, B, C, D, E, "
+                            "F, G, H, I\n"),
+      std::string::npos)
+      << r.err;
+  // S-to-E has a descendant now, so it is no longer concrete; the variant is, and inherits what it needs.
+  EXPECT_EQ(r.err.find("frame 'S-to-E-deep' does not fill"), std::string::npos) << r.err;
+}
+
+TEST(KbCommand, DemonsListsEachWithArgumentsTypesAndWhatItReturns) {
+  const auto j = run_apo({"kb", "demons", "--json"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const json all = json::parse(j.out);
+  std::set<std::string> names;
+  for (const json& d : all) {
+    names.insert(d["demon"].get<std::string>());
+    EXPECT_FALSE(d["doc"].get<std::string>().empty()) << d;
+    EXPECT_FALSE(d["returns"]["doc"].get<std::string>().empty()) << d;
+    for (const json& a : d["args"]) {
+      EXPECT_FALSE(a["doc"].get<std::string>().empty()) << d;
+    }
+  }
+  EXPECT_TRUE(names.count("copy")) << j.out;
+  const auto one = run_apo({"kb", "demons", "offset-along", "--json"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const json o = json::parse(one.out);
+  EXPECT_EQ(o["demon"], "offset-along");
+  EXPECT_EQ(o["returns"]["type"], "pose");
+  EXPECT_EQ(o["args"][2], json::parse(R"({"name": "distance", "type": "length", "required": true,
+                                         "doc": "how far to move, metres"})"));
+  const auto text = run_apo({"kb", "demons", "kb-parameter"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("kb-parameter -> any\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("  arg frame (frame, optional): the frame to read (default parameters)\n"),
+            std::string::npos)
+      << text.out;
+  const auto unknown = run_apo({"kb", "demons", "insertion-axes"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err, "unknown demon 'insertion-axes'; did you mean insertion-axis?\n");
+  const auto far = run_apo({"kb", "demons", "my-new-demon"});
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_NE(far.err.find("(registered demons: arrival-pose, constraint-axis, contact-normal, copy, "),
+            std::string::npos)
+      << far.err;
+}
+
+TEST(KbCommand, DemonsMdIsTheTextGeneratedFromTheRegistry) {
+  const auto r = run_apo({"kb", "demons", "--markdown"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(apo::testing::read_text("kb/DEMONS.md"), r.out)
+      << "kb/DEMONS.md is out of date: regenerate it with `apo kb demons --markdown > kb/DEMONS.md`";
+  EXPECT_NE(r.out.find("| `copy` | `from` (any): "), std::string::npos) << r.out;
+}
+
+// Every if-needed / if-added facet of every shipped frame (own or shadowed) names a registered demon.
+TEST(KbCommand, EveryDemonTheShippedKbNamesIsRegistered) {
+  const auto d = run_apo({"kb", "demons", "--json"});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  std::set<std::string> registered;
+  for (const json& x : json::parse(d.out)) registered.insert(x["demon"].get<std::string>());
+  const auto list = run_apo({"kb", "list", "--kb", kShipped});
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  std::set<std::string> named;
+  for (const auto& frame : lines(list.out)) {
+    const auto show = run_apo({"kb", "show", frame, "--kb", kShipped, "--json"});
+    ASSERT_EQ(show.exit_code, 0) << show.err;
+    const json shown = json::parse(show.out);
+    for (const json& s : shown["slots"]) {
+      for (const char* facet : {"if-needed", "if-added", "shadowed-if-needed"}) {
+        if (s.contains(facet)) named.insert(s[facet].get<std::string>());
+      }
+    }
+  }
+  EXPECT_GE(named.size(), 15u);
+  for (const auto& n : named) {
+    EXPECT_TRUE(registered.count(n)) << "demon '" << n << "' is not registered";
+  }
+}
+
+TEST(KbCommand, TraceValuesAreWholeUnlessTraceWidthIsGiven) {
+  const std::string pose =
+      "{position: [0.1234567, 0.2345678, 0.3456789], quaternion: [0.7071068, 0.0000001, 0.0000002, "
+      "0.7071068]}";
+  const std::string dumped =
+      R"({"position":[0.1234567,0.2345678,0.3456789],"quaternion":[0.7071068,1e-07,2e-07,0.7071068]})";
+  const auto whole = run_apo(
+      {"kb", "instantiate", "S-to-A", "--kb", kShipped, "--set", "goal-configuration=" + pose, "--trace"});
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_NE(whole.err.find("#2 set S-to-A#1.goal-configuration = " + dumped +
+                           " [user]  [for: kb instantiate --set goal-configuration="),
+            std::string::npos)
+      << whole.err;
+  const auto cut = run_apo({"kb", "instantiate", "S-to-A", "--kb", kShipped, "--set",
+                            "goal-configuration=" + pose, "--trace", "--trace-width", "20"});
+  ASSERT_EQ(cut.exit_code, 0) << cut.err;
+  EXPECT_NE(cut.err.find("#2 set S-to-A#1.goal-configuration = " + dumped.substr(0, 17) +
+                         "... [user]  [for: kb instantiate --set goal-configuration="),
+            std::string::npos)
+      << cut.err;
+  const auto js = run_apo({"kb", "instantiate", "S-to-A", "--kb", kShipped, "--set",
+                           "goal-configuration=" + pose, "--trace=json", "--trace-width", "20"});
+  ASSERT_EQ(js.exit_code, 0) << js.err;
+  EXPECT_EQ(json::parse(lines(js.err).at(1))["value"], json::parse(dumped));
+}
+
+TEST(KbCommand, EveryRootFiringNamesWhatAskedForIt) {
+  const auto tree =
+      run_apo({"kb", "instantiate", "S-to-A", "--kb", kSound, "--get", "twice,goal", "--trace"});
+  ASSERT_EQ(tree.exit_code, 0) << tree.err;
+  const auto tl = lines(tree.err);
+  EXPECT_EQ(tl.at(0), "#1 instance S-to-A#1 of S-to-A  [for: kb instantiate S-to-A]");
+  EXPECT_EQ(tl.at(1),
+            "#2 enter sum for S-to-A#1.twice (of=[\"approach-distance\",\"approach-distance\"])  [for: kb "
+            "instantiate --get twice]");
+  const auto js =
+      run_apo({"kb", "instantiate", "S-to-A", "--kb", kSound, "--get", "twice,goal", "--trace=json"});
+  ASSERT_EQ(js.exit_code, 0) << js.err;
+  int roots = 0;
+  for (const auto& line : lines(js.err)) {
+    const json e = json::parse(line);
+    if (e["depth"] == 0 && e["cause"] == 0) {
+      ++roots;
+      EXPECT_TRUE(e.contains("reason")) << line;
+    }
+    if (e["event"] == "enter" && e["slot"] == "goal") {
+      EXPECT_EQ(e["reason"], "kb instantiate --get goal");
+    }
+  }
+  EXPECT_EQ(roots, 3);
+}
+
+TEST(KbCommand, ShowGivesRequiredAndUnits) {
+  const auto j = run_apo({"kb", "show", "S-to-E", "--kb", kShipped, "--json"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const json s = json::parse(j.out)["slots"];
+  EXPECT_EQ(s["end-relation"]["required"], true);
+  EXPECT_EQ(s["end-relation"]["type"], "relation-letter");
+  EXPECT_EQ(s["approach-distance"]["units"], "m");
+  EXPECT_FALSE(s["grasp"].contains("required"));
+  const auto t = run_apo({"kb", "show", "S-to-E", "--kb", kShipped});
+  EXPECT_NE(t.out.find("  end-relation: value E  type relation-letter  required  from S-to-E"),
+            std::string::npos)
+      << t.out;
+  EXPECT_NE(
+      t.out.find("  approach-distance: if-needed kb-parameter {\"name\":\"approach-distance\"}  type length  "
+                 "units m  from task-model"),
+      std::string::npos)
+      << t.out;
+  const auto typo = run_apo({"kb", "show", "S-to-EE", "--kb", kShipped});
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_NE(typo.err.find("unknown frame 'S-to-EE'; did you mean S-to-E"), std::string::npos) << typo.err;
+}
+
+TEST(KbCommand, QuerySelectsByDemonAndFacetAndShowsTheFacetOfUnfilledSlots) {
+  const auto r = run_apo({"kb", "query", "--kb", kShipped, "--uses-demon", "insertion-axis", "--select",
+                          "end-relation,approach-direction"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "A-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
+            "B-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
+            "C-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
+            "D-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
+            "S-to-E\tE\tif-needed insertion-axis\tapproach-direction\n");
+  const auto j =
+      run_apo({"kb", "query", "--kb", kShipped, "--is-a", "task-model", "--where", "end-relation=S",
+               "--has-facet", "if-needed", "--select", "goal-configuration", "--json"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const json rows = json::parse(j.out);
+  ASSERT_EQ(rows.size(), 2u) << j.out;
+  EXPECT_EQ(rows[0]["frame"], "A-to-S");
+  EXPECT_EQ(rows[0]["goal-configuration"], json::parse(R"({"if-needed": "offset-along"})"));
+  EXPECT_NE(std::find(rows[0]["slots"].begin(), rows[0]["slots"].end(), "approach-distance"),
+            rows[0]["slots"].end());
+  const auto typo = run_apo({"kb", "query", "--kb", kShipped, "--where", "end-relaton=E"});
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_EQ(typo.err, "--where: no frame declares slot 'end-relaton'; did you mean end-relation?\n");
+  const auto demon = run_apo({"kb", "query", "--kb", kShipped, "--uses-demon", "insertion-axes"});
+  EXPECT_EQ(demon.exit_code, 2);
+  EXPECT_EQ(demon.err, "--uses-demon: unknown demon 'insertion-axes'; did you mean insertion-axis?\n");
+  const auto help = run_apo({"kb", "query", "--help"});
+  EXPECT_NE(help.out.find("--uses-demon NAME"), std::string::npos) << help.out;
+}
+
+TEST(KbCommand, GraphDrawsAssemblyArcsUnlessAllAndPrintsJson) {
+  const auto j = run_apo({"kb", "graph", "--kb", kShipped, "--json"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const json g = json::parse(j.out);
+  EXPECT_EQ(g["edges"].size(), 13u);
+  EXPECT_EQ(g["nodes"], json::parse(R"(["A", "B", "C", "D", "E", "F", "G", "H", "S"])"));
+  for (const json& e : g["edges"]) {
+    EXPECT_EQ(e["kind"], "assembly") << e;
+  }
+  EXPECT_EQ(g["edges"][0], json::parse(R"({"task-model": "A-to-B", "start": "A", "end": "B",
+                                          "action": "move", "kind": "assembly"})"));
+  const auto all = run_apo({"kb", "graph", "--kb", kShipped, "--json", "--all"});
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  EXPECT_EQ(json::parse(all.out)["edges"].size(), 15u);
+  const auto dot = run_apo({"kb", "graph", "--kb", kShipped});
+  EXPECT_EQ(dot.out.find("A-to-S"), std::string::npos) << dot.out;
+  EXPECT_NE(run_apo({"kb", "graph", "--kb", kShipped, "--all"})
+                .out.find("\"A\" -> \"S\" [label=\"A-to-S\\nmove\"]"),
+            std::string::npos);
+}
+
+TEST(KbCommand, TreePrintsTheIsAHierarchyWithEachFramesDoc) {
+  const auto r = run_apo({"kb", "tree", "--kb", kSound});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "motion-macro\n"
+            "  move\n"
+            "  move-to-contact\n"
+            "relation  -- A contact relation.\n"
+            "  A\n"
+            "  B\n"
+            "  S\n"
+            "task-model  -- An abstract task model.\n"
+            "  A-to-B\n"
+            "    A-to-A-slide\n"
+            "  S-to-A  -- Put the object onto one face.\n");
+  const auto j = run_apo({"kb", "tree", "--kb", kShipped, "--is-a", "task-model", "--json"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const json t = json::parse(j.out);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0]["frame"], "task-model");
+  EXPECT_EQ(t[0]["children"].size(), 3u);
+  EXPECT_EQ(t[0]["children"][0]["frame"], "assembly-task-model");
+  EXPECT_EQ(run_apo({"kb", "tree", "--kb", kShipped, "--is-a", "task-modle"}).exit_code, 2);
 }
 
 }  // namespace
