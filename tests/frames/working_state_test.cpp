@@ -188,6 +188,41 @@ TEST_F(WorkingStateTest, UnknownDemonIsAnInputErrorAtTheFacet) {
   }
 }
 
+TEST_F(WorkingStateTest, UnknownSlotSuggestsTheNearestSlotOfTheFrame) {
+  const InstanceId t = state.make_instance("task");
+  try {
+    state.get(t, "distanse");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "frame 'task' has no slot 'distanse' (instance task#1); did you mean distance?");
+  }
+}
+
+TEST(WorkingState, ValueOutsideAnEnumerationIsRefusedNamingTheAllowedValues) {
+  const auto kb = KnowledgeBase::from_text(R"(frame: enumeration
+---
+{frame: letter, is-a: enumeration, slots: {values: [S, A, E]}}
+---
+{frame: task, slots: {end-relation: {type: letter}}}
+)",
+                                           "kb/x.yaml");
+  const DemonRegistry demons;
+  WorkingState state(kb, demons);
+  const InstanceId t = state.make_instance("task");
+  state.set(t, "end-relation", Value("E"));
+  try {
+    state.set(t, "end-relation", Value("Q"), {ValueSource::kUser, {"--set end-relation=Q"}});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        "--set end-relation=Q: value Q of slot 'end-relation' of task#1 is not of type 'letter' (type from "
+        "frame 'task' at kb/x.yaml:5:44); one of: S, A, E");
+  }
+  EXPECT_EQ(*state.peek(t, "end-relation"), Value("E"));
+}
+
 TEST_F(WorkingStateTest, RunsOnOneKnowledgeBaseDoNotShareValues) {
   WorkingState other(kb, demons);
   const InstanceId a = state.make_instance("task");
