@@ -26,6 +26,23 @@ TEST(DemonRegistry, FindsRegisteredDemonsWithTheirArguments) {
   EXPECT_EQ(r.all()[0]->name, "alpha");  // Sorted by name.
 }
 
+TEST(DemonRegistry, ArgumentTypesAndResultAreDeclaredOrAny) {
+  DemonRegistry r;
+  r.add({"offset",
+         {{"from", true, "the pose to move", "pose"}, {"label"}},
+         "doc",
+         [](DemonContext&) { return Value(); },
+         {"pose", "the moved pose"}});
+  r.add(constant_demon("plain"));
+  const Demon& d = *r.find("offset");
+  EXPECT_EQ(d.argument("from")->type, "pose");
+  EXPECT_EQ(d.argument("label")->type, "any");
+  EXPECT_EQ(d.returns.type, "pose");
+  EXPECT_EQ(d.returns.doc, "the moved pose");
+  EXPECT_EQ(r.find("plain")->returns.type, "any");
+  EXPECT_EQ(r.find("plain")->returns.doc, "");
+}
+
 TEST(DemonRegistry, RejectsDuplicateNamesAndEmptyFunctions) {
   DemonRegistry r;
   r.add(constant_demon("x"));
