@@ -46,15 +46,23 @@ ProcedureGraph ProcedureGraph::from_knowledge_base(const frames::KnowledgeBase& 
     if (frame->static_value("end-relation") == nullptr && frame->static_value("start-relation") == nullptr) {
       continue;
     }
-    TaskArc arc;
-    arc.task_model = frame->name();
-    arc.start = relation_slot(*frame, "start-relation");
-    arc.end = relation_slot(*frame, "end-relation");
-    const frames::Value* action = frame->static_value("action");
-    if (action != nullptr && action->is_string()) arc.action = action->get<std::string>();
-    arcs.push_back(std::move(arc));
+    arcs.push_back(arc_of(*frame, kb));
   }
-  return ProcedureGraph(std::move(arcs));
+  ProcedureGraph graph(std::move(arcs));
+  graph.kb_ = &kb;
+  return graph;
+}
+
+TaskArc ProcedureGraph::arc_of(const frames::Frame& frame, const frames::KnowledgeBase& kb) {
+  TaskArc arc;
+  arc.task_model = frame.name();
+  arc.start = relation_slot(frame, "start-relation");
+  arc.end = relation_slot(frame, "end-relation");
+  const frames::Value* action = frame.static_value("action");
+  if (action != nullptr && action->is_string()) arc.action = action->get<std::string>();
+  arc.frame = &frame;
+  arc.applies_when = Applicability::of(frame, kb);
+  return arc;
 }
 
 ProcedureGraph::ProcedureGraph(std::vector<TaskArc> arcs) : arcs_(std::move(arcs)) {
@@ -66,6 +74,14 @@ std::vector<const TaskArc*> ProcedureGraph::into(Relation relation) const {
   std::vector<const TaskArc*> result;
   for (const TaskArc& arc : arcs_) {
     if (arc.end == relation) result.push_back(&arc);
+  }
+  return result;
+}
+
+std::vector<const TaskArc*> ProcedureGraph::between(Relation start, Relation end) const {
+  std::vector<const TaskArc*> result;
+  for (const TaskArc& arc : arcs_) {
+    if (arc.start == start && arc.end == end) result.push_back(&arc);
   }
   return result;
 }

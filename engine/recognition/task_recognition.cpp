@@ -1,5 +1,6 @@
 #include "engine/recognition/task_recognition.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <optional>
 
@@ -188,8 +189,43 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
     return result;
   }
 
-  // The tasks in assembly order, each with the configuration where its end relation holds.
+  // The task model of each task, among those of its transition.
   const std::size_t n = path.stages.size();
+  const frames::KnowledgeBase* kb = graph.knowledge_base();
+  auto frame_of = [&](const world::WorldObject& o) {
+    return kb == nullptr || o.model.empty() ? nullptr : kb->find(o.model);
+  };
+  std::string names;
+  for (std::size_t i = 0; i < path.arcs.size(); ++i) {
+    ApplicabilityContext context;
+    context.object = name;
+    context.object_frame = frame_of(object);
+    context.observed_before = result.before;
+    context.observed_after = result.after;
+    for (const geometry::ContactPair& pair : path.stages[n - 2 - i].contacts) {
+      const world::WorldObject* touched =
+          post.find(environment.names[static_cast<std::size_t>(pair.environment)]);
+      if (touched == nullptr) continue;
+      const bool listed = std::any_of(context.touching.begin(), context.touching.end(),
+                                      [&](const auto& t) { return t.first == touched->name; });
+      if (!listed) context.touching.emplace_back(touched->name, frame_of(*touched));
+    }
+    TaskModelChoice choice = choose_task_model(graph, path.arcs[i]->start, path.arcs[i]->end, context);
+    result.notes.push_back("task " + std::to_string(i + 1) + " of " + name + ", task model for " +
+                           choice.sentence());
+    if (choice.chosen == nullptr) {
+      result.status = RecognitionStatus::kNoTaskModel;
+      result.explanation =
+          name + " went from " + transition + ": no task model for its task from " + choice.sentence();
+      return result;
+    }
+    path.arcs[i] = choice.chosen;
+    names += (names.empty() ? "" : ", ") + choice.chosen->task_model;
+    result.choices.push_back(std::move(choice));
+  }
+  path.explanation = "path " + names;
+
+  // The tasks in assembly order, each with the configuration where its end relation holds.
   for (std::size_t i = 0; i < path.arcs.size(); ++i) {
     const TaskArc* arc = path.arcs[i];
     const DisassemblyStage& goal = path.stages[n - 2 - i];

@@ -8,11 +8,15 @@
 //     where several paths exist (disassembly_path.hpp), with the object's configuration at each relation
 //     of the path: the goal of each task. A moved object's path starts at its relation before; when no
 //     path starts there but one starts in free space, the object was lifted (detached) first, and the path
-//     runs from S.
+//     runs from S;
+//   - for each task of the path, the task model among those that cover its transition: the most
+//     specific one whose applies-when holds for the object, what it touches at the goal and the observed
+//     relations (task_model_choice.hpp), with why each other one was not chosen (`choices`, and notes).
 // This is the one recognition of the project: `apo recognize`, and `apo plan` through
 // demons::observe_task(), both call recognize().
 // An expected non-answer (nothing or several objects changed, a disassembly, interpenetrating objects, a
-// transition no task model achieves) is a status with a sentence, never an exception.
+// transition no task model achieves or none applies to) is a status with a sentence, never an exception;
+// two equally specific applicable task models are the knowledge base's fault: apo::InputError.
 //
 // Poses X_WO of the manipulated object O in the world W, unit directions in W, metres and radians.
 #pragma once
@@ -27,6 +31,7 @@
 #include "engine/recognition/disassembly_path.hpp"
 #include "engine/recognition/manipulated_object.hpp"
 #include "engine/recognition/procedure_graph.hpp"
+#include "engine/recognition/task_model_choice.hpp"
 #include "engine/world/world.hpp"
 
 namespace apo::recognition {
@@ -87,6 +92,9 @@ struct Recognition {
   std::vector<geometry::ContactPair> contacts_after;  ///< `environment` indexes `contact_with`.
   std::vector<std::string> contact_with;              ///< The environment objects' names.
   std::vector<RecognizedTask> tasks;                  ///< Assembly order.
+  /// Per task (same order as `tasks`): the task model chosen among those of its transition, and why
+  /// the others were not.
+  std::vector<TaskModelChoice> choices;
   /// The path as the sweep found it (stages[0] is the post configuration): what the demons read.
   DisassemblyPath path;
   /// True when the object moved, no path starts at its relation before, and `tasks` start from S: it was
@@ -99,7 +107,9 @@ struct Recognition {
   std::vector<std::string> notes;
 };
 
-/// Recognises the task that turned `pre` into `post`. The objects' polyhedra must be loaded.
+/// Recognises the task that turned `pre` into `post`. The objects' polyhedra must be loaded. Object
+/// frames for applies-when conditions come from `graph.knowledge_base()` (none: objects have no frame).
+/// Throws apo::InputError when two applicable task models of one task are equally specific.
 Recognition recognize(const world::World& pre, const world::World& post, const ProcedureGraph& graph,
                       const RecognitionOptions& options);
 

@@ -3,3 +3,5 @@ apo_test(manipulated_object_test SOURCES manipulated_object_test.cpp DEPS apo::r
 apo_test(disassembly_path_test SOURCES disassembly_path_test.cpp DEPS apo::recognition)
 apo_test(task_recognition_test SOURCES task_recognition_test.cpp DEPS apo::recognition apo::world)
 apo_test(interpenetration_test SOURCES interpenetration_test.cpp DEPS apo::recognition apo::world)
+apo_test(applicability_test SOURCES applicability_test.cpp DEPS apo::recognition)
+apo_test(task_model_choice_test SOURCES task_model_choice_test.cpp DEPS apo::recognition)
