@@ -5,6 +5,7 @@
 #include "engine/cli/command.hpp"
 #include "engine/cli/standard_demons.hpp"
 #include "engine/frames/frames.hpp"
+#include "engine/recognition/task_model_choice.hpp"
 
 namespace {
 
@@ -177,7 +178,12 @@ void run_instantiate(const KbOptions& o) {
 
 void run_check(const KbOptions& o, apo::cli::Context& context) {
   const auto dir = apo::cli::resolve_kb_dir(o.common);
-  const auto diagnostics = fr::check_directory(dir, apo::cli::standard_demons());
+  auto diagnostics = fr::check_directory(dir, apo::cli::standard_demons());
+  // Task models that recognition could not choose between (engine/recognition/task_model_choice.hpp).
+  if (!fr::has_errors(diagnostics)) {
+    const auto choices = apo::recognition::check_task_model_choices(fr::KnowledgeBase::load(dir));
+    diagnostics.insert(diagnostics.end(), choices.begin(), choices.end());
+  }
   std::size_t errors = 0, warnings = 0;
   for (const auto& d : diagnostics) (d.severity == fr::Diagnostic::Severity::kError ? errors : warnings)++;
   if (o.common.json) {

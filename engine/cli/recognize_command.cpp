@@ -5,7 +5,9 @@
 // them, through the same recognize(); without a warehouse there is no detach or transport, and grasps are
 // checked at the goals only). Exit 0 when a path is found; 1, with a sentence, when the input is sound but
 // there is no answer (nothing or several objects changed, a disassembly, interpenetrating objects, a
-// transition no task model achieves); 2 for bad input. --trace streams the reasoning and every demon
+// transition no task model achieves); 2 for bad input. Where several task models cover a task's
+// transition, it says which was chosen and why each other was not (`choices` in the JSON, one entry per
+// task: chosen, why, rejected [{task-model, reason}]). --trace streams the reasoning and every demon
 // firing to standard error as it happens.
 #include <cmath>
 #include <iomanip>
@@ -140,6 +142,15 @@ json result_json(const rec::Recognition& r, const Instances& instances) {
   }
   out["tasks"] = tasks;
   out["path"] = path;
+  // Per task, the task model chosen among those of its transition and why each other one was not.
+  json choices = json::array();
+  for (const auto& choice : r.choices) {
+    json rejected = json::array();
+    for (const auto& other : choice.rejected)
+      rejected.push_back({{"task-model", other.task_model}, {"reason", other.reason}});
+    choices.push_back({{"chosen", choice.chosen->task_model}, {"why", choice.why}, {"rejected", rejected}});
+  }
+  out["choices"] = choices;
   out["instances"] = instances.frames;
   if (r.status == rec::RecognitionStatus::kRecognized && !instances.made)
     out["instantiation"] = instances.no_answer;
@@ -169,6 +180,11 @@ void print_text(const rec::Recognition& r, const Instances& instances) {
                 << vector_text(task.X_WO_goal.translation()) << ", rpy "
                 << vector_text(apo::geometry::rpy_degrees_of(task.X_WO_goal.rotation()))
                 << " deg, approach along -" << vector_text(task.d_W) << "\n";
+      // Why this task model, where several cover the transition (k is already the next task's number).
+      const auto& choice = r.choices.at(static_cast<std::size_t>(k - 2));
+      if (!choice.rejected.empty()) std::cout << "     chosen: " << choice.why << "\n";
+      for (const auto& other : choice.rejected)
+        std::cout << "     not " << other.task_model << ": " << other.reason << "\n";
     }
     if (instances.made) {
       std::cout << "task frames:\n";

@@ -2,6 +2,9 @@
 # relation transition and a motion macro, and whose empty slots are the macro's motion parameters, each
 # with the demon (kb/DEMONS.md) that fills it when the model is instantiated. Configurations are poses of
 # the manipulated object in the world; directions are unit vectors in the world.
+# Several task models may cover one transition: a variant is-a the general model and may say when it
+# applies (`applies-when`); recognition uses the most specific applicable one and says why the others
+# were not chosen (engine/recognition/task_model_choice.hpp).
 frame: task-model
 doc: An abstract task model; its instances carry the motion parameters of one observed task.
 slots:
@@ -9,6 +12,15 @@ slots:
   start-relation: {type: string, doc: 'The letter (S, A, ..., I) of the relation before the task; frame relation-X describes it.'}
   end-relation: {type: string, doc: 'The letter of the relation after the task.'}
   action: {type: motion-macro, doc: The motion macro that performs the task.}
+  applies-when:
+    type: map
+    doc: >-
+      When the model applies to a task of its transition, written {value: {...}}; every key must hold:
+      object-is-a NAME or [NAMES] (the manipulated object's frame is-a one), object-slots {SLOT: {OP:
+      BOUND}} (OP below, above, at-most, at-least, equals), touches-is-a NAME or [NAMES] (an object it
+      touches at the task's goal), observed-before / observed-after LETTER or [LETTERS] (the observed
+      task's relations). None: always. Of the applicable models of one transition the most specific in
+      the is-a order is chosen (engine/recognition/applicability.hpp).
   manipulated-object:
     if-needed: manipulated-object
     type: string

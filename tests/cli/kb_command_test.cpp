@@ -1,6 +1,9 @@
 // End-to-end tests of `apo kb` against the fixture knowledge bases of tests/frames/data.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -213,6 +216,64 @@ TEST(KbCommand, GraphDrawsOneEdgePerTaskModel) {
             "  \"A\" -> \"B\" [label=\"A-to-B\\nmove\"];\n"
             "  \"S\" -> \"A\" [label=\"S-to-A\\nmove-to-contact\"];\n"
             "}\n");
+}
+
+// A copy of the shipped kb/ (models/ beside it) with one more task-model file.
+struct ShippedKbCopy {
+  std::filesystem::path root;
+  ShippedKbCopy(const std::string& name, const std::string& text) {
+    namespace fs = std::filesystem;
+    root = fs::temp_directory_path() / ("apo-kb-check-" + std::to_string(::getpid()) + "-" + name);
+    fs::remove_all(root);
+    fs::create_directories(root);
+    fs::copy(APO_SOURCE_DIR "/kb", root / "kb", fs::copy_options::recursive);
+    fs::copy(APO_SOURCE_DIR "/models", root / "models", fs::copy_options::recursive);
+    std::ofstream(root / "kb" / "tasks" / (name + ".yaml")) << text;
+  }
+  ~ShippedKbCopy() { std::filesystem::remove_all(root); }
+  std::string kb() const { return (root / "kb").string(); }
+  std::string task_file(const std::string& name) const { return (root / "kb" / "tasks" / name).string(); }
+};
+
+TEST(KbCommand, CheckRefusesTwoEquallySpecificTaskModelsNamingBoth) {
+  const ShippedKbCopy copy("S-to-E-twin",
+                           "frame: S-to-E-twin\nis-a: assembly-task-model\nslots:\n  start-relation: S\n"
+                           "  end-relation: E\n  action: insert-into\n");
+  const auto r = run_apo({"kb", "check", "--kb", copy.kb()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(copy.task_file("S-to-E.yaml") + ":1:8: task models S-to-E (" +
+                       copy.task_file("S-to-E.yaml") + ":1) and S-to-E-twin (" +
+                       copy.task_file("S-to-E-twin.yaml") +
+                       ":1) both achieve S to E with the same applies-when conditions"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(KbCommand, CheckReportsABadApplicabilityConditionAtItsKey) {
+  const ShippedKbCopy copy("S-to-E-x",
+                           "frame: S-to-E-x\nis-a: S-to-E\nslots:\n  applies-when:\n    value:\n"
+                           "      object-slots: {hole-clearance: {below: tight}}\n");
+  const auto r = run_apo({"kb", "check", "--kb", copy.kb()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(copy.task_file("S-to-E-x.yaml") +
+                       ":6:46: task model S-to-E-x: applies-when object-slots.hole-clearance.below must be a "
+                       "number, found \"tight\""),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(KbCommand, CheckWarnsOfAnUnconditionalSiblingOfAConditionalVariant) {
+  // S-to-E-deep and the shipped S-to-E-tight are both is-a S-to-E: for a pin both would apply.
+  const ShippedKbCopy copy("S-to-E-deep",
+                           "frame: S-to-E-deep\nis-a: S-to-E\nslots:\n  approach-distance: 0.05\n");
+  const auto r = run_apo({"kb", "check", "--kb", copy.kb()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find(": warning: task models S-to-E-deep (" + copy.task_file("S-to-E-deep.yaml") +
+                       ":1) and S-to-E-tight (" + copy.task_file("S-to-E-tight.yaml") +
+                       ":6) both achieve S to E, neither is-a the other, and S-to-E-deep applies wherever "
+                       "S-to-E-tight does"),
+            std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -84,6 +84,118 @@ TEST(PlanCommand, OutWritesTheFileAndNeverOverAnInput) {
   EXPECT_EQ(apo::testing::read_text(input), before);
 }
 
+// A copy of the shipped kb/, with models/ beside it (object frames name ../../models/...), to which a
+// test adds task models.
+class KbCopy : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("apo-plan-kb-" + std::to_string(::getpid()) + "-" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    fs::copy(APO_SOURCE_DIR "/kb", root_ / "kb", fs::copy_options::recursive);
+    fs::copy(APO_SOURCE_DIR "/models", root_ / "models", fs::copy_options::recursive);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  void add_task_model(const std::string& name, const std::string& text) {
+    std::ofstream(root_ / "kb" / "tasks" / (name + ".yaml")) << text;
+  }
+  std::string kb() const { return (root_ / "kb").string(); }
+  fs::path root_;
+};
+
+// The program's task of `model`, or null.
+const nlohmann::json* task_of(const nlohmann::json& program, const std::string& model) {
+  for (const nlohmann::json& task : program["tasks"]) {
+    if (task["task-model"] == model) return &task;
+  }
+  return nullptr;
+}
+
+// The variant: S-to-E-deep is-a S-to-E and wins for the stick although its name sorts after.
+TEST_F(KbCopy, AVariantTaskModelIsUsedAndTheTraceSaysWhy) {
+  add_task_model("S-to-E-deep", "frame: S-to-E-deep\nis-a: S-to-E\nslots:\n  approach-distance: 0.05\n");
+  const auto r = run_apo({"plan", kExamples + "paper/demonstration.yaml", "--kb", kb(), "--trace"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json program = nlohmann::json::parse(r.out);
+  EXPECT_EQ(task_of(program, "S-to-E"), nullptr) << r.out;
+  const nlohmann::json* deep = task_of(program, "S-to-E-deep");
+  ASSERT_NE(deep, nullptr) << r.out;
+  EXPECT_EQ((*deep)["object"], "stick1");
+  EXPECT_EQ((*deep)["slots"]["approach-distance"], 0.05);
+  EXPECT_NEAR((*deep)["slots"]["guard-distance"].get<double>(), 0.06, 1e-12);
+  EXPECT_NE(r.err.find("task model for S to E: S-to-E-deep (no applies-when condition; the most specific "
+                       "applicable model); not S-to-E: less specific than S-to-E-deep; not S-to-E-tight: not "
+                       "applicable: object stick1 (stick) has no value for slot hole-clearance"),
+            std::string::npos)
+      << r.err;
+}
+
+// A variant for blocks changes the block's task and leaves every other task as the golden program has it.
+TEST_F(KbCopy, AConditionalVariantChangesTheProgramOnlyForTheObjectsItAppliesTo) {
+  add_task_model("S-to-A-block",
+                 "frame: S-to-A-block\nis-a: S-to-A\nslots:\n"
+                 "  applies-when: {value: {object-is-a: block}}\n  approach-distance: 0.05\n");
+  const auto r = run_apo({"plan", kExamples + "paper/demonstration.yaml", "--kb", kb(), "--trace"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json program = nlohmann::json::parse(r.out);
+  const nlohmann::json golden =
+      nlohmann::json::parse(apo::testing::read_text(kExamples + "paper/expected/program.json"));
+  ASSERT_EQ(program["tasks"].size(), golden["tasks"].size());
+  int variants = 0;
+  for (std::size_t i = 0; i < golden["tasks"].size(); ++i) {
+    const nlohmann::json& task = program["tasks"][i];
+    if (task["object"] != "block1") {
+      EXPECT_EQ(task, golden["tasks"][i]) << "task " << i << " of " << task["object"] << " changed";
+    } else if (task["kind"] == "assembly") {
+      // The block's insertion starts 5 cm above its goal; its transport ends there.
+      ++variants;
+      EXPECT_EQ(task["task-model"], "S-to-A-block");
+      EXPECT_EQ(golden["tasks"][i]["task-model"], "S-to-A");
+      EXPECT_EQ(task["slots"]["approach-distance"], 0.05);
+      EXPECT_NE(task["commands"], golden["tasks"][i]["commands"]);
+    }
+  }
+  EXPECT_EQ(variants, 1);
+  EXPECT_NE(r.err.find("not S-to-A-block: not applicable: object castle1 (castle) is not a block"),
+            std::string::npos)
+      << r.err;
+}
+
+// Two task models of one transition, both applicable, neither is-a the other: bad input, never a pick.
+TEST_F(KbCopy, TwoEquallySpecificApplicableTaskModelsAreBadInputNamingBoth) {
+  add_task_model(
+      "S-to-E-twin",
+      "frame: S-to-E-twin\nis-a: assembly-task-model\nslots:\n  start-relation: S\n"
+      "  end-relation: E\n  action: insert-into\n  approach-direction: {if-needed: insertion-axis}\n");
+  const auto r = run_apo({"plan", kExamples + "paper/demonstration.yaml", "--kb", kb()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  const std::string tasks = (root_ / "kb" / "tasks").string();
+  EXPECT_EQ(r.err.rfind(tasks + "/S-to-E.yaml:1:8: task models S-to-E (" + tasks +
+                            "/S-to-E.yaml:1) and S-to-E-twin (" + tasks +
+                            "/S-to-E-twin.yaml:1) all apply to stick1's task from S to E",
+                        0),
+            0u)
+      << r.err;
+}
+
+// The shipped close-fit variant: the pin's insertion comes from 1 cm, the stick's from the paper's 3 cm.
+TEST(PlanCommand, TightFitDemonstrationUsesTheCloseFitVariantForThePinOnly) {
+  const auto r = run_apo({"plan", kExamples + "tight-fit/demonstration.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, apo::testing::read_text(kExamples + "tight-fit/expected/program.json"));
+  const nlohmann::json program = nlohmann::json::parse(r.out);
+  const nlohmann::json* tight = task_of(program, "S-to-E-tight");
+  const nlohmann::json* general = task_of(program, "S-to-E");
+  ASSERT_NE(tight, nullptr);
+  ASSERT_NE(general, nullptr);
+  EXPECT_EQ((*tight)["object"], "pin1");
+  EXPECT_EQ((*tight)["slots"]["approach-distance"], 0.01);
+  EXPECT_EQ((*general)["object"], "stick1");
+  EXPECT_EQ((*general)["slots"]["approach-distance"], 0.03);
+}
+
 TEST(PlanCommand, MissingFileIsBadInput) {
   const auto r = run_apo({"plan", "/nonexistent/demonstration.yaml"});
   EXPECT_EQ(r.exit_code, 2);

@@ -24,12 +24,22 @@ struct ExampleTask {
   const char* post;
 };
 const ExampleTask kTasks[] = {
-    {"paper", "before", "after-castle"},     {"paper", "after-castle", "after-block"},
-    {"paper", "after-block", "after-stick"}, {"corner", "before", "after"},
-    {"channel", "before", "after-middle"},   {"channel", "after-middle", "after-end"},
-    {"plates", "before", "after"},           {"blind-hole", "before", "after"},
-    {"stepped-holes", "before", "after-1"},  {"stepped-holes", "after-1", "after-2"},
-    {"stepped-holes", "after-2", "after-3"}, {"stepped-holes", "after-3", "after-4"},
+    {"paper", "before", "after-castle"},
+    {"paper", "after-castle", "after-block"},
+    {"paper", "after-block", "after-stick"},
+    {"corner", "before", "after"},
+    {"channel", "before", "after-middle"},
+    {"channel", "after-middle", "after-end"},
+    {"plates", "before", "after"},
+    {"blind-hole", "before", "after"},
+    {"stepped-holes", "before", "after-1"},
+    {"stepped-holes", "after-1", "after-2"},
+    {"stepped-holes", "after-2", "after-3"},
+    {"stepped-holes", "after-3", "after-4"},
+    {"tight-fit", "before", "after-block1"},
+    {"tight-fit", "after-block1", "after-block2"},
+    {"tight-fit", "after-block2", "after-stick"},
+    {"tight-fit", "after-stick", "after-pin"},
 };
 
 class Golden : public ::testing::TestWithParam<ExampleTask> {};
@@ -98,6 +108,34 @@ TEST(RecognizeCommand, TextNamesThePathAndTraceShowsWhy) {
   // The reasoning and the demons' firing stream to standard error.
   EXPECT_NE(result.err.find("chosen:"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("select-grasp"), std::string::npos) << result.err;
+}
+
+// Which task model each task uses, and why each other model of its transition was not chosen.
+TEST(RecognizeCommand, ChoicesSayWhichTaskModelWasChosenAndWhyNotTheOthers) {
+  const std::string dir = kExamples + "tight-fit/";
+  const auto pin = run_apo({"recognize", dir + "after-stick.yaml", dir + "after-pin.yaml", "--json"});
+  ASSERT_EQ(pin.exit_code, 0) << pin.err;
+  const json out = json::parse(pin.out);
+  EXPECT_EQ(out["tasks"], json::array({"S-to-E-tight"}));
+  EXPECT_EQ(out["choices"], json::parse(R"([{"chosen": "S-to-E-tight",
+      "why": "object pin1 (pin) has hole-clearance 0.0001 below 0.0005; the most specific applicable model",
+      "rejected": [{"task-model": "S-to-E", "reason": "less specific than S-to-E-tight"}]}])"));
+  EXPECT_EQ(out["instances"][0]["instance"], "S-to-E-tight#1");
+  EXPECT_EQ(out["instances"][0]["slots"]["approach-distance"], 0.01);
+
+  const auto stick = run_apo({"recognize", dir + "after-block2.yaml", dir + "after-stick.yaml"});
+  ASSERT_EQ(stick.exit_code, 0) << stick.err;
+  EXPECT_NE(stick.out.find("path: S-to-E\n"), std::string::npos) << stick.out;
+  EXPECT_NE(
+      stick.out.find("     chosen: no applies-when condition\n"
+                     "     not S-to-E-tight: not applicable: object stick1 (stick) has no value for slot "
+                     "hole-clearance\n"),
+      std::string::npos)
+      << stick.out;
+  // A transition with one task model prints no choice.
+  const auto block = run_apo({"recognize", dir + "before.yaml", dir + "after-block1.yaml", "--json"});
+  ASSERT_EQ(block.exit_code, 0) << block.err;
+  EXPECT_EQ(json::parse(block.out)["choices"][0]["why"], "the only task model from S to A");
 }
 
 TEST(RecognizeCommand, NothingChangedExitsOneWithASentence) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/frames/source_error.hpp"
@@ -23,10 +24,19 @@ const frames::KnowledgeBase& shipped_kb() {
 const std::set<std::string> kTableOne = {"S-to-A", "S-to-B", "A-to-B", "A-to-C", "B-to-D", "S-to-E", "A-to-E",
                                          "B-to-E", "C-to-E", "D-to-E", "C-to-F", "D-to-G", "E-to-H"};
 
+// True when the arc's task model is a variant: it is-a another arc's task model.
+bool is_variant(const ProcedureGraph& graph, const TaskArc& arc) {
+  for (const TaskArc& other : graph.arcs()) {
+    if (&other != &arc && arc.frame->is_a(*other.frame)) return true;
+  }
+  return false;
+}
+
 TEST(ProcedureGraph, ShippedKnowledgeBaseHasTheThirteenArcsOfTableOne) {
   const ProcedureGraph graph = ProcedureGraph::from_knowledge_base(shipped_kb());
   std::set<std::string> names;
   for (const TaskArc& arc : graph.arcs()) {
+    if (is_variant(graph, arc)) continue;
     names.insert(arc.task_model);
     // The frame name spells the transition it holds.
     EXPECT_EQ(arc.task_model, std::string(1, geometry::relation_letter(arc.start)) + "-to-" +
@@ -51,14 +61,31 @@ TEST(ProcedureGraph, MacrosAreThoseOfTableTwo) {
                                                         {"C-to-F", "move-to-contact"},
                                                         {"D-to-G", "move-to-contact"},
                                                         {"E-to-H", "move-to-contact"}};
-  for (const TaskArc& arc : graph.arcs()) EXPECT_EQ(arc.action, table_two.at(arc.task_model));
+  for (const TaskArc& arc : graph.arcs()) {
+    if (!is_variant(graph, arc)) {
+      EXPECT_EQ(arc.action, table_two.at(arc.task_model));
+    }
+  }
 }
 
-TEST(ProcedureGraph, FiveArcsLeadIntoE) {
+// A variant (S-to-E-tight is-a S-to-E) is an arc of the same transition, kept beside its model.
+TEST(ProcedureGraph, AVariantIsASecondArcOfItsModelsTransition) {
+  const ProcedureGraph graph = ProcedureGraph::from_knowledge_base(shipped_kb());
+  std::vector<std::string> names;
+  for (const TaskArc* arc : graph.between(Relation::S, Relation::E)) names.push_back(arc->task_model);
+  EXPECT_EQ(names, (std::vector<std::string>{"S-to-E", "S-to-E-tight"}));
+  const TaskArc* tight = graph.between(Relation::S, Relation::E)[1];
+  EXPECT_TRUE(is_variant(graph, *tight));
+  EXPECT_EQ(tight->action, "insert-into");
+  EXPECT_FALSE(tight->applies_when.always());
+  EXPECT_TRUE(graph.between(Relation::S, Relation::S).empty());
+}
+
+TEST(ProcedureGraph, FiveTransitionsLeadIntoE) {
   const ProcedureGraph graph = ProcedureGraph::from_knowledge_base(shipped_kb());
   std::set<std::string> names;
   for (const TaskArc* arc : graph.into(Relation::E)) names.insert(arc->task_model);
-  EXPECT_EQ(names, (std::set<std::string>{"A-to-E", "B-to-E", "C-to-E", "D-to-E", "S-to-E"}));
+  EXPECT_EQ(names, (std::set<std::string>{"A-to-E", "B-to-E", "C-to-E", "D-to-E", "S-to-E", "S-to-E-tight"}));
   EXPECT_TRUE(graph.into(Relation::I).empty());
   EXPECT_TRUE(graph.into(Relation::S).empty());  // Detach and transport models are not arcs.
 }

@@ -69,6 +69,10 @@ const ExampleTask kExampleTasks[] = {
     {"stepped-holes/after-1.yaml", "stepped-holes/after-2.yaml", "stick2", 'E', "S-to-B B-to-E"},
     {"stepped-holes/after-2.yaml", "stepped-holes/after-3.yaml", "stick3", 'E', "S-to-A A-to-C C-to-E"},
     {"stepped-holes/after-3.yaml", "stepped-holes/after-4.yaml", "stick4", 'E', "S-to-B B-to-D D-to-E"},
+    {"tight-fit/before.yaml", "tight-fit/after-block1.yaml", "block1", 'A', "S-to-A"},
+    {"tight-fit/after-block1.yaml", "tight-fit/after-block2.yaml", "block2", 'A', "S-to-A"},
+    {"tight-fit/after-block2.yaml", "tight-fit/after-stick.yaml", "stick1", 'E', "S-to-E"},
+    {"tight-fit/after-stick.yaml", "tight-fit/after-pin.yaml", "pin1", 'E', "S-to-E-tight"},
 };
 
 class ExampleTasks : public ::testing::TestWithParam<ExampleTask> {};
@@ -110,14 +114,15 @@ TEST_P(ExampleTasks, TheLastGoalIsThePostPoseAndTheTasksChain) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, ExampleTasks, ::testing::ValuesIn(kExampleTasks));
 
-// The thirteen task models of Table I are all used by the examples.
-TEST(TaskRecognition, TheExamplesUseAllThirteenTaskModels) {
+// The thirteen task models of Table I, and the shipped variant, are all used by the examples.
+TEST(TaskRecognition, TheExamplesUseAllThirteenTaskModelsAndTheVariant) {
   std::set<std::string> used;
   for (const ExampleTask& example : kExampleTasks) {
     for (const RecognizedTask& task : fixture().run(example.pre, example.post).tasks)
       used.insert(task.task_model);
   }
-  EXPECT_EQ(used.size(), 13u);
+  EXPECT_EQ(used.size(), 14u);
+  EXPECT_TRUE(used.count("S-to-E-tight"));
   EXPECT_EQ(used.size(), fixture().graph.arcs().size());
 }
 
@@ -252,6 +257,33 @@ TEST_F(WorldFiles, AStickMovedFromTheTableIntoAHoleWasLiftedFirst) {
   EXPECT_TRUE(r.lifted);
   EXPECT_EQ(spelled(r), "S-to-E");
   EXPECT_NE(r.explanation.find("lifted first"), std::string::npos) << r.explanation;
+}
+
+// The shipped variant S-to-E-tight applies to the pin (hole-clearance 0.1 mm) and not to the stick,
+// which has no hole-clearance; each choice says why the other model was not taken.
+TEST(TaskRecognition, EachTaskSaysWhichTaskModelWasChosenAndWhyNotTheOthers) {
+  const Recognition stick = fixture().run("tight-fit/after-block2.yaml", "tight-fit/after-stick.yaml");
+  ASSERT_EQ(stick.status, RecognitionStatus::kRecognized) << trace(stick);
+  ASSERT_EQ(stick.choices.size(), 1u);
+  EXPECT_EQ(stick.choices[0].chosen->task_model, "S-to-E");
+  ASSERT_EQ(stick.choices[0].rejected.size(), 1u);
+  EXPECT_EQ(stick.choices[0].rejected[0].task_model, "S-to-E-tight");
+  EXPECT_EQ(stick.choices[0].rejected[0].reason,
+            "not applicable: object stick1 (stick) has no value for slot hole-clearance");
+
+  const Recognition pin = fixture().run("tight-fit/after-stick.yaml", "tight-fit/after-pin.yaml");
+  ASSERT_EQ(pin.status, RecognitionStatus::kRecognized) << trace(pin);
+  ASSERT_EQ(pin.choices.size(), 1u);
+  EXPECT_EQ(pin.choices[0].chosen->task_model, "S-to-E-tight");
+  EXPECT_EQ(pin.choices[0].why,
+            "object pin1 (pin) has hole-clearance 0.0001 below 0.0005; the most specific applicable model");
+  ASSERT_EQ(pin.choices[0].rejected.size(), 1u);
+  EXPECT_EQ(pin.choices[0].rejected[0].reason, "less specific than S-to-E-tight");
+  // The path the demons instantiate is the chosen one, and the reasoning says why.
+  EXPECT_EQ(pin.path.arcs.at(0)->task_model, "S-to-E-tight");
+  EXPECT_NE(pin.explanation.find("through path S-to-E-tight"), std::string::npos) << pin.explanation;
+  EXPECT_NE(trace(pin).find("task 1 of pin1, task model for S to E: S-to-E-tight"), std::string::npos)
+      << trace(pin);
 }
 
 TEST(TaskRecognition, ParametersComeFromTheKnowledgeBase) {
