@@ -1,8 +1,9 @@
 # A variant of S-to-E (a variant is a frame that is-a the general model, chosen where its applies-when
 # holds): a part made to fit its hole closely is brought, under position control, to 1 cm above its goal
-# instead of the paper's 3 cm, so that the guarded (sensed) insertion starts close to the hole and its
-# guard (approach + start distance) is short. Parts without a hole-clearance, or a looser one, keep
-# S-to-E. A slower insertion speed for these parts belongs here too, as an override of the macro's speed.
+# instead of the paper's 3 cm, so that the free-space move ends near the hole and the compliant part of
+# the insertion (align, then insert with the perpendicular directions complying) is short. Parts without
+# a hole-clearance, or a looser one, keep S-to-E. A slower insertion speed for these parts belongs here
+# too, as this frame's override of the insert step's speed once macros carry one.
 frame: S-to-E-tight
 is-a: S-to-E
 doc: >-
