@@ -88,7 +88,7 @@ class Frame {
   const SourceLocation& where() const { return where_; }
   const std::string& doc() const { return doc_; }
   /// True when the frame says `abstract: true`: it is not instantiated itself, so `kb check` does not
-  /// ask it for its required slots even when no frame is-a it.
+  /// ask it for its required slots. Every other frame is concrete, whether or not frames are is-a it.
   bool is_abstract() const { return abstract_; }
   /// The direct parents, as written under `is-a` (unknown parents are left out).
   const std::vector<const Frame*>& parents() const { return parents_; }

@@ -68,11 +68,6 @@ class Checker {
   Checker(const KnowledgeBase& kb, const DemonRegistry& demons) : kb_(kb), demons_(demons) {}
 
   std::vector<Diagnostic> run() {
-    // A frame some frame is-a is not concrete: its descendants are what gets instantiated.
-    has_child_.assign(kb_.size(), false);
-    for (FrameId id = 0; id < kb_.size(); ++id) {
-      for (const Frame* p : kb_.frame(id).parents()) has_child_[p->id()] = true;
-    }
     for (const Demon* d : demons_.all()) demon_names_.push_back(d->name);
     for (FrameId id = 0; id < kb_.size(); ++id) check_frame(kb_.frame(id));
     sort_by_place(out_);
@@ -131,9 +126,10 @@ class Checker {
                          did_you_mean(def.name, declared_slots(f, def.name)));
   }
 
-  // A concrete frame (no frame is-a it, not `abstract: true`) fills every required slot somehow.
+  // A concrete frame (every frame not marked `abstract: true`, whether or not others are is-a it: a task
+  // model with a variant is still instantiated itself) fills every required slot somehow.
   void check_required(const Frame& f) {
-    if (f.is_abstract() || has_child_[f.id()]) return;
+    if (f.is_abstract()) return;
     for (const EffectiveSlot& s : f.slots()) {
       if (s.required == nullptr || !s.required->required->value) continue;
       if (s.value != nullptr || s.default_value != nullptr || s.if_needed != nullptr) continue;
@@ -250,7 +246,6 @@ class Checker {
 
   const KnowledgeBase& kb_;
   const DemonRegistry& demons_;
-  std::vector<bool> has_child_;
   std::vector<std::string> demon_names_;
   std::vector<Diagnostic> out_;
 };

@@ -6,6 +6,7 @@
 # applies (`applies-when`); recognition uses the most specific applicable one and says why the others
 # were not chosen (engine/recognition/task_model_choice.hpp).
 frame: task-model
+abstract: true
 doc: An abstract task model; its instances carry the motion parameters of one observed task.
 slots:
   kind: {type: task-kind, required: true, doc: 'assembly (an arc of the procedure graph), transport or disassembly.'}
@@ -55,6 +56,7 @@ slots:
     doc: The paper's 1 cm offset of the departure and overrun of a guarded move.
 ---
 frame: assembly-task-model
+abstract: true
 is-a: task-model
 doc: >-
   An arc of the procedure graph (Fig. 10): achieves the end relation from the start relation. Its goal is
@@ -80,6 +82,7 @@ slots:
     args: {goal: goal-configuration, approach: approach-direction}
 ---
 frame: transport-task-model
+abstract: true
 is-a: task-model
 doc: >-
   Transport through free space (the paper's S-to-S): from the departure above the warehouse to the entry
@@ -93,6 +96,7 @@ slots:
   grasp: {if-needed: same-grasp}
 ---
 frame: disassembly-task-model
+abstract: true
 is-a: task-model
 doc: >-
   Detach the object from where it waits (the paper's A-to-S at the warehouse table), known a priori.

@@ -277,7 +277,7 @@ slots:
                             "F, G, H, I\n"),
       std::string::npos)
       << r.err;
-  // S-to-E has a descendant now, so it is no longer concrete; the variant is, and inherits what it needs.
+  // The variant inherits every required slot from S-to-E, which fills them all.
   EXPECT_EQ(r.err.find("frame 'S-to-E-deep' does not fill"), std::string::npos) << r.err;
 }
 
@@ -434,7 +434,8 @@ TEST(KbCommand, QuerySelectsByDemonAndFacetAndShowsTheFacetOfUnfilledSlots) {
             "B-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
             "C-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
             "D-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
-            "S-to-E\tE\tif-needed insertion-axis\tapproach-direction\n");
+            "S-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
+            "S-to-E-tight\tE\tif-needed insertion-axis\tapproach-direction\n");
   const auto j =
       run_apo({"kb", "query", "--kb", kShipped, "--is-a", "task-model", "--where", "end-relation=S",
                "--has-facet", "if-needed", "--select", "goal-configuration", "--json"});
@@ -459,7 +460,8 @@ TEST(KbCommand, GraphDrawsAssemblyArcsUnlessAllAndPrintsJson) {
   const auto j = run_apo({"kb", "graph", "--kb", kShipped, "--json"});
   ASSERT_EQ(j.exit_code, 0) << j.err;
   const json g = json::parse(j.out);
-  EXPECT_EQ(g["edges"].size(), 13u);
+  // The thirteen arcs of Table I and the S-to-E-tight variant.
+  EXPECT_EQ(g["edges"].size(), 14u);
   EXPECT_EQ(g["nodes"], json::parse(R"(["A", "B", "C", "D", "E", "F", "G", "H", "S"])"));
   for (const json& e : g["edges"]) {
     EXPECT_EQ(e["kind"], "assembly") << e;
@@ -468,7 +470,7 @@ TEST(KbCommand, GraphDrawsAssemblyArcsUnlessAllAndPrintsJson) {
                                           "action": "move", "kind": "assembly"})"));
   const auto all = run_apo({"kb", "graph", "--kb", kShipped, "--json", "--all"});
   ASSERT_EQ(all.exit_code, 0) << all.err;
-  EXPECT_EQ(json::parse(all.out)["edges"].size(), 15u);
+  EXPECT_EQ(json::parse(all.out)["edges"].size(), 16u);
   const auto dot = run_apo({"kb", "graph", "--kb", kShipped});
   EXPECT_EQ(dot.out.find("A-to-S"), std::string::npos) << dot.out;
   EXPECT_NE(run_apo({"kb", "graph", "--kb", kShipped, "--all"})

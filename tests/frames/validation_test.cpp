@@ -180,13 +180,19 @@ slots:
 }
 
 TEST(Validation, ConcreteFrameMissingARequiredSlotIsAnErrorAtItsOwnFrameLine) {
+  // S-to-E has a variant, and is still concrete: it is instantiated itself when the variant does not apply.
   EXPECT_EQ(check_text(R"(frame: task-model
+abstract: true
 slots:
   end-relation: {type: string, required: true}
   kind: {type: string, required: true, default: assembly}
 ---
 frame: S-to-E
 is-a: task-model
+---
+frame: S-to-E-deep
+is-a: S-to-E
+slots: {end-relation: E}
 ---
 frame: computed
 is-a: task-model
@@ -198,8 +204,8 @@ is-a: task-model
 abstract: true
 )"),
             (std::vector<std::string>{
-                "kb/x.yaml:6:8: frame 'S-to-E' does not fill required slot 'end-relation' (required by frame "
-                "'task-model' at kb/x.yaml:3:42): give it a value, a default or an if-needed demon, or mark "
+                "kb/x.yaml:7:8: frame 'S-to-E' does not fill required slot 'end-relation' (required by frame "
+                "'task-model' at kb/x.yaml:4:42): give it a value, a default or an if-needed demon, or mark "
                 "the frame 'abstract: true'"}));
 }
 
