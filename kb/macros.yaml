@@ -11,6 +11,17 @@
 #                 are force controlled, the others position controlled; `mode` says which contacts it keeps.
 #   insert        translation along the opposite of `axis` to `to` under compliance perpendicular to the
 #                 axis (`comply: perpendicular`), stopped at `to` or at contact (`until`).
+#
+# Motion parameters (positive numbers; engine/planning/macro_steps.hpp). A step may set one with its key,
+# as a constant (`speed: 0.005`) or the name of a task slot (`speed: guard-speed`); one it does not set
+# is read from the task's slot named here, which a task model may set (`guard-speed: 0.005`) and whose
+# default is in kb/parameters.yaml. A key its command does not take is an error at `apo kb check`.
+#   move          speed (m/s, slot move-speed), acceleration (m/s^2, move-acceleration)
+#   guarded-move  speed (guard-speed), acceleration (fine-acceleration), contact-force (N: the contact is
+#                 met when the force exceeds it; contact-force), timeout (s, guard-timeout)
+#   align, insert speed (compliant-speed), acceleration (fine-acceleration), force-limit (N: the most the
+#                 motion may push; force-limit), compliance-gain (N/m: stiffness of the complied
+#                 directions; compliance-gain), timeout (s, compliant-timeout)
 frame: motion-macro
 doc: >-
   A template of manipulator operations that, given the control parameters in a task's slots, achieves the

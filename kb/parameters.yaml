@@ -30,3 +30,36 @@ slots:
   finger-length: {value: 0.04, doc: Length (m) of a finger along the approach direction.}
   max-opening: {value: 0.12, doc: Widest opening (m) of the gripper.}
   min-opening: {value: 0.005, doc: Narrowest grasp width (m) the gripper can hold.}
+  # Motion parameters of the robot commands (engine/planning/macro_steps.hpp says which command reads
+  # which); a task model or a macro step may set its own. The defaults are the speeds the URScript
+  # exporter always used.
+  move-speed: {value: 0.2, type: number, doc: 'Tool speed (m/s) of a position-controlled move.'}
+  move-acceleration: {value: 0.5, type: number, doc: 'Tool acceleration (m/s^2) of a position-controlled move.'}
+  guard-speed: {value: 0.01, type: number, doc: 'Tool speed (m/s) of a guarded move towards its contact.'}
+  compliant-speed: {value: 0.01, type: number, doc: 'Tool speed (m/s) of a compliant align or insert.'}
+  fine-acceleration:
+    value: 0.1
+    type: number
+    doc: 'Tool acceleration (m/s^2) of the sensed motions: guarded move, align and insert.'
+  contact-force:
+    value: 10
+    type: number
+    doc: 'Force (N) on the tool above which a guarded move has met its contact and stops.'
+  guard-timeout:
+    value: 5
+    type: number
+    doc: 'Longest time (s) a guarded move may run before it must have met its contact.'
+  force-limit:
+    value: 20
+    type: number
+    doc: 'Largest force (N) an align or insert may exert; above it the motion stops (fails).'
+  compliance-gain:
+    value: 500
+    type: number
+    doc: >-
+      Stiffness (N/m) of the complied directions of an align or insert: a correction of d metres pushes
+      with this times d newtons, which must stay within the force limit.
+  compliant-timeout:
+    value: 10
+    type: number
+    doc: 'Longest time (s) an align or insert may run before it must have reached its target.'

@@ -5,6 +5,7 @@
 #include "engine/cli/command.hpp"
 #include "engine/cli/standard_demons.hpp"
 #include "engine/frames/frames.hpp"
+#include "engine/planning/macro_steps.hpp"
 
 namespace {
 
@@ -177,7 +178,8 @@ void run_instantiate(const KbOptions& o) {
 
 void run_check(const KbOptions& o, apo::cli::Context& context) {
   const auto dir = apo::cli::resolve_kb_dir(o.common);
-  const auto diagnostics = fr::check_directory(dir, apo::cli::standard_demons());
+  auto diagnostics = fr::check_directory(dir, apo::cli::standard_demons());
+  if (!fr::has_errors(diagnostics)) apo::planning::append_macro_diagnostics(dir, diagnostics);
   std::size_t errors = 0, warnings = 0;
   for (const auto& d : diagnostics) (d.severity == fr::Diagnostic::Severity::kError ? errors : warnings)++;
   if (o.common.json) {

@@ -6,6 +6,7 @@
 
 #include "engine/demons/grasp.hpp"
 #include "engine/demons/pose_value.hpp"
+#include "engine/planning/macro_steps.hpp"
 
 namespace apo::planning {
 
@@ -42,6 +43,18 @@ std::string comply_text(const Value& v) {
   if (!v.is_array()) return frames::short_text(v);
   std::string s;
   for (const Value& d : v) s += (s.empty() ? "" : ", ") + vector_text(d);
+  return s;
+}
+
+// The motion parameters of a command, "speed 0.01 m/s, acceleration 0.1 m/s^2, ...", those it has.
+std::string parameters_text(const Value& c) {
+  const CommandSchema* schema = command_schema(c.value("command", std::string()));
+  if (schema == nullptr) return "";
+  std::string s;
+  for (const MotionParameter& p : schema->parameters) {
+    if (!c.contains(p.key) || !c[p.key].is_number()) continue;
+    s += (s.empty() ? "" : ", ") + p.key + " " + num(c[p.key].get<double>(), "%g") + " " + p.unit;
+  }
   return s;
 }
 
@@ -83,6 +96,8 @@ std::string export_text(const Program& program) {
       } else if (name == "release") {
         out << " " << c.value("object", std::string("?"));
       }
+      const std::string parameters = parameters_text(c);
+      if (!parameters.empty()) out << "\n      " << parameters;
       out << "\n";
     }
   }
@@ -110,6 +125,20 @@ std::string ur_task_frame(const Eigen::Vector3d& z) {
 
 Eigen::Vector3d vec(const Value& v) { return demons::direction_from_value(v); }
 
+// Motion parameter `key` of command `c` as URScript writes it; the program must carry it.
+std::string ur_parameter(const Value& c, const ProgramTask& t, const char* key) {
+  if (!c.contains(key) || !c[key].is_number()) {
+    throw InputError(t.where, "a " + c.value("command", std::string("?")) + " command of task " + t.instance +
+                                  " has no '" + key + "': URScript needs every motion parameter");
+  }
+  return num(c[key].get<double>(), "%g");
+}
+
+// "a=..., v=..." of a movel.
+std::string ur_av(const Value& c, const ProgramTask& t) {
+  return "a=" + ur_parameter(c, t, "acceleration") + ", v=" + ur_parameter(c, t, "speed");
+}
+
 }  // namespace
 
 std::string export_urscript(const Program& program) {
@@ -117,20 +146,45 @@ std::string export_urscript(const Program& program) {
   out << "# apo robot program " << program.name << ": tool poses in the base frame (m, axis-angle rad).\n"
       << "def apo_program():\n"
       << "  global apo_moving = False\n"
-      << "  # A guarded move: a linear move stopped at the first contact force above the limit (N).\n"
-      << "  def apo_guarded_move(target, limit):\n"
+      << "  # A guarded move: a linear move (a m/s^2, v m/s) stopped at the first contact force above the\n"
+      << "  # limit (N), or when it has run for timeout (s).\n"
+      << "  def apo_guarded_move(target, limit, a, v, timeout):\n"
       << "    thread apo_guard():\n"
-      << "      movel(target, a=0.1, v=0.01)\n"
+      << "      movel(target, a=a, v=v)\n"
       << "      apo_moving = False\n"
       << "    end\n"
       << "    zero_ftsensor()\n"
       << "    apo_moving = True\n"
       << "    t = run apo_guard()\n"
-      << "    while apo_moving and force() < limit:\n"
+      << "    elapsed = 0\n"
+      << "    while apo_moving and force() < limit and elapsed < timeout:\n"
       << "      sync()\n"
+      << "      elapsed = elapsed + get_steptime()\n"
       << "    end\n"
       << "    kill t\n"
       << "    stopl(1.0)\n"
+      << "  end\n"
+      << "  # A compliant move (in force mode): a linear move that must reach its target within timeout (s)\n"
+      << "  # and never push harder than the limit (N); else the program stops.\n"
+      << "  def apo_compliant_move(target, limit, a, v, timeout):\n"
+      << "    thread apo_comply():\n"
+      << "      movel(target, a=a, v=v)\n"
+      << "      apo_moving = False\n"
+      << "    end\n"
+      << "    apo_moving = True\n"
+      << "    t = run apo_comply()\n"
+      << "    elapsed = 0\n"
+      << "    while apo_moving and force() < limit and elapsed < timeout:\n"
+      << "      sync()\n"
+      << "      elapsed = elapsed + get_steptime()\n"
+      << "    end\n"
+      << "    if apo_moving:\n"
+      << "      kill t\n"
+      << "      stopl(1.0)\n"
+      << "      end_force_mode()\n"
+      << "      popup(\"apo: a compliant motion exceeded its force limit or time-out\", error=True)\n"
+      << "      halt\n"
+      << "    end\n"
       << "  end\n";
   for (const ProgramTask& t : program.tasks) {
     out << "  # " << t.instance << ": " << t.kind << " of " << t.object << "\n";
@@ -143,14 +197,15 @@ std::string export_urscript(const Program& program) {
       const std::string name = c.value("command", std::string("?"));
       if (name == "move") {
         for (const Value& via : c.value("via", Value::array()))
-          out << "  movel(" << tool(via) << ", a=0.5, v=0.2)\n";
-        out << "  movel(" << tool(c["to"]) << ", a=0.5, v=0.2)\n";
+          out << "  movel(" << tool(via) << ", " << ur_av(c, t) << ")\n";
+        out << "  movel(" << tool(c["to"]) << ", " << ur_av(c, t) << ")\n";
       } else if (name == "guarded-move") {
         const Eigen::Isometry3d X_WO = demons::pose_from_value(c["from"]);
         const double distance = c.value("max-distance", 0.0);
         const Eigen::Isometry3d end = Eigen::Translation3d(vec(c["direction"]) * distance) * X_WO;
-        out << "  apo_guarded_move(" << ur_pose(end * X_OG) << ", 10)  # at most " << num(distance, "%.3f")
-            << " m\n";
+        out << "  apo_guarded_move(" << ur_pose(end * X_OG) << ", " << ur_parameter(c, t, "contact-force")
+            << ", " << ur_parameter(c, t, "acceleration") << ", " << ur_parameter(c, t, "speed") << ", "
+            << ur_parameter(c, t, "timeout") << ")  # at most " << num(distance, "%.3f") << " m\n";
       } else if (name == "align" || name == "insert") {
         // Compliant along the named directions (or perpendicular to the motion), position controlled
         // otherwise.
@@ -169,13 +224,19 @@ std::string export_urscript(const Program& program) {
           frame = "p[0, 0, 0, 0, 0, 0]";
           selection = "[0, 0, 0, 0, 0, 0]";
         }
-        out << "  force_mode(" << frame << ", " << selection
-            << ", [0, 0, 0, 0, 0, 0], 2, [0.01, 0.01, 0.01, 0.1, 0.1, 0.1])\n"
-            << "  movel(" << tool(c["to"]) << ", a=0.1, v=0.01)  # " << name << "\n"
+        // The limits of force mode: the speed along the complied axes (m/s), the deviation (rad) about
+        // them. UR force mode has no stiffness: the compliance gain is the replay's and other
+        // controllers', written here as a comment.
+        const std::string v = ur_parameter(c, t, "speed");
+        out << "  force_mode(" << frame << ", " << selection << ", [0, 0, 0, 0, 0, 0], 2, [" << v << ", " << v
+            << ", " << v << ", 0.1, 0.1, 0.1])\n"
+            << "  apo_compliant_move(" << tool(c["to"]) << ", " << ur_parameter(c, t, "force-limit") << ", "
+            << ur_parameter(c, t, "acceleration") << ", " << v << ", " << ur_parameter(c, t, "timeout")
+            << ")  # " << name << ", compliance " << ur_parameter(c, t, "compliance-gain") << " N/m\n"
             << "  end_force_mode()\n";
       } else if (name == "grasp") {
         out << "  set_tool_digital_out(0, False)  # open\n"
-            << "  movel(" << tool(t.slots["entry-configuration"]) << ", a=0.5, v=0.2)\n"
+            << "  movel(" << tool(t.slots["entry-configuration"]) << ", " << ur_av(c, t) << ")\n"
             << "  set_tool_digital_out(0, True)  # close on " << c.value("object", std::string("?"))
             << ", width " << num(c["grasp"].value("width", 0.0), "%.3f") << " m\n"
             << "  sleep(0.5)\n";

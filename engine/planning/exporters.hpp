@@ -2,9 +2,11 @@
 // URScript for a Universal Robots arm. In URScript every object pose X_WO of a command becomes the tool
 // pose X_WG = X_WO * X_OG of the task's grasp (tool z along the grasp's approach, x along its closing),
 // written p[x, y, z, rx, ry, rz] in metres and axis-angle radians in the robot's base frame (taken to be
-// the world frame). Position-controlled moves are movel; guarded moves run a movel in a thread that is
-// stopped at the first contact force; align and insert run under force_mode, compliant along the
-// directions the macro names.
+// the world frame). Every motion takes its command's own parameters (macro_steps.hpp): movel's a and v
+// are its acceleration and speed; guarded moves run a movel in a thread stopped at the first force above
+// its contact-force or at its timeout; align and insert run under force_mode, compliant along the
+// directions the macro names at most at their speed, stopping the program above their force-limit or
+// past their timeout (their compliance-gain is written as a comment: UR force mode has no stiffness).
 #pragma once
 
 #include <string>
@@ -16,11 +18,12 @@ namespace apo::planning {
 /// The canonical JSON text (two-space indented, newline-terminated).
 std::string export_json(const Program& program);
 
-/// One line per command, grouped by task, poses as position (m) and roll, pitch, yaw (degrees).
+/// One line per command, grouped by task, poses as position (m) and roll, pitch, yaw (degrees), then a
+/// line of the command's motion parameters with their units.
 std::string export_text(const Program& program);
 
 /// A URScript program: one function `apo_program()` calling the commands in order. Throws
-/// apo::InputError when a task has no grasp or a command lacks a pose it needs.
+/// apo::InputError when a task has no grasp or a command lacks a pose or a motion parameter it needs.
 std::string export_urscript(const Program& program);
 
 }  // namespace apo::planning

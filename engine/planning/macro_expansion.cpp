@@ -1,6 +1,9 @@
 #include "engine/planning/macro_expansion.hpp"
 
+#include <cmath>
+
 #include "engine/frames/source_error.hpp"
+#include "engine/planning/macro_steps.hpp"
 
 namespace apo::planning {
 
@@ -49,14 +52,28 @@ std::vector<Value> expand_macro(const frames::KnowledgeBase& kb, const frames::F
     return slots[name];
   };
 
+  // A step that is no map with a known command, or has a key its command does not take, is refused at
+  // its key (the file is read again for the place only then).
+  std::vector<const CommandSchema*> schemas;
+  for (const Value& step : *steps) {
+    const CommandSchema* schema = step.is_object() && step.contains("command") && step["command"].is_string()
+                                      ? command_schema(step["command"].get<std::string>())
+                                      : nullptr;
+    bool known = schema != nullptr && schema->in_macros;
+    for (auto it = step.begin(); known && it != step.end(); ++it) known = schema->takes(it.key());
+    if (!known) {
+      const std::vector<frames::Diagnostic> d = check_macro_steps(*macro);
+      if (!d.empty()) throw InputError(d.front().where, d.front().message);
+      throw InputError(where, "motion macro " + macro->name() + " has a malformed step");
+    }
+    schemas.push_back(schema);
+  }
+
   std::vector<Value> out;
   int index = 0;
   for (const Value& step : *steps) {
+    const CommandSchema& schema = *schemas[static_cast<std::size_t>(index)];
     ++index;
-    if (!step.is_object() || !step.contains("command") || !step["command"].is_string()) {
-      throw InputError(where, "step " + std::to_string(index) + " of macro " + macro->name() +
-                                  " is not a map with 'command'");
-    }
     const std::string label = std::to_string(index) + " (" + step["command"].get<std::string>() + ")";
     Value command = Value::object();
     for (auto it = step.begin(); it != step.end(); ++it) {
@@ -72,6 +89,36 @@ std::vector<Value> expand_macro(const frames::KnowledgeBase& kb, const frames::F
         command["direction"] = negated(value);
       } else {
         command[it.key()] = value;
+      }
+    }
+    // The motion parameters the step does not set come from the task's slots; each must be a positive
+    // finite number.
+    for (const MotionParameter& p : schema.parameters) {
+      const bool written = step.contains(p.key);
+      if (!written) {
+        const auto found = slots.find(p.slot);
+        if (found == slots.end() || found->is_null()) {
+          if (task.slot(p.slot) != nullptr) resolve(Value(p.slot), label, p.key);  // Throws: no value.
+          throw InputError(where, "step " + label + " of macro " + macro->name() + " needs its " + p.key +
+                                      " (" + p.unit + "): task model " + task.name() + " has no slot '" +
+                                      p.slot + "' and the step sets no '" + p.key + "'");
+        }
+        command[p.key] = *found;
+      }
+      const Value& v = command[p.key];
+      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0) {
+        // A constant of the step is refused at the step, a slot's value where the task model has it.
+        if (written && !step[p.key].is_string()) {
+          const std::vector<frames::Diagnostic> d = check_macro_steps(*macro);
+          if (!d.empty()) throw InputError(d.front().where, d.front().message);
+        }
+        const std::string slot_name =
+            written && step[p.key].is_string() ? step[p.key].get<std::string>() : p.slot;
+        const frames::EffectiveSlot* slot = task.slot(slot_name);
+        throw InputError(slot == nullptr || slot->first == nullptr ? where : slot->first->where,
+                         "step " + label + " of macro " + macro->name() + ": " + p.key + " (" + p.unit +
+                             ") of task " + task.name() + " must be a positive number, got " + v.dump() +
+                             " from slot '" + slot_name + "'");
       }
     }
     out.push_back(std::move(command));

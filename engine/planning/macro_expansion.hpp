@@ -3,7 +3,10 @@
 // by that slot's filled value (a list of names element by element), anything else is a constant. The
 // macro's approach-direction based fields become motion directions: a guarded move's `against` and an
 // insert's `axis` (directions the object moves opposite to) are written as `direction`, the direction of
-// motion itself.
+// motion itself. Each command carries its motion parameters (macro_steps.hpp: speed, acceleration,
+// contact force, force limit, compliance gain, time-out): a step's own key (a constant or a slot name)
+// wins, else the task's slot (move-speed, guard-speed, ...), which a task model may set and whose
+// default is in kb/parameters.yaml.
 #pragma once
 
 #include <vector>
@@ -15,7 +18,9 @@ namespace apo::planning {
 
 /// The commands of the macro named by `slots["action"]` for a task of frame `task`. Throws
 /// apo::InputError (at the macro's steps) when the action names no motion-macro frame, a step is not a
-/// map with `command`, or a step names a slot of the task that has no value in `slots`.
+/// map with a known `command`, or a step names a slot of the task that has no value in `slots`; at the
+/// key when a step has a key its command does not take (suggesting the nearest known key); at the slot
+/// when a motion parameter is not a positive finite number.
 std::vector<frames::Value> expand_macro(const frames::KnowledgeBase& kb, const frames::Frame& task,
                                         const frames::Value& slots);
 

@@ -1,7 +1,10 @@
 #include "engine/planning/planner.hpp"
 
+#include <cmath>
+
 #include "engine/demons/instantiation.hpp"
 #include "engine/planning/macro_expansion.hpp"
+#include "engine/planning/macro_steps.hpp"
 
 namespace apo::planning {
 
@@ -65,9 +68,17 @@ PlanResult plan_demonstration(const Demonstration& d, frames::WorkingState& stat
       result.program.tasks.push_back(program_task(state, id, observation));
     state.set_environment({});
     ProgramTask& detach = result.program.tasks[first];
-    detach.commands.insert(
-        detach.commands.begin(),
-        Value{{"command", "grasp"}, {"object", detach.object}, {"grasp", detach.slots["grasp"]}});
+    Value grasp{{"command", "grasp"}, {"object", detach.object}, {"grasp", detach.slots["grasp"]}};
+    for (const MotionParameter& p : command_schema("grasp")->parameters) {
+      const Value& v = detach.slots.contains(p.slot) ? detach.slots[p.slot] : Value();
+      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0) {
+        throw InputError(state.frame(instances.tasks.front()).where(),
+                         "the grasp of task " + detach.instance + " needs its " + p.key + " (" + p.unit +
+                             ") from slot '" + p.slot + "', a positive number, got " + v.dump());
+      }
+      grasp[p.key] = v;
+    }
+    detach.commands.insert(detach.commands.begin(), std::move(grasp));
     ProgramTask& last = result.program.tasks.back();
     last.commands.push_back(Value{{"command", "release"}, {"object", last.object}});
   }

@@ -2,7 +2,8 @@
 // (engine/demons observe_task), instantiate its task frames with the demons (detach, transport and the
 // path's assembly tasks), and expand their motion macros into commands; the robot program is the tasks
 // in execution order. A gripper `grasp` command opens each detach task and a `release` closes the last
-// assembly task of each observation.
+// assembly task of each observation; the grasp carries the detach task's move-speed and
+// move-acceleration, for the approach to the object with open fingers.
 #pragma once
 
 #include <deque>

@@ -4,9 +4,11 @@
 //   {"program": NAME, "tasks": [{"instance": "S-to-A#1", "task-model": "S-to-A", "kind": "assembly",
 //     "object": "castle1", "observation": 1, "slots": {...}, "commands": [{"command": "move", ...}]}]}
 // Commands: move {from, via, to}, guarded-move {from, direction, until, max-distance}, align {to, comply,
-// mode}, insert {from, direction, to, comply, until}, grasp {object, grasp}, release {object}. Poses are
-// object poses in the world {position (m), quaternion [w, x, y, z]}; `direction` is the unit direction
-// of motion; comply lists unit directions or is "perpendicular" (to the motion).
+// mode}, insert {from, direction, to, comply, until}, grasp {object, grasp}, release {object}, each with
+// its motion parameters (macro_steps.hpp): speed (m/s) and acceleration (m/s^2) for all but release;
+// contact-force (N) and timeout (s) for guarded-move; force-limit (N), compliance-gain (N/m) and timeout
+// (s) for align and insert. Poses are object poses in the world {position (m), quaternion [w, x, y, z]};
+// `direction` is the unit direction of motion; comply lists unit directions or is "perpendicular".
 #pragma once
 
 #include <string>

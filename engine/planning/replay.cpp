@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -12,6 +13,7 @@
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/penetration.hpp"
 #include "engine/geometry/relation.hpp"
+#include "engine/planning/macro_steps.hpp"
 #include "engine/recognition/manipulated_object.hpp"
 
 namespace apo::planning {
@@ -23,6 +25,12 @@ namespace {
 std::string mm(double metres) {
   char buffer[48];
   std::snprintf(buffer, sizeof buffer, "%.1f mm", metres * 1000.0);
+  return buffer;
+}
+
+std::string num(double x) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
   return buffer;
 }
 
@@ -52,6 +60,19 @@ Eigen::Isometry3d between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b
   X.linear() = qa.slerp(s, qb).toRotationMatrix();
   X.translation() = (1.0 - s) * a.translation() + s * b.translation();
   return X;
+}
+
+std::string seconds(double s) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.2f s", s);
+  return buffer;
+}
+
+// The time to travel `s` metres from rest at acceleration `a` up to speed `v`, either ending at rest
+// (a trapezoidal profile) or stopped at full pace by a contact.
+double travel_time(double s, double v, double a, bool to_rest) {
+  if (to_rest) return s <= v * v / a ? 2.0 * std::sqrt(s / a) : s / v + v / a;
+  return s <= v * v / (2.0 * a) ? std::sqrt(2.0 * s / a) : s / v + v / (2.0 * a);
 }
 
 class Replayer {
@@ -133,6 +154,22 @@ class Replayer {
     }
   }
 
+  // The motion parameters of command `c` (macro_steps.hpp) by key: each present, positive and finite.
+  std::map<std::string, double> parameters(const Value& c, const std::string& label,
+                                           const SourceLocation& where) const {
+    std::map<std::string, double> out;
+    const CommandSchema* schema = command_schema(c.value("command", std::string()));
+    for (const MotionParameter& p : schema->parameters) {
+      const Value v = c.contains(p.key) ? c[p.key] : Value();
+      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0) {
+        throw InputError(where, label + ": '" + p.key + "' must be a positive finite number (" + p.unit +
+                                    "), got " + (c.contains(p.key) ? v.dump() : std::string("none")));
+      }
+      out[p.key] = v.get<double>();
+    }
+    return out;
+  }
+
   // Whether the held object is at X (within the pose-change tolerance).
   bool at(const Eigen::Isometry3d& X, std::string* why) const {
     const auto change = recognition::pose_change(scene_[static_cast<std::size_t>(held_)].X_WB, X);
@@ -173,6 +210,15 @@ class Replayer {
   }
 
   bool check_observation(ReplayResult& r, int k);
+
+  // Whether a compliant motion of `s` metres ends within its timeout; fails the replay if not.
+  bool in_time(ReplayResult& r, const std::string& label, double s, const std::map<std::string, double>& p) {
+    const double time = travel_time(s, p.at("speed"), p.at("acceleration"), true);
+    if (time <= p.at("timeout")) return true;
+    return fail(r, label,
+                "needs " + seconds(time) + " for its " + mm(s) + " at " + num(p.at("speed")) +
+                    " m/s, past its timeout of " + seconds(p.at("timeout")));
+  }
 
   const Demonstration& demo_;
   const demons::PlanningParameters& params_;
@@ -255,6 +301,11 @@ ReplayResult Replayer::run(const Program& program) {
       const std::string name = c.value("command", std::string());
       const std::string label = t.instance + " command " + std::to_string(ci + 1) + " (" + name + ")";
       std::string why;
+      if (command_schema(name) == nullptr) {
+        throw InputError(
+            where, "unknown command '" + name + "' (move, guarded-move, align, insert, grasp, release)");
+      }
+      const std::map<std::string, double> p = parameters(c, label, where);
       if (name == "grasp") {
         const int index = find(c.value("object", std::string()));
         if (index < 0)
@@ -267,10 +318,6 @@ ReplayResult Replayer::run(const Program& program) {
         held_ = -1;
         r.log.push_back(label);
         continue;
-      }
-      if (name != "move" && name != "guarded-move" && name != "align" && name != "insert") {
-        throw InputError(
-            where, "unknown command '" + name + "' (move, guarded-move, align, insert, grasp, release)");
       }
       if (held_ < 0) return fail(r, label, "the gripper holds no object"), r;
       if (scene_[static_cast<std::size_t>(held_)].name != t.object) {
@@ -321,8 +368,16 @@ ReplayResult Replayer::run(const Program& program) {
           const double mid = 0.5 * (free + hit);
           (enters(Eigen::Translation3d(d * mid) * from, touch, nullptr) ? hit : free) = mid;
         }
+        // Met in time: the contact force is taken to rise above contact-force at the touch.
+        const double time = travel_time(free, p.at("speed"), p.at("acceleration"), false);
+        if (time > p.at("timeout")) {
+          return fail(r, label,
+                      "meets its contact after " + mm(free) + " in " + seconds(time) +
+                          ", past its timeout of " + seconds(p.at("timeout"))),
+                 r;
+        }
         held.X_WB = Eigen::Translation3d(d * free) * from;
-        r.log.push_back(label + ": contact after " + mm(free));
+        r.log.push_back(label + ": contact after " + mm(free) + " in " + seconds(time));
       } else if (name == "align") {
         // A small compliant correction to the target.
         const Eigen::Isometry3d to = pose(c, "to", where);
@@ -333,6 +388,16 @@ ReplayResult Replayer::run(const Program& program) {
                           " away, more than compliance corrects (" + mm(params_.start_distance) + ")"),
                  r;
         }
+        // The compliance pushes with its gain times the correction, within the force limit and in time.
+        const double push = p.at("compliance-gain") * change.position;
+        if (push > p.at("force-limit")) {
+          return fail(r, label,
+                      "correcting " + mm(change.position) + " through " + num(p.at("compliance-gain")) +
+                          " N/m pushes " + num(push) + " N, above its force limit of " +
+                          num(p.at("force-limit")) + " N"),
+                 r;
+        }
+        if (!in_time(r, label, change.position, p)) return r;
         if (!clear_segment(held.X_WB, to, &why)) return fail(r, label, why), r;
         held.X_WB = to;
       } else {
@@ -345,6 +410,7 @@ ReplayResult Replayer::run(const Program& program) {
         if (travel.norm() > 1e-6 && travel.normalized().dot(d) < std::cos(params_.contact.angle)) {
           return fail(r, label, "the target does not lie along the insertion direction"), r;
         }
+        if (!in_time(r, label, travel.norm(), p)) return r;
         if (!clear_segment(from, to, &why)) return fail(r, label, why), r;
         held.X_WB = to;
       }

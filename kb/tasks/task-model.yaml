@@ -34,6 +34,16 @@ slots:
     args: {name: start-distance}
     type: length
     doc: The paper's 1 cm offset of the departure and overrun of a guarded move.
+  move-speed:
+    if-needed: kb-parameter
+    args: {name: move-speed}
+    type: number
+    doc: Tool speed (m/s) of the task's moves.
+  move-acceleration:
+    if-needed: kb-parameter
+    args: {name: move-acceleration}
+    type: number
+    doc: Tool acceleration (m/s^2) of the task's moves.
 ---
 frame: assembly-task-model
 is-a: task-model
@@ -55,6 +65,46 @@ slots:
     args: {of: [approach-distance, start-distance]}
     type: length
     doc: The longest a guarded move may run before it must have met its contact.
+  guard-speed:
+    if-needed: kb-parameter
+    args: {name: guard-speed}
+    type: number
+    doc: Tool speed (m/s) of the task's guarded moves.
+  compliant-speed:
+    if-needed: kb-parameter
+    args: {name: compliant-speed}
+    type: number
+    doc: Tool speed (m/s) of the task's aligns and inserts.
+  fine-acceleration:
+    if-needed: kb-parameter
+    args: {name: fine-acceleration}
+    type: number
+    doc: Tool acceleration (m/s^2) of the task's guarded moves, aligns and inserts.
+  contact-force:
+    if-needed: kb-parameter
+    args: {name: contact-force}
+    type: number
+    doc: Force (N) above which the task's guarded moves have met their contact.
+  guard-timeout:
+    if-needed: kb-parameter
+    args: {name: guard-timeout}
+    type: number
+    doc: Longest time (s) of one of the task's guarded moves.
+  force-limit:
+    if-needed: kb-parameter
+    args: {name: force-limit}
+    type: number
+    doc: Largest force (N) the task's aligns and inserts may exert.
+  compliance-gain:
+    if-needed: kb-parameter
+    args: {name: compliance-gain}
+    type: number
+    doc: Stiffness (N/m) of the complied directions of the task's aligns and inserts.
+  compliant-timeout:
+    if-needed: kb-parameter
+    args: {name: compliant-timeout}
+    type: number
+    doc: Longest time (s) of one of the task's aligns or inserts.
   grasp:
     if-needed: select-grasp
     args: {goal: goal-configuration, approach: approach-direction}

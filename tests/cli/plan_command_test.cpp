@@ -1,6 +1,7 @@
 // End-to-end tests of `apo plan`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -41,6 +42,126 @@ class PlanScratch : public ::testing::Test {
       "  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n";
   fs::path dir_;
 };
+
+// A copy of the shipped knowledge base to edit (its object frames find the meshes through a link).
+class PlanKbCopy : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("apo-plan-kb-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    fs::copy(std::string(APO_SOURCE_DIR) + "/kb", dir_ / "kb", fs::copy_options::recursive);
+    fs::create_directory_symlink(std::string(APO_SOURCE_DIR) + "/models", dir_ / "models");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // Replaces the first `from` in kb file `name` by `to`; returns where `from` was (line, column from 1).
+  std::pair<int, int> edit(const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = apo::testing::read_text(dir_ / "kb" / name);
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at == std::string::npos) return {0, 0};
+    text.replace(at, from.size(), to);
+    std::ofstream(dir_ / "kb" / name, std::ios::binary) << text;
+    const std::size_t line_start = text.rfind('\n', at);
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    return {line, static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1)) + 1};
+  }
+  apo::testing::RunResult plan(const std::string& format) {
+    return run_apo(
+        {"plan", kExamples + "paper/demonstration.yaml", "--kb", (dir_ / "kb").string(), "--format", format});
+  }
+  fs::path dir_;
+};
+
+// The speeds, forces and time-outs the URScript always used are the shipped defaults.
+TEST(PlanCommand, DefaultMotionParametersAreTheFormerUrscriptSpeeds) {
+  const auto ur = run_apo({"plan", kExamples + "paper/demonstration.yaml", "--format", "urscript"});
+  ASSERT_EQ(ur.exit_code, 0) << ur.err;
+  EXPECT_NE(ur.out.find(", a=0.5, v=0.2)\n"), std::string::npos) << ur.out;
+  EXPECT_NE(ur.out.find("], 10, 0.1, 0.01, 5)  # at most 0.040 m"), std::string::npos) << ur.out;
+  EXPECT_NE(ur.out.find(", 2, [0.01, 0.01, 0.01, 0.1, 0.1, 0.1])\n"), std::string::npos) << ur.out;
+  EXPECT_NE(ur.out.find("], 20, 0.1, 0.01, 10)  # insert, compliance 500 N/m"), std::string::npos) << ur.out;
+}
+
+// Issue 10, point 4: a macro step's `speed: 0.005` reaches the JSON, text and URScript programs.
+TEST_F(PlanKbCopy, MacroStepSpeedReachesEveryFormat) {
+  edit("macros.yaml", "against: approach-direction, until: contact,",
+       "against: approach-direction, until: contact, speed: 0.005,");
+  const auto json = plan("json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  int guarded = 0;
+  const auto program = nlohmann::json::parse(json.out);
+  for (const auto& task : program["tasks"]) {
+    for (const auto& c : task["commands"]) {
+      if (c["command"] == "guarded-move") {
+        ++guarded;
+        EXPECT_EQ(c["speed"], 0.005);
+      } else if (c["command"] == "move") {
+        EXPECT_EQ(c["speed"], 0.2);
+      }
+    }
+  }
+  EXPECT_EQ(guarded, 2);  // The castle and the block (move-to-contact); the stick is inserted.
+  const auto text = plan("text");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("speed 0.005 m/s, acceleration 0.1 m/s^2, contact-force 10 N, timeout 5 s"),
+            std::string::npos)
+      << text.out;
+  const auto ur = plan("urscript");
+  ASSERT_EQ(ur.exit_code, 0) << ur.err;
+  EXPECT_NE(ur.out.find("], 10, 0.1, 0.005, 5)  # at most 0.040 m"), std::string::npos) << ur.out;
+}
+
+// A task model that sets a parameter slot overrides kb/parameters.yaml for its tasks only.
+TEST_F(PlanKbCopy, TaskModelSlotOverridesTheParameter) {
+  edit("tasks/S-to-E.yaml", "  action: insert-into\n", "  action: insert-into\n  compliant-speed: 0.004\n");
+  const auto json = plan("json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto program = nlohmann::json::parse(json.out);
+  int compliant = 0;
+  for (const auto& task : program["tasks"]) {
+    for (const auto& c : task["commands"]) {
+      if (c["command"] != "align" && c["command"] != "insert") continue;
+      EXPECT_EQ(c["speed"], task["task-model"] == "S-to-E" ? 0.004 : 0.01) << task["instance"];
+      compliant += task["task-model"] == "S-to-E" ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(compliant, 2);  // The stick's align and insert.
+  // 30 mm at 4 mm/s: 7.5 s, within the 10 s time-out.
+  const fs::path program_file = dir_ / "program.json";
+  std::ofstream(program_file) << json.out;
+  const auto r = run_apo({"replay", program_file.string(), kExamples + "paper/demonstration.yaml", "--kb",
+                          (dir_ / "kb").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+}
+
+TEST_F(PlanKbCopy, MisspeltStepKeyIsBadInputAtItsPlaceWithASuggestion) {
+  const auto [line, column] = edit("macros.yaml", "until: contact,\n", "untill: contact,\n");
+  const auto r = plan("json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("macros.yaml:" + std::to_string(line) + ":" + std::to_string(column) + ":"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("unknown key 'untill'; did you mean 'until'?"), std::string::npos) << r.err;
+}
+
+// `apo kb check` refuses the same misspelt step key, at its place, before any plan runs.
+TEST_F(PlanKbCopy, KbCheckRefusesAMisspeltStepKey) {
+  ASSERT_EQ(run_apo({"kb", "check", "--kb", (dir_ / "kb").string()}).exit_code, 0);
+  const auto [line, column] =
+      edit("macros.yaml", "max-distance: guard-distance}", "max-distance: guard-distance, sped: 0.005}");
+  const int sped_column = column + static_cast<int>(std::string("max-distance: guard-distance, ").size());
+  const auto r = run_apo({"kb", "check", "--kb", (dir_ / "kb").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(
+      r.err.find(
+          "macros.yaml:" + std::to_string(line) + ":" + std::to_string(sped_column) +
+          ": step 2 of macro move-to-contact (guarded-move): unknown key 'sped'; did you mean 'speed'?"),
+      std::string::npos)
+      << r.err;
+}
 
 TEST(PlanCommand, PaperDemonstrationGivesItsGoldenProgram) {
   const auto r = run_apo({"plan", kExamples + "paper/demonstration.yaml"});

@@ -22,14 +22,23 @@ Program one_move() {
   const frames::Value from = demons::pose_to_value(Eigen::Isometry3d(Eigen::Translation3d(0.0, 0, 0)));
   const frames::Value to = demons::pose_to_value(Eigen::Isometry3d(Eigen::Translation3d(0.1, 0, 0)));
   t.slots["entry-configuration"] = from;
-  t.commands.push_back(
-      frames::Value{{"command", "move"}, {"from", from}, {"via", frames::Value::array()}, {"to", to}});
+  t.commands.push_back(frames::Value{{"command", "move"},
+                                     {"from", from},
+                                     {"via", frames::Value::array()},
+                                     {"to", to},
+                                     {"speed", 0.123},
+                                     {"acceleration", 0.456}});
   t.commands.push_back(frames::Value{{"command", "insert"},
                                      {"from", to},
                                      {"direction", {0, 0, -1}},
                                      {"to", to},
                                      {"comply", "perpendicular"},
-                                     {"until", "goal"}});
+                                     {"until", "goal"},
+                                     {"speed", 0.007},
+                                     {"acceleration", 0.08},
+                                     {"force-limit", 15},
+                                     {"compliance-gain", 300},
+                                     {"timeout", 9}});
   p.tasks.push_back(t);
   return p;
 }
@@ -43,6 +52,37 @@ TEST(Exporters, UrscriptToolPoseIsObjectPoseTimesGrasp) {
   EXPECT_NE(script.find("force_mode("), std::string::npos);
   EXPECT_NE(script.find("end_force_mode()"), std::string::npos);
   EXPECT_NE(script.find("def apo_program():"), std::string::npos);
+}
+
+TEST(Exporters, UrscriptMovesWithTheCommandsOwnParameters) {
+  const std::string script = export_urscript(one_move());
+  EXPECT_NE(script.find("0.000000, 0.000000], a=0.456, v=0.123)\n"), std::string::npos) << script;
+  // Force mode limits the complied axes to the insert's speed; the move is watched for its force limit
+  // and time-out.
+  EXPECT_NE(script.find(", [1, 1, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], 2, [0.007, 0.007, 0.007, 0.1, 0.1, 0.1])"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("0.000000], 15, 0.08, 0.007, 9)  # insert, compliance 300 N/m"), std::string::npos)
+      << script;
+  EXPECT_EQ(script.find("v=0.01)"), std::string::npos) << script;
+}
+
+TEST(Exporters, UrscriptNeedsEveryMotionParameter) {
+  for (const char* key : {"speed", "acceleration", "force-limit", "timeout", "compliance-gain"}) {
+    Program p = one_move();
+    p.tasks[0].commands[1].erase(key);
+    EXPECT_THROW(export_urscript(p), InputError) << key;
+  }
+}
+
+TEST(Exporters, TextListsEachCommandsMotionParameters) {
+  const std::string text = export_text(one_move());
+  EXPECT_NE(text.find("\n      speed 0.123 m/s, acceleration 0.456 m/s^2\n"), std::string::npos) << text;
+  EXPECT_NE(
+      text.find("\n      speed 0.007 m/s, acceleration 0.08 m/s^2, force-limit 15 N, compliance-gain 300 "
+                "N/m, timeout 9 s\n"),
+      std::string::npos)
+      << text;
 }
 
 TEST(Exporters, TextHasOneLinePerCommand) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "engine/demons/pose_value.hpp"
 #include "tests/planning/plan_fixture.hpp"
 
@@ -100,6 +103,80 @@ TEST_F(ReplayTest, ProgramThatStopsEarlyLeavesAnObjectAway) {
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("stick1"), std::string::npos) << r.reason;
+}
+
+// The castle's guarded move starts at the approach configuration 30 mm above the table: from rest at
+// 0.1 m/s^2 up to 0.01 m/s it needs 0.03 / 0.01 + 0.01 / (2 * 0.1) = 3.05 s to touch.
+TEST_F(ReplayTest, GuardedMoveMustMeetItsContactWithinItsTimeout) {
+  Program p = planned_.result.program;
+  const auto [t, c] = find_command(p, "S-to-A", "guarded-move");
+  frames::Value& guarded = p.tasks[t].commands[c];
+  ASSERT_EQ(guarded["speed"], 0.01);
+  ASSERT_EQ(guarded["acceleration"], 0.1);
+  guarded["timeout"] = 3.1;
+  EXPECT_TRUE(run(p).reproduced) << run(p).reason;
+  guarded["timeout"] = 3.0;
+  const ReplayResult r = run(p);
+  EXPECT_FALSE(r.reproduced);
+  EXPECT_NE(r.reason.find("meets its contact after 30.0 mm in 3.05 s, past its timeout of 3.00 s"),
+            std::string::npos)
+      << r.reason;
+  // Ten times slower, it needs about 30 s, past the default 5 s.
+  guarded["timeout"] = 5;
+  guarded["speed"] = 0.001;
+  EXPECT_NE(run(p).reason.find("past its timeout of 5.00 s"), std::string::npos) << run(p).reason;
+}
+
+// The stick's insertion runs 30 mm; at 1 mm/s it takes 30 s and more, past the default 10 s.
+TEST_F(ReplayTest, InsertTooSlowForItsTimeoutFails) {
+  Program p = planned_.result.program;
+  const auto [t, c] = find_command(p, "S-to-E", "insert");
+  p.tasks[t].commands[c]["speed"] = 0.001;
+  const ReplayResult r = run(p);
+  EXPECT_FALSE(r.reproduced);
+  EXPECT_NE(r.reason.find("past its timeout of 10.00 s"), std::string::npos) << r.reason;
+}
+
+//   castle  ____ ->    the align target 5 mm along x (still on the table): a correction that, through
+//   table ==|====|==   5000 N/m, pushes 25 N, above the 20 N force limit
+TEST_F(ReplayTest, AlignCorrectionPushingAboveTheForceLimitFails) {
+  Program p = planned_.result.program;
+  const auto [t, c] = find_command(p, "S-to-A", "align");
+  frames::Value& align = p.tasks[t].commands[c];
+  align["to"]["position"][0] = align["to"]["position"][0].get<double>() + 0.005;
+  align["compliance-gain"] = 5000;
+  const ReplayResult r = run(p);
+  EXPECT_FALSE(r.reproduced);
+  EXPECT_NE(r.reason.find("pushes 25 N, above its force limit of 20 N"), std::string::npos) << r.reason;
+}
+
+// Replay reads every motion parameter: one missing, zero, negative, infinite or not a number is a
+// malformed program, refused at the command's place.
+TEST_F(ReplayTest, MotionParameterThatIsMissingOrNotPositiveFiniteIsAnInputErrorAtTheCommand) {
+  const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
+  const auto [t, c] = find_command(planned, "S-to-A", "guarded-move");
+  for (const char* key : {"speed", "acceleration", "contact-force", "timeout"}) {
+    for (const frames::Value& bad : {frames::Value(), frames::Value(0.0), frames::Value(-0.01),
+                                     frames::Value(std::numeric_limits<double>::infinity()),
+                                     frames::Value(std::nan("")), frames::Value("slow")}) {
+      Program p = planned;
+      if (bad.is_null()) {
+        p.tasks[t].commands[c].erase(key);
+      } else {
+        p.tasks[t].commands[c][key] = bad;
+      }
+      try {
+        run(p);
+        ADD_FAILURE() << key << " = " << bad.dump();
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.where().file, "program.json");
+        EXPECT_EQ(e.where().line, planned.tasks[t].command_where[c].line);
+        EXPECT_NE(e.message().find("'" + std::string(key) + "' must be a positive finite number"),
+                  std::string::npos)
+            << e.what();
+      }
+    }
+  }
 }
 
 TEST_F(ReplayTest, UnknownCommandIsAnInputError) {

@@ -1,0 +1,221 @@
+#include "engine/planning/macro_steps.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace apo::planning {
+
+using frames::Diagnostic;
+using frames::Value;
+
+namespace {
+
+std::vector<CommandSchema> make_schemas() {
+  const MotionParameter move_speed{"speed", "move-speed", "m/s"};
+  const MotionParameter move_acceleration{"acceleration", "move-acceleration", "m/s^2"};
+  const MotionParameter fine_acceleration{"acceleration", "fine-acceleration", "m/s^2"};
+  const std::vector<MotionParameter> compliant{{"speed", "compliant-speed", "m/s"},
+                                               fine_acceleration,
+                                               {"force-limit", "force-limit", "N"},
+                                               {"compliance-gain", "compliance-gain", "N/m"},
+                                               {"timeout", "compliant-timeout", "s"}};
+  return {
+      {"move", true, {"from", "via", "to"}, {move_speed, move_acceleration}},
+      {"guarded-move",
+       true,
+       {"from", "against", "until", "max-distance"},
+       {{"speed", "guard-speed", "m/s"},
+        fine_acceleration,
+        {"contact-force", "contact-force", "N"},
+        {"timeout", "guard-timeout", "s"}}},
+      {"align", true, {"to", "comply", "mode"}, compliant},
+      {"insert", true, {"from", "axis", "to", "comply", "until"}, compliant},
+      {"grasp", false, {"object", "grasp"}, {move_speed, move_acceleration}},
+      {"release", false, {"object"}, {}},
+  };
+}
+
+// Every key of a command, for suggestions and listings.
+std::vector<std::string> all_keys(const CommandSchema& s) {
+  std::vector<std::string> keys = s.keys;
+  for (const MotionParameter& p : s.parameters) keys.push_back(p.key);
+  return keys;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The YAML node of a macro's steps, found again in its file by the place the frame loader recorded
+// (the loaded values keep no places of their own); nullopt when the file cannot be read.
+std::optional<YAML::Node> steps_node(const SourceLocation& where) {
+  if (where.file.empty() || where.line < 1) return std::nullopt;
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAllFromFile(where.file);
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+  // Depth first through every document for the sequence written at `where`.
+  std::vector<YAML::Node> stack(documents.rbegin(), documents.rend());
+  while (!stack.empty()) {
+    const YAML::Node node = stack.back();
+    stack.pop_back();
+    const YAML::Mark m = node.Mark();
+    if (node.IsSequence() && m.line + 1 == where.line && m.column + 1 == where.column) return node;
+    if (node.IsMap()) {
+      for (const auto& kv : node) stack.push_back(kv.second);
+    } else if (node.IsSequence()) {
+      for (const auto& item : node) stack.push_back(item);
+    }
+  }
+  return std::nullopt;
+}
+
+SourceLocation mark(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  return {file, m.line + 1, m.column + 1};
+}
+
+bool positive_finite(const Value& v) {
+  return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0.0;
+}
+
+}  // namespace
+
+bool CommandSchema::takes(std::string_view key) const {
+  if (key == "command") return true;
+  if (std::find(keys.begin(), keys.end(), key) != keys.end()) return true;
+  return std::any_of(parameters.begin(), parameters.end(),
+                     [&](const MotionParameter& p) { return p.key == key; });
+}
+
+const std::vector<CommandSchema>& command_schemas() {
+  static const std::vector<CommandSchema> schemas = make_schemas();
+  return schemas;
+}
+
+const CommandSchema* command_schema(std::string_view command) {
+  for (const CommandSchema& s : command_schemas()) {
+    if (s.command == command) return &s;
+  }
+  return nullptr;
+}
+
+std::string nearest_key(std::string_view key, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_distance = 0;
+  for (const std::string& k : known) {
+    const std::size_t d = edit_distance(key, k);
+    if (best.empty() || d < best_distance) best = k, best_distance = d;
+  }
+  // A typo changes a few letters: at most a third of the word (one letter of a short one).
+  return best_distance <= std::max<std::size_t>(1, key.size() / 3) ? best : std::string();
+}
+
+std::vector<Diagnostic> check_macro_steps(const frames::Frame& macro) {
+  std::vector<Diagnostic> out;
+  const frames::EffectiveSlot* slot = macro.slot("steps");
+  if (slot == nullptr || slot->value == nullptr) return out;
+  const Value& steps = slot->value->value->value;
+  const SourceLocation& where = slot->value->value->where;
+  if (!steps.is_array()) {
+    out.push_back(
+        {Diagnostic::Severity::kError, where, "motion macro " + macro.name() + " has no list of steps"});
+    return out;
+  }
+  const std::optional<YAML::Node> node = steps_node(where);
+  // The place of step i's key (or its value), else the steps'.
+  auto place = [&](std::size_t i, const std::string& key, bool value) -> SourceLocation {
+    if (!node || i >= node->size() || !(*node)[i].IsMap()) return where;
+    for (const auto& kv : (*node)[i]) {
+      if (kv.first.IsScalar() && kv.first.Scalar() == key)
+        return mark(where.file, value ? kv.second : kv.first);
+    }
+    return node ? mark(where.file, (*node)[i]) : where;
+  };
+  std::vector<std::string> macro_commands;
+  for (const CommandSchema& s : command_schemas()) {
+    if (s.in_macros) macro_commands.push_back(s.command);
+  }
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Value& step = steps[i];
+    const std::string label = "step " + std::to_string(i + 1) + " of macro " + macro.name();
+    if (!step.is_object() || !step.contains("command") || !step["command"].is_string()) {
+      out.push_back(
+          {Diagnostic::Severity::kError, place(i, "command", false), label + " is not a map with 'command'"});
+      continue;
+    }
+    const std::string command = step["command"].get<std::string>();
+    const CommandSchema* schema = command_schema(command);
+    if (schema == nullptr || !schema->in_macros) {
+      const std::string near = nearest_key(command, macro_commands);
+      out.push_back({Diagnostic::Severity::kError, place(i, "command", true),
+                     label + ": unknown command '" + command + "'" +
+                         (near.empty() ? "" : "; did you mean '" + near + "'?") + " (a step names " +
+                         joined(macro_commands) + ")"});
+      continue;
+    }
+    for (auto it = step.begin(); it != step.end(); ++it) {
+      const std::string& key = it.key();
+      if (!schema->takes(key)) {
+        const std::vector<std::string> keys = all_keys(*schema);
+        const std::string near = nearest_key(key, keys);
+        out.push_back({Diagnostic::Severity::kError, place(i, key, false),
+                       label + " (" + command + "): unknown key '" + key + "'" +
+                           (near.empty() ? "" : "; did you mean '" + near + "'?") + " (" + command +
+                           " takes " + joined(keys) + ")"});
+        continue;
+      }
+      // A parameter is a slot name (read from the task) or a positive finite number.
+      for (const MotionParameter& p : schema->parameters) {
+        if (p.key == key && !it.value().is_string() && !positive_finite(it.value())) {
+          out.push_back({Diagnostic::Severity::kError, place(i, key, true),
+                         label + " (" + command + "): '" + key + "' must be a positive number (" + p.unit +
+                             ") or name a task slot, got " + it.value().dump()});
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<Diagnostic> check_macro_steps(const frames::KnowledgeBase& kb) {
+  std::vector<Diagnostic> out;
+  const frames::Frame* base = kb.find("motion-macro");
+  if (base == nullptr) return out;
+  for (const frames::Frame* macro : kb.descendants(*base)) {
+    // Inherited steps are checked where they are written.
+    const frames::EffectiveSlot* slot = macro->slot("steps");
+    if (slot == nullptr || slot->value == nullptr || slot->value->frame != macro) continue;
+    for (Diagnostic& d : check_macro_steps(*macro)) out.push_back(std::move(d));
+  }
+  return out;
+}
+
+void append_macro_diagnostics(const std::filesystem::path& dir, std::vector<Diagnostic>& diagnostics) {
+  for (Diagnostic& d : check_macro_steps(frames::KnowledgeBase::load(dir)))
+    diagnostics.push_back(std::move(d));
+}
+
+}  // namespace apo::planning
