@@ -1,6 +1,7 @@
 apo_module(frames
   SOURCES
     source_error.cpp
+    input_file.cpp
     value.cpp
     diagnostic.cpp
     frame.cpp
