@@ -1,5 +1,6 @@
 #include "engine/geometry/mesh.hpp"
 
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -13,7 +14,9 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "engine/frames/input_file.hpp"
 #include "engine/frames/source_error.hpp"
+#include "engine/geometry/coarse_surface.hpp"
 
 namespace apo::geometry {
 
@@ -46,10 +49,13 @@ struct HalfEdge {
 struct Adjacency {
   int t1 = 0, t2 = 0;
   bool same_direction = false;
+  int a = 0, b = 0;  // The shared edge's vertices.
 };
 
-// Groups half-edges by undirected edge: pairs become adjacencies, unpaired ones are returned.
-std::vector<HalfEdge> match_half_edges(std::vector<HalfEdge> half_edges, std::vector<Adjacency>& adjacency) {
+// Groups half-edges by undirected edge: pairs become adjacencies, unpaired ones are returned. The sides of
+// an edge with more than two are added to `non_manifold` as one group.
+std::vector<HalfEdge> match_half_edges(std::vector<HalfEdge> half_edges, std::vector<Adjacency>& adjacency,
+                                       std::vector<std::vector<HalfEdge>>& non_manifold) {
   std::sort(half_edges.begin(), half_edges.end(),
             [](const HalfEdge& x, const HalfEdge& y) { return x.key() < y.key(); });
   std::vector<HalfEdge> unmatched;
@@ -58,11 +64,14 @@ std::vector<HalfEdge> match_half_edges(std::vector<HalfEdge> half_edges, std::ve
     while (j < half_edges.size() && half_edges[j].key() == half_edges[i].key()) ++j;
     const std::size_t count = j - i;
     if (count == 2) {
-      adjacency.push_back(
-          {half_edges[i].triangle, half_edges[i + 1].triangle, half_edges[i].a == half_edges[i + 1].a});
-    } else if (count % 2 == 1) {
-      // A boundary edge, or a non-manifold edge with an odd number of sides: all of them are unresolved.
-      for (std::size_t k = i; k < j; ++k) unmatched.push_back(half_edges[k]);
+      adjacency.push_back({half_edges[i].triangle, half_edges[i + 1].triangle,
+                           half_edges[i].a == half_edges[i + 1].a, half_edges[i].a, half_edges[i].b});
+    } else if (count > 2) {
+      non_manifold.emplace_back(half_edges.begin() + static_cast<std::ptrdiff_t>(i),
+                                half_edges.begin() + static_cast<std::ptrdiff_t>(j));
+    } else {
+      // A boundary edge (or one piece of a T-junction): unresolved.
+      unmatched.push_back(half_edges[i]);
     }
     i = j;
   }
@@ -208,15 +217,89 @@ double surface_area(const TriangleMesh& mesh) {
   return area;
 }
 
-void validate_solid(TriangleMesh& mesh, const std::string& source) {
-  const SourceLocation where{source};
-  // Finite coordinates and valid indices.
-  for (std::size_t i = 0; i < mesh.vertices_B.size(); ++i) {
-    if (!mesh.vertices_B[i].allFinite()) {
+namespace {
+
+// Throws at `where` unless every coordinate is finite and within kMaxMeshCoordinate of the origin.
+void check_coordinates(const std::vector<Eigen::Vector3d>& vertices_B, const SourceLocation& where,
+                       const std::string& scale_note) {
+  for (std::size_t i = 0; i < vertices_B.size(); ++i) {
+    const Eigen::Vector3d& p = vertices_B[i];
+    if (!p.allFinite()) {
       throw InputError(where, "vertex " + std::to_string(i + 1) + " has a non-finite coordinate " +
-                                  format_point(mesh.vertices_B[i]));
+                                  format_point(p) + scale_note);
+    }
+    if (p.cwiseAbs().maxCoeff() > kMaxMeshCoordinate) {
+      std::ostringstream limit;
+      limit << kMaxMeshCoordinate;
+      throw InputError(where, "vertex " + std::to_string(i + 1) + " at " + format_point(p) +
+                                  " m is out of range: coordinates must lie within " + limit.str() +
+                                  " m of the mesh's origin" + scale_note);
     }
   }
+}
+
+// Whether segment pq passes through the interior of triangle abc: its ends strictly on opposite sides of
+// the plane and the crossing point strictly inside (both beyond `tolerance`, metres). Touching, sharing a
+// corner or lying in the plane is not crossing.
+bool segment_crosses_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
+                              const Eigen::Vector3d& b, const Eigen::Vector3d& c, double tolerance) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double length = n.norm();
+  if (length == 0.0) return false;
+  const Eigen::Vector3d u = n / length;
+  const double dp = u.dot(p - a), dq = u.dot(q - a);
+  if (!((dp > tolerance && dq < -tolerance) || (dp < -tolerance && dq > tolerance))) return false;
+  const Eigen::Vector3d x = p + (dp / (dp - dq)) * (q - p);
+  // Distances of x inside each edge of the triangle, in the plane.
+  const Eigen::Vector3d corners[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d edge = corners[(k + 1) % 3] - corners[k];
+    const double inside = u.cross(edge).dot(x - corners[k]) / edge.norm();
+    if (!(inside > tolerance)) return false;
+  }
+  return true;
+}
+
+// The first pair of triangles of different components that cross (an edge of one through the interior
+// of the other), as {t1, t2}, or {-1, -1}. Triangles are swept along x by their boxes, so that only
+// triangles whose boxes overlap are tested.
+std::pair<int, int> crossing_components(const TriangleMesh& mesh, const std::vector<int>& component,
+                                        double tolerance) {
+  const int count = static_cast<int>(mesh.triangles.size());
+  std::vector<Eigen::AlignedBox3d> box(count);
+  for (int t = 0; t < count; ++t)
+    for (int c = 0; c < 3; ++c) box[t].extend(mesh.vertices_B[mesh.triangles[t][c]]);
+  std::vector<int> order(count);
+  for (int t = 0; t < count; ++t) order[t] = t;
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return box[x].min().x() < box[y].min().x(); });
+  auto crosses = [&](int s, int t) {
+    const auto& S = mesh.triangles[s];
+    const auto& T = mesh.triangles[t];
+    const auto& V = mesh.vertices_B;
+    for (int k = 0; k < 3; ++k) {
+      if (segment_crosses_triangle(V[S[k]], V[S[(k + 1) % 3]], V[T[0]], V[T[1]], V[T[2]], tolerance) ||
+          segment_crosses_triangle(V[T[k]], V[T[(k + 1) % 3]], V[S[0]], V[S[1]], V[S[2]], tolerance))
+        return true;
+    }
+    return false;
+  };
+  for (int i = 0; i < count; ++i) {
+    const int s = order[i];
+    for (int j = i + 1; j < count && box[order[j]].min().x() <= box[s].max().x(); ++j) {
+      const int t = order[j];
+      if (component[s] == component[t] || !box[s].intersects(box[t])) continue;
+      if (crosses(s, t)) return {s, t};
+    }
+  }
+  return {-1, -1};
+}
+
+}  // namespace
+
+void validate_solid(TriangleMesh& mesh, const std::string& source) {
+  const SourceLocation where{source};
+  // Finite coordinates in range, and valid indices.
+  check_coordinates(mesh.vertices_B, where, "");
   for (const auto& t : mesh.triangles) {
     for (int c = 0; c < 3; ++c) {
       if (t[c] < 0 || t[c] >= static_cast<int>(mesh.vertices_B.size())) {
@@ -246,7 +329,8 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
     if (mesh.triangles.empty()) throw InputError(where, "the mesh holds no triangle of non-zero area");
   }
 
-  // Match the sides of every edge; the unmatched ones must pair up once split at T-junctions.
+  // Match the sides of every edge; the unmatched ones must pair up once split at T-junctions. An edge of
+  // more than two sides is checked once the orientation is known.
   const int triangle_count = static_cast<int>(mesh.triangles.size());
   std::vector<HalfEdge> half_edges;
   half_edges.reserve(3 * mesh.triangles.size());
@@ -255,26 +339,32 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
       half_edges.push_back({mesh.triangles[t][c], mesh.triangles[t][(c + 1) % 3], t});
   }
   std::vector<Adjacency> adjacency;
-  std::vector<HalfEdge> unmatched = match_half_edges(std::move(half_edges), adjacency);
+  std::vector<std::vector<HalfEdge>> non_manifold;
+  std::vector<HalfEdge> unmatched = match_half_edges(std::move(half_edges), adjacency, non_manifold);
   if (!unmatched.empty()) {
     constexpr std::size_t kMaxBoundary = 20000;
     if (unmatched.size() <= kMaxBoundary) {
-      unmatched =
-          match_half_edges(split_at_t_junctions(unmatched, mesh.vertices_B, 1e-7 * diagonal), adjacency);
+      unmatched = match_half_edges(split_at_t_junctions(unmatched, mesh.vertices_B, 1e-7 * diagonal),
+                                   adjacency, non_manifold);
     }
-    if (!unmatched.empty()) {
-      throw InputError(where, "the mesh is not closed: " + std::to_string(unmatched.size()) +
-                                  " edges bound one triangle only, e.g. from " +
-                                  format_point(mesh.vertices_B[unmatched[0].a]) + " to " +
-                                  format_point(mesh.vertices_B[unmatched[0].b]));
-    }
+  }
+  if (!unmatched.empty()) {
+    throw InputError(where, "the mesh is not closed: " + std::to_string(unmatched.size()) +
+                                " edges bound one triangle only, e.g. from " +
+                                format_point(mesh.vertices_B[unmatched[0].a]) + " to " +
+                                format_point(mesh.vertices_B[unmatched[0].b]));
   }
 
   // Orient each edge-connected component consistently (breadth first from its first triangle).
-  std::vector<std::vector<std::pair<int, bool>>> neighbours(triangle_count);
+  struct Neighbour {
+    int triangle;
+    bool same;
+    int a, b;  // The shared edge.
+  };
+  std::vector<std::vector<Neighbour>> neighbours(triangle_count);
   for (const auto& a : adjacency) {
-    neighbours[a.t1].push_back({a.t2, a.same_direction});
-    neighbours[a.t2].push_back({a.t1, a.same_direction});
+    neighbours[a.t1].push_back({a.t2, a.same_direction, a.a, a.b});
+    neighbours[a.t2].push_back({a.t1, a.same_direction, a.a, a.b});
   }
   std::vector<int> component(triangle_count, -1);
   std::vector<bool> flip(triangle_count, false);
@@ -287,7 +377,7 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
     while (!queue.empty()) {
       const int t = queue.front();
       queue.pop();
-      for (const auto& [u, same] : neighbours[t]) {
+      for (const auto& [u, same, a, b] : neighbours[t]) {
         const bool wanted = same ? !flip[t] : flip[t];
         if (component[u] < 0) {
           component[u] = component_count;
@@ -295,13 +385,31 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
           queue.push(u);
         } else if (flip[u] != wanted) {
           throw InputError(where,
-                           "the mesh cannot be oriented consistently (it is not orientable, or two "
-                           "of its shells cross)");
+                           "the mesh cannot be oriented consistently (it is not orientable, a "
+                           "Moebius strip or a Klein bottle): going around it turns over the "
+                           "triangles at the edge from " +
+                               format_point(mesh.vertices_B[a]) + " to " + format_point(mesh.vertices_B[b]));
         }
       }
     }
     ++component_count;
   }
+
+  // Shells (components) may nest, as a cavity in a block, but not cross.
+  if (component_count > 1) {
+    const auto [s, t] = crossing_components(mesh, component, 1e-9 * diagonal);
+    if (s >= 0) {
+      auto corners = [&](int k) {
+        return format_point(mesh.vertices_B[mesh.triangles[k][0]]) + " " +
+               format_point(mesh.vertices_B[mesh.triangles[k][1]]) + " " +
+               format_point(mesh.vertices_B[mesh.triangles[k][2]]);
+      };
+      throw InputError(where, "two shells of the mesh cross: the triangle " + corners(s) +
+                                  " passes through the triangle " + corners(t) +
+                                  " (a solid's separate shells must be apart or nested)");
+    }
+  }
+
   auto corner = [&](int t, int c) { return mesh.vertices_B[mesh.triangles[t][c]]; };
   // Each component's volume and box, after the consistent orientation.
   std::vector<double> volume(component_count, 0.0);
@@ -322,9 +430,32 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
     }
     turn[k] = !enclosed;
   }
+  // A shell must enclose a volume: a sheet (a fin, say: two triangles back to back) is no solid.
+  for (int k = 0; k < component_count; ++k) {
+    if (!(std::abs(volume[k]) > 1e-12 * diagonal * diagonal * diagonal)) {
+      throw InputError(where,
+                       "a shell of the mesh encloses no volume (a sheet of two faces back to back, "
+                       "say), within the box from " +
+                           format_point(box[k].min()) + " to " + format_point(box[k].max()));
+    }
+  }
+  // An edge of more than two sides is where solids touch along an edge (as voxels do) when its sides,
+  // oriented, come in opposite pairs; otherwise (three sides, an internal wall) the mesh is no solid.
+  auto final_flip = [&](int t) { return flip[t] != turn[component[t]]; };
+  for (const auto& sides : non_manifold) {
+    int balance = 0;
+    for (const HalfEdge& h : sides) balance += (h.a < h.b) != final_flip(h.triangle) ? 1 : -1;
+    if (balance != 0) {
+      throw InputError(where, "the mesh is not manifold: the edge from " +
+                                  format_point(mesh.vertices_B[sides.front().a]) + " to " +
+                                  format_point(mesh.vertices_B[sides.front().b]) + " bounds " +
+                                  std::to_string(sides.size()) +
+                                  " triangles, not in pairs facing each other (an internal wall or a fin)");
+    }
+  }
   int reoriented = 0;
   for (int t = 0; t < triangle_count; ++t) {
-    if (flip[t] != turn[component[t]]) {
+    if (final_flip(t)) {
       std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
       ++reoriented;
     }
@@ -341,51 +472,176 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
   }
 }
 
+namespace {
+
+// assimp's file access for one mesh: only regular files in the mesh's own folder (where the path names
+// it, or where a symbolic link to it leads) are opened, so that a glTF buffer or an OBJ material library
+// whose URI climbs out of the folder (to a system file, say) is never read. The first path refused is
+// kept for the message.
+class MeshFolderIOSystem : public Assimp::DefaultIOSystem {
+ public:
+  explicit MeshFolderIOSystem(const std::filesystem::path& mesh) {
+    std::error_code error;
+    folders_.push_back(
+        std::filesystem::weakly_canonical(std::filesystem::absolute(mesh).parent_path(), error));
+    folders_.push_back(
+        std::filesystem::weakly_canonical(std::filesystem::absolute(mesh), error).parent_path());
+  }
+
+  bool Exists(const char* file) const override { return allowed(file) && DefaultIOSystem::Exists(file); }
+
+  Assimp::IOStream* Open(const char* file, const char* mode = "rb") override {
+    if (std::string(mode).find_first_of("wa+") != std::string::npos || !allowed(file)) {
+      if (refused_.empty()) refused_ = file;
+      return nullptr;
+    }
+    return DefaultIOSystem::Open(file, mode);
+  }
+
+  /// The first file refused, or "".
+  const std::string& refused() const { return refused_; }
+
+ private:
+  bool allowed(const char* file) const {
+    std::error_code error;
+    const std::filesystem::path path =
+        std::filesystem::weakly_canonical(std::filesystem::absolute(file), error);
+    if (error) return false;
+    const bool inside = std::any_of(folders_.begin(), folders_.end(), [&](const std::filesystem::path& f) {
+      return !f.empty() && path.parent_path() == f;
+    });
+    if (!inside) return false;
+    try {
+      frames::require_input_file(path, "file", kMaxMeshFileBytes);
+    } catch (const InputError&) {
+      return false;
+    }
+    return true;
+  }
+  std::vector<std::filesystem::path> folders_;
+  mutable std::string refused_;
+};
+
+// A message of assimp's that is safe to print: printable ASCII only (bytes of a file it read may be in
+// it), at most 300 characters, and a sentence when assimp gave none.
+std::string assimp_message(const char* raw) {
+  std::string message;
+  for (const char* c = raw; c != nullptr && *c != '\0' && message.size() < 300; ++c)
+    message += (*c >= 0x20 && *c < 0x7f) ? *c : '?';
+  while (!message.empty() && message.back() == ' ') message.pop_back();
+  if (message.empty()) return "assimp gave no reason (is it a mesh in a format assimp reads?)";
+  return message;
+}
+
+// The triangles of one polygon face (corner ids into `vertices`, in the polygon's winding), by the
+// project's ear clipping in the plane of the polygon's Newell normal: assimp's own triangulation of
+// concave polygons can overlap and reverse triangles. Empty for a polygon of no area.
+std::vector<Eigen::Vector3i> triangulate_face(const std::vector<int>& polygon,
+                                              const std::vector<Eigen::Vector3d>& vertices,
+                                              const SourceLocation& where, int face_number) {
+  const int n = static_cast<int>(polygon.size());
+  if (n == 3) return {Eigen::Vector3i(polygon[0], polygon[1], polygon[2])};
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) normal += vertices[polygon[i]].cross(vertices[polygon[(i + 1) % n]]);
+  if (!(normal.norm() > 0.0)) return {};
+  normal.normalize();
+  const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+  std::vector<Point2> ring;
+  for (int id : polygon) ring.emplace_back(u.dot(vertices[id]), v.dot(vertices[id]));
+  const auto pieces = detail::triangulate_polygon({ring});
+  if (!pieces) {
+    throw InputError(where, "face " + std::to_string(face_number) + " (a polygon of " + std::to_string(n) +
+                                " corners) cannot be triangulated: its edges cross, or it has more "
+                                "corners than the triangulation takes");
+  }
+  std::vector<Eigen::Vector3i> triangles;
+  for (const auto& piece : *pieces)
+    triangles.emplace_back(polygon[piece[0][1]], polygon[piece[1][1]], polygon[piece[2][1]]);
+  return triangles;
+}
+
+}  // namespace
+
 TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
   const SourceLocation where{path.string()};
   if (!(std::isfinite(scale) && scale > 0.0)) {
     throw InputError(where, "mesh scale " + std::to_string(scale) + " is not a positive number");
   }
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) throw InputError(where, "no such mesh file");
+  frames::require_input_file(path, "mesh file", kMaxMeshFileBytes);
 
-  // Read with assimp: polygons triangulated, node transforms applied, per-vertex attributes dropped so
-  // that identical positions are joined.
+  // Read with assimp and have it check its own data structure (face indices among them) before any
+  // post-processing step, which would crash on a face index out of range.
   Assimp::Importer importer;
+  auto* io = new MeshFolderIOSystem(path);
+  importer.SetIOHandler(io);  // The importer owns it.
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
+  if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
+    if (!io->refused().empty()) {
+      throw InputError(where, "the mesh refers to the file '" + assimp_message(io->refused().c_str()) +
+                                  "', which is not a regular file in the mesh's own folder: not read");
+    }
+    throw InputError(where, "cannot read the mesh: " + assimp_message(importer.GetErrorString()));
+  }
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* part = scene->mMeshes[m];
+    if (part == nullptr || (part->mNumVertices > 0 && part->mVertices == nullptr))
+      throw InputError(where, "cannot read the mesh: part " + std::to_string(m + 1) + " has no vertex data");
+    for (unsigned f = 0; f < part->mNumFaces; ++f) {
+      const aiFace& face = part->mFaces[f];
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices == nullptr || face.mIndices[k] >= part->mNumVertices) {
+          throw InputError(where, "face " + std::to_string(f + 1) + " refers to vertex " +
+                                      std::to_string(face.mIndices == nullptr ? 0 : face.mIndices[k] + 1) +
+                                      " of " + std::to_string(part->mNumVertices));
+        }
+      }
+    }
+  }
+  // Node transforms applied, per-vertex attributes dropped so that identical positions are joined;
+  // polygons are triangulated below, not by assimp.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
                                   aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
                                   aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS |
                                   aiComponent_MATERIALS);
-  const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                           aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
-  if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
-    throw InputError(where, std::string("cannot read the mesh: ") + importer.GetErrorString());
+  scene = importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices |
+                                       aiProcess_PreTransformVertices);
+  if (scene == nullptr) {
+    throw InputError(where, "cannot read the mesh: " + assimp_message(importer.GetErrorString()));
   }
 
-  // Gather the triangles of every mesh of the scene (points and lines are not surfaces).
+  // Gather the vertices of every mesh of the scene, in range, then its polygons as triangles (points and
+  // lines are not surfaces).
   TriangleMesh mesh;
+  std::vector<int> base;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* part = scene->mMeshes[m];
-    const int base = static_cast<int>(mesh.vertices_B.size());
+    base.push_back(static_cast<int>(mesh.vertices_B.size()));
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
       const aiVector3D& p = part->mVertices[v];
       mesh.vertices_B.emplace_back(scale * static_cast<double>(p.x), scale * static_cast<double>(p.y),
                                    scale * static_cast<double>(p.z));
     }
-    for (unsigned f = 0; f < part->mNumFaces; ++f) {
-      const aiFace& face = part->mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
-                                  base + static_cast<int>(face.mIndices[1]),
-                                  base + static_cast<int>(face.mIndices[2]));
-    }
   }
-  for (std::size_t i = 0; i < mesh.vertices_B.size(); ++i) {
-    if (!mesh.vertices_B[i].allFinite()) {
-      throw InputError(where, "vertex " + std::to_string(i + 1) + " has a non-finite coordinate " +
-                                  format_point(mesh.vertices_B[i]));
+  std::ostringstream scale_note;
+  if (scale != 1.0) scale_note << " (after the scale " << scale << ")";
+  check_coordinates(mesh.vertices_B, where, scale_note.str());
+  int face_number = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* part = scene->mMeshes[m];
+    for (unsigned f = 0; f < part->mNumFaces; ++f) {
+      ++face_number;
+      const aiFace& face = part->mFaces[f];
+      // The corners, without repeats of the same vertex in a row.
+      std::vector<int> polygon;
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        const int id = base[m] + static_cast<int>(face.mIndices[k]);
+        if (polygon.empty() || polygon.back() != id) polygon.push_back(id);
+      }
+      while (polygon.size() > 1 && polygon.front() == polygon.back()) polygon.pop_back();
+      if (polygon.size() < 3) continue;
+      for (const auto& t : triangulate_face(polygon, mesh.vertices_B, where, face_number))
+        mesh.triangles.push_back(t);
     }
   }
   if (mesh.triangles.empty()) throw InputError(where, "the mesh holds no triangle");
