@@ -3,12 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/frames/input_file.hpp"
 #include "engine/geometry/pose.hpp"
 
 namespace apo::world {
@@ -53,7 +53,11 @@ Eigen::Matrix<double, N, 1> numbers(const std::string& file, const YAML::Node& n
 void check_keys(const std::string& file, const YAML::Node& map, const std::set<std::string>& allowed,
                 const std::string& where_text) {
   for (auto it = map.begin(); it != map.end(); ++it) {
-    const std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
+    if (!it->first.IsScalar()) {
+      throw InputError(at(file, it->first),
+                       "a key in " + where_text + " must be a plain name, not a list or a map");
+    }
+    const std::string key = it->first.Scalar();
     if (!allowed.count(key)) {
       std::string list;
       for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
@@ -94,11 +98,8 @@ ModelResolver no_models() {
 }
 
 World load_world(const std::filesystem::path& file, const ModelResolver& resolver, ModelCache& cache) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string()}, "cannot open the world-model file");
-  std::stringstream content;
-  content << in.rdbuf();
-  return parse_world(content.str(), file, resolver, cache);
+  return parse_world(frames::read_input_file(file, "world-model file", kMaxWorldFileBytes), file, resolver,
+                     cache);
 }
 
 World parse_world(const std::string& text_in, const std::filesystem::path& file_path,

@@ -9,6 +9,7 @@
 // `model` and `mesh`, unknown model, missing mesh file, bad scale, malformed pose.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -33,7 +34,11 @@ using ModelResolver = std::function<ObjectModel(const std::string& model, const 
 /// A resolver that knows no model (for worlds of meshes only): every `model:` is an error.
 ModelResolver no_models();
 
-/// Reads a world-model file. Meshes come from `cache`; `model:` names go through `resolver`.
+/// The largest world-model file read, bytes (a world of a million objects is about 100 MB).
+inline constexpr std::uintmax_t kMaxWorldFileBytes = std::uintmax_t{256} << 20;
+
+/// Reads a world-model file (a regular file of at most kMaxWorldFileBytes: a directory, a device or a
+/// FIFO is an apo::InputError saying so). Meshes come from `cache`; `model:` names go through `resolver`.
 World load_world(const std::filesystem::path& file, const ModelResolver& resolver, ModelCache& cache);
 
 /// Reads a world model from YAML text; `file` names it in messages and anchors relative mesh paths.

@@ -3,6 +3,7 @@
 #include "engine/world/world_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -203,6 +204,41 @@ TEST(WorldFileLoad, MissingFileIsNamed) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/world.yaml"), std::string::npos);
   }
+}
+
+// A world path that is not a regular file is refused at once, saying what it is (a directory said "must
+// be a map"; the zero device was read for 2 GB, the random device and a FIFO hung).
+TEST_F(WorldFile, OnlyARegularFileIsReadAsAWorld) {
+  auto refusal = [&](const fs::path& path) {
+    try {
+      load_world(path, no_models(), cache_);
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().file, path.string());
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "no InputError for " << path;
+    return std::string();
+  };
+  EXPECT_NE(refusal(dir_ / "meshes").find("world-model file is a directory"), std::string::npos);
+  ASSERT_EQ(::mkfifo((dir_ / "fifo.yaml").c_str(), 0600), 0);
+  EXPECT_NE(refusal(dir_ / "fifo.yaml").find("not a regular file (a FIFO)"), std::string::npos);
+  for (const char* device : {"/dev/zero", "/dev/urandom"}) {
+    if (fs::exists(device)) {
+      EXPECT_NE(refusal(device).find("character device"), std::string::npos);
+    }
+  }
+  fs::create_symlink(dir_ / "loop-b", dir_ / "loop-a");
+  fs::create_symlink(dir_ / "loop-a", dir_ / "loop-b");
+  EXPECT_NE(refusal(dir_ / "loop-a").find("loop of symbolic links"), std::string::npos);
+}
+
+TEST_F(WorldFile, NonScalarKeyIsReportedAtItsPlace) {
+  const std::string list = error_of("world: w\n[a, b]: 1\nobjects: []\n");
+  EXPECT_EQ(list.rfind(at(2, 1), 0), 0u) << list;
+  EXPECT_NE(list.find("must be a plain name, not a list or a map"), std::string::npos) << list;
+  const std::string map = error_of(
+      "world: w\nobjects:\n  - {name: c, mesh: meshes/cube.obj, {x: 1}: 2, pose: {position: [0, 0, 0]}}\n");
+  EXPECT_NE(map.find("must be a plain name"), std::string::npos) << map;
 }
 
 }  // namespace
