@@ -6,9 +6,9 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <stdexcept>
 
+#include "engine/frames/input_file.hpp"
 #include "engine/frames/source_error.hpp"
 
 namespace apo::observation {
@@ -93,6 +93,15 @@ bool decode_grey(const unsigned char* data, std::size_t size, int want_bit_depth
   header->height = png_get_image_height(png, info);
   header->bit_depth = png_get_bit_depth(png, info);
   header->colour_type = png_get_color_type(png, info);
+  // The size the header claims is checked before the pixels are allocated.
+  if (static_cast<std::uint64_t>(header->width) * header->height > kMaxImagePixels) {
+    std::snprintf(error->message, sizeof(error->message),
+                  "the header claims %u x %u pixels, more than the limit of %llu pixels",
+                  static_cast<unsigned>(header->width), static_cast<unsigned>(header->height),
+                  static_cast<unsigned long long>(kMaxImagePixels));
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   if (header->colour_type != PNG_COLOR_TYPE_GRAY || header->bit_depth != want_bit_depth) {
     std::snprintf(error->message, sizeof(error->message), "expected a %d-bit grey PNG, found a %d-bit %s PNG",
                   want_bit_depth, header->bit_depth, colour_type_name(header->colour_type));
@@ -148,20 +157,9 @@ bool encode_grey(int width, int height, int bit_depth, std::vector<png_bytep>* r
   return true;
 }
 
-std::string read_file_bytes(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError({path.string()}, "image file does not exist");
-  if (fs::is_directory(path, ec)) throw InputError({path.string()}, "image path is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path.string()}, "cannot open the image file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 template <class Pixel>
 Image<Pixel> read_grey(const fs::path& path, int bit_depth) {
-  const std::string bytes = read_file_bytes(path);
+  const std::string bytes = frames::read_input_file(path, "image file", kMaxImageFileBytes);
   Header header;
   std::vector<unsigned char> raw;
   std::vector<png_bytep> rows;

@@ -32,8 +32,16 @@ using GreyImage = Image<std::uint8_t>;
 /// A 16-bit grey range image; a pixel is the depth in units of the capture's depth_scale, 0 = no return.
 using DepthImage = Image<std::uint16_t>;
 
+/// The most pixels an image read may have (a 8192 x 8192 image; a capture frame has 640 x 480): a header
+/// that claims more is refused before the pixels are allocated.
+inline constexpr std::uint64_t kMaxImagePixels = std::uint64_t{1} << 26;
+
+/// The largest image file read, bytes.
+inline constexpr std::uintmax_t kMaxImageFileBytes = std::uintmax_t{256} << 20;
+
 /// Reads an 8-bit grey PNG (colour type grey, bit depth 8). Throws InputError naming the file when it
-/// is missing, unreadable, not a PNG, or of another bit depth or colour type.
+/// is missing or not a regular file (a directory, a device), unreadable, not a PNG, of another bit depth
+/// or colour type, or larger than kMaxImagePixels.
 GreyImage read_grey_png(const std::filesystem::path& path);
 
 /// Reads a 16-bit grey PNG (colour type grey, bit depth 16). Throws InputError as read_grey_png.

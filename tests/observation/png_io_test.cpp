@@ -115,7 +115,46 @@ TEST_F(PngIo, ColourPngIsInputError) {
   expect_input_error(read_grey_png, path, "found a 8-bit RGB PNG");
 }
 
-TEST_F(PngIo, FolderIsInputError) { expect_input_error(read_grey_png, dir_, "folder"); }
+TEST_F(PngIo, FolderIsInputError) { expect_input_error(read_grey_png, dir_, "image file is a directory"); }
+
+TEST_F(PngIo, DeviceIsRefusedUnread) {
+  // A depth image linked to the random device said "does not exist".
+  fs::create_symlink("/dev/urandom", dir_ / "depth.png");
+  expect_input_error(read_depth_png, dir_ / "depth.png", "is not a regular file (a character device)");
+}
+
+// The CRC of a PNG chunk (ISO 3309, as in the PNG specification's sample code).
+std::uint32_t chunk_crc(const std::string& bytes) {
+  std::uint32_t crc = 0xffffffffu;
+  for (unsigned char byte : bytes) {
+    crc ^= byte;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return crc ^ 0xffffffffu;
+}
+
+// A valid PNG whose header is changed to claim `width` x `height` pixels (its data stays 4 x 4).
+std::string png_claiming(std::uint32_t width, std::uint32_t height) {
+  std::string bytes = encode_png(GreyImage(4, 4, 7));
+  // Signature (8), IHDR length (4), "IHDR" (4), width (4), height (4), 5 more fields, CRC (4).
+  auto put = [&](std::size_t at, std::uint32_t value) {
+    for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<char>((value >> (24 - 8 * k)) & 0xff);
+  };
+  put(16, width);
+  put(20, height);
+  put(29, chunk_crc(bytes.substr(12, 17)));
+  return bytes;
+}
+
+TEST_F(PngIo, HugeHeaderIsRefusedBeforeAllocating) {
+  // The header rewrite itself is sound: the same size claimed reads back.
+  EXPECT_EQ(read_grey_png(write("same.png", png_claiming(4, 4))).width, 4);
+  expect_input_error(read_grey_png, write("20000.png", png_claiming(20000, 20000)),
+                     "claims 20000 x 20000 pixels, more than the limit");
+  expect_input_error(read_grey_png, write("million.png", png_claiming(1000000, 1000000)),
+                     "claims 1000000 x 1000000 pixels");
+  expect_input_error(read_grey_png, write("tall.png", png_claiming(1, 1u << 30)), "unreadable PNG");
+}
 
 }  // namespace
 }  // namespace apo::observation
