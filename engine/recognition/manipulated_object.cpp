@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace apo::recognition {
 
@@ -22,6 +23,14 @@ std::string millimetres_and_degrees(const PoseChange& change) {
   std::snprintf(buffer, sizeof buffer, "%.1f mm and %.1f deg", change.position * 1000.0,
                 change.angle * 180.0 / 3.14159265358979323846);
   return buffer;
+}
+
+// Whether two models are the same: the same name, or two paths of one mesh file (written relative to
+// different folders, say scenes/box-on-table/../meshes/table.obj and obs/../scenes/meshes/table.obj).
+bool same_model(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  std::error_code error;
+  return !a.empty() && !b.empty() && std::filesystem::equivalent(a, b, error) && !error;
 }
 
 }  // namespace
@@ -52,7 +61,7 @@ ManipulatedObject find_manipulated_object(std::span<const ObjectState> pre, std:
       result.changed.push_back(after.name);
       result.reasons.push_back(after.name + " appeared");
       is_new.push_back(true);
-    } else if (before->model != after.model) {
+    } else if (!same_model(before->model, after.model)) {
       result.changed.push_back(after.name);
       result.reasons.push_back(after.name + " changed from " + before->model + " to " + after.model);
       is_new.push_back(true);

@@ -13,7 +13,9 @@ namespace apo::recognition {
 /// An object as recognition compares it between two world models.
 struct ObjectState {
   std::string name;
-  std::string model;  ///< What the object is (object frame or mesh); a different model is a different object.
+  /// What the object is (an object frame's name or a mesh file's path); a different model is a different
+  /// object. Two paths of the same file (the same file reached from different folders) are one model.
+  std::string model;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
 };
 

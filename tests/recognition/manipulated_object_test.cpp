@@ -1,7 +1,10 @@
 #include "engine/recognition/manipulated_object.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <vector>
 
@@ -105,6 +108,36 @@ TEST(ManipulatedObject, RandomScenesFindTheOneMovedObject) {
     EXPECT_GT(change.position, tolerance.position);
     EXPECT_NEAR(change.angle, 0.0, 1e-9);
   }
+}
+
+// The user's pre world in scenes/box-on-table/ and an observed post world in obs/ name the table's mesh
+// by two relative paths of one file:
+//   DIR/scenes/meshes/table.obj     <- scenes/box-on-table/../meshes/table.obj and obs/../scenes/meshes/...
+//   DIR/scenes/meshes/other.obj        (a copy: the same bytes, another file)
+TEST(ManipulatedObject, OneMeshFileReachedFromTwoFoldersIsOneModel) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("apo-identity-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "scenes" / "meshes");
+  fs::create_directories(dir / "scenes" / "box-on-table");
+  fs::create_directories(dir / "obs");
+  std::ofstream(dir / "scenes" / "meshes" / "table.obj") << "v 0 0 0\n";
+  std::ofstream(dir / "scenes" / "meshes" / "other.obj") << "v 0 0 0\n";
+  const std::string from_scene = (dir / "scenes/box-on-table/../meshes/table.obj").string();
+  const std::string from_obs = (dir / "obs/../scenes/meshes/table.obj").string();
+  const std::string copy = (dir / "scenes/meshes/other.obj").string();
+
+  const std::vector<ObjectState> pre = {{"table", from_scene, at(0, 0, 0)}};
+  const std::vector<ObjectState> post = {{"table", from_obs, at(0, 0, 0)}, {"box", "box", at(0, 0, 0.1)}};
+  const ManipulatedObject m = find_manipulated_object(pre, post);
+  EXPECT_EQ(m.status, ManipulatedStatus::kFound) << m.explanation;
+  EXPECT_EQ(m.name, "box");
+
+  // Another file is another model, even with the same content.
+  const std::vector<ObjectState> replaced = {{"table", copy, at(0, 0, 0)}, {"box", "box", at(0, 0, 0.1)}};
+  const ManipulatedObject r = find_manipulated_object(pre, replaced);
+  EXPECT_EQ(r.status, ManipulatedStatus::kSeveral);
+  EXPECT_NE(r.explanation.find("table changed from"), std::string::npos) << r.explanation;
+  fs::remove_all(dir);
 }
 
 }  // namespace
