@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/frames/input_file.hpp"
 #include "engine/geometry/pose.hpp"
 
 namespace apo::observation {
@@ -91,12 +92,15 @@ class ManifestReader {
     return geometry::pose_from_rpy_degrees(position, vector3(node, "rpy"));
   }
 
-  // A path relative to the manifest's folder, which must name an existing file.
+  // A path relative to the manifest's folder, which must name an existing regular file.
   fs::path existing_file(const YAML::Node& node, const std::string& what) const {
     if (!node.IsScalar() || node.Scalar().empty()) fail(node, what + " must be a file path");
     const fs::path path = manifest_.parent_path() / node.Scalar();
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec)) fail(node, what + " '" + node.Scalar() + "' does not exist");
+    try {
+      frames::require_input_file(path, what + " '" + node.Scalar() + "'");
+    } catch (const InputError& e) {
+      fail(node, e.message());
+    }
     return path;
   }
 

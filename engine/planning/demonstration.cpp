@@ -2,9 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
-#include <sstream>
-
+#include "engine/frames/input_file.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
 
@@ -25,7 +23,7 @@ std::filesystem::path world_path(const std::filesystem::path& file, const YAML::
   }
   const std::filesystem::path path = file.parent_path() / node.Scalar();
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
+  if (!std::filesystem::exists(path, error)) {
     throw InputError(at(file, node),
                      std::string(what) + " '" + node.Scalar() + "' not found (" + path.string() + ")");
   }
@@ -36,13 +34,10 @@ std::filesystem::path world_path(const std::filesystem::path& file, const YAML::
 
 Demonstration load_demonstration(const std::filesystem::path& file, const frames::KnowledgeBase& kb,
                                  world::ModelCache& cache) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string(), 0, 0}, "cannot read the demonstration file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = frames::read_input_file(file, "demonstration file", world::kMaxWorldFileBytes);
   YAML::Node root;
   try {
-    root = YAML::Load(ss.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({file.string(), e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   }
@@ -51,7 +46,10 @@ Demonstration load_demonstration(const std::filesystem::path& file, const frames
                      "a demonstration must be a map with keys demonstration, warehouse, observations");
   // Keys.
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar())
+      throw InputError(at(file, kv.first),
+                       "a key of the demonstration must be a plain name, not a list or a map");
+    const std::string key = kv.first.Scalar();
     if (key != "demonstration" && key != "warehouse" && key != "observations") {
       throw InputError(at(file, kv.first),
                        "unknown key '" + key + "' (expected demonstration, warehouse, observations)");
@@ -59,8 +57,12 @@ Demonstration load_demonstration(const std::filesystem::path& file, const frames
   }
   Demonstration d;
   d.file = file;
-  if (!root["demonstration"] || !root["demonstration"].IsScalar()) {
+  if (!root["demonstration"]) {
     throw InputError(at(file, root), "missing key 'demonstration' (the demonstration's name)");
+  }
+  if (!root["demonstration"].IsScalar()) {
+    throw InputError(at(file, root["demonstration"]),
+                     "'demonstration' must be the demonstration's name (a string), not a list or a map");
   }
   d.name = root["demonstration"].Scalar();
   if (!root["warehouse"])

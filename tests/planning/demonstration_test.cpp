@@ -68,5 +68,37 @@ TEST_F(DemonstrationTest, UnknownModelInAWorldIsReportedAtTheWorldFile) {
   EXPECT_NE(e.where().file.find("bad.yaml"), std::string::npos) << e.what();
 }
 
+TEST_F(DemonstrationTest, KeysAndTheNameMustBeScalars) {
+  // A list as a key was an exception of yaml-cpp (exit 3).
+  const InputError key =
+      error_of("demonstration: d\n[a]: 1\nwarehouse: w.yaml\nobservations: [w.yaml, w.yaml]\n");
+  EXPECT_EQ(key.where().line, 2);
+  EXPECT_NE(std::string(key.what()).find("must be a plain name"), std::string::npos) << key.what();
+  // A list as the name said "missing key 'demonstration'".
+  const InputError name = error_of("demonstration: [x]\nwarehouse: w.yaml\nobservations: [w.yaml, w.yaml]\n");
+  EXPECT_EQ(name.where().line, 1);
+  EXPECT_NE(std::string(name.what()).find("'demonstration' must be the demonstration's name"),
+            std::string::npos)
+      << name.what();
+}
+
+TEST_F(DemonstrationTest, OnlyRegularFilesAreRead) {
+  fs::create_directories(dir_ / "folder");
+  try {
+    load_demonstration(dir_ / "folder", kb_, cache_);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("demonstration file is a directory"), std::string::npos) << e.what();
+  }
+  // An observation that is a directory is named as one (it said "not found").
+  const InputError observation =
+      error_of("demonstration: d\nwarehouse: w.yaml\nobservations: [w.yaml, folder]\n");
+  EXPECT_NE(std::string(observation.what()).find("world-model file is a directory"), std::string::npos)
+      << observation.what();
+  if (fs::exists("/dev/zero")) {
+    EXPECT_THROW(load_demonstration("/dev/zero", kb_, cache_), InputError);
+  }
+}
+
 }  // namespace
 }  // namespace apo::planning
