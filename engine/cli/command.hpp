@@ -51,8 +51,9 @@ void stream_trace(const CommonOptions& options, apo::frames::Trace& trace);
 std::filesystem::path resolve_kb_dir(const CommonOptions& options);
 
 /// Writes each (path, content) pair so that either all files are complete or none is left: each is
-/// written to a temporary file in the same folder and renamed at the end. Refuses (InputError) to write
-/// over any path in `inputs`.
+/// written to a new temporary file in the same folder and renamed at the end. Refuses (InputError) to
+/// write over any path in `inputs`, over anything but a regular file (a symbolic link, a FIFO, a device
+/// or socket keeps what it is), to a directory, or into a folder that does not exist.
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files,
                             const std::vector<std::filesystem::path>& inputs = {});
 
