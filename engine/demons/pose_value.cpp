@@ -1,6 +1,7 @@
 #include "engine/demons/pose_value.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/geometry/pose.hpp"
@@ -57,17 +58,27 @@ Value pose_to_value(const Eigen::Isometry3d& X_WO) {
 }
 
 Eigen::Isometry3d pose_from_value(const Value& value, const std::string& what) {
-  if (!value.is_object() || !value.contains("position") || !value.contains("quaternion")) {
-    throw std::invalid_argument(what +
-                                " must be a pose {position: [x, y, z], quaternion: [w, x, y, z]}, got " +
+  // The slot value's keys as the one pose reader takes them.
+  if (!value.is_object()) {
+    throw std::invalid_argument(what + " must be a pose {" + geometry::kPoseKeys + "}, got " +
                                 frames::short_text(value));
   }
-  const Eigen::Vector3d p = numbers(value["position"], 3, what + " position");
-  const Eigen::Vector4d q = numbers(value["quaternion"], 4, what + " quaternion");
-  if (std::abs(q.norm() - 1.0) > 1e-3) {
-    throw std::invalid_argument(what + " quaternion is not of unit length: " + value["quaternion"].dump());
+  std::vector<geometry::PoseEntry> entries;
+  for (const auto& [key, v] : value.items()) {
+    geometry::PoseEntry& e = entries.emplace_back();
+    e.key = key;
+    e.is_list = v.is_array();
+    e.seen = v.dump();
+    if (e.is_list) {
+      for (const Value& x : v)
+        e.numbers.push_back(x.is_number() ? std::optional<double>(x.get<double>()) : std::nullopt);
+    }
   }
-  return geometry::pose_from_quaternion(p, q);
+  try {
+    return geometry::read_pose(entries);
+  } catch (const geometry::PoseSyntaxError& e) {
+    throw std::invalid_argument(what + ": " + e.what());
+  }
 }
 
 Value direction_to_value(const Eigen::Vector3d& d_W) { return vector_value(d_W.normalized()); }

@@ -1,7 +1,8 @@
 // Poses, directions and grasps as slot values of the frame engine (engine/frames/value.hpp): a pose is
-// {"position": [x, y, z], "quaternion": [w, x, y, z]} in metres, a direction is [x, y, z] (unit), both in
-// the world frame W. Numbers are rounded to 1e-9 (a nanometre) so that programs print the same on every
-// machine.
+// written {"position": [x, y, z], "quaternion": [w, x, y, z]} in metres, and read in the grammar of world
+// files too (rpy in degrees instead of the quaternion: geometry::read_pose), a direction is [x, y, z]
+// (unit), both in the world frame W. Numbers are rounded to 1e-9 (a nanometre) so that programs print the
+// same on every machine.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -17,8 +18,11 @@ double rounded(double x);
 /// The pose X_WO as a slot value.
 frames::Value pose_to_value(const Eigen::Isometry3d& X_WO);
 
-/// A pose slot value back to X_WO. Throws std::invalid_argument (naming `what`) for a value that is not a
-/// pose: missing or non-numeric position or quaternion, or a quaternion whose norm is not within 1e-3 of 1.
+/// A pose slot value back to X_WO: {position, rpy} (degrees) or {position, quaternion}, read by
+/// geometry::read_pose, the reader of world files' poses. Throws std::invalid_argument (naming `what`, the
+/// key and the value seen) for a value that is not a pose: an unknown or missing key, both rpy and
+/// quaternion, a list of the wrong length or with a non-number, a quaternion whose norm is not within 1e-3
+/// of 1.
 Eigen::Isometry3d pose_from_value(const frames::Value& value, const std::string& what = "pose");
 
 /// The direction d_W as a slot value (normalised first).

@@ -39,6 +39,70 @@ Eigen::Isometry3d pose_from_quaternion(const Eigen::Vector3d& p_AoBo_A, const Ei
   return X_AB;
 }
 
+namespace {
+
+// The `count` numbers of `entry`, or PoseSyntaxError naming it.
+Eigen::VectorXd entry_numbers(const PoseEntry& entry, int count) {
+  const std::string list = "a list of " + std::to_string(count) + " numbers";
+  if (!entry.is_list || static_cast<int>(entry.numbers.size()) != count) {
+    throw PoseSyntaxError(entry.key, -1,
+                          entry.key + " must be " + list +
+                              (entry.is_list ? ", not " + std::to_string(entry.numbers.size()) : "") +
+                              ", got " + entry.seen);
+  }
+  Eigen::VectorXd out(count);
+  for (int i = 0; i < count; ++i) {
+    const std::optional<double>& x = entry.numbers[static_cast<std::size_t>(i)];
+    if (!x || !std::isfinite(*x)) {
+      throw PoseSyntaxError(
+          entry.key, i,
+          entry.key + " element " + std::to_string(i + 1) + " must be a finite number, got " + entry.seen);
+    }
+    out[i] = *x;
+  }
+  return out;
+}
+
+}  // namespace
+
+Eigen::Isometry3d read_pose(const std::vector<PoseEntry>& entries) {
+  // Each key once, and only the known ones.
+  const PoseEntry *position = nullptr, *rpy = nullptr, *quaternion = nullptr;
+  for (const PoseEntry& e : entries) {
+    const PoseEntry** slot = e.key == "position"     ? &position
+                             : e.key == "rpy"        ? &rpy
+                             : e.key == "quaternion" ? &quaternion
+                                                     : nullptr;
+    if (slot == nullptr) {
+      throw PoseSyntaxError(e.key, -1, "unknown key '" + e.key + "' in pose (expected " + kPoseKeys + ")");
+    }
+    if (*slot != nullptr) throw PoseSyntaxError(e.key, -1, "pose has '" + e.key + "' twice");
+    *slot = &e;
+  }
+  if (position == nullptr) {
+    throw PoseSyntaxError("", -1, std::string("pose has no position (expected ") + kPoseKeys + ")");
+  }
+  if (rpy != nullptr && quaternion != nullptr) {
+    throw PoseSyntaxError("quaternion", -1,
+                          "pose has both rpy and quaternion; give one (rpy " + rpy->seen + ", quaternion " +
+                              quaternion->seen + ")");
+  }
+  // The position, then the rotation in the form given.
+  const Eigen::Vector3d p = entry_numbers(*position, 3);
+  if (quaternion != nullptr) {
+    const Eigen::Vector4d wxyz = entry_numbers(*quaternion, 4);
+    if (std::abs(wxyz.norm() - 1.0) > 1e-3) {
+      throw PoseSyntaxError("quaternion", -1,
+                            "bad quaternion " + quaternion->seen + ": not of unit norm (norm " +
+                                std::to_string(wxyz.norm()) + ")");
+    }
+    return pose_from_quaternion(p, wxyz);
+  }
+  const Eigen::Vector3d angles =
+      rpy != nullptr ? Eigen::Vector3d(entry_numbers(*rpy, 3)) : Eigen::Vector3d::Zero();
+  return pose_from_rpy_degrees(p, angles);
+}
+
 Eigen::Vector3d rpy_degrees_of(const Eigen::Matrix3d& R_AB) {
   // R = Rz(y) Ry(p) Rx(r): R(2,0) = -sin(p), R(0,0) = cos(p) cos(y), R(1,0) = cos(p) sin(y),
   // R(2,1) = cos(p) sin(r), R(2,2) = cos(p) cos(r).

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/geometry/pose.hpp"
+#include "engine/world/world_file.hpp"
 
 namespace apo::observation {
 
@@ -68,27 +69,9 @@ class ManifestReader {
     return value;
   }
 
-  Eigen::Vector3d vector3(const YAML::Node& map, const std::string& key) const {
-    const YAML::Node node = field(map, key);
-    if (!node.IsSequence() || node.size() != 3) fail(node, "'" + key + "' must be a list of 3 numbers");
-    return {number(node[0], key), number(node[1], key), number(node[2], key)};
-  }
-
-  // A pose: {position: [x, y, z], rpy: [roll, pitch, yaw] in degrees} or quaternion: [w, x, y, z].
+  // A pose, in the grammar of world models (world::pose_from_yaml).
   Eigen::Isometry3d pose(const YAML::Node& map, const std::string& key) const {
-    const YAML::Node node = field(map, key);
-    if (!node.IsMap()) fail(node, "'" + key + "' must be a map with position and rpy or quaternion");
-    const Eigen::Vector3d position = vector3(node, "position");
-    if (node["rpy"] && node["quaternion"]) fail(node, "give either rpy or quaternion, not both");
-    if (node["quaternion"]) {
-      const YAML::Node q = node["quaternion"];
-      if (!q.IsSequence() || q.size() != 4) fail(q, "'quaternion' must be a list of 4 numbers [w, x, y, z]");
-      const Eigen::Vector4d wxyz(number(q[0], "quaternion"), number(q[1], "quaternion"),
-                                 number(q[2], "quaternion"), number(q[3], "quaternion"));
-      if (std::abs(wxyz.norm() - 1) > 1e-3) fail(q, "'quaternion' must have unit norm");
-      return geometry::pose_from_quaternion(position, wxyz);
-    }
-    return geometry::pose_from_rpy_degrees(position, vector3(node, "rpy"));
+    return world::pose_from_yaml(manifest_.string(), field(map, key));
   }
 
   // A path relative to the manifest's folder, which must name an existing file.

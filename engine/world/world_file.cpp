@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -38,16 +39,13 @@ std::string text(const std::string& file, const YAML::Node& node, const std::str
   return node.Scalar();
 }
 
-template <int N>
-Eigen::Matrix<double, N, 1> numbers(const std::string& file, const YAML::Node& node,
-                                    const std::string& what) {
-  if (!node.IsSequence() || static_cast<int>(node.size()) != N) {
-    throw InputError(at(file, node), what + " must be a list of " + std::to_string(N) + " numbers" +
-                                         (node.IsSequence() ? ", not " + std::to_string(node.size()) : ""));
-  }
-  Eigen::Matrix<double, N, 1> v;
-  for (int i = 0; i < N; ++i) v[i] = number(file, node[i], what + " element " + std::to_string(i + 1));
-  return v;
+// A node on one line, as a message shows the value seen: "[0, 0]".
+std::string flow_text(const YAML::Node& node) {
+  YAML::Emitter out;
+  out.SetSeqFormat(YAML::Flow);
+  out.SetMapFormat(YAML::Flow);
+  out << node;
+  return out.c_str();
 }
 
 void check_keys(const std::string& file, const YAML::Node& map, const std::set<std::string>& allowed,
@@ -63,29 +61,47 @@ void check_keys(const std::string& file, const YAML::Node& map, const std::set<s
   }
 }
 
-Eigen::Isometry3d parse_pose(const std::string& file, const YAML::Node& pose) {
-  if (!pose.IsMap())
-    throw InputError(at(file, pose), "pose must be a map with position and rpy or quaternion");
-  check_keys(file, pose, {"position", "rpy", "quaternion"}, "pose");
-  if (!pose["position"]) throw InputError(at(file, pose), "pose has no position");
-  const Eigen::Vector3d position = numbers<3>(file, pose["position"], "position");
-  if (pose["rpy"] && pose["quaternion"]) {
-    throw InputError(at(file, pose["quaternion"]), "pose has both rpy and quaternion; give one");
-  }
-  if (pose["quaternion"]) {
-    const Eigen::Vector4d wxyz = numbers<4>(file, pose["quaternion"], "quaternion");
-    try {
-      return geometry::pose_from_quaternion(position, wxyz);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(at(file, pose["quaternion"]), std::string("bad quaternion: ") + e.what());
-    }
-  }
-  const Eigen::Vector3d rpy =
-      pose["rpy"] ? numbers<3>(file, pose["rpy"], "rpy") : Eigen::Vector3d::Zero().eval();
-  return geometry::pose_from_rpy_degrees(position, rpy);
-}
-
 }  // namespace
+
+// The YAML front-end of the one pose reader: entries from the map, errors placed at the key or element.
+Eigen::Isometry3d pose_from_yaml(const std::string& file, const YAML::Node& pose) {
+  if (!pose.IsMap()) {
+    throw InputError(at(file, pose), std::string("pose must be a map with ") + geometry::kPoseKeys +
+                                         ", got " + flow_text(pose));
+  }
+  std::vector<geometry::PoseEntry> entries;
+  std::vector<std::pair<YAML::Node, YAML::Node>> nodes;  // (key, value) of each entry.
+  for (auto it = pose.begin(); it != pose.end(); ++it) {
+    geometry::PoseEntry& e = entries.emplace_back();
+    e.key = it->first.IsScalar() ? it->first.Scalar() : flow_text(it->first);
+    e.is_list = it->second.IsSequence();
+    e.seen = flow_text(it->second);
+    if (e.is_list) {
+      for (const YAML::Node& x : it->second) {
+        double value = 0.0;
+        const bool ok = x.IsScalar() && YAML::convert<double>::decode(x, value);
+        e.numbers.push_back(ok ? std::optional<double>(value) : std::nullopt);
+      }
+    }
+    nodes.emplace_back(it->first, it->second);
+  }
+  try {
+    return geometry::read_pose(entries);
+  } catch (const geometry::PoseSyntaxError& e) {
+    // At the element, the value, or (an unknown key) the key at fault; else at the pose.
+    SourceLocation where = at(file, pose);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      if (entries[i].key != e.key()) continue;
+      const bool known = e.key() == "position" || e.key() == "rpy" || e.key() == "quaternion";
+      const YAML::Node& value = nodes[i].second;
+      where = !known             ? at(file, nodes[i].first)
+              : e.element() >= 0 ? at(file, value[static_cast<std::size_t>(e.element())])
+                                 : at(file, value);
+      break;
+    }
+    throw InputError(where, e.what());
+  }
+}
 
 ModelResolver no_models() {
   return [](const std::string& model, const SourceLocation& where) -> ObjectModel {
@@ -165,7 +181,7 @@ World parse_world(const std::string& text_in, const std::filesystem::path& file_
       }
     }
     if (!node["pose"]) throw InputError(at(file, node), "object " + object.name + " has no pose");
-    object.X_WB = parse_pose(file, node["pose"]);
+    object.X_WB = pose_from_yaml(file, node["pose"]);
     try {
       object.polyhedron = cache.get(object.mesh_path, object.scale);
     } catch (const InputError& e) {

@@ -18,6 +18,10 @@
 #include "engine/world/model_cache.hpp"
 #include "engine/world/world.hpp"
 
+namespace YAML {
+class Node;
+}  // namespace YAML
+
 namespace apo::world {
 
 /// What a `model:` name stands for: its mesh (an existing file path), scale and grasps (as data).
@@ -32,6 +36,12 @@ using ModelResolver = std::function<ObjectModel(const std::string& model, const 
 
 /// A resolver that knows no model (for worlds of meshes only): every `model:` is an error.
 ModelResolver no_models();
+
+/// A pose node of a YAML file written by a user (a world model's object, a capture's camera):
+/// {position, rpy} in degrees or {position, quaternion}, read by geometry::read_pose. Throws
+/// apo::InputError naming the key and the value seen, at `file`:line:column of the element, value or key
+/// at fault.
+Eigen::Isometry3d pose_from_yaml(const std::string& file, const YAML::Node& pose);
 
 /// Reads a world-model file. Meshes come from `cache`; `model:` names go through `resolver`.
 World load_world(const std::filesystem::path& file, const ModelResolver& resolver, ModelCache& cache);

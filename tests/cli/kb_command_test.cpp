@@ -215,4 +215,30 @@ TEST(KbCommand, GraphDrawsOneEdgePerTaskModel) {
             "}\n");
 }
 
+// A pose given with --set is read in the grammar of world files (rpy in degrees, or a quaternion) by
+// the demons that use it; both rotations, or an rpy of two numbers, exit 2 naming the key and the value.
+TEST(KbCommand, SetPoseTakesRpyOrQuaternionAsWorldFilesDo) {
+  auto approach = [](const std::string& goal) {
+    return run_apo({"kb", "instantiate", "S-to-E", "--set", "goal-configuration=" + goal, "--set",
+                    "approach-direction=[0, 0, 1]", "--set", "approach-distance=0.05", "--get",
+                    "approach-configuration", "--json"});
+  };
+  const auto rpy = approach("{position: [0.1, 0.2, 0.3], rpy: [0, 0, 90]}");
+  ASSERT_EQ(rpy.exit_code, 0) << rpy.err;
+  const auto quaternion =
+      approach("{position: [0.1, 0.2, 0.3], quaternion: [0.7071067811865476, 0, 0, 0.7071067811865476]}");
+  ASSERT_EQ(quaternion.exit_code, 0) << quaternion.err;
+  EXPECT_EQ(json::parse(rpy.out), json::parse(quaternion.out));
+  EXPECT_EQ(
+      json::parse(rpy.out)["slots"]["approach-configuration"],
+      json::parse(R"({"position": [0.1, 0.2, 0.35], "quaternion": [0.707106781, 0.0, 0.0, 0.707106781]})"));
+  const auto both = approach("{position: [0, 0, 0], rpy: [0, 0, 0], quaternion: [1, 0, 0, 0]}");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("pose has both rpy and quaternion"), std::string::npos) << both.err;
+  const auto short_rpy = approach("{position: [0, 0, 0], rpy: [0, 90]}");
+  EXPECT_EQ(short_rpy.exit_code, 2);
+  EXPECT_NE(short_rpy.err.find("rpy must be a list of 3 numbers, not 2, got [0,90]"), std::string::npos)
+      << short_rpy.err;
+}
+
 }  // namespace

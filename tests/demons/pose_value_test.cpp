@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <stdexcept>
 
 namespace apo::demons {
 namespace {
@@ -36,6 +38,39 @@ TEST(PoseValue, MalformedPosesAreRejected) {
   EXPECT_THROW(pose_from_value(frames::Value("pose")), std::invalid_argument);
   EXPECT_THROW(direction_from_value(frames::Value::array({0, 0, 0})), std::invalid_argument);
   EXPECT_THROW(direction_from_value(frames::Value::array({0, "x", 0})), std::invalid_argument);
+}
+
+// The grammar of world files: {position, rpy} in degrees as well as {position, quaternion}.
+TEST(PoseValue, RpyAndQuaternionAreTheSamePose) {
+  const frames::Value by_rpy = frames::Value::parse(R"({"position": [0.1, 0.2, 0.3], "rpy": [90, 0, 0]})");
+  const double h = std::sqrt(0.5);
+  const frames::Value by_quaternion{{"position", {0.1, 0.2, 0.3}}, {"quaternion", {h, h, 0.0, 0.0}}};
+  const Eigen::Isometry3d X = pose_from_value(by_rpy), Y = pose_from_value(by_quaternion);
+  // 90 degrees about x takes y to z.
+  EXPECT_LT((X.linear() * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_LT((X.linear() - Y.linear()).norm(), 1e-12);
+  EXPECT_LT((X.translation() - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), 1e-15);
+}
+
+// The message of the std::invalid_argument that reading `json` as a pose throws.
+std::string pose_error(const char* json) {
+  try {
+    pose_from_value(frames::Value::parse(json), "goal");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(PoseValue, BothRotationsOrAShortRpyAreRejectedNamingKeyAndValue) {
+  const std::string both =
+      pose_error(R"({"position": [0, 0, 0], "rpy": [0, 0, 0], "quaternion": [1, 0, 0, 0]})");
+  EXPECT_NE(both.find("goal: pose has both rpy and quaternion"), std::string::npos) << both;
+  const std::string short_rpy = pose_error(R"({"position": [0, 0, 0], "rpy": [0, 90]})");
+  EXPECT_NE(short_rpy.find("goal: rpy must be a list of 3 numbers, not 2, got [0,90]"), std::string::npos)
+      << short_rpy;
+  const std::string unknown = pose_error(R"({"position": [0, 0, 0], "orientation": [0, 0, 0]})");
+  EXPECT_NE(unknown.find("unknown key 'orientation'"), std::string::npos) << unknown;
 }
 
 TEST(PoseValue, DirectionsAreNormalised) {

@@ -67,5 +67,72 @@ TEST(Pose, QuaternionIsWxyz) {
                std::invalid_argument);
 }
 
+// A pose entry of `key` holding `numbers`, as a front-end makes it.
+PoseEntry entry(const std::string& key, const std::vector<double>& numbers) {
+  PoseEntry e;
+  e.key = key;
+  e.is_list = true;
+  for (double x : numbers) e.numbers.emplace_back(x);
+  e.seen = "[";
+  for (std::size_t i = 0; i < numbers.size(); ++i)
+    e.seen += (i ? ", " : "") + std::to_string(static_cast<int>(numbers[i]));
+  e.seen += "]";
+  return e;
+}
+
+// The key and message of the PoseSyntaxError that reading `entries` throws.
+std::pair<std::string, std::string> syntax_error(const std::vector<PoseEntry>& entries) {
+  try {
+    read_pose(entries);
+  } catch (const PoseSyntaxError& e) {
+    return {e.key(), e.what()};
+  }
+  return {"(no error)", ""};
+}
+
+TEST(Pose, ReadPoseTakesRpyInDegreesOrAQuaternion) {
+  // 90 degrees about z, written both ways, against the matrix written out.
+  const Eigen::Isometry3d by_rpy = read_pose({entry("position", {1, 2, 3}), entry("rpy", {0, 0, 90})});
+  const double h = std::sqrt(0.5);
+  PoseEntry q = entry("quaternion", {});
+  q.numbers = {h, 0.0, 0.0, h};
+  const Eigen::Isometry3d by_quaternion = read_pose({entry("position", {1, 2, 3}), q});
+  for (const Eigen::Isometry3d& X : {by_rpy, by_quaternion}) {
+    EXPECT_LT((X.linear() - rz(std::numbers::pi / 2)).norm(), 1e-12);
+    EXPECT_LT((X.translation() - Eigen::Vector3d(1, 2, 3)).norm(), 1e-15);
+  }
+  // Neither is no rotation.
+  EXPECT_LT((read_pose({entry("position", {1, 2, 3})}).linear() - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+}
+
+TEST(Pose, ReadPoseNamesTheKeyAndTheValueSeen) {
+  // Both rotations.
+  const auto both = syntax_error(
+      {entry("position", {0, 0, 0}), entry("rpy", {0, 0, 90}), entry("quaternion", {1, 0, 0, 0})});
+  EXPECT_EQ(both.first, "quaternion");
+  EXPECT_NE(both.second.find("both rpy and quaternion"), std::string::npos) << both.second;
+  // An rpy of two numbers.
+  const auto short_rpy = syntax_error({entry("position", {0, 0, 0}), entry("rpy", {0, 90})});
+  EXPECT_EQ(short_rpy.first, "rpy");
+  EXPECT_NE(short_rpy.second.find("rpy must be a list of 3 numbers, not 2, got [0, 90]"), std::string::npos)
+      << short_rpy.second;
+  // A quaternion of norm 2, an unknown key, no position, a non-number.
+  EXPECT_EQ(syntax_error({entry("position", {0, 0, 0}), entry("quaternion", {2, 0, 0, 0})}).first,
+            "quaternion");
+  const auto unknown = syntax_error({entry("position", {0, 0, 0}), entry("ypr", {0, 0, 0})});
+  EXPECT_EQ(unknown.first, "ypr");
+  EXPECT_NE(unknown.second.find("unknown key 'ypr'"), std::string::npos) << unknown.second;
+  EXPECT_EQ(syntax_error({entry("rpy", {0, 0, 0})}).first, "");
+  PoseEntry x = entry("position", {0, 0, 0});
+  x.numbers[1] = std::nullopt;
+  try {
+    read_pose({x});
+    ADD_FAILURE() << "a non-number was read";
+  } catch (const PoseSyntaxError& e) {
+    EXPECT_EQ(e.key(), "position");
+    EXPECT_EQ(e.element(), 1);
+  }
+}
+
 }  // namespace
 }  // namespace apo::geometry

@@ -130,6 +130,18 @@ TEST_F(WorldFile, BadInputIsReportedAtItsPlace) {
                      "0]}}\n")
                 .find("bad quaternion"),
             std::string::npos);
+  // An rpy of two numbers: at the rpy list, naming the key and the value seen.
+  const std::string short_rpy =
+      error_of(head + "  - {name: a, mesh: meshes/cube.obj, pose: {position: [0, 0, 0], rpy: [0, 90]}}\n");
+  EXPECT_EQ(short_rpy.rfind(at(3, 71), 0), 0u) << short_rpy;
+  EXPECT_NE(short_rpy.find("rpy must be a list of 3 numbers, not 2, got [0, 90]"), std::string::npos)
+      << short_rpy;
+  // Both rotations: at the quaternion.
+  EXPECT_EQ(
+      error_of(head + "  - {name: a, mesh: meshes/cube.obj, pose: {position: [0, 0, 0], rpy: [0, 0, 0], "
+                      "quaternion: [1, 0, 0, 0]}}\n")
+          .rfind(at(3, 94), 0),
+      0u);
   EXPECT_NE(error_of("world: [unclosed\n").find("YAML syntax"), std::string::npos);
   EXPECT_NE(error_of("objects: []\n").find("no 'world:'"), std::string::npos);
   EXPECT_NE(error_of(head + "  - {name: a, model: cube, pose: {position: [0, 0, 0]}}\n")
