@@ -231,6 +231,20 @@ Value select_grasp(DemonContext& c) {
     for (const GraspEvaluation& e : choice.evaluations) {
       c.record_input("grasp " + e.grasp.name + ": " + (e.feasible ? e.why : "infeasible, " + e.why));
     }
+    // A tie between the best candidates, and the rule that broke it.
+    if (choice.tied.size() > 1) {
+      std::string names;
+      for (std::size_t k = 0; k < choice.tied.size(); ++k) {
+        names += (k == 0                        ? ""
+                  : k + 1 == choice.tied.size() ? " and "
+                                                : ", ") +
+                 choice.evaluations[choice.tied[k]].grasp.name;
+      }
+      char score[32];
+      std::snprintf(score, sizeof score, "%.3f", choice.evaluations[choice.tied.front()].score);
+      c.record_input("grasps " + names + " tie at " + score + "; " + choice.grasp.name + " chosen by " +
+                     kGraspTieRule);
+    }
     env.grasp = std::move(choice);
   } else {
     c.record_input("the grasp already chosen for " + t.object().name + " (held once from pick-up to goal)");

@@ -121,6 +121,21 @@ std::vector<Grasp> synthesise_grasps(const geometry::Polyhedron& poly, const Fin
   return out;
 }
 
+BestGrasp best_grasp(const std::vector<std::optional<double>>& scores) {
+  // The highest score, then every candidate within the tie tolerance of it, in candidate order.
+  std::optional<double> highest;
+  for (const auto& s : scores) {
+    if (s && (!highest || *s > *highest)) highest = s;
+  }
+  BestGrasp out;
+  if (!highest) return out;
+  for (std::size_t i = 0; i < scores.size(); ++i) {
+    if (scores[i] && *scores[i] >= *highest - kGraspScoreTie) out.tied.push_back(i);
+  }
+  out.best = static_cast<int>(out.tied.front());
+  return out;
+}
+
 Eigen::Vector3d centre_of_mass(const geometry::Polyhedron& poly) {
   // Sum of signed tetrahedra from the origin.
   double volume = 0.0;

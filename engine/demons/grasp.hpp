@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,25 @@ frames::Value grasp_to_value(const Grasp& grasp);
 /// finger length below the approached face (or at the middle when the object is thinner). Sorted by name;
 /// names are "faces-I-J-from-K" (face ids).
 std::vector<Grasp> synthesise_grasps(const geometry::Polyhedron& polyhedron, const FingerGeometry& fingers);
+
+/// Two grasp scores closer than this are a tie.
+inline constexpr double kGraspScoreTie = 1e-9;
+
+/// The rule that breaks a tie between grasp candidates, as the trace states it.
+inline constexpr const char* kGraspTieRule =
+    "the rule 'first in candidate order' (the object frame's grasps as listed, synthesised grasps by name)";
+
+/// The best of the candidates' scores and those that tie with it.
+struct BestGrasp {
+  int best = -1;                  ///< Index of the chosen candidate, -1 when none is feasible.
+  std::vector<std::size_t> tied;  ///< Every candidate within kGraspScoreTie of the highest score, in
+                                  ///< candidate order (so `best` first); one when there is no tie.
+};
+
+/// Picks among candidate scores (nullopt for an infeasible candidate) the highest; candidates within
+/// kGraspScoreTie of it tie, and the tie goes to the first of them in candidate order (kGraspTieRule),
+/// so the choice depends on the object frame, never on floating-point noise in the scores.
+BestGrasp best_grasp(const std::vector<std::optional<double>>& scores);
 
 /// The centre of mass of a polyhedron of uniform density, in its body frame (m).
 Eigen::Vector3d centre_of_mass(const geometry::Polyhedron& polyhedron);

@@ -226,9 +226,12 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
             " mm) + 0.2*centring " + fixed(e.centring);
     choice.evaluations.push_back(std::move(e));
   }
-  for (const GraspEvaluation& e : choice.evaluations) {
-    if (e.feasible && (best == nullptr || e.score > best->score + 1e-9)) best = &e;
-  }
+  std::vector<std::optional<double>> scores;
+  for (const GraspEvaluation& e : choice.evaluations)
+    scores.push_back(e.feasible ? std::optional(e.score) : std::nullopt);
+  const BestGrasp chosen = best_grasp(scores);
+  if (chosen.best >= 0) best = &choice.evaluations[static_cast<std::size_t>(chosen.best)];
+  choice.tied = chosen.tied;
   if (best == nullptr) {
     choice.explanation =
         "no grasp of " + object.name + " is feasible (" + std::to_string(candidates.size()) + " candidate(s)";

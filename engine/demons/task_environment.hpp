@@ -95,6 +95,7 @@ struct GraspChoice {
   bool found = false;
   Grasp grasp;
   std::vector<GraspEvaluation> evaluations;
+  std::vector<std::size_t> tied;  ///< Indices in `evaluations` of the best score's candidates (best_grasp).
   std::string explanation;
 };
 
@@ -105,7 +106,7 @@ struct GraspChoice {
 ///   0.5 * alignment + 0.3 * min(1, clearance / 0.02 m) + 0.2 * centring
 /// where alignment is the cosine between the gripper's approach at the final goal and the object's
 /// final motion (the opposite of the last task's approach direction `approach_W`), so that the gripper
-/// pushes from behind; ties go to the first candidate in order.
+/// pushes from behind; ties (best_grasp) go to the first candidate in order.
 GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& candidates,
                          const Eigen::Vector3d& approach_W, const PlanningParameters& parameters);
 

@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/cli/run_apo.hpp"
 
@@ -188,6 +191,24 @@ TEST_F(Files, AnUnachievableTransitionExitsOne) {
   EXPECT_EQ(out["status"], "no-task-model");
   EXPECT_EQ(out["after"], "I");
   EXPECT_EQ(out["tasks"], json::array());
+}
+
+// A cube on a table: its top grasps across x and across y score the same, and the trace says which was
+// taken and by what rule (the first listed in kb/objects/cube.yaml).
+TEST_F(Files, TiedGraspsAreReportedWithTheRuleThatBrokeTheTie) {
+  const std::string pre = write("pre.yaml", kTableWorld);
+  const std::string post = write(
+      "post.yaml", kTableWorld + "  - {name: c, model: cube, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
+  const auto result = run_apo({"recognize", pre, post, "--json", "--trace"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(json::parse(result.out)["instances"][0]["slots"]["grasp"]["name"], "top-x") << result.out;
+  const std::regex tie(
+      R"(grasps top-x and top-y tie at (\d\.\d{3}); top-x chosen by the rule 'first in candidate order')");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(result.err, m, tie)) << result.err;
+  // The score tied at is the one each grasp's evaluation reports.
+  EXPECT_NE(result.err.find("grasp top-x: score " + m[1].str()), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("grasp top-y: score " + m[1].str()), std::string::npos) << result.err;
 }
 
 }  // namespace

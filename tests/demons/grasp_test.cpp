@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 #include <set>
 
@@ -123,6 +124,24 @@ TEST(Grasp, CentreOfMassOfRandomVoxelSolidsIsTheMeanOfTheirCellCentres) {
     EXPECT_LT((got - X * expected_B).norm(), 1e-12)
         << got.transpose() << " vs " << (X * expected_B).transpose();
   }
+}
+
+// The tie rule: equal best scores (to 1e-9) go to the first candidate in order, whatever the noise
+// below the tolerance; a strictly better later candidate still wins; nothing feasible is no choice.
+TEST(Grasp, BestGraspBreaksTiesByCandidateOrderAndListsTheTied) {
+  const std::optional<double> none;
+  const BestGrasp tie = best_grasp({0.5, 0.882, none, 0.882 + 1e-12, 0.882 - 1e-12});
+  EXPECT_EQ(tie.best, 1);
+  EXPECT_EQ(tie.tied, (std::vector<std::size_t>{1, 3, 4}));
+  // The later candidate is higher by more than the tolerance: no tie.
+  const BestGrasp clear = best_grasp({0.882, 0.882 + 1e-6});
+  EXPECT_EQ(clear.best, 1);
+  EXPECT_EQ(clear.tied, (std::vector<std::size_t>{1}));
+  // Order decides, not the value: swapping two tied candidates swaps the choice.
+  EXPECT_EQ(best_grasp({0.882 + 1e-12, 0.882}).best, 0);
+  EXPECT_EQ(best_grasp({0.882, 0.882 + 1e-12}).best, 0);
+  EXPECT_EQ(best_grasp({none, none}).best, -1);
+  EXPECT_TRUE(best_grasp({}).tied.empty());
 }
 
 }  // namespace
