@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <string_view>
@@ -9,6 +10,8 @@
 
 #include "engine/frames/source_error.hpp"
 #include "engine/frames/trace.hpp"
+#include "engine/frames/why.hpp"
+#include "engine/frames/working_state.hpp"
 
 namespace apo::cli {
 
@@ -30,6 +33,70 @@ void stream_trace(const CommonOptions& options, apo::frames::Trace& trace) {
     trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_json(e, std::cerr); });
   } else if (!options.trace.empty()) {
     trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_tree(e, std::cerr); });
+  }
+}
+
+bool records_trace(const CommonOptions& options) { return !options.trace.empty() || !options.why.empty(); }
+
+namespace {
+
+// "a, b, c" of `names`, with " (did you mean X?)" when one is near `asked`.
+std::string listed(const std::vector<std::string>& names, std::string_view asked) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  const std::string nearest = detail::nearest_name_local(asked, names);
+  if (!nearest.empty()) out += " (did you mean " + nearest + "?)";
+  return out;
+}
+
+// Checks that `instance_slot` names an instance of `state` and one of its slots; throws InputError
+// listing what exists otherwise.
+void check_why_name(const apo::frames::WorkingState& state, const std::string& instance_slot,
+                    const std::string& context) {
+  std::vector<std::string> instances;
+  for (apo::frames::InstanceId id = 0; id < state.instance_count(); ++id) instances.push_back(state.name(id));
+  const std::string tail = context.empty() ? "" : "; " + context;
+  auto made = [&](std::string_view asked) {
+    return (instances.empty() ? "the run made no instances" : "the run made " + listed(instances, asked)) +
+           tail;
+  };
+  // "FRAME#N.SLOT": the slot follows the first '.' after the last '#' (frame names may hold dots).
+  const auto hash = instance_slot.rfind('#');
+  const auto dot = hash == std::string::npos ? std::string::npos : instance_slot.find('.', hash);
+  if (dot == std::string::npos || dot + 1 == instance_slot.size()) {
+    throw InputError({"--why"}, "expected INSTANCE.SLOT (like S-to-A#1.grasp), got '" + instance_slot +
+                                    "'; " + made(instance_slot.substr(0, instance_slot.find('.'))));
+  }
+  const std::string instance = instance_slot.substr(0, dot);
+  const std::string slot = instance_slot.substr(dot + 1);
+  const auto id = state.find_instance(instance);
+  if (!id) {
+    throw InputError({"--why"},
+                     "unknown instance '" + instance + "' in '" + instance_slot + "'; " + made(instance));
+  }
+  const auto& slots = state.frame(*id).slots();
+  const bool known = std::any_of(slots.begin(), slots.end(), [&](const auto& s) { return s.name == slot; });
+  if (!known) {
+    std::vector<std::string> names;
+    for (const auto& s : slots) names.push_back(s.name);
+    throw InputError({"--why"}, "instance " + instance + " (frame " + state.frame(*id).name() +
+                                    ") has no slot '" + slot + "'; its slots are " + listed(names, slot));
+  }
+}
+
+}  // namespace
+
+void answer_why(const CommonOptions& options, apo::frames::WorkingState& state, const std::string& context) {
+  // Every name checked and explained first, so that a bad one prints nothing.
+  for (const auto& name : options.why) check_why_name(state, name, context);
+  std::vector<apo::frames::WhyNode> chains;
+  for (const auto& name : options.why) chains.push_back(apo::frames::why(state, name));
+  for (const auto& chain : chains) {
+    if (options.json) {
+      std::cerr << apo::frames::to_json(chain).dump() << "\n";
+    } else {
+      apo::frames::print_why(chain, std::cerr);
+    }
   }
 }
 
@@ -110,6 +177,42 @@ std::vector<std::string> join_trace_value(int argc, const char* const* argv) {
     }
   }
   return args;
+}
+
+std::string nearest_name_local(std::string_view name, const std::vector<std::string>& candidates) {
+  // Levenshtein distance by the two-row dynamic programme.
+  auto distance = [](std::string_view a, std::string_view b) {
+    std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      current[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        current[j] =
+            std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (a[i - 1] != b[j - 1])});
+      }
+      std::swap(previous, current);
+    }
+    return previous[b.size()];
+  };
+  // Nearest first; of equally near names the one sharing the longest prefix (S-to-E#1 for S-to-E#2, not
+  // S-to-S#2), then the first.
+  auto prefix = [&](std::string_view c) {
+    std::size_t n = 0;
+    while (n < c.size() && n < name.size() && c[n] == name[n]) ++n;
+    return n;
+  };
+  const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
+  std::string best;
+  std::size_t best_distance = limit + 1, best_prefix = 0;
+  for (const auto& c : candidates) {
+    const std::size_t d = distance(name, c), p = prefix(c);
+    if (d < best_distance || (d == best_distance && p > best_prefix)) {
+      best = c;
+      best_distance = d;
+      best_prefix = p;
+    }
+  }
+  return best;
 }
 
 std::vector<SetupFunction>& registry() {

@@ -12,11 +12,13 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace apo::frames {
 class Trace;
-}
+class WorkingState;
+}  // namespace apo::frames
 
 namespace apo::cli {
 
@@ -46,6 +48,20 @@ void add_common_options(CLI::App& subcommand, CommonOptions& options);
 /// making the run's working state, so that a run that fails or hangs still shows what it did.
 void stream_trace(const CommonOptions& options, apo::frames::Trace& trace);
 
+/// Whether the run's working state must record events: for --trace, and for --why (whose chains are read
+/// from the trace).
+bool records_trace(const CommonOptions& options);
+
+/// Answers every --why INSTANCE.SLOT of `options` from the run's working state `state`, which must still
+/// hold the instances the run made: each chain on standard error, as an indented tree or, with --json, one
+/// JSON line per name (apo::frames::print_why / to_json). All names are checked before anything is printed:
+/// a malformed name, an unknown instance or an unknown slot throws apo::InputError (exit 2) listing the
+/// instances of the run (or the instance's slots) with the nearest as a suggestion. `context`, when not
+/// empty, ends the list of instances (e.g. why the run made fewer than it would have). Reading a slot may
+/// fire its demons, which then see the environment of `state` as it is now.
+void answer_why(const CommonOptions& options, apo::frames::WorkingState& state,
+                const std::string& context = "");
+
 /// The knowledge base folder: --kb if given, else the installed one beside the executable
 /// (../share/apo/kb), else the source tree's kb/. Throws InputError when the folder does not exist.
 std::filesystem::path resolve_kb_dir(const CommonOptions& options);
@@ -61,6 +77,12 @@ namespace detail {
 /// is what CLI11 parses for a flag with an optional value. Other words after --trace are left alone.
 /// Returns all of argv, argv[0] included.
 std::vector<std::string> join_trace_value(int argc, const char* const* argv);
+
+/// The name of `candidates` nearest to `name` (Levenshtein distance; of equally near ones the one sharing
+/// the longest prefix with `name`, then the first), or "" when none
+/// is within max(2, |name| / 3) edits. A local stand-in for engine/frames/suggest.hpp, being written in
+/// parallel: the merger replaces it by that one.
+std::string nearest_name_local(std::string_view name, const std::vector<std::string>& candidates);
 
 struct Registrar {
   explicit Registrar(SetupFunction setup);

@@ -158,14 +158,7 @@ void run_instantiate(const KbOptions& o) {
   }
   Value slots = Value::object();
   for (const auto& slot : split_commas(o.get)) slots[slot] = state.get(id, slot);
-  for (const auto& w : o.common.why) {
-    const auto node = fr::why(state, w);
-    if (o.common.json) {
-      std::cerr << fr::to_json(node).dump() << "\n";
-    } else {
-      fr::print_why(node, std::cerr);
-    }
-  }
+  apo::cli::answer_why(o.common, state);
   if (o.common.json) {
     std::cout << Value{{"instance", name}, {"slots", slots}}.dump(2) << "\n";
     return;

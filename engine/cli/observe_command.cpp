@@ -6,8 +6,10 @@
 // fitted pose (of its symmetric equivalents, the one nearest its warehouse orientation), corrected from
 // its contacts by Part II unless --no-correction, under its warehouse name. DIR receives warehouse.yaml,
 // world-0000.yaml (the initial world), world-NNNN.yaml after each task and demonstration.yaml, all at once or
-// not at all; DIR may not be or lie in the capture's folder. Exit 0 done, 1 a task with no change or an
-// unidentified part (nothing written), 2 bad input.
+// not at all; DIR may not be or lie in the capture's folder. --why INSTANCE.SLOT plans the observed
+// demonstration in memory (as `apo plan` would plan DIR/demonstration.yaml) and explains a slot of its task
+// frames; a capture whose tasks are not all observed answers no --why. Exit 0 done, 1 a task with no
+// change or an unidentified part (nothing written), 2 bad input (an unknown --why name among them).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,12 +18,16 @@
 #include <sstream>
 
 #include "engine/cli/command.hpp"
+#include "engine/cli/standard_demons.hpp"
 #include "engine/demons/parameters.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/frames/working_state.hpp"
 #include "engine/geometry/pose.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/capture_observer.hpp"
 #include "engine/observation/temporal_segmentation.hpp"
+#include "engine/planning/planner.hpp"
+#include "engine/recognition/procedure_graph.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
 
@@ -94,6 +100,30 @@ std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture) {
     }
   }
   return tasks;
+}
+
+// --why INSTANCE.SLOT of `apo observe`: the observed demonstration (the world models about to be written
+// into `out`) is planned in memory as `apo plan` would plan the files, and its task frames, alive in this
+// function's working state, answer the names. Throws InputError for an unknown name, before anything is
+// written.
+void answer_why_observed(const ObserveOptions& o, const apo::frames::KnowledgeBase& kb,
+                         const ob::Capture& capture, const apo::world::World& warehouse,
+                         const std::vector<apo::world::World>& worlds, const fs::path& out) {
+  apo::planning::Demonstration demonstration;
+  demonstration.name = capture.name;
+  demonstration.file = out / "demonstration.yaml";
+  demonstration.warehouse_file = out / "warehouse.yaml";
+  for (std::size_t k = 0; k < worlds.size(); ++k)
+    demonstration.observation_files.push_back(out / numbered("world", k));
+  demonstration.warehouse = warehouse;
+  demonstration.observations = worlds;
+  const auto graph = apo::recognition::ProcedureGraph::from_knowledge_base(kb);
+  apo::frames::WorkingState state(kb, apo::cli::standard_demons(), true);
+  apo::cli::stream_trace(o.common, state.trace());
+  const apo::planning::PlanResult result =
+      apo::planning::plan_demonstration(demonstration, state, apo::demons::parameters_from_kb(kb), graph);
+  apo::cli::answer_why(o.common, state,
+                       result.found ? "" : "planning the observed tasks stopped: " + result.no_answer);
 }
 
 void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
@@ -171,6 +201,9 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
           Eigen::AngleAxisd(task.X_WB_fit.linear().transpose() * task.X_WB.linear()).angle() * 180.0 / M_PI},
          {"summary", task.observation.summary}});
   }
+
+  // --why, before anything is written.
+  if (!o.common.why.empty()) answer_why_observed(o, kb, capture, warehouse, worlds, out);
 
   // The output files, paths relative to DIR.
   std::vector<std::pair<fs::path, std::string>> files;

@@ -2,7 +2,8 @@
 // demonstration. For each consecutive pair of observations: recognise the task, instantiate its task
 // frames with the demons, expand the motion macros. Exit 0 with the program, 1 when some transition has
 // no answer (said on standard output; interpenetrating objects among them, as for `apo recognize`), 2 for
-// bad input. --trace streams every demon firing to standard error as it happens.
+// bad input. --trace streams every demon firing to standard error as it happens; --why INSTANCE.SLOT
+// explains a slot of the instances the run made.
 #include <iostream>
 
 #include "engine/cli/command.hpp"
@@ -32,11 +33,13 @@ void run_plan(const PlanOptions& o, apo::cli::Context& context) {
   apo::world::ModelCache cache;
   const apo::planning::Demonstration demonstration =
       apo::planning::load_demonstration(o.demonstration, kb, cache);
-  fr::WorkingState state(kb, apo::cli::standard_demons(), !o.common.trace.empty());
+  fr::WorkingState state(kb, apo::cli::standard_demons(), apo::cli::records_trace(o.common));
   // Plan; the trace streams to standard error as it happens, whatever the outcome.
   apo::cli::stream_trace(o.common, state.trace());
   const apo::planning::PlanResult result =
       apo::planning::plan_demonstration(demonstration, state, parameters, graph);
+  // --why from the instances the run made, before anything is printed (a bad name prints nothing).
+  apo::cli::answer_why(o.common, state, result.found ? "" : "planning stopped: " + result.no_answer);
   if (!result.found) {
     if (o.common.json) {
       std::cout << fr::Value{{"planned", false},

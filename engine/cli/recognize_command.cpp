@@ -185,6 +185,12 @@ void print_text(const rec::Recognition& r, const Instances& instances) {
   }
 }
 
+// Why the run made fewer instances than a recognised path would have, for --why's list of instances.
+std::string why_context(const rec::Recognition& r, const Instances& instances) {
+  if (r.status != rec::RecognitionStatus::kRecognized) return "no task: " + r.explanation;
+  return "not instantiated: " + instances.no_answer;
+}
+
 void run_recognize(const RecognizeOptions& options, apo::cli::Context& context) {
   // The knowledge base, its procedure graph and tolerances, then the two world models.
   const apo::frames::KnowledgeBase kb =
@@ -198,13 +204,14 @@ void run_recognize(const RecognizeOptions& options, apo::cli::Context& context) 
 
   // The run's working state, its trace streamed to standard error as it happens.
   const apo::demons::PlanningParameters parameters = apo::demons::parameters_from_kb(kb);
-  apo::frames::WorkingState state(kb, apo::cli::standard_demons(), !options.common.trace.empty());
+  apo::frames::WorkingState state(kb, apo::cli::standard_demons(), apo::cli::records_trace(options.common));
   apo::cli::stream_trace(options.common, state.trace());
 
   // Recognition, its reasoning into the trace, and the path's task frames instantiated.
   const rec::Recognition result = rec::recognize(pre, post, graph, recognition_options);
   for (const std::string& note : result.notes) state.record_input("recognition: " + note);
   const Instances instances = instantiate(result, pre, post, state, parameters);
+  apo::cli::answer_why(options.common, state, instances.made ? "" : why_context(result, instances));
 
   // Printed.
   if (options.common.json) {

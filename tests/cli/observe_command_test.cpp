@@ -221,6 +221,26 @@ TEST_F(ObserveCommand, WholePaperDemonstrationObservesPlansAndReplays) {
   }
 }
 
+// --why plans the observed demonstration in memory and explains a slot of its task frames; a name it
+// did not make exits 2, listing them, before anything is written.
+TEST_F(ObserveCommand, WhyExplainsASlotOfTheObservedTasksAndAnUnknownOneWritesNothing) {
+  const std::string manifest = (root_ / "capture/capture.yaml").string();
+  const auto r = run_apo({"observe", manifest, "--out", (dir_ / "o").string(), "--why", "S-to-A#2.grasp"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_EQ(r.err.rfind("S-to-A#2.grasp = ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("computed by demon select-grasp"), std::string::npos) << r.err;
+  // The world models it read are the ones written.
+  EXPECT_NE(r.err.find("world-0002.yaml"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "o" / "demonstration.yaml"));
+  const auto bad =
+      run_apo({"observe", manifest, "--out", (dir_ / "bad").string(), "--why", "S-to-A#3.grasp"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err << bad.out;
+  EXPECT_NE(bad.err.find("unknown instance 'S-to-A#3'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("S-to-A#2"), std::string::npos) << bad.err;
+  EXPECT_EQ(bad.out, "");
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 TEST_F(ObserveCommand, OutputInsideTheCaptureFolderIsRefused) {
   const fs::path manifest = copy_capture();
   for (const fs::path& out : {manifest.parent_path(), manifest.parent_path() / "observed"}) {

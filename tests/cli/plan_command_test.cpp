@@ -71,6 +71,59 @@ TEST(PlanCommand, TraceShowsTheDemonsFiring) {
   EXPECT_NE(r.err.find("grasp top-x"), std::string::npos);
 }
 
+// --why from the task frames the plan made: the chain on standard error, the program as without it.
+TEST(PlanCommand, WhyExplainsASlotOfThePlannedTasks) {
+  const auto r =
+      run_apo({"plan", kExamples + "paper/demonstration.yaml", "--why", "S-to-E#1.approach-configuration"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, apo::testing::read_text(kExamples + "paper/expected/program.json"));
+  EXPECT_EQ(r.err.rfind("S-to-E#1.approach-configuration = ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("computed by demon offset-along"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("\n  S-to-E#1.approach-direction = "), std::string::npos) << r.err;
+  // The goal comes from the world model after the stick's task.
+  EXPECT_NE(r.err.find("after-stick.yaml"), std::string::npos) << r.err;
+  const auto j =
+      run_apo({"plan", kExamples + "paper/demonstration.yaml", "--json", "--why", "S-to-E#1.grasp"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const auto chain = nlohmann::json::parse(j.err);
+  EXPECT_EQ(chain["instance"], "S-to-E#1");
+  EXPECT_EQ(chain["slot"], "grasp");
+}
+
+// A name the plan did not make exits 2 listing the instances (or slots), and writes no program.
+TEST(PlanCommand, WhyOfAnUnknownInstanceOrSlotExitsTwoAndWritesNothing) {
+  const fs::path out = fs::temp_directory_path() / ("apo-plan-why-" + std::to_string(::getpid()) + ".json");
+  const auto instance = run_apo({"plan", kExamples + "paper/demonstration.yaml", "--out", out.string(),
+                                 "--why", "S-to-E#2.approach-configuration"});
+  EXPECT_EQ(instance.exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(instance.err.find("unknown instance 'S-to-E#2'"), std::string::npos) << instance.err;
+  EXPECT_NE(instance.err.find("S-to-E#1"), std::string::npos) << instance.err;
+  EXPECT_NE(instance.err.find("(did you mean S-to-E#1?)"), std::string::npos) << instance.err;
+  const auto slot =
+      run_apo({"plan", kExamples + "paper/demonstration.yaml", "--why", "S-to-E#1.aproach-configuration"});
+  EXPECT_EQ(slot.exit_code, 2);
+  EXPECT_EQ(slot.out, "");
+  EXPECT_NE(slot.err.find("has no slot 'aproach-configuration'; its slots are "), std::string::npos)
+      << slot.err;
+  EXPECT_NE(slot.err.find("(did you mean approach-configuration?)"), std::string::npos) << slot.err;
+}
+
+// A failed plan keeps its failure text; --why of a task it never reached says why the run stopped.
+TEST_F(PlanScratch, WhyAfterAFailedPlanSaysWhereItStopped) {
+  const std::string demo = demonstration(kTable);
+  const auto plain = run_apo({"plan", demo});
+  ASSERT_EQ(plain.exit_code, 1) << plain.err;
+  const auto why = run_apo({"plan", demo, "--why", "S-to-A#1.grasp"});
+  EXPECT_EQ(why.exit_code, 2);
+  EXPECT_EQ(why.out, "");
+  EXPECT_NE(why.err.find("planning stopped: " +
+                         plain.out.substr(std::string("no program: ").size(),
+                                          plain.out.size() - 1 - std::string("no program: ").size())),
+            std::string::npos)
+      << why.err << plain.out;
+}
+
 TEST(PlanCommand, OutWritesTheFileAndNeverOverAnInput) {
   const fs::path out = fs::temp_directory_path() / ("apo-plan-out-" + std::to_string(::getpid()) + ".json");
   const auto r = run_apo({"plan", kExamples + "corner/demonstration.yaml", "--out", out.string()});

@@ -193,6 +193,68 @@ TEST_F(Files, AnUnachievableTransitionExitsOne) {
   EXPECT_EQ(out["tasks"], json::array());
 }
 
+// --why from the instances recognize made: the chain on standard error, the result on standard output as
+// without it.
+TEST(RecognizeCommand, WhyExplainsASlotOfTheInstantiatedTasks) {
+  const std::string pre = kExamples + "stepped-holes/after-3.yaml",
+                    post = kExamples + "stepped-holes/after-4.yaml";
+  const auto plain = run_apo({"recognize", pre, post});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const auto text = run_apo({"recognize", pre, post, "--why", "D-to-E#1.approach-configuration"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_EQ(text.out, plain.out);
+  EXPECT_EQ(text.err.rfind("D-to-E#1.approach-configuration = ", 0), 0u) << text.err;
+  EXPECT_NE(text.err.find("computed by demon offset-along"), std::string::npos) << text.err;
+  EXPECT_NE(text.err.find("\n  D-to-E#1.goal-configuration = "), std::string::npos) << text.err;
+  // With --json, one JSON line per name.
+  const auto machine = run_apo({"recognize", pre, post, "--json", "--why", "D-to-E#1.approach-configuration",
+                                "--why", "S-to-B#1.grasp"});
+  ASSERT_EQ(machine.exit_code, 0) << machine.err;
+  std::istringstream lines(machine.err);
+  std::string line;
+  std::vector<json> chains;
+  while (std::getline(lines, line)) chains.push_back(json::parse(line));
+  ASSERT_EQ(chains.size(), 2u) << machine.err;
+  EXPECT_EQ(chains[0]["instance"], "D-to-E#1");
+  EXPECT_EQ(chains[0]["slot"], "approach-configuration");
+  EXPECT_FALSE(chains[0]["uses"].empty());
+  EXPECT_EQ(chains[1]["slot"], "grasp");
+  EXPECT_EQ(chains[1]["source"], "demon");
+}
+
+// A name that the run did not make exits 2, lists what exists with the nearest, and prints no result.
+TEST(RecognizeCommand, WhyOfAnUnknownInstanceOrSlotExitsTwoListingWhatExists) {
+  const std::string pre = kExamples + "stepped-holes/after-3.yaml",
+                    post = kExamples + "stepped-holes/after-4.yaml";
+  const auto instance = run_apo({"recognize", pre, post, "--why", "D-to-E#2.grasp"});
+  EXPECT_EQ(instance.exit_code, 2);
+  EXPECT_EQ(instance.out, "");
+  EXPECT_NE(instance.err.find("unknown instance 'D-to-E#2'"), std::string::npos) << instance.err;
+  EXPECT_NE(instance.err.find("S-to-B#1, B-to-D#1, D-to-E#1 (did you mean D-to-E#1?)"), std::string::npos)
+      << instance.err;
+  const auto slot = run_apo({"recognize", pre, post, "--why", "D-to-E#1.aproach-configuration"});
+  EXPECT_EQ(slot.exit_code, 2);
+  EXPECT_EQ(slot.out, "");
+  EXPECT_NE(slot.err.find("has no slot 'aproach-configuration'"), std::string::npos) << slot.err;
+  EXPECT_NE(slot.err.find("approach-direction"), std::string::npos) << slot.err;
+  EXPECT_NE(slot.err.find("(did you mean approach-configuration?)"), std::string::npos) << slot.err;
+  const auto malformed = run_apo({"recognize", pre, post, "--why", "D-to-E.grasp"});
+  EXPECT_EQ(malformed.exit_code, 2);
+  EXPECT_NE(malformed.err.find("expected INSTANCE.SLOT"), std::string::npos) << malformed.err;
+  EXPECT_NE(malformed.err.find("did you mean D-to-E#1?"), std::string::npos) << malformed.err;
+}
+
+// Without a task there are no instances: --why says so (and why), exit 2; the failure's text is as without.
+TEST(RecognizeCommand, WhyWithoutATaskSaysTheRunMadeNoInstances) {
+  const std::string world = kExamples + "paper/before.yaml";
+  const auto plain = run_apo({"recognize", world, world});
+  ASSERT_EQ(plain.exit_code, 1);
+  const auto why = run_apo({"recognize", world, world, "--why", "S-to-A#1.grasp"});
+  EXPECT_EQ(why.exit_code, 2);
+  EXPECT_EQ(why.out, "");
+  EXPECT_NE(why.err.find("the run made no instances; no task: "), std::string::npos) << why.err;
+}
+
 // A cube on a table: its top grasps across x and across y score the same, and the trace says which was
 // taken and by what rule (the first listed in kb/objects/cube.yaml).
 TEST_F(Files, TiedGraspsAreReportedWithTheRuleThatBrokeTheTie) {
