@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "engine/frames/source_error.hpp"
+#include "engine/frames/suggest.hpp"
 #include "engine/frames/trace.hpp"
 #include "engine/frames/why.hpp"
 #include "engine/frames/working_state.hpp"
@@ -25,6 +26,8 @@ void add_common_options(CLI::App& subcommand, CommonOptions& options) {
           "--trace{tree}", options.trace,
           "print demon firing on standard error as it happens: --trace (tree), --trace=json or --trace json")
       ->check(CLI::IsMember({"tree", "json"}));
+  subcommand.add_option("--trace-width", options.trace_width,
+                        "cut each value of the --trace tree to N characters (default: never cut)");
   subcommand.add_option("--why", options.why, "print the chain that produced INSTANCE.SLOT");
 }
 
@@ -32,7 +35,9 @@ void stream_trace(const CommonOptions& options, apo::frames::Trace& trace) {
   if (options.trace == "json") {
     trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_json(e, std::cerr); });
   } else if (!options.trace.empty()) {
-    trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_tree(e, std::cerr); });
+    trace.set_listener([width = options.trace_width](const apo::frames::TraceEvent& e) {
+      apo::frames::print_trace_tree(e, std::cerr, width);
+    });
   }
 }
 
@@ -40,13 +45,12 @@ bool records_trace(const CommonOptions& options) { return !options.trace.empty()
 
 namespace {
 
-// "a, b, c" of `names`, with " (did you mean X?)" when one is near `asked`.
+// "a, b, c" of `names`, with "; did you mean X?" when some are near `asked` (frames::did_you_mean, as
+// every message about an unknown name suggests).
 std::string listed(const std::vector<std::string>& names, std::string_view asked) {
   std::string out;
   for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  const std::string nearest = detail::nearest_name_local(asked, names);
-  if (!nearest.empty()) out += " (did you mean " + nearest + "?)";
-  return out;
+  return out + apo::frames::did_you_mean(asked, names);
 }
 
 // Checks that `instance_slot` names an instance of `state` and one of its slots; throws InputError
@@ -90,7 +94,10 @@ void answer_why(const CommonOptions& options, apo::frames::WorkingState& state, 
   // Every name checked and explained first, so that a bad one prints nothing.
   for (const auto& name : options.why) check_why_name(state, name, context);
   std::vector<apo::frames::WhyNode> chains;
-  for (const auto& name : options.why) chains.push_back(apo::frames::why(state, name));
+  for (const auto& name : options.why) {
+    const apo::frames::TraceReason reason(state.trace(), "--why " + name);
+    chains.push_back(apo::frames::why(state, name));
+  }
   for (const auto& chain : chains) {
     if (options.json) {
       std::cerr << apo::frames::to_json(chain).dump() << "\n";
@@ -177,42 +184,6 @@ std::vector<std::string> join_trace_value(int argc, const char* const* argv) {
     }
   }
   return args;
-}
-
-std::string nearest_name_local(std::string_view name, const std::vector<std::string>& candidates) {
-  // Levenshtein distance by the two-row dynamic programme.
-  auto distance = [](std::string_view a, std::string_view b) {
-    std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      current[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        current[j] =
-            std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (a[i - 1] != b[j - 1])});
-      }
-      std::swap(previous, current);
-    }
-    return previous[b.size()];
-  };
-  // Nearest first; of equally near names the one sharing the longest prefix (S-to-E#1 for S-to-E#2, not
-  // S-to-S#2), then the first.
-  auto prefix = [&](std::string_view c) {
-    std::size_t n = 0;
-    while (n < c.size() && n < name.size() && c[n] == name[n]) ++n;
-    return n;
-  };
-  const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
-  std::string best;
-  std::size_t best_distance = limit + 1, best_prefix = 0;
-  for (const auto& c : candidates) {
-    const std::size_t d = distance(name, c), p = prefix(c);
-    if (d < best_distance || (d == best_distance && p > best_prefix)) {
-      best = c;
-      best_distance = d;
-      best_prefix = p;
-    }
-  }
-  return best;
 }
 
 std::vector<SetupFunction>& registry() {

@@ -30,6 +30,7 @@ struct CommonOptions {
   std::string kb_dir;            ///< --kb DIR; empty means the default knowledge base.
   bool json = false;             ///< --json: machine output.
   std::string trace;             ///< "" (off), "tree" (--trace) or "json" (--trace=json).
+  std::size_t trace_width = 0;   ///< --trace-width N: cut tree values to N characters; 0 never cuts.
   std::vector<std::string> why;  ///< --why INSTANCE.SLOT, repeatable.
 };
 
@@ -40,11 +41,12 @@ struct Context {
 
 using SetupFunction = void (*)(CLI::App& apo, Context& context);
 
-/// Adds --kb, --json, --trace[=json] and --why to a subcommand, storing into `options`.
+/// Adds --kb, --json, --trace[=json], --trace-width and --why to a subcommand, storing into `options`.
 void add_common_options(CLI::App& subcommand, CommonOptions& options);
 
 /// Prints every event of `trace` to standard error as it happens, as a tree line (--trace) or a JSON
-/// line (--trace=json or --trace json); does nothing when --trace was not given. Call it right after
+/// line (--trace=json or --trace json); does nothing when --trace was not given. Tree values are whole
+/// unless --trace-width N was given; JSON values always are. Call it right after
 /// making the run's working state, so that a run that fails or hangs still shows what it did.
 void stream_trace(const CommonOptions& options, apo::frames::Trace& trace);
 
@@ -56,9 +58,9 @@ bool records_trace(const CommonOptions& options);
 /// hold the instances the run made: each chain on standard error, as an indented tree or, with --json, one
 /// JSON line per name (apo::frames::print_why / to_json). All names are checked before anything is printed:
 /// a malformed name, an unknown instance or an unknown slot throws apo::InputError (exit 2) listing the
-/// instances of the run (or the instance's slots) with the nearest as a suggestion. `context`, when not
-/// empty, ends the list of instances (e.g. why the run made fewer than it would have). Reading a slot may
-/// fire its demons, which then see the environment of `state` as it is now.
+/// instances of the run (or the instance's slots) with the nearest as a suggestion (frames::did_you_mean).
+/// `context`, when not empty, ends the list of instances (e.g. why the run made fewer than it would have).
+/// Reading a slot may fire its demons, which then see the environment of `state` as it is now.
 void answer_why(const CommonOptions& options, apo::frames::WorkingState& state,
                 const std::string& context = "");
 
@@ -77,12 +79,6 @@ namespace detail {
 /// is what CLI11 parses for a flag with an optional value. Other words after --trace are left alone.
 /// Returns all of argv, argv[0] included.
 std::vector<std::string> join_trace_value(int argc, const char* const* argv);
-
-/// The name of `candidates` nearest to `name` (Levenshtein distance; of equally near ones the one sharing
-/// the longest prefix with `name`, then the first), or "" when none
-/// is within max(2, |name| / 3) edits. A local stand-in for engine/frames/suggest.hpp, being written in
-/// parallel: the merger replaces it by that one.
-std::string nearest_name_local(std::string_view name, const std::vector<std::string>& candidates);
 
 struct Registrar {
   explicit Registrar(SetupFunction setup);
