@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -10,7 +11,10 @@
 #include <system_error>
 
 #include "engine/frames/source_error.hpp"
+#include "engine/frames/suggest.hpp"
 #include "engine/frames/trace.hpp"
+#include "engine/frames/why.hpp"
+#include "engine/frames/working_state.hpp"
 
 namespace apo::cli {
 
@@ -36,6 +40,72 @@ void stream_trace(const CommonOptions& options, apo::frames::Trace& trace) {
     trace.set_listener([width = options.trace_width](const apo::frames::TraceEvent& e) {
       apo::frames::print_trace_tree(e, std::cerr, width);
     });
+  }
+}
+
+bool records_trace(const CommonOptions& options) { return !options.trace.empty() || !options.why.empty(); }
+
+namespace {
+
+// "a, b, c" of `names`, with "; did you mean X?" when some are near `asked` (frames::did_you_mean, as
+// every message about an unknown name suggests).
+std::string listed(const std::vector<std::string>& names, std::string_view asked) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out + apo::frames::did_you_mean(asked, names);
+}
+
+// Checks that `instance_slot` names an instance of `state` and one of its slots; throws InputError
+// listing what exists otherwise.
+void check_why_name(const apo::frames::WorkingState& state, const std::string& instance_slot,
+                    const std::string& context) {
+  std::vector<std::string> instances;
+  for (apo::frames::InstanceId id = 0; id < state.instance_count(); ++id) instances.push_back(state.name(id));
+  const std::string tail = context.empty() ? "" : "; " + context;
+  auto made = [&](std::string_view asked) {
+    return (instances.empty() ? "the run made no instances" : "the run made " + listed(instances, asked)) +
+           tail;
+  };
+  // "FRAME#N.SLOT": the slot follows the first '.' after the last '#' (frame names may hold dots).
+  const auto hash = instance_slot.rfind('#');
+  const auto dot = hash == std::string::npos ? std::string::npos : instance_slot.find('.', hash);
+  if (dot == std::string::npos || dot + 1 == instance_slot.size()) {
+    throw InputError({"--why"}, "expected INSTANCE.SLOT (like S-to-A#1.grasp), got '" + instance_slot +
+                                    "'; " + made(instance_slot.substr(0, instance_slot.find('.'))));
+  }
+  const std::string instance = instance_slot.substr(0, dot);
+  const std::string slot = instance_slot.substr(dot + 1);
+  const auto id = state.find_instance(instance);
+  if (!id) {
+    throw InputError({"--why"},
+                     "unknown instance '" + instance + "' in '" + instance_slot + "'; " + made(instance));
+  }
+  const auto& slots = state.frame(*id).slots();
+  const bool known = std::any_of(slots.begin(), slots.end(), [&](const auto& s) { return s.name == slot; });
+  if (!known) {
+    std::vector<std::string> names;
+    for (const auto& s : slots) names.push_back(s.name);
+    throw InputError({"--why"}, "instance " + instance + " (frame " + state.frame(*id).name() +
+                                    ") has no slot '" + slot + "'; its slots are " + listed(names, slot));
+  }
+}
+
+}  // namespace
+
+void answer_why(const CommonOptions& options, apo::frames::WorkingState& state, const std::string& context) {
+  // Every name checked and explained first, so that a bad one prints nothing.
+  for (const auto& name : options.why) check_why_name(state, name, context);
+  std::vector<apo::frames::WhyNode> chains;
+  for (const auto& name : options.why) {
+    const apo::frames::TraceReason reason(state.trace(), "--why " + name);
+    chains.push_back(apo::frames::why(state, name));
+  }
+  for (const auto& chain : chains) {
+    if (options.json) {
+      std::cerr << apo::frames::to_json(chain).dump() << "\n";
+    } else {
+      apo::frames::print_why(chain, std::cerr);
+    }
   }
 }
 

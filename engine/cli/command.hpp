@@ -12,11 +12,13 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace apo::frames {
 class Trace;
-}
+class WorkingState;
+}  // namespace apo::frames
 
 namespace apo::cli {
 
@@ -47,6 +49,20 @@ void add_common_options(CLI::App& subcommand, CommonOptions& options);
 /// unless --trace-width N was given; JSON values always are. Call it right after
 /// making the run's working state, so that a run that fails or hangs still shows what it did.
 void stream_trace(const CommonOptions& options, apo::frames::Trace& trace);
+
+/// Whether the run's working state must record events: for --trace, and for --why (whose chains are read
+/// from the trace).
+bool records_trace(const CommonOptions& options);
+
+/// Answers every --why INSTANCE.SLOT of `options` from the run's working state `state`, which must still
+/// hold the instances the run made: each chain on standard error, as an indented tree or, with --json, one
+/// JSON line per name (apo::frames::print_why / to_json). All names are checked before anything is printed:
+/// a malformed name, an unknown instance or an unknown slot throws apo::InputError (exit 2) listing the
+/// instances of the run (or the instance's slots) with the nearest as a suggestion (frames::did_you_mean).
+/// `context`, when not empty, ends the list of instances (e.g. why the run made fewer than it would have).
+/// Reading a slot may fire its demons, which then see the environment of `state` as it is now.
+void answer_why(const CommonOptions& options, apo::frames::WorkingState& state,
+                const std::string& context = "");
 
 /// The knowledge base folder: --kb if given, else the installed one beside the executable
 /// (../share/apo/kb), else the source tree's kb/. Throws InputError when the folder does not exist.

@@ -19,6 +19,10 @@
 #include "engine/world/model_cache.hpp"
 #include "engine/world/world.hpp"
 
+namespace YAML {
+class Node;
+}  // namespace YAML
+
 namespace apo::world {
 
 /// What a `model:` name stands for: its mesh (an existing file path), scale and grasps (as data).
@@ -33,6 +37,12 @@ using ModelResolver = std::function<ObjectModel(const std::string& model, const 
 
 /// A resolver that knows no model (for worlds of meshes only): every `model:` is an error.
 ModelResolver no_models();
+
+/// A pose node of a YAML file written by a user (a world model's object, a capture's camera):
+/// {position, rpy} in degrees or {position, quaternion}, read by geometry::read_pose. Throws
+/// apo::InputError naming the key and the value seen, at `file`:line:column of the element, value or key
+/// at fault.
+Eigen::Isometry3d pose_from_yaml(const std::string& file, const YAML::Node& pose);
 
 /// The largest world-model file read, bytes (a world of a million objects is about 100 MB).
 inline constexpr std::uintmax_t kMaxWorldFileBytes = std::uintmax_t{256} << 20;
