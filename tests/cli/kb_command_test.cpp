@@ -581,7 +581,7 @@ TEST(KbCommand, CheckWarnsOfAnUnconditionalSiblingOfAConditionalVariant) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find(": warning: task models S-to-E-deep (" + copy.task_file("S-to-E-deep.yaml") +
                        ":1) and S-to-E-tight (" + copy.task_file("S-to-E-tight.yaml") +
-                       ":7) both achieve S to E, neither is-a the other, and S-to-E-deep applies wherever "
+                       ":8) both achieve S to E, neither is-a the other, and S-to-E-deep applies wherever "
                        "S-to-E-tight does"),
             std::string::npos)
       << r.err;
