@@ -397,15 +397,18 @@ void add_assembly_demons(frames::DemonRegistry& registry) {
                 "opposite pair (its largest component positive), for A its contact normal",
                 constraint_axis,
                 {"direction", "a unit vector in the world"}});
-  registry.add({"select-grasp",
-                {{"goal", true, "the goal configuration (read so that it is filled first)", "pose"},
-                 {"approach", true, "the approach direction of the task, in the world", "direction"}},
-                "the object's candidate grasps (or, for an object given by `mesh:` with none, grasps "
-                "synthesised from pairs of opposite parallel faces), placed at the goal and at the pick-up "
-                "pose in the warehouse, fingers collision-checked with FCL against the environment; the best "
-                "by the documented evaluation function, chosen once per object",
-                select_grasp,
-                {"grasp", "the chosen grasp: {name, position, approach, closing, width} in the object"}});
+  registry.add(
+      {"select-grasp",
+       {{"goal", true, "the goal configuration (read so that it is filled first)", "pose"},
+        {"approach", true, "the approach direction of the task, in the world", "direction"}},
+       "the object's candidate grasps (or, for an object given by `mesh:` with none, grasps "
+       "synthesised from pairs of opposite parallel faces), placed at the goal and at the pick-up "
+       "pose in the warehouse, fingers collision-checked with FCL against the environment; the best "
+       "by the documented evaluation function, chosen once per object; scores within 1e-9 of the best "
+       "tie, and the first tied candidate in order (the frame's list, synthesised ones by name) is "
+       "taken, the tie recorded in the trace",
+       select_grasp,
+       {"grasp", "the chosen grasp: {name, position, approach, closing, width} in the object"}});
   registry.add({"same-grasp",
                 {},
                 "the grasp chosen by the assembly tasks of the same object, so that the object is held once "

@@ -5,6 +5,8 @@
 //
 // The page's conventions (stated again at its end, for authors):
 //   <!-- file: PATH -->    on the line before a fenced block: the block is the content of PATH.
+//   <!-- source: PATH -->  on the line before a fenced block: the block is the whole of the project's
+//                          file PATH (a test that is compiled and run), and must stay so.
 //   ```console             a block of commands: a line `$ CMD` runs CMD (with `\` continuing it on the
 //                          next line) through bash, standard error merged into standard output; the
 //                          lines up to the next `$ ` are what it prints, where `...` alone on a line
@@ -36,6 +38,7 @@ struct FileBlock {
   int line = 0;
   std::string path;
   std::string content;
+  bool is_source = false;  // A file of the project that the block must equal, not one to write.
 };
 
 // One step of the page, in order: a file to write or a command to run.
@@ -91,13 +94,17 @@ std::vector<Step> parse_page(const std::string& text) {
   const std::vector<std::string> lines = split_lines(text);
   std::vector<Step> steps;
   std::string pending_file;
+  bool pending_source = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string& l = lines[i];
-    if (starts_with(l, "<!-- file: ")) {
+    for (const char* marker : {"<!-- file: ", "<!-- source: "}) {
+      if (!starts_with(l, marker)) continue;
+      const std::size_t from = std::string(marker).size();
       const auto end = l.find(" -->");
-      pending_file = l.substr(11, end == std::string::npos ? std::string::npos : end - 11);
-      continue;
+      pending_file = l.substr(from, end == std::string::npos ? std::string::npos : end - from);
+      pending_source = std::string(marker) == "<!-- source: ";
     }
+    if (starts_with(l, "<!-- ")) continue;
     if (!starts_with(l, "```")) continue;
     // A fenced block: collect it up to its closing fence.
     const std::string info = l.substr(3);
@@ -109,6 +116,7 @@ std::vector<Step> parse_page(const std::string& text) {
       s.is_file = true;
       s.file.line = first - 1;
       s.file.path = pending_file;
+      s.file.is_source = pending_source;
       for (const auto& b : body) s.file.content += b + "\n";
       steps.push_back(std::move(s));
       pending_file.clear();
@@ -173,6 +181,10 @@ TEST(AuthoringGuidePage, ConventionsParseFilesCommandsOutputsAndExitStatus) {
       "```yaml\n"
       "frame: x\n"
       "```\n"
+      "<!-- source: c.cpp -->\n"
+      "```cpp\n"
+      "int x;\n"
+      "```\n"
       "```console\n"
       "$ echo one \\\n"
       "  two\n"
@@ -181,14 +193,17 @@ TEST(AuthoringGuidePage, ConventionsParseFilesCommandsOutputsAndExitStatus) {
       "[exit 1]\n"
       "```\n";
   const auto steps = parse_page(page);
-  ASSERT_EQ(steps.size(), 3u);
+  ASSERT_EQ(steps.size(), 4u);
   EXPECT_TRUE(steps[0].is_file);
+  EXPECT_FALSE(steps[0].file.is_source);
   EXPECT_EQ(steps[0].file.path, "a/b.yaml");
   EXPECT_EQ(steps[0].file.content, "frame: x\n");
-  EXPECT_EQ(steps[1].command.text, "echo one \n  two");
-  EXPECT_EQ(steps[1].command.line, 6);
-  EXPECT_EQ(steps[1].command.expected, std::vector<std::string>{"one two"});
-  EXPECT_EQ(steps[2].command.exit_code, 1);
+  EXPECT_TRUE(steps[1].file.is_source);
+  EXPECT_EQ(steps[1].file.path, "c.cpp");
+  EXPECT_EQ(steps[2].command.text, "echo one \n  two");
+  EXPECT_EQ(steps[2].command.line, 10);
+  EXPECT_EQ(steps[2].command.expected, std::vector<std::string>{"one two"});
+  EXPECT_EQ(steps[3].command.exit_code, 1);
   // Elision: `...` any lines, a trailing ` ...` any rest of a line.
   EXPECT_TRUE(matches({"a", "...", "d"}, 0, {"a", "b", "c", "d"}, 0));
   EXPECT_TRUE(matches({"a ..."}, 0, {"a b c"}, 0));
@@ -201,6 +216,11 @@ TEST_F(AuthoringGuide, EveryFileItShowsIsWrittenAndEveryCommandPrintsAndExitsAsI
   const auto steps = parse_page(read_text(page_path));
   ASSERT_GT(steps.size(), 10u) << page_path << " shows too few commands to be a guide";
   for (const Step& s : steps) {
+    if (s.is_file && s.file.is_source) {
+      EXPECT_EQ(s.file.content, read_text(fs::path(APO_SOURCE_DIR) / s.file.path))
+          << page_path << ":" << s.file.line << ": the block is no longer " << s.file.path;
+      continue;
+    }
     if (s.is_file) {
       const fs::path p = dir_ / s.file.path;
       fs::create_directories(p.parent_path());
@@ -210,7 +230,8 @@ TEST_F(AuthoringGuide, EveryFileItShowsIsWrittenAndEveryCommandPrintsAndExitsAsI
     std::string output;
     const int code = run_in(dir_, s.command.text, &output);
     EXPECT_EQ(code, s.command.exit_code)
-        << page_path << ":" << s.command.line << ": $ " << s.command.text << "\n" << output;
+        << page_path << ":" << s.command.line << ": $ " << s.command.text << "\n"
+        << output;
     EXPECT_TRUE(matches(s.command.expected, 0, split_lines(output), 0))
         << page_path << ":" << s.command.line << ": $ " << s.command.text << "\nprinted:\n"
         << output;
