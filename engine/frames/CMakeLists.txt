@@ -3,6 +3,7 @@ apo_module(frames
     source_error.cpp
     value.cpp
     diagnostic.cpp
+    symbol_table.cpp
     frame.cpp
     yaml_tree.cpp
     frame_loader.cpp

@@ -70,6 +70,7 @@ class DemonContext {
  private:
   friend class WorkingState;
   DemonContext() = default;
+  const Value& slot_value_at(InstanceId other, std::uint32_t index);
   WorkingState* state_ = nullptr;
   InstanceId instance_ = 0;
   const EffectiveSlot* slot_ = nullptr;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/frames/source_error.hpp"
+#include "engine/frames/symbol_table.hpp"
 #include "engine/frames/value.hpp"
 
 namespace apo::frames {
@@ -32,6 +33,7 @@ struct Located {
 struct DemonCall {
   std::string demon;
   SourceLocation where;
+  std::uint32_t id = 0;  ///< Its number in the knowledge base (0 <= id < demon_call_count()), set at load.
 };
 
 /// One argument of a slot's demons (`args: {from: goal-configuration, distance: 0.05}`): a string names
@@ -40,6 +42,7 @@ struct DemonArgumentBinding {
   std::string name;
   bool is_slot = false;  ///< true: `slot` names a slot; false: `constant` is the value.
   std::string slot;
+  SlotId slot_id = kNoSlot;  ///< `slot` in the knowledge base's symbol table, set at load.
   Value constant;
   SourceLocation where;  ///< Where the argument's value is written.
 };
@@ -77,6 +80,7 @@ struct EffectiveSlot {
   const SlotDefinition* required = nullptr;
   const SlotDefinition* units = nullptr;
   const SlotDefinition* first = nullptr;  ///< The most specific definition of the slot.
+  SlotId id = kNoSlot;                    ///< The name in the knowledge base's symbol table.
 };
 
 /// A frame of the knowledge base. Immutable once the knowledge base is loaded.
@@ -103,8 +107,17 @@ class Frame {
   const std::vector<EffectiveSlot>& slots() const { return slots_; }
   /// The index of slot `name` in slots(), or -1.
   int slot_index(std::string_view name) const {
-    auto it = slot_index_.find(name);
-    return it == slot_index_.end() ? -1 : static_cast<int>(it->second);
+    return symbols_ == nullptr ? -1 : slot_index(symbols_->find(name));
+  }
+  /// The index in slots() of the slot whose name has id `id` (KnowledgeBase::slot_id), or -1.
+  int slot_index(SlotId id) const {
+    // Open addressing on the id, laid out once at load: one multiply and, mostly, one probe.
+    const std::uint32_t mask = static_cast<std::uint32_t>(by_id_.size()) - 1;
+    for (std::uint32_t i = (id * 2654435769u) >> by_id_shift_;; i = (i + 1) & mask) {
+      const std::uint64_t e = by_id_[i];
+      if (e == kEmpty) return -1;
+      if (static_cast<SlotId>(e >> 32) == id) return static_cast<int>(e & 0xFFFFFFFFu);
+    }
   }
   /// The effective slot `name`, or nullptr.
   const EffectiveSlot* slot(std::string_view name) const {
@@ -117,6 +130,8 @@ class Frame {
  private:
   friend class KnowledgeBase;
   friend struct FrameBuilder;
+  void add_to_layout(SlotId id, std::uint32_t index);
+  void put(std::uint64_t entry);
   FrameId id_ = 0;
   std::string name_;
   SourceLocation where_;
@@ -129,7 +144,11 @@ class Frame {
   std::vector<bool> ancestors_;  // Indexed by FrameId: true for this frame and its ancestors.
   std::vector<SlotDefinition> own_slots_;
   std::vector<EffectiveSlot> slots_;
-  std::unordered_map<std::string_view, std::uint32_t> slot_index_;
+  // The flattened layout: (slot id << 32 | index in slots_), a power of two at most half full.
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  std::vector<std::uint64_t> by_id_{kEmpty, kEmpty};
+  std::uint32_t by_id_shift_ = 31;
+  const SymbolTable* symbols_ = nullptr;  // The knowledge base's.
 };
 
 }  // namespace apo::frames

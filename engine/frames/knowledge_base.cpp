@@ -12,7 +12,7 @@ namespace apo::frames {
 
 namespace fs = std::filesystem;
 
-KnowledgeBase::KnowledgeBase() = default;
+KnowledgeBase::KnowledgeBase() : symbols_(std::make_unique<SymbolTable>()) {}
 KnowledgeBase::KnowledgeBase(KnowledgeBase&&) noexcept = default;
 KnowledgeBase& KnowledgeBase::operator=(KnowledgeBase&&) noexcept = default;
 KnowledgeBase::~KnowledgeBase() = default;
@@ -103,6 +103,17 @@ KnowledgeBase KnowledgeBase::from_texts(const std::vector<std::pair<std::string,
 
 void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
   const std::size_t n = frames_.size();
+  // Intern the slot names demon arguments bind to, and number the demon facets (for per-run caches).
+  for (auto& f : frames_) {
+    for (SlotDefinition& def : f->own_slots_) {
+      symbols_->intern(def.name);
+      for (DemonArgumentBinding& b : def.args) {
+        if (b.is_slot) b.slot_id = symbols_->intern(b.slot);
+      }
+      if (def.if_needed) def.if_needed->id = static_cast<std::uint32_t>(demon_calls_++);
+      if (def.if_added) def.if_added->id = static_cast<std::uint32_t>(demon_calls_++);
+    }
+  }
   // Resolve parent names; unknown ones are reported and left out.
   std::vector<std::vector<FrameId>> parents(n);
   std::vector<std::vector<SourceLocation>> parent_where(n);
@@ -180,14 +191,19 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
       f.ancestors_[a] = true;
     }
     // Effective slots: own slots first, then inherited ones; each facet from the first frame giving it.
+    f.symbols_ = symbols_.get();
     for (const Frame* a : f.linearisation_) {
       for (const SlotDefinition& def : a->own_slots_) {
-        auto [at, added] = f.slot_index_.emplace(def.name, static_cast<std::uint32_t>(f.slots_.size()));
-        if (added) {
+        const SlotId slot_id = symbols_->intern(def.name);
+        int at = f.slot_index(slot_id);
+        if (at < 0) {
+          at = static_cast<int>(f.slots_.size());
           f.slots_.push_back(EffectiveSlot{def.name});
           f.slots_.back().first = &def;
+          f.slots_.back().id = slot_id;
+          f.add_to_layout(slot_id, static_cast<std::uint32_t>(at));
         }
-        EffectiveSlot& e = f.slots_[at->second];
+        EffectiveSlot& e = f.slots_[static_cast<std::size_t>(at)];
         if (def.value && !e.value) e.value = &def;
         if (def.default_value && !e.default_value) e.default_value = &def;
         if (def.if_needed && !e.if_needed) e.if_needed = &def;

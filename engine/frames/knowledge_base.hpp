@@ -61,12 +61,24 @@ class KnowledgeBase {
   /// The files loaded, in load order.
   const std::vector<std::string>& files() const { return files_; }
 
+  /// The id of slot name `name` (for the by-id reads of WorkingState and Frame::slot_index), or kNoSlot
+  /// when no frame has a slot of that name.
+  SlotId slot_id(std::string_view name) const { return symbols_->find(name); }
+  /// The slot name with id `id`.
+  const std::string& slot_name(SlotId id) const { return symbols_->name(id); }
+  /// How many slot names have ids (0 <= id < slot_id_count()).
+  std::size_t slot_id_count() const { return symbols_->size(); }
+  /// How many `if-needed` and `if-added` facets the frames have (DemonCall::id is below it).
+  std::size_t demon_call_count() const { return demon_calls_; }
+
  private:
   void link(std::vector<Diagnostic>& diagnostics);
   std::vector<std::unique_ptr<Frame>> frames_;  // Indexed by FrameId.
   std::vector<const Frame*> sorted_;
   std::unordered_map<std::string_view, FrameId> by_name_;
   std::vector<std::string> files_;
+  std::unique_ptr<SymbolTable> symbols_;  // Held by pointer: frames point at it across moves.
+  std::size_t demon_calls_ = 0;
 };
 
 }  // namespace apo::frames

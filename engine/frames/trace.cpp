@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
+#include <new>
 #include <ostream>
 
 namespace apo::frames {
@@ -42,6 +44,28 @@ const char* to_string(EventKind kind) {
   return "?";
 }
 
+TraceEvents::~TraceEvents() {
+  for (std::size_t i = 0; i < size_; ++i) chunks_[i / kChunk][i % kChunk].~TraceEvent();
+  for (TraceEvent* chunk : chunks_) std::allocator<TraceEvent>().deallocate(chunk, kChunk);
+}
+
+TraceEvent* TraceEvents::next_slot() {
+  if (size_ == chunks_.size() * kChunk) chunks_.push_back(std::allocator<TraceEvent>().allocate(kChunk));
+  return &chunks_[size_ / kChunk][size_ % kChunk];
+}
+
+TraceEvent& TraceEvents::push_back(TraceEvent&& event) {
+  TraceEvent* at = ::new (next_slot()) TraceEvent(std::move(event));
+  ++size_;
+  return *at;
+}
+
+TraceEvent& TraceEvents::emplace_back() {
+  TraceEvent* at = ::new (next_slot()) TraceEvent();
+  ++size_;
+  return *at;
+}
+
 std::uint64_t Trace::add(TraceEvent event) {
   const std::uint64_t seq = next_seq_++;
   event.seq = seq;
@@ -51,8 +75,17 @@ std::uint64_t Trace::add(TraceEvent event) {
     if (listener_) listener_(event);
     return seq;
   }
-  events_.push_back(std::move(event));
-  if (listener_) listener_(events_.back());
+  const TraceEvent& added = events_.push_back(std::move(event));
+  if (listener_) listener_(added);
+  return seq;
+}
+
+std::uint64_t Trace::commit(TraceEvent& event) {
+  const std::uint64_t seq = next_seq_++;
+  event.seq = seq;
+  if (current_reason_ != 0 && event.depth == 0 && event.cause == 0)
+    event.reason = reasons_[current_reason_ - 1];
+  if (listener_) listener_(event);
   return seq;
 }
 

@@ -11,6 +11,7 @@
 #include <deque>
 #include <functional>
 #include <iosfwd>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -67,6 +68,95 @@ struct TraceEvent {
   std::string_view reason;  ///< At the top level: what the caller said it was doing (may be empty).
 };
 
+/// Events in order, stored in chunks of kChunk: appending never moves an event already recorded (views
+/// and pointers to events stay valid) and allocates once per kChunk events, not once per two as a
+/// std::deque of events this size would.
+class TraceEvents {
+ public:
+  static constexpr std::size_t kChunk = 1024;
+  class const_iterator {
+   public:
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = TraceEvent;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const TraceEvent*;
+    using reference = const TraceEvent&;
+    const_iterator() = default;
+    const_iterator(const TraceEvents* events, std::size_t i) : events_(events), i_(i) {}
+    reference operator*() const { return (*events_)[i_]; }
+    pointer operator->() const { return &(*events_)[i_]; }
+    reference operator[](difference_type n) const { return (*events_)[i_ + static_cast<std::size_t>(n)]; }
+    const_iterator& operator++() {
+      ++i_;
+      return *this;
+    }
+    const_iterator operator++(int) {
+      auto t = *this;
+      ++i_;
+      return t;
+    }
+    const_iterator& operator--() {
+      --i_;
+      return *this;
+    }
+    const_iterator operator--(int) {
+      auto t = *this;
+      --i_;
+      return t;
+    }
+    const_iterator& operator+=(difference_type n) {
+      i_ += static_cast<std::size_t>(n);
+      return *this;
+    }
+    const_iterator& operator-=(difference_type n) {
+      i_ -= static_cast<std::size_t>(n);
+      return *this;
+    }
+    friend const_iterator operator+(const_iterator a, difference_type n) { return a += n; }
+    friend const_iterator operator+(difference_type n, const_iterator a) { return a += n; }
+    friend const_iterator operator-(const_iterator a, difference_type n) { return a -= n; }
+    friend difference_type operator-(const const_iterator& a, const const_iterator& b) {
+      return static_cast<difference_type>(a.i_) - static_cast<difference_type>(b.i_);
+    }
+    friend bool operator==(const const_iterator& a, const const_iterator& b) { return a.i_ == b.i_; }
+    friend bool operator!=(const const_iterator& a, const const_iterator& b) { return a.i_ != b.i_; }
+    friend bool operator<(const const_iterator& a, const const_iterator& b) { return a.i_ < b.i_; }
+    friend bool operator>(const const_iterator& a, const const_iterator& b) { return a.i_ > b.i_; }
+    friend bool operator<=(const const_iterator& a, const const_iterator& b) { return a.i_ <= b.i_; }
+    friend bool operator>=(const const_iterator& a, const const_iterator& b) { return a.i_ >= b.i_; }
+
+   private:
+    const TraceEvents* events_ = nullptr;
+    std::size_t i_ = 0;
+  };
+  using iterator = const_iterator;
+  using value_type = TraceEvent;
+  using size_type = std::size_t;
+
+  TraceEvents() = default;
+  TraceEvents(const TraceEvents&) = delete;
+  TraceEvents& operator=(const TraceEvents&) = delete;
+  ~TraceEvents();
+
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const TraceEvent& operator[](std::size_t i) const { return chunks_[i / kChunk][i % kChunk]; }
+  const TraceEvent& front() const { return (*this)[0]; }
+  const TraceEvent& back() const { return (*this)[size_ - 1]; }
+  const_iterator begin() const { return {this, 0}; }
+  const_iterator end() const { return {this, size_}; }
+  /// Appends `event`; returns it in place.
+  TraceEvent& push_back(TraceEvent&& event);
+  /// Appends an empty event, built where it stays (no copy); returns it.
+  TraceEvent& emplace_back();
+
+ private:
+  // Raw storage: an event is constructed only when it is appended.
+  TraceEvent* next_slot();
+  std::vector<TraceEvent*> chunks_;
+  std::size_t size_ = 0;
+};
+
 /// The events of one working state, in order.
 class Trace {
  public:
@@ -75,7 +165,14 @@ class Trace {
   void set_enabled(bool on) { enabled_ = on; }
   /// Appends `event` with the next sequence number, which it returns.
   std::uint64_t add(TraceEvent event);
-  const std::deque<TraceEvent>& events() const { return events_; }
+  /// The same as add(), for recorders that build the event in place (no copy of the event): append()
+  /// gives a new empty event at the end, commit() numbers it and hands it on like add(). Only while
+  /// enabled, and nothing may be added in between.
+  TraceEvent& append() { return events_.emplace_back(); }
+  std::uint64_t commit(TraceEvent& appended);
+  /// Counts an event that is not recorded (recording off): the listener, if any, still sees it, empty.
+  std::uint64_t add_unrecorded() { return listener_ ? add(TraceEvent{}) : next_seq_++; }
+  const TraceEvents& events() const { return events_; }
   /// The event numbered `seq`, or nullptr (unknown, or recorded while disabled).
   const TraceEvent* event(std::uint64_t seq) const;
   /// The next sequence number add() will hand out.
@@ -96,7 +193,7 @@ class Trace {
   std::size_t current_reason_ = 0;   // 1 + index in reasons_ of the current reason, 0 for none.
   bool enabled_ = true;
   std::uint64_t next_seq_ = 1;
-  std::deque<TraceEvent> events_;  // A deque: appending never moves the events already recorded.
+  TraceEvents events_;
 };
 
 /// States, for as long as it lives, why the caller reads slots from outside a demon: the top-level

@@ -2,6 +2,11 @@
 
 #include <charconv>
 #include <chrono>
+#include <stdexcept>
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <x86intrin.h>
+#define APO_FRAMES_TSC 1
+#endif
 
 #include "engine/frames/suggest.hpp"
 #include "engine/frames/validation.hpp"
@@ -28,6 +33,40 @@ struct Push {
   Stack& stack;
 };
 
+// The clock of demon durations (the trace's only use of time): two reads a traced demon. On x86-64 the
+// time-stamp counter, calibrated once against steady_clock, costs under half of steady_clock::now() (a
+// vDSO call, about 25 ns on the 2-core machine of bench/frames), which was a sixth of a traced demon.
+#ifdef APO_FRAMES_TSC
+std::uint64_t ticks() { return __rdtsc(); }
+double seconds_per_tick() {
+  static const double seconds = [] {
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point t0 = Clock::now();
+    const std::uint64_t c0 = __rdtsc();
+    while (Clock::now() - t0 < std::chrono::milliseconds(2)) {
+    }
+    const std::uint64_t c1 = __rdtsc();
+    const Clock::time_point t1 = Clock::now();
+    return c1 > c0 ? std::chrono::duration<double>(t1 - t0).count() / static_cast<double>(c1 - c0) : 0.0;
+  }();
+  return seconds;
+}
+#else
+std::uint64_t ticks() {
+  return static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+}
+double seconds_per_tick() {
+  using Period = std::chrono::steady_clock::period;
+  return static_cast<double>(Period::num) / static_cast<double>(Period::den);
+}
+#endif
+
+// Seconds from tick `start` to now (0 if the counter went back, as across cores it may by a little).
+double seconds_since(std::uint64_t start) {
+  const std::uint64_t now = ticks();
+  return now > start ? static_cast<double>(now - start) * seconds_per_tick() : 0.0;
+}
+
 std::string type_of(const EffectiveSlot& s) {
   return s.type != nullptr ? s.type->type->value : std::string();
 }
@@ -35,7 +74,7 @@ std::string type_of(const EffectiveSlot& s) {
 }  // namespace
 
 WorkingState::WorkingState(const KnowledgeBase& kb, const DemonRegistry& demons, bool trace)
-    : kb_(&kb), demons_(&demons), by_frame_(kb.size()) {
+    : kb_(&kb), demons_(&demons), by_frame_(kb.size()), demon_of_call_(kb.demon_call_count(), nullptr) {
   trace_.set_enabled(trace);
 }
 
@@ -53,7 +92,7 @@ decltype(auto) WorkingState::transaction(F&& body) {
   } catch (...) {
     while (undo_.size() > mark) {
       Undo& u = undo_.back();
-      instances_[u.instance].slots[u.slot] = std::move(u.previous);
+      at(u.instance).slots[u.slot] = std::move(u.previous);
       undo_.pop_back();
     }
     --api_depth_;
@@ -68,9 +107,12 @@ InstanceId WorkingState::make_instance(std::string_view frame_name) {
 }
 
 InstanceId WorkingState::make_instance(const Frame& f) {
-  const auto id = static_cast<InstanceId>(instances_.size());
+  const auto id = static_cast<InstanceId>(instance_count_);
   auto& of_frame = by_frame_[f.id()];
-  Instance& instance = instances_.emplace_back();
+  if (instance_count_ == instance_chunks_.size() * kInstanceChunk)
+    instance_chunks_.push_back(std::make_unique<Instance[]>(kInstanceChunk));
+  Instance& instance = at(id);
+  ++instance_count_;
   instance.frame = &f;
   instance.name.reserve(f.name().size() + 8);
   instance.name += f.name();
@@ -79,15 +121,15 @@ InstanceId WorkingState::make_instance(const Frame& f) {
   // The slot table is allocated on the first write: many instances are only ever read.
   of_frame.push_back(id);
   if (trace_.enabled()) {
-    TraceEvent e;
+    TraceEvent& e = trace_.append();
     e.kind = EventKind::kInstance;
     e.cause = cause();
     e.depth = demon_depth_;
     e.instance = instance.name;
     e.frame = f.name();
-    trace_.add(std::move(e));
+    trace_.commit(e);
   } else {
-    trace_.add({});
+    trace_.add_unrecorded();
   }
   return id;
 }
@@ -113,19 +155,41 @@ InstanceId WorkingState::instance(std::string_view name) const {
   return *id;
 }
 
-const std::string& WorkingState::name(InstanceId instance) const { return instances_.at(instance).name; }
-const Frame& WorkingState::frame(InstanceId instance) const { return *instances_.at(instance).frame; }
+const WorkingState::Instance& WorkingState::checked(InstanceId id) const {
+  if (id >= instance_count_) throw std::out_of_range("no instance " + std::to_string(id));
+  return at(id);
+}
+
+const std::string& WorkingState::name(InstanceId instance) const { return checked(instance).name; }
+const Frame& WorkingState::frame(InstanceId instance) const { return *checked(instance).frame; }
+
+void WorkingState::unknown_slot(const Instance& i, std::string_view slot) const {
+  std::vector<std::string> names;
+  for (const EffectiveSlot& s : i.frame->slots()) names.push_back(s.name);
+  throw InputError({}, "frame '" + i.frame->name() + "' has no slot '" + std::string(slot) + "' (instance " +
+                           i.name + ")" + did_you_mean(slot, names));
+}
 
 std::uint32_t WorkingState::slot_index(InstanceId instance, std::string_view slot) const {
-  const Instance& i = instances_.at(instance);
+  const Instance& i = checked(instance);
   const int index = i.frame->slot_index(slot);
-  if (index < 0) {
-    std::vector<std::string> names;
-    for (const EffectiveSlot& s : i.frame->slots()) names.push_back(s.name);
-    throw InputError({}, "frame '" + i.frame->name() + "' has no slot '" + std::string(slot) +
-                             "' (instance " + i.name + ")" + did_you_mean(slot, names));
-  }
+  if (index < 0) unknown_slot(i, slot);
   return static_cast<std::uint32_t>(index);
+}
+
+std::uint32_t WorkingState::slot_index(InstanceId instance, SlotId slot) const {
+  const Instance& i = checked(instance);
+  const int index = i.frame->slot_index(slot);
+  if (index < 0)
+    unknown_slot(i, slot < kb_->slot_id_count() ? kb_->slot_name(slot) : "#" + std::to_string(slot));
+  return static_cast<std::uint32_t>(index);
+}
+
+const Demon* WorkingState::demon(const DemonCall& call) {
+  // The registry is fixed during runs, so the name is looked up once per facet.
+  const Demon*& d = demon_of_call_[call.id];
+  if (d == nullptr) d = demons_->find(call.demon);
+  return d;
 }
 
 std::uint64_t WorkingState::cause() const {
@@ -142,7 +206,7 @@ std::string WorkingState::chain_text() const {
   for (auto it = active_.rbegin(); it != active_.rend(); ++it) {
     if (!out.empty()) out += " <- ";
     out += it->slot->name;
-    if (it == active_.rbegin() || it->instance != previous) out += " of " + instances_[it->instance].name;
+    if (it == active_.rbegin() || it->instance != previous) out += " of " + at(it->instance).name;
     if (it->if_added) out += " (if-added)";
     previous = it->instance;
   }
@@ -154,9 +218,14 @@ const Value& WorkingState::get(InstanceId instance, std::string_view slot) {
   return transaction([&]() -> const Value& { return read(instance, index, nullptr); });
 }
 
+const Value& WorkingState::get(InstanceId instance, SlotId slot) {
+  const std::uint32_t index = slot_index(instance, slot);
+  return transaction([&]() -> const Value& { return read(instance, index, nullptr); });
+}
+
 const Value* WorkingState::peek(InstanceId instance, std::string_view slot) const {
   const std::uint32_t index = slot_index(instance, slot);
-  const Instance& i = instances_[instance];
+  const Instance& i = at(instance);
   if (!i.slots.empty() && i.slots[index].value) return i.slots[index].value.get();
   const EffectiveSlot& s = i.frame->slots()[index];
   return s.value != nullptr ? &s.value->value->value : nullptr;
@@ -164,7 +233,7 @@ const Value* WorkingState::peek(InstanceId instance, std::string_view slot) cons
 
 std::optional<SlotOrigin> WorkingState::origin(InstanceId instance, std::string_view slot) const {
   const std::uint32_t index = slot_index(instance, slot);
-  const Instance& i = instances_[instance];
+  const Instance& i = at(instance);
   if (!i.slots.empty() && i.slots[index].value) {
     const Filled& f = i.slots[index];
     return SlotOrigin{f.source, f.seq, f.definition};
@@ -175,7 +244,14 @@ std::optional<SlotOrigin> WorkingState::origin(InstanceId instance, std::string_
 }
 
 void WorkingState::set(InstanceId instance, std::string_view slot, Value value, const SetOptions& options) {
-  const std::uint32_t index = slot_index(instance, slot);
+  set_at(instance, slot_index(instance, slot), std::move(value), options);
+}
+
+void WorkingState::set(InstanceId instance, SlotId slot, Value value, const SetOptions& options) {
+  set_at(instance, slot_index(instance, slot), std::move(value), options);
+}
+
+void WorkingState::set_at(InstanceId instance, std::uint32_t index, Value value, const SetOptions& options) {
   transaction([&] {
     store(instance, index, std::make_shared<const Value>(std::move(value)), options.source, nullptr, cause(),
           options.where, options.source == ValueSource::kFile ? options.where.str() : std::string());
@@ -194,7 +270,7 @@ std::uint64_t WorkingState::record_input(std::string description) {
 
 const Value& WorkingState::read(InstanceId instance, std::uint32_t index, const Filled** filled) {
   // The instance's own value, then the frame's value, then the if-needed demon or default.
-  const Instance& i = instances_[instance];
+  const Instance& i = at(instance);
   if (!i.slots.empty() && i.slots[index].value) {
     const Filled& f = i.slots[index];
     if (filled != nullptr) *filled = &f;
@@ -203,12 +279,12 @@ const Value& WorkingState::read(InstanceId instance, std::uint32_t index, const 
   const EffectiveSlot& s = i.frame->slots()[index];
   if (s.value != nullptr) return s.value->value->value;
   const Value& v = fill(instance, index);
-  if (filled != nullptr) *filled = &instances_[instance].slots[index];
+  if (filled != nullptr) *filled = &at(instance).slots[index];
   return v;
 }
 
 const Value& WorkingState::fill(InstanceId instance, std::uint32_t index) {
-  const Instance& i = instances_[instance];
+  const Instance& i = at(instance);
   const EffectiveSlot& s = i.frame->slots()[index];
   // A slot already being filled further up is a cycle: name the whole chain.
   for (const auto& a : active_) {
@@ -224,19 +300,23 @@ const Value& WorkingState::fill(InstanceId instance, std::uint32_t index) {
   try {
     // The if-needed demon; when it gives null, or there is none, the default.
     if (s.if_needed != nullptr) {
-      Value v = run_demon(instance, s, *s.if_needed, *s.if_needed->if_needed, nullptr, cause());
-      if (!v.is_null() || s.default_value == nullptr) {
+      std::shared_ptr<const Value> v =
+          run_demon(instance, s, *s.if_needed, *s.if_needed->if_needed, nullptr, cause());
+      if (!v->is_null() || s.default_value == nullptr) {
         const std::uint64_t by = active_.back().enter_seq;
         active_.back().enter_seq = 0;  // The store is caused by the demon, not inside it.
-        store(instance, index, std::make_shared<const Value>(std::move(v)), ValueSource::kDemon, s.if_needed,
-              by != 0 ? by : cause(), s.if_needed->if_needed->where, "");
-        return *instances_[instance].slots[index].value;
+        store(instance, index, std::move(v), ValueSource::kDemon, s.if_needed, by != 0 ? by : cause(),
+              s.if_needed->if_needed->where, "");
+        return *at(instance).slots[index].value;
       }
     }
     if (s.default_value != nullptr) {
-      store(instance, index, std::make_shared<const Value>(s.default_value->default_value->value),
+      // The default lives in the knowledge base, which outlives the working state: point at it.
+      store(instance, index,
+            std::shared_ptr<const Value>(std::shared_ptr<const Value>(),
+                                         &s.default_value->default_value->value),
             ValueSource::kDefault, s.default_value, cause(), s.default_value->default_value->where, "");
-      return *instances_[instance].slots[index].value;
+      return *at(instance).slots[index].value;
     }
     throw InputError(s.first->where, "slot '" + s.name + "' of " + i.name +
                                          " has no value (no value, if-needed demon or default in frame '" +
@@ -267,7 +347,7 @@ std::string allowed_values(const KnowledgeBase& kb, const std::string& type) {
 void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_ptr<const Value> value,
                          ValueSource source, const SlotDefinition* definition, std::uint64_t by,
                          const SourceLocation& where, std::string note) {
-  Instance& i = instances_[instance];
+  Instance& i = at(instance);
   const EffectiveSlot& s = i.frame->slots()[index];
   // Validate against the slot's type.
   if (s.type != nullptr && !fits_type(*kb_, s.type->type->value, *value)) {
@@ -285,7 +365,7 @@ void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_p
   f.definition = definition;
   f.seq = 0;
   if (trace_.enabled()) {
-    TraceEvent e;
+    TraceEvent& e = trace_.append();
     e.kind = EventKind::kSet;
     e.cause = by;
     e.depth = demon_depth_;
@@ -296,16 +376,16 @@ void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_p
     e.source = source;
     e.definition = source == ValueSource::kDefault ? definition : nullptr;
     e.note = std::move(note);
-    f.seq = trace_.add(std::move(e));
+    f.seq = trace_.commit(e);
   } else {
-    trace_.add({});
+    trace_.add_unrecorded();
   }
   // Run the if-added demon.
   if (s.if_added != nullptr) run_if_added(instance, index);
 }
 
 void WorkingState::run_if_added(InstanceId instance, std::uint32_t index) {
-  const Instance& i = instances_[instance];
+  const Instance& i = at(instance);
   const EffectiveSlot& s = i.frame->slots()[index];
   for (const auto& a : active_) {
     if (a.instance == instance && a.slot == &s && a.if_added) {
@@ -332,10 +412,10 @@ void WorkingState::run_if_added(InstanceId instance, std::uint32_t index) {
   }
 }
 
-Value WorkingState::run_demon(InstanceId instance, const EffectiveSlot& slot,
-                              const SlotDefinition& definition, const DemonCall& call, const Value* new_value,
-                              std::uint64_t cause_seq) {
-  const Demon* demon = demons_->find(call.demon);
+std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const EffectiveSlot& slot,
+                                                     const SlotDefinition& definition, const DemonCall& call,
+                                                     const Value* new_value, std::uint64_t cause_seq) {
+  const Demon* demon = this->demon(call);
   if (demon == nullptr) {
     throw InputError(call.where, "unknown demon '" + call.demon + "' (slot '" + slot.name + "' of frame '" +
                                      definition.frame->name() + "')");
@@ -350,9 +430,10 @@ Value WorkingState::run_demon(InstanceId instance, const EffectiveSlot& slot,
   context.new_value_ = new_value != nullptr ? new_value : &null_value;
   context.if_added_ = new_value != nullptr;
   // Enter: the event is caused by the enclosing demon.
-  const Instance& i = instances_[instance];
-  TraceEvent enter;
+  const Instance& i = at(instance);
+  std::uint64_t enter_seq = 0;
   if (trace_.enabled()) {
+    TraceEvent& enter = trace_.append();
     enter.kind = EventKind::kDemonEnter;
     enter.cause = cause_seq;
     enter.depth = demon_depth_;
@@ -361,19 +442,22 @@ Value WorkingState::run_demon(InstanceId instance, const EffectiveSlot& slot,
     enter.slot = slot.name;
     enter.demon = demon->name;
     enter.args = &definition;
+    enter_seq = trace_.commit(enter);
+  } else {
+    enter_seq = trace_.add_unrecorded();
   }
-  const std::uint64_t enter_seq = trace_.add(std::move(enter));
   active_.back().enter_seq = enter_seq;
   context.enter_seq_ = enter_seq;
   ++demon_depth_;
-  const auto start = std::chrono::steady_clock::now();
+  // The clock is read only for the trace, the one place durations go.
+  const auto start = trace_.enabled() ? ticks() : std::uint64_t{0};
   auto leave = [&](EventKind kind, std::shared_ptr<const Value> value, std::string note) {
     --demon_depth_;
     if (!trace_.enabled()) {
-      trace_.add({});
+      trace_.add_unrecorded();
       return;
     }
-    TraceEvent e;
+    TraceEvent& e = trace_.append();
     e.kind = kind;
     e.cause = enter_seq;
     e.depth = demon_depth_;
@@ -382,14 +466,15 @@ Value WorkingState::run_demon(InstanceId instance, const EffectiveSlot& slot,
     e.slot = slot.name;
     e.demon = demon->name;
     e.value = std::move(value);
-    e.duration = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    e.duration = seconds_since(start);
     e.note = std::move(note);
-    trace_.add(std::move(e));
+    trace_.commit(e);
   };
   // Run it; a failure is recorded and passed on.
   try {
-    Value v = demon->function(context);
-    leave(EventKind::kDemonLeave, trace_.enabled() ? std::make_shared<const Value>(v) : nullptr, "");
+    // One shared copy of the result: the leave event and the slot hold the same value.
+    auto v = std::make_shared<const Value>(demon->function(context));
+    leave(EventKind::kDemonLeave, v, "");
     return v;
   } catch (const detail::ChainedError& e) {
     leave(EventKind::kDemonFail, nullptr, e.message());
@@ -421,12 +506,14 @@ const Value& DemonContext::arg(std::string_view name) {
   // A binding in args (a constant or a slot), else the slot of the same name.
   if (const DemonArgumentBinding* b = definition_->arg(name)) {
     if (!b->is_slot) return b->constant;
-    if (frame().slot(b->slot) == nullptr) {
+    // The slot's id was interned at load: no string lookup here.
+    const int index = frame().slot_index(b->slot_id);
+    if (index < 0) {
       throw InputError(b->where, "argument '" + std::string(name) + "' of demon '" + demon_->name +
                                      "' names slot '" + b->slot + "', which frame '" + frame().name() +
                                      "' does not have");
     }
-    return slot_value(b->slot);
+    return slot_value_at(instance_, static_cast<std::uint32_t>(index));
   }
   if (frame().slot(name) != nullptr) return slot_value(name);
   throw InputError(where(), "demon '" + demon_->name + "' needs argument '" + std::string(name) +
@@ -443,14 +530,17 @@ Value DemonContext::arg_as_written(std::string_view name) const {
 const Value& DemonContext::slot_value(std::string_view slot_name) { return slot_value(instance_, slot_name); }
 
 const Value& DemonContext::slot_value(InstanceId other, std::string_view slot_name) {
+  return slot_value_at(other, state_->slot_index(other, slot_name));
+}
+
+const Value& DemonContext::slot_value_at(InstanceId other, std::uint32_t index) {
   WorkingState& s = *state_;
-  const std::uint32_t index = s.slot_index(other, slot_name);
   const WorkingState::Filled* filled = nullptr;
   const Value& v = s.transaction([&]() -> const Value& { return s.read(other, index, &filled); });
   // Record the read, with the event that set the value (or the frame that gives it).
   if (s.trace_.enabled()) {
-    const auto& inst = s.instances_[other];
-    TraceEvent e;
+    const auto& inst = s.at(other);
+    TraceEvent& e = s.trace_.append();
     e.kind = EventKind::kRead;
     e.cause = enter_seq_;
     e.depth = s.demon_depth_;
@@ -463,11 +553,12 @@ const Value& DemonContext::slot_value(InstanceId other, std::string_view slot_na
       e.source = filled->source;
       e.origin = filled->seq;
     } else {
-      e.value = std::make_shared<const Value>(v);
+      // A frame's value lives in the knowledge base, which outlives the trace: point at it, no copy.
+      e.value = std::shared_ptr<const Value>(std::shared_ptr<const Value>(), &v);
       e.source = ValueSource::kFrame;
       e.definition = inst.frame->slots()[index].value;
     }
-    s.trace_.add(std::move(e));
+    s.trace_.commit(e);
   }
   return v;
 }

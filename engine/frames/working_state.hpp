@@ -71,12 +71,14 @@ class WorkingState {
   InstanceId instance(std::string_view name) const;
   const std::string& name(InstanceId instance) const;
   const Frame& frame(InstanceId instance) const;
-  std::size_t instance_count() const { return instances_.size(); }
+  std::size_t instance_count() const { return instance_count_; }
 
   /// The value of `slot` of `instance`, firing demons as needed. The reference stays valid until the
   /// slot is set again or the working state is destroyed. Throws apo::InputError for an unknown slot,
   /// a slot with no value, a demon cycle or a failing demon.
   const Value& get(InstanceId instance, std::string_view slot);
+  /// The same for the slot whose name has id `slot` (KnowledgeBase::slot_id): no string hashing.
+  const Value& get(InstanceId instance, SlotId slot);
   /// The value of `slot` now, without firing demons or defaults: filled or frame value, else nullptr.
   /// Throws apo::InputError for an unknown slot.
   const Value* peek(InstanceId instance, std::string_view slot) const;
@@ -84,6 +86,7 @@ class WorkingState {
   /// apo::InputError for an unknown slot, a value of the wrong type or a failing if-added demon; then
   /// nothing is changed.
   void set(InstanceId instance, std::string_view slot, Value value, const SetOptions& options = {});
+  void set(InstanceId instance, SlotId slot, Value value, const SetOptions& options = {});
   /// Where the current value of the slot came from, or nullopt when it has none yet.
   std::optional<SlotOrigin> origin(InstanceId instance, std::string_view slot) const;
   /// Records outside input read by the caller (top level); returns the event's number.
@@ -114,15 +117,25 @@ class WorkingState {
     Filled previous;
   };
 
+  Instance& at(InstanceId id) { return instance_chunks_[id / kInstanceChunk][id % kInstanceChunk]; }
+  const Instance& at(InstanceId id) const {
+    return instance_chunks_[id / kInstanceChunk][id % kInstanceChunk];
+  }
+  const Instance& checked(InstanceId id) const;
   std::uint32_t slot_index(InstanceId instance, std::string_view slot) const;
+  std::uint32_t slot_index(InstanceId instance, SlotId slot) const;
+  [[noreturn]] void unknown_slot(const Instance& instance, std::string_view slot) const;
+  const Demon* demon(const DemonCall& call);
+  void set_at(InstanceId instance, std::uint32_t index, Value value, const SetOptions& options);
   const Value& read(InstanceId instance, std::uint32_t index, const Filled** filled);
   const Value& fill(InstanceId instance, std::uint32_t index);
   void store(InstanceId instance, std::uint32_t index, std::shared_ptr<const Value> value, ValueSource source,
              const SlotDefinition* definition, std::uint64_t cause, const SourceLocation& where,
              std::string note);
   void run_if_added(InstanceId instance, std::uint32_t index);
-  Value run_demon(InstanceId instance, const EffectiveSlot& slot, const SlotDefinition& definition,
-                  const DemonCall& call, const Value* new_value, std::uint64_t cause_seq);
+  std::shared_ptr<const Value> run_demon(InstanceId instance, const EffectiveSlot& slot,
+                                         const SlotDefinition& definition, const DemonCall& call,
+                                         const Value* new_value, std::uint64_t cause_seq);
   std::string chain_text() const;
   std::uint64_t cause() const;
   template <typename F>
@@ -132,8 +145,13 @@ class WorkingState {
   const DemonRegistry* demons_;
   Trace trace_;
   std::any environment_;
-  std::deque<Instance> instances_;
-  std::vector<std::deque<InstanceId>> by_frame_;  // Per FrameId, instance N at index N-1.
+  // Instances in chunks of kInstanceChunk: making one never moves the others, and the cost of making one
+  // does not grow with the number held (one allocation per chunk, no copying).
+  static constexpr std::size_t kInstanceChunk = 4096;
+  std::vector<std::unique_ptr<Instance[]>> instance_chunks_;
+  std::size_t instance_count_ = 0;
+  std::vector<std::vector<InstanceId>> by_frame_;  // Per FrameId, instance N at index N-1.
+  std::vector<const Demon*> demon_of_call_;        // Per DemonCall::id, looked up on first use.
   std::vector<Activation> active_;
   std::vector<Undo> undo_;
   int api_depth_ = 0;

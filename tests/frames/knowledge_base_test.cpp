@@ -222,5 +222,61 @@ TEST(KnowledgeBase, LoadThrowsTheFirstProblemAndCountsTheRest) {
   fs::remove_all(dir);
 }
 
+TEST(KnowledgeBase, SlotNamesHaveIdsThatFindTheSameSlotAsTheName) {
+  const KnowledgeBase kb = KnowledgeBase::from_text(R"(frame: base
+slots:
+  a: 1
+  b: {default: 2}
+---
+frame: mid
+is-a: base
+slots:
+  c: {if-needed: f, args: {x: a, y: elsewhere}}
+---
+frame: leaf
+is-a: mid
+slots:
+  a: 10
+---
+frame: other
+slots:
+  d: 4
+)");
+  for (const Frame* f : kb.frames()) {
+    for (std::size_t i = 0; i < f->slots().size(); ++i) {
+      const EffectiveSlot& s = f->slots()[i];
+      ASSERT_NE(s.id, kNoSlot) << f->name() << "." << s.name;
+      EXPECT_EQ(kb.slot_id(s.name), s.id);
+      EXPECT_EQ(kb.slot_name(s.id), s.name);
+      EXPECT_EQ(f->slot_index(s.id), static_cast<int>(i)) << f->name() << "." << s.name;
+      EXPECT_EQ(f->slot_index(s.name), static_cast<int>(i));
+    }
+  }
+  EXPECT_EQ(kb.frame("leaf").slot_index(kb.slot_id("d")), -1);  // A slot of another frame.
+  EXPECT_EQ(kb.frame("other").slot_index(kb.slot_id("a")), -1);
+  EXPECT_EQ(kb.slot_id("nope"), kNoSlot);
+  EXPECT_EQ(kb.frame("leaf").slot_index(kNoSlot), -1);
+  // A slot a demon argument names is interned even when no frame has it (the demon fails at run time).
+  const DemonArgumentBinding* y = kb.frame("mid").own_slots()[0].arg("y");
+  ASSERT_NE(y, nullptr);
+  EXPECT_EQ(y->slot_id, kb.slot_id("elsewhere"));
+  EXPECT_NE(y->slot_id, kNoSlot);
+  EXPECT_EQ(kb.frame("mid").own_slots()[0].arg("x")->slot_id, kb.slot_id("a"));
+  EXPECT_EQ(kb.demon_call_count(), 1u);
+}
+
+TEST(KnowledgeBase, FrameWithManySlotsFindsEachById) {
+  std::string yaml = "frame: wide\nslots:\n";
+  for (int i = 0; i < 300; ++i) yaml += "  s" + std::to_string(i) + ": " + std::to_string(i) + "\n";
+  const KnowledgeBase kb = KnowledgeBase::from_text(yaml);
+  const Frame& f = kb.frame("wide");
+  ASSERT_EQ(f.slots().size(), 300u);
+  for (int i = 0; i < 300; ++i) {
+    const std::string name = "s" + std::to_string(i);
+    EXPECT_EQ(f.slot_index(kb.slot_id(name)), i) << name;
+    EXPECT_EQ(*f.static_value(name), i);
+  }
+}
+
 }  // namespace
 }  // namespace apo::frames

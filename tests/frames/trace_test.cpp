@@ -228,5 +228,42 @@ TEST_F(TraceTest, TopLevelEventsCarryTheReasonTheCallerGave) {
   EXPECT_NE(json.str().find("\"reason\":\"expanding task#1's macro\""), std::string::npos) << json.str();
 }
 
+TEST_F(TraceTest, LongTracesKeepEveryEventInOrderAndInPlace) {
+  // Several chunks of events: sequence numbers run on, lookups work across chunk ends, and events
+  // already recorded do not move (views and pointers to them stay valid).
+  const InstanceId first = state.make_instance("task");
+  const TraceEvent* first_event = &state.trace().events().front();
+  for (int i = 0; i < 3000; ++i)
+    state.get(state.make_instance("task"), "goal");  // instance, enter, leave, set
+  const auto& events = state.trace().events();
+  ASSERT_EQ(events.size(), 1u + 3000u * 4u);
+  EXPECT_EQ(&events.front(), first_event);
+  EXPECT_EQ(first_event->instance, state.name(first));
+  std::uint64_t seq = 0;
+  for (const TraceEvent& e : events) EXPECT_EQ(e.seq, ++seq);
+  for (std::uint64_t s : {1ull, 1024ull, 1025ull, 2048ull, 2049ull, 12001ull}) {
+    ASSERT_NE(state.trace().event(s), nullptr) << s;
+    EXPECT_EQ(state.trace().event(s)->seq, s);
+  }
+  EXPECT_EQ(state.trace().event(12002), nullptr);
+  EXPECT_EQ(events.back().kind, EventKind::kSet);
+  EXPECT_EQ(events.back().instance, "task#3001");
+  EXPECT_EQ(events[1024].seq, 1025u);
+}
+
+TEST_F(TraceTest, ReadOfAFrameValueCarriesThatValue) {
+  const InstanceId t = state.make_instance("special-task");
+  state.get(t, "approach");  // offset reads goal, the value of frame special-task.
+  const TraceEvent* read = nullptr;
+  for (const TraceEvent& e : state.trace().events()) {
+    if (e.kind == EventKind::kRead && e.slot == "goal") read = &e;
+  }
+  ASSERT_NE(read, nullptr);
+  ASSERT_TRUE(read->value);
+  EXPECT_EQ(*read->value, Value::array({1, 2, 3}));
+  EXPECT_EQ(read->source, ValueSource::kFrame);
+  EXPECT_EQ(read->origin, 0u);
+}
+
 }  // namespace
 }  // namespace apo::frames

@@ -250,5 +250,50 @@ TEST_F(WorkingStateTest, RunsOnOneKnowledgeBaseDoNotShareValues) {
   EXPECT_NEAR(results[1], 200 * 0.2, 1e-9);
 }
 
+TEST_F(WorkingStateTest, SlotsReadAndSetByIdAsByName) {
+  const InstanceId t = state.make_instance("special-task");
+  const SlotId goal = kb.slot_id("goal");
+  const SlotId doubled = kb.slot_id("doubled");
+  EXPECT_EQ(&state.get(t, goal), &state.get(t, "goal"));
+  EXPECT_EQ(state.get(t, kb.slot_id("approach")), state.get(t, "approach"));
+  EXPECT_EQ(calls.offset, 1);  // The demon fired once, whichever way the slot was named.
+  state.set(t, doubled, 4);
+  EXPECT_EQ(state.get(t, "doubled"), 4);
+  EXPECT_EQ(state.origin(t, "doubled")->source, ValueSource::kUser);
+  // The same checks as by name: a wrong type changes nothing, a slot the frame lacks is named.
+  EXPECT_THROW(state.set(t, doubled, "four"), InputError);
+  EXPECT_EQ(state.get(t, doubled), 4);
+  const InstanceId r = state.make_instance("relation");
+  try {
+    state.get(r, goal);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frame 'relation' has no slot 'goal' (instance relation#1)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(state.get(r, kNoSlot), InputError);
+}
+
+TEST_F(WorkingStateTest, ManyInstancesKeepTheirNamesFramesAndValues) {
+  // More than one chunk of instances: references to earlier ones stay valid as more are made.
+  const InstanceId first = state.make_instance("task");
+  const std::string& first_name = state.name(first);
+  state.set(first, "doubled", 1);
+  const Value& first_value = state.get(first, "doubled");
+  std::vector<InstanceId> ids;
+  for (int i = 0; i < 10000; ++i) ids.push_back(state.make_instance(i % 2 == 0 ? "task" : "special-task"));
+  EXPECT_EQ(&state.name(first), &first_name);
+  EXPECT_EQ(&state.get(first, "doubled"), &first_value);
+  EXPECT_EQ(state.instance_count(), 10001u);
+  EXPECT_EQ(state.name(ids[9998]), "task#5001");  // task#1 came first.
+  EXPECT_EQ(state.name(ids[9999]), "special-task#5000");
+  EXPECT_EQ(state.frame(ids[4097]).name(), "special-task");
+  EXPECT_EQ(state.instance("task#2050"), ids[4096]);
+  state.set(ids[9999], "doubled", 2);
+  EXPECT_EQ(state.get(ids[9999], "doubled"), 2);
+  EXPECT_THROW(state.name(static_cast<InstanceId>(10001)), std::out_of_range);
+}
+
 }  // namespace
 }  // namespace apo::frames
