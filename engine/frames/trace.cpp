@@ -54,14 +54,15 @@ TraceEvent* TraceEvents::next_slot() {
   return &chunks_[size_ / kChunk][size_ % kChunk];
 }
 
-TraceEvent& TraceEvents::push_back(TraceEvent&& event) {
-  TraceEvent* at = ::new (next_slot()) TraceEvent(std::move(event));
+TraceEvent& TraceEvents::emplace_back() {
+  // Default-initialised (no "()"): the members' own initialisers, not a zeroing of the whole event first.
+  TraceEvent* at = ::new (next_slot()) TraceEvent;
   ++size_;
   return *at;
 }
 
-TraceEvent& TraceEvents::emplace_back() {
-  TraceEvent* at = ::new (next_slot()) TraceEvent();
+TraceEvent& TraceEvents::push_back(TraceEvent&& event) {
+  TraceEvent* at = ::new (next_slot()) TraceEvent(std::move(event));
   ++size_;
   return *at;
 }
