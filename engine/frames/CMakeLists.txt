@@ -4,6 +4,7 @@ apo_module(frames
     input_file.cpp
     value.cpp
     diagnostic.cpp
+    symbol_table.cpp
     frame.cpp
     yaml_tree.cpp
     frame_loader.cpp
