@@ -460,8 +460,7 @@ TEST(KbCommand, QuerySelectsByDemonAndFacetAndShowsTheFacetOfUnfilledSlots) {
             "B-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
             "C-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
             "D-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
-            "S-to-E\tE\tif-needed insertion-axis\tapproach-direction\n"
-            "S-to-E-tight\tE\tif-needed insertion-axis\tapproach-direction\n");
+            "S-to-E\tE\tif-needed insertion-axis\tapproach-direction\n");
   const auto j =
       run_apo({"kb", "query", "--kb", kShipped, "--is-a", "task-model", "--where", "end-relation=S",
                "--has-facet", "if-needed", "--select", "goal-configuration", "--json"});
@@ -486,7 +485,7 @@ TEST(KbCommand, GraphDrawsAssemblyArcsUnlessAllAndPrintsJson) {
   const auto j = run_apo({"kb", "graph", "--kb", kShipped, "--json"});
   ASSERT_EQ(j.exit_code, 0) << j.err;
   const json g = json::parse(j.out);
-  // The thirteen arcs of Table I and the S-to-E-tight variant.
+  // The thirteen arcs of Table I and the S-to-A-fragile variant.
   EXPECT_EQ(g["edges"].size(), 14u);
   EXPECT_EQ(g["nodes"], json::parse(R"(["A", "B", "C", "D", "E", "F", "G", "H", "S"])"));
   for (const json& e : g["edges"]) {
@@ -563,26 +562,26 @@ TEST(KbCommand, CheckRefusesTwoEquallySpecificTaskModelsNamingBoth) {
 TEST(KbCommand, CheckReportsABadApplicabilityConditionAtItsKey) {
   const ShippedKbCopy copy("S-to-E-x",
                            "frame: S-to-E-x\nis-a: S-to-E\nslots:\n  applies-when:\n    value:\n"
-                           "      object-slots: {hole-clearance: {below: tight}}\n");
+                           "      object-slots: {max-contact-force: {below: light}}\n");
   const auto r = run_apo({"kb", "check", "--kb", copy.kb()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(copy.task_file("S-to-E-x.yaml") +
-                       ":6:46: task model S-to-E-x: applies-when object-slots.hole-clearance.below must be a "
-                       "number, found \"tight\""),
+                       ":6:49: task model S-to-E-x: applies-when object-slots.max-contact-force.below must be a "
+                       "number, found \"light\""),
             std::string::npos)
       << r.err;
 }
 
 TEST(KbCommand, CheckWarnsOfAnUnconditionalSiblingOfAConditionalVariant) {
-  // S-to-E-deep and the shipped S-to-E-tight are both is-a S-to-E: for a pin both would apply.
-  const ShippedKbCopy copy("S-to-E-deep",
-                           "frame: S-to-E-deep\nis-a: S-to-E\nslots:\n  approach-distance: 0.05\n");
+  // S-to-A-deep and the shipped S-to-A-fragile are both is-a S-to-A: for a glass block both would apply.
+  const ShippedKbCopy copy("S-to-A-deep",
+                           "frame: S-to-A-deep\nis-a: S-to-A\nslots:\n  approach-distance: 0.05\n");
   const auto r = run_apo({"kb", "check", "--kb", copy.kb()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find(": warning: task models S-to-E-deep (" + copy.task_file("S-to-E-deep.yaml") +
-                       ":1) and S-to-E-tight (" + copy.task_file("S-to-E-tight.yaml") +
-                       ":8) both achieve S to E, neither is-a the other, and S-to-E-deep applies wherever "
-                       "S-to-E-tight does"),
+  EXPECT_NE(r.err.find(": warning: task models S-to-A-deep (" + copy.task_file("S-to-A-deep.yaml") +
+                       ":1) and S-to-A-fragile (" + copy.task_file("S-to-A-fragile.yaml") +
+                       ":6) both achieve S to A, neither is-a the other, and S-to-A-deep applies wherever "
+                       "S-to-A-fragile does"),
             std::string::npos)
       << r.err;
 }

@@ -300,8 +300,7 @@ TEST_F(KbCopy, AVariantTaskModelIsUsedAndTheTraceSaysWhy) {
   EXPECT_EQ((*deep)["slots"]["approach-distance"], 0.05);
   EXPECT_NEAR((*deep)["slots"]["guard-distance"].get<double>(), 0.06, 1e-12);
   EXPECT_NE(r.err.find("task model for S to E: S-to-E-deep (no applies-when condition; the most specific "
-                       "applicable model); not S-to-E: less specific than S-to-E-deep; not S-to-E-tight: not "
-                       "applicable: object stick1 (stick) has no value for slot hole-clearance"),
+                       "applicable model); not S-to-E: less specific than S-to-E-deep"),
             std::string::npos)
       << r.err;
 }
@@ -355,20 +354,28 @@ TEST_F(KbCopy, TwoEquallySpecificApplicableTaskModelsAreBadInputNamingBoth) {
       << r.err;
 }
 
-// The shipped close-fit variant: the pin's insertion comes from 1 cm, the stick's from the paper's 3 cm.
-TEST(PlanCommand, TightFitDemonstrationUsesTheCloseFitVariantForThePinOnly) {
-  const auto r = run_apo({"plan", kExamples + "tight-fit/demonstration.yaml"});
+// The shipped variant for fragile parts: the glass block is put down at 2 mm/s and stops at 2 N, the
+// plain block at the defaults (10 mm/s, 10 N).
+TEST(PlanCommand, FragileDemonstrationPutsTheGlassBlockDownGentlyAndTheBlockAsUsual) {
+  const auto r = run_apo({"plan", kExamples + "fragile/demonstration.yaml"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, apo::testing::read_text(kExamples + "tight-fit/expected/program.json"));
+  EXPECT_EQ(r.out, apo::testing::read_text(kExamples + "fragile/expected/program.json"));
   const nlohmann::json program = nlohmann::json::parse(r.out);
-  const nlohmann::json* tight = task_of(program, "S-to-E-tight");
-  const nlohmann::json* general = task_of(program, "S-to-E");
-  ASSERT_NE(tight, nullptr);
+  const nlohmann::json* gentle = task_of(program, "S-to-A-fragile");
+  const nlohmann::json* general = task_of(program, "S-to-A");
+  ASSERT_NE(gentle, nullptr);
   ASSERT_NE(general, nullptr);
-  EXPECT_EQ((*tight)["object"], "pin1");
-  EXPECT_EQ((*tight)["slots"]["approach-distance"], 0.01);
-  EXPECT_EQ((*general)["object"], "stick1");
-  EXPECT_EQ((*general)["slots"]["approach-distance"], 0.03);
+  EXPECT_EQ((*gentle)["object"], "glass1");
+  EXPECT_EQ((*general)["object"], "block1");
+  // The guarded move of each (the second command of move-to-contact).
+  const nlohmann::json& soft = (*gentle)["commands"][1];
+  const nlohmann::json& usual = (*general)["commands"][1];
+  ASSERT_EQ(soft["command"], "guarded-move");
+  ASSERT_EQ(usual["command"], "guarded-move");
+  EXPECT_EQ(soft["speed"], 0.002);
+  EXPECT_EQ(soft["contact-force"], 2);
+  EXPECT_EQ(usual["speed"], 0.01);
+  EXPECT_EQ(usual["contact-force"], 10);
 }
 
 TEST(PlanCommand, MissingFileIsBadInput) {

@@ -39,10 +39,10 @@ const ExampleTask kTasks[] = {
     {"stepped-holes", "after-1", "after-2"},
     {"stepped-holes", "after-2", "after-3"},
     {"stepped-holes", "after-3", "after-4"},
-    {"tight-fit", "before", "after-block1"},
-    {"tight-fit", "after-block1", "after-block2"},
-    {"tight-fit", "after-block2", "after-stick"},
-    {"tight-fit", "after-stick", "after-pin"},
+    {"fragile", "before", "after-block1"},
+    {"fragile", "after-block1", "after-glass"},
+    {"fragile", "after-glass", "after-stick1"},
+    {"fragile", "after-stick1", "after-stick2"},
 };
 
 class Golden : public ::testing::TestWithParam<ExampleTask> {};
@@ -115,30 +115,30 @@ TEST(RecognizeCommand, TextNamesThePathAndTraceShowsWhy) {
 
 // Which task model each task uses, and why each other model of its transition was not chosen.
 TEST(RecognizeCommand, ChoicesSayWhichTaskModelWasChosenAndWhyNotTheOthers) {
-  const std::string dir = kExamples + "tight-fit/";
-  const auto pin = run_apo({"recognize", dir + "after-stick.yaml", dir + "after-pin.yaml", "--json"});
-  ASSERT_EQ(pin.exit_code, 0) << pin.err;
-  const json out = json::parse(pin.out);
-  EXPECT_EQ(out["tasks"], json::array({"S-to-E-tight"}));
-  EXPECT_EQ(out["choices"], json::parse(R"([{"chosen": "S-to-E-tight",
-      "why": "object pin1 (pin) has hole-clearance 0.0001 below 0.0005; the most specific applicable model",
-      "rejected": [{"task-model": "S-to-E", "reason": "less specific than S-to-E-tight"}]}])"));
-  EXPECT_EQ(out["instances"][0]["instance"], "S-to-E-tight#1");
-  EXPECT_EQ(out["instances"][0]["slots"]["approach-distance"], 0.01);
+  const std::string dir = kExamples + "fragile/";
+  const auto glass = run_apo({"recognize", dir + "after-block1.yaml", dir + "after-glass.yaml", "--json"});
+  ASSERT_EQ(glass.exit_code, 0) << glass.err;
+  const json out = json::parse(glass.out);
+  EXPECT_EQ(out["tasks"], json::array({"S-to-A-fragile"}));
+  EXPECT_EQ(out["choices"], json::parse(R"([{"chosen": "S-to-A-fragile",
+      "why": "object glass1 (glass-block) has max-contact-force 5 below 10; the most specific applicable model",
+      "rejected": [{"task-model": "S-to-A", "reason": "less specific than S-to-A-fragile"}]}])"));
+  EXPECT_EQ(out["instances"][0]["instance"], "S-to-A-fragile#1");
+  EXPECT_EQ(out["instances"][0]["slots"]["contact-force"], 2);
 
-  const auto stick = run_apo({"recognize", dir + "after-block2.yaml", dir + "after-stick.yaml"});
-  ASSERT_EQ(stick.exit_code, 0) << stick.err;
-  EXPECT_NE(stick.out.find("path: S-to-E\n"), std::string::npos) << stick.out;
-  EXPECT_NE(
-      stick.out.find("     chosen: no applies-when condition\n"
-                     "     not S-to-E-tight: not applicable: object stick1 (stick) has no value for slot "
-                     "hole-clearance\n"),
-      std::string::npos)
-      << stick.out;
-  // A transition with one task model prints no choice.
-  const auto block = run_apo({"recognize", dir + "before.yaml", dir + "after-block1.yaml", "--json"});
+  const auto block = run_apo({"recognize", dir + "before.yaml", dir + "after-block1.yaml"});
   ASSERT_EQ(block.exit_code, 0) << block.err;
-  EXPECT_EQ(json::parse(block.out)["choices"][0]["why"], "the only task model from S to A");
+  EXPECT_NE(block.out.find("path: S-to-A\n"), std::string::npos) << block.out;
+  EXPECT_NE(
+      block.out.find("     chosen: no applies-when condition\n"
+                     "     not S-to-A-fragile: not applicable: object block1 (block) has no value for slot "
+                     "max-contact-force\n"),
+      std::string::npos)
+      << block.out;
+  // A transition with one task model prints no choice.
+  const auto stick = run_apo({"recognize", dir + "after-glass.yaml", dir + "after-stick1.yaml", "--json"});
+  ASSERT_EQ(stick.exit_code, 0) << stick.err;
+  EXPECT_EQ(json::parse(stick.out)["choices"][0]["why"], "the only task model from S to E");
 }
 
 TEST(RecognizeCommand, NothingChangedExitsOneWithASentence) {

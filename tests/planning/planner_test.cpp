@@ -27,7 +27,7 @@ std::string read(const std::string& path) {
 }
 
 const char* const kExamples[] = {"paper",      "corner",        "channel",  "plates",
-                                 "blind-hole", "stepped-holes", "tight-fit"};
+                                 "blind-hole", "stepped-holes", "fragile"};
 
 // Every example plans, its program equals the golden file exactly, and it replays. Set
 // APO_UPDATE_GOLDEN=1 to rewrite the golden files after a reviewed change.
@@ -53,7 +53,7 @@ TEST(Planner, ExamplesFollowTheDocumentedPaths) {
       {"channel", {{"S-to-B", "B-to-D"}, {"S-to-B", "B-to-D", "D-to-G"}}},
       {"plates", {{"S-to-A", "A-to-B"}}},
       {"blind-hole", {{"S-to-E", "E-to-H"}}},
-      {"tight-fit", {{"S-to-A"}, {"S-to-A"}, {"S-to-E"}, {"S-to-E-tight"}}},
+      {"fragile", {{"S-to-A"}, {"S-to-A-fragile"}, {"S-to-E"}, {"S-to-E"}}},
       {"stepped-holes",
        {{"S-to-A", "A-to-E"},
         {"S-to-B", "B-to-E"},

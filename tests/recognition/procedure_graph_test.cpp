@@ -68,16 +68,16 @@ TEST(ProcedureGraph, MacrosAreThoseOfTableTwo) {
   }
 }
 
-// A variant (S-to-E-tight is-a S-to-E) is an arc of the same transition, kept beside its model.
+// A variant (S-to-A-fragile is-a S-to-A) is an arc of the same transition, kept beside its model.
 TEST(ProcedureGraph, AVariantIsASecondArcOfItsModelsTransition) {
   const ProcedureGraph graph = ProcedureGraph::from_knowledge_base(shipped_kb());
   std::vector<std::string> names;
-  for (const TaskArc* arc : graph.between(Relation::S, Relation::E)) names.push_back(arc->task_model);
-  EXPECT_EQ(names, (std::vector<std::string>{"S-to-E", "S-to-E-tight"}));
-  const TaskArc* tight = graph.between(Relation::S, Relation::E)[1];
-  EXPECT_TRUE(is_variant(graph, *tight));
-  EXPECT_EQ(tight->action, "insert-into");
-  EXPECT_FALSE(tight->applies_when.always());
+  for (const TaskArc* arc : graph.between(Relation::S, Relation::A)) names.push_back(arc->task_model);
+  EXPECT_EQ(names, (std::vector<std::string>{"S-to-A", "S-to-A-fragile"}));
+  const TaskArc* fragile = graph.between(Relation::S, Relation::A)[1];
+  EXPECT_TRUE(is_variant(graph, *fragile));
+  EXPECT_EQ(fragile->action, "move-to-contact");
+  EXPECT_FALSE(fragile->applies_when.always());
   EXPECT_TRUE(graph.between(Relation::S, Relation::S).empty());
 }
 
@@ -85,7 +85,7 @@ TEST(ProcedureGraph, FiveTransitionsLeadIntoE) {
   const ProcedureGraph graph = ProcedureGraph::from_knowledge_base(shipped_kb());
   std::set<std::string> names;
   for (const TaskArc* arc : graph.into(Relation::E)) names.insert(arc->task_model);
-  EXPECT_EQ(names, (std::set<std::string>{"A-to-E", "B-to-E", "C-to-E", "D-to-E", "S-to-E", "S-to-E-tight"}));
+  EXPECT_EQ(names, (std::set<std::string>{"A-to-E", "B-to-E", "C-to-E", "D-to-E", "S-to-E"}));
   EXPECT_TRUE(graph.into(Relation::I).empty());
   EXPECT_TRUE(graph.into(Relation::S).empty());  // Detach and transport models are not arcs.
 }

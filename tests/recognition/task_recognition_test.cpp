@@ -69,10 +69,10 @@ const ExampleTask kExampleTasks[] = {
     {"stepped-holes/after-1.yaml", "stepped-holes/after-2.yaml", "stick2", 'E', "S-to-B B-to-E"},
     {"stepped-holes/after-2.yaml", "stepped-holes/after-3.yaml", "stick3", 'E', "S-to-A A-to-C C-to-E"},
     {"stepped-holes/after-3.yaml", "stepped-holes/after-4.yaml", "stick4", 'E', "S-to-B B-to-D D-to-E"},
-    {"tight-fit/before.yaml", "tight-fit/after-block1.yaml", "block1", 'A', "S-to-A"},
-    {"tight-fit/after-block1.yaml", "tight-fit/after-block2.yaml", "block2", 'A', "S-to-A"},
-    {"tight-fit/after-block2.yaml", "tight-fit/after-stick.yaml", "stick1", 'E', "S-to-E"},
-    {"tight-fit/after-stick.yaml", "tight-fit/after-pin.yaml", "pin1", 'E', "S-to-E-tight"},
+    {"fragile/before.yaml", "fragile/after-block1.yaml", "block1", 'A', "S-to-A"},
+    {"fragile/after-block1.yaml", "fragile/after-glass.yaml", "glass1", 'A', "S-to-A-fragile"},
+    {"fragile/after-glass.yaml", "fragile/after-stick1.yaml", "stick1", 'E', "S-to-E"},
+    {"fragile/after-stick1.yaml", "fragile/after-stick2.yaml", "stick2", 'E', "S-to-E"},
 };
 
 class ExampleTasks : public ::testing::TestWithParam<ExampleTask> {};
@@ -122,7 +122,7 @@ TEST(TaskRecognition, TheExamplesUseAllThirteenTaskModelsAndTheVariant) {
       used.insert(task.task_model);
   }
   EXPECT_EQ(used.size(), 14u);
-  EXPECT_TRUE(used.count("S-to-E-tight"));
+  EXPECT_TRUE(used.count("S-to-A-fragile"));
   EXPECT_EQ(used.size(), fixture().graph.arcs().size());
 }
 
@@ -259,31 +259,31 @@ TEST_F(WorldFiles, AStickMovedFromTheTableIntoAHoleWasLiftedFirst) {
   EXPECT_NE(r.explanation.find("lifted first"), std::string::npos) << r.explanation;
 }
 
-// The shipped variant S-to-E-tight applies to the pin (hole-clearance 0.1 mm) and not to the stick,
-// which has no hole-clearance; each choice says why the other model was not taken.
+// The shipped variant S-to-A-fragile applies to the glass block (max-contact-force 5 N) and not to the
+// block, which has no max-contact-force; each choice says why the other model was not taken.
 TEST(TaskRecognition, EachTaskSaysWhichTaskModelWasChosenAndWhyNotTheOthers) {
-  const Recognition stick = fixture().run("tight-fit/after-block2.yaml", "tight-fit/after-stick.yaml");
-  ASSERT_EQ(stick.status, RecognitionStatus::kRecognized) << trace(stick);
-  ASSERT_EQ(stick.choices.size(), 1u);
-  EXPECT_EQ(stick.choices[0].chosen->task_model, "S-to-E");
-  ASSERT_EQ(stick.choices[0].rejected.size(), 1u);
-  EXPECT_EQ(stick.choices[0].rejected[0].task_model, "S-to-E-tight");
-  EXPECT_EQ(stick.choices[0].rejected[0].reason,
-            "not applicable: object stick1 (stick) has no value for slot hole-clearance");
+  const Recognition block = fixture().run("fragile/before.yaml", "fragile/after-block1.yaml");
+  ASSERT_EQ(block.status, RecognitionStatus::kRecognized) << trace(block);
+  ASSERT_EQ(block.choices.size(), 1u);
+  EXPECT_EQ(block.choices[0].chosen->task_model, "S-to-A");
+  ASSERT_EQ(block.choices[0].rejected.size(), 1u);
+  EXPECT_EQ(block.choices[0].rejected[0].task_model, "S-to-A-fragile");
+  EXPECT_EQ(block.choices[0].rejected[0].reason,
+            "not applicable: object block1 (block) has no value for slot max-contact-force");
 
-  const Recognition pin = fixture().run("tight-fit/after-stick.yaml", "tight-fit/after-pin.yaml");
-  ASSERT_EQ(pin.status, RecognitionStatus::kRecognized) << trace(pin);
-  ASSERT_EQ(pin.choices.size(), 1u);
-  EXPECT_EQ(pin.choices[0].chosen->task_model, "S-to-E-tight");
-  EXPECT_EQ(pin.choices[0].why,
-            "object pin1 (pin) has hole-clearance 0.0001 below 0.0005; the most specific applicable model");
-  ASSERT_EQ(pin.choices[0].rejected.size(), 1u);
-  EXPECT_EQ(pin.choices[0].rejected[0].reason, "less specific than S-to-E-tight");
+  const Recognition glass = fixture().run("fragile/after-block1.yaml", "fragile/after-glass.yaml");
+  ASSERT_EQ(glass.status, RecognitionStatus::kRecognized) << trace(glass);
+  ASSERT_EQ(glass.choices.size(), 1u);
+  EXPECT_EQ(glass.choices[0].chosen->task_model, "S-to-A-fragile");
+  EXPECT_EQ(glass.choices[0].why,
+            "object glass1 (glass-block) has max-contact-force 5 below 10; the most specific applicable model");
+  ASSERT_EQ(glass.choices[0].rejected.size(), 1u);
+  EXPECT_EQ(glass.choices[0].rejected[0].reason, "less specific than S-to-A-fragile");
   // The path the demons instantiate is the chosen one, and the reasoning says why.
-  EXPECT_EQ(pin.path.arcs.at(0)->task_model, "S-to-E-tight");
-  EXPECT_NE(pin.explanation.find("through path S-to-E-tight"), std::string::npos) << pin.explanation;
-  EXPECT_NE(trace(pin).find("task 1 of pin1, task model for S to E: S-to-E-tight"), std::string::npos)
-      << trace(pin);
+  EXPECT_EQ(glass.path.arcs.at(0)->task_model, "S-to-A-fragile");
+  EXPECT_NE(glass.explanation.find("through path S-to-A-fragile"), std::string::npos) << glass.explanation;
+  EXPECT_NE(trace(glass).find("task 1 of glass1, task model for S to A: S-to-A-fragile"), std::string::npos)
+      << trace(glass);
 }
 
 TEST(TaskRecognition, ParametersComeFromTheKnowledgeBase) {

@@ -1,5 +1,5 @@
-world: tight-fit/after-block2
+world: fragile/after-glass
 objects:
   - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}
   - {name: block1, model: block, pose: {position: [-0.1, 0.05, 0], rpy: [0, 0, 0]}}
-  - {name: block2, model: block, pose: {position: [0.1, 0.05, 0], rpy: [0, 0, 0]}}
+  - {name: glass1, model: glass-block, pose: {position: [0.1, 0.05, 0], rpy: [0, 0, 0]}}

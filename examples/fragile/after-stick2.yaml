@@ -1,7 +1,7 @@
-world: tight-fit/after-pin
+world: fragile/after-stick2
 objects:
   - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}
   - {name: block1, model: block, pose: {position: [-0.1, 0.05, 0], rpy: [0, 0, 0]}}
-  - {name: block2, model: block, pose: {position: [0.1, 0.05, 0], rpy: [0, 0, 0]}}
+  - {name: glass1, model: glass-block, pose: {position: [0.1, 0.05, 0], rpy: [0, 0, 0]}}
   - {name: stick1, model: stick, pose: {position: [-0.1, 0.05, 0.01], rpy: [0, 0, 0]}}
-  - {name: pin1, model: pin, pose: {position: [0.1, 0.05, 0.01], rpy: [0, 0, 0]}}
+  - {name: stick2, model: stick, pose: {position: [0.1, 0.05, 0.01], rpy: [0, 0, 0]}}
