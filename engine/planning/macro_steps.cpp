@@ -6,6 +6,8 @@
 #include <cmath>
 #include <optional>
 
+#include "engine/frames/suggest.hpp"
+
 namespace apo::planning {
 
 using frames::Diagnostic;
@@ -49,21 +51,6 @@ std::string joined(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
   return out;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
 }
 
 // The YAML node of a macro's steps, found again in its file by the place the frame loader recorded
@@ -122,15 +109,10 @@ const CommandSchema* command_schema(std::string_view command) {
   return nullptr;
 }
 
+// The known key nearest a misspelt one, or "" (frames' one rule for what is near).
 std::string nearest_key(std::string_view key, const std::vector<std::string>& known) {
-  std::string best;
-  std::size_t best_distance = 0;
-  for (const std::string& k : known) {
-    const std::size_t d = edit_distance(key, k);
-    if (best.empty() || d < best_distance) best = k, best_distance = d;
-  }
-  // A typo changes a few letters: at most a third of the word (one letter of a short one).
-  return best_distance <= std::max<std::size_t>(1, key.size() / 3) ? best : std::string();
+  const std::vector<std::string> near = frames::nearest_names(key, known, 1);
+  return near.empty() ? std::string() : near.front();
 }
 
 std::vector<Diagnostic> check_macro_steps(const frames::Frame& macro) {
