@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       images.push_back(ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale));
     ob::CaptureObserverOptions options;
     options.task.depth_noise_m = std::atof(argv[4]) / 1000.0;
-    options.contact = apo::demons::parameters_from_kb(kb).contact;
+    options.contact = apo::recognition::Parameters::from_knowledge_base(kb).contact;
     for (int i = 5; i < argc; ++i) {
       const std::string arg = argv[i];
       const auto eq = arg.find('=');

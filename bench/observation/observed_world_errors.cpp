@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     const auto truth = apo::planning::load_demonstration(argv[2], kb, cache);
     const auto fitted = apo::planning::load_demonstration(argv[3], kb, cache);
     const auto observed = apo::planning::load_demonstration(argv[4], kb, cache);
-    const geo::ContactTolerances tolerances = apo::demons::parameters_from_kb(kb).contact;
+    const geo::ContactTolerances tolerances = apo::recognition::Parameters::from_knowledge_base(kb).contact;
     for (std::size_t k = 0; k + 1 < truth.observations.size(); ++k) {
       nlohmann::json line = {{"task", k + 1}};
       const int m = placed_object(truth.observations[k], truth.observations[k + 1]);

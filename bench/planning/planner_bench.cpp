@@ -24,7 +24,7 @@ using namespace apo;
 
 struct Setup {
   frames::KnowledgeBase kb = frames::KnowledgeBase::load(std::string(APO_SOURCE_DIR) + "/kb");
-  demons::PlanningParameters parameters = demons::parameters_from_kb(kb);
+  demons::PlanningParameters parameters = recognition::Parameters::from_knowledge_base(kb);
   recognition::ProcedureGraph graph = recognition::ProcedureGraph::from_knowledge_base(kb);
   world::ModelCache cache;
   planning::Demonstration paper = planning::load_demonstration(

@@ -29,6 +29,7 @@
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/frames/source_error.hpp"
 #include "engine/geometry/relation.hpp"
+#include "engine/recognition/parameters.hpp"
 
 namespace {
 
@@ -114,11 +115,11 @@ std::vector<Eigen::Vector3d> parse_line(std::string_view line, int line_number) 
   return normals;
 }
 
-// The default angle tolerance (degrees): slot contact-angle-tolerance of frame `parameters` in
-// parameters.yaml of the knowledge base when there is one, else the classifier's default. A missing
-// default knowledge base is no error here (classify needs none); a --kb that does not exist is.
-double default_tolerance_deg(const apo::cli::CommonOptions& common) {
-  constexpr double kFallback = apo::geometry::kDefaultAngleTolerance * 180.0 / std::numbers::pi;
+// The angle tolerance (radians) of the knowledge base's parameters.yaml, read by the one reader of frame
+// `parameters` (so a value every other command refuses is refused here too), else the classifier's
+// default. A missing default knowledge base is no error here (classify needs none); a --kb that does not
+// exist is.
+double kb_tolerance(const apo::cli::CommonOptions& common) {
   fs::path dir;
   if (!common.kb_dir.empty()) {
     dir = apo::cli::resolve_kb_dir(common);
@@ -126,40 +127,33 @@ double default_tolerance_deg(const apo::cli::CommonOptions& common) {
     try {
       dir = apo::cli::resolve_kb_dir(common);
     } catch (const InputError&) {
-      return kFallback;
+      return apo::geometry::kDefaultAngleTolerance;
     }
   }
   const fs::path file = dir / "parameters.yaml";
-  if (!fs::exists(file)) return kFallback;
+  if (!fs::exists(file)) return apo::geometry::kDefaultAngleTolerance;
   std::ifstream in(file, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
   // Only this file is read: classify does not depend on the rest of the knowledge base being sound.
   const auto kb = apo::frames::KnowledgeBase::from_text(text.str(), file.string());
-  const apo::frames::Frame* parameters = kb.find("parameters");
-  if (parameters == nullptr) return kFallback;
-  const apo::frames::Value* value = parameters->static_value("contact-angle-tolerance");
-  if (value == nullptr) return kFallback;
-  if (!value->is_number()) {
-    throw InputError(parameters->where(),
-                     "slot contact-angle-tolerance of frame parameters must be a number "
-                     "(degrees), found " +
-                         value->dump());
-  }
-  return value->get<double>();
+  if (kb.find("parameters") == nullptr) return apo::geometry::kDefaultAngleTolerance;
+  return apo::recognition::Parameters::from_knowledge_base(kb).contact.angle;
 }
 
 void run_classify(const ClassifyOptions& options) {
-  // The tolerance, checked.
-  const bool from_flag = options.angle_tolerance_deg.has_value();
-  const double tolerance_deg =
-      from_flag ? *options.angle_tolerance_deg : default_tolerance_deg(options.common);
-  if (!(tolerance_deg >= 0.0 && tolerance_deg < 45.0)) {
-    throw InputError({from_flag ? "--angle-tolerance" : "contact-angle-tolerance"},
-                     "the angle tolerance must be at least 0 and below 45 degrees, found " +
-                         std::to_string(tolerance_deg));
+  // The tolerance: the flag's, checked here, else the knowledge base's, checked by its reader.
+  double tolerance = 0.0;
+  if (options.angle_tolerance_deg) {
+    if (!(*options.angle_tolerance_deg >= 0.0 && *options.angle_tolerance_deg < 45.0)) {
+      throw InputError({"--angle-tolerance"},
+                       "the angle tolerance must be at least 0 and below 45 degrees, found " +
+                           std::to_string(*options.angle_tolerance_deg));
+    }
+    tolerance = *options.angle_tolerance_deg * std::numbers::pi / 180.0;
+  } else {
+    tolerance = kb_tolerance(options.common);
   }
-  const double tolerance = tolerance_deg * std::numbers::pi / 180.0;
 
   // Parse every line first, so that bad input prints nothing.
   const std::string input = read_stdin();

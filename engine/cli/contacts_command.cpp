@@ -16,6 +16,7 @@
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/relation.hpp"
+#include "engine/recognition/parameters.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
 
@@ -78,16 +79,6 @@ std::string format_vector(const Eigen::Vector3d& v) {
   s << std::setprecision(4) << "(" << (std::abs(v.x()) < 1e-12 ? 0.0 : v.x()) << ", "
     << (std::abs(v.y()) < 1e-12 ? 0.0 : v.y()) << ", " << (std::abs(v.z()) < 1e-12 ? 0.0 : v.z()) << ")";
   return s.str();
-}
-
-// A tolerance slot of the `parameters` frame, if the knowledge base has it as a number.
-std::optional<double> parameter(const apo::frames::KnowledgeBase* kb, const char* slot) {
-  if (kb == nullptr) return std::nullopt;
-  const apo::frames::Frame* frame = kb->find("parameters");
-  if (frame == nullptr) return std::nullopt;
-  const apo::frames::Value* value = frame->static_value(slot);
-  if (value == nullptr || !value->is_number()) return std::nullopt;
-  return value->get<double>();
 }
 
 // The contacts of one object: the result as JSON (for both outputs) and whether it has an answer.
@@ -186,14 +177,12 @@ void run_contacts(const ContactsOptions& options, apo::cli::Context& context) {
   } catch (const apo::InputError& e) {
     kb_error = e;
   }
+  // The tolerances of the parameters frame (refused as by every command), then the flags over them.
   ContactTolerances tolerances;
-  tolerances.distance = options.distance_tolerance.value_or(
-      parameter(kb.get(), "contact-distance-tolerance").value_or(tolerances.distance));
-  const std::optional<double> angle_degrees =
-      options.angle_tolerance ? options.angle_tolerance : parameter(kb.get(), "contact-angle-tolerance");
-  if (angle_degrees) tolerances.angle = *angle_degrees * kDegree;
-  tolerances.min_area =
-      options.min_area.value_or(parameter(kb.get(), "contact-min-area").value_or(tolerances.min_area));
+  if (kb) tolerances = apo::recognition::Parameters::from_knowledge_base(*kb).contact;
+  if (options.distance_tolerance) tolerances.distance = *options.distance_tolerance;
+  if (options.angle_tolerance) tolerances.angle = *options.angle_tolerance * kDegree;
+  if (options.min_area) tolerances.min_area = *options.min_area;
 
   apo::world::ModelResolver resolver;
   if (kb) {

@@ -120,8 +120,8 @@ void answer_why_observed(const ObserveOptions& o, const apo::frames::KnowledgeBa
   const auto graph = apo::recognition::ProcedureGraph::from_knowledge_base(kb);
   apo::frames::WorkingState state(kb, apo::cli::standard_demons(), true);
   apo::cli::stream_trace(o.common, state.trace());
-  const apo::planning::PlanResult result =
-      apo::planning::plan_demonstration(demonstration, state, apo::demons::parameters_from_kb(kb), graph);
+  const apo::planning::PlanResult result = apo::planning::plan_demonstration(
+      demonstration, state, apo::recognition::Parameters::from_knowledge_base(kb), graph);
   apo::cli::answer_why(o.common, state,
                        result.found ? "" : "planning the observed tasks stopped: " + result.no_answer);
 }
@@ -150,7 +150,7 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
   ob::CaptureObserverOptions options;
   options.task.depth_noise_m = o.noise_mm / 1000.0;
   options.correct = !o.no_correction;
-  options.contact = apo::demons::parameters_from_kb(kb).contact;
+  options.contact = apo::recognition::Parameters::from_knowledge_base(kb).contact;
   const ob::CaptureObservation observed =
       ob::observe_capture(capture.camera, range_images, warehouse, initial, capture.name, options);
   if (observed.status != ob::CaptureObservation::Status::kObserved) {

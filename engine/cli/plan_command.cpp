@@ -28,7 +28,7 @@ struct PlanOptions {
 
 void run_plan(const PlanOptions& o, apo::cli::Context& context) {
   const auto kb = fr::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
-  const apo::demons::PlanningParameters parameters = apo::demons::parameters_from_kb(kb);
+  const apo::demons::PlanningParameters parameters = apo::recognition::Parameters::from_knowledge_base(kb);
   const auto graph = apo::recognition::ProcedureGraph::from_knowledge_base(kb);
   apo::world::ModelCache cache;
   const apo::planning::Demonstration demonstration =

@@ -212,14 +212,15 @@ void run_recognize(const RecognizeOptions& options, apo::cli::Context& context) 
   const apo::frames::KnowledgeBase kb =
       apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(options.common));
   const rec::ProcedureGraph graph = rec::ProcedureGraph::from_knowledge_base(kb);
-  const rec::RecognitionOptions recognition_options = rec::RecognitionOptions::from_knowledge_base(kb);
+  // One reading of the parameters frame for recognition and the task frames alike.
+  const rec::Parameters parameters = rec::Parameters::from_knowledge_base(kb);
+  const rec::RecognitionOptions recognition_options = rec::RecognitionOptions::from_parameters(parameters);
   apo::world::ModelCache cache;
   const apo::world::ModelResolver resolver = apo::world::kb_model_resolver(kb);
   const apo::world::World pre = apo::world::load_world(options.pre, resolver, cache);
   const apo::world::World post = apo::world::load_world(options.post, resolver, cache);
 
   // The run's working state, its trace streamed to standard error as it happens.
-  const apo::demons::PlanningParameters parameters = apo::demons::parameters_from_kb(kb);
   apo::frames::WorkingState state(kb, apo::cli::standard_demons(), apo::cli::records_trace(options.common));
   apo::cli::stream_trace(options.common, state.trace());
 

@@ -23,7 +23,7 @@ struct ReplayOptions {
 
 void run_replay(const ReplayOptions& o, apo::cli::Context& context) {
   const auto kb = fr::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
-  const apo::demons::PlanningParameters parameters = apo::demons::parameters_from_kb(kb);
+  const apo::demons::PlanningParameters parameters = apo::recognition::Parameters::from_knowledge_base(kb);
   const apo::planning::Program program = apo::planning::load_program(o.program);
   apo::world::ModelCache cache;
   const apo::planning::Demonstration demonstration =

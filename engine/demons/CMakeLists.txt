@@ -1,4 +1,4 @@
 apo_module(demons
-  SOURCES pose_value.cpp parameters.cpp grasp.cpp finger_check.cpp task_environment.cpp assembly_demons.cpp
+  SOURCES pose_value.cpp grasp.cpp finger_check.cpp task_environment.cpp assembly_demons.cpp
     instantiation.cpp
   DEPS apo::recognition apo::world apo::geometry apo::frames Eigen3::Eigen fcl nlohmann_json::nlohmann_json)

@@ -1,10 +1,6 @@
 #include "engine/recognition/task_recognition.hpp"
 
 #include <algorithm>
-#include <numbers>
-#include <optional>
-
-#include "engine/frames/source_error.hpp"
 
 namespace apo::recognition {
 
@@ -12,29 +8,7 @@ using geometry::Relation;
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-
 std::string letter(Relation relation) { return std::string(1, geometry::relation_letter(relation)); }
-
-// A positive number from slot `slot` of the `parameters` frame (or a key of a map slot), if present.
-std::optional<double> positive_parameter(const frames::Frame& parameters, const char* slot,
-                                         const char* key = nullptr) {
-  const frames::Value* value = parameters.static_value(slot);
-  if (value == nullptr) return std::nullopt;
-  const frames::Value* number = value;
-  if (key != nullptr) {
-    if (!value->is_object() || !value->contains(key)) return std::nullopt;
-    number = &(*value)[key];
-  }
-  if (!number->is_number() || !(number->get<double>() > 0.0)) {
-    const frames::EffectiveSlot* effective = parameters.slot(slot);
-    const SourceLocation where =
-        effective != nullptr && effective->first != nullptr ? effective->first->where : parameters.where();
-    throw InputError(where, std::string("parameters: slot ") + slot + (key ? std::string(".") + key : "") +
-                                " must be a positive number, found " + number->dump());
-  }
-  return number->get<double>();
-}
 
 // The objects of a world as recognition compares them.
 std::vector<ObjectState> states_of(const world::World& world) {
@@ -64,19 +38,11 @@ Environment environment_of(const world::World& world, int index) {
 
 }  // namespace
 
-RecognitionOptions RecognitionOptions::from_knowledge_base(const frames::KnowledgeBase& kb) {
+RecognitionOptions RecognitionOptions::from_parameters(const Parameters& parameters) {
   RecognitionOptions options;
-  if (const frames::Frame* parameters = kb.find("parameters")) {
-    if (auto v = positive_parameter(*parameters, "contact-distance-tolerance")) options.contact.distance = *v;
-    if (auto v = positive_parameter(*parameters, "contact-angle-tolerance"))
-      options.contact.angle = *v * kDegree;
-    if (auto v = positive_parameter(*parameters, "contact-min-area")) options.contact.min_area = *v;
-    if (auto v = positive_parameter(*parameters, "pose-change-tolerance", "position"))
-      options.pose.position = *v;
-    if (auto v = positive_parameter(*parameters, "pose-change-tolerance", "angle"))
-      options.pose.angle = *v * kDegree;
-  }
-  options.sweep.contact = options.contact;
+  options.contact = parameters.contact;
+  options.pose = parameters.pose_change;
+  options.sweep.contact = parameters.contact;
   return options;
 }
 

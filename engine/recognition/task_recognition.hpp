@@ -30,6 +30,7 @@
 #include "engine/geometry/relation.hpp"
 #include "engine/recognition/disassembly_path.hpp"
 #include "engine/recognition/manipulated_object.hpp"
+#include "engine/recognition/parameters.hpp"
 #include "engine/recognition/procedure_graph.hpp"
 #include "engine/recognition/task_model_choice.hpp"
 #include "engine/world/world.hpp"
@@ -42,11 +43,8 @@ struct RecognitionOptions {
   PoseChangeTolerance pose;
   DisassemblyOptions sweep;  ///< Its `contact` is replaced by `contact` above.
 
-  /// The tolerances of the knowledge base's `parameters` frame (contact-distance-tolerance m,
-  /// contact-angle-tolerance deg, contact-min-area m^2, pose-change-tolerance {position m, angle deg});
-  /// the defaults above where a slot is missing. Throws apo::InputError (at the slot) for a slot that is
-  /// not a positive number.
-  static RecognitionOptions from_knowledge_base(const frames::KnowledgeBase& kb);
+  /// The tolerances of the parameters frame, as read by Parameters::from_knowledge_base (parameters.hpp).
+  static RecognitionOptions from_parameters(const Parameters& parameters);
 };
 
 enum class RecognitionStatus {

@@ -17,7 +17,7 @@ namespace apo::planning::testing {
 
 struct Shipped {
   frames::KnowledgeBase kb = frames::KnowledgeBase::load(std::string(APO_SOURCE_DIR) + "/kb");
-  demons::PlanningParameters parameters = demons::parameters_from_kb(kb);
+  demons::PlanningParameters parameters = recognition::Parameters::from_knowledge_base(kb);
   recognition::ProcedureGraph graph = recognition::ProcedureGraph::from_knowledge_base(kb);
   world::ModelCache cache;
 

@@ -5,3 +5,4 @@ apo_test(task_recognition_test SOURCES task_recognition_test.cpp DEPS apo::recog
 apo_test(interpenetration_test SOURCES interpenetration_test.cpp DEPS apo::recognition apo::world)
 apo_test(applicability_test SOURCES applicability_test.cpp DEPS apo::recognition)
 apo_test(task_model_choice_test SOURCES task_model_choice_test.cpp DEPS apo::recognition)
+apo_test(parameters_test SOURCES parameters_test.cpp DEPS apo::recognition)

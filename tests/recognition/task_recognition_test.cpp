@@ -20,7 +20,7 @@ using geometry::Relation;
 struct Fixture {
   frames::KnowledgeBase kb = frames::KnowledgeBase::load(APO_SOURCE_DIR "/kb");
   ProcedureGraph graph = ProcedureGraph::from_knowledge_base(kb);
-  RecognitionOptions options = RecognitionOptions::from_knowledge_base(kb);
+  RecognitionOptions options = RecognitionOptions::from_parameters(Parameters::from_knowledge_base(kb));
   world::ModelCache cache;
   world::ModelResolver resolver = world::kb_model_resolver(kb);
 
@@ -294,16 +294,21 @@ TEST(TaskRecognition, ParametersComeFromTheKnowledgeBase) {
   EXPECT_DOUBLE_EQ(options.pose.position, 0.001);
 }
 
-TEST(TaskRecognition, ANonPositiveToleranceIsAnInputErrorAtItsSlot) {
-  const frames::KnowledgeBase kb = frames::KnowledgeBase::from_text(
-      "frame: parameters\nslots:\n  contact-distance-tolerance: -1\n", "parameters.yaml");
-  try {
-    RecognitionOptions::from_knowledge_base(kb);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.where().file, "parameters.yaml");
-    EXPECT_EQ(error.where().line, 3);
-  }
+// The rules of the parameters frame are tested with their one reader (parameters_test.cpp); here, that
+// recognition and its disassembly sweep take the same contact tolerances from it.
+TEST(TaskRecognition, OptionsFromParametersGiveTheSweepTheSameContactTolerances) {
+  Parameters parameters;
+  parameters.contact = {0.002, 0.05, 0.0};
+  parameters.pose_change = {0.003, 0.04};
+  const RecognitionOptions options = RecognitionOptions::from_parameters(parameters);
+  EXPECT_DOUBLE_EQ(options.contact.distance, 0.002);
+  EXPECT_DOUBLE_EQ(options.contact.angle, 0.05);
+  EXPECT_DOUBLE_EQ(options.contact.min_area, 0.0);
+  EXPECT_DOUBLE_EQ(options.sweep.contact.distance, 0.002);
+  EXPECT_DOUBLE_EQ(options.sweep.contact.angle, 0.05);
+  EXPECT_DOUBLE_EQ(options.sweep.contact.min_area, 0.0);
+  EXPECT_DOUBLE_EQ(options.pose.position, 0.003);
+  EXPECT_DOUBLE_EQ(options.pose.angle, 0.04);
 }
 
 }  // namespace

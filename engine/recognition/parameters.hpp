@@ -1,0 +1,69 @@
+// The one reader of frame `parameters` of the knowledge base (kb/parameters.yaml): contact tolerances, the
+// pose-change tolerance, the paper's approach and start offsets, the safe transport height, Part II's
+// correction threshold, the gripper's finger geometry, and a check of the robot motion parameters. Every
+// command that needs one of these (recognize, plan, contacts, classify, observe, replay) reads them here,
+// so one knowledge base is accepted or refused the same way by all. It lives in recognition, the lowest
+// module that uses the tolerances; demons and planning use the same struct. Metres and radians inside.
+//
+// The rules, one per slot (a slot that is absent, or a frame `parameters` that is absent, keeps the
+// default below: the shipped file writes every slot, a test's small KB need not):
+//   slot                        type                        range                 default
+//   contact-distance-tolerance  number (m)                  > 0                   0.001
+//   contact-angle-tolerance     number (deg)                > 0 and < 45          2
+//   contact-min-area            number (m^2)                >= 0 (1)              1e-6
+//   pose-change-tolerance       {position: m, angle: deg}   each > 0 (2)          {0.001, 1}
+//   approach-distance           number (m)                  > 0                   0.03
+//   start-distance              number (m)                  > 0                   0.01
+//   safe-height                 number (m)                  > 0                   0.30
+//   pose-correction-threshold   number (m, rad)             > 0                   1e-6
+//   finger-width                number (m)                  > 0                   0.02
+//   finger-depth                number (m)                  > 0                   0.01
+//   finger-length               number (m)                  > 0                   0.04
+//   max-opening                 number (m)                  > 0                   0.12
+//   min-opening                 number (m)                  >= 0, <= max-opening  0.005
+//   move-speed, move-acceleration, guard-speed, compliant-speed, fine-acceleration, contact-force,
+//   guard-timeout, force-limit, compliance-gain, compliant-timeout
+//                               number (m/s, N, s, ...)     > 0                   not stored (3)
+// (1) 0 keeps every overlap of positive area (geometry::find_contacts keeps area >= min_area).
+// (2) Both keys, and no other.
+// (3) Checked here so that every command refuses the same file; tasks read them through the
+//     `kb-parameter` demon, and engine/planning/macro_steps.cpp applies the same rule to a step's own.
+// Every number must also be finite. The angle's bound of 45 degrees is the one `apo classify` and
+// `apo contacts` put on their --angle-tolerance flags. A slot this reader does not know is left to the
+// frame schema check.
+// A value out of range or of the wrong type: apo::InputError at the value's file:line:col, naming the
+// slot, the rule and the value seen.
+#pragma once
+
+#include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/contact.hpp"
+#include "engine/recognition/manipulated_object.hpp"
+
+namespace apo::recognition {
+
+/// The gripper: two parallel fingers, each a box, closing along the grasp's closing direction.
+struct FingerGeometry {
+  double width = 0.02;   ///< Across the closing direction and the approach (m).
+  double depth = 0.01;   ///< Along the closing direction (m).
+  double length = 0.04;  ///< Along the approach direction (m).
+  double max_opening = 0.12;
+  double min_opening = 0.005;
+};
+
+/// Every constant of recognition and planning.
+struct Parameters {
+  geometry::ContactTolerances contact;
+  PoseChangeTolerance pose_change;
+  double approach_distance = 0.03;  ///< The paper's 3 cm.
+  double start_distance = 0.01;     ///< The paper's 1 cm.
+  double safe_height = 0.30;        ///< Free space above this height (m).
+  /// Part II: an observed pose whose contact residuals (m and rad) all lie below this is left as
+  /// observed; it is the precision of the mesh files (read as floats), not an observation error.
+  double correction_threshold = 1e-6;
+  FingerGeometry fingers;
+
+  /// Reads frame `parameters` of `kb` by the rules above. Throws apo::InputError at the value.
+  static Parameters from_knowledge_base(const frames::KnowledgeBase& kb);
+};
+
+}  // namespace apo::recognition
