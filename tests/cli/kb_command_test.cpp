@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
 
 using apo::testing::run_apo;
@@ -529,22 +530,7 @@ TEST(KbCommand, TreePrintsTheIsAHierarchyWithEachFramesDoc) {
   EXPECT_EQ(run_apo({"kb", "tree", "--kb", kShipped, "--is-a", "task-modle"}).exit_code, 2);
 }
 
-// A copy of the shipped kb/ (models/ beside it) with one more task-model file.
-struct ShippedKbCopy {
-  std::filesystem::path root;
-  ShippedKbCopy(const std::string& name, const std::string& text) {
-    namespace fs = std::filesystem;
-    root = fs::temp_directory_path() / ("apo-kb-check-" + std::to_string(::getpid()) + "-" + name);
-    fs::remove_all(root);
-    fs::create_directories(root);
-    fs::copy(APO_SOURCE_DIR "/kb", root / "kb", fs::copy_options::recursive);
-    fs::copy(APO_SOURCE_DIR "/models", root / "models", fs::copy_options::recursive);
-    std::ofstream(root / "kb" / "tasks" / (name + ".yaml")) << text;
-  }
-  ~ShippedKbCopy() { std::filesystem::remove_all(root); }
-  std::string kb() const { return (root / "kb").string(); }
-  std::string task_file(const std::string& name) const { return (root / "kb" / "tasks" / name).string(); }
-};
+using apo::testing::ShippedKbCopy;
 
 TEST(KbCommand, CheckRefusesTwoEquallySpecificTaskModelsNamingBoth) {
   const ShippedKbCopy copy("S-to-E-twin",

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
 
 namespace {
@@ -43,35 +44,24 @@ class PlanScratch : public ::testing::Test {
   fs::path dir_;
 };
 
-// A copy of the shipped knowledge base to edit (its object frames find the meshes through a link).
+// The name of the running test, for its scratch copy of the knowledge base.
+std::string test_name() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+
+// A copy of the shipped knowledge base to edit.
 class PlanKbCopy : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-plan-kb-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    fs::copy(std::string(APO_SOURCE_DIR) + "/kb", dir_ / "kb", fs::copy_options::recursive);
-    fs::create_directory_symlink(std::string(APO_SOURCE_DIR) + "/models", dir_ / "models");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // Replaces the first `from` in kb file `name` by `to`; returns where `from` was (line, column from 1).
   std::pair<int, int> edit(const std::string& name, const std::string& from, const std::string& to) {
-    std::string text = apo::testing::read_text(dir_ / "kb" / name);
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at == std::string::npos) return {0, 0};
-    text.replace(at, from.size(), to);
-    std::ofstream(dir_ / "kb" / name, std::ios::binary) << text;
-    const std::size_t line_start = text.rfind('\n', at);
-    const int line =
-        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
-    return {line, static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1)) + 1};
+    const std::pair<int, int> at = copy_.edit(name, from, to);
+    EXPECT_NE(at.first, 0) << from;
+    return at;
   }
   apo::testing::RunResult plan(const std::string& format) {
     return run_apo(
         {"plan", kExamples + "paper/demonstration.yaml", "--kb", (dir_ / "kb").string(), "--format", format});
   }
-  fs::path dir_;
+  const apo::testing::ShippedKbCopy copy_{"plan-" + test_name()};
+  const fs::path dir_ = copy_.root;
 };
 
 // The speeds, forces and time-outs the URScript always used are the shipped defaults.
@@ -259,24 +249,13 @@ TEST(PlanCommand, OutWritesTheFileAndNeverOverAnInput) {
   EXPECT_EQ(apo::testing::read_text(input), before);
 }
 
-// A copy of the shipped kb/, with models/ beside it (object frames name ../../models/...), to which a
-// test adds task models.
+// A copy of the shipped kb/ to which a test adds task models.
 class KbCopy : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("apo-plan-kb-" + std::to_string(::getpid()) + "-" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    fs::copy(APO_SOURCE_DIR "/kb", root_ / "kb", fs::copy_options::recursive);
-    fs::copy(APO_SOURCE_DIR "/models", root_ / "models", fs::copy_options::recursive);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  void add_task_model(const std::string& name, const std::string& text) {
-    std::ofstream(root_ / "kb" / "tasks" / (name + ".yaml")) << text;
-  }
-  std::string kb() const { return (root_ / "kb").string(); }
-  fs::path root_;
+  void add_task_model(const std::string& name, const std::string& text) { copy_.add_task_model(name, text); }
+  std::string kb() const { return copy_.kb(); }
+  const apo::testing::ShippedKbCopy copy_{"plan-variant-" + test_name()};
+  const fs::path root_ = copy_.root;
 };
 
 // The program's task of `model`, or null.
