@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
 
 namespace {
@@ -310,5 +311,61 @@ TEST_F(Files, TiedGraspsAreReportedWithTheRuleThatBrokeTheTie) {
   EXPECT_NE(result.err.find("grasp top-x: score " + m[1].str()), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("grasp top-y: score " + m[1].str()), std::string::npos) << result.err;
 }
+
+// Issue 11, point 1: the parameters frame has one reader, so one knowledge base is accepted or refused the
+// same way (exit code and message) by every command that reads it: recognize (which once read it twice,
+// by two rule sets), plan, contacts and classify.
+struct ParametersEdit {
+  const char* name;
+  const char* from;
+  const char* to;
+  int exit_code;     // of every command
+  const char* said;  // in every command's error ("" when accepted)
+};
+
+class EveryCommandReadsParametersAlike : public ::testing::TestWithParam<ParametersEdit> {};
+
+TEST_P(EveryCommandReadsParametersAlike, OneKnowledgeBaseOneVerdict) {
+  const ParametersEdit& edit = GetParam();
+  const apo::testing::ShippedKbCopy copy(std::string("parameters-") + edit.name);
+  const auto [line, column] = copy.edit("parameters.yaml", edit.from, edit.to);
+  ASSERT_GT(line, 0) << edit.from;
+  const std::string kb = copy.kb();
+  const std::vector<std::pair<std::string, apo::testing::RunResult>> runs = {
+      {"recognize",
+       run_apo({"recognize", kExamples + "corner/before.yaml", kExamples + "corner/after.yaml", "--kb", kb})},
+      {"plan", run_apo({"plan", kExamples + "corner/demonstration.yaml", "--kb", kb})},
+      {"contacts", run_apo({"contacts", kExamples + "corner/after.yaml", "--kb", kb})},
+      {"classify", run_apo({"classify", "--kb", kb}, "1 0 0; -1 0 0\n")},
+  };
+  // The value's place: just after the `{value: ` of the edited slot.
+  const std::size_t value_column =
+      static_cast<std::size_t>(column) + std::string(edit.to).find("{value: ") + 8;
+  const std::string where =
+      kb + "/parameters.yaml:" + std::to_string(line) + ":" + std::to_string(value_column) + ": ";
+  for (const auto& [command, run] : runs) {
+    EXPECT_EQ(run.exit_code, edit.exit_code) << command << ": " << run.err;
+    if (edit.exit_code == 2) {
+      EXPECT_EQ(run.err, runs.front().second.err) << command;
+      EXPECT_NE(run.err.find(where), std::string::npos) << command << ": " << run.err;
+      EXPECT_NE(run.err.find(edit.said), std::string::npos) << command << ": " << run.err;
+      EXPECT_TRUE(run.out.empty()) << command << ": " << run.out;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RecognizeCommand, EveryCommandReadsParametersAlike,
+    ::testing::Values(
+        ParametersEdit{"ZeroMinArea", "contact-min-area: {value: 1.0e-6", "contact-min-area: {value: 0", 0,
+                       ""},
+        ParametersEdit{
+            "NegativeAngleTolerance", "contact-angle-tolerance: {value: 2,",
+            "contact-angle-tolerance: {value: -2,", 2,
+            "slot 'contact-angle-tolerance' must be a finite number above 0 and below 45 (deg), got -2"},
+        ParametersEdit{"NegativeDistanceTolerance", "contact-distance-tolerance: {value: 0.001",
+                       "contact-distance-tolerance: {value: -0.001", 2,
+                       "slot 'contact-distance-tolerance' must be a finite number above 0 (m), got -0.001"}),
+    [](const ::testing::TestParamInfo<ParametersEdit>& param) { return std::string(param.param.name); });
 
 }  // namespace
