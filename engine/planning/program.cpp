@@ -1,9 +1,13 @@
 #include "engine/planning/program.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
+#include <cmath>
+#include <limits>
 #include <sstream>
+
+#include "engine/frames/input_file.hpp"
 
 namespace apo::planning {
 
@@ -32,8 +36,67 @@ SourceLocation at(const std::string& file, const YAML::Node& node) {
   return {file, m.line + 1, m.column + 1};
 }
 
+SourceLocation at(const std::string& file, const YAML::Mark& m) { return {file, m.line + 1, m.column + 1}; }
+
+// A first pass over the parser's events, before any node is built: a program is JSON, so it refuses
+// what only YAML has and what would make building or converting the nodes unbounded. An alias (`*a`)
+// is refused outright: a recursive one (`x: &a [1, *a]`) makes a cyclic node graph and a nested chain of
+// them ("billion laughs") expands exponentially, and JSON never needs one. A key that is not a scalar
+// (`? [a, b]: 1`) has no JSON form. Nesting deeper than yaml-cpp's own guard is its syntax error.
+class ProgramEventCheck : public YAML::EventHandler {
+ public:
+  explicit ProgramEventCheck(const std::string& file) : file_(file) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { scalar(); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    throw InputError(at(file_, mark), "a program is JSON: YAML aliases (*name) are not allowed");
+  }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {
+    scalar();
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    open(mark, false);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    open(mark, true);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  // Whether the next node is a key of the innermost map.
+  bool at_key() const { return !stack_.empty() && stack_.back().map && stack_.back().expect_key; }
+  void advance() {
+    if (!stack_.empty() && stack_.back().map) stack_.back().expect_key = !stack_.back().expect_key;
+  }
+  void scalar() { advance(); }
+  void open(const YAML::Mark& mark, bool map) {
+    if (at_key()) {
+      throw InputError(at(file_, mark), std::string("a program is JSON: a map key must be a string, got a ") +
+                                            (map ? "map" : "list"));
+    }
+    stack_.push_back({map, true});
+  }
+  void close() {
+    stack_.pop_back();
+    advance();
+  }
+
+  struct Open {
+    bool map;
+    bool expect_key;
+  };
+  const std::string& file_;
+  std::vector<Open> stack_;
+};
+
 // A YAML node as JSON data: quoted scalars are strings; plain ones numbers, booleans or null when they
-// read as such.
+// read as such. A number is finite (a plain `inf` or `nan` stays a string, as JSON has no such number)
+// and an integer outside the range of long long is read as a floating-point number.
 Value to_value(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Sequence: {
@@ -43,7 +106,7 @@ Value to_value(const YAML::Node& node) {
     }
     case YAML::NodeType::Map: {
       Value out = Value::object();
-      for (const auto& kv : node) out[kv.first.as<std::string>()] = to_value(kv.second);
+      for (const auto& kv : node) out[kv.first.Scalar()] = to_value(kv.second);  // Keys are scalars.
       return out;
     }
     case YAML::NodeType::Scalar: {
@@ -61,7 +124,7 @@ Value to_value(const YAML::Node& node) {
       try {
         std::size_t used = 0;
         const double d = std::stod(s, &used);
-        if (used == s.size()) return d;
+        if (used == s.size() && std::isfinite(d)) return d;
       } catch (const std::exception&) {
       }
       return s;
@@ -71,11 +134,40 @@ Value to_value(const YAML::Node& node) {
   }
 }
 
-std::string string_field(const YAML::Node& map, const char* key, const std::string& file) {
+// The field `key` of `map`: InputError at the map when it is missing.
+YAML::Node field(const YAML::Node& map, const char* key, const std::string& file, const std::string& owner) {
   const YAML::Node v = map[key];
-  if (!v || !v.IsScalar())
-    throw InputError(at(file, map), std::string("missing or malformed field '") + key + "'");
-  return v.Scalar();
+  if (!v) throw InputError(at(file, map), owner + "missing field '" + key + "'");
+  return v;
+}
+
+// A string field (a JSON string: `object: 5` is a number, not a name).
+std::string string_field(const YAML::Node& map, const char* key, const std::string& file,
+                         const std::string& owner = {}) {
+  const YAML::Node v = field(map, key, file, owner);
+  const Value value = v.IsScalar() ? to_value(v) : Value();
+  if (!value.is_string()) {
+    throw InputError(at(file, v), owner + "field '" + key + "' must be a string, got " +
+                                      (v.IsScalar() ? value.dump()
+                                       : v.IsMap()  ? "a map"
+                                                    : "a list"));
+  }
+  return value.get<std::string>();
+}
+
+// An integer field within [low, high]: range-checked before it is narrowed.
+int int_field(const YAML::Node& map, const char* key, const std::string& file, const std::string& owner,
+              long long low, long long high) {
+  const YAML::Node v = field(map, key, file, owner);
+  const Value value = v.IsScalar() ? to_value(v) : Value();
+  if (!value.is_number_integer() || value.get<long long>() < low || value.get<long long>() > high) {
+    throw InputError(at(file, v), owner + "field '" + key + "' must be an integer from " +
+                                      std::to_string(low) + " to " + std::to_string(high) + ", got " +
+                                      (v.IsScalar() ? value.dump()
+                                       : v.IsMap()  ? "a map"
+                                                    : "a list"));
+  }
+  return static_cast<int>(value.get<long long>());
 }
 
 }  // namespace
@@ -83,6 +175,13 @@ std::string string_field(const YAML::Node& map, const char* key, const std::stri
 Program parse_program(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      ProgramEventCheck check(file);
+      while (parser.HandleNextDocument(check)) {
+      }
+    }
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "not a program (JSON or YAML): " + e.msg);
@@ -97,29 +196,22 @@ Program parse_program(const std::string& text, const std::string& file) {
     if (!t.IsMap()) throw InputError(at(file, t), "a task must be a map");
     ProgramTask task;
     task.where = at(file, t);
-    task.instance = string_field(t, "instance", file);
-    task.task_model = string_field(t, "task-model", file);
-    task.kind = string_field(t, "kind", file);
-    task.object = string_field(t, "object", file);
-    const Value observation = to_value(t["observation"]);
-    if (!observation.is_number_integer() || observation.get<long long>() < 1) {
-      throw InputError(at(file, t), "task " + task.instance + ": 'observation' must be a positive integer");
-    }
-    task.observation = static_cast<int>(observation.get<long long>());
+    task.instance = string_field(t, "instance", file, "a task: ");
+    const std::string owner = "task " + task.instance + ": ";
+    task.task_model = string_field(t, "task-model", file, owner);
+    task.kind = string_field(t, "kind", file, owner);
+    task.object = string_field(t, "object", file, owner);
+    task.observation = int_field(t, "observation", file, owner, 1, std::numeric_limits<int>::max());
     if (t["slots"]) {
-      if (!t["slots"].IsMap())
-        throw InputError(at(file, t["slots"]), "task " + task.instance + ": 'slots' must be a map");
+      if (!t["slots"].IsMap()) throw InputError(at(file, t["slots"]), owner + "'slots' must be a map");
       task.slots = to_value(t["slots"]);
     }
     const YAML::Node commands = t["commands"];
-    if (!commands || !commands.IsSequence()) {
-      throw InputError(at(file, t),
-                       "task " + task.instance + ": missing or malformed field 'commands' (a list)");
-    }
+    if (!commands || !commands.IsSequence())
+      throw InputError(at(file, t), owner + "missing or malformed field 'commands' (a list)");
     for (const YAML::Node& c : commands) {
-      if (!c.IsMap() || !c["command"] || !c["command"].IsScalar()) {
-        throw InputError(at(file, c), "task " + task.instance + ": a command must be a map with 'command'");
-      }
+      if (!c.IsMap()) throw InputError(at(file, c), owner + "a command must be a map with 'command'");
+      string_field(c, "command", file, owner + "a command: ");
       task.commands.push_back(to_value(c));
       task.command_where.push_back(at(file, c));
     }
@@ -129,11 +221,7 @@ Program parse_program(const std::string& text, const std::string& file) {
 }
 
 Program load_program(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot read the program file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_program(ss.str(), path);
+  return parse_program(frames::read_input_file(path, "program file"), path);
 }
 
 }  // namespace apo::planning

@@ -115,11 +115,18 @@ class Replayer {
     return false;
   }
 
-  // Whether the straight motion a -> b is clear; `what` says where it is not.
-  bool clear_segment(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, std::string* what) const {
+  // Whether the straight motion a -> b is clear; `what` says where it is not. The step count is bounded
+  // before it is made an integer (a longer motion is refused at `where`), so no motion goes unchecked.
+  bool clear_segment(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, std::string* what,
+                     const SourceLocation& where, const std::string& label) const {
     const double length = (b.translation() - a.translation()).norm();
     const double angle = Eigen::AngleAxisd(a.rotation().transpose() * b.rotation()).angle();
-    const int steps = std::max(1, static_cast<int>(std::ceil(std::max(length / 0.002, angle / 0.035))));
+    const double wanted = std::ceil(std::max(length / 0.002, angle / 0.035));
+    if (!(wanted <= static_cast<double>(kMaxMotionSteps))) {
+      throw InputError(where, label + ": a motion of " + num(length) + " m needs more than " +
+                                  std::to_string(kMaxMotionSteps) + " collision-check steps");
+    }
+    const int steps = std::max(1, static_cast<int>(wanted));
     for (int s = 0; s <= steps; ++s) {
       const Eigen::Isometry3d X = between(a, b, static_cast<double>(s) / steps);
       if (enters(X, params_.contact.distance, what)) {
@@ -137,13 +144,32 @@ class Replayer {
     return false;
   }
 
-  // The pose in field `key` of a command.
-  Eigen::Isometry3d pose(const Value& c, const char* key, const SourceLocation& where) const {
+  // The pose in field `key` of a command: within the workspace (replay.hpp).
+  static Eigen::Isometry3d pose(const Value& c, const char* key, const SourceLocation& where) {
+    return workspace_pose(c.contains(key) ? c[key] : Value(), std::string("field '") + key + "'", where);
+  }
+  static Eigen::Isometry3d workspace_pose(const Value& v, const std::string& what,
+                                          const SourceLocation& where) {
+    Eigen::Isometry3d X;
     try {
-      return demons::pose_from_value(c.contains(key) ? c[key] : Value(), std::string("field '") + key + "'");
+      X = demons::pose_from_value(v, what);
     } catch (const std::invalid_argument& e) {
       throw InputError(where, e.what());
     }
+    if (X.translation().cwiseAbs().maxCoeff() > kWorkspaceExtent) {
+      throw InputError(where, what + ": position " + v["position"].dump() + " is outside the workspace (" +
+                                  num(kWorkspaceExtent) + " m from the origin along each axis)");
+    }
+    return X;
+  }
+  // The string in field `key` of a command.
+  static std::string text(const Value& c, const char* key, const std::string& label,
+                          const SourceLocation& where) {
+    if (!c.contains(key) || !c[key].is_string()) {
+      throw InputError(where, label + ": field '" + key + "' must be a string, got " +
+                                  (c.contains(key) ? c[key].dump() : std::string("none")));
+    }
+    return c[key].get<std::string>();
   }
   Eigen::Vector3d direction(const Value& c, const char* key, const SourceLocation& where) const {
     try {
@@ -158,7 +184,7 @@ class Replayer {
   std::map<std::string, double> parameters(const Value& c, const std::string& label,
                                            const SourceLocation& where) const {
     std::map<std::string, double> out;
-    const CommandSchema* schema = command_schema(c.value("command", std::string()));
+    const CommandSchema* schema = command_schema(c["command"].get<std::string>());
     for (const MotionParameter& p : schema->parameters) {
       const Value v = c.contains(p.key) ? c[p.key] : Value();
       if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0) {
@@ -298,7 +324,7 @@ ReplayResult Replayer::run(const Program& program) {
     for (std::size_t ci = 0; ci < t.commands.size(); ++ci) {
       const Value& c = t.commands[ci];
       const SourceLocation where = ci < t.command_where.size() ? t.command_where[ci] : t.where;
-      const std::string name = c.value("command", std::string());
+      const std::string name = text(c, "command", t.instance + " command " + std::to_string(ci + 1), where);
       const std::string label = t.instance + " command " + std::to_string(ci + 1) + " (" + name + ")";
       std::string why;
       if (command_schema(name) == nullptr) {
@@ -307,9 +333,9 @@ ReplayResult Replayer::run(const Program& program) {
       }
       const std::map<std::string, double> p = parameters(c, label, where);
       if (name == "grasp") {
-        const int index = find(c.value("object", std::string()));
-        if (index < 0)
-          return fail(r, label, "no object " + c.value("object", std::string()) + " in the scene"), r;
+        const std::string object = text(c, "object", label, where);
+        const int index = find(object);
+        if (index < 0) return fail(r, label, "no object " + object + " in the scene"), r;
         held_ = index;
         r.log.push_back(label + ": holding " + scene_[static_cast<std::size_t>(index)].name);
         continue;
@@ -332,18 +358,15 @@ ReplayResult Replayer::run(const Program& program) {
         const Eigen::Isometry3d from = pose(c, "from", where);
         if (!at(from, &why)) return fail(r, label, why), r;
         std::vector<Eigen::Isometry3d> points{from};
-        if (c.contains("via") && c["via"].is_array()) {
-          for (std::size_t v = 0; v < c["via"].size(); ++v) {
-            try {
-              points.push_back(demons::pose_from_value(c["via"][v], "via pose " + std::to_string(v + 1)));
-            } catch (const std::invalid_argument& e) {
-              throw InputError(where, e.what());
-            }
-          }
+        if (c.contains("via")) {
+          if (!c["via"].is_array())
+            throw InputError(where, label + ": field 'via' must be a list of poses, got " + c["via"].dump());
+          for (std::size_t v = 0; v < c["via"].size(); ++v)
+            points.push_back(workspace_pose(c["via"][v], "via pose " + std::to_string(v + 1), where));
         }
         points.push_back(pose(c, "to", where));
         for (std::size_t s = 1; s < points.size(); ++s) {
-          if (!clear_segment(points[s - 1], points[s], &why)) return fail(r, label, why), r;
+          if (!clear_segment(points[s - 1], points[s], &why, where, label)) return fail(r, label, why), r;
         }
         held.X_WB = points.back();
       } else if (name == "guarded-move") {
@@ -351,7 +374,15 @@ ReplayResult Replayer::run(const Program& program) {
         const Eigen::Isometry3d from = pose(c, "from", where);
         const Eigen::Vector3d d = direction(c, "direction", where);
         if (!at(from, &why)) return fail(r, label, why), r;
-        const double max_distance = c.value("max-distance", 0.0);
+        // Bounded (1 mm steps), so that a huge or infinite one is refused instead of run.
+        const Value max_value = c.contains("max-distance") ? c["max-distance"] : Value();
+        if (!max_value.is_number() || !std::isfinite(max_value.get<double>()) ||
+            max_value.get<double>() <= 0.0 || max_value.get<double>() > kWorkspaceExtent) {
+          throw InputError(where, label + ": 'max-distance' must be a positive number of metres up to " +
+                                      num(kWorkspaceExtent) + " (the workspace), got " +
+                                      (c.contains("max-distance") ? max_value.dump() : std::string("none")));
+        }
+        const double max_distance = max_value.get<double>();
         const double touch = 1e-5;
         double free = 0.0, hit = -1.0;
         for (double s = 0.001; s <= max_distance + 1e-12; s += 0.001) {
@@ -398,7 +429,7 @@ ReplayResult Replayer::run(const Program& program) {
                  r;
         }
         if (!in_time(r, label, change.position, p)) return r;
-        if (!clear_segment(held.X_WB, to, &why)) return fail(r, label, why), r;
+        if (!clear_segment(held.X_WB, to, &why, where, label)) return fail(r, label, why), r;
         held.X_WB = to;
       } else {
         // insert: along its direction from `from` to `to`.
@@ -411,7 +442,7 @@ ReplayResult Replayer::run(const Program& program) {
           return fail(r, label, "the target does not lie along the insertion direction"), r;
         }
         if (!in_time(r, label, travel.norm(), p)) return r;
-        if (!clear_segment(from, to, &why)) return fail(r, label, why), r;
+        if (!clear_segment(from, to, &why, where, label)) return fail(r, label, why), r;
         held.X_WB = to;
       }
       if (!fingers_clear(grasp, &why)) return fail(r, label, why + " where the motion ends"), r;

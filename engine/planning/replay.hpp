@@ -31,6 +31,17 @@
 
 namespace apo::planning {
 
+/// The workspace: every position a command names (from, via, to) lies within this many metres of the
+/// world origin along each axis, and a guarded move's max-distance is at most this long. The shipped
+/// scenes span well under a metre; the limit bounds the collision steps of a motion (every 2 mm of a
+/// move, every 1 mm of a guarded move) so that a position at 1e6 m or a max-distance of 1e308 is refused
+/// at the command instead of running for hours.
+inline constexpr double kWorkspaceExtent = 10.0;
+
+/// The most collision-check steps one straight motion may take (it cannot be reached from poses in the
+/// workspace: 35 m at 2 mm a step is 17,321); checked before the count is made an integer.
+inline constexpr long long kMaxMotionSteps = 1000000;
+
 /// The outcome of a replay.
 struct ReplayResult {
   bool reproduced = false;
@@ -39,8 +50,9 @@ struct ReplayResult {
 };
 
 /// Replays `program` on `demonstration`. Throws apo::InputError (at the command) for a command that is
-/// malformed: an unknown command, a pose or direction that does not parse, or a motion parameter that is
-/// missing, not positive or not finite.
+/// malformed: an unknown command, a field of the wrong type, a pose or direction that does not parse, a
+/// position outside the workspace, a max-distance that is not a positive number within the workspace,
+/// or a motion parameter that is missing, not positive or not finite.
 ReplayResult replay(const Program& program, const Demonstration& demonstration,
                     const demons::PlanningParameters& parameters);
 

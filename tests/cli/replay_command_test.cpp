@@ -61,4 +61,41 @@ TEST(ReplayCommand, MalformedProgramIsBadInputWithItsPlace) {
   EXPECT_EQ(run_apo({"replay", "/nonexistent.json", kExamples + "paper/demonstration.yaml"}).exit_code, 2);
 }
 
+// A malformed command is refused before any motion: exit 2, the message at the command's (or the
+// value's) file:line:column, naming the field and the value seen, and nothing on stdout.
+TEST(ReplayCommand, CommandFieldOfTheWrongTypeIsBadInputAtFileLineColumn) {
+  const fs::path file =
+      fs::temp_directory_path() / ("apo-replay-type-" + std::to_string(::getpid()) + ".json");
+  const std::string head =
+      "{\"program\": \"x\", \"tasks\": [\n"
+      " {\"instance\": \"A-to-S#1\", \"task-model\": \"A-to-S\", \"kind\": \"transport\", \"object\": "
+      "\"castle1\", \"observation\": 1,\n"
+      "  \"commands\": [{\"command\": ";
+  // The grasp's object is a number: the replay refuses it at the command (line 3, column 16).
+  std::ofstream(file) << head << "\"grasp\", \"object\": 5, \"speed\": 0.1, \"acceleration\": 0.1}]}]}\n";
+  auto r = run_apo({"replay", file.string(), kExamples + "paper/demonstration.yaml"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ":3:16"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("field 'object' must be a string, got 5"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  // The command's name is a number: the reader refuses it at the value (line 3, column 28).
+  std::ofstream(file) << head << "5}]}]}\n";
+  r = run_apo({"replay", file.string(), kExamples + "paper/demonstration.yaml"});
+  fs::remove(file);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ":3:28"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("field 'command' must be a string, got 5"), std::string::npos) << r.err;
+}
+
+// A directory or the zero device as PROGRAM is a clear exit 2, not a misleading parse error or an
+// out-of-memory abort.
+TEST(ReplayCommand, ProgramThatIsNotARegularFileIsBadInput) {
+  auto r = run_apo({"replay", kExamples + "paper", kExamples + "paper/demonstration.yaml"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  r = run_apo({"replay", "/dev/zero", kExamples + "paper/demonstration.yaml"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+}
+
 }  // namespace

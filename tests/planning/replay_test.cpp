@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "engine/demons/pose_value.hpp"
@@ -183,6 +184,75 @@ TEST_F(ReplayTest, UnknownCommandIsAnInputError) {
   Program p = planned_.result.program;
   p.tasks[0].commands[1]["command"] = "teleport";
   EXPECT_THROW(run(p), InputError);
+}
+
+// The InputError a replay of `p` throws at its command (t, c); the message must contain `want`.
+void expect_input_error_at(const std::function<ReplayResult()>& replay_it, const Program& p, std::size_t t,
+                           std::size_t c, const std::string& want) {
+  try {
+    const ReplayResult r = replay_it();
+    ADD_FAILURE() << "no InputError (" << want << "), reproduced " << r.reproduced << ": " << r.reason;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "program.json");
+    EXPECT_EQ(e.where().line, p.tasks[t].command_where[c].line);
+    EXPECT_NE(e.message().find(want), std::string::npos) << e.what();
+  }
+}
+
+// A move to z = 1e6 took a collision check every 2 mm (5e8 of them); one of 5,000 km overflowed its
+// step count (undefined behaviour: its collision check was skipped). Positions are bounded by the
+// workspace and refused at the command.
+TEST_F(ReplayTest, MovePositionOutsideTheWorkspaceIsAnInputErrorAtTheCommand) {
+  const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
+  const auto [t, c] = find_command(planned, "A-to-S", "move");
+  for (const double bad : {1e6, 5e6, -10.5, 1e300}) {
+    Program p = planned;
+    p.tasks[t].commands[c]["to"]["position"][2] = bad;
+    expect_input_error_at([&] { return run(p); }, planned, t, c, "is outside the workspace (10 m");
+    if (p.tasks[t].commands[c].contains("via") && !p.tasks[t].commands[c]["via"].empty()) {
+      p = planned;
+      p.tasks[t].commands[c]["via"][0]["position"][0] = bad;
+      expect_input_error_at([&] { return run(p); }, planned, t, c, "via pose 1: position");
+    }
+  }
+  Program p = planned;
+  p.tasks[t].commands[c]["via"] = 5;
+  expect_input_error_at([&] { return run(p); }, planned, t, c, "field 'via' must be a list of poses, got 5");
+}
+
+// max-distance 1e6, 1e308 or infinite stepped 1 mm at a time for ever; a string threw a JSON type error
+// (exit 3). It must be a positive finite number within the workspace.
+TEST_F(ReplayTest, GuardedMoveMaxDistanceMustBeAPositiveNumberWithinTheWorkspace) {
+  const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
+  const auto [t, c] = find_command(planned, "S-to-A", "guarded-move");
+  for (const frames::Value& bad :
+       {frames::Value(1e6), frames::Value(1e308), frames::Value(std::numeric_limits<double>::infinity()),
+        frames::Value(std::nan("")), frames::Value(10.001), frames::Value(0.0), frames::Value(-1.0),
+        frames::Value("far"), frames::Value()}) {
+    Program p = planned;
+    if (bad.is_null()) {
+      p.tasks[t].commands[c].erase("max-distance");
+    } else {
+      p.tasks[t].commands[c]["max-distance"] = bad;
+    }
+    expect_input_error_at([&] { return run(p); }, planned, t, c,
+                          "'max-distance' must be a positive number of metres up to 10 (the workspace)");
+  }
+  Program p = planned;
+  p.tasks[t].commands[c]["max-distance"] = 10.0;  // The limit itself: a long search, but allowed.
+  EXPECT_TRUE(run(p).reproduced) << run(p).reason;
+}
+
+// `"object": 5` in a grasp, or a command name that is not a string, threw a JSON type error (exit 3).
+TEST_F(ReplayTest, CommandFieldsOfTheWrongTypeAreInputErrorsNamingTheValue) {
+  const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
+  const auto [t, c] = find_command(planned, "A-to-S", "grasp");
+  Program p = planned;
+  p.tasks[t].commands[c]["object"] = 5;
+  expect_input_error_at([&] { return run(p); }, planned, t, c, "field 'object' must be a string, got 5");
+  p = planned;
+  p.tasks[t].commands[c]["command"] = 5;
+  expect_input_error_at([&] { return run(p); }, planned, t, c, "field 'command' must be a string, got 5");
 }
 
 }  // namespace
