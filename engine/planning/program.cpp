@@ -38,75 +38,58 @@ SourceLocation at(const std::string& file, const YAML::Node& node) {
 
 SourceLocation at(const std::string& file, const YAML::Mark& m) { return {file, m.line + 1, m.column + 1}; }
 
-// A first pass over the parser's events, before any node is built: a program is JSON, so it refuses
-// what only YAML has and what would make building or converting the nodes unbounded. An alias (`*a`)
-// is refused outright: a recursive one (`x: &a [1, *a]`) makes a cyclic node graph and a nested chain of
-// them ("billion laughs") expands exponentially, and JSON never needs one. A key that is not a scalar
-// (`? [a, b]: 1`) has no JSON form. Nesting deeper than yaml-cpp's own guard is its syntax error.
-class ProgramEventCheck : public YAML::EventHandler {
+// A first pass over the parser's events, before any node is built, that refuses any alias (`*a`): a
+// recursive one (`x: &a [1, *a]`) makes a cyclic node graph and a nested chain of them ("billion
+// laughs") expands exponentially; a program is JSON and never needs one. The pass costs about two thirds
+// of YAML::Load's time, so it is run only on a text that has a '*' (every alias begins with one).
+class AliasCheck : public YAML::EventHandler {
  public:
-  explicit ProgramEventCheck(const std::string& file) : file_(file) {}
-
+  explicit AliasCheck(const std::string& file) : file_(file) {}
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override { scalar(); }
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
     throw InputError(at(file_, mark), "a program is JSON: YAML aliases (*name) are not allowed");
   }
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {
-    scalar();
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
   }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {
-    open(mark, false);
-  }
-  void OnSequenceEnd() override { close(); }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {
-    open(mark, true);
-  }
-  void OnMapEnd() override { close(); }
+  void OnMapEnd() override {}
 
  private:
-  // Whether the next node is a key of the innermost map.
-  bool at_key() const { return !stack_.empty() && stack_.back().map && stack_.back().expect_key; }
-  void advance() {
-    if (!stack_.empty() && stack_.back().map) stack_.back().expect_key = !stack_.back().expect_key;
-  }
-  void scalar() { advance(); }
-  void open(const YAML::Mark& mark, bool map) {
-    if (at_key()) {
-      throw InputError(at(file_, mark), std::string("a program is JSON: a map key must be a string, got a ") +
-                                            (map ? "map" : "list"));
-    }
-    stack_.push_back({map, true});
-  }
-  void close() {
-    stack_.pop_back();
-    advance();
-  }
-
-  struct Open {
-    bool map;
-    bool expect_key;
-  };
   const std::string& file_;
-  std::vector<Open> stack_;
 };
 
+// Refuses a map key that is not a scalar (`? [a, b]: 1`): it has no JSON form.
+void check_keys(const YAML::Node& map, const std::string& file) {
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) {
+      throw InputError(at(file, kv.first),
+                       std::string("a program is JSON: a map key must be a string, got a ") +
+                           (kv.first.IsMap()        ? "map"
+                            : kv.first.IsSequence() ? "list"
+                                                    : "null"));
+    }
+  }
+}
+
 // A YAML node as JSON data: quoted scalars are strings; plain ones numbers, booleans or null when they
-// read as such. A number is finite (a plain `inf` or `nan` stays a string, as JSON has no such number)
-// and an integer outside the range of long long is read as a floating-point number.
-Value to_value(const YAML::Node& node) {
+// read as such. Map keys must be scalars. A number is finite (a plain `inf` or `nan` stays a string, as JSON
+// has no such number) and an integer outside the range of long long is read as a floating-point number.
+Value to_value(const YAML::Node& node, const std::string& file) {
   switch (node.Type()) {
     case YAML::NodeType::Sequence: {
       Value out = Value::array();
-      for (const auto& item : node) out.push_back(to_value(item));
+      for (const auto& item : node) out.push_back(to_value(item, file));
       return out;
     }
     case YAML::NodeType::Map: {
+      check_keys(node, file);
       Value out = Value::object();
-      for (const auto& kv : node) out[kv.first.Scalar()] = to_value(kv.second);  // Keys are scalars.
+      for (const auto& kv : node) out[kv.first.Scalar()] = to_value(kv.second, file);
       return out;
     }
     case YAML::NodeType::Scalar: {
@@ -145,7 +128,7 @@ YAML::Node field(const YAML::Node& map, const char* key, const std::string& file
 std::string string_field(const YAML::Node& map, const char* key, const std::string& file,
                          const std::string& owner = {}) {
   const YAML::Node v = field(map, key, file, owner);
-  const Value value = v.IsScalar() ? to_value(v) : Value();
+  const Value value = v.IsScalar() ? to_value(v, file) : Value();
   if (!value.is_string()) {
     throw InputError(at(file, v), owner + "field '" + key + "' must be a string, got " +
                                       (v.IsScalar() ? value.dump()
@@ -159,7 +142,7 @@ std::string string_field(const YAML::Node& map, const char* key, const std::stri
 int int_field(const YAML::Node& map, const char* key, const std::string& file, const std::string& owner,
               long long low, long long high) {
   const YAML::Node v = field(map, key, file, owner);
-  const Value value = v.IsScalar() ? to_value(v) : Value();
+  const Value value = v.IsScalar() ? to_value(v, file) : Value();
   if (!value.is_number_integer() || value.get<long long>() < low || value.get<long long>() > high) {
     throw InputError(at(file, v), owner + "field '" + key + "' must be an integer from " +
                                       std::to_string(low) + " to " + std::to_string(high) + ", got " +
@@ -175,10 +158,10 @@ int int_field(const YAML::Node& map, const char* key, const std::string& file, c
 Program parse_program(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
-    {
+    if (text.find('*') != std::string::npos) {
       std::istringstream in(text);
       YAML::Parser parser(in);
-      ProgramEventCheck check(file);
+      AliasCheck check(file);
       while (parser.HandleNextDocument(check)) {
       }
     }
@@ -187,6 +170,7 @@ Program parse_program(const std::string& text, const std::string& file) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "not a program (JSON or YAML): " + e.msg);
   }
   if (!root.IsMap()) throw InputError({file, 1, 1}, "a program must be a map with 'program' and 'tasks'");
+  check_keys(root, file);
   Program program;
   program.name = string_field(root, "program", file);
   const YAML::Node tasks = root["tasks"];
@@ -194,6 +178,7 @@ Program parse_program(const std::string& text, const std::string& file) {
     throw InputError(at(file, root), "missing or malformed field 'tasks' (a list)");
   for (const YAML::Node& t : tasks) {
     if (!t.IsMap()) throw InputError(at(file, t), "a task must be a map");
+    check_keys(t, file);
     ProgramTask task;
     task.where = at(file, t);
     task.instance = string_field(t, "instance", file, "a task: ");
@@ -204,7 +189,7 @@ Program parse_program(const std::string& text, const std::string& file) {
     task.observation = int_field(t, "observation", file, owner, 1, std::numeric_limits<int>::max());
     if (t["slots"]) {
       if (!t["slots"].IsMap()) throw InputError(at(file, t["slots"]), owner + "'slots' must be a map");
-      task.slots = to_value(t["slots"]);
+      task.slots = to_value(t["slots"], file);
     }
     const YAML::Node commands = t["commands"];
     if (!commands || !commands.IsSequence())
@@ -212,7 +197,7 @@ Program parse_program(const std::string& text, const std::string& file) {
     for (const YAML::Node& c : commands) {
       if (!c.IsMap()) throw InputError(at(file, c), owner + "a command must be a map with 'command'");
       string_field(c, "command", file, owner + "a command: ");
-      task.commands.push_back(to_value(c));
+      task.commands.push_back(to_value(c, file));
       task.command_where.push_back(at(file, c));
     }
     program.tasks.push_back(std::move(task));

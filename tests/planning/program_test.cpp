@@ -162,6 +162,11 @@ TEST(Program, YamlAliasesAreRefusedAtTheAlias) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
   // An anchor alone (never aliased) is harmless.
   EXPECT_NO_THROW(parse_program(one_task("&c {\"command\": \"release\"}"), "p.json"));
+  // Nor is a '*' that is not an alias (the alias check runs only on a text that has one).
+  EXPECT_EQ(parse_program(one_task("{\"command\": \"release\", \"note\": \"a*b\"}"), "p.json")
+                .tasks[0]
+                .commands[0]["note"],
+            "a*b");
 }
 
 // JSON has no infinite or not-a-number value: a plain `inf` or `nan` in YAML stays a string, so that no
