@@ -1,5 +1,6 @@
 #include "engine/planning/program.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -117,6 +118,12 @@ Value to_value(const YAML::Node& node, const std::string& file) {
   }
 }
 
+// What a field holds, for a message: its JSON text, or the kind of node.
+std::string seen(const YAML::Node& v, const Value& value) {
+  if (v.IsScalar()) return value.dump();
+  return v.IsMap() ? "a map" : v.IsSequence() ? "a list" : "null";
+}
+
 // The field `key` of `map`: InputError at the map when it is missing.
 YAML::Node field(const YAML::Node& map, const char* key, const std::string& file, const std::string& owner) {
   const YAML::Node v = map[key];
@@ -130,10 +137,7 @@ std::string string_field(const YAML::Node& map, const char* key, const std::stri
   const YAML::Node v = field(map, key, file, owner);
   const Value value = v.IsScalar() ? to_value(v, file) : Value();
   if (!value.is_string()) {
-    throw InputError(at(file, v), owner + "field '" + key + "' must be a string, got " +
-                                      (v.IsScalar() ? value.dump()
-                                       : v.IsMap()  ? "a map"
-                                                    : "a list"));
+    throw InputError(at(file, v), owner + "field '" + key + "' must be a string, got " + seen(v, value));
   }
   return value.get<std::string>();
 }
@@ -146,9 +150,7 @@ int int_field(const YAML::Node& map, const char* key, const std::string& file, c
   if (!value.is_number_integer() || value.get<long long>() < low || value.get<long long>() > high) {
     throw InputError(at(file, v), owner + "field '" + key + "' must be an integer from " +
                                       std::to_string(low) + " to " + std::to_string(high) + ", got " +
-                                      (v.IsScalar() ? value.dump()
-                                       : v.IsMap()  ? "a map"
-                                                    : "a list"));
+                                      seen(v, value));
   }
   return static_cast<int>(value.get<long long>());
 }
@@ -166,6 +168,11 @@ Program parse_program(const std::string& text, const std::string& file) {
       }
     }
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's depth guard (its message is a bare "bad file").
+    throw InputError(
+        {file, e.mark.line + 1, e.mark.column + 1},
+        "not a program: nested " + std::to_string(e.depth()) + " levels deep, the reader's limit");
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "not a program (JSON or YAML): " + e.msg);
   }

@@ -104,6 +104,8 @@ TEST(Program, TaskFieldsOfTheWrongTypeNameTheFieldAndTheValue) {
       << e.what();
   text.replace(text.find("\"object\": 5"), 11, "\"object\": [\"c\"]");
   EXPECT_NE(error_of(text).message().find("field 'object' must be a string, got a list"), std::string::npos);
+  text.replace(text.find("\"object\": [\"c\"]"), 15, "\"object\": null");
+  EXPECT_NE(error_of(text).message().find("field 'object' must be a string, got null"), std::string::npos);
 }
 
 TEST(Program, TaskWithoutObservationIsAnInputErrorAtTheTask) {
@@ -138,6 +140,15 @@ TEST(Program, NonScalarMapKeyIsAnInputErrorAtTheKey) {
   EXPECT_NE(e.message().find("a map key must be a string, got a list"), std::string::npos) << e.what();
   EXPECT_NE(error_of("program: x\ntasks: []\n? {a: 1}\n: 2\n").message().find("got a map"),
             std::string::npos);
+}
+
+// yaml-cpp's own depth guard (500) makes 10^5 nested lists an InputError, not a stack overflow in the
+// conversion to values, and it says so (yaml-cpp's message is "bad file").
+TEST(Program, DeeplyNestedProgramIsAnInputErrorNotACrash) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const InputError e = error_of(one_task("{\"command\": \"release\", \"x\": " + deep + "}"));
+  EXPECT_EQ(e.where().file, "p.json");
+  EXPECT_NE(e.message().find("levels deep, the reader's limit"), std::string::npos) << e.what();
 }
 
 // A recursive alias made a cyclic node graph (unbounded recursion, a crash); nested aliases ("billion
