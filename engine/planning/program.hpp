@@ -42,11 +42,15 @@ struct Program {
 frames::Value program_to_json(const Program& program);
 
 /// Reads a program in its JSON form (any YAML superset of it too), keeping where each task and command is
-/// written. Throws apo::InputError at `file:line:column` for a syntax error or a missing or malformed
-/// field.
+/// written. Throws apo::InputError at `file:line:column` for a syntax error, a missing field or one of the
+/// wrong type (names are JSON strings; `observation` an integer from 1 to INT_MAX, range-checked), a map
+/// key that is not a scalar, nesting past yaml-cpp's depth guard (500), or any YAML alias (`*a`: a
+/// program is JSON, and aliases can be recursive or expand exponentially). A plain `inf` or `nan` reads
+/// as a string: no number in a program is non-finite.
 Program parse_program(const std::string& text, const std::string& file);
 
-/// Reads a program file; throws apo::InputError when it cannot be read or is malformed.
+/// Reads a program file through frames::read_input_file (a regular file within its size limit: a
+/// directory, FIFO or device is refused); throws apo::InputError when it cannot be read or is malformed.
 Program load_program(const std::string& path);
 
 }  // namespace apo::planning
