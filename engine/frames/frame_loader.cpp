@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "engine/frames/input_file.hpp"
 #include "engine/frames/suggest.hpp"
 #include "engine/frames/yaml_tree.hpp"
 
@@ -335,4 +336,60 @@ std::vector<std::unique_ptr<Frame>> parse_frames(std::string_view text, const st
 }
 
 }  // namespace detail
+}  // namespace apo::frames
+
+namespace apo::frames {
+
+SourceLocation locate_within(const SourceLocation& value_at, const std::vector<std::string>& path, bool key) {
+  using detail::YamlNode;
+  if (value_at.file.empty() || value_at.line < 1) return value_at;
+  std::string text;
+  detail::YamlTree tree;
+  try {
+    text = read_input_file(value_at.file, "frame file");
+    tree = detail::YamlTree::parse(text);
+  } catch (const std::exception&) {
+    return value_at;
+  }
+  // The node written at value_at, depth first through every document.
+  const YamlNode* node = nullptr;
+  std::vector<const YamlNode*> stack(tree.documents().rbegin(), tree.documents().rend());
+  while (!stack.empty() && node == nullptr) {
+    const YamlNode* n = stack.back();
+    stack.pop_back();
+    if (n->line() + 1 == value_at.line && n->column() + 1 == value_at.column) {
+      node = n;
+    } else if (n->IsMap()) {
+      for (const auto& [k, v] : n->pairs()) stack.push_back(v);
+    } else if (n->IsSequence()) {
+      for (const YamlNode* item : n->items()) stack.push_back(item);
+    }
+  }
+  if (node == nullptr) return value_at;
+  // Down the path, keeping the place of the deepest part found.
+  const YamlNode* at = node;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const bool last = i + 1 == path.size();
+    const YamlNode* next = nullptr;
+    const YamlNode* place = nullptr;
+    if (node->IsMap()) {
+      for (const auto& [k, v] : node->pairs()) {
+        if (k->IsScalar() && k->Scalar() == path[i]) {
+          next = v;
+          place = key && last ? k : v;
+          break;
+        }
+      }
+    } else if (node->IsSequence() && !path[i].empty() &&
+               path[i].find_first_not_of("0123456789") == std::string::npos) {
+      const std::size_t index = std::stoul(path[i]);
+      if (index < node->items().size()) next = place = node->items()[index];
+    }
+    if (next == nullptr) break;
+    node = next;
+    at = place;
+  }
+  return SourceLocation{value_at.file, at->line() + 1, at->column() + 1};
+}
+
 }  // namespace apo::frames

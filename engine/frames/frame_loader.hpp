@@ -10,6 +10,19 @@
 #include "engine/frames/diagnostic.hpp"
 #include "engine/frames/frame.hpp"
 
+namespace apo::frames {
+
+/// The place of a part of a value written in a frame file: `value_at` is where the value is written (a
+/// Located value's `where`), `path` names map keys and, as decimal numbers, sequence items below it. The
+/// place of the last key itself when `key` is true, else of its value; where a step of the path is not
+/// found, the place of the deepest part that is. The file is read again, since a loaded Value keeps only
+/// the place of the whole; `value_at` itself when the file cannot be read (a knowledge base made from
+/// text) or holds no value there.
+SourceLocation locate_within(const SourceLocation& value_at, const std::vector<std::string>& path,
+                             bool key = false);
+
+}  // namespace apo::frames
+
 namespace apo::frames::detail {
 
 class YamlNode;

@@ -1,11 +1,9 @@
 #include "engine/planning/macro_steps.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
+#include "engine/frames/frame_loader.hpp"
 #include "engine/frames/suggest.hpp"
 
 namespace apo::planning {
@@ -53,37 +51,6 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-// The YAML node of a macro's steps, found again in its file by the place the frame loader recorded
-// (the loaded values keep no places of their own); nullopt when the file cannot be read.
-std::optional<YAML::Node> steps_node(const SourceLocation& where) {
-  if (where.file.empty() || where.line < 1) return std::nullopt;
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAllFromFile(where.file);
-  } catch (const YAML::Exception&) {
-    return std::nullopt;
-  }
-  // Depth first through every document for the sequence written at `where`.
-  std::vector<YAML::Node> stack(documents.rbegin(), documents.rend());
-  while (!stack.empty()) {
-    const YAML::Node node = stack.back();
-    stack.pop_back();
-    const YAML::Mark m = node.Mark();
-    if (node.IsSequence() && m.line + 1 == where.line && m.column + 1 == where.column) return node;
-    if (node.IsMap()) {
-      for (const auto& kv : node) stack.push_back(kv.second);
-    } else if (node.IsSequence()) {
-      for (const auto& item : node) stack.push_back(item);
-    }
-  }
-  return std::nullopt;
-}
-
-SourceLocation mark(const std::string& file, const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return {file, m.line + 1, m.column + 1};
-}
-
 bool positive_finite(const Value& v) {
   return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0.0;
 }
@@ -126,15 +93,10 @@ std::vector<Diagnostic> check_macro_steps(const frames::Frame& macro) {
         {Diagnostic::Severity::kError, where, "motion macro " + macro.name() + " has no list of steps"});
     return out;
   }
-  const std::optional<YAML::Node> node = steps_node(where);
-  // The place of step i's key (or its value), else the steps'.
-  auto place = [&](std::size_t i, const std::string& key, bool value) -> SourceLocation {
-    if (!node || i >= node->size() || !(*node)[i].IsMap()) return where;
-    for (const auto& kv : (*node)[i]) {
-      if (kv.first.IsScalar() && kv.first.Scalar() == key)
-        return mark(where.file, value ? kv.second : kv.first);
-    }
-    return node ? mark(where.file, (*node)[i]) : where;
+  // The place of step i's key (or its value), else the step's, else the steps'.
+  auto place = [&](std::size_t i, const std::string& key, bool value) {
+    if (!steps[i].is_object()) return where;
+    return frames::locate_within(where, {std::to_string(i), key}, !value);
   };
   std::vector<std::string> macro_commands;
   for (const CommandSchema& s : command_schemas()) {

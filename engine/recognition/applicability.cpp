@@ -1,10 +1,9 @@
 #include "engine/recognition/applicability.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <set>
 
+#include "engine/frames/frame_loader.hpp"
 #include "engine/frames/source_error.hpp"
 
 namespace apo::recognition {
@@ -24,47 +23,10 @@ std::string keys_text() {
   return out;
 }
 
-// Where the key (or its value) at `path` inside the written applies-when value is: the file is read
-// again because a frame keeps only the place of the whole value. The whole value's place when the file
-// cannot be read (a knowledge base made from text) or the path is not found.
+// Where the key (or its value) at `path` inside the written applies-when value is; the whole slot's
+// place when it has no written value.
 SourceLocation locate(const frames::SlotDefinition& def, const std::vector<std::string>& path, bool key) {
-  const SourceLocation fallback = def.value ? def.value->where : def.where;
-  try {
-    for (const YAML::Node& document : YAML::LoadAllFromFile(def.where.file)) {
-      if (!document.IsMap() || !document["frame"] || !document["frame"].IsScalar() ||
-          document["frame"].Scalar() != def.frame->name() || !document["slots"].IsMap())
-        continue;
-      YAML::Node node = document["slots"][def.name];
-      if (!node) return fallback;
-      if (node.IsMap() && node["value"]) node.reset(node["value"]);
-      YAML::Mark mark = node.Mark();
-      for (std::size_t i = 0; i < path.size(); ++i) {
-        const bool last = i + 1 == path.size();
-        bool found = false;
-        if (node.IsMap()) {
-          for (auto it = node.begin(); it != node.end() && !found; ++it) {
-            if (!it->first.IsScalar() || it->first.Scalar() != path[i]) continue;
-            mark = key && last ? it->first.Mark() : it->second.Mark();
-            node.reset(it->second);
-            found = true;
-          }
-        } else if (node.IsSequence() && !path[i].empty() &&
-                   path[i].find_first_not_of("0123456789") == std::string::npos) {
-          const std::size_t index = std::stoul(path[i]);
-          if (index < node.size()) {
-            mark = node[index].Mark();
-            node.reset(node[index]);
-            found = true;
-          }
-        }
-        if (!found) break;
-      }
-      return SourceLocation{def.where.file, mark.line + 1, mark.column + 1};
-    }
-  } catch (const std::exception&) {
-    // Not a readable file (a knowledge base made from text): the value's place.
-  }
-  return fallback;
+  return def.value ? frames::locate_within(def.value->where, path, key) : def.where;
 }
 
 std::string class_list(const std::vector<const frames::Frame*>& classes) {

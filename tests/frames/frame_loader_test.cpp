@@ -1,15 +1,19 @@
 #include "engine/frames/frame_loader.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <regex>
 #include <string>
 
 #include "engine/frames/yaml_tree.hpp"
 
-namespace apo::frames::detail {
+namespace apo::frames {
 namespace {
+using namespace detail;
 
 // Plain scalars made of digits, signs, dots and exponent letters are typed as the YAML 1.2 core schema's
 // integer and float patterns say; the loader matches them by hand, checked here against std::regex.
@@ -51,5 +55,25 @@ TEST(FrameLoader, NumbersWordsAndQuotedScalarsFromText) {
                                                "1e", ".", "+", 1e20])"));
 }
 
+// A value written in a file, and places inside it found again by their path:
+//   line 3    steps:
+//   line 4      - {command: move, to: goal}      (item 0 at column 7, key `to` at 23, value at 27)
+//   line 5      - {command: align}
+TEST(FrameLoader, LocateWithinFindsKeysValuesAndItemsBelowAWrittenValue) {
+  const auto file = std::filesystem::temp_directory_path() / ("apo-locate-" + std::to_string(::getpid()));
+  std::ofstream(file) << "frame: m\nslots:\n  steps:\n    - {command: move, to: goal}\n"
+                         "    - {command: align}\n";
+  const SourceLocation steps{file.string(), 4, 5};
+  EXPECT_EQ(locate_within(steps, {"0", "to"}, true).str(), file.string() + ":4:23");
+  EXPECT_EQ(locate_within(steps, {"0", "to"}, false).str(), file.string() + ":4:27");
+  // A key that is not there: the deepest part found, the item.
+  EXPECT_EQ(locate_within(steps, {"1", "until"}, true).str(), file.string() + ":5:7");
+  EXPECT_EQ(locate_within(steps, {"7"}).str(), steps.str());
+  // No value written there, or no file: the place given.
+  EXPECT_EQ(locate_within({file.string(), 2, 1}, {"0"}).str(), file.string() + ":2:1");
+  EXPECT_EQ(locate_within({"<text>", 3, 5}, {"0"}).str(), "<text>:3:5");
+  std::filesystem::remove(file);
+}
+
 }  // namespace
-}  // namespace apo::frames::detail
+}  // namespace apo::frames
