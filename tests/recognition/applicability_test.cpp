@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/frames/source_error.hpp"
+#include "tests/recognition/test_kb.hpp"
 
 namespace apo::recognition {
 namespace {
@@ -16,13 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using geometry::Relation;
 
-// A knowledge base of (file name, text) pairs that must load without error.
-frames::KnowledgeBase from_texts(const std::vector<std::pair<std::string, std::string>>& files) {
-  std::vector<frames::Diagnostic> diagnostics;
-  frames::KnowledgeBase kb = frames::KnowledgeBase::from_texts(files, diagnostics);
-  EXPECT_FALSE(frames::has_errors(diagnostics)) << diagnostics.front().str();
-  return kb;
-}
+using testing::from_texts;
 
 // Object frames the conditions read: a peg with a small clearance, a loose pin, a block without one.
 const char* const kObjects =

@@ -6,19 +6,14 @@
 #include <vector>
 
 #include "engine/frames/source_error.hpp"
+#include "tests/recognition/test_kb.hpp"
 
 namespace apo::recognition {
 namespace {
 
 using geometry::Relation;
 
-// A knowledge base of (file name, text) pairs that must load without error.
-frames::KnowledgeBase from_texts(const std::vector<std::pair<std::string, std::string>>& files) {
-  std::vector<frames::Diagnostic> diagnostics;
-  frames::KnowledgeBase kb = frames::KnowledgeBase::from_texts(files, diagnostics);
-  EXPECT_FALSE(frames::has_errors(diagnostics)) << diagnostics.front().str();
-  return kb;
-}
+using testing::from_texts;
 
 // The root of the arcs, two object classes, and the general S-to-E; `more` adds task models.
 frames::KnowledgeBase kb_with(const std::string& more) {
