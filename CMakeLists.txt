@@ -34,8 +34,9 @@ set(APO_INSTALL_KB_DIR "${CMAKE_INSTALL_FULL_DATADIR}/apo/kb")
 
 include(cmake/ApoModule.cmake)
 
-# The modules, in dependency order (DESIGN.md): each depends only on those before it.
-set(APO_MODULES frames geometry world recognition demons planning observation)
+# The modules, in dependency order (docs/design.md): each depends only on those before it. core holds
+# the failure kinds and the reading of user files, which every module uses.
+set(APO_MODULES core frames geometry world recognition demons planning observation)
 foreach(module IN LISTS APO_MODULES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/engine/${module}/CMakeLists.txt")
     add_subdirectory(engine/${module})
@@ -50,7 +51,7 @@ if(APO_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  foreach(module IN LISTS APO_MODULES ITEMS cli docs)
+  foreach(module IN LISTS APO_MODULES ITEMS cli docs support)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tests/${module}/CMakeLists.txt")
       add_subdirectory(tests/${module})
     endif()

@@ -26,8 +26,8 @@
 #include <vector>
 
 #include "engine/cli/command.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/frames/knowledge_base.hpp"
-#include "engine/frames/source_error.hpp"
 #include "engine/geometry/relation.hpp"
 #include "engine/recognition/parameters.hpp"
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <system_error>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/frames/suggest.hpp"
 #include "engine/frames/trace.hpp"
 #include "engine/frames/why.hpp"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/cli/command.hpp"
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App apo{"apo: Assembly Plan from Observation"};

@@ -3,7 +3,7 @@
 #include <any>
 #include <stdexcept>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 namespace apo::demons {
 
@@ -22,7 +22,8 @@ void fill_in_order(frames::WorkingState& state, TaskEnvironment& env,
                    const std::vector<frames::InstanceId>& order, InstantiationResult& result) {
   try {
     for (frames::InstanceId id : order) {
-      const frames::TraceReason reason(state.trace(), "instantiating the path's task frame " + state.name(id));
+      const frames::TraceReason reason(state.trace(),
+                                       "instantiating the path's task frame " + state.name(id));
       for (const std::string& slot : fillable_slots(state.frame(id))) state.get(id, slot);
     }
   } catch (const InputError&) {

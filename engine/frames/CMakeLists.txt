@@ -1,7 +1,5 @@
 apo_module(frames
   SOURCES
-    source_error.cpp
-    input_file.cpp
     value.cpp
     diagnostic.cpp
     symbol_table.cpp
@@ -17,4 +15,4 @@ apo_module(frames
     query.cpp
     validation.cpp
     suggest.cpp
-  DEPS yaml-cpp nlohmann_json::nlohmann_json)
+  DEPS apo::core yaml-cpp nlohmann_json::nlohmann_json)

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "engine/frames/input_file.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/frames/suggest.hpp"
 #include "engine/frames/yaml_tree.hpp"
 
@@ -346,7 +346,7 @@ SourceLocation locate_within(const SourceLocation& value_at, const std::vector<s
   std::string text;
   detail::YamlTree tree;
   try {
-    text = read_input_file(value_at.file, "frame file");
+    text = core::read_input_file(value_at.file, "frame file");
     tree = detail::YamlTree::parse(text);
   } catch (const std::exception&) {
     return value_at;

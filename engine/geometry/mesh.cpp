@@ -14,8 +14,8 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "engine/frames/input_file.hpp"
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/geometry/coarse_surface.hpp"
 
 namespace apo::geometry {
@@ -512,7 +512,7 @@ class MeshFolderIOSystem : public Assimp::DefaultIOSystem {
     });
     if (!inside) return false;
     try {
-      frames::require_input_file(path, "file", kMaxMeshFileBytes);
+      core::require_input_file(path, "file", kMaxMeshFileBytes);
     } catch (const InputError&) {
       return false;
     }
@@ -567,7 +567,7 @@ TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
   if (!(std::isfinite(scale) && scale > 0.0)) {
     throw InputError(where, "mesh scale " + std::to_string(scale) + " is not a positive number");
   }
-  frames::require_input_file(path, "mesh file", kMaxMeshFileBytes);
+  core::require_input_file(path, "mesh file", kMaxMeshFileBytes);
 
   // Read with assimp and have it check its own data structure (face indices among them) before any
   // post-processing step, which would crash on a face index out of range.

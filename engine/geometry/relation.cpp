@@ -4,11 +4,12 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <boost/container/small_vector.hpp>
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <stdexcept>
+
+#include "engine/core/demand.hpp"
 
 namespace apo::geometry {
 
@@ -43,7 +44,7 @@ Dof relation_dof(Relation relation) {
     case Relation::I:
       return {0, 0, 3};
   }
-  assert(false && "unknown relation");
+  APO_DEMAND(false, "unknown relation");
   return {};
 }
 
@@ -504,8 +505,8 @@ Classification classify(std::span<const Eigen::Vector3d> normals_W, double angle
     classify_spatial(out, t);
   }
   out.dof = relation_dof(out.relation);
-  assert(out.maintaining_basis_W.cols() == out.dof.maintaining);
-  assert(out.detaching_basis_W.cols() == out.dof.detaching);
+  APO_DEMAND(out.maintaining_basis_W.cols() == out.dof.maintaining);
+  APO_DEMAND(out.detaching_basis_W.cols() == out.dof.detaching);
   return out;
 }
 

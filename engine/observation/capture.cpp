@@ -3,12 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <sstream>
 
-#include "engine/frames/input_file.hpp"
+#include "engine/core/demand.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/geometry/pose.hpp"
 #include "engine/world/world_file.hpp"
 
@@ -80,7 +80,7 @@ class ManifestReader {
     if (!node.IsScalar() || node.Scalar().empty()) fail(node, what + " must be a file path");
     const fs::path path = manifest_.parent_path() / node.Scalar();
     try {
-      frames::require_input_file(path, what + " '" + node.Scalar() + "'");
+      core::require_input_file(path, what + " '" + node.Scalar() + "'");
     } catch (const InputError& e) {
       fail(node, e.message());
     }
@@ -219,7 +219,7 @@ std::string capture_to_yaml(const Capture& capture, const fs::path& folder) {
 }
 
 GreyImage load_brightness_frame(const Capture& capture, std::size_t index) {
-  assert(index < capture.brightness.size());
+  APO_DEMAND(index < capture.brightness.size());
   const fs::path& path = capture.brightness[index];
   try {
     GreyImage image = read_grey_png(path);
@@ -232,7 +232,7 @@ GreyImage load_brightness_frame(const Capture& capture, std::size_t index) {
 }
 
 DepthImage load_depth_frame(const Capture& capture, std::size_t index) {
-  assert(index < capture.depth.size());
+  APO_DEMAND(index < capture.depth.size());
   const DepthFrame& frame = capture.depth[index];
   try {
     DepthImage image = read_depth_png(frame.image);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/observation/png_io.hpp"
 
 namespace apo::observation {

@@ -2,14 +2,14 @@
 
 #include <png.h>
 
-#include <cassert>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
-#include "engine/frames/input_file.hpp"
-#include "engine/frames/source_error.hpp"
+#include "engine/core/demand.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/core/input_file.hpp"
 
 namespace apo::observation {
 
@@ -159,7 +159,7 @@ bool encode_grey(int width, int height, int bit_depth, std::vector<png_bytep>* r
 
 template <class Pixel>
 Image<Pixel> read_grey(const fs::path& path, int bit_depth) {
-  const std::string bytes = frames::read_input_file(path, "image file", kMaxImageFileBytes);
+  const std::string bytes = core::read_input_file(path, "image file", kMaxImageFileBytes);
   Header header;
   std::vector<unsigned char> raw;
   std::vector<png_bytep> rows;
@@ -175,8 +175,8 @@ Image<Pixel> read_grey(const fs::path& path, int bit_depth) {
 
 template <class Pixel>
 std::string encode(const Image<Pixel>& image, int bit_depth) {
-  assert(image.width > 0 && image.height > 0);
-  assert(image.pixels.size() == static_cast<std::size_t>(image.width) * image.height);
+  APO_DEMAND(image.width > 0 && image.height > 0);
+  APO_DEMAND(image.pixels.size() == static_cast<std::size_t>(image.width) * image.height);
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   // libpng takes non-const row pointers but does not write through them when encoding.
   auto* base = const_cast<Pixel*>(image.pixels.data());

@@ -1,10 +1,10 @@
 #include "engine/observation/point_cloud.hpp"
 
-#include <cassert>
 #include <cmath>
 #include <sstream>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/demand.hpp"
+#include "engine/core/input_error.hpp"
 
 namespace apo::observation {
 
@@ -50,7 +50,7 @@ Eigen::Vector3d project(const Camera& camera, const Eigen::Vector3d& p_W) {
 }
 
 PointCloud back_project(const Camera& camera, const RangeImage& image, std::span<const int> pixels) {
-  assert(image.width == camera.width && image.height == camera.height);
+  APO_DEMAND(image.width == camera.width && image.height == camera.height);
   PointCloud cloud;
   cloud.points_W.reserve(pixels.size());
   cloud.pixels.reserve(pixels.size());

@@ -10,7 +10,7 @@
 #include <numeric>
 #include <sstream>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/observation/kd_tree.hpp"
 #include "engine/observation/silhouette.hpp"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 namespace apo::observation {
 

@@ -1,10 +1,11 @@
 #include "engine/observation/ray_caster.hpp"
 
-#include <cassert>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+
+#include "engine/core/demand.hpp"
 
 namespace apo::observation {
 
@@ -48,7 +49,7 @@ RayCaster::RayCaster(const RayCastDevice& device, const std::vector<PosedMesh>& 
   scene_ = rtcNewScene(device_);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
   for (const PosedMesh& posed : meshes) {
-    assert(posed.mesh != nullptr);
+    APO_DEMAND(posed.mesh != nullptr);
     const TriangleMesh& mesh = *posed.mesh;
     if (mesh.triangles.empty()) continue;
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -64,8 +65,8 @@ RayCaster::RayCaster(const RayCastDevice& device, const std::vector<PosedMesh>& 
         geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
       for (int k = 0; k < 3; ++k) {
-        assert(mesh.triangles[i][k] >= 0 &&
-               static_cast<std::size_t>(mesh.triangles[i][k]) < mesh.vertices_B.size());
+        APO_DEMAND(mesh.triangles[i][k] >= 0 &&
+                   static_cast<std::size_t>(mesh.triangles[i][k]) < mesh.vertices_B.size());
         indices[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
       }
     }
@@ -128,7 +129,7 @@ std::optional<RayHit> RayCaster::cast(const Eigen::Vector3d& p_WO, const Eigen::
 
 void RayCaster::cast16(const Eigen::Vector3d& p_WO, const Eigen::Vector3d* d_W, int count,
                        std::optional<RayHit>* hits) const {
-  assert(count >= 0 && count <= 16);
+  APO_DEMAND(count >= 0 && count <= 16);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   alignas(64) RTCRayHit16 rays{};

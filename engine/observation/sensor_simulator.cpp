@@ -1,9 +1,10 @@
 #include "engine/observation/sensor_simulator.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <stdexcept>
+
+#include "engine/core/demand.hpp"
 
 namespace apo::observation {
 
@@ -88,7 +89,7 @@ View render_view(const RayCastDevice& device, const Scene& scene, const SensorOp
   // The scene: each object's id is its index.
   std::vector<PosedMesh> meshes;
   for (std::size_t i = 0; i < scene.size(); ++i) {
-    assert(scene[i].mesh != nullptr);
+    APO_DEMAND(scene[i].mesh != nullptr);
     meshes.push_back({scene[i].mesh, scene[i].X_WB, static_cast<int>(i)});
   }
   const RayCaster caster(device, meshes);

@@ -1,9 +1,10 @@
 #include "engine/observation/silhouette.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
+
+#include "engine/core/demand.hpp"
 
 namespace apo::observation {
 
@@ -14,8 +15,8 @@ Silhouette::Silhouette(const Camera& camera, const RangeImage& after,
       appeared_(appeared),
       tolerance_m_(tolerance_m),
       X_CW_(camera.X_WC.inverse()) {
-  assert(after.width == camera.width && after.height == camera.height);
-  assert(appeared.size() == after.pixels.size());
+  APO_DEMAND(after.width == camera.width && after.height == camera.height);
+  APO_DEMAND(appeared.size() == after.pixels.size());
   const int width = after.width, height = after.height;
 
   // The mask's bounding box, widened.

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cassert>
 #include <cmath>
 #include <cstdint>
+
+#include "engine/core/demand.hpp"
 
 namespace apo::observation {
 
@@ -15,7 +16,7 @@ constexpr std::int32_t kGainOne = 1 << kGainBits;
 }  // namespace
 
 double frame_difference(const GreyImage& a, const GreyImage& b, const SegmentationOptions& options) {
-  assert(a.width == b.width && a.height == b.height);
+  APO_DEMAND(a.width == b.width && a.height == b.height);
   const std::size_t n = a.pixels.size();
   if (n == 0) return 0;
   const std::uint8_t* pa = a.pixels.data();

@@ -2,7 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "engine/frames/input_file.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
 
@@ -34,7 +34,7 @@ std::filesystem::path world_path(const std::filesystem::path& file, const YAML::
 
 Demonstration load_demonstration(const std::filesystem::path& file, const frames::KnowledgeBase& kb,
                                  world::ModelCache& cache) {
-  const std::string text = frames::read_input_file(file, "demonstration file", world::kMaxWorldFileBytes);
+  const std::string text = core::read_input_file(file, "demonstration file", world::kMaxWorldFileBytes);
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/input_error.hpp"
 #include "engine/frames/knowledge_base.hpp"
-#include "engine/frames/source_error.hpp"
 #include "engine/world/model_cache.hpp"
 #include "engine/world/world.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/planning/macro_steps.hpp"
 
 namespace apo::planning {

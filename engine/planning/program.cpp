@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "engine/frames/input_file.hpp"
+#include "engine/core/input_file.hpp"
 
 namespace apo::planning {
 
@@ -213,7 +213,7 @@ Program parse_program(const std::string& text, const std::string& file) {
 }
 
 Program load_program(const std::string& path) {
-  return parse_program(frames::read_input_file(path, "program file"), path);
+  return parse_program(core::read_input_file(path, "program file"), path);
 }
 
 }  // namespace apo::planning

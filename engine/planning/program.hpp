@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/frames/value.hpp"
 
 namespace apo::planning {
@@ -49,7 +49,7 @@ frames::Value program_to_json(const Program& program);
 /// as a string: no number in a program is non-finite.
 Program parse_program(const std::string& text, const std::string& file);
 
-/// Reads a program file through frames::read_input_file (a regular file within its size limit: a
+/// Reads a program file through core::read_input_file (a regular file within its size limit: a
 /// directory, FIFO or device is refused); throws apo::InputError when it cannot be read or is malformed.
 Program load_program(const std::string& path);
 

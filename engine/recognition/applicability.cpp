@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "engine/core/input_error.hpp"
 #include "engine/frames/frame_loader.hpp"
-#include "engine/frames/source_error.hpp"
 
 namespace apo::recognition {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 namespace apo::recognition {
 

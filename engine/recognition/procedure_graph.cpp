@@ -4,7 +4,7 @@
 #include <functional>
 #include <set>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 namespace apo::recognition {
 

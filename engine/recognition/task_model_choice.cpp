@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 namespace apo::recognition {
 

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/geometry/polyhedron.hpp"
 
 namespace apo::world {

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "engine/frames/input_file.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/geometry/pose.hpp"
 
 namespace apo::world {
@@ -114,7 +114,7 @@ ModelResolver no_models() {
 }
 
 World load_world(const std::filesystem::path& file, const ModelResolver& resolver, ModelCache& cache) {
-  return parse_world(frames::read_input_file(file, "world-model file", kMaxWorldFileBytes), file, resolver,
+  return parse_world(core::read_input_file(file, "world-model file", kMaxWorldFileBytes), file, resolver,
                      cache);
 }
 

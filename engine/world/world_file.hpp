@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/world/model_cache.hpp"
 #include "engine/world/world.hpp"
 

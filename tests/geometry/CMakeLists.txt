@@ -11,3 +11,4 @@ target_compile_options(polyhedron_test PRIVATE -Wno-maybe-uninitialized)  # Boos
 apo_test(penetration_test SOURCES penetration_test.cpp DEPS apo::geometry)
 apo_test(contact_test SOURCES contact_test.cpp DEPS apo::geometry)
 apo_test(pose_correction_test SOURCES pose_correction_test.cpp DEPS apo::geometry)
+apo_test(angle_test SOURCES angle_test.cpp DEPS apo::geometry)

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/polyhedron.hpp"
 #include "engine/geometry/relation.hpp"

@@ -11,7 +11,7 @@
 #include <random>
 #include <set>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "tests/geometry/geometry_test_util.hpp"
 
 namespace apo::geometry {

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <random>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 namespace apo::observation {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "tests/observation/observation_scenes.hpp"
 
 namespace apo::observation {

@@ -8,7 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "engine/observation/plane_segmentation.hpp"
 #include "engine/observation/range_difference.hpp"
 #include "tests/observation/observation_scenes.hpp"

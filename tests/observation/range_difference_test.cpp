@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "tests/observation/observation_scenes.hpp"
 
 namespace apo::observation {

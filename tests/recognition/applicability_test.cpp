@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 #include "tests/recognition/test_kb.hpp"
 
 namespace apo::recognition {

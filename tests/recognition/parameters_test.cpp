@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 namespace apo::recognition {
 namespace {
@@ -149,7 +149,8 @@ TEST(Parameters, PoseChangeToleranceRefusesANonPositiveKeyNamingIt) {
 }
 
 TEST(Parameters, PoseChangeToleranceRefusesANumberAMissingKeyAndAStrayKey) {
-  for (const char* value : {"0.001", "{value: {position: 0.001}}", "{value: {position: 0.001, angle: 1, speed: 2}}"}) {
+  for (const char* value :
+       {"0.001", "{value: {position: 0.001}}", "{value: {position: 0.001, angle: 1, speed: 2}}"}) {
     const InputError e = error_of(std::string("  pose-change-tolerance: ") + value + "\n");
     EXPECT_NE(
         std::string(e.what()).find("'pose-change-tolerance' must be {position: metres, angle: degrees}"),

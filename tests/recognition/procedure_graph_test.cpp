@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/input_error.hpp"
 #include "engine/frames/knowledge_base.hpp"
-#include "engine/frames/source_error.hpp"
 
 namespace apo::recognition {
 namespace {

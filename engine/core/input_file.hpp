@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-namespace apo::frames {
+namespace apo::core {
 
 /// The default size limit of a user file, in bytes (1 GiB): far above any file apo ships or writes.
 inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{1} << 30;
@@ -25,4 +25,4 @@ void require_input_file(const std::filesystem::path& path, const std::string& wh
 std::string read_input_file(const std::filesystem::path& path, const std::string& what,
                             std::uintmax_t max_bytes = kMaxInputFileBytes);
 
-}  // namespace apo::frames
+}  // namespace apo::core

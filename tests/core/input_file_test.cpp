@@ -1,7 +1,7 @@
 // Opening user files: only regular files are read; a directory, a FIFO, a device, a symbolic-link loop
 // or a file over the size limit is an apo::InputError naming the path and saying what it is instead,
 // at once (no read of the zero device, no wait for a FIFO's writer).
-#include "engine/frames/input_file.hpp"
+#include "engine/core/input_file.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
-namespace apo::frames {
+namespace apo::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -94,4 +94,4 @@ TEST_F(InputFileTest, FileOverTheSizeLimitIsRefusedBeforeReading) {
 }
 
 }  // namespace
-}  // namespace apo::frames
+}  // namespace apo::core

@@ -1,4 +1,4 @@
-#include "engine/frames/input_file.hpp"
+#include "engine/core/input_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -7,9 +7,9 @@
 #include <cerrno>
 #include <cstring>
 
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
-namespace apo::frames {
+namespace apo::core {
 
 namespace {
 
@@ -105,4 +105,4 @@ std::string read_input_file(const std::filesystem::path& path, const std::string
   return content;
 }
 
-}  // namespace apo::frames
+}  // namespace apo::core

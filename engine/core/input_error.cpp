@@ -1,4 +1,4 @@
-#include "engine/frames/source_error.hpp"
+#include "engine/core/input_error.hpp"
 
 #include <utility>
 
