@@ -56,19 +56,12 @@ Eigen::Vector3d added_normal(const recognition::DisassemblyStage& start,
 }
 
 Eigen::Isometry3d pose_arg(DemonContext& c, const char* name) {
-  try {
-    return pose_from_value(c.arg(name), std::string("argument '") + name + "'");
-  } catch (const std::invalid_argument& e) {
-    c.fail(e.what());
-  }
+  return pose_from_value(c.arg(name), "demon '" + c.demon().name + "': argument '" + name + "'", c.where());
 }
 
 Eigen::Vector3d direction_arg(DemonContext& c, const char* name) {
-  try {
-    return direction_from_value(c.arg(name), std::string("argument '") + name + "'");
-  } catch (const std::invalid_argument& e) {
-    c.fail(e.what());
-  }
+  return direction_from_value(c.arg(name), "demon '" + c.demon().name + "': argument '" + name + "'",
+                              c.where());
 }
 
 double number_arg(DemonContext& c, const char* name) {
@@ -217,12 +210,7 @@ Value select_grasp(DemonContext& c) {
   if (!env.grasp) {
     const Eigen::Vector3d approach_W = direction_arg(c, "approach");
     (void)pose_arg(c, "goal");
-    std::vector<Grasp> candidates;
-    try {
-      candidates = candidate_grasps(t.object(), env.parameters->fingers);
-    } catch (const std::invalid_argument& e) {
-      c.fail("object " + t.object().name + ": " + e.what());
-    }
+    const std::vector<Grasp> candidates = candidate_grasps(t.object(), env.parameters->fingers);
     const bool synthesised = !candidates.empty() && candidates.front().synthesised;
     c.record_input(
         std::to_string(candidates.size()) + " candidate grasp(s) of " + t.object().name +

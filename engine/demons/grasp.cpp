@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-#include <stdexcept>
 
 #include "engine/demons/pose_value.hpp"
+#include "engine/frames/frame_loader.hpp"
+#include "engine/geometry/angle.hpp"
 
 namespace apo::demons {
 
@@ -26,16 +26,22 @@ Eigen::Isometry3d Grasp::X_OG() const {
 
 namespace {
 
-Eigen::Vector3d vector3(const Value& v, const char* field) {
-  if (!v.contains(field)) throw std::invalid_argument(std::string("grasp has no '") + field + "'");
+// The place of `field` of the grasp written at `where`.
+SourceLocation field_at(const SourceLocation& where, const char* field) {
+  return where.file.empty() ? where : frames::locate_within(where, {field});
+}
+
+Eigen::Vector3d vector3(const Value& v, const char* field, const SourceLocation& where) {
+  if (!v.contains(field)) throw InputError(where, std::string("grasp has no '") + field + "'");
   const Value& x = v[field];
   if (!x.is_array() || x.size() != 3 ||
       !std::all_of(x.begin(), x.end(), [](const Value& c) { return c.is_number(); })) {
-    throw std::invalid_argument(std::string("grasp field '") + field + "' must be [x, y, z], got " +
-                                x.dump());
+    throw InputError(field_at(where, field),
+                     std::string("grasp field '") + field + "' must be [x, y, z], got " + x.dump());
   }
   Eigen::Vector3d out(x[0].get<double>(), x[1].get<double>(), x[2].get<double>());
-  if (!out.allFinite()) throw std::invalid_argument(std::string("grasp field '") + field + "' is not finite");
+  if (!out.allFinite())
+    throw InputError(field_at(where, field), std::string("grasp field '") + field + "' is not finite");
   return out;
 }
 
@@ -45,27 +51,26 @@ Value vector_value(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-Grasp grasp_from_value(const Value& value) {
-  if (!value.is_object())
-    throw std::invalid_argument("a grasp must be a map, got " + frames::short_text(value));
+Grasp grasp_from_value(const Value& value, const SourceLocation& where) {
+  if (!value.is_object()) throw InputError(where, "a grasp must be a map, got " + frames::short_text(value));
   Grasp g;
-  if (!value.contains("name") || !value["name"].is_string())
-    throw std::invalid_argument("grasp has no 'name'");
+  if (!value.contains("name") || !value["name"].is_string()) throw InputError(where, "grasp has no 'name'");
   g.name = value["name"].get<std::string>();
-  g.p_OG = vector3(value, "position");
-  g.approach_O = vector3(value, "approach");
-  g.closing_O = vector3(value, "closing");
+  g.p_OG = vector3(value, "position", where);
+  g.approach_O = vector3(value, "approach", where);
+  g.closing_O = vector3(value, "closing", where);
   if (g.approach_O.norm() < 1e-9 || g.closing_O.norm() < 1e-9) {
-    throw std::invalid_argument("grasp " + g.name + ": approach and closing must be non-zero");
+    throw InputError(where, "grasp " + g.name + ": approach and closing must be non-zero");
   }
   g.approach_O.normalize();
   g.closing_O.normalize();
-  if (std::abs(g.approach_O.dot(g.closing_O)) > std::sin(std::numbers::pi / 180.0)) {
-    throw std::invalid_argument("grasp " + g.name +
-                                ": closing direction is not perpendicular to the approach");
+  if (std::abs(g.approach_O.dot(g.closing_O)) > std::sin(geometry::radians(1.0))) {
+    throw InputError(field_at(where, "closing"),
+                     "grasp " + g.name + ": closing direction is not perpendicular to the approach");
   }
   if (!value.contains("width") || !value["width"].is_number() || !(value["width"].get<double>() > 0)) {
-    throw std::invalid_argument("grasp " + g.name + ": 'width' must be a positive number (m)");
+    throw InputError(value.contains("width") ? field_at(where, "width") : where,
+                     "grasp " + g.name + ": 'width' must be a positive number (m)");
   }
   g.width = value["width"].get<double>();
   g.synthesised = value.value("synthesised", false);
@@ -84,7 +89,7 @@ Value grasp_to_value(const Grasp& g) {
 
 std::vector<Grasp> synthesise_grasps(const geometry::Polyhedron& poly, const FingerGeometry& fingers) {
   std::vector<Grasp> out;
-  const double cos_tol = std::cos(std::numbers::pi / 180.0);
+  const double cos_tol = std::cos(geometry::radians(1.0));
   const auto& faces = poly.faces;
   for (std::size_t i = 0; i < faces.size(); ++i) {
     for (std::size_t j = i + 1; j < faces.size(); ++j) {
@@ -101,7 +106,7 @@ std::vector<Grasp> synthesise_grasps(const geometry::Polyhedron& poly, const Fin
       // Each face perpendicular to the closing direction gives an approach against its normal.
       for (std::size_t k = 0; k < faces.size(); ++k) {
         const Eigen::Vector3d& n_k = faces[k].n_B;
-        if (std::abs(n_k.dot(n_i)) > std::sin(std::numbers::pi / 180.0)) continue;
+        if (std::abs(n_k.dot(n_i)) > std::sin(geometry::radians(1.0))) continue;
         // Depth of the pads below the approached face: a quarter finger, at most the middle.
         const double below = n_k.dot(faces[k].X_BF.translation() - mid);
         if (below <= 0) continue;

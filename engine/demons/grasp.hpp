@@ -28,10 +28,11 @@ struct Grasp {
   Eigen::Isometry3d X_OG() const;
 };
 
-/// A grasp as written in an object frame: {name, position, approach, closing, width}. Throws
-/// std::invalid_argument naming the field for a missing or malformed one, a closing direction not
-/// perpendicular to the approach (within 1 degree), or a width that is not positive.
-Grasp grasp_from_value(const frames::Value& value);
+/// A grasp as written in an object frame: {name, position, approach, closing, width}; `where` is where the
+/// grasp is written. Throws apo::InputError, at the field when the file can be read again (else at
+/// `where`), naming the field for a missing or malformed one, a closing direction not perpendicular to the
+/// approach (within 1 degree), or a width that is not positive.
+Grasp grasp_from_value(const frames::Value& value, const SourceLocation& where = {});
 
 /// The grasp as a slot value: the fields of grasp_from_value() plus `synthesised` when it is.
 frames::Value grasp_to_value(const Grasp& grasp);

@@ -24,19 +24,19 @@ Value vector_value(const Eigen::VectorXd& v) {
 }
 
 // Reads `count` finite numbers from a JSON array.
-Eigen::VectorXd numbers(const Value& value, int count, const std::string& what) {
+Eigen::VectorXd numbers(const Value& value, int count, const std::string& what, const SourceLocation& where) {
   if (!value.is_array() || static_cast<int>(value.size()) != count) {
-    throw std::invalid_argument(what + " must be a list of " + std::to_string(count) + " numbers, got " +
-                                value.dump());
+    throw InputError(where,
+                     what + " must be a list of " + std::to_string(count) + " numbers, got " + value.dump());
   }
   Eigen::VectorXd out(count);
   for (int i = 0; i < count; ++i) {
     if (!value[static_cast<std::size_t>(i)].is_number()) {
-      throw std::invalid_argument(what + " must be a list of " + std::to_string(count) + " numbers, got " +
-                                  value.dump());
+      throw InputError(
+          where, what + " must be a list of " + std::to_string(count) + " numbers, got " + value.dump());
     }
     out[i] = value[static_cast<std::size_t>(i)].get<double>();
-    if (!std::isfinite(out[i])) throw std::invalid_argument(what + " has a non-finite number");
+    if (!std::isfinite(out[i])) throw InputError(where, what + " has a non-finite number");
   }
   return out;
 }
@@ -57,11 +57,11 @@ Value pose_to_value(const Eigen::Isometry3d& X_WO) {
   return Value{{"position", vector_value(X_WO.translation())}, {"quaternion", vector_value(wxyz)}};
 }
 
-Eigen::Isometry3d pose_from_value(const Value& value, const std::string& what) {
+Eigen::Isometry3d pose_from_value(const Value& value, const std::string& what, const SourceLocation& where) {
   // The slot value's keys as the one pose reader takes them.
   if (!value.is_object()) {
-    throw std::invalid_argument(what + " must be a pose {" + geometry::kPoseKeys + "}, got " +
-                                frames::short_text(value));
+    throw InputError(
+        where, what + " must be a pose {" + geometry::kPoseKeys + "}, got " + frames::short_text(value));
   }
   std::vector<geometry::PoseEntry> entries;
   for (const auto& [key, v] : value.items()) {
@@ -77,15 +77,16 @@ Eigen::Isometry3d pose_from_value(const Value& value, const std::string& what) {
   try {
     return geometry::read_pose(entries);
   } catch (const geometry::PoseSyntaxError& e) {
-    throw std::invalid_argument(what + ": " + e.what());
+    throw InputError(where, what + ": " + e.what());
   }
 }
 
 Value direction_to_value(const Eigen::Vector3d& d_W) { return vector_value(d_W.normalized()); }
 
-Eigen::Vector3d direction_from_value(const Value& value, const std::string& what) {
-  const Eigen::Vector3d d = numbers(value, 3, what);
-  if (d.norm() < 1e-9) throw std::invalid_argument(what + " has zero length");
+Eigen::Vector3d direction_from_value(const Value& value, const std::string& what,
+                                     const SourceLocation& where) {
+  const Eigen::Vector3d d = numbers(value, 3, what, where);
+  if (d.norm() < 1e-9) throw InputError(where, what + " has zero length");
   return d.normalized();
 }
 

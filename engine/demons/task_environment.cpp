@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/core/input_error.hpp"
+#include "engine/frames/frame_loader.hpp"
 #include "engine/recognition/task_recognition.hpp"
 
 namespace apo::demons {
@@ -165,7 +166,17 @@ std::vector<Obstacle> obstacles_of(const world::World& w, const std::string& exc
 std::vector<Grasp> candidate_grasps(const world::WorldObject& object, const FingerGeometry& fingers) {
   std::vector<Grasp> out;
   if (object.grasps.is_array()) {
-    for (const auto& g : object.grasps) out.push_back(grasp_from_value(g));
+    // Each grasp read at its own place in the object frame.
+    for (std::size_t i = 0; i < object.grasps.size(); ++i) {
+      const SourceLocation& list = object.grasps_where;
+      try {
+        out.push_back(grasp_from_value(
+            object.grasps[i], list.file.empty() ? list : frames::locate_within(list, {std::to_string(i)})));
+      } catch (const InputError& e) {
+        throw e.with_context("in grasp " + std::to_string(i + 1) + " of object " + object.name + " (model " +
+                             object.model + ")");
+      }
+    }
   }
   if (out.empty() && object.model.empty()) out = synthesise_grasps(*object.polyhedron, fingers);
   return out;

@@ -8,6 +8,7 @@
 #define APO_FRAMES_TSC 1
 #endif
 
+#include "engine/core/demand.hpp"
 #include "engine/frames/suggest.hpp"
 #include "engine/frames/validation.hpp"
 
@@ -18,6 +19,13 @@ namespace detail {
 class ChainedError : public InputError {
  public:
   explicit ChainedError(const InputError& e) : InputError(e) {}
+};
+
+// A bug (anything a demon throws that is not an InputError) that already carries the chain of slots
+// being filled: passed on as is, and never reported as the user's fault.
+class ChainedInternalError : public InternalError {
+ public:
+  explicit ChainedInternalError(const std::string& what) : InternalError(what) {}
 };
 }  // namespace detail
 
@@ -321,13 +329,8 @@ const Value& WorkingState::fill(InstanceId instance, std::uint32_t index) {
     throw InputError(s.first->where, "slot '" + s.name + "' of " + i.name +
                                          " has no value (no value, if-needed demon or default in frame '" +
                                          i.frame->name() + "' or its parents)");
-  } catch (const detail::ChainedError&) {
-    throw;
-  } catch (const InputError& e) {
-    throw detail::ChainedError(e.with_context("while filling " + chain_text()));
-  } catch (const std::exception& e) {
-    const SourceLocation where = s.if_needed != nullptr ? s.if_needed->if_needed->where : s.first->where;
-    throw detail::ChainedError(InputError(where, e.what(), {"while filling " + chain_text()}));
+  } catch (...) {
+    rethrow_with_chain();
   }
 }
 
@@ -402,13 +405,24 @@ void WorkingState::run_if_added(InstanceId instance, std::uint32_t index) {
     const std::shared_ptr<const Value> value = i.slots[index].value;
     const std::uint64_t by = i.slots[index].seq != 0 ? i.slots[index].seq : cause();
     run_demon(instance, s, *s.if_added, *s.if_added->if_added, value.get(), by);
+  } catch (...) {
+    rethrow_with_chain();
+  }
+}
+
+void WorkingState::rethrow_with_chain() const {
+  // The innermost fill names the chain once; outer fills pass the chained error on as it is. Bad input
+  // stays bad input; anything else is a bug of a demon, never the user's fault.
+  try {
+    throw;
   } catch (const detail::ChainedError&) {
     throw;
   } catch (const InputError& e) {
     throw detail::ChainedError(e.with_context("while filling " + chain_text()));
+  } catch (const detail::ChainedInternalError&) {
+    throw;
   } catch (const std::exception& e) {
-    throw detail::ChainedError(
-        InputError(s.if_added->if_added->where, e.what(), {"while filling " + chain_text()}));
+    throw detail::ChainedInternalError(std::string(e.what()) + "\n  while filling " + chain_text());
   }
 }
 
@@ -482,9 +496,14 @@ std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const 
   } catch (const InputError& e) {
     leave(EventKind::kDemonFail, nullptr, e.message());
     throw;
-  } catch (const std::exception& e) {
+  } catch (const InternalError& e) {
     leave(EventKind::kDemonFail, nullptr, e.what());
-    throw InputError(call.where, "demon '" + demon->name + "' failed: " + e.what());
+    throw;
+  } catch (const std::exception& e) {
+    // Not the user's fault: a demon that meets bad data throws InputError (DemonContext::fail).
+    leave(EventKind::kDemonFail, nullptr, e.what());
+    throw InternalError("demon '" + demon->name + "' (called at " + call.where.str() +
+                        ") failed: " + e.what());
   }
 }
 

@@ -7,7 +7,9 @@
 // value is stored through the one write path, like a value set from outside: validate against `type`,
 // store, run `if-added`. A failing operation (a demon throwing, a cycle, a wrong type) leaves every
 // instance as it was before the outermost get() or set() began; its InputError names the chain
-// ("while filling grasp of S-to-A#1 <- approach-configuration <- ...").
+// ("while filling grasp of S-to-A#1 <- approach-configuration <- ..."). Only a demon's InputError is
+// bad input; anything else it throws is a bug of the demon and reaches the caller as apo::InternalError
+// (with the same chain), never as the user's fault.
 //
 //   WorkingState run(kb, registry);
 //   InstanceId task = run.make_instance("S-to-A");           // "S-to-A#1"
@@ -137,6 +139,8 @@ class WorkingState {
                                          const SlotDefinition& definition, const DemonCall& call,
                                          const Value* new_value, std::uint64_t cause_seq);
   std::string chain_text() const;
+  // Inside a catch block: rethrows the error being handled with the chain of slots being filled.
+  [[noreturn]] void rethrow_with_chain() const;
   std::uint64_t cause() const;
   template <typename F>
   decltype(auto) transaction(F&& body);

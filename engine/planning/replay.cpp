@@ -150,12 +150,7 @@ class Replayer {
   }
   static Eigen::Isometry3d workspace_pose(const Value& v, const std::string& what,
                                           const SourceLocation& where) {
-    Eigen::Isometry3d X;
-    try {
-      X = demons::pose_from_value(v, what);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(where, e.what());
-    }
+    const Eigen::Isometry3d X = demons::pose_from_value(v, what, where);
     if (X.translation().cwiseAbs().maxCoeff() > kWorkspaceExtent) {
       throw InputError(where, what + ": position " + v["position"].dump() + " is outside the workspace (" +
                                   num(kWorkspaceExtent) + " m from the origin along each axis)");
@@ -172,12 +167,8 @@ class Replayer {
     return c[key].get<std::string>();
   }
   Eigen::Vector3d direction(const Value& c, const char* key, const SourceLocation& where) const {
-    try {
-      return demons::direction_from_value(c.contains(key) ? c[key] : Value(),
-                                          std::string("field '") + key + "'");
-    } catch (const std::invalid_argument& e) {
-      throw InputError(where, e.what());
-    }
+    return demons::direction_from_value(c.contains(key) ? c[key] : Value(),
+                                        std::string("field '") + key + "'", where);
   }
 
   // The motion parameters of command `c` (macro_steps.hpp) by key: each present, positive and finite.
@@ -316,9 +307,9 @@ ReplayResult Replayer::run(const Program& program) {
     std::optional<demons::Grasp> grasp;
     if (t.slots.contains("grasp") && t.slots["grasp"].is_object()) {
       try {
-        grasp = demons::grasp_from_value(t.slots["grasp"]);
-      } catch (const std::invalid_argument& e) {
-        throw InputError(t.where, "task " + t.instance + ": " + e.what());
+        grasp = demons::grasp_from_value(t.slots["grasp"], t.where);
+      } catch (const InputError& e) {
+        throw InputError(t.where, "task " + t.instance + ": " + e.message());
       }
     }
     for (std::size_t ci = 0; ci < t.commands.size(); ++ci) {

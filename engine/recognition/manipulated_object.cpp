@@ -21,7 +21,7 @@ std::string join(const std::vector<std::string>& items) {
 std::string millimetres_and_degrees(const PoseChange& change) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "%.1f mm and %.1f deg", change.position * 1000.0,
-                change.angle * 180.0 / 3.14159265358979323846);
+                geometry::degrees(change.angle));
   return buffer;
 }
 

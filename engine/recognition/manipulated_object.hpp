@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/angle.hpp"
+
 namespace apo::recognition {
 
 /// An object as recognition compares it between two world models.
@@ -21,8 +23,8 @@ struct ObjectState {
 
 /// How far an object may move between two observations and still count as unmoved.
 struct PoseChangeTolerance {
-  double position = 1e-3;                       ///< Metres.
-  double angle = 3.14159265358979323846 / 180;  ///< Radians.
+  double position = 1e-3;                 ///< Metres.
+  double angle = geometry::radians(1.0);  ///< Radians.
 };
 
 enum class ManipulatedStatus {

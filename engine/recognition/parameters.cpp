@@ -2,17 +2,17 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <sstream>
 #include <string>
 
 #include "engine/core/input_error.hpp"
+#include "engine/geometry/angle.hpp"
 
 namespace apo::recognition {
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kDegree = geometry::radians(1.0);  // Radians per degree, the unit of the files.
 constexpr double kNoUpperBound = std::numeric_limits<double>::infinity();
 
 // The range a number must lie in: above (or at, when `zero_allowed`) 0 and below `below`.

@@ -32,6 +32,10 @@ ModelResolver kb_model_resolver(const frames::KnowledgeBase& kb) {
     }
     if (const frames::Value* grasps = frame->static_value("grasps"); grasps && grasps->is_array()) {
       model.grasps = *grasps;
+      const frames::EffectiveSlot* slot = frame->slot("grasps");
+      const frames::SlotDefinition* written = slot->value ? slot->value : slot->default_value;
+      const auto& value = slot->value ? written->value : written->default_value;
+      if (value) model.grasps_where = value->where;
     }
     return model;
   };

@@ -26,6 +26,7 @@ struct WorldObject {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< The object's body frame B in the world.
   std::shared_ptr<const geometry::Polyhedron> polyhedron;  ///< Shared between objects of one model.
   nlohmann::json grasps = nlohmann::json::array();         ///< The model's grasps, as data (may be empty).
+  SourceLocation grasps_where;                             ///< Where those grasps are written.
   SourceLocation where;                                    ///< Where the object is written.
 };
 

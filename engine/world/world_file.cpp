@@ -170,6 +170,7 @@ World parse_world(const std::string& text_in, const std::filesystem::path& file_
       object.mesh_path = model.mesh;
       object.scale = model.scale * scale;
       object.grasps = model.grasps;
+      object.grasps_where = model.grasps_where;
     } else {
       object.mesh_as_written = text(file, node["mesh"], "mesh");
       object.mesh_path = base / object.mesh_as_written;

@@ -30,6 +30,7 @@ struct ObjectModel {
   std::filesystem::path mesh;
   double scale = 1.0;
   nlohmann::json grasps = nlohmann::json::array();
+  SourceLocation grasps_where;  ///< Where the grasps are written (the object frame's slot), if anywhere.
 };
 
 /// Resolves a model name written at `where`; throws apo::InputError at `where` for an unknown model.

@@ -34,13 +34,13 @@ TEST(Grasp, ValueRoundTripAndValidation) {
   EXPECT_EQ(grasp_to_value(g), v);
   frames::Value bad = v;
   bad["closing"] = {0, 0.5, -1};  // Not perpendicular to the approach.
-  EXPECT_THROW(grasp_from_value(bad), std::invalid_argument);
+  EXPECT_THROW(grasp_from_value(bad), InputError);
   bad = v;
   bad["width"] = -1;
-  EXPECT_THROW(grasp_from_value(bad), std::invalid_argument);
+  EXPECT_THROW(grasp_from_value(bad), InputError);
   bad = v;
   bad.erase("position");
-  EXPECT_THROW(grasp_from_value(bad), std::invalid_argument);
+  EXPECT_THROW(grasp_from_value(bad), InputError);
 }
 
 // The 0.04 m cube: three opposite face pairs, each with four faces perpendicular to its closing

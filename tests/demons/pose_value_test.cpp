@@ -32,12 +32,12 @@ TEST(PoseValue, IdentityIsExact) {
 
 TEST(PoseValue, MalformedPosesAreRejected) {
   EXPECT_THROW(pose_from_value(frames::Value{{"position", {0, 0}}, {"quaternion", {1, 0, 0, 0}}}),
-               std::invalid_argument);
+               InputError);
   EXPECT_THROW(pose_from_value(frames::Value{{"position", {0, 0, 0}}, {"quaternion", {2, 0, 0, 0}}}),
-               std::invalid_argument);
-  EXPECT_THROW(pose_from_value(frames::Value("pose")), std::invalid_argument);
-  EXPECT_THROW(direction_from_value(frames::Value::array({0, 0, 0})), std::invalid_argument);
-  EXPECT_THROW(direction_from_value(frames::Value::array({0, "x", 0})), std::invalid_argument);
+               InputError);
+  EXPECT_THROW(pose_from_value(frames::Value("pose")), InputError);
+  EXPECT_THROW(direction_from_value(frames::Value::array({0, 0, 0})), InputError);
+  EXPECT_THROW(direction_from_value(frames::Value::array({0, "x", 0})), InputError);
 }
 
 // The grammar of world files: {position, rpy} in degrees as well as {position, quaternion}.
@@ -52,11 +52,11 @@ TEST(PoseValue, RpyAndQuaternionAreTheSamePose) {
   EXPECT_LT((X.translation() - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), 1e-15);
 }
 
-// The message of the std::invalid_argument that reading `json` as a pose throws.
+// The message of the InputError that reading `json` as a pose throws.
 std::string pose_error(const char* json) {
   try {
     pose_from_value(frames::Value::parse(json), "goal");
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "(no error)";

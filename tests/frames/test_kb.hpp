@@ -9,7 +9,7 @@
 
 namespace apo::frames::testing {
 
-//  task ── special-task
+//  task ── special-task;  cyc (a demon cycle);  buggy (a demon with a bug)
 //  relation ── S, A
 inline const char* const kTaskYaml = R"(frame: relation
 ---
@@ -52,6 +52,12 @@ slots:
   b: {if-needed: copy, args: {from: c}}
   c: {if-needed: copy, args: {from: a}}
   self: {if-needed: copy, args: {from: self}}
+---
+frame: buggy
+slots:
+  direction: {if-needed: normal}
+  broken: {if-needed: logic-bug, args: {first: direction}}
+  outer: {if-needed: copy, args: {from: broken}}
 )";
 
 /// Calls of each demon, to see that demons fire once.
@@ -92,7 +98,11 @@ inline DemonRegistry test_demons(DemonCalls* calls) {
   r.add({"environment", {}, "", [](DemonContext& c) { return Value(c.environment_as<int>()); }});
   r.add({"fail-after", {{"first"}}, "", [](DemonContext& c) -> Value {
            c.arg("first");
-           throw std::runtime_error("boom");
+           c.fail("boom");  // Bad data: an InputError at the demon's facet.
+         }});
+  r.add({"logic-bug", {{"first"}}, "", [](DemonContext& c) -> Value {
+           c.arg("first");
+           throw std::logic_error("a bug");  // Not bad data: a bug of the demon.
          }});
   r.add({"copy", {{"from"}}, "", [](DemonContext& c) { return c.arg("from"); }});
   return r;

@@ -86,7 +86,7 @@ TEST_F(TraceTest, FailedDemonIsRecordedWithItsError) {
   ASSERT_FALSE(events.empty());
   EXPECT_EQ(events.back().kind, EventKind::kDemonFail);
   EXPECT_EQ(events.back().demon, "fail-after");
-  EXPECT_EQ(events.back().note, "boom");
+  EXPECT_EQ(events.back().note, "demon 'fail-after': boom");
 }
 
 TEST_F(TraceTest, JsonLinesHoldOneParsableObjectPerEvent) {

@@ -4,6 +4,7 @@
 
 #include <thread>
 
+#include "engine/core/demand.hpp"
 #include "tests/frames/test_kb.hpp"
 
 namespace apo::frames {
@@ -106,7 +107,7 @@ TEST_F(WorkingStateTest, FailingDemonLeavesTheInstanceAsItWas) {
   } catch (const InputError& e) {
     // The demon read `direction` (filled it), then threw: the error names the chain, once.
     EXPECT_EQ(std::string(e.what()),
-              "kb/task.yaml:23:20: demon 'fail-after' failed: boom\n"
+              "kb/task.yaml:23:20: demon 'fail-after': boom\n"
               "  while filling bad of task#1 <- outer");
   }
   EXPECT_EQ(calls.normal, 1);
@@ -115,6 +116,23 @@ TEST_F(WorkingStateTest, FailingDemonLeavesTheInstanceAsItWas) {
   EXPECT_FALSE(state.origin(t, "direction").has_value());
   // The state still works afterwards.
   EXPECT_EQ(state.get(t, "direction"), Value::array({0, 0, 1}));
+}
+
+TEST_F(WorkingStateTest, ADemonsBugIsAnInternalErrorWithTheChainNeverAnInputError) {
+  const InstanceId b = state.make_instance("buggy");
+  try {
+    state.get(b, "outer");
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    ADD_FAILURE() << "a demon's logic_error was reported as bad input: " << e.what();
+  } catch (const InternalError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "demon 'logic-bug' (called at kb/task.yaml:46:23) failed: a bug\n"
+              "  while filling broken of buggy#1 <- outer");
+  }
+  EXPECT_EQ(state.peek(b, "direction"), nullptr) << "the demon's partial work is undone";
+  EXPECT_EQ(state.peek(b, "outer"), nullptr);
+  EXPECT_EQ(state.get(b, "direction"), Value::array({0, 0, 1}));
 }
 
 TEST_F(WorkingStateTest, SetValidatesTypeAndLeavesSlotUnchangedOnError) {
@@ -171,7 +189,8 @@ TEST_F(WorkingStateTest, EmptySlotHasNoValue) {
 
 TEST_F(WorkingStateTest, DemonsReadTheRunEnvironment) {
   const InstanceId t = state.make_instance("task");
-  EXPECT_THROW(state.get(t, "env"), InputError);  // No environment: the demon's logic_error is reported.
+  // No environment: the caller's bug, reported as one (not as bad input).
+  EXPECT_THROW(state.get(t, "env"), InternalError);
   state.set_environment(42);
   EXPECT_EQ(state.get(t, "env"), Value(42));
 }
