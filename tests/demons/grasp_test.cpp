@@ -7,6 +7,7 @@
 #include <set>
 
 #include "tests/geometry/test_solids.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::demons {
 namespace {
@@ -41,6 +42,29 @@ TEST(Grasp, ValueRoundTripAndValidation) {
   bad = v;
   bad.erase("position");
   EXPECT_THROW(grasp_from_value(bad), InputError);
+}
+
+// A grasp written in a frame file is refused at the line and column of the field at fault, not at the
+// place of the demon that reads it.
+TEST(Grasp, AMalformedGraspIsAnInputErrorAtItsFieldInTheFile) {
+  const apo::testing::ScratchFolder folder("grasp-test");
+  //                 1         2         3         4         5         6
+  //        123456789012345678901234567890123456789012345678901234567890123456
+  const std::string line3 =
+      "  - {name: top, position: [0, 0, 0.03], approach: [0, 0, -1], closing: [0, 0, 1], width: 0.04}";
+  const auto file = folder.write("block.yaml", "frame: block\ngrasps:\n" + line3 + "\n");
+  const frames::Value v = frames::Value::parse(
+      R"({"name": "top", "position": [0, 0, 0.03], "approach": [0, 0, -1], "closing": [0, 0, 1], "width": 0.04})");
+  try {
+    grasp_from_value(v, SourceLocation{file.string(), 3, 5});
+    FAIL() << "a closing direction along the approach was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, file.string());
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, static_cast<int>(line3.find("[0, 0, 1]")) + 1) << e.what();
+    EXPECT_NE(e.message().find("grasp top: closing direction is not perpendicular"), std::string::npos)
+        << e.message();
+  }
 }
 
 // The 0.04 m cube: three opposite face pairs, each with four faces perpendicular to its closing
