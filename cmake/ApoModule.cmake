@@ -27,6 +27,7 @@ function(apo_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})  # for tests/support/*.hpp
   target_compile_definitions(${name} PRIVATE
     APO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     APO_REALDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/realdata"

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "engine/core/input_error.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::core {
 namespace {
@@ -19,12 +20,8 @@ namespace fs = std::filesystem;
 
 class InputFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-input-file-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"input-file-test"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 // The message of the InputError that reading `path` throws ("" when none).

@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/scratch_folder.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -163,16 +165,14 @@ int run_in(const fs::path& dir, const std::string& command, std::string* output)
 class AuthoringGuide : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-guide-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
     fs::create_directories(dir_ / ".bin");
     for (const char* folder : {"kb", "models", "examples"}) {
       fs::copy(fs::path(APO_SOURCE_DIR) / folder, dir_ / folder, fs::copy_options::recursive);
     }
     fs::create_symlink(APO_BINARY, dir_ / ".bin" / "apo");
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"guide"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST(AuthoringGuidePage, ConventionsParseFilesCommandsOutputsAndExitStatus) {
