@@ -66,6 +66,113 @@ std::string relation_list(const std::vector<Relation>& relations) {
 
 }  // namespace
 
+namespace {
+
+// Reads the conditions of one written applies-when value, refusing each bad one at its place.
+class ConditionReader {
+ public:
+  ConditionReader(const frames::Frame& frame, const frames::SlotDefinition& def,
+                  const frames::KnowledgeBase& kb)
+      : def_(def), kb_(kb), owner_("task model " + frame.name() + ": " + kSlot) {}
+
+  [[noreturn]] void fail(const std::vector<std::string>& path, bool key, const std::string& message) const {
+    throw InputError(locate(def_, path, key), owner_ + " " + message);
+  }
+
+  // NAME or [NAME, ...], each a frame of the knowledge base.
+  std::vector<const frames::Frame*> classes(const std::string& key, const frames::Value& value) const {
+    std::vector<const frames::Frame*> out;
+    const frames::Value list = value.is_array() ? value : frames::Value::array({value});
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::vector<std::string> at = item_path(key, value, i);
+      if (!list[i].is_string()) fail(at, false, key + " must name frames, found " + list[i].dump());
+      const frames::Frame* found = kb_.find(list[i].get<std::string>());
+      if (found == nullptr)
+        fail(at, false, key + " names no frame of the knowledge base: '" + list[i].get<std::string>() + "'");
+      out.push_back(found);
+    }
+    if (out.empty()) fail({key}, false, key + " must name at least one frame");
+    return out;
+  }
+
+  // LETTER or [LETTER, ...], each a relation.
+  std::vector<Relation> relations(const std::string& key, const frames::Value& value) const {
+    std::vector<Relation> out;
+    const frames::Value list = value.is_array() ? value : frames::Value::array({value});
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const bool letter = list[i].is_string() && list[i].get<std::string>().size() == 1;
+      const auto relation =
+          letter ? geometry::relation_from_letter(list[i].get<std::string>()[0]) : std::nullopt;
+      if (!relation)
+        fail(item_path(key, value, i), false,
+             key + " must be relation letters (S, A, ..., I), found " + list[i].dump());
+      out.push_back(*relation);
+    }
+    if (out.empty()) fail({key}, false, key + " must give at least one relation letter");
+    return out;
+  }
+
+  // {SLOT: {OPERATOR: BOUND}, ...}, each slot declared by some frame of the knowledge base.
+  std::vector<SlotComparison> object_slots(const std::string& key, const frames::Value& value) const {
+    if (!value.is_object() || value.empty())
+      fail({key}, false, "object-slots must be a map SLOT: {OPERATOR: BOUND}, found " + value.dump());
+    std::set<std::string> declared;
+    for (const frames::Frame* f : kb_.frames()) {
+      for (const frames::SlotDefinition& d : f->own_slots()) declared.insert(d.name);
+    }
+    std::vector<SlotComparison> out;
+    for (const auto& [name, comparisons] : value.items()) {
+      if (declared.count(name) == 0)
+        fail({key, name}, true, "object-slots: no frame of the knowledge base declares slot '" + name + "'");
+      if (!comparisons.is_object() || comparisons.empty())
+        fail({key, name}, false,
+             "object-slots." + name +
+                 " must be a map {OPERATOR: BOUND} (below, above, at-most, at-least, equals), found " +
+                 comparisons.dump());
+      for (const auto& [op, bound] : comparisons.items()) {
+        if (std::find(std::begin(kOperators), std::end(kOperators), op) == std::end(kOperators))
+          fail({key, name, op}, true,
+               "object-slots." + name + ": unknown operator '" + op +
+                   "' (operators: below, above, at-most, at-least, equals)");
+        if (op == "equals" ? !bound.is_primitive() || bound.is_null() : !bound.is_number())
+          fail({key, name, op}, false,
+               "object-slots." + name + "." + op + " must be " +
+                   (op == "equals" ? "a number, string or boolean" : "a number") + ", found " + bound.dump());
+        out.push_back({name, op, bound});
+      }
+    }
+    return out;
+  }
+
+ private:
+  static std::vector<std::string> item_path(const std::string& key, const frames::Value& value,
+                                            std::size_t i) {
+    return value.is_array() ? std::vector<std::string>{key, std::to_string(i)}
+                            : std::vector<std::string>{key};
+  }
+  const frames::SlotDefinition& def_;
+  const frames::KnowledgeBase& kb_;
+  std::string owner_;
+};
+
+// "[a, b]": the names of `list`, sorted.
+std::string sorted_names(const std::vector<const frames::Frame*>& list) {
+  std::vector<std::string> out;
+  for (const frames::Frame* f : list) out.push_back(f->name());
+  std::sort(out.begin(), out.end());
+  std::string text;
+  for (const std::string& n : out) text += (text.empty() ? "" : ", ") + n;
+  return "[" + text + "]";
+}
+
+// "[A, E]": the letters of `relations`, sorted.
+std::string sorted_letters(std::vector<Relation> relations) {
+  std::sort(relations.begin(), relations.end());
+  return "[" + relation_list(relations) + "]";
+}
+
+}  // namespace
+
 Applicability Applicability::of(const frames::Frame& frame, const frames::KnowledgeBase& kb) {
   Applicability a;
   const frames::EffectiveSlot* slot = frame.slot(kSlot);
@@ -74,113 +181,37 @@ Applicability Applicability::of(const frames::Frame& frame, const frames::Knowle
                                                       : slot->default_value;
   if (def == nullptr) return a;
   const frames::Value& conditions = def->value ? def->value->value : def->default_value->value;
-  const std::string owner = "task model " + frame.name() + ": " + kSlot;
-  auto fail = [&](const std::vector<std::string>& path, bool key, const std::string& message) {
-    throw InputError(locate(*def, path, key), owner + " " + message);
-  };
   if (conditions.is_null()) return a;
+  const ConditionReader read(frame, *def, kb);
   if (!conditions.is_object()) {
-    fail({}, false, "must be a map of conditions (" + keys_text() + "), found " + conditions.dump());
+    read.fail({}, false, "must be a map of conditions (" + keys_text() + "), found " + conditions.dump());
   }
 
-  // NAME or [NAME, ...], each a frame of the knowledge base.
-  auto classes = [&](const std::string& key, const frames::Value& value) {
-    std::vector<const frames::Frame*> out;
-    const frames::Value list = value.is_array() ? value : frames::Value::array({value});
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::vector<std::string> at =
-          value.is_array() ? std::vector<std::string>{key, std::to_string(i)} : std::vector<std::string>{key};
-      if (!list[i].is_string()) fail(at, false, key + " must name frames, found " + list[i].dump());
-      const frames::Frame* found = kb.find(list[i].get<std::string>());
-      if (found == nullptr)
-        fail(at, false, key + " names no frame of the knowledge base: '" + list[i].get<std::string>() + "'");
-      out.push_back(found);
-    }
-    if (out.empty()) fail({key}, false, key + " must name at least one frame");
-    return out;
-  };
-  // LETTER or [LETTER, ...], each a relation.
-  auto relations = [&](const std::string& key, const frames::Value& value) {
-    std::vector<Relation> out;
-    const frames::Value list = value.is_array() ? value : frames::Value::array({value});
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::vector<std::string> at =
-          value.is_array() ? std::vector<std::string>{key, std::to_string(i)} : std::vector<std::string>{key};
-      const bool letter = list[i].is_string() && list[i].get<std::string>().size() == 1;
-      const auto relation =
-          letter ? geometry::relation_from_letter(list[i].get<std::string>()[0]) : std::nullopt;
-      if (!relation)
-        fail(at, false, key + " must be relation letters (S, A, ..., I), found " + list[i].dump());
-      out.push_back(*relation);
-    }
-    if (out.empty()) fail({key}, false, key + " must give at least one relation letter");
-    return out;
-  };
-  // Slots some frame of the knowledge base declares.
-  std::set<std::string> declared;
-  for (const frames::Frame* f : kb.frames()) {
-    for (const frames::SlotDefinition& d : f->own_slots()) declared.insert(d.name);
-  }
-
+  // Each condition, read by its key.
   for (const auto& [key, value] : conditions.items()) {
     if (key == "object-is-a") {
-      a.object_is_a_ = classes(key, value);
+      a.object_is_a_ = read.classes(key, value);
     } else if (key == "touches-is-a") {
-      a.touches_is_a_ = classes(key, value);
+      a.touches_is_a_ = read.classes(key, value);
     } else if (key == "observed-before") {
-      a.observed_before_ = relations(key, value);
+      a.observed_before_ = read.relations(key, value);
     } else if (key == "observed-after") {
-      a.observed_after_ = relations(key, value);
+      a.observed_after_ = read.relations(key, value);
     } else if (key == "object-slots") {
-      if (!value.is_object() || value.empty())
-        fail({key}, false, "object-slots must be a map SLOT: {OPERATOR: BOUND}, found " + value.dump());
-      for (const auto& [name, comparisons] : value.items()) {
-        if (declared.count(name) == 0)
-          fail({key, name}, true,
-               "object-slots: no frame of the knowledge base declares slot '" + name + "'");
-        if (!comparisons.is_object() || comparisons.empty())
-          fail({key, name}, false,
-               "object-slots." + name +
-                   " must be a map {OPERATOR: BOUND} (below, above, at-most, at-least, "
-                   "equals), found " +
-                   comparisons.dump());
-        for (const auto& [op, bound] : comparisons.items()) {
-          if (std::find(std::begin(kOperators), std::end(kOperators), op) == std::end(kOperators))
-            fail({key, name, op}, true,
-                 "object-slots." + name + ": unknown operator '" + op +
-                     "' (operators: below, above, at-most, at-least, equals)");
-          if (op == "equals" ? !bound.is_primitive() || bound.is_null() : !bound.is_number())
-            fail({key, name, op}, false,
-                 "object-slots." + name + "." + op + " must be " +
-                     (op == "equals" ? "a number, string or boolean" : "a number") + ", found " +
-                     bound.dump());
-          a.object_slots_.push_back({name, op, bound});
-        }
-      }
+      a.object_slots_ = read.object_slots(key, value);
     } else {
-      fail({key}, true, "has no condition '" + key + "' (conditions: " + keys_text() + ")");
+      read.fail({key}, true, "has no condition '" + key + "' (conditions: " + keys_text() + ")");
     }
   }
 
   // The canonical atoms, for comparing the applicability of two models.
-  auto names = [](const std::vector<const frames::Frame*>& list) {
-    std::vector<std::string> out;
-    for (const frames::Frame* f : list) out.push_back(f->name());
-    std::sort(out.begin(), out.end());
-    std::string text;
-    for (const std::string& n : out) text += (text.empty() ? "" : ", ") + n;
-    return "[" + text + "]";
-  };
-  auto letters = [](std::vector<Relation> sorted) {
-    std::sort(sorted.begin(), sorted.end());
-    return "[" + relation_list(sorted) + "]";
-  };
-  if (!a.object_is_a_.empty()) a.atoms_.push_back("object-is-a " + names(a.object_is_a_));
+  if (!a.object_is_a_.empty()) a.atoms_.push_back("object-is-a " + sorted_names(a.object_is_a_));
   for (const SlotComparison& c : a.object_slots_)
     a.atoms_.push_back("object-slots." + c.slot + " " + c.op + " " + c.bound.dump());
-  if (!a.touches_is_a_.empty()) a.atoms_.push_back("touches-is-a " + names(a.touches_is_a_));
-  if (!a.observed_before_.empty()) a.atoms_.push_back("observed-before " + letters(a.observed_before_));
-  if (!a.observed_after_.empty()) a.atoms_.push_back("observed-after " + letters(a.observed_after_));
+  if (!a.touches_is_a_.empty()) a.atoms_.push_back("touches-is-a " + sorted_names(a.touches_is_a_));
+  if (!a.observed_before_.empty())
+    a.atoms_.push_back("observed-before " + sorted_letters(a.observed_before_));
+  if (!a.observed_after_.empty()) a.atoms_.push_back("observed-after " + sorted_letters(a.observed_after_));
   std::sort(a.atoms_.begin(), a.atoms_.end());
   return a;
 }

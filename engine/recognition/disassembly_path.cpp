@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "engine/core/demand.hpp"
 #include "engine/geometry/sweep.hpp"
 #include "engine/recognition/interpenetration.hpp"
 
@@ -93,6 +94,9 @@ class Search {
   }
 
   DisassemblyPath run(Relation start);
+  // One step back from `current` into a relation of `sources` (the path and `current` advanced); false
+  // when no candidate motion is free and reaches one (the reasons noted in the path).
+  bool step_back(DisassemblyStage& current, const std::set<Relation>& sources, DisassemblyPath& path) const;
 
  private:
   std::string name_of(int environment) const {
@@ -303,6 +307,52 @@ bool Search::collides(const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& d_W,
   return false;
 }
 
+// Ends `path` at `current` with `status` and `explanation`; returns the path.
+DisassemblyPath& stop(DisassemblyPath& path, DisassemblyStatus status, std::string explanation,
+                      const DisassemblyStage& current) {
+  path.status = status;
+  path.explanation = std::move(explanation);
+  path.stages.push_back(current);
+  return path;
+}
+
+bool Search::step_back(DisassemblyStage& current, const std::set<Relation>& sources,
+                       DisassemblyPath& path) const {
+  // Try the candidate motions in order of preference; the first that is free and ends in a source wins.
+  const std::vector<Group> groups = groups_of(current);
+  for (Candidate& candidate : candidates(current, groups, path)) {
+    const double clearance =
+        std::min(options_.clearance, 0.5 * (candidate.next_change - candidate.first_change));
+    const double distance = candidate.first_change + clearance;
+    std::string what;
+    if (collides(current.X_WO, candidate.d_W, distance, &what)) {
+      path.notes.push_back("  " + candidate.description + ": " + what);
+      continue;
+    }
+    DisassemblyStage previous;
+    const Eigen::Isometry3d X_prev = Eigen::Translation3d(candidate.d_W * distance) * current.X_WO;
+    if (!stage_at(X_prev, previous, &what)) {
+      path.notes.push_back("  " + candidate.description + ": " + what);
+      continue;
+    }
+    if (sources.count(previous.relation) == 0) {
+      path.notes.push_back("  " + candidate.description + ": reaches " + letter(previous.relation) +
+                           " after " + number_text(distance * 1000.0, "%.1f") +
+                           " mm, from which no task model leads to " + letter(current.relation));
+      continue;
+    }
+    current.d_W = candidate.d_W;
+    current.distance = distance;
+    current.reason = candidate.description + ": reaches " + letter(previous.relation) + " after " +
+                     number_text(distance * 1000.0, "%.1f") + " mm";
+    path.notes.push_back("  chosen: " + current.reason);
+    path.stages.push_back(std::move(current));
+    current = std::move(previous);
+    return true;
+  }
+  return false;
+}
+
 DisassemblyPath Search::run(Relation start) {
   DisassemblyPath path;
   DisassemblyStage current;
@@ -315,22 +365,20 @@ DisassemblyPath Search::run(Relation start) {
   path.notes.push_back("observed relation " + letter(current.relation) + " with " +
                        std::to_string(current.contacts.size()) + " contact pair(s)");
 
+  // Step back from the observed relation, one relation at a time, until the start relation.
   while (current.relation != start) {
     if (static_cast<int>(path.stages.size()) >= options_.max_stages) {
-      path.status = DisassemblyStatus::kNoMotion;
-      path.explanation = "the disassembly did not reach " + letter(start) + " within " +
-                         std::to_string(options_.max_stages) + " relations";
-      path.stages.push_back(current);
-      return path;
+      return stop(path, DisassemblyStatus::kNoMotion,
+                  "the disassembly did not reach " + letter(start) + " within " +
+                      std::to_string(options_.max_stages) + " relations",
+                  current);
     }
     if (current.relation == Relation::S) {
-      path.status = DisassemblyStatus::kMissedStart;
-      path.explanation =
-          "moved back out of its relation, the object reaches free space (S) without passing "
-          "through relation " +
-          letter(start);
-      path.stages.push_back(current);
-      return path;
+      return stop(path, DisassemblyStatus::kMissedStart,
+                  "moved back out of its relation, the object reaches free space (S) without passing "
+                  "through relation " +
+                      letter(start),
+                  current);
     }
     // The relations from which an arc of the graph leads into the current one.
     std::set<Relation> sources;
@@ -340,54 +388,16 @@ DisassemblyPath Search::run(Relation start) {
       source_text += (source_text.empty() ? "" : ", ") + arc->task_model;
     }
     if (sources.empty()) {
-      path.status = DisassemblyStatus::kNoTaskModel;
-      path.explanation = "no task model of the knowledge base achieves relation " + letter(current.relation);
-      path.stages.push_back(current);
-      return path;
+      return stop(path, DisassemblyStatus::kNoTaskModel,
+                  "no task model of the knowledge base achieves relation " + letter(current.relation),
+                  current);
     }
     path.notes.push_back("from " + letter(current.relation) + " (task models into it: " + source_text + "):");
-
-    // Try the candidate motions in order of preference; the first that is free and ends in a source wins.
-    const std::vector<Group> groups = groups_of(current);
-    bool moved = false;
-    for (Candidate& candidate : candidates(current, groups, path)) {
-      const double clearance =
-          std::min(options_.clearance, 0.5 * (candidate.next_change - candidate.first_change));
-      const double distance = candidate.first_change + clearance;
-      std::string what;
-      if (collides(current.X_WO, candidate.d_W, distance, &what)) {
-        path.notes.push_back("  " + candidate.description + ": " + what);
-        continue;
-      }
-      DisassemblyStage previous;
-      const Eigen::Isometry3d X_prev = Eigen::Translation3d(candidate.d_W * distance) * current.X_WO;
-      if (!stage_at(X_prev, previous, &what)) {
-        path.notes.push_back("  " + candidate.description + ": " + what);
-        continue;
-      }
-      if (sources.count(previous.relation) == 0) {
-        path.notes.push_back("  " + candidate.description + ": reaches " + letter(previous.relation) +
-                             " after " + number_text(distance * 1000.0, "%.1f") +
-                             " mm, from which no task model leads to " + letter(current.relation));
-        continue;
-      }
-      current.d_W = candidate.d_W;
-      current.distance = distance;
-      current.reason = candidate.description + ": reaches " + letter(previous.relation) + " after " +
-                       number_text(distance * 1000.0, "%.1f") + " mm";
-      path.notes.push_back("  chosen: " + current.reason);
-      path.stages.push_back(std::move(current));
-      current = std::move(previous);
-      moved = true;
-      break;
-    }
-    if (!moved) {
-      path.status = DisassemblyStatus::kNoMotion;
-      path.explanation = "no disassembly motion leads the object out of relation " +
-                         letter(current.relation) +
-                         " into a relation from which a task model achieves it, without collision";
-      path.stages.push_back(current);
-      return path;
+    if (!step_back(current, sources, path)) {
+      return stop(path, DisassemblyStatus::kNoMotion,
+                  "no disassembly motion leads the object out of relation " + letter(current.relation) +
+                      " into a relation from which a task model achieves it, without collision",
+                  current);
     }
   }
   path.stages.push_back(std::move(current));
@@ -395,7 +405,8 @@ DisassemblyPath Search::run(Relation start) {
   // The arcs in assembly order.
   for (std::size_t i = path.stages.size() - 1; i > 0; --i) {
     const TaskArc* arc = graph_.find(path.stages[i].relation, path.stages[i - 1].relation);
-    path.arcs.push_back(arc);  // Never null: stage i's relation was a source of an arc into stage i-1's.
+    APO_DEMAND(arc != nullptr, "stage i's relation was a source of an arc into stage i-1's");
+    path.arcs.push_back(arc);
   }
   std::string names;
   for (const TaskArc* arc : path.arcs) names += (names.empty() ? "" : ", ") + arc->task_model;
@@ -410,13 +421,9 @@ DisassemblyPath find_disassembly_path(const PlacedPolyhedron& manipulated,
                                       std::span<const std::string> environment_names,
                                       const ProcedureGraph& graph, Relation start,
                                       const DisassemblyOptions& options) {
-  if (manipulated.polyhedron == nullptr) {
-    throw std::invalid_argument("find_disassembly_path: the manipulated object has no polyhedron");
-  }
+  APO_DEMAND(manipulated.polyhedron != nullptr, "the manipulated object has no polyhedron");
   for (const PlacedPolyhedron& placed : environment) {
-    if (placed.polyhedron == nullptr) {
-      throw std::invalid_argument("find_disassembly_path: an environment object has no polyhedron");
-    }
+    APO_DEMAND(placed.polyhedron != nullptr, "an environment object has no polyhedron");
   }
   Search search(manipulated, environment, environment_names, graph, options);
   return search.run(start);

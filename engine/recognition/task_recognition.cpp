@@ -64,59 +64,63 @@ const char* status_name(RecognitionStatus status) {
   return "?";
 }
 
-Recognition recognize(const world::World& pre, const world::World& post, const ProcedureGraph& graph,
-                      const RecognitionOptions& options) {
-  Recognition result;
-  DisassemblyOptions sweep = options.sweep;
-  sweep.contact = options.contact;
+namespace {
 
-  // The manipulated object.
-  const std::vector<ObjectState> pre_states = states_of(pre), post_states = states_of(post);
-  result.manipulated = find_manipulated_object(pre_states, post_states, options.pose);
+// Ends `result` with `status` and `explanation`; returns false, for `return fail(...)` in the steps.
+bool fail(Recognition& result, RecognitionStatus status, std::string explanation) {
+  result.status = status;
+  result.explanation = std::move(explanation);
+  return false;
+}
+
+// Step 1: the manipulated object, the one whose pose or presence changed. False when there is none.
+bool find_manipulated(Recognition& result, const world::World& pre, const world::World& post,
+                      const RecognitionOptions& options) {
+  result.manipulated = find_manipulated_object(states_of(pre), states_of(post), options.pose);
   result.notes.push_back(result.manipulated.explanation);
   switch (result.manipulated.status) {
     case ManipulatedStatus::kFound:
-      break;
+      return true;
     case ManipulatedStatus::kNone:
-      result.status = RecognitionStatus::kNoManipulatedObject;
-      result.explanation = result.manipulated.explanation;
-      return result;
+      return fail(result, RecognitionStatus::kNoManipulatedObject, result.manipulated.explanation);
     case ManipulatedStatus::kSeveral:
-      result.status = RecognitionStatus::kSeveralManipulatedObjects;
-      result.explanation = result.manipulated.explanation;
-      return result;
+      return fail(result, RecognitionStatus::kSeveralManipulatedObjects, result.manipulated.explanation);
     case ManipulatedStatus::kDisappeared:
-      result.status = RecognitionStatus::kObjectRemoved;
-      result.explanation = result.manipulated.explanation;
-      return result;
+      return fail(result, RecognitionStatus::kObjectRemoved, result.manipulated.explanation);
   }
+  return true;
+}
+
+// Step 2: the relation before, S for a new object, else its relation at rest in the pre world. False
+// when it interpenetrates there.
+bool find_relation_before(Recognition& result, const world::World& pre, const ProcedureGraph& graph,
+                          const DisassemblyOptions& sweep) {
+  if (result.manipulated.appeared) return true;
   const std::string& name = result.manipulated.name;
-  const int post_index = post.index_of(name);
-  const world::WorldObject& object = post.objects[static_cast<std::size_t>(post_index)];
-  result.X_WO_post = object.X_WB;
-
-  // The relation before: S for a new object, else its relation in the pre world.
-  if (!result.manipulated.appeared) {
-    const int pre_index = pre.index_of(name);
-    const world::WorldObject& before = pre.objects[static_cast<std::size_t>(pre_index)];
-    result.X_WO_pre = before.X_WB;
-    const Environment environment = environment_of(pre, pre_index);
-    const DisassemblyPath at_rest =
-        find_disassembly_path({before.polyhedron.get(), before.X_WB}, environment.placed, environment.names,
-                              graph, Relation::S, sweep);
-    if (at_rest.status == DisassemblyStatus::kInterpenetrating) {
-      result.status = RecognitionStatus::kInterpenetrating;
-      result.explanation = name + " in the pre world: " + at_rest.explanation;
-      return result;
-    }
-    result.before = at_rest.stages.empty() ? Relation::S : at_rest.stages.front().relation;
+  const int pre_index = pre.index_of(name);
+  const world::WorldObject& before = pre.objects[static_cast<std::size_t>(pre_index)];
+  result.X_WO_pre = before.X_WB;
+  const Environment environment = environment_of(pre, pre_index);
+  const DisassemblyPath at_rest =
+      find_disassembly_path({before.polyhedron.get(), before.X_WB}, environment.placed, environment.names,
+                            graph, Relation::S, sweep);
+  if (at_rest.status == DisassemblyStatus::kInterpenetrating) {
+    return fail(result, RecognitionStatus::kInterpenetrating,
+                name + " in the pre world: " + at_rest.explanation);
   }
+  result.before = at_rest.stages.empty() ? Relation::S : at_rest.stages.front().relation;
+  return true;
+}
 
-  // The relation after, and the path into it from the relation before.
-  const Environment environment = environment_of(post, post_index);
+// Step 3: the relation after, and the path into it from the relation before (or, when none starts
+// there, from the object lifted into free space first). False when no path leads to a task model.
+bool find_path_after(Recognition& result, DisassemblyPath& path, const world::WorldObject& object,
+                     const Environment& environment, const ProcedureGraph& graph,
+                     const DisassemblyOptions& sweep) {
+  const std::string& name = result.manipulated.name;
   result.contact_with = environment.names;
-  DisassemblyPath path = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed,
-                                               environment.names, graph, result.before, sweep);
+  path = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed, environment.names,
+                               graph, result.before, sweep);
   for (const std::string& note : path.notes) result.notes.push_back(note);
   // No path from the relation before, but the object may have been lifted out of it first.
   if (path.status == DisassemblyStatus::kMissedStart && result.before != Relation::S) {
@@ -131,9 +135,7 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
     }
   }
   if (path.status == DisassemblyStatus::kInterpenetrating) {
-    result.status = RecognitionStatus::kInterpenetrating;
-    result.explanation = name + ": " + path.explanation;
-    return result;
+    return fail(result, RecognitionStatus::kInterpenetrating, name + ": " + path.explanation);
   }
   const DisassemblyStage& observed = path.stages.front();
   result.after = observed.relation;
@@ -141,57 +143,71 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
   result.contacts_after = observed.contacts;
   const std::string transition = letter(result.before) + " to " + letter(result.after);
   if (path.status != DisassemblyStatus::kFound) {
-    result.status = RecognitionStatus::kNoTaskModel;
-    result.explanation = name + " went from " + transition + ": " + path.explanation;
-    return result;
+    return fail(result, RecognitionStatus::kNoTaskModel,
+                name + " went from " + transition + ": " + path.explanation);
   }
   if (path.arcs.empty()) {
-    result.status = RecognitionStatus::kNoTaskModel;
-    result.explanation =
+    return fail(
+        result, RecognitionStatus::kNoTaskModel,
         result.after == Relation::S
             ? name + " ends in free space (relation S): no assembly task model ends there"
             : name + " keeps relation " + letter(result.after) +
-                  ": it was moved elsewhere, which is a detach and a transport, not an assembly task model";
-    return result;
+                  ": it was moved elsewhere, which is a detach and a transport, not an assembly task model");
   }
+  return true;
+}
 
-  // The task model of each task, among those of its transition.
-  const std::size_t n = path.stages.size();
-  const frames::KnowledgeBase* kb = graph.knowledge_base();
+// What task `i` of the path knows for choosing its task model: the object, the observed transition and
+// the objects it touches at the task's goal.
+ApplicabilityContext applicability_context(const Recognition& result, const DisassemblyPath& path,
+                                           std::size_t i, const world::World& post,
+                                           const Environment& environment, const frames::KnowledgeBase* kb) {
   auto frame_of = [&](const world::WorldObject& o) {
     return kb == nullptr || o.model.empty() ? nullptr : kb->find(o.model);
   };
+  ApplicabilityContext context;
+  context.object = result.manipulated.name;
+  context.object_frame = frame_of(*post.find(result.manipulated.name));
+  context.observed_before = result.before;
+  context.observed_after = result.after;
+  for (const geometry::ContactPair& pair : path.stages[path.stages.size() - 2 - i].contacts) {
+    const world::WorldObject* touched =
+        post.find(environment.names[static_cast<std::size_t>(pair.environment)]);
+    if (touched == nullptr) continue;
+    const bool listed = std::any_of(context.touching.begin(), context.touching.end(),
+                                    [&](const auto& t) { return t.first == touched->name; });
+    if (!listed) context.touching.emplace_back(touched->name, frame_of(*touched));
+  }
+  return context;
+}
+
+// Step 4: the task model of each task, among those of its transition. False when a task has none.
+bool choose_task_models(Recognition& result, DisassemblyPath& path, const world::World& post,
+                        const Environment& environment, const ProcedureGraph& graph) {
+  const std::string& name = result.manipulated.name;
   std::string names;
   for (std::size_t i = 0; i < path.arcs.size(); ++i) {
-    ApplicabilityContext context;
-    context.object = name;
-    context.object_frame = frame_of(object);
-    context.observed_before = result.before;
-    context.observed_after = result.after;
-    for (const geometry::ContactPair& pair : path.stages[n - 2 - i].contacts) {
-      const world::WorldObject* touched =
-          post.find(environment.names[static_cast<std::size_t>(pair.environment)]);
-      if (touched == nullptr) continue;
-      const bool listed = std::any_of(context.touching.begin(), context.touching.end(),
-                                      [&](const auto& t) { return t.first == touched->name; });
-      if (!listed) context.touching.emplace_back(touched->name, frame_of(*touched));
-    }
+    const ApplicabilityContext context =
+        applicability_context(result, path, i, post, environment, graph.knowledge_base());
     TaskModelChoice choice = choose_task_model(graph, path.arcs[i]->start, path.arcs[i]->end, context);
     result.notes.push_back("task " + std::to_string(i + 1) + " of " + name + ", task model for " +
                            choice.sentence());
     if (choice.chosen == nullptr) {
-      result.status = RecognitionStatus::kNoTaskModel;
-      result.explanation =
-          name + " went from " + transition + ": no task model for its task from " + choice.sentence();
-      return result;
+      return fail(result, RecognitionStatus::kNoTaskModel,
+                  name + " went from " + letter(result.before) + " to " + letter(result.after) +
+                      ": no task model for its task from " + choice.sentence());
     }
     path.arcs[i] = choice.chosen;
     names += (names.empty() ? "" : ", ") + choice.chosen->task_model;
     result.choices.push_back(std::move(choice));
   }
   path.explanation = "path " + names;
+  return true;
+}
 
-  // The tasks in assembly order, each with the configuration where its end relation holds.
+// Step 5: the tasks in assembly order, each with the configuration where its end relation holds.
+void list_tasks(Recognition& result, DisassemblyPath path) {
+  const std::size_t n = path.stages.size();
   for (std::size_t i = 0; i < path.arcs.size(); ++i) {
     const TaskArc* arc = path.arcs[i];
     const DisassemblyStage& goal = path.stages[n - 2 - i];
@@ -207,9 +223,29 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
     task.reason = goal.reason;
     result.tasks.push_back(std::move(task));
   }
-  result.explanation = name + " went from " + transition + (result.lifted ? " (lifted first)" : "") +
-                       " through " + path.explanation;
+  result.explanation = result.manipulated.name + " went from " + letter(result.before) + " to " +
+                       letter(result.after) + (result.lifted ? " (lifted first)" : "") + " through " +
+                       path.explanation;
   result.path = std::move(path);
+}
+
+}  // namespace
+
+Recognition recognize(const world::World& pre, const world::World& post, const ProcedureGraph& graph,
+                      const RecognitionOptions& options) {
+  Recognition result;
+  DisassemblyOptions sweep = options.sweep;
+  sweep.contact = options.contact;
+  if (!find_manipulated(result, pre, post, options)) return result;
+  const int post_index = post.index_of(result.manipulated.name);
+  const world::WorldObject& object = post.objects[static_cast<std::size_t>(post_index)];
+  result.X_WO_post = object.X_WB;
+  if (!find_relation_before(result, pre, graph, sweep)) return result;
+  const Environment environment = environment_of(post, post_index);
+  DisassemblyPath path;
+  if (!find_path_after(result, path, object, environment, graph, sweep)) return result;
+  if (!choose_task_models(result, path, post, environment, graph)) return result;
+  list_tasks(result, std::move(path));
   return result;
 }
 
