@@ -1,3 +1,3 @@
 apo_module(world
-  SOURCES world.cpp model_cache.cpp world_file.cpp kb_models.cpp
+  SOURCES world.cpp model_cache.cpp world_file.cpp kb_models.cpp placed_environment.cpp
   DEPS apo::geometry apo::frames yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen)
