@@ -1,3 +1,3 @@
 apo_module(planning
-  SOURCES program.cpp macro_steps.cpp macro_expansion.cpp demonstration.cpp planner.cpp exporters.cpp replay.cpp
+  SOURCES command.cpp program.cpp macro_steps.cpp macro_expansion.cpp demonstration.cpp planner.cpp exporters.cpp replay.cpp
   DEPS apo::demons apo::recognition apo::world apo::geometry apo::frames yaml-cpp nlohmann_json::nlohmann_json)

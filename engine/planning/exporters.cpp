@@ -1,8 +1,12 @@
 #include "engine/planning/exporters.hpp"
 
 #include <cstdio>
+#include <optional>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <variant>
 
 #include "engine/demons/grasp.hpp"
 #include "engine/demons/pose_value.hpp"
@@ -22,41 +26,63 @@ std::string num(double x, const char* format = "%.4f") {
   return s;
 }
 
-std::string pose_text(const Value& v) {
-  const Eigen::Isometry3d X = demons::pose_from_value(v);
-  const Eigen::Vector3d p = X.translation();
-  const Eigen::Vector3d rpy = demons::rpy_degrees(X);
+std::string pose_text(const Eigen::Isometry3d& X_WO) {
+  const Eigen::Vector3d p = X_WO.translation();
+  const Eigen::Vector3d rpy = demons::rpy_degrees(X_WO);
   return "(" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) + ") m rpy (" + num(rpy.x(), "%.1f") +
          ", " + num(rpy.y(), "%.1f") + ", " + num(rpy.z(), "%.1f") + ") deg";
 }
 
-std::string vector_text(const Value& v) {
-  if (!v.is_array()) return frames::short_text(v);
-  std::string s = "(";
-  for (std::size_t i = 0; i < v.size(); ++i)
-    s += (i ? ", " : "") + (v[i].is_number() ? num(v[i].get<double>(), "%.3f") : v[i].dump());
-  return s + ")";
+std::string vector_text(const Eigen::Vector3d& d) {
+  return "(" + num(d.x(), "%.3f") + ", " + num(d.y(), "%.3f") + ", " + num(d.z(), "%.3f") + ")";
 }
 
-std::string comply_text(const Value& v) {
-  if (v.is_string()) return v.get<std::string>();
-  if (!v.is_array()) return frames::short_text(v);
+std::string comply_text(const std::optional<Compliance>& c) {
+  if (!c) return "none";
+  if (c->perpendicular) return "perpendicular";
   std::string s;
-  for (const Value& d : v) s += (s.empty() ? "" : ", ") + vector_text(d);
+  for (const Eigen::Vector3d& d : c->directions_W) s += (s.empty() ? "" : ", ") + vector_text(d);
   return s;
 }
 
-// The motion parameters of a command, "speed 0.01 m/s, acceleration 0.1 m/s^2, ...", those it has.
-std::string parameters_text(const Value& c) {
-  const CommandSchema* schema = command_schema(c.value("command", std::string()));
-  if (schema == nullptr) return "";
+// The motion parameters of a command, "speed 0.01 m/s, acceleration 0.1 m/s^2, ...".
+std::string parameters_text(const Command& c) {
+  const CommandSchema* schema = command_schema(c.name());
   std::string s;
-  for (const MotionParameter& p : schema->parameters) {
-    if (!c.contains(p.key) || !c[p.key].is_number()) continue;
-    s += (s.empty() ? "" : ", ") + p.key + " " + num(c[p.key].get<double>(), "%g") + " " + p.unit;
+  for (const MotionParameter& p : schema->parameters)
+    s += (s.empty() ? "" : ", ") + p.key + " " + num(c.parameter(p.key), "%g") + " " + p.unit;
+  return s;
+}
+
+// The text of each command after its name.
+struct TextLine {
+  std::ostream& out;
+  void operator()(const MoveCommand& m) const {
+    out << " " << pose_text(m.X_WO_from);
+    if (m.X_WO_via) {
+      for (const Eigen::Isometry3d& via : *m.X_WO_via) out << "\n      via " << pose_text(via);
+    }
+    out << "\n      to " << pose_text(m.X_WO_to);
   }
-  return s;
-}
+  void operator()(const GuardedMoveCommand& g) const {
+    out << " from " << pose_text(g.X_WO_from) << "\n      along " << vector_text(g.direction_W) << " until "
+        << g.until.value_or("contact") << ", at most " << num(g.max_distance.value, "%.3f") << " m";
+  }
+  void operator()(const AlignCommand& a) const {
+    out << " to " << pose_text(a.X_WO_to) << "\n      comply " << comply_text(a.comply) << ", "
+        << a.mode.value_or("");
+  }
+  void operator()(const InsertCommand& i) const {
+    out << " from " << pose_text(i.X_WO_from) << "\n      along " << vector_text(i.direction_W) << " to "
+        << pose_text(i.X_WO_to) << "\n      comply " << comply_text(i.comply) << " until "
+        << i.until.value_or("goal");
+  }
+  void operator()(const GraspCommand& g) const {
+    out << " " << g.object << " with " << g.grasp.value("name", std::string("?")) << ", width "
+        << num(g.grasp.value("width", 0.0), "%.3f") << " m";
+  }
+  void operator()(const ReleaseCommand& r) const { out << " " << r.object; }
+};
 
 }  // namespace
 
@@ -71,31 +97,9 @@ std::string export_text(const Program& program) {
     if (t.slots.contains("grasp") && t.slots["grasp"].is_object()) {
       out << "  grasp " << t.slots["grasp"].value("name", std::string("?")) << "\n";
     }
-    for (const Value& c : t.commands) {
-      const std::string name = c.value("command", std::string("?"));
-      out << "  " << name;
-      if (name == "move") {
-        out << " " << pose_text(c["from"]);
-        for (const Value& via : c.value("via", Value::array())) out << "\n      via " << pose_text(via);
-        out << "\n      to " << pose_text(c["to"]);
-      } else if (name == "guarded-move") {
-        out << " from " << pose_text(c["from"]) << "\n      along " << vector_text(c["direction"])
-            << " until " << c.value("until", std::string("contact")) << ", at most "
-            << num(c.value("max-distance", 0.0), "%.3f") << " m";
-      } else if (name == "align") {
-        out << " to " << pose_text(c["to"]) << "\n      comply " << comply_text(c["comply"]) << ", "
-            << c.value("mode", std::string(""));
-      } else if (name == "insert") {
-        out << " from " << pose_text(c["from"]) << "\n      along " << vector_text(c["direction"]) << " to "
-            << pose_text(c["to"]) << "\n      comply " << comply_text(c["comply"]) << " until "
-            << c.value("until", std::string("goal"));
-      } else if (name == "grasp") {
-        out << " " << c.value("object", std::string("?")) << " with "
-            << c["grasp"].value("name", std::string("?")) << ", width "
-            << num(c["grasp"].value("width", 0.0), "%.3f") << " m";
-      } else if (name == "release") {
-        out << " " << c.value("object", std::string("?"));
-      }
+    for (const Command& c : t.commands) {
+      out << "  " << c.name();
+      std::visit(TextLine{out}, c.motion);
       const std::string parameters = parameters_text(c);
       if (!parameters.empty()) out << "\n      " << parameters;
       out << "\n";
@@ -123,20 +127,135 @@ std::string ur_task_frame(const Eigen::Vector3d& z) {
   return ur_pose(X);
 }
 
-Eigen::Vector3d vec(const Value& v) { return demons::direction_from_value(v); }
-
-// Motion parameter `key` of command `c` as URScript writes it; the program must carry it.
-std::string ur_parameter(const Value& c, const ProgramTask& t, const char* key) {
-  if (!c.contains(key) || !c[key].is_number()) {
-    throw InputError(t.where, "a " + c.value("command", std::string("?")) + " command of task " + t.instance +
-                                  " has no '" + key + "': URScript needs every motion parameter");
-  }
-  return num(c[key].get<double>(), "%g");
-}
+// Motion parameter `key` of a command as URScript writes it.
+std::string ur_parameter(const Command& c, const char* key) { return num(c.parameter(key), "%g"); }
 
 // "a=..., v=..." of a movel.
-std::string ur_av(const Value& c, const ProgramTask& t) {
-  return "a=" + ur_parameter(c, t, "acceleration") + ", v=" + ur_parameter(c, t, "speed");
+std::string ur_av(const Command& c) {
+  return "a=" + ur_parameter(c, "acceleration") + ", v=" + ur_parameter(c, "speed");
+}
+
+// A pose slot value of task `t` as X_WO (the grasp's entry configuration).
+Eigen::Isometry3d slot_pose(const ProgramTask& t, const char* slot) {
+  try {
+    return demons::pose_from_value(t.slots.contains(slot) ? t.slots[slot] : Value(),
+                                   std::string("slot ") + slot);
+  } catch (const InputError& e) {
+    throw InputError(t.where, "task " + t.instance + ": " + e.message());
+  } catch (const std::invalid_argument& e) {
+    throw InputError(t.where, "task " + t.instance + ": " + e.what());
+  }
+}
+
+// The force_mode task frame and selection vector of a compliant motion along `direction_W` (the motion's,
+// if it has one): compliant along the named directions, or perpendicular to the motion, position
+// controlled otherwise.
+std::pair<std::string, std::string> ur_compliance(const std::optional<Compliance>& comply,
+                                                  const Eigen::Vector3d* direction_W) {
+  if (comply && comply->perpendicular && direction_W != nullptr)
+    return {ur_task_frame(*direction_W), "[1, 1, 0, 0, 0, 0]"};
+  if (comply && comply->perpendicular) return {"p[0, 0, 0, 0, 0, 0]", "[1, 1, 0, 0, 0, 0]"};
+  if (comply && !comply->directions_W.empty())
+    return {ur_task_frame(comply->directions_W.front()), "[0, 0, 1, 0, 0, 0]"};
+  return {"p[0, 0, 0, 0, 0, 0]", "[0, 0, 0, 0, 0, 0]"};
+}
+
+// The URScript lines of each command of task `t`, whose grasp is X_OG.
+struct UrLines {
+  std::ostream& out;
+  const Command& c;
+  const ProgramTask& t;
+  const Eigen::Isometry3d& X_OG;
+
+  std::string tool(const Eigen::Isometry3d& X_WO) const { return ur_pose(X_WO * X_OG); }
+
+  void operator()(const MoveCommand& m) const {
+    if (m.X_WO_via) {
+      for (const Eigen::Isometry3d& via : *m.X_WO_via)
+        out << "  movel(" << tool(via) << ", " << ur_av(c) << ")\n";
+    }
+    out << "  movel(" << tool(m.X_WO_to) << ", " << ur_av(c) << ")\n";
+  }
+  void operator()(const GuardedMoveCommand& g) const {
+    const double distance = g.max_distance.value;
+    const Eigen::Isometry3d end = Eigen::Translation3d(g.direction_W * distance) * g.X_WO_from;
+    out << "  apo_guarded_move(" << tool(end) << ", " << ur_parameter(c, "contact-force") << ", "
+        << ur_parameter(c, "acceleration") << ", " << ur_parameter(c, "speed") << ", "
+        << ur_parameter(c, "timeout") << ")  # at most " << num(distance, "%.3f") << " m\n";
+  }
+  void operator()(const AlignCommand& a) const { compliant(a.X_WO_to, a.comply, nullptr); }
+  void operator()(const InsertCommand& i) const { compliant(i.X_WO_to, i.comply, &i.direction_W); }
+  void operator()(const GraspCommand& g) const {
+    out << "  set_tool_digital_out(0, False)  # open\n"
+        << "  movel(" << tool(slot_pose(t, "entry-configuration")) << ", " << ur_av(c) << ")\n"
+        << "  set_tool_digital_out(0, True)  # close on " << g.object << ", width "
+        << num(g.grasp.value("width", 0.0), "%.3f") << " m\n"
+        << "  sleep(0.5)\n";
+  }
+  void operator()(const ReleaseCommand& r) const {
+    out << "  set_tool_digital_out(0, False)  # release " << r.object << "\n"
+        << "  sleep(0.5)\n";
+  }
+
+  // An align or insert under force mode. Its limits: the speed along the complied axes (m/s), the
+  // deviation (rad) about them. UR force mode has no stiffness: the compliance gain is the replay's and
+  // other controllers', written here as a comment.
+  void compliant(const Eigen::Isometry3d& X_WO_to, const std::optional<Compliance>& comply,
+                 const Eigen::Vector3d* direction_W) const {
+    const auto [frame, selection] = ur_compliance(comply, direction_W);
+    const std::string v = ur_parameter(c, "speed");
+    out << "  force_mode(" << frame << ", " << selection << ", [0, 0, 0, 0, 0, 0], 2, [" << v << ", " << v
+        << ", " << v << ", 0.1, 0.1, 0.1])\n"
+        << "  apo_compliant_move(" << tool(X_WO_to) << ", " << ur_parameter(c, "force-limit") << ", "
+        << ur_parameter(c, "acceleration") << ", " << v << ", " << ur_parameter(c, "timeout") << ")  # "
+        << c.name() << ", compliance " << ur_parameter(c, "compliance-gain") << " N/m\n"
+        << "  end_force_mode()\n";
+  }
+};
+
+// The URScript functions every program calls: a guarded and a compliant move.
+const char* ur_functions() {
+  return "  global apo_moving = False\n"
+         "  # A guarded move: a linear move (a m/s^2, v m/s) stopped at the first contact force above the\n"
+         "  # limit (N), or when it has run for timeout (s).\n"
+         "  def apo_guarded_move(target, limit, a, v, timeout):\n"
+         "    thread apo_guard():\n"
+         "      movel(target, a=a, v=v)\n"
+         "      apo_moving = False\n"
+         "    end\n"
+         "    zero_ftsensor()\n"
+         "    apo_moving = True\n"
+         "    t = run apo_guard()\n"
+         "    elapsed = 0\n"
+         "    while apo_moving and force() < limit and elapsed < timeout:\n"
+         "      sync()\n"
+         "      elapsed = elapsed + get_steptime()\n"
+         "    end\n"
+         "    kill t\n"
+         "    stopl(1.0)\n"
+         "  end\n"
+         "  # A compliant move (in force mode): a linear move that must reach its target within timeout (s)\n"
+         "  # and never push harder than the limit (N); else the program stops.\n"
+         "  def apo_compliant_move(target, limit, a, v, timeout):\n"
+         "    thread apo_comply():\n"
+         "      movel(target, a=a, v=v)\n"
+         "      apo_moving = False\n"
+         "    end\n"
+         "    apo_moving = True\n"
+         "    t = run apo_comply()\n"
+         "    elapsed = 0\n"
+         "    while apo_moving and force() < limit and elapsed < timeout:\n"
+         "      sync()\n"
+         "      elapsed = elapsed + get_steptime()\n"
+         "    end\n"
+         "    if apo_moving:\n"
+         "      kill t\n"
+         "      stopl(1.0)\n"
+         "      end_force_mode()\n"
+         "      popup(\"apo: a compliant motion exceeded its force limit or time-out\", error=True)\n"
+         "      halt\n"
+         "    end\n"
+         "  end\n";
 }
 
 }  // namespace
@@ -145,106 +264,21 @@ std::string export_urscript(const Program& program) {
   std::ostringstream out;
   out << "# apo robot program " << program.name << ": tool poses in the base frame (m, axis-angle rad).\n"
       << "def apo_program():\n"
-      << "  global apo_moving = False\n"
-      << "  # A guarded move: a linear move (a m/s^2, v m/s) stopped at the first contact force above the\n"
-      << "  # limit (N), or when it has run for timeout (s).\n"
-      << "  def apo_guarded_move(target, limit, a, v, timeout):\n"
-      << "    thread apo_guard():\n"
-      << "      movel(target, a=a, v=v)\n"
-      << "      apo_moving = False\n"
-      << "    end\n"
-      << "    zero_ftsensor()\n"
-      << "    apo_moving = True\n"
-      << "    t = run apo_guard()\n"
-      << "    elapsed = 0\n"
-      << "    while apo_moving and force() < limit and elapsed < timeout:\n"
-      << "      sync()\n"
-      << "      elapsed = elapsed + get_steptime()\n"
-      << "    end\n"
-      << "    kill t\n"
-      << "    stopl(1.0)\n"
-      << "  end\n"
-      << "  # A compliant move (in force mode): a linear move that must reach its target within timeout (s)\n"
-      << "  # and never push harder than the limit (N); else the program stops.\n"
-      << "  def apo_compliant_move(target, limit, a, v, timeout):\n"
-      << "    thread apo_comply():\n"
-      << "      movel(target, a=a, v=v)\n"
-      << "      apo_moving = False\n"
-      << "    end\n"
-      << "    apo_moving = True\n"
-      << "    t = run apo_comply()\n"
-      << "    elapsed = 0\n"
-      << "    while apo_moving and force() < limit and elapsed < timeout:\n"
-      << "      sync()\n"
-      << "      elapsed = elapsed + get_steptime()\n"
-      << "    end\n"
-      << "    if apo_moving:\n"
-      << "      kill t\n"
-      << "      stopl(1.0)\n"
-      << "      end_force_mode()\n"
-      << "      popup(\"apo: a compliant motion exceeded its force limit or time-out\", error=True)\n"
-      << "      halt\n"
-      << "    end\n"
-      << "  end\n";
+      << ur_functions();
   for (const ProgramTask& t : program.tasks) {
     out << "  # " << t.instance << ": " << t.kind << " of " << t.object << "\n";
     if (!t.slots.contains("grasp") || !t.slots["grasp"].is_object()) {
       throw InputError(t.where, "task " + t.instance + " has no grasp: URScript needs the tool pose");
     }
-    const Eigen::Isometry3d X_OG = demons::grasp_from_value(t.slots["grasp"]).X_OG();
-    auto tool = [&](const Value& pose) { return ur_pose(demons::pose_from_value(pose) * X_OG); };
-    for (const Value& c : t.commands) {
-      const std::string name = c.value("command", std::string("?"));
-      if (name == "move") {
-        for (const Value& via : c.value("via", Value::array()))
-          out << "  movel(" << tool(via) << ", " << ur_av(c, t) << ")\n";
-        out << "  movel(" << tool(c["to"]) << ", " << ur_av(c, t) << ")\n";
-      } else if (name == "guarded-move") {
-        const Eigen::Isometry3d X_WO = demons::pose_from_value(c["from"]);
-        const double distance = c.value("max-distance", 0.0);
-        const Eigen::Isometry3d end = Eigen::Translation3d(vec(c["direction"]) * distance) * X_WO;
-        out << "  apo_guarded_move(" << ur_pose(end * X_OG) << ", " << ur_parameter(c, t, "contact-force")
-            << ", " << ur_parameter(c, t, "acceleration") << ", " << ur_parameter(c, t, "speed") << ", "
-            << ur_parameter(c, t, "timeout") << ")  # at most " << num(distance, "%.3f") << " m\n";
-      } else if (name == "align" || name == "insert") {
-        // Compliant along the named directions (or perpendicular to the motion), position controlled
-        // otherwise.
-        const Value& comply = c["comply"];
-        std::string frame, selection;
-        if (comply.is_string() && comply.get<std::string>() == "perpendicular" && c.contains("direction")) {
-          frame = ur_task_frame(vec(c["direction"]));
-          selection = "[1, 1, 0, 0, 0, 0]";
-        } else if (comply.is_string() && comply.get<std::string>() == "perpendicular") {
-          frame = "p[0, 0, 0, 0, 0, 0]";
-          selection = "[1, 1, 0, 0, 0, 0]";
-        } else if (comply.is_array() && !comply.empty()) {
-          frame = ur_task_frame(vec(comply[0]));
-          selection = "[0, 0, 1, 0, 0, 0]";
-        } else {
-          frame = "p[0, 0, 0, 0, 0, 0]";
-          selection = "[0, 0, 0, 0, 0, 0]";
-        }
-        // The limits of force mode: the speed along the complied axes (m/s), the deviation (rad) about
-        // them. UR force mode has no stiffness: the compliance gain is the replay's and other
-        // controllers', written here as a comment.
-        const std::string v = ur_parameter(c, t, "speed");
-        out << "  force_mode(" << frame << ", " << selection << ", [0, 0, 0, 0, 0, 0], 2, [" << v << ", " << v
-            << ", " << v << ", 0.1, 0.1, 0.1])\n"
-            << "  apo_compliant_move(" << tool(c["to"]) << ", " << ur_parameter(c, t, "force-limit") << ", "
-            << ur_parameter(c, t, "acceleration") << ", " << v << ", " << ur_parameter(c, t, "timeout")
-            << ")  # " << name << ", compliance " << ur_parameter(c, t, "compliance-gain") << " N/m\n"
-            << "  end_force_mode()\n";
-      } else if (name == "grasp") {
-        out << "  set_tool_digital_out(0, False)  # open\n"
-            << "  movel(" << tool(t.slots["entry-configuration"]) << ", " << ur_av(c, t) << ")\n"
-            << "  set_tool_digital_out(0, True)  # close on " << c.value("object", std::string("?"))
-            << ", width " << num(c["grasp"].value("width", 0.0), "%.3f") << " m\n"
-            << "  sleep(0.5)\n";
-      } else if (name == "release") {
-        out << "  set_tool_digital_out(0, False)  # release " << c.value("object", std::string("?")) << "\n"
-            << "  sleep(0.5)\n";
-      }
+    Eigen::Isometry3d X_OG;
+    try {
+      X_OG = demons::grasp_from_value(t.slots["grasp"]).X_OG();
+    } catch (const InputError& e) {
+      throw InputError(t.where, "task " + t.instance + ": " + e.message());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(t.where, "task " + t.instance + ": " + e.what());
     }
+    for (const Command& c : t.commands) std::visit(UrLines{out, c, t, X_OG}, c.motion);
   }
   out << "end\n"
       << "apo_program()\n";

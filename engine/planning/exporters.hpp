@@ -23,7 +23,7 @@ std::string export_json(const Program& program);
 std::string export_text(const Program& program);
 
 /// A URScript program: one function `apo_program()` calling the commands in order. Throws
-/// apo::InputError when a task has no grasp or a command lacks a pose or a motion parameter it needs.
+/// apo::InputError when a task has no grasp or a grasp command's task no entry-configuration pose.
 std::string export_urscript(const Program& program);
 
 }  // namespace apo::planning

@@ -22,7 +22,10 @@ ProgramTask program_task(frames::WorkingState& state, frames::InstanceId instanc
   if (t.slots.contains("manipulated-object") && t.slots["manipulated-object"].is_string()) {
     t.object = t.slots["manipulated-object"].get<std::string>();
   }
-  t.commands = expand_macro(state.kb(), frame, t.slots);
+  const std::vector<Value> steps = expand_macro(state.kb(), frame, t.slots);
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    t.commands.push_back(
+        command_from_value(steps[i], t.instance + " step " + std::to_string(i + 1), frame.where()));
   return t;
 }
 
@@ -79,9 +82,11 @@ PlanResult plan_demonstration(const Demonstration& d, frames::WorkingState& stat
       }
       grasp[p.key] = v;
     }
-    detach.commands.insert(detach.commands.begin(), std::move(grasp));
+    detach.commands.insert(
+        detach.commands.begin(),
+        command_from_value(grasp, detach.instance + " grasp", state.frame(instances.tasks.front()).where()));
     ProgramTask& last = result.program.tasks.back();
-    last.commands.push_back(Value{{"command", "release"}, {"object", last.object}});
+    last.commands.push_back(Command{ReleaseCommand{last.object}, {}});
   }
   return result;
 }

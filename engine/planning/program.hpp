@@ -3,12 +3,8 @@
 // form is JSON:
 //   {"program": NAME, "tasks": [{"instance": "S-to-A#1", "task-model": "S-to-A", "kind": "assembly",
 //     "object": "castle1", "observation": 1, "slots": {...}, "commands": [{"command": "move", ...}]}]}
-// Commands: move {from, via, to}, guarded-move {from, direction, until, max-distance}, align {to, comply,
-// mode}, insert {from, direction, to, comply, until}, grasp {object, grasp}, release {object}, each with
-// its motion parameters (macro_steps.hpp): speed (m/s) and acceleration (m/s^2) for all but release;
-// contact-force (N) and timeout (s) for guarded-move; force-limit (N), compliance-gain (N/m) and timeout
-// (s) for align and insert. Poses are object poses in the world {position (m), quaternion [w, x, y, z]};
-// `direction` is the unit direction of motion; comply lists unit directions or is "perpendicular".
+// The commands and their fields are in command.hpp. Poses are object poses in the world {position (m),
+// quaternion [w, x, y, z]}.
 #pragma once
 
 #include <string>
@@ -16,6 +12,7 @@
 
 #include "engine/core/input_error.hpp"
 #include "engine/frames/value.hpp"
+#include "engine/planning/command.hpp"
 
 namespace apo::planning {
 
@@ -27,7 +24,7 @@ struct ProgramTask {
   std::string object;      ///< The manipulated object.
   int observation = 0;     ///< The index (1-based) of the observation the task achieves.
   frames::Value slots = frames::Value::object();  ///< Every filled slot, by name.
-  std::vector<frames::Value> commands;
+  std::vector<Command> commands;
   std::vector<SourceLocation> command_where;  ///< Where each command is written (a loaded program).
   SourceLocation where;                       ///< Where the task is written (a loaded program).
 };
@@ -41,12 +38,13 @@ struct Program {
 /// The canonical JSON form.
 frames::Value program_to_json(const Program& program);
 
-/// Reads a program in its JSON form (any YAML superset of it too), keeping where each task and command is
-/// written. Throws apo::InputError at `file:line:column` for a syntax error, a missing field or one of the
-/// wrong type (names are JSON strings; `observation` an integer from 1 to INT_MAX, range-checked), a map
-/// key that is not a scalar, nesting past yaml-cpp's depth guard (500), or any YAML alias (`*a`: a
-/// program is JSON, and aliases can be recursive or expand exponentially). A plain `inf` or `nan` reads
-/// as a string: no number in a program is non-finite.
+/// Reads a program in its JSON form (with nlohmann's parser: memory in proportion to the text), or, up to
+/// 1 MB, in YAML (any YAML superset of JSON), keeping where each task and command is written. Throws
+/// apo::InputError at `file:line:column` for a syntax error, a missing field or one of the wrong type
+/// (names are JSON strings; `observation` an integer from 1 to INT_MAX, range-checked), a command that
+/// command_from_value refuses (an unknown one among them), a map key that is not a scalar, nesting
+/// deeper than 500, or any YAML alias (`*a`: a program is JSON, and aliases can be recursive or expand
+/// exponentially). A plain `inf` or `nan` reads as a string: no number in a program is non-finite.
 Program parse_program(const std::string& text, const std::string& file);
 
 /// Reads a program file through core::read_input_file (a regular file within its size limit: a

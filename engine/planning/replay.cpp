@@ -6,15 +6,18 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <variant>
 
 #include "engine/demons/finger_check.hpp"
 #include "engine/demons/grasp.hpp"
 #include "engine/demons/pose_value.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/penetration.hpp"
 #include "engine/geometry/relation.hpp"
 #include "engine/planning/macro_steps.hpp"
 #include "engine/recognition/manipulated_object.hpp"
+#include "engine/world/placed_environment.hpp"
 
 namespace apo::planning {
 
@@ -36,7 +39,7 @@ std::string num(double x) {
 
 std::string deg(double radians) {
   char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.1f deg", radians * 180.0 / 3.14159265358979323846);
+  std::snprintf(buffer, sizeof buffer, "%.1f deg", geometry::degrees(radians));
   return buffer;
 }
 
@@ -137,64 +140,34 @@ class Replayer {
     return true;
   }
 
-  bool fail(ReplayResult& r, const std::string& where, const std::string& why) {
+  bool fail(ReplayResult& r, const std::string& where, const std::string& why) const {
     r.reproduced = false;
     r.reason = where + ": " + why;
     r.log.push_back("FAILED " + r.reason);
     return false;
   }
 
-  // The pose in field `key` of a command: within the workspace (replay.hpp).
-  static Eigen::Isometry3d pose(const Value& c, const char* key, const SourceLocation& where) {
-    return workspace_pose(c.contains(key) ? c[key] : Value(), std::string("field '") + key + "'", where);
-  }
-  static Eigen::Isometry3d workspace_pose(const Value& v, const std::string& what,
-                                          const SourceLocation& where) {
-    Eigen::Isometry3d X;
-    try {
-      X = demons::pose_from_value(v, what);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(where, e.what());
-    }
-    if (X.translation().cwiseAbs().maxCoeff() > kWorkspaceExtent) {
-      throw InputError(where, what + ": position " + v["position"].dump() + " is outside the workspace (" +
-                                  num(kWorkspaceExtent) + " m from the origin along each axis)");
-    }
-    return X;
-  }
-  // The string in field `key` of a command.
-  static std::string text(const Value& c, const char* key, const std::string& label,
-                          const SourceLocation& where) {
-    if (!c.contains(key) || !c[key].is_string()) {
-      throw InputError(where, label + ": field '" + key + "' must be a string, got " +
-                                  (c.contains(key) ? c[key].dump() : std::string("none")));
-    }
-    return c[key].get<std::string>();
-  }
-  Eigen::Vector3d direction(const Value& c, const char* key, const SourceLocation& where) const {
-    try {
-      return demons::direction_from_value(c.contains(key) ? c[key] : Value(),
-                                          std::string("field '") + key + "'");
-    } catch (const std::invalid_argument& e) {
-      throw InputError(where, e.what());
-    }
-  }
+  // The place and name of the command being replayed.
+  struct Step {
+    const Command& command;
+    std::string label;  // "S-to-A#1 command 2 (move)".
+    SourceLocation where;
+  };
 
-  // The motion parameters of command `c` (macro_steps.hpp) by key: each present, positive and finite.
-  std::map<std::string, double> parameters(const Value& c, const std::string& label,
-                                           const SourceLocation& where) const {
-    std::map<std::string, double> out;
-    const CommandSchema* schema = command_schema(c["command"].get<std::string>());
-    for (const MotionParameter& p : schema->parameters) {
-      const Value v = c.contains(p.key) ? c[p.key] : Value();
-      if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0) {
-        throw InputError(where, label + ": '" + p.key + "' must be a positive finite number (" + p.unit +
-                                    "), got " + (c.contains(p.key) ? v.dump() : std::string("none")));
-      }
-      out[p.key] = v.get<double>();
-    }
-    return out;
-  }
+  // Refuses a pose outside the workspace and a max-distance beyond it (replay.hpp), at the command.
+  static void check_workspace(const Step& step);
+
+  bool perform(ReplayResult& r, const Step& step);
+  bool perform(ReplayResult& r, const Step& step, const MoveCommand& m);
+  bool perform(ReplayResult& r, const Step& step, const GuardedMoveCommand& g);
+  bool perform(ReplayResult& r, const Step& step, const AlignCommand& a);
+  bool perform(ReplayResult& r, const Step& step, const InsertCommand& i);
+  bool perform(ReplayResult& r, const Step& step, const GraspCommand& g);
+  bool perform(ReplayResult& r, const Step& step, const ReleaseCommand& g);
+
+  // Whether task `t` refers to an observation of the demonstration, not before the current one.
+  bool check_task_order(ReplayResult& r, const ProgramTask& t, int& current_observation) const;
+  bool check_final_world(ReplayResult& r);
 
   // Whether the held object is at X (within the pose-change tolerance).
   bool at(const Eigen::Isometry3d& X, std::string* why) const {
@@ -220,36 +193,34 @@ class Replayer {
     return false;
   }
 
-  // The relation of scene body `index` with every other body.
-  geometry::Relation relation_of(const std::string& name, const std::vector<Body>& bodies) const {
-    std::vector<geometry::PlacedPolyhedron> env;
-    const Body* self = nullptr;
-    for (const Body& b : bodies) {
-      if (b.name == name) {
-        self = &b;
-      } else {
-        env.push_back({b.polyhedron.get(), b.X_WB});
-      }
-    }
-    const auto report = geometry::find_contacts({self->polyhedron.get(), self->X_WB}, env, params_.contact);
+  // The relation of `self` with its environment.
+  geometry::Relation relation_of(const geometry::PlacedPolyhedron& self,
+                                 const std::vector<geometry::PlacedPolyhedron>& environment) const {
+    const auto report = geometry::find_contacts(self, environment, params_.contact);
     return geometry::classify(geometry::contact_normals(report.pairs), params_.contact.angle).relation;
   }
 
   bool check_observation(ReplayResult& r, int k);
 
   // Whether a compliant motion of `s` metres ends within its timeout; fails the replay if not.
-  bool in_time(ReplayResult& r, const std::string& label, double s, const std::map<std::string, double>& p) {
-    const double time = travel_time(s, p.at("speed"), p.at("acceleration"), true);
-    if (time <= p.at("timeout")) return true;
-    return fail(r, label,
-                "needs " + seconds(time) + " for its " + mm(s) + " at " + num(p.at("speed")) +
-                    " m/s, past its timeout of " + seconds(p.at("timeout")));
+  bool in_time(ReplayResult& r, const Step& step, double s) {
+    const Command& c = step.command;
+    const double time = travel_time(s, c.parameter("speed"), c.parameter("acceleration"), true);
+    if (time <= c.parameter("timeout")) return true;
+    return fail(r, step.label,
+                "needs " + seconds(time) + " for its " + mm(s) + " at " + num(c.parameter("speed")) +
+                    " m/s, past its timeout of " + seconds(c.parameter("timeout")));
   }
+
+  // Moves the held object to X_WO at the end of a motion; its grasp's fingers must be clear there.
+  bool arrive(ReplayResult& r, const Step& step, const Eigen::Isometry3d& X_WO);
 
   const Demonstration& demo_;
   const demons::PlanningParameters& params_;
   std::vector<Body> scene_;
   int held_ = -1;
+  const ProgramTask* current_task_ = nullptr;
+  std::optional<demons::Grasp> grasp_;  // The current task's, if it has one.
 };
 
 bool Replayer::check_observation(ReplayResult& r, int k) {
@@ -275,15 +246,17 @@ bool Replayer::check_observation(ReplayResult& r, int k) {
                     " away from its observed pose");
   }
   // The relation in the replayed scene (work table objects) against the observed one.
-  std::vector<Body> observed_bodies;
-  for (const auto& o : post.objects) observed_bodies.push_back({o.name, o.polyhedron, o.X_WB});
-  std::vector<Body> replayed;
+  const geometry::Relation want =
+      relation_of({observed.polyhedron.get(), observed.X_WB}, world::placed_environment(post, m.name).placed);
+  std::vector<geometry::PlacedPolyhedron> replayed;
   for (const auto& o : post.objects) {
     const int i = find(o.name);
-    if (i >= 0) replayed.push_back(scene_[static_cast<std::size_t>(i)]);
+    if (i >= 0 && i != index)
+      replayed.push_back(
+          {scene_[static_cast<std::size_t>(i)].polyhedron.get(), scene_[static_cast<std::size_t>(i)].X_WB});
   }
-  const geometry::Relation want = relation_of(m.name, observed_bodies);
-  const geometry::Relation got = relation_of(m.name, replayed);
+  const Body& self = scene_[static_cast<std::size_t>(index)];
+  const geometry::Relation got = relation_of({self.polyhedron.get(), self.X_WB}, replayed);
   if (want != got) {
     return fail(r, label,
                 m.name + " ends in relation " + std::string(1, geometry::relation_letter(got)) +
@@ -294,178 +267,223 @@ bool Replayer::check_observation(ReplayResult& r, int k) {
   return true;
 }
 
+// The position of a pose for a message, "(x, y, z)".
+std::string position_text(const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d p = X.translation();
+  return "(" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) + ")";
+}
+
+void Replayer::check_workspace(const Step& step) {
+  const auto check = [&](const Eigen::Isometry3d& X, const std::string& what) {
+    if (X.translation().cwiseAbs().maxCoeff() > kWorkspaceExtent) {
+      throw InputError(step.where, step.label + ": " + what + ": position " + position_text(X) +
+                                       " is outside the workspace (" + num(kWorkspaceExtent) +
+                                       " m from the origin along each axis)");
+    }
+  };
+  const Command& c = step.command;
+  if (const auto* m = std::get_if<MoveCommand>(&c.motion)) {
+    check(m->X_WO_from, "field 'from'");
+    for (std::size_t v = 0; m->X_WO_via && v < m->X_WO_via->size(); ++v)
+      check((*m->X_WO_via)[v], "via pose " + std::to_string(v + 1));
+    check(m->X_WO_to, "field 'to'");
+  } else if (const auto* g = std::get_if<GuardedMoveCommand>(&c.motion)) {
+    check(g->X_WO_from, "field 'from'");
+    // Bounded (1 mm steps), so that a huge one is refused instead of run.
+    if (!(g->max_distance.value <= kWorkspaceExtent)) {
+      throw InputError(step.where,
+                       step.label + ": 'max-distance' must be a positive number of metres up to " +
+                           num(kWorkspaceExtent) + " (the workspace), got " + num(g->max_distance.value));
+    }
+  } else if (const auto* a = std::get_if<AlignCommand>(&c.motion)) {
+    check(a->X_WO_to, "field 'to'");
+  } else if (const auto* i = std::get_if<InsertCommand>(&c.motion)) {
+    check(i->X_WO_from, "field 'from'");
+    check(i->X_WO_to, "field 'to'");
+  }
+}
+
+bool Replayer::perform(ReplayResult& r, const Step& step) {
+  check_workspace(step);
+  const Command& c = step.command;
+  if (!std::holds_alternative<GraspCommand>(c.motion) && !std::holds_alternative<ReleaseCommand>(c.motion)) {
+    // A motion carries the held object, the task's.
+    if (held_ < 0) return fail(r, step.label, "the gripper holds no object");
+    const std::string& held = scene_[static_cast<std::size_t>(held_)].name;
+    if (held != current_task_->object)
+      return fail(r, step.label, "the gripper holds " + held + ", the task moves " + current_task_->object);
+  }
+  return std::visit([&](const auto& motion) { return perform(r, step, motion); }, c.motion);
+}
+
+bool Replayer::perform(ReplayResult& r, const Step& step, const GraspCommand& g) {
+  const int index = find(g.object);
+  if (index < 0) return fail(r, step.label, "no object " + g.object + " in the scene");
+  held_ = index;
+  r.log.push_back(step.label + ": holding " + scene_[static_cast<std::size_t>(index)].name);
+  return true;
+}
+
+bool Replayer::perform(ReplayResult& r, const Step& step, const ReleaseCommand&) {
+  held_ = -1;
+  r.log.push_back(step.label);
+  return true;
+}
+
+// Straight segments through the via poses.
+bool Replayer::perform(ReplayResult& r, const Step& step, const MoveCommand& m) {
+  std::string why;
+  if (!at(m.X_WO_from, &why)) return fail(r, step.label, why);
+  std::vector<Eigen::Isometry3d> points{m.X_WO_from};
+  if (m.X_WO_via) points.insert(points.end(), m.X_WO_via->begin(), m.X_WO_via->end());
+  points.push_back(m.X_WO_to);
+  for (std::size_t s = 1; s < points.size(); ++s) {
+    if (!clear_segment(points[s - 1], points[s], &why, step.where, step.label))
+      return fail(r, step.label, why);
+  }
+  return arrive(r, step, points.back());
+}
+
+// Along the direction until the first contact, found by bisection, met within the timeout.
+bool Replayer::perform(ReplayResult& r, const Step& step, const GuardedMoveCommand& g) {
+  std::string why;
+  if (!at(g.X_WO_from, &why)) return fail(r, step.label, why);
+  const double max_distance = g.max_distance.value;
+  const auto X_at = [&](double s) -> Eigen::Isometry3d {
+    return Eigen::Translation3d(g.direction_W * s) * g.X_WO_from;
+  };
+  const double touch = 1e-5;
+  double free = 0.0, hit = -1.0;
+  for (double s = 0.001; s <= max_distance + 1e-12; s += 0.001) {
+    if (enters(X_at(s), touch, nullptr)) {
+      hit = s;
+      break;
+    }
+    free = s;
+  }
+  if (hit < 0)
+    return fail(r, step.label, "met no contact within " + mm(max_distance) + " along the guarded direction");
+  for (int it = 0; it < 30; ++it) {
+    const double mid = 0.5 * (free + hit);
+    (enters(X_at(mid), touch, nullptr) ? hit : free) = mid;
+  }
+  // Met in time: the contact force is taken to rise above contact-force at the touch.
+  const Command& c = step.command;
+  const double time = travel_time(free, c.parameter("speed"), c.parameter("acceleration"), false);
+  if (time > c.parameter("timeout")) {
+    return fail(r, step.label,
+                "meets its contact after " + mm(free) + " in " + seconds(time) + ", past its timeout of " +
+                    seconds(c.parameter("timeout")));
+  }
+  r.log.push_back(step.label + ": contact after " + mm(free) + " in " + seconds(time));
+  return arrive(r, step, X_at(free));
+}
+
+// A small compliant correction to the target, pushing with its gain times the correction, within the
+// force limit and in time.
+bool Replayer::perform(ReplayResult& r, const Step& step, const AlignCommand& a) {
+  const Body& held = scene_[static_cast<std::size_t>(held_)];
+  const auto change = recognition::pose_change(held.X_WB, a.X_WO_to);
+  if (change.position > params_.start_distance + 1e-9 || change.angle > params_.pose_change.angle) {
+    return fail(r, step.label,
+                "the target is " + mm(change.position) + " and " + deg(change.angle) +
+                    " away, more than compliance corrects (" + mm(params_.start_distance) + ")");
+  }
+  const Command& c = step.command;
+  const double push = c.parameter("compliance-gain") * change.position;
+  if (push > c.parameter("force-limit")) {
+    return fail(r, step.label,
+                "correcting " + mm(change.position) + " through " + num(c.parameter("compliance-gain")) +
+                    " N/m pushes " + num(push) + " N, above its force limit of " +
+                    num(c.parameter("force-limit")) + " N");
+  }
+  if (!in_time(r, step, change.position)) return false;
+  std::string why;
+  if (!clear_segment(held.X_WB, a.X_WO_to, &why, step.where, step.label)) return fail(r, step.label, why);
+  return arrive(r, step, a.X_WO_to);
+}
+
+// Along its direction from `from` to `to`.
+bool Replayer::perform(ReplayResult& r, const Step& step, const InsertCommand& i) {
+  std::string why;
+  if (!at(i.X_WO_from, &why)) return fail(r, step.label, why);
+  const Eigen::Vector3d travel = i.X_WO_to.translation() - i.X_WO_from.translation();
+  if (travel.norm() > 1e-6 && travel.normalized().dot(i.direction_W) < std::cos(params_.contact.angle))
+    return fail(r, step.label, "the target does not lie along the insertion direction");
+  if (!in_time(r, step, travel.norm())) return false;
+  if (!clear_segment(i.X_WO_from, i.X_WO_to, &why, step.where, step.label)) return fail(r, step.label, why);
+  return arrive(r, step, i.X_WO_to);
+}
+
+bool Replayer::arrive(ReplayResult& r, const Step& step, const Eigen::Isometry3d& X_WO) {
+  Body& held = scene_[static_cast<std::size_t>(held_)];
+  held.X_WB = X_WO;
+  std::string why;
+  if (!fingers_clear(grasp_, &why)) return fail(r, step.label, why + " where the motion ends");
+  r.log.push_back(step.label + ": " + held.name + " at " +
+                  demons::pose_to_value(held.X_WB)["position"].dump());
+  return true;
+}
+
+bool Replayer::check_task_order(ReplayResult& r, const ProgramTask& t, int& current_observation) const {
+  const int observations = static_cast<int>(demo_.observations.size());
+  if (t.observation < 1 || t.observation >= observations) {
+    return fail(r, t.instance,
+                "refers to observation " + std::to_string(t.observation) + ", the demonstration has " +
+                    std::to_string(observations - 1) + " task(s)");
+  }
+  if (t.observation < current_observation) {
+    return fail(r, t.instance,
+                "observation " + std::to_string(t.observation) + " comes after observation " +
+                    std::to_string(current_observation));
+  }
+  current_observation = t.observation;
+  return true;
+}
+
+bool Replayer::check_final_world(ReplayResult& r) {
+  for (const world::WorldObject& o : demo_.observations.back().objects) {
+    const int index = find(o.name);
+    if (index < 0) return fail(r, "final world", o.name + " is missing");
+    const auto change = recognition::pose_change(scene_[static_cast<std::size_t>(index)].X_WB, o.X_WB);
+    if (change.position > params_.pose_change.position || change.angle > params_.pose_change.angle) {
+      return fail(r, "final world",
+                  o.name + " is " + mm(change.position) + " and " + deg(change.angle) +
+                      " away from its observed pose");
+    }
+  }
+  return true;
+}
+
 ReplayResult Replayer::run(const Program& program) {
   ReplayResult r;
-  const int observations = static_cast<int>(demo_.observations.size());
   int current_observation = 0;
   for (std::size_t ti = 0; ti < program.tasks.size(); ++ti) {
     const ProgramTask& t = program.tasks[ti];
-    if (t.observation < 1 || t.observation >= observations) {
-      fail(r, t.instance,
-           "refers to observation " + std::to_string(t.observation) + ", the demonstration has " +
-               std::to_string(observations - 1) + " task(s)");
-      return r;
-    }
-    if (t.observation < current_observation) {
-      fail(r, t.instance,
-           "observation " + std::to_string(t.observation) + " comes after observation " +
-               std::to_string(current_observation));
-      return r;
-    }
-    current_observation = t.observation;
-    std::optional<demons::Grasp> grasp;
+    if (!check_task_order(r, t, current_observation)) return r;
+    current_task_ = &t;
+    grasp_.reset();
     if (t.slots.contains("grasp") && t.slots["grasp"].is_object()) {
       try {
-        grasp = demons::grasp_from_value(t.slots["grasp"]);
+        grasp_ = demons::grasp_from_value(t.slots["grasp"]);
+      } catch (const InputError& e) {
+        throw InputError(t.where, "task " + t.instance + ": " + e.message());
       } catch (const std::invalid_argument& e) {
         throw InputError(t.where, "task " + t.instance + ": " + e.what());
       }
     }
     for (std::size_t ci = 0; ci < t.commands.size(); ++ci) {
-      const Value& c = t.commands[ci];
-      const SourceLocation where = ci < t.command_where.size() ? t.command_where[ci] : t.where;
-      const std::string name = text(c, "command", t.instance + " command " + std::to_string(ci + 1), where);
-      const std::string label = t.instance + " command " + std::to_string(ci + 1) + " (" + name + ")";
-      std::string why;
-      if (command_schema(name) == nullptr) {
-        throw InputError(
-            where, "unknown command '" + name + "' (move, guarded-move, align, insert, grasp, release)");
-      }
-      const std::map<std::string, double> p = parameters(c, label, where);
-      if (name == "grasp") {
-        const std::string object = text(c, "object", label, where);
-        const int index = find(object);
-        if (index < 0) return fail(r, label, "no object " + object + " in the scene"), r;
-        held_ = index;
-        r.log.push_back(label + ": holding " + scene_[static_cast<std::size_t>(index)].name);
-        continue;
-      }
-      if (name == "release") {
-        held_ = -1;
-        r.log.push_back(label);
-        continue;
-      }
-      if (held_ < 0) return fail(r, label, "the gripper holds no object"), r;
-      if (scene_[static_cast<std::size_t>(held_)].name != t.object) {
-        return fail(r, label,
-                    "the gripper holds " + scene_[static_cast<std::size_t>(held_)].name +
-                        ", the task moves " + t.object),
-               r;
-      }
-      Body& held = scene_[static_cast<std::size_t>(held_)];
-      if (name == "move") {
-        // Straight segments through the via poses.
-        const Eigen::Isometry3d from = pose(c, "from", where);
-        if (!at(from, &why)) return fail(r, label, why), r;
-        std::vector<Eigen::Isometry3d> points{from};
-        if (c.contains("via")) {
-          if (!c["via"].is_array())
-            throw InputError(where, label + ": field 'via' must be a list of poses, got " + c["via"].dump());
-          for (std::size_t v = 0; v < c["via"].size(); ++v)
-            points.push_back(workspace_pose(c["via"][v], "via pose " + std::to_string(v + 1), where));
-        }
-        points.push_back(pose(c, "to", where));
-        for (std::size_t s = 1; s < points.size(); ++s) {
-          if (!clear_segment(points[s - 1], points[s], &why, where, label)) return fail(r, label, why), r;
-        }
-        held.X_WB = points.back();
-      } else if (name == "guarded-move") {
-        // Along the direction until the first contact.
-        const Eigen::Isometry3d from = pose(c, "from", where);
-        const Eigen::Vector3d d = direction(c, "direction", where);
-        if (!at(from, &why)) return fail(r, label, why), r;
-        // Bounded (1 mm steps), so that a huge or infinite one is refused instead of run.
-        const Value max_value = c.contains("max-distance") ? c["max-distance"] : Value();
-        if (!max_value.is_number() || !std::isfinite(max_value.get<double>()) ||
-            max_value.get<double>() <= 0.0 || max_value.get<double>() > kWorkspaceExtent) {
-          throw InputError(where, label + ": 'max-distance' must be a positive number of metres up to " +
-                                      num(kWorkspaceExtent) + " (the workspace), got " +
-                                      (c.contains("max-distance") ? max_value.dump() : std::string("none")));
-        }
-        const double max_distance = max_value.get<double>();
-        const double touch = 1e-5;
-        double free = 0.0, hit = -1.0;
-        for (double s = 0.001; s <= max_distance + 1e-12; s += 0.001) {
-          if (enters(Eigen::Translation3d(d * s) * from, touch, nullptr)) {
-            hit = s;
-            break;
-          }
-          free = s;
-        }
-        if (hit < 0)
-          return fail(r, label, "met no contact within " + mm(max_distance) + " along the guarded direction"),
-                 r;
-        for (int it = 0; it < 30; ++it) {
-          const double mid = 0.5 * (free + hit);
-          (enters(Eigen::Translation3d(d * mid) * from, touch, nullptr) ? hit : free) = mid;
-        }
-        // Met in time: the contact force is taken to rise above contact-force at the touch.
-        const double time = travel_time(free, p.at("speed"), p.at("acceleration"), false);
-        if (time > p.at("timeout")) {
-          return fail(r, label,
-                      "meets its contact after " + mm(free) + " in " + seconds(time) +
-                          ", past its timeout of " + seconds(p.at("timeout"))),
-                 r;
-        }
-        held.X_WB = Eigen::Translation3d(d * free) * from;
-        r.log.push_back(label + ": contact after " + mm(free) + " in " + seconds(time));
-      } else if (name == "align") {
-        // A small compliant correction to the target.
-        const Eigen::Isometry3d to = pose(c, "to", where);
-        const auto change = recognition::pose_change(held.X_WB, to);
-        if (change.position > params_.start_distance + 1e-9 || change.angle > params_.pose_change.angle) {
-          return fail(r, label,
-                      "the target is " + mm(change.position) + " and " + deg(change.angle) +
-                          " away, more than compliance corrects (" + mm(params_.start_distance) + ")"),
-                 r;
-        }
-        // The compliance pushes with its gain times the correction, within the force limit and in time.
-        const double push = p.at("compliance-gain") * change.position;
-        if (push > p.at("force-limit")) {
-          return fail(r, label,
-                      "correcting " + mm(change.position) + " through " + num(p.at("compliance-gain")) +
-                          " N/m pushes " + num(push) + " N, above its force limit of " +
-                          num(p.at("force-limit")) + " N"),
-                 r;
-        }
-        if (!in_time(r, label, change.position, p)) return r;
-        if (!clear_segment(held.X_WB, to, &why, where, label)) return fail(r, label, why), r;
-        held.X_WB = to;
-      } else {
-        // insert: along its direction from `from` to `to`.
-        const Eigen::Isometry3d from = pose(c, "from", where);
-        const Eigen::Isometry3d to = pose(c, "to", where);
-        const Eigen::Vector3d d = direction(c, "direction", where);
-        if (!at(from, &why)) return fail(r, label, why), r;
-        const Eigen::Vector3d travel = to.translation() - from.translation();
-        if (travel.norm() > 1e-6 && travel.normalized().dot(d) < std::cos(params_.contact.angle)) {
-          return fail(r, label, "the target does not lie along the insertion direction"), r;
-        }
-        if (!in_time(r, label, travel.norm(), p)) return r;
-        if (!clear_segment(from, to, &why, where, label)) return fail(r, label, why), r;
-        held.X_WB = to;
-      }
-      if (!fingers_clear(grasp, &why)) return fail(r, label, why + " where the motion ends"), r;
-      r.log.push_back(label + ": " + held.name + " at " +
-                      demons::pose_to_value(held.X_WB)["position"].dump());
+      const Command& c = t.commands[ci];
+      const Step step{c, t.instance + " command " + std::to_string(ci + 1) + " (" + c.name() + ")",
+                      ci < t.command_where.size() ? t.command_where[ci] : t.where};
+      if (!perform(r, step)) return r;
     }
     // The observation is done when the next task belongs to another one.
     const bool last_of_observation =
         ti + 1 == program.tasks.size() || program.tasks[ti + 1].observation != t.observation;
     if (last_of_observation && !check_observation(r, t.observation)) return r;
   }
-  // Every object where the last observation has it.
-  for (const world::WorldObject& o : demo_.observations.back().objects) {
-    const int index = find(o.name);
-    if (index < 0) return fail(r, "final world", o.name + " is missing"), r;
-    const auto change = recognition::pose_change(scene_[static_cast<std::size_t>(index)].X_WB, o.X_WB);
-    if (change.position > params_.pose_change.position || change.angle > params_.pose_change.angle) {
-      return fail(r, "final world",
-                  o.name + " is " + mm(change.position) + " and " + deg(change.angle) +
-                      " away from its observed pose"),
-             r;
-    }
-  }
+  if (!check_final_world(r)) return r;
   r.reproduced = true;
   r.log.push_back("reproduced: every object of the last observation is at its observed pose");
   return r;

@@ -26,7 +26,7 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-const char* const kExamples[] = {"paper",      "corner",        "channel",  "plates",
+const char* const kExamples[] = {"paper",      "corner",        "channel", "plates",
                                  "blind-hole", "stepped-holes", "fragile"};
 
 // Every example plans, its program equals the golden file exactly, and it replays. Set
@@ -85,14 +85,15 @@ TEST(Planner, TasksComeInExecutionOrderWithOneGraspPerObject) {
       EXPECT_EQ(tasks[i].task_model, "A-to-S");
       ASSERT_LT(i + 1, tasks.size());
       EXPECT_EQ(tasks[i + 1].task_model, "S-to-S");
-      EXPECT_EQ(tasks[i].commands.front()["command"], "grasp");
+      EXPECT_STREQ(tasks[i].commands.front().name(), "grasp");
     }
     if (!first_of_observation) {
       EXPECT_EQ(tasks[i].slots["grasp"], tasks[i - 1].slots["grasp"]) << tasks[i].instance;
     }
     const bool last_of_observation =
         i + 1 == tasks.size() || tasks[i + 1].observation != tasks[i].observation;
-    EXPECT_EQ(last_of_observation, tasks[i].commands.back()["command"] == "release") << tasks[i].instance;
+    EXPECT_EQ(last_of_observation, std::string(tasks[i].commands.back().name()) == "release")
+        << tasks[i].instance;
   }
 }
 

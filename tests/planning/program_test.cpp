@@ -1,12 +1,15 @@
 #include "engine/planning/program.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <string>
+
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::planning {
 namespace {
@@ -21,9 +24,12 @@ Program sample() {
   t.object = "cube1";
   t.observation = 1;
   t.slots = frames::Value{{"approach-distance", 0.03}, {"action", "move-to-contact"}, {"label", "0.5"}};
-  t.commands.push_back(
-      frames::Value{{"command", "guarded-move"}, {"direction", {0, 0, -1}}, {"max-distance", 0.04}});
-  t.commands.push_back(frames::Value{{"command", "release"}, {"object", "cube1"}});
+  t.commands.push_back(command_from_value(
+      frames::Value::parse(R"({"command": "guarded-move", "from": {"position": [0.0, 0.0, 0.03], "quaternion":
+        [1.0, 0.0, 0.0, 0.0]}, "direction": [0.0, 0.0, -1.0], "max-distance": 0.04, "speed": 0.01,
+        "acceleration": 0.1, "contact-force": 5, "timeout": 5})"),
+      "guarded", {}));
+  t.commands.push_back(Command{ReleaseCommand{"cube1"}, {}});
   p.tasks.push_back(t);
   return p;
 }
@@ -96,7 +102,7 @@ TEST(Program, CommandNameThatIsNotAStringIsAnInputErrorAtTheValue) {
 }
 
 TEST(Program, TaskFieldsOfTheWrongTypeNameTheFieldAndTheValue) {
-  std::string text = one_task("{\"command\": \"release\"}");
+  std::string text = one_task("{\"command\": \"release\", \"object\": \"c\"}");
   text.replace(text.find("\"object\": \"c\""), 13, "\"object\": 5");
   const InputError e = error_of(text);
   EXPECT_EQ(e.where().line, 2);
@@ -109,7 +115,7 @@ TEST(Program, TaskFieldsOfTheWrongTypeNameTheFieldAndTheValue) {
 }
 
 TEST(Program, TaskWithoutObservationIsAnInputErrorAtTheTask) {
-  std::string text = one_task("{\"command\": \"release\"}");
+  std::string text = one_task("{\"command\": \"release\", \"object\": \"c\"}");
   text.replace(text.find("\"observation\": 1,"), 17, "");
   const InputError e = error_of(text);
   EXPECT_EQ(e.where().line, 2);
@@ -121,17 +127,20 @@ TEST(Program, TaskWithoutObservationIsAnInputErrorAtTheTask) {
 TEST(Program, ObservationBeyondTheIntegerRangeIsRefusedNotWrappedAround) {
   for (const char* bad :
        {"4294967297", "2147483648", "-4294967295", "99999999999999999999", "1.5", "\"1\""}) {
-    const InputError e = error_of(one_task("{\"command\": \"release\"}", bad));
+    const InputError e = error_of(one_task("{\"command\": \"release\", \"object\": \"c\"}", bad));
     EXPECT_EQ(e.where().line, 3) << bad;
     EXPECT_NE(e.message().find("'observation' must be an integer from 1 to 2147483647, got "),
               std::string::npos)
         << e.what();
   }
-  EXPECT_NE(error_of(one_task("{\"command\": \"release\"}", "4294967297")).message().find("got 4294967297"),
+  EXPECT_NE(error_of(one_task("{\"command\": \"release\", \"object\": \"c\"}", "4294967297"))
+                .message()
+                .find("got 4294967297"),
             std::string::npos);
-  EXPECT_EQ(
-      parse_program(one_task("{\"command\": \"release\"}", "2147483647"), "p.json").tasks[0].observation,
-      2147483647);
+  EXPECT_EQ(parse_program(one_task("{\"command\": \"release\", \"object\": \"c\"}", "2147483647"), "p.json")
+                .tasks[0]
+                .observation,
+            2147483647);
 }
 
 TEST(Program, NonScalarMapKeyIsAnInputErrorAtTheKey) {
@@ -172,29 +181,126 @@ TEST(Program, YamlAliasesAreRefusedAtTheAlias) {
   EXPECT_EQ(error_of(laughs).where().line, 2);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
   // An anchor alone (never aliased) is harmless.
-  EXPECT_NO_THROW(parse_program(one_task("&c {\"command\": \"release\"}"), "p.json"));
+  EXPECT_NO_THROW(parse_program(one_task("&c {\"command\": \"release\", \"object\": \"c\"}"), "p.json"));
   // Nor is a '*' that is not an alias (the alias check runs only on a text that has one).
-  EXPECT_EQ(parse_program(one_task("{\"command\": \"release\", \"note\": \"a*b\"}"), "p.json")
-                .tasks[0]
-                .commands[0]["note"],
-            "a*b");
+  const Program p = parse_program(one_task("{\"command\": \"release\", \"object\": \"a*b\"}"), "p.json");
+  EXPECT_EQ(std::get<ReleaseCommand>(p.tasks[0].commands[0].motion).object, "a*b");
+}
+
+// A guarded move whose max-distance is `max_distance` (YAML or JSON text).
+std::string guarded_move(const std::string& max_distance) {
+  return "{\"command\": \"guarded-move\", \"from\": {\"position\": [0, 0, 0.03], \"quaternion\": [1, 0, 0, "
+         "0]}, "
+         "\"direction\": [0, 0, -1], \"max-distance\": " +
+         max_distance + ", \"speed\": 0.01, \"acceleration\": 0.1, \"contact-force\": 5, \"timeout\": 5}";
 }
 
 // JSON has no infinite or not-a-number value: a plain `inf` or `nan` in YAML stays a string, so that no
-// non-finite number reaches the replay's arithmetic.
+// non-finite number reaches the replay's arithmetic; a number is refused where a string is read.
 TEST(Program, PlainInfAndNanAreStringsNotNumbers) {
-  const Program p = parse_program(
-      one_task("{\"command\": \"guarded-move\", \"max-distance\": inf, \"speed\": nan}"), "p.json");
-  EXPECT_EQ(p.tasks[0].commands[0]["max-distance"], "inf");
-  EXPECT_EQ(p.tasks[0].commands[0]["speed"], "nan");
-  EXPECT_EQ(parse_program(one_task("{\"command\": \"x\", \"d\": 1e308}"), "p.json").tasks[0].commands[0]["d"],
-            1e308);
+  for (const char* bad : {"inf", "nan", ".inf"}) {
+    const InputError e = error_of(one_task(guarded_move(bad)));
+    EXPECT_EQ(e.where().line, 4) << bad;
+    EXPECT_NE(e.message().find("'max-distance' must be a positive finite number (m), got \"" +
+                               std::string(bad) + "\""),
+              std::string::npos)
+        << e.what();
+  }
+  const Program p = parse_program(one_task(guarded_move("1e308")), "p.json");
+  EXPECT_EQ(std::get<GuardedMoveCommand>(p.tasks[0].commands[0].motion).max_distance.value, 1e308);
+}
+
+// The commands are read when the program is: an unknown one is refused at its place.
+TEST(Program, UnknownCommandIsAnInputErrorAtTheCommand) {
+  const InputError e = error_of(one_task("{\"command\": \"teleport\"}"));
+  EXPECT_EQ(e.where().line, 4);
+  EXPECT_EQ(e.where().column, 17);  // The command's map.
+  EXPECT_NE(e.message().find("S-to-A#1 command 1: unknown command 'teleport'"), std::string::npos)
+      << e.what();
+  const InputError far = error_of(one_task(guarded_move("\"far\"")));
+  EXPECT_NE(far.message().find("'max-distance' must be a positive finite number (m), got \"far\""),
+            std::string::npos)
+      << far.what();
+}
+
+// The same program written in block YAML reads as its JSON does (a program in YAML stays supported).
+TEST(Program, YamlProgramReadsLikeItsJson) {
+  const std::string yaml =
+      "program: x\n"
+      "tasks:\n"
+      "  - instance: S-to-A#1\n"
+      "    task-model: S-to-A\n"
+      "    kind: assembly\n"
+      "    object: c\n"
+      "    observation: 1\n"
+      "    slots: {label: '0.5', distance: 0.03}\n"
+      "    commands:\n"
+      "      - {command: release, object: c}\n";
+  const Program p = parse_program(yaml, "p.yaml");
+  const Program q = parse_program(program_to_json(p).dump(2), "p.json");
+  EXPECT_EQ(program_to_json(p), program_to_json(q));
+  EXPECT_TRUE(p.tasks[0].slots["label"].is_string());
+  EXPECT_EQ(p.tasks[0].command_where[0].line, 10);
+  EXPECT_EQ(p.tasks[0].command_where[0].column, 9);
+  EXPECT_EQ(q.tasks[0].where.line, 4);  // dump(2) puts the task's '{' on line 4.
+}
+
+// Line and column of a JSON error come from the byte offset of the error.
+TEST(Program, JsonErrorIsPlacedAtItsByte) {
+  const InputError e = error_of("{\"program\": \"x\",\n  \"tasks\": [}\n");
+  EXPECT_EQ(e.where().line, 2);
+  EXPECT_EQ(e.where().column, 13);  // The '}'.
+  EXPECT_NE(e.message().find("syntax error"), std::string::npos) << e.what();
+  EXPECT_EQ(e.message().find("[json.exception"), std::string::npos) << e.what();
+}
+
+// A program over 1 MB must be JSON: yaml-cpp would take 30 times its size.
+TEST(Program, LargeProgramThatIsNotJsonIsRefusedWithoutYaml) {
+  std::string text = "program: x\ntasks: []\n# " + std::string(2 << 20, 'x') + "\n";
+  const InputError e = error_of(text);
+  EXPECT_NE(e.message().find("a program over 1 MB must be JSON"), std::string::npos)
+      << e.message().substr(0, 200);
+}
+
+// The peak resident memory of this process, in bytes (Linux reports kilobytes).
+long peak_memory_bytes() {
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss * 1024L;
+}
+
+// A 17 MB program took 1.4 GB and 10 s through YAML::Load (about 30 times its size, then the values);
+// the JSON reader reads each task as it ends and takes about 3 times the text. (Not under
+// AddressSanitizer, whose shadow memory and quarantine are in the resident size.)
+TEST(Program, LargeJsonProgramReadsInMemoryProportionalToIt) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "resident memory is not the program's under AddressSanitizer";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "resident memory is not the program's under AddressSanitizer";
+#endif
+#endif
+  std::string text = "{\"program\": \"big\", \"tasks\": [\n";
+  const std::string task =
+      "  {\"instance\": \"S-to-A#1\", \"task-model\": \"S-to-A\", \"kind\": \"assembly\", \"object\": \"c\", "
+      "\"observation\": 1, \"slots\": {\"approach-distance\": 0.03, \"action\": \"move-to-contact\"}, "
+      "\"commands\": [" +
+      guarded_move("0.04") + ", {\"command\": \"release\", \"object\": \"c\"}]}";
+  const std::size_t tasks = (17u << 20) / task.size();
+  for (std::size_t i = 0; i < tasks; ++i) text += (i ? ",\n" : "") + task;
+  text += "]}\n";
+  const long before = peak_memory_bytes();
+  const Program p = parse_program(text, "big.json");
+  ASSERT_EQ(p.tasks.size(), tasks);
+  EXPECT_EQ(p.tasks.back().command_where[1].line, static_cast<int>(tasks) + 1);
+  const double grown = static_cast<double>(peak_memory_bytes() - before);
+  EXPECT_LT(grown, 6.0 * static_cast<double>(text.size()))
+      << grown / 1e6 << " MB for " << text.size() / 1e6 << " MB";
 }
 
 TEST(Program, ProgramPathThatIsNotARegularFileIsAClearInputError) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("apo-program-dir-" + std::to_string(::getpid()));
-  fs::create_directory(dir);
+  const apo::testing::ScratchFolder scratch("program");
+  const std::filesystem::path& dir = scratch.path();
   try {
     load_program(dir.string());
     ADD_FAILURE();
@@ -202,7 +308,7 @@ TEST(Program, ProgramPathThatIsNotARegularFileIsAClearInputError) {
     EXPECT_EQ(e.where().file, dir.string());
     EXPECT_NE(e.message().find("is a directory"), std::string::npos) << e.what();
   }
-  const fs::path fifo = dir / "fifo";
+  const std::filesystem::path fifo = dir / "fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   try {
     load_program(fifo.string());  // A FIFO with no writer would block a plain read forever.
@@ -210,7 +316,6 @@ TEST(Program, ProgramPathThatIsNotARegularFileIsAClearInputError) {
   } catch (const InputError& e) {
     EXPECT_NE(e.message().find("not a regular file"), std::string::npos) << e.what();
   }
-  fs::remove_all(dir);
   EXPECT_THROW(load_program("/dev/zero"), InputError);
 }
 

@@ -21,11 +21,32 @@ std::pair<std::size_t, std::size_t> find_command(const Program& p, const std::st
   for (std::size_t t = 0; t < p.tasks.size(); ++t) {
     if (p.tasks[t].task_model != model) continue;
     for (std::size_t c = 0; c < p.tasks[t].commands.size(); ++c) {
-      if (p.tasks[t].commands[c]["command"] == name) return {t, c};
+      if (p.tasks[t].commands[c].name() == name) return {t, c};
     }
   }
   ADD_FAILURE() << "no command " << name << " in " << model;
   return {0, 0};
+}
+
+// Sets motion parameter `key` of `c` (a number written as a floating-point one).
+void set_parameter(Command& c, const std::string& key, double value) {
+  for (auto& [k, n] : c.parameters) {
+    if (k == key) n = Number{value, std::nullopt};
+  }
+}
+
+// The InputError that reading the JSON of `planned` throws once `change` has edited its command (t, c).
+InputError read_error(const Program& planned, std::size_t t, std::size_t c,
+                      const std::function<void(frames::Value&)>& change) {
+  frames::Value json = program_to_json(planned);
+  change(json["tasks"][t]["commands"][c]);
+  try {
+    parse_program(json.dump(2), "program.json");
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError for " << json["tasks"][t]["commands"][c].dump();
+  return InputError({}, "");
 }
 
 class ReplayTest : public ::testing::Test {
@@ -50,7 +71,7 @@ TEST_F(ReplayTest, PlannedProgramReproducesThePapersAssembly) {
 TEST_F(ReplayTest, GoalMovedIntoTheTableFails) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "S-to-A", "align");
-  p.tasks[t].commands[c]["to"]["position"][2] = -0.01;
+  std::get<AlignCommand>(p.tasks[t].commands[c].motion).X_WO_to.translation().z() = -0.01;
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("enters table"), std::string::npos) << r.reason;
@@ -59,7 +80,8 @@ TEST_F(ReplayTest, GoalMovedIntoTheTableFails) {
 TEST_F(ReplayTest, GuardedMoveAwayFromTheContactFindsNoContact) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "S-to-A", "guarded-move");
-  p.tasks[t].commands[c]["direction"] = {0, 0, 1};  // Wrong approach: up, away from the table.
+  // Wrong approach: up, away from the table.
+  std::get<GuardedMoveCommand>(p.tasks[t].commands[c].motion).direction_W = Eigen::Vector3d::UnitZ();
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("no contact"), std::string::npos) << r.reason;
@@ -70,17 +92,19 @@ TEST_F(ReplayTest, GuardedMoveAwayFromTheContactFindsNoContact) {
 //   block |##  ##|  instead of into its hole
 TEST_F(ReplayTest, InsertionBesideTheHoleRunsIntoTheBlock) {
   Program p = planned_.result.program;
-  auto shift = [](frames::Value& pose) { pose["position"][0] = pose["position"][0].get<double>() + 0.015; };
+  auto shift = [](Eigen::Isometry3d& X_WO) { X_WO.translation().x() += 0.015; };
   for (ProgramTask& task : p.tasks) {
     if (task.object != "stick1") continue;
-    for (auto& command : task.commands) {
-      if (task.task_model == "S-to-S") {
-        shift(command["via"][1]);
-        shift(command["to"]);
+    for (Command& command : task.commands) {
+      auto* move = std::get_if<MoveCommand>(&command.motion);
+      if (task.task_model == "S-to-S" && move != nullptr) {
+        shift(move->X_WO_via->at(1));
+        shift(move->X_WO_to);
       } else if (task.task_model == "S-to-E") {
-        for (const char* key : {"from", "to"}) {
-          if (command.contains(key)) shift(command[key]);
-        }
+        if (move != nullptr) shift(move->X_WO_from), shift(move->X_WO_to);
+        if (auto* align = std::get_if<AlignCommand>(&command.motion)) shift(align->X_WO_to);
+        if (auto* insert = std::get_if<InsertCommand>(&command.motion))
+          shift(insert->X_WO_from), shift(insert->X_WO_to);
       }
     }
   }
@@ -92,7 +116,7 @@ TEST_F(ReplayTest, InsertionBesideTheHoleRunsIntoTheBlock) {
 TEST_F(ReplayTest, MotionThatDoesNotStartWhereTheObjectIsFails) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "A-to-S", "move");
-  p.tasks[t].commands[c]["from"]["position"][1] = 0.3;
+  std::get<MoveCommand>(p.tasks[t].commands[c].motion).X_WO_from.translation().y() = 0.3;
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("away from where castle1 is"), std::string::npos) << r.reason;
@@ -111,20 +135,20 @@ TEST_F(ReplayTest, ProgramThatStopsEarlyLeavesAnObjectAway) {
 TEST_F(ReplayTest, GuardedMoveMustMeetItsContactWithinItsTimeout) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "S-to-A", "guarded-move");
-  frames::Value& guarded = p.tasks[t].commands[c];
-  ASSERT_EQ(guarded["speed"], 0.01);
-  ASSERT_EQ(guarded["acceleration"], 0.1);
-  guarded["timeout"] = 3.1;
+  Command& guarded = p.tasks[t].commands[c];
+  ASSERT_EQ(guarded.parameter("speed"), 0.01);
+  ASSERT_EQ(guarded.parameter("acceleration"), 0.1);
+  set_parameter(guarded, "timeout", 3.1);
   EXPECT_TRUE(run(p).reproduced) << run(p).reason;
-  guarded["timeout"] = 3.0;
+  set_parameter(guarded, "timeout", 3.0);
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("meets its contact after 30.0 mm in 3.05 s, past its timeout of 3.00 s"),
             std::string::npos)
       << r.reason;
   // Ten times slower, it needs about 30 s, past the default 5 s.
-  guarded["timeout"] = 5;
-  guarded["speed"] = 0.001;
+  set_parameter(guarded, "timeout", 5);
+  set_parameter(guarded, "speed", 0.001);
   EXPECT_NE(run(p).reason.find("past its timeout of 5.00 s"), std::string::npos) << run(p).reason;
 }
 
@@ -132,7 +156,7 @@ TEST_F(ReplayTest, GuardedMoveMustMeetItsContactWithinItsTimeout) {
 TEST_F(ReplayTest, InsertTooSlowForItsTimeoutFails) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "S-to-E", "insert");
-  p.tasks[t].commands[c]["speed"] = 0.001;
+  set_parameter(p.tasks[t].commands[c], "speed", 0.001);
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("past its timeout of 10.00 s"), std::string::npos) << r.reason;
@@ -143,47 +167,58 @@ TEST_F(ReplayTest, InsertTooSlowForItsTimeoutFails) {
 TEST_F(ReplayTest, AlignCorrectionPushingAboveTheForceLimitFails) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "S-to-A", "align");
-  frames::Value& align = p.tasks[t].commands[c];
-  align["to"]["position"][0] = align["to"]["position"][0].get<double>() + 0.005;
-  align["compliance-gain"] = 5000;
+  std::get<AlignCommand>(p.tasks[t].commands[c].motion).X_WO_to.translation().x() += 0.005;
+  set_parameter(p.tasks[t].commands[c], "compliance-gain", 5000);
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("pushes 25 N, above its force limit of 20 N"), std::string::npos) << r.reason;
 }
 
-// Replay reads every motion parameter: one missing, zero, negative, infinite or not a number is a
-// malformed program, refused at the command's place.
-TEST_F(ReplayTest, MotionParameterThatIsMissingOrNotPositiveFiniteIsAnInputErrorAtTheCommand) {
+// A program's commands are read when the program is (command.hpp): a motion parameter that is missing
+// or not positive and finite, an unknown command or a field of the wrong type is refused at the
+// command's place, before any replay.
+TEST_F(ReplayTest, MalformedCommandIsAnInputErrorAtTheCommandWhenTheProgramIsRead) {
   const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
   const auto [t, c] = find_command(planned, "S-to-A", "guarded-move");
+  const auto expect_at_command = [&](const InputError& e, const std::string& want) {
+    EXPECT_EQ(e.where().file, "program.json");
+    EXPECT_EQ(e.where().line, planned.tasks[t].command_where[c].line);
+    EXPECT_NE(e.message().find(want), std::string::npos) << e.what();
+  };
   for (const char* key : {"speed", "acceleration", "contact-force", "timeout"}) {
-    for (const frames::Value& bad : {frames::Value(), frames::Value(0.0), frames::Value(-0.01),
-                                     frames::Value(std::numeric_limits<double>::infinity()),
-                                     frames::Value(std::nan("")), frames::Value("slow")}) {
-      Program p = planned;
-      if (bad.is_null()) {
-        p.tasks[t].commands[c].erase(key);
-      } else {
-        p.tasks[t].commands[c][key] = bad;
-      }
-      try {
-        run(p);
-        ADD_FAILURE() << key << " = " << bad.dump();
-      } catch (const InputError& e) {
-        EXPECT_EQ(e.where().file, "program.json");
-        EXPECT_EQ(e.where().line, planned.tasks[t].command_where[c].line);
-        EXPECT_NE(e.message().find("'" + std::string(key) + "' must be a positive finite number"),
-                  std::string::npos)
-            << e.what();
-      }
+    for (const frames::Value& bad :
+         {frames::Value(), frames::Value(0.0), frames::Value(-0.01), frames::Value("slow")}) {
+      expect_at_command(read_error(planned, t, c,
+                                   [&](frames::Value& command) {
+                                     if (bad.is_null()) {
+                                       command.erase(key);
+                                     } else {
+                                       command[key] = bad;
+                                     }
+                                   }),
+                        "'" + std::string(key) + "' must be a positive finite number");
     }
   }
-}
-
-TEST_F(ReplayTest, UnknownCommandIsAnInputError) {
-  Program p = planned_.result.program;
-  p.tasks[0].commands[1]["command"] = "teleport";
-  EXPECT_THROW(run(p), InputError);
+  expect_at_command(
+      read_error(planned, t, c, [](frames::Value& command) { command["command"] = "teleport"; }),
+      "unknown command 'teleport'");
+  // A command name of the wrong type is placed at the value itself: "command" follows "acceleration".
+  const InputError name = read_error(planned, t, c, [](frames::Value& command) { command["command"] = 5; });
+  EXPECT_EQ(name.where().line, planned.tasks[t].command_where[c].line + 2);
+  EXPECT_NE(name.message().find("field 'command' must be a string, got 5"), std::string::npos) << name.what();
+  expect_at_command(
+      read_error(planned, t, c, [](frames::Value& command) { command["max-distance"] = "far"; }),
+      "'max-distance' must be a positive finite number (m), got \"far\"");
+  const auto [gt, gc] = find_command(planned, "A-to-S", "grasp");
+  const InputError object =
+      read_error(planned, gt, gc, [](frames::Value& command) { command["object"] = 5; });
+  EXPECT_EQ(object.where().line, planned.tasks[gt].command_where[gc].line);
+  EXPECT_NE(object.message().find("field 'object' must be a string, got 5"), std::string::npos)
+      << object.what();
+  const auto [mt, mc] = find_command(planned, "A-to-S", "move");
+  const InputError via = read_error(planned, mt, mc, [](frames::Value& command) { command["via"] = 5; });
+  EXPECT_NE(via.message().find("field 'via' must be a list of poses, got 5"), std::string::npos)
+      << via.what();
 }
 
 // The InputError a replay of `p` throws at its command (t, c); the message must contain `want`.
@@ -205,54 +240,56 @@ void expect_input_error_at(const std::function<ReplayResult()>& replay_it, const
 TEST_F(ReplayTest, MovePositionOutsideTheWorkspaceIsAnInputErrorAtTheCommand) {
   const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
   const auto [t, c] = find_command(planned, "A-to-S", "move");
-  for (const double bad : {1e6, 5e6, -10.5, 1e300}) {
+  for (const double bad : {1e6, 5e6, -10.5, 1e300, std::numeric_limits<double>::infinity()}) {
     Program p = planned;
-    p.tasks[t].commands[c]["to"]["position"][2] = bad;
+    auto& move = std::get<MoveCommand>(p.tasks[t].commands[c].motion);
+    move.X_WO_to.translation().z() = bad;
     expect_input_error_at([&] { return run(p); }, planned, t, c, "is outside the workspace (10 m");
-    if (p.tasks[t].commands[c].contains("via") && !p.tasks[t].commands[c]["via"].empty()) {
+    if (move.X_WO_via && !move.X_WO_via->empty()) {
       p = planned;
-      p.tasks[t].commands[c]["via"][0]["position"][0] = bad;
+      std::get<MoveCommand>(p.tasks[t].commands[c].motion).X_WO_via->front().translation().x() = bad;
       expect_input_error_at([&] { return run(p); }, planned, t, c, "via pose 1: position");
     }
   }
-  Program p = planned;
-  p.tasks[t].commands[c]["via"] = 5;
-  expect_input_error_at([&] { return run(p); }, planned, t, c, "field 'via' must be a list of poses, got 5");
 }
 
-// max-distance 1e6, 1e308 or infinite stepped 1 mm at a time for ever; a string threw a JSON type error
-// (exit 3). It must be a positive finite number within the workspace.
-TEST_F(ReplayTest, GuardedMoveMaxDistanceMustBeAPositiveNumberWithinTheWorkspace) {
+// max-distance 1e6, 1e308 or infinite stepped 1 mm at a time for ever. The reader refuses one that is not
+// a positive finite number; the replay one beyond its workspace.
+TEST_F(ReplayTest, GuardedMoveMaxDistanceMustBeWithinTheWorkspace) {
   const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
   const auto [t, c] = find_command(planned, "S-to-A", "guarded-move");
-  for (const frames::Value& bad :
-       {frames::Value(1e6), frames::Value(1e308), frames::Value(std::numeric_limits<double>::infinity()),
-        frames::Value(std::nan("")), frames::Value(10.001), frames::Value(0.0), frames::Value(-1.0),
-        frames::Value("far"), frames::Value()}) {
+  for (const double bad : {1e6, 1e308, std::numeric_limits<double>::infinity(), std::nan(""), 10.001}) {
     Program p = planned;
-    if (bad.is_null()) {
-      p.tasks[t].commands[c].erase("max-distance");
-    } else {
-      p.tasks[t].commands[c]["max-distance"] = bad;
-    }
+    std::get<GuardedMoveCommand>(p.tasks[t].commands[c].motion).max_distance = Number{bad, std::nullopt};
     expect_input_error_at([&] { return run(p); }, planned, t, c,
                           "'max-distance' must be a positive number of metres up to 10 (the workspace)");
   }
+  for (const frames::Value& bad :
+       {frames::Value(1e308), frames::Value(0.0), frames::Value(-1.0), frames::Value()}) {
+    try {
+      Program p = parse_program(
+          [&] {
+            frames::Value json = program_to_json(planned);
+            frames::Value& command = json["tasks"][t]["commands"][c];
+            if (bad.is_null()) {
+              command.erase("max-distance");
+            } else {
+              command["max-distance"] = bad;
+            }
+            return json.dump(2);
+          }(),
+          "program.json");
+      expect_input_error_at([&] { return run(p); }, planned, t, c, "up to 10 (the workspace)");
+    } catch (const InputError& e) {
+      EXPECT_FALSE(bad == frames::Value(1e308)) << e.what();
+      EXPECT_NE(e.message().find("'max-distance' must be a positive finite number (m)"), std::string::npos)
+          << e.what();
+    }
+  }
   Program p = planned;
-  p.tasks[t].commands[c]["max-distance"] = 10.0;  // The limit itself: a long search, but allowed.
+  // The limit itself: a long search, but allowed.
+  std::get<GuardedMoveCommand>(p.tasks[t].commands[c].motion).max_distance = Number{10.0, std::nullopt};
   EXPECT_TRUE(run(p).reproduced) << run(p).reason;
-}
-
-// `"object": 5` in a grasp, or a command name that is not a string, threw a JSON type error (exit 3).
-TEST_F(ReplayTest, CommandFieldsOfTheWrongTypeAreInputErrorsNamingTheValue) {
-  const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
-  const auto [t, c] = find_command(planned, "A-to-S", "grasp");
-  Program p = planned;
-  p.tasks[t].commands[c]["object"] = 5;
-  expect_input_error_at([&] { return run(p); }, planned, t, c, "field 'object' must be a string, got 5");
-  p = planned;
-  p.tasks[t].commands[c]["command"] = 5;
-  expect_input_error_at([&] { return run(p); }, planned, t, c, "field 'command' must be a string, got 5");
 }
 
 }  // namespace
