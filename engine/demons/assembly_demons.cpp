@@ -6,6 +6,7 @@
 #include "engine/demons/task_environment.hpp"
 #include "engine/frames/demon_context.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/world/placed_environment.hpp"
 
 namespace apo::demons {
 
@@ -278,13 +279,7 @@ Value detach_direction(DemonContext& c) {
   const ObservedTask& t = *env.task;
   const world::World& w = t.pickup_world();
   const world::WorldObject& o = t.pickup_object();
-  std::vector<geometry::PlacedPolyhedron> placed;
-  std::vector<std::string> names;
-  for (const world::WorldObject& other : w.objects) {
-    if (other.name == o.name) continue;
-    placed.push_back({other.polyhedron.get(), other.X_WB});
-    names.push_back(other.name);
-  }
+  const auto [placed, names] = world::placed_environment(w, o.name);
   const geometry::ContactReport report =
       geometry::find_contacts({o.polyhedron.get(), o.X_WB}, placed, env.parameters->contact);
   if (report.status == geometry::ContactStatus::kInterpenetrating) {

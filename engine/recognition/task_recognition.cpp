@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/world/placed_environment.hpp"
+
 namespace apo::recognition {
 
 using geometry::Relation;
@@ -18,22 +20,6 @@ std::vector<ObjectState> states_of(const world::World& world) {
         {object.name, object.model.empty() ? object.mesh_path.string() : object.model, object.X_WB});
   }
   return states;
-}
-
-// The environment of object `index` of `world`: every other object, placed.
-struct Environment {
-  std::vector<geometry::PlacedPolyhedron> placed;
-  std::vector<std::string> names;
-};
-Environment environment_of(const world::World& world, int index) {
-  Environment environment;
-  for (int k = 0; k < static_cast<int>(world.objects.size()); ++k) {
-    if (k == index) continue;
-    environment.placed.push_back({world.objects[static_cast<std::size_t>(k)].polyhedron.get(),
-                                  world.objects[static_cast<std::size_t>(k)].X_WB});
-    environment.names.push_back(world.objects[static_cast<std::size_t>(k)].name);
-  }
-  return environment;
 }
 
 }  // namespace
@@ -100,7 +86,7 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
     const int pre_index = pre.index_of(name);
     const world::WorldObject& before = pre.objects[static_cast<std::size_t>(pre_index)];
     result.X_WO_pre = before.X_WB;
-    const Environment environment = environment_of(pre, pre_index);
+    const world::PlacedEnvironment environment = world::placed_environment(pre, name);
     const DisassemblyPath at_rest =
         find_disassembly_path({before.polyhedron.get(), before.X_WB}, environment.placed, environment.names,
                               graph, Relation::S, sweep);
@@ -113,7 +99,7 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
   }
 
   // The relation after, and the path into it from the relation before.
-  const Environment environment = environment_of(post, post_index);
+  const world::PlacedEnvironment environment = world::placed_environment(post, name);
   result.contact_with = environment.names;
   DisassemblyPath path = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed,
                                                environment.names, graph, result.before, sweep);
