@@ -1,9 +1,10 @@
 #include "engine/planning/demonstration.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
+
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::planning {
 namespace {
@@ -13,13 +14,10 @@ namespace fs = std::filesystem;
 class DemonstrationTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-demonstration-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
     write(
         "w.yaml",
         "world: w\nobjects:\n  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
   }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
@@ -33,7 +31,8 @@ class DemonstrationTest : public ::testing::Test {
     ADD_FAILURE() << "no error for " << text;
     return InputError({}, "");
   }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"demonstration"};
+  const fs::path& dir_ = scratch_.path();
   frames::KnowledgeBase kb_ = frames::KnowledgeBase::load(std::string(APO_SOURCE_DIR) + "/kb");
   world::ModelCache cache_;
 };

@@ -1,10 +1,11 @@
 #include "engine/planning/macro_steps.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::planning {
 namespace {
@@ -14,12 +15,6 @@ namespace fs = std::filesystem;
 // A knowledge base folder holding one macros file, so that diagnostics can be placed in it.
 class MacroStepsFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-macro-steps-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   frames::KnowledgeBase load(const std::string& steps) {
     std::ofstream(dir_ / "macros.yaml") << "frame: motion-macro\nslots:\n  steps: {type: list, doc: Steps.}\n"
                                         << "---\nframe: push\nis-a: motion-macro\nslots:\n  steps:\n"
@@ -27,7 +22,8 @@ class MacroStepsFile : public ::testing::Test {
     return frames::KnowledgeBase::load(dir_);
   }
   std::string file() const { return (dir_ / "macros.yaml").string(); }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"macro-steps"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 // Line 9 of the file is the first step (frame motion-macro takes 3 lines, `---` 1, push 5).

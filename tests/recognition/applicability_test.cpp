@@ -1,7 +1,6 @@
 #include "engine/recognition/applicability.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,6 +9,7 @@
 
 #include "engine/core/input_error.hpp"
 #include "tests/recognition/test_kb.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::recognition {
 namespace {
@@ -164,12 +164,7 @@ TEST(Applicability, AtomsAreTheSameForTheSameConditionsWrittenInAnotherOrder) {
 // A bad condition in a file on disk: an InputError at the key or value at fault.
 class BadCondition : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-applicability-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    std::ofstream(dir_ / "objects.yaml") << kObjects;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  void SetUp() override { std::ofstream(dir_ / "objects.yaml") << kObjects; }
   // Line 4 of model.yaml holds `value:`, the conditions follow from line 5, indented by 6.
   InputError error_of(const std::string& conditions) {
     std::ofstream(dir_ / "model.yaml") << "frame: model\n"
@@ -186,7 +181,8 @@ class BadCondition : public ::testing::Test {
     ADD_FAILURE() << "no InputError for " << conditions;
     return InputError({}, "");
   }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"applicability"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(BadCondition, AnUnknownKeyIsAnErrorAtTheKey) {

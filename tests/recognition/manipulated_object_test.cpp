@@ -1,12 +1,13 @@
 #include "engine/recognition/manipulated_object.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <vector>
+
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::recognition {
 namespace {
@@ -116,7 +117,8 @@ TEST(ManipulatedObject, RandomScenesFindTheOneMovedObject) {
 //   DIR/scenes/meshes/other.obj        (a copy: the same bytes, another file)
 TEST(ManipulatedObject, OneMeshFileReachedFromTwoFoldersIsOneModel) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("apo-identity-test-" + std::to_string(::getpid()));
+  const apo::testing::ScratchFolder scratch("identity");
+  const fs::path& dir = scratch.path();
   fs::create_directories(dir / "scenes" / "meshes");
   fs::create_directories(dir / "scenes" / "box-on-table");
   fs::create_directories(dir / "obs");
@@ -137,7 +139,6 @@ TEST(ManipulatedObject, OneMeshFileReachedFromTwoFoldersIsOneModel) {
   const ManipulatedObject r = find_manipulated_object(pre, replaced);
   EXPECT_EQ(r.status, ManipulatedStatus::kSeveral);
   EXPECT_NE(r.explanation.find("table changed from"), std::string::npos) << r.explanation;
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::recognition {
 namespace {
@@ -148,13 +149,6 @@ TEST(TaskRecognition, AnObjectTakenAwayIsADisassembly) {
 // World files written for one test, in a fresh folder.
 class WorldFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ =
-        std::filesystem::temp_directory_path() /
-        ("apo-recognition-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path write(const std::string& name, const std::string& objects) {
     const std::filesystem::path file = dir_ / name;
     std::ofstream(file) << "world: " << name << "\nobjects:\n" << objects;
@@ -163,7 +157,8 @@ class WorldFiles : public ::testing::Test {
   Recognition run(const std::filesystem::path& pre, const std::filesystem::path& post) {
     return recognize(fixture().load(pre), fixture().load(post), fixture().graph, fixture().options);
   }
-  std::filesystem::path dir_;
+  const apo::testing::ScratchFolder scratch_{"recognition"};
+  const std::filesystem::path& dir_ = scratch_.path();
 };
 
 const char* kTable = "  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n";
