@@ -19,6 +19,7 @@
 #include "engine/cli/command.hpp"
 #include "engine/cli/standard_demons.hpp"
 #include "engine/demons/instantiation.hpp"
+#include "engine/demons/pose_value.hpp"
 #include "engine/demons/task_environment.hpp"
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/frames/working_state.hpp"
@@ -39,11 +40,8 @@ struct RecognizeOptions {
   std::string post;
 };
 
-// Numbers rounded to 1e-9 (no -0), so that outputs compare exactly across runs and machines.
-double tidy(double x) {
-  const double rounded = std::round(x * 1e9) / 1e9;
-  return rounded == 0.0 ? 0.0 : rounded;
-}
+// Numbers rounded to 1e-9 (no -0) as programs are, so that outputs compare exactly across machines.
+double tidy(double x) { return apo::demons::rounded(x); }
 
 json vector_json(const Eigen::Vector3d& v) { return json::array({tidy(v.x()), tidy(v.y()), tidy(v.z())}); }
 
