@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/world/placed_environment.hpp"
+
 namespace apo::recognition {
 
 using geometry::Relation;
@@ -18,22 +20,6 @@ std::vector<ObjectState> states_of(const world::World& world) {
         {object.name, object.model.empty() ? object.mesh_path.string() : object.model, object.X_WB});
   }
   return states;
-}
-
-// The environment of object `index` of `world`: every other object, placed.
-struct Environment {
-  std::vector<geometry::PlacedPolyhedron> placed;
-  std::vector<std::string> names;
-};
-Environment environment_of(const world::World& world, int index) {
-  Environment environment;
-  for (int k = 0; k < static_cast<int>(world.objects.size()); ++k) {
-    if (k == index) continue;
-    environment.placed.push_back({world.objects[static_cast<std::size_t>(k)].polyhedron.get(),
-                                  world.objects[static_cast<std::size_t>(k)].X_WB});
-    environment.names.push_back(world.objects[static_cast<std::size_t>(k)].name);
-  }
-  return environment;
 }
 
 }  // namespace
@@ -100,7 +86,7 @@ bool find_relation_before(Recognition& result, const world::World& pre, const Pr
   const int pre_index = pre.index_of(name);
   const world::WorldObject& before = pre.objects[static_cast<std::size_t>(pre_index)];
   result.X_WO_pre = before.X_WB;
-  const Environment environment = environment_of(pre, pre_index);
+  const world::PlacedEnvironment environment = world::placed_environment(pre, name);
   const DisassemblyPath at_rest =
       find_disassembly_path({before.polyhedron.get(), before.X_WB}, environment.placed, environment.names,
                             graph, Relation::S, sweep);
@@ -115,7 +101,7 @@ bool find_relation_before(Recognition& result, const world::World& pre, const Pr
 // Step 3: the relation after, and the path into it from the relation before (or, when none starts
 // there, from the object lifted into free space first). False when no path leads to a task model.
 bool find_path_after(Recognition& result, DisassemblyPath& path, const world::WorldObject& object,
-                     const Environment& environment, const ProcedureGraph& graph,
+                     const world::PlacedEnvironment& environment, const ProcedureGraph& graph,
                      const DisassemblyOptions& sweep) {
   const std::string& name = result.manipulated.name;
   result.contact_with = environment.names;
@@ -161,7 +147,8 @@ bool find_path_after(Recognition& result, DisassemblyPath& path, const world::Wo
 // the objects it touches at the task's goal.
 ApplicabilityContext applicability_context(const Recognition& result, const DisassemblyPath& path,
                                            std::size_t i, const world::World& post,
-                                           const Environment& environment, const frames::KnowledgeBase* kb) {
+                                           const world::PlacedEnvironment& environment,
+                                           const frames::KnowledgeBase* kb) {
   auto frame_of = [&](const world::WorldObject& o) {
     return kb == nullptr || o.model.empty() ? nullptr : kb->find(o.model);
   };
@@ -183,7 +170,7 @@ ApplicabilityContext applicability_context(const Recognition& result, const Disa
 
 // Step 4: the task model of each task, among those of its transition. False when a task has none.
 bool choose_task_models(Recognition& result, DisassemblyPath& path, const world::World& post,
-                        const Environment& environment, const ProcedureGraph& graph) {
+                        const world::PlacedEnvironment& environment, const ProcedureGraph& graph) {
   const std::string& name = result.manipulated.name;
   std::string names;
   for (std::size_t i = 0; i < path.arcs.size(); ++i) {
@@ -241,7 +228,7 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
   const world::WorldObject& object = post.objects[static_cast<std::size_t>(post_index)];
   result.X_WO_post = object.X_WB;
   if (!find_relation_before(result, pre, graph, sweep)) return result;
-  const Environment environment = environment_of(post, post_index);
+  const world::PlacedEnvironment environment = world::placed_environment(post, result.manipulated.name);
   DisassemblyPath path;
   if (!find_path_after(result, path, object, environment, graph, sweep)) return result;
   if (!choose_task_models(result, path, post, environment, graph)) return result;
