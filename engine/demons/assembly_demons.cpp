@@ -5,6 +5,7 @@
 #include "engine/demons/pose_value.hpp"
 #include "engine/demons/task_environment.hpp"
 #include "engine/frames/demon_context.hpp"
+#include "engine/frames/generic_demons.hpp"
 #include "engine/frames/knowledge_base.hpp"
 
 namespace apo::demons {
@@ -445,6 +446,13 @@ void add_assembly_demons(frames::DemonRegistry& registry) {
                 "the paper's path through free space above a certain height",
                 transport_path,
                 {"list", "two poses in the world: the via configurations of the move"}});
+}
+
+frames::DemonRegistry standard_demons() {
+  frames::DemonRegistry registry;
+  add_assembly_demons(registry);
+  frames::add_generic_demons(registry);
+  return registry;
 }
 
 }  // namespace apo::demons

@@ -16,4 +16,8 @@ namespace apo::demons {
 /// a name is already taken.
 void add_assembly_demons(frames::DemonRegistry& registry);
 
+/// The standard registry, which the `apo` command and every pipeline use (pipeline::Model owns one):
+/// the assembly demons, then the generic ones of the frame engine (frames/generic_demons.hpp).
+frames::DemonRegistry standard_demons();
+
 }  // namespace apo::demons

@@ -9,6 +9,7 @@ apo_module(frames
     inheritance.cpp
     knowledge_base.cpp
     demon_registry.cpp
+    generic_demons.cpp
     working_state.cpp
     trace.cpp
     why.cpp
