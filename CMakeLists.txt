@@ -36,7 +36,7 @@ include(cmake/ApoModule.cmake)
 
 # The modules, in dependency order (docs/design.md): each depends only on those before it. core holds
 # the failure kinds and the reading of user files, which every module uses.
-set(APO_MODULES core frames geometry world recognition demons planning observation)
+set(APO_MODULES core frames geometry world recognition demons planning observation pipeline)
 foreach(module IN LISTS APO_MODULES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/engine/${module}/CMakeLists.txt")
     add_subdirectory(engine/${module})

@@ -8,12 +8,12 @@
 
 #include <string>
 
-#include "engine/cli/standard_demons.hpp"
 #include "engine/demons/parameters.hpp"
 #include "engine/demons/task_environment.hpp"
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/frames/working_state.hpp"
 #include "engine/geometry/contact.hpp"
+#include "engine/pipeline/model.hpp"
 #include "engine/planning/demonstration.hpp"
 #include "engine/planning/planner.hpp"
 #include "engine/recognition/procedure_graph.hpp"
@@ -23,10 +23,11 @@ namespace {
 using namespace apo;
 
 struct Setup {
-  frames::KnowledgeBase kb = frames::KnowledgeBase::load(std::string(APO_SOURCE_DIR) + "/kb");
-  demons::PlanningParameters parameters = recognition::Parameters::from_knowledge_base(kb);
-  recognition::ProcedureGraph graph = recognition::ProcedureGraph::from_knowledge_base(kb);
-  world::ModelCache cache;
+  pipeline::Model model = pipeline::Model::load(std::string(APO_SOURCE_DIR) + "/kb");
+  const frames::KnowledgeBase& kb = model.kb();
+  const demons::PlanningParameters& parameters = model.parameters();
+  const recognition::ProcedureGraph& graph = model.graph();
+  world::ModelCache& cache = model.cache();
   planning::Demonstration paper = planning::load_demonstration(
       std::string(APO_SOURCE_DIR) + "/examples/paper/demonstration.yaml", kb, cache);
 
@@ -107,7 +108,7 @@ void BM_RecogniseAndPlanOnePaperTask(benchmark::State& state) {
   Setup& s = setup();
   const planning::Demonstration d = s.paper_task();
   for (auto _ : state) {
-    frames::WorkingState ws(s.kb, cli::standard_demons(), false);
+    frames::WorkingState ws(s.kb, s.model.demons(), false);
     planning::PlanResult r = planning::plan_demonstration(d, ws, s.parameters, s.graph);
     if (!r.found) state.SkipWithError(r.no_answer.c_str());
     benchmark::DoNotOptimize(r.program.tasks.size());
@@ -134,7 +135,7 @@ void BM_RecogniseAndPlanThePaperStickTask(benchmark::State& state) {
   d.observations = {s.paper.observations[2], s.paper.observations[3]};
   d.observation_files = {s.paper.observation_files[2], s.paper.observation_files[3]};
   for (auto _ : state) {
-    frames::WorkingState ws(s.kb, cli::standard_demons(), false);
+    frames::WorkingState ws(s.kb, s.model.demons(), false);
     planning::PlanResult r = planning::plan_demonstration(d, ws, s.parameters, s.graph);
     if (!r.found) state.SkipWithError(r.no_answer.c_str());
     benchmark::DoNotOptimize(r.program.tasks.size());
@@ -146,7 +147,7 @@ void BM_PlanHundredTaskDemonstration(benchmark::State& state) {
   Setup& s = setup();
   const planning::Demonstration d = s.hundred();
   for (auto _ : state) {
-    frames::WorkingState ws(s.kb, cli::standard_demons(), false);
+    frames::WorkingState ws(s.kb, s.model.demons(), false);
     planning::PlanResult r = planning::plan_demonstration(d, ws, s.parameters, s.graph);
     if (!r.found) state.SkipWithError(r.no_answer.c_str());
     benchmark::DoNotOptimize(r.program.tasks.size());

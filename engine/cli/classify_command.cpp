@@ -18,7 +18,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -28,6 +27,7 @@
 #include "engine/cli/command.hpp"
 #include "engine/core/input_error.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/relation.hpp"
 #include "engine/recognition/parameters.hpp"
 
@@ -150,7 +150,7 @@ void run_classify(const ClassifyOptions& options) {
                        "the angle tolerance must be at least 0 and below 45 degrees, found " +
                            std::to_string(*options.angle_tolerance_deg));
     }
-    tolerance = *options.angle_tolerance_deg * std::numbers::pi / 180.0;
+    tolerance = apo::geometry::radians(*options.angle_tolerance_deg);
   } else {
     tolerance = kb_tolerance(options.common);
   }

@@ -1,16 +1,12 @@
 #include "engine/cli/command.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <iostream>
 #include <string_view>
 #include <system_error>
 
 #include "engine/core/input_error.hpp"
+#include "engine/core/input_file.hpp"
 #include "engine/frames/suggest.hpp"
 #include "engine/frames/trace.hpp"
 #include "engine/frames/why.hpp"
@@ -132,111 +128,106 @@ fs::path resolve_kb_dir(const CommonOptions& options) {
                            install.string() + ")");
 }
 
+pipeline::Model load_model(const CommonOptions& options) {
+  return pipeline::Model::load(resolve_kb_dir(options));
+}
+
 namespace {
 
-// What an existing output path is when it is not a regular file, for the refusal.
-std::string non_regular_kind(fs::file_type type) {
-  switch (type) {
-    case fs::file_type::symlink:
-      return "a symbolic link";
-    case fs::file_type::fifo:
-      return "a FIFO";
-    case fs::file_type::character:
-      return "a character device";
-    case fs::file_type::block:
-      return "a block device";
-    case fs::file_type::socket:
-      return "a socket";
-    default:
-      return "not a regular file";
-  }
-}
-
-// Throws InputError unless `path` may be written: absent or a regular file (never followed through a
-// symbolic link, never a device, FIFO or socket, whose replacement would lose what it is), in an
-// existing folder.
-void check_output_path(const fs::path& path) {
-  std::error_code ec;
-  const fs::file_status status = fs::symlink_status(path, ec);
-  if (status.type() == fs::file_type::directory) {
-    throw InputError({path.string()}, "the output path is a directory: name a file (in it, say)");
-  }
-  if (fs::exists(status) && status.type() != fs::file_type::regular) {
-    throw InputError({path.string()}, "refusing to replace the output path, which is " +
-                                          non_regular_kind(status.type()) + ", not a regular file");
-  }
-  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  if (!fs::is_directory(folder, ec)) {
-    throw InputError({path.string()}, "the output folder " + folder.string() + " does not exist");
-  }
-}
-
-// Writes `content` to a new file `path` (which must not exist: O_EXCL, so that nothing planted there is
-// followed); false on any failure, with errno set.
-bool write_new_file(const fs::path& path, const std::string& content) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
-  if (fd < 0) return false;
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int error = errno;
-      ::close(fd);
-      errno = error;
+// Whether `text` is valid UTF-8 (shortest forms, no surrogates, at most U+10FFFF).
+bool is_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    int length = 0;
+    unsigned lowest = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      length = 2, lowest = 0x80;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      length = 3, lowest = 0x800;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      length = 4, lowest = 0x10000;
+    } else {
       return false;
     }
-    written += static_cast<std::size_t>(n);
+    if (i + static_cast<std::size_t>(length) > text.size()) return false;
+    unsigned code = c & (0x7Fu >> length);
+    for (int k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3Fu);
+    }
+    if (code < lowest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += static_cast<std::size_t>(length);
   }
-  return ::close(fd) == 0;
+  return true;
+}
+
+// The first string of `value` (keys included) that is not UTF-8, or nullptr.
+const std::string* first_non_utf8(const nlohmann::json& value, std::string& key_holder) {
+  if (value.is_string()) {
+    const auto& s = value.get_ref<const std::string&>();
+    return is_utf8(s) ? nullptr : &s;
+  }
+  if (value.is_object()) {
+    for (const auto& [key, item] : value.items()) {
+      if (!is_utf8(key)) return &(key_holder = key);
+      if (const std::string* bad = first_non_utf8(item, key_holder)) return bad;
+    }
+  } else if (value.is_array()) {
+    for (const auto& item : value)
+      if (const std::string* bad = first_non_utf8(item, key_holder)) return bad;
+  }
+  return nullptr;
+}
+
+// `text` with every byte outside printable ASCII written \xNN.
+std::string escaped(std::string_view text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7F) {
+      out += ch;
+    } else {
+      static const char* const kHex = "0123456789abcdef";
+      out += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
+    }
+  }
+  return out;
+}
+
+// Where `bytes` first occur in one of `inputs`, or the first input when none holds them.
+SourceLocation where_read(std::string_view bytes, const std::vector<fs::path>& inputs) {
+  for (const fs::path& input : inputs) {
+    std::string text;
+    try {
+      text = core::read_input_file(input, "input file");
+    } catch (const InputError&) {
+      continue;
+    }
+    const std::size_t at = text.find(bytes);
+    if (at == std::string::npos) continue;
+    const std::size_t line_start = text.rfind('\n', at);
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    const std::size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    return {input.string(), static_cast<int>(line), static_cast<int>(column)};
+  }
+  return inputs.empty() ? SourceLocation{} : SourceLocation{inputs.front().string()};
 }
 
 }  // namespace
 
-void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>& files,
-                            const std::vector<fs::path>& inputs) {
-  // Refuse to write over an input, comparing canonical paths where the files exist, or over anything
-  // but a regular file.
-  std::error_code ec;
-  for (const auto& [path, content] : files) {
-    for (const auto& input : inputs) {
-      if (fs::exists(path, ec) && fs::exists(input, ec) && fs::equivalent(path, input, ec)) {
-        throw InputError({path.string()}, "refusing to write over an input file");
-      }
-    }
-    check_output_path(path);
+std::string json_text(const nlohmann::json& value, int indent, const std::vector<fs::path>& inputs) {
+  std::string key_holder;
+  if (const std::string* bad = first_non_utf8(value, key_holder)) {
+    throw InputError(where_read(*bad, inputs), "'" + escaped(*bad) +
+                                                   "' is not UTF-8 text, which JSON output must be: write "
+                                                   "names in UTF-8");
   }
-  // Write every file to a new temporary beside it; on any failure remove all temporaries.
-  std::vector<fs::path> temporaries;
-  auto remove_temporaries = [&] {
-    for (const auto& t : temporaries) fs::remove(t, ec);
-  };
-  for (const auto& [path, content] : files) {
-    fs::path tmp = path;
-    tmp += ".tmp." + std::to_string(::getpid());
-    fs::remove(tmp, ec);  // A temporary left by an earlier run of the same process id.
-    if (!write_new_file(tmp, content)) {
-      const std::string reason = std::strerror(errno);
-      fs::remove(tmp, ec);
-      remove_temporaries();
-      throw InputError({path.string()}, "cannot write the output file: " + reason);
-    }
-    temporaries.push_back(tmp);
-  }
-  // Rename them into place, each checked again just before (a path may have changed meanwhile).
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    try {
-      check_output_path(files[i].first);
-    } catch (const InputError&) {
-      remove_temporaries();
-      throw;
-    }
-    fs::rename(temporaries[i], files[i].first, ec);
-    if (ec) {
-      remove_temporaries();
-      throw InputError({files[i].first.string()}, "cannot write the output file: " + ec.message());
-    }
-  }
+  return value.dump(indent);
 }
 
 namespace detail {

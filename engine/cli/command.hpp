@@ -1,6 +1,6 @@
 // The `apo` command's plumbing: how a subcommand registers itself, the options every subcommand shares
-// (--kb, --json, --trace, --why), where the knowledge base is found, and how output files are written so
-// that nothing partial is ever left behind.
+// (--kb, --json, --trace, --why), and where the knowledge base is found. Output files are written by
+// engine/pipeline/output_files.hpp, so that nothing partial is ever left behind.
 //
 // A subcommand lives in its own file `engine/cli/NAME_command.cpp` and registers with
 //   APO_REGISTER_COMMAND(setup_function);
@@ -11,9 +11,12 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "engine/pipeline/model.hpp"
 
 namespace apo::frames {
 class Trace;
@@ -68,12 +71,15 @@ void answer_why(const CommonOptions& options, apo::frames::WorkingState& state,
 /// (../share/apo/kb), else the source tree's kb/. Throws InputError when the folder does not exist.
 std::filesystem::path resolve_kb_dir(const CommonOptions& options);
 
-/// Writes each (path, content) pair so that either all files are complete or none is left: each is
-/// written to a new temporary file in the same folder and renamed at the end. Refuses (InputError) to
-/// write over any path in `inputs`, over anything but a regular file (a symbolic link, a FIFO, a device
-/// or socket keeps what it is), to a directory, or into a folder that does not exist.
-void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files,
-                            const std::vector<std::filesystem::path>& inputs = {});
+/// The model of the knowledge base of resolve_kb_dir(options). Throws InputError for a bad one.
+pipeline::Model load_model(const CommonOptions& options);
+
+/// `value` as JSON text indented by `indent` (as nlohmann::json::dump). JSON text is UTF-8: a string
+/// that is not (a name read from a user's file with a byte such as 0xff) throws InputError at the
+/// file:line:column of `inputs` where that string was read (the first file holding its bytes), naming
+/// the string with the bad bytes escaped; nothing is printed.
+std::string json_text(const nlohmann::json& value, int indent,
+                      const std::vector<std::filesystem::path>& inputs);
 
 namespace detail {
 /// Rewrites `--trace json` and `--trace tree` (the value as a separate word) into `--trace=json`, which

@@ -8,23 +8,24 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <optional>
 #include <sstream>
 
 #include "engine/cli/command.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/relation.hpp"
+#include "engine/pipeline/model.hpp"
 #include "engine/recognition/parameters.hpp"
 #include "engine/world/kb_models.hpp"
+#include "engine/world/model_cache.hpp"
 #include "engine/world/world_file.hpp"
 
 namespace {
 
 using apo::geometry::ContactTolerances;
 using nlohmann::json;
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 struct ContactsOptions {
   apo::cli::CommonOptions common;
@@ -169,29 +170,31 @@ void print_text(const json& result) {
 void run_contacts(const ContactsOptions& options, apo::cli::Context& context) {
   // The knowledge base: object models and tolerances. A world of meshes needs none, so a knowledge base
   // that cannot be found is an error only once a `model:` asks for it.
-  std::unique_ptr<apo::frames::KnowledgeBase> kb;
+  std::optional<apo::frames::KnowledgeBase> kb;
   std::optional<apo::InputError> kb_error;
   try {
-    kb = std::make_unique<apo::frames::KnowledgeBase>(
-        apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(options.common)));
+    kb.emplace(apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(options.common)));
   } catch (const apo::InputError& e) {
     kb_error = e;
   }
-  // The tolerances of the parameters frame (refused as by every command), then the flags over them.
+  // The model of a knowledge base that loaded: its parameters frame refused as by every command.
+  std::optional<apo::pipeline::Model> model;
+  if (kb) model.emplace(apo::pipeline::Model::from_knowledge_base(std::move(*kb)));
+  // Its contact tolerances, then the flags over them.
   ContactTolerances tolerances;
-  if (kb) tolerances = apo::recognition::Parameters::from_knowledge_base(*kb).contact;
+  if (model) tolerances = model->parameters().contact;
   if (options.distance_tolerance) tolerances.distance = *options.distance_tolerance;
-  if (options.angle_tolerance) tolerances.angle = *options.angle_tolerance * kDegree;
+  if (options.angle_tolerance) tolerances.angle = apo::geometry::radians(*options.angle_tolerance);
   if (options.min_area) tolerances.min_area = *options.min_area;
 
   apo::world::ModelResolver resolver;
-  if (kb) {
-    resolver = apo::world::kb_model_resolver(*kb);
+  if (model) {
+    resolver = apo::world::kb_model_resolver(model->kb());
   } else {
-    resolver = [&kb_error](const std::string& model,
+    resolver = [&kb_error](const std::string& name,
                            const apo::SourceLocation& where) -> apo::world::ObjectModel {
       throw apo::InputError(
-          where, "model '" + model + "' needs the knowledge base, which did not load: " + kb_error->what());
+          where, "model '" + name + "' needs the knowledge base, which did not load: " + kb_error->what());
     };
   }
   apo::world::ModelCache cache;
@@ -215,7 +218,8 @@ void run_contacts(const ContactsOptions& options, apo::cli::Context& context) {
   json results = json::array();
   for (int index : indices) results.push_back(contacts_of(world, index, tolerances, interpenetrating));
   if (options.common.json) {
-    std::cout << (options.object.empty() ? results : results.front()).dump(2) << "\n";
+    std::cout << apo::cli::json_text(options.object.empty() ? results : results.front(), 2, {options.world})
+              << "\n";
   } else {
     for (const auto& r : results) print_text(r);
   }

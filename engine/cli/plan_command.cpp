@@ -7,13 +7,13 @@
 #include <iostream>
 
 #include "engine/cli/command.hpp"
-#include "engine/cli/standard_demons.hpp"
-#include "engine/demons/parameters.hpp"
-#include "engine/frames/knowledge_base.hpp"
 #include "engine/frames/working_state.hpp"
+#include "engine/pipeline/output_files.hpp"
+#include "engine/pipeline/plan.hpp"
+#include "engine/pipeline/run.hpp"
+#include "engine/planning/demonstration.hpp"
 #include "engine/planning/exporters.hpp"
 #include "engine/planning/planner.hpp"
-#include "engine/recognition/procedure_graph.hpp"
 
 namespace {
 
@@ -26,49 +26,51 @@ struct PlanOptions {
   std::string out;
 };
 
+// The files a demonstration was read from: the demonstration, the warehouse and the observations.
+std::vector<std::filesystem::path> input_files(const apo::planning::Demonstration& demonstration) {
+  std::vector<std::filesystem::path> inputs{demonstration.file, demonstration.warehouse_file};
+  inputs.insert(inputs.end(), demonstration.observation_files.begin(), demonstration.observation_files.end());
+  return inputs;
+}
+
+void print_no_program(const PlanOptions& o, const apo::pipeline::PlannedDemonstration& planned) {
+  const apo::planning::PlanResult& result = *planned.result;
+  if (o.common.json) {
+    const fr::Value out{
+        {"planned", false}, {"observation", result.failed_observation}, {"reason", result.no_answer}};
+    std::cout << apo::cli::json_text(out, 2, input_files(*planned.demonstration)) << "\n";
+  } else {
+    std::cout << "no program: " << result.no_answer << "\n";
+  }
+}
+
+// The program in the format asked for.
+std::string exported(const PlanOptions& o, const apo::planning::Program& program) {
+  if (o.format == "text") return apo::planning::export_text(program);
+  if (o.format == "urscript") return apo::planning::export_urscript(program);
+  return apo::planning::export_json(program);
+}
+
 void run_plan(const PlanOptions& o, apo::cli::Context& context) {
-  const auto kb = fr::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
-  const apo::demons::PlanningParameters parameters = apo::recognition::Parameters::from_knowledge_base(kb);
-  const auto graph = apo::recognition::ProcedureGraph::from_knowledge_base(kb);
-  apo::world::ModelCache cache;
-  const apo::planning::Demonstration demonstration =
-      apo::planning::load_demonstration(o.demonstration, kb, cache);
-  fr::WorkingState state(kb, apo::cli::standard_demons(), apo::cli::records_trace(o.common));
+  const apo::pipeline::Model model = apo::cli::load_model(o.common);
+  apo::pipeline::Run run(model, apo::cli::records_trace(o.common));
   // Plan; the trace streams to standard error as it happens, whatever the outcome.
-  apo::cli::stream_trace(o.common, state.trace());
-  const apo::planning::PlanResult result =
-      apo::planning::plan_demonstration(demonstration, state, parameters, graph);
+  apo::cli::stream_trace(o.common, run.trace());
+  const apo::pipeline::PlannedDemonstration planned = apo::pipeline::plan(run, o.demonstration);
+  const apo::planning::PlanResult& result = *planned.result;
   // --why from the instances the run made, before anything is printed (a bad name prints nothing).
-  apo::cli::answer_why(o.common, state, result.found ? "" : "planning stopped: " + result.no_answer);
+  apo::cli::answer_why(o.common, run.state(), result.found ? "" : "planning stopped: " + result.no_answer);
   if (!result.found) {
-    if (o.common.json) {
-      std::cout << fr::Value{{"planned", false},
-                             {"observation", result.failed_observation},
-                             {"reason", result.no_answer}}
-                       .dump(2)
-                << "\n";
-    } else {
-      std::cout << "no program: " << result.no_answer << "\n";
-    }
+    print_no_program(o, planned);
     context.exit_code = apo::cli::kNoAnswer;
     return;
   }
-  // The program in the format asked for.
-  std::string text;
-  if (o.format == "text") {
-    text = apo::planning::export_text(result.program);
-  } else if (o.format == "urscript") {
-    text = apo::planning::export_urscript(result.program);
-  } else {
-    text = apo::planning::export_json(result.program);
-  }
+  const std::string text = exported(o, result.program);
   if (o.out.empty()) {
     std::cout << text;
     return;
   }
-  std::vector<std::filesystem::path> inputs{demonstration.file, demonstration.warehouse_file};
-  inputs.insert(inputs.end(), demonstration.observation_files.begin(), demonstration.observation_files.end());
-  apo::cli::write_files_atomically({{o.out, text}}, inputs);
+  apo::pipeline::write_files_atomically({{o.out, text}}, input_files(*planned.demonstration));
 }
 
 void setup_plan(CLI::App& apo, apo::cli::Context& context) {

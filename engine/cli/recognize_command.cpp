@@ -17,16 +17,10 @@
 #include <sstream>
 
 #include "engine/cli/command.hpp"
-#include "engine/cli/standard_demons.hpp"
-#include "engine/demons/instantiation.hpp"
-#include "engine/demons/task_environment.hpp"
-#include "engine/frames/knowledge_base.hpp"
-#include "engine/frames/working_state.hpp"
 #include "engine/geometry/pose.hpp"
-#include "engine/recognition/procedure_graph.hpp"
+#include "engine/pipeline/recognize_pair.hpp"
+#include "engine/pipeline/run.hpp"
 #include "engine/recognition/task_recognition.hpp"
-#include "engine/world/kb_models.hpp"
-#include "engine/world/world_file.hpp"
 
 namespace {
 
@@ -62,43 +56,7 @@ std::string vector_text(const Eigen::Vector3d& v) {
   return s.str();
 }
 
-// The task frames instantiated for a recognised path.
-struct Instances {
-  bool made = false;            ///< False when there is no path, or instantiation found no answer.
-  std::string no_answer;        ///< Why not, when there was a path.
-  json frames = json::array();  ///< {instance, task-model, slots} in assembly order.
-};
-
-Instances instantiate(const rec::Recognition& r, const apo::world::World& pre, const apo::world::World& post,
-                      apo::frames::WorkingState& state, const apo::demons::PlanningParameters& parameters) {
-  Instances out;
-  if (r.status != rec::RecognitionStatus::kRecognized) return out;
-  const apo::demons::ObservedTask task = apo::demons::observed_task(r, pre, post, nullptr);
-  if (task.status != apo::demons::ObservedStatus::kFound) {
-    out.no_answer = task.explanation;
-    return out;
-  }
-  apo::demons::TaskEnvironment env;
-  env.task = &task;
-  env.parameters = &parameters;
-  env.pre_file = pre.file.filename().string();
-  env.post_file = post.file.filename().string();
-  const apo::demons::InstantiationResult made = apo::demons::instantiate_assembly(state, env);
-  state.set_environment({});
-  if (!made.found) {
-    out.no_answer = made.no_answer;
-    return out;
-  }
-  out.made = true;
-  for (apo::frames::InstanceId id : made.tasks) {
-    json slots = json::object();
-    for (const std::string& slot : apo::demons::fillable_slots(state.frame(id)))
-      slots[slot] = state.get(id, slot);
-    out.frames.push_back(
-        {{"instance", state.name(id)}, {"task-model", state.frame(id).name()}, {"slots", slots}});
-  }
-  return out;
-}
+using Instances = apo::pipeline::TaskFrames;
 
 json result_json(const rec::Recognition& r, const Instances& instances) {
   json out;
@@ -151,7 +109,7 @@ json result_json(const rec::Recognition& r, const Instances& instances) {
     choices.push_back({{"chosen", choice.chosen->task_model}, {"why", choice.why}, {"rejected", rejected}});
   }
   out["choices"] = choices;
-  out["instances"] = instances.frames;
+  out["instances"] = instances.json;
   if (r.status == rec::RecognitionStatus::kRecognized && !instances.made)
     out["instantiation"] = instances.no_answer;
   if (r.status != rec::RecognitionStatus::kRecognized) out["reason"] = r.explanation;
@@ -188,7 +146,7 @@ void print_text(const rec::Recognition& r, const Instances& instances) {
     }
     if (instances.made) {
       std::cout << "task frames:\n";
-      for (const json& frame : instances.frames) {
+      for (const json& frame : instances.json) {
         std::cout << "  " << frame["instance"].get<std::string>() << "\n";
         for (const auto& [slot, value] : frame["slots"].items())
           std::cout << "    " << slot << ": " << slot_text(value) << "\n";
@@ -201,40 +159,22 @@ void print_text(const rec::Recognition& r, const Instances& instances) {
   }
 }
 
-// Why the run made fewer instances than a recognised path would have, for --why's list of instances.
-std::string why_context(const rec::Recognition& r, const Instances& instances) {
-  if (r.status != rec::RecognitionStatus::kRecognized) return "no task: " + r.explanation;
-  return "not instantiated: " + instances.no_answer;
-}
-
 void run_recognize(const RecognizeOptions& options, apo::cli::Context& context) {
-  // The knowledge base, its procedure graph and tolerances, then the two world models.
-  const apo::frames::KnowledgeBase kb =
-      apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(options.common));
-  const rec::ProcedureGraph graph = rec::ProcedureGraph::from_knowledge_base(kb);
-  // One reading of the parameters frame for recognition and the task frames alike.
-  const rec::Parameters parameters = rec::Parameters::from_knowledge_base(kb);
-  const rec::RecognitionOptions recognition_options = rec::RecognitionOptions::from_parameters(parameters);
-  apo::world::ModelCache cache;
-  const apo::world::ModelResolver resolver = apo::world::kb_model_resolver(kb);
-  const apo::world::World pre = apo::world::load_world(options.pre, resolver, cache);
-  const apo::world::World post = apo::world::load_world(options.post, resolver, cache);
-
+  const apo::pipeline::Model model = apo::cli::load_model(options.common);
   // The run's working state, its trace streamed to standard error as it happens.
-  apo::frames::WorkingState state(kb, apo::cli::standard_demons(), apo::cli::records_trace(options.common));
-  apo::cli::stream_trace(options.common, state.trace());
-
+  apo::pipeline::Run run(model, apo::cli::records_trace(options.common));
+  apo::cli::stream_trace(options.common, run.trace());
   // Recognition, its reasoning into the trace, and the path's task frames instantiated.
-  const rec::Recognition result = rec::recognize(pre, post, graph, recognition_options);
-  for (const std::string& note : result.notes) state.record_input("recognition: " + note);
-  const Instances instances = instantiate(result, pre, post, state, parameters);
-  apo::cli::answer_why(options.common, state, instances.made ? "" : why_context(result, instances));
+  const apo::pipeline::RecognizedPair pair = apo::pipeline::recognize_pair(run, options.pre, options.post);
+  const rec::Recognition& result = *pair.recognition;
+  apo::cli::answer_why(options.common, run.state(), pair.why_no_frames());
 
   // Printed.
   if (options.common.json) {
-    std::cout << result_json(result, instances).dump(2) << "\n";
+    std::cout << apo::cli::json_text(result_json(result, pair.task_frames), 2, {options.pre, options.post})
+              << "\n";
   } else {
-    print_text(result, instances);
+    print_text(result, pair.task_frames);
   }
   if (result.status != rec::RecognitionStatus::kRecognized) {
     if (options.common.json) std::cerr << result.explanation << "\n";

@@ -5,8 +5,7 @@
 #include <iostream>
 
 #include "engine/cli/command.hpp"
-#include "engine/demons/parameters.hpp"
-#include "engine/frames/knowledge_base.hpp"
+#include "engine/frames/value.hpp"
 #include "engine/planning/demonstration.hpp"
 #include "engine/planning/program.hpp"
 #include "engine/planning/replay.hpp"
@@ -22,17 +21,16 @@ struct ReplayOptions {
 };
 
 void run_replay(const ReplayOptions& o, apo::cli::Context& context) {
-  const auto kb = fr::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
-  const apo::demons::PlanningParameters parameters = apo::recognition::Parameters::from_knowledge_base(kb);
+  const apo::pipeline::Model model = apo::cli::load_model(o.common);
   const apo::planning::Program program = apo::planning::load_program(o.program);
-  apo::world::ModelCache cache;
   const apo::planning::Demonstration demonstration =
-      apo::planning::load_demonstration(o.demonstration, kb, cache);
-  const apo::planning::ReplayResult result = apo::planning::replay(program, demonstration, parameters);
+      apo::planning::load_demonstration(o.demonstration, model.kb(), model.cache());
+  const apo::planning::ReplayResult result =
+      apo::planning::replay(program, demonstration, model.parameters());
   if (o.common.json) {
     fr::Value out{{"reproduced", result.reproduced}, {"program", program.name}, {"log", result.log}};
     if (!result.reproduced) out["reason"] = result.reason;
-    std::cout << out.dump(2) << "\n";
+    std::cout << apo::cli::json_text(out, 2, {o.program, o.demonstration}) << "\n";
   } else {
     for (const std::string& line : result.log) std::cout << line << "\n";
     std::cout << (result.reproduced ? "reproduced\n" : "not reproduced: " + result.reason + "\n");

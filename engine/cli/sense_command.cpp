@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/cli/command.hpp"
-#include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/sensor_simulator.hpp"
 #include "engine/planning/demonstration.hpp"
@@ -88,69 +88,75 @@ std::string numbered(const std::string& stem, std::size_t i) {
   return buffer;
 }
 
-void run_sense(const SenseOptions& o, apo::cli::Context&) {
-  // Load the demonstration with its world models.
-  const auto kb = apo::frames::KnowledgeBase::load(apo::cli::resolve_kb_dir(o.common));
-  apo::world::ModelCache cache;
-  const apo::planning::Demonstration demonstration =
-      apo::planning::load_demonstration(o.demonstration, kb, cache);
-  const fs::path out = o.out;
-  ob::check_output_folder(out, demonstration.file, "demonstration's");
+// The mesh of an object's model (shared by the objects of one model).
+const ob::TriangleMesh& mesh_of(const apo::world::WorldObject& object) { return object.polyhedron->mesh; }
 
-  // The mesh of an object's model (shared by the objects of one model).
-  auto mesh_of = [](const apo::world::WorldObject& object) -> const ob::TriangleMesh* {
-    return &object.polyhedron->mesh;
-  };
-
-  // The tasks: which part each one carries.
+// The tasks: which part each one carries.
+std::vector<std::string> carried_objects(const apo::planning::Demonstration& demonstration) {
   const auto& observations = demonstration.observations;
   std::vector<std::string> carried;
   for (std::size_t k = 0; k + 1 < observations.size(); ++k) {
     carried.push_back(carried_object(observations[k], observations[k + 1], k, demonstration));
   }
+  return carried;
+}
 
-  // The camera looks obliquely at where the carried parts end up.
+// The sensor: a camera looking obliquely at where the carried parts end up.
+ob::SensorOptions sensor_options(const SenseOptions& o, const apo::world::World& last,
+                                 const std::vector<std::string>& carried) {
   Eigen::AlignedBox3d parts;
   for (const std::string& name : carried) {
-    const apo::world::WorldObject& object = *observations.back().find(name);
-    parts.extend(world_box(*mesh_of(object), object.X_WB));
+    const apo::world::WorldObject& object = *last.find(name);
+    parts.extend(world_box(mesh_of(object), object.X_WB));
   }
   const Eigen::Vector3d target(parts.center().x(), parts.center().y(), parts.min().z());
   const double extent = 0.5 * Eigen::Vector2d(parts.sizes().x(), parts.sizes().y()).norm();
-  const double distance = std::max(0.45, 1.6 * (extent + 0.05) / std::tan(23.0 * M_PI / 180.0));
+  const double distance = std::max(0.45, 1.6 * (extent + 0.05) / std::tan(apo::geometry::radians(23.0)));
   ob::SensorOptions options;
   options.camera = ob::oblique_camera(o.width, o.height, target, distance);
   options.depth_noise = o.noise_mm / 1000.0;
   options.seed = o.seed;
+  return options;
+}
 
-  // The scenes: every observation as posed meshes, with a shade per object.
+// The scenes: every observation as posed meshes, with a shade per object.
+std::vector<ob::Scene> scenes_of(const std::vector<apo::world::World>& observations) {
   std::vector<ob::Scene> worlds;
   for (const apo::world::World& world : observations) {
     ob::Scene scene;
     for (std::size_t i = 0; i < world.objects.size(); ++i) {
       const apo::world::WorldObject& object = world.objects[i];
       const double albedo = i == 0 ? 0.55 : 0.7 + 0.05 * static_cast<double>(i % 4);
-      scene.push_back({object.name, mesh_of(object), object.X_WB, albedo});
+      scene.push_back({object.name, &mesh_of(object), object.X_WB, albedo});
     }
     worlds.push_back(std::move(scene));
   }
-  // Each part starts where it was, or in the warehouse when that is out of view, or just out of view.
+  return worlds;
+}
+
+// Each part starts where it was, or in the warehouse when that is out of view, or just out of view.
+std::vector<ob::TaskMotion> task_motions(const apo::planning::Demonstration& demonstration,
+                                         const std::vector<std::string>& carried, const ob::Camera& camera) {
+  const auto& observations = demonstration.observations;
   std::vector<ob::TaskMotion> tasks;
   for (std::size_t k = 0; k < carried.size(); ++k) {
     const apo::world::WorldObject& goal = *observations[k + 1].find(carried[k]);
-    const ob::TriangleMesh& mesh = *mesh_of(goal);
-    Eigen::Isometry3d X_WB_start = ob::start_outside_view(options.camera, mesh, goal.X_WB);
+    const ob::TriangleMesh& mesh = mesh_of(goal);
+    Eigen::Isometry3d X_WB_start = ob::start_outside_view(camera, mesh, goal.X_WB);
     if (const auto* before = observations[k].find(carried[k])) {
       X_WB_start = before->X_WB;
     } else if (const auto* waiting = demonstration.warehouse.find(carried[k]);
-               waiting != nullptr && !ob::mesh_in_view(options.camera, mesh, waiting->X_WB)) {
+               waiting != nullptr && !ob::mesh_in_view(camera, mesh, waiting->X_WB)) {
       X_WB_start = waiting->X_WB;
     }
     tasks.push_back({carried[k], X_WB_start});
   }
-  const ob::SimulatedCapture simulated = ob::simulate_capture(worlds, tasks, options);
+  return tasks;
+}
 
-  // The manifest, with the paths the files will have in DIR.
+// The manifest, with the paths the files will have in `out`.
+ob::Capture manifest_of(const apo::planning::Demonstration& demonstration, const ob::SensorOptions& options,
+                        const ob::SimulatedCapture& simulated, const fs::path& out) {
   ob::Capture capture;
   capture.name = demonstration.name;
   capture.camera = options.camera;
@@ -164,6 +170,12 @@ void run_sense(const SenseOptions& o, apo::cli::Context&) {
   }
   capture.warehouse = fs::absolute(demonstration.warehouse_file);
   capture.initial = fs::absolute(demonstration.observation_files.front());
+  return capture;
+}
+
+// truth.yaml: what the simulator did, for tests and for judging an observation.
+nlohmann::json truth_of(const SenseOptions& o, const apo::planning::Demonstration& demonstration,
+                        const ob::SimulatedCapture& simulated, const fs::path& out) {
   nlohmann::json truth = {{"demonstration", fs::relative(demonstration.file, out).generic_string()},
                           {"noise_mm", o.noise_mm},
                           {"seed", o.seed},
@@ -175,8 +187,12 @@ void run_sense(const SenseOptions& o, apo::cli::Context&) {
                               {"begin", task.begin},
                               {"end", task.end}});
   }
+  return truth;
+}
 
-  // Write everything into a temporary folder beside DIR, then rename it to DIR.
+// Writes everything into a temporary folder beside `out`, then renames it to `out`.
+void write_capture(const fs::path& out, const ob::SimulatedCapture& simulated, const ob::Capture& capture,
+                   const nlohmann::json& truth) {
   fs::path parent = fs::absolute(out).parent_path();
   fs::create_directories(parent);
   const fs::path staging = parent / (out.filename().string() + ".partial-" + std::to_string(::getpid()));
@@ -199,8 +215,10 @@ void run_sense(const SenseOptions& o, apo::cli::Context&) {
     fs::remove_all(staging, ec);
     throw;
   }
+}
 
-  // Report.
+void print_report(const SenseOptions& o, const ob::Capture& capture, const ob::SimulatedCapture& simulated,
+                  const nlohmann::json& truth, const fs::path& out) {
   if (o.common.json) {
     std::cout << nlohmann::json{{"capture", (out / "capture.yaml").generic_string()},
                                 {"frames", simulated.brightness.size()},
@@ -213,6 +231,25 @@ void run_sense(const SenseOptions& o, apo::cli::Context&) {
               << simulated.depth.size() << " depth images, " << simulated.tasks.size() << " tasks -> "
               << (out / "capture.yaml").generic_string() << "\n";
   }
+}
+
+void run_sense(const SenseOptions& o, apo::cli::Context&) {
+  // The demonstration with its world models, and the output folder checked.
+  const apo::pipeline::Model model = apo::cli::load_model(o.common);
+  const apo::planning::Demonstration demonstration =
+      apo::planning::load_demonstration(o.demonstration, model.kb(), model.cache());
+  const fs::path out = o.out;
+  ob::check_output_folder(out, demonstration.file, "demonstration's");
+  // Render: which part each task carries, the camera, the scenes and the parts' motions.
+  const std::vector<std::string> carried = carried_objects(demonstration);
+  const ob::SensorOptions options = sensor_options(o, demonstration.observations.back(), carried);
+  const ob::SimulatedCapture simulated = ob::simulate_capture(
+      scenes_of(demonstration.observations), task_motions(demonstration, carried, options.camera), options);
+  // Write the capture all at once, and report.
+  const ob::Capture capture = manifest_of(demonstration, options, simulated, out);
+  const nlohmann::json truth = truth_of(o, demonstration, simulated, out);
+  write_capture(out, simulated, capture, truth);
+  print_report(o, capture, simulated, truth, out);
 }
 
 void setup_sense(CLI::App& apo, apo::cli::Context& context) {

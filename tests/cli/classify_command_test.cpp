@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -73,8 +74,8 @@ TEST(ClassifyCommand, AngleToleranceFlagDecidesGrouping) {
 
 TEST(ClassifyCommand, DefaultToleranceComesFromTheKnowledgeBase) {
   namespace fs = std::filesystem;
-  const fs::path kb = fs::temp_directory_path() / ("apo-classify-kb-" + std::to_string(::getpid()));
-  fs::create_directories(kb);
+  const apo::testing::ScratchFolder scratch("classify-kb");
+  const fs::path kb = scratch.path();
   std::ofstream(kb / "parameters.yaml")
       << "frame: parameters\nslots:\n  contact-angle-tolerance: {value: 5}\n";
   const auto r = run_apo({"classify", "--kb", kb.string()}, "1 0 0; 1 0.05 0\n");
@@ -90,7 +91,6 @@ TEST(ClassifyCommand, DefaultToleranceComesFromTheKnowledgeBase) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("parameters.yaml:"), std::string::npos) << bad.err;
   EXPECT_TRUE(bad.out.empty());
-  fs::remove_all(kb);
 }
 
 struct BadLine {

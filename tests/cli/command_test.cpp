@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -21,11 +22,6 @@ const std::string kDemonstration = std::string(APO_SOURCE_DIR) + "/examples/corn
 
 class OutputFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-command-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // Runs `apo plan` of the corner example with --out `out`; expects exit 2 and returns standard error.
   std::string refused(const fs::path& out) {
     const auto r = run_apo({"plan", kDemonstration, "--out", out.string()});
@@ -36,7 +32,8 @@ class OutputFile : public ::testing::Test {
       EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
     return r.err;
   }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"command-test"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(OutputFile, RegularFileIsReplaced) {

@@ -10,6 +10,7 @@
 
 #include "tests/cli/run_apo.hpp"
 #include "tests/geometry/test_solids.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -21,8 +22,6 @@ using nlohmann::json;
 class ContactsCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-contacts-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
     // Meshes in their own body frames, 1 cm cells: slab 6 x 6 x 1 with its top at z = 0, a 2 cm cube,
     // a block with a 1 cm square through hole and a 1 x 1 x 4 stick.
     apo::testing::write_obj(VoxelSolid{}.fill(0, 6, 0, 6, -1, 0).mesh(), file("slab.obj"));
@@ -31,7 +30,6 @@ class ContactsCommand : public ::testing::Test {
                             file("block.obj"));
     apo::testing::write_obj(VoxelSolid{}.fill(0, 1, 0, 1, 0, 4).mesh(), file("stick.obj"));
   }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string file(const std::string& name) const { return (dir_ / name).string(); }
   std::string world(const std::string& name, const std::string& objects) const {
     std::ofstream(file(name)) << "world: " << name << "\nobjects:\n" << objects;
@@ -43,7 +41,8 @@ class ContactsCommand : public ::testing::Test {
                  "  - {name: cube, mesh: cube.obj, pose: {position: [0.02, 0.01, " +
                      std::to_string(height) + "], rpy: [0, 0, 15]}}\n");
   }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"contacts-test"};
+  const fs::path dir_ = scratch_.path();
 };
 
 TEST_F(ContactsCommand, CubeOnSlabIsAWithOneContact) {
@@ -222,3 +221,24 @@ TEST(ContactsExamples, RelationsOfTheShippedExamples) {
     EXPECT_EQ(json::parse(r.out)["relation"], relation) << file << " " << object;
   }
 }
+
+namespace {
+
+// Issue 14: a byte that is not UTF-8 in a name reaching the JSON output is the user's file at fault
+// (exit 2 at the file:line:column where the name is written), not an internal error; nothing printed.
+TEST_F(ContactsCommand, ANameThatIsNotUtf8IsBadInputWhereItIsWritten) {
+  const std::string w = scratch_
+                            .write("bad-name.yaml",
+                                   "world: w\xff\nobjects:\n"
+                                   "  - {name: slab, mesh: slab.obj, pose: {position: [0, 0, 0]}}\n"
+                                   "  - {name: cube, mesh: cube.obj, pose: {position: [0.02, 0.01, 0]}}\n")
+                            .string();
+  const auto r = run_apo({"contacts", w, "--json"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(w + ":1:8: 'w\\xff' is not UTF-8"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  // Text output prints the name as it is.
+  EXPECT_EQ(run_apo({"contacts", w}).exit_code, 0);
+}
+
+}  // namespace

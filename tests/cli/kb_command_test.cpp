@@ -10,6 +10,7 @@
 
 #include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 using apo::testing::run_apo;
 using nlohmann::json;
@@ -260,9 +261,8 @@ TEST(KbCommand, ShippedKbChecksClean) {
 // model without end-relation, one with end-relation Q. Every problem in one run, each where it is written.
 TEST(KbCommand, CheckOfACopiedKbRefusesMisspeltSlotMissingRequiredUnknownLetterAndMissingMesh) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(::testing::TempDir()) / "kb_command_copied_kb";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const apo::testing::ScratchFolder scratch("kb-copied");
+  const fs::path dir = scratch.path();
   fs::copy(kShipped, dir / "kb", fs::copy_options::recursive);
   std::ofstream(dir / "kb" / "tasks" / "variants.yaml") << R"(frame: S-to-E-deep
 is-a: S-to-E
@@ -551,10 +551,11 @@ TEST(KbCommand, CheckReportsABadApplicabilityConditionAtItsKey) {
                            "      object-slots: {max-contact-force: {below: light}}\n");
   const auto r = run_apo({"kb", "check", "--kb", copy.kb()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(copy.task_file("S-to-E-x.yaml") +
-                       ":6:49: task model S-to-E-x: applies-when object-slots.max-contact-force.below must be a "
-                       "number, found \"light\""),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(copy.task_file("S-to-E-x.yaml") +
+                 ":6:49: task model S-to-E-x: applies-when object-slots.max-contact-force.below must be a "
+                 "number, found \"light\""),
+      std::string::npos)
       << r.err;
 }
 

@@ -1,8 +1,6 @@
 // A scratch copy of the shipped kb/ (with models/ beside it, which object frames name as ../../models/...)
-// for end-to-end tests that edit the knowledge base; removed when the test ends.
+// for end-to-end tests that edit the knowledge base, in a scratch folder removed when the test ends.
 #pragma once
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -11,17 +9,16 @@
 #include <utility>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::testing {
 
 struct ShippedKbCopy {
+  ScratchFolder folder;
   std::filesystem::path root;
-  /// A copy named after `name` (unique per test process).
-  explicit ShippedKbCopy(const std::string& name) {
+  /// A copy in a scratch folder tagged with `name`.
+  explicit ShippedKbCopy(const std::string& name) : folder("kb-copy-" + name), root(folder.path()) {
     namespace fs = std::filesystem;
-    root = fs::temp_directory_path() / ("apo-kb-copy-" + std::to_string(::getpid()) + "-" + name);
-    fs::remove_all(root);
-    fs::create_directories(root);
     fs::copy(APO_SOURCE_DIR "/kb", root / "kb", fs::copy_options::recursive);
     fs::copy(APO_SOURCE_DIR "/models", root / "models", fs::copy_options::recursive);
   }
@@ -31,7 +28,6 @@ struct ShippedKbCopy {
   }
   ShippedKbCopy(const ShippedKbCopy&) = delete;
   ShippedKbCopy& operator=(const ShippedKbCopy&) = delete;
-  ~ShippedKbCopy() { std::filesystem::remove_all(root); }
   std::string kb() const { return (root / "kb").string(); }
   std::string task_file(const std::string& name) const { return (root / "kb" / "tasks" / name).string(); }
   /// Writes kb/tasks/NAME.yaml holding `text`.

@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -81,9 +82,8 @@ std::string empty_depth_png(int width, int height) {
 class ObserveCommand : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = fs::temp_directory_path() / ("apo-observe-test-" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    scratch_ = new apo::testing::ScratchFolder("observe-test");
+    root_ = scratch_->path();
     // The castle and the block of the paper's demonstration (the whole of it is the last test's).
     fs::copy(kExamples, root_ / "example", fs::copy_options::recursive);
     std::ofstream(root_ / "example/demonstration.yaml")
@@ -93,7 +93,10 @@ class ObserveCommand : public ::testing::Test {
                             (root_ / "capture").string(), "--width", "160", "--height", "120"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  static void TearDownTestSuite() { fs::remove_all(root_); }
+  static void TearDownTestSuite() {
+    delete scratch_;
+    scratch_ = nullptr;
+  }
   void SetUp() override {
     dir_ = root_ / ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(dir_);
@@ -105,9 +108,11 @@ class ObserveCommand : public ::testing::Test {
     fs::copy(root_ / "capture", copy, fs::copy_options::recursive);
     return copy / "capture.yaml";
   }
+  static apo::testing::ScratchFolder* scratch_;  // The suite's, made and removed with it.
   static fs::path root_;
   fs::path dir_;
 };
+apo::testing::ScratchFolder* ObserveCommand::scratch_ = nullptr;
 fs::path ObserveCommand::root_;
 
 TEST_F(ObserveCommand, RecoversThePartsInOrderAtTheirPoses) {

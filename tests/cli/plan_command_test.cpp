@@ -8,6 +8,7 @@
 
 #include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -20,16 +21,12 @@ const std::string kExamples = std::string(APO_SOURCE_DIR) + "/examples/";
 class PlanScratch : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-plan-test-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
     world(
         "warehouse.yaml",
         "  - {name: warehouse-table, model: warehouse-table, pose: {position: [1.0, 0, 0], rpy: [0, 0, 0]}}\n"
         "  - {name: cube1, model: cube, pose: {position: [0.9, 0.1, 0], rpy: [0, 0, 0]}}\n");
     world("before.yaml", kTable);
   }
-  void TearDown() override { fs::remove_all(dir_); }
   void world(const std::string& name, const std::string& objects) {
     std::ofstream(dir_ / name) << "world: " << name << "\nobjects:\n" << objects;
   }
@@ -41,7 +38,8 @@ class PlanScratch : public ::testing::Test {
   }
   static constexpr const char* kTable =
       "  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n";
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"plan-test"};
+  const fs::path dir_ = scratch_.path();
 };
 
 // The name of the running test, for its scratch copy of the knowledge base.
@@ -203,7 +201,8 @@ TEST(PlanCommand, WhyExplainsASlotOfThePlannedTasks) {
 
 // A name the plan did not make exits 2 listing the instances (or slots), and writes no program.
 TEST(PlanCommand, WhyOfAnUnknownInstanceOrSlotExitsTwoAndWritesNothing) {
-  const fs::path out = fs::temp_directory_path() / ("apo-plan-why-" + std::to_string(::getpid()) + ".json");
+  const apo::testing::ScratchFolder scratch("plan-why");
+  const fs::path out = scratch / "program.json";
   const auto instance = run_apo({"plan", kExamples + "paper/demonstration.yaml", "--out", out.string(),
                                  "--why", "S-to-E#2.approach-configuration"});
   EXPECT_EQ(instance.exit_code, 2);
@@ -237,12 +236,12 @@ TEST_F(PlanScratch, WhyAfterAFailedPlanSaysWhereItStopped) {
 }
 
 TEST(PlanCommand, OutWritesTheFileAndNeverOverAnInput) {
-  const fs::path out = fs::temp_directory_path() / ("apo-plan-out-" + std::to_string(::getpid()) + ".json");
+  const apo::testing::ScratchFolder scratch("plan-out");
+  const fs::path out = scratch / "program.json";
   const auto r = run_apo({"plan", kExamples + "corner/demonstration.yaml", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(apo::testing::read_text(out),
             apo::testing::read_text(kExamples + "corner/expected/program.json"));
-  fs::remove(out);
   const std::string input = kExamples + "corner/after.yaml";
   const std::string before = apo::testing::read_text(input);
   EXPECT_EQ(run_apo({"plan", kExamples + "corner/demonstration.yaml", "--out", input}).exit_code, 2);

@@ -12,6 +12,7 @@
 
 #include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -169,17 +170,11 @@ TEST(RecognizeCommand, AMissingFileExitsTwoNamingIt) {
 
 class Files : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("apo-recognize-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
+    return scratch_.write(name, text).string();
   }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"recognize"};
+  const fs::path dir_ = scratch_.path();
 };
 
 const std::string kTableWorld =

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -33,10 +34,9 @@ TEST(ReplayCommand, TamperedProgramFailsWithAReason) {
       if (command["command"] == "align") command["to"]["position"][2] = -0.005;
     }
   }
-  const fs::path file = fs::temp_directory_path() / ("apo-replay-" + std::to_string(::getpid()) + ".json");
-  std::ofstream(file) << program.dump(2);
+  const apo::testing::ScratchFolder scratch("replay");
+  const fs::path file = scratch.write("program.json", program.dump(2));
   const auto r = run_apo({"replay", file.string(), kExamples + "paper/demonstration.yaml", "--json"});
-  fs::remove(file);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto out = nlohmann::json::parse(r.out);
   EXPECT_EQ(out["reproduced"], false);
@@ -51,11 +51,10 @@ TEST(ReplayCommand, ProgramOfAnotherDemonstrationDoesNotReproduce) {
 }
 
 TEST(ReplayCommand, MalformedProgramIsBadInputWithItsPlace) {
+  const apo::testing::ScratchFolder scratch("replay-bad");
   const fs::path file =
-      fs::temp_directory_path() / ("apo-replay-bad-" + std::to_string(::getpid()) + ".json");
-  std::ofstream(file) << "{\"program\": \"x\",\n \"tasks\": [{\"instance\": 3}]}\n";
+      scratch.write("program.json", "{\"program\": \"x\",\n \"tasks\": [{\"instance\": 3}]}\n");
   const auto r = run_apo({"replay", file.string(), kExamples + "paper/demonstration.yaml"});
-  fs::remove(file);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(file.filename().string() + ":2:"), std::string::npos) << r.err;
   EXPECT_EQ(run_apo({"replay", "/nonexistent.json", kExamples + "paper/demonstration.yaml"}).exit_code, 2);
@@ -64,8 +63,8 @@ TEST(ReplayCommand, MalformedProgramIsBadInputWithItsPlace) {
 // A malformed command is refused before any motion: exit 2, the message at the command's (or the
 // value's) file:line:column, naming the field and the value seen, and nothing on stdout.
 TEST(ReplayCommand, CommandFieldOfTheWrongTypeIsBadInputAtFileLineColumn) {
-  const fs::path file =
-      fs::temp_directory_path() / ("apo-replay-type-" + std::to_string(::getpid()) + ".json");
+  const apo::testing::ScratchFolder scratch("replay-type");
+  const fs::path file = scratch / "program.json";
   const std::string head =
       "{\"program\": \"x\", \"tasks\": [\n"
       " {\"instance\": \"A-to-S#1\", \"task-model\": \"A-to-S\", \"kind\": \"transport\", \"object\": "
@@ -81,7 +80,6 @@ TEST(ReplayCommand, CommandFieldOfTheWrongTypeIsBadInputAtFileLineColumn) {
   // The command's name is a number: the reader refuses it at the value (line 3, column 28).
   std::ofstream(file) << head << "5}]}]}\n";
   r = run_apo({"replay", file.string(), kExamples + "paper/demonstration.yaml"});
-  fs::remove(file);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(file.string() + ":3:28"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("field 'command' must be a string, got 5"), std::string::npos) << r.err;

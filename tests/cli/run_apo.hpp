@@ -2,7 +2,6 @@
 #pragma once
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +10,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::testing {
 
@@ -30,8 +31,7 @@ inline std::string read_text(const std::filesystem::path& path) {
 /// Runs APO_BINARY with `args` (each quoted for the shell), feeding `input` on standard input.
 inline RunResult run_apo(const std::vector<std::string>& args, const std::string& input = "") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("apo-run-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const ScratchFolder dir("run");
   const fs::path in = dir / "in", out = dir / "out", err = dir / "err";
   { std::ofstream(in, std::ios::binary) << input; }
   std::string command = "'" APO_BINARY "'";
@@ -46,7 +46,6 @@ inline RunResult run_apo(const std::vector<std::string>& args, const std::string
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   result.out = read_text(out);
   result.err = read_text(err);
-  fs::remove_all(dir);
   return result;
 }
 

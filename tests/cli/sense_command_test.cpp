@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -19,13 +20,8 @@ const std::string kPaper = std::string(APO_SOURCE_DIR) + "/examples/paper/demons
 
 class SenseCommand : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-sense-test-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  const apo::testing::ScratchFolder scratch_{"sense-test"};
+  const fs::path dir_ = scratch_.path();
 };
 
 // Width and height from a PNG file's IHDR chunk (big-endian at bytes 16..23), read independently of apo.

@@ -2,5 +2,4 @@
 apo_test(pose_value_test SOURCES pose_value_test.cpp DEPS apo::demons)
 apo_test(grasp_test SOURCES grasp_test.cpp DEPS apo::demons)
 apo_test(finger_check_test SOURCES finger_check_test.cpp DEPS apo::demons)
-apo_test(assembly_demons_test SOURCES assembly_demons_test.cpp ${PROJECT_SOURCE_DIR}/engine/cli/standard_demons.cpp
-  DEPS apo::demons apo::planning)
+apo_test(assembly_demons_test SOURCES assembly_demons_test.cpp DEPS apo::demons apo::planning apo::pipeline)

@@ -76,7 +76,7 @@ TEST(AssemblyDemons, MeshObjectGetsASynthesisedGraspClearOfThePlates) {
 
 TEST(AssemblyDemons, DemonWithoutAnObservedTaskFailsWithASentence) {
   auto& s = planning::testing::Shipped::get();
-  frames::WorkingState state(s.kb, cli::standard_demons());
+  frames::WorkingState state(s.kb, s.model.demons());
   const frames::InstanceId id = state.make_instance("S-to-A");
   try {
     state.get(id, "goal-configuration");
@@ -110,7 +110,7 @@ TEST(AssemblyDemons, GoalOfANoisyStickIsCorrectedOntoTheHoleWallsAtTheObservedDe
   // Recognised and instantiated as apo plan does.
   const ObservedTask observed = observe_task(pre, post, &d.warehouse, s.graph, s.parameters);
   ASSERT_EQ(observed.status, ObservedStatus::kFound) << observed.explanation;
-  frames::WorkingState state(s.kb, cli::standard_demons(), true);
+  frames::WorkingState state(s.kb, s.model.demons(), true);
   TaskEnvironment env;
   env.task = &observed;
   env.parameters = &s.parameters;
@@ -177,7 +177,7 @@ TEST(AssemblyDemons, ConstraintAxisOfBHasACanonicalSign) {
 
 TEST(AssemblyDemons, EveryDemonOfTheKnowledgeBaseIsRegistered) {
   auto& s = planning::testing::Shipped::get();
-  const auto diagnostics = frames::check(s.kb, cli::standard_demons());
+  const auto diagnostics = frames::check(s.kb, s.model.demons());
   for (const auto& d : diagnostics) EXPECT_NE(d.severity, frames::Diagnostic::Severity::kError) << d.str();
 }
 

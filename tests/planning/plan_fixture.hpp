@@ -1,14 +1,14 @@
-// Shared by the planning tests: the shipped knowledge base, the command's demon registry, and planning
-// an example demonstration of examples/.
+// Shared by the planning tests: the model of the shipped knowledge base (pipeline::Model: its demon
+// registry, parameters and procedure graph), and planning an example demonstration of examples/.
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include "engine/cli/standard_demons.hpp"
 #include "engine/demons/parameters.hpp"
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/frames/working_state.hpp"
+#include "engine/pipeline/model.hpp"
 #include "engine/planning/demonstration.hpp"
 #include "engine/planning/planner.hpp"
 #include "engine/recognition/procedure_graph.hpp"
@@ -16,10 +16,11 @@
 namespace apo::planning::testing {
 
 struct Shipped {
-  frames::KnowledgeBase kb = frames::KnowledgeBase::load(std::string(APO_SOURCE_DIR) + "/kb");
-  demons::PlanningParameters parameters = recognition::Parameters::from_knowledge_base(kb);
-  recognition::ProcedureGraph graph = recognition::ProcedureGraph::from_knowledge_base(kb);
-  world::ModelCache cache;
+  pipeline::Model model = pipeline::Model::load(std::string(APO_SOURCE_DIR) + "/kb");
+  const frames::KnowledgeBase& kb = model.kb();
+  const demons::PlanningParameters& parameters = model.parameters();
+  const recognition::ProcedureGraph& graph = model.graph();
+  world::ModelCache& cache = model.cache();
 
   static Shipped& get() {
     static Shipped shipped;
@@ -40,7 +41,7 @@ struct Planned {
 
 inline Planned plan_example(const std::string& name) {
   Shipped& s = Shipped::get();
-  Planned p{s.example(name), std::make_unique<frames::WorkingState>(s.kb, cli::standard_demons(), true), {}};
+  Planned p{s.example(name), std::make_unique<frames::WorkingState>(s.kb, s.model.demons(), true), {}};
   p.result = plan_demonstration(p.demonstration, *p.state, s.parameters, s.graph);
   return p;
 }

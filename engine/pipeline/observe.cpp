@@ -1,0 +1,125 @@
+#include "engine/pipeline/observe.hpp"
+
+#include <sstream>
+#include <utility>
+
+#include "engine/core/input_error.hpp"
+#include "engine/observation/capture_observer.hpp"
+#include "engine/observation/point_cloud.hpp"
+#include "engine/pipeline/model.hpp"
+#include "engine/recognition/parameters.hpp"
+#include "engine/world/kb_models.hpp"
+#include "engine/world/world_file.hpp"
+
+namespace apo::pipeline {
+
+namespace ob = apo::observation;
+
+ObservedCapture::ObservedCapture() = default;
+ObservedCapture::ObservedCapture(ObservedCapture&&) noexcept = default;
+ObservedCapture::~ObservedCapture() = default;
+
+bool ObservedCapture::complete() const {
+  return observed != nullptr && observed->status == ob::CaptureObservation::Status::kObserved;
+}
+
+namespace {
+
+// The tasks the brightness frames show, bursts of motion with no range image between them joined into
+// one (a hand that slows mid-task).
+std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture) {
+  ob::TemporalSegmenter segmenter;
+  for (std::size_t i = 0; i < capture.brightness.size(); ++i)
+    segmenter.push(ob::load_brightness_frame(capture, i));
+  std::vector<int> still_frames;
+  for (const ob::DepthFrame& depth : capture.depth) still_frames.push_back(depth.frame);
+  return ob::join_unseparated(segmenter.tasks(), still_frames);
+}
+
+// Throws InputError unless there is one range image before the first task and one after each task.
+void check_image_count(const ob::Capture& capture, std::size_t tasks) {
+  const std::string manifest = capture.manifest.string();
+  const std::size_t images = capture.depth.size();
+  if (images < 2) {
+    throw InputError({manifest},
+                     "the capture has " + std::to_string(images) +
+                         " range image(s); observing needs one before the first task and one after "
+                         "each task");
+  }
+  if (tasks + 1 != images) {
+    throw InputError({manifest}, "the brightness frames show " + std::to_string(tasks) +
+                                     " task(s) but there are " + std::to_string(images) +
+                                     " range images (expected one more than the tasks)");
+  }
+}
+
+// Throws InputError at range image `k` unless it lies in the still period around it.
+void check_still(const ob::Capture& capture, const std::vector<ob::TaskSegment>& tasks, std::size_t k) {
+  const int frame = capture.depth[k].frame;
+  const bool after_previous = k == 0 || frame > tasks[k - 1].last;
+  const bool before_next = k == tasks.size() || frame < tasks[k].first;
+  if (after_previous && before_next) return;
+  std::ostringstream what;
+  what << "range image " << k << " (frame " << frame << ") is not in the still period ";
+  if (k == 0) {
+    what << "before the first task (frames " << tasks[0].first << ".." << tasks[0].last << ")";
+  } else {
+    what << "after task " << k << " (frames " << tasks[k - 1].first << ".." << tasks[k - 1].last << ")";
+  }
+  throw InputError(capture.depth[k].where, what.str());
+}
+
+// The sentence of a capture whose task `failed_task` was not observed.
+std::string no_answer_sentence(const ob::CaptureObservation& observed,
+                               const std::vector<ob::TaskSegment>& segments) {
+  const std::size_t k = static_cast<std::size_t>(observed.failed_task);
+  const std::string frames =
+      "frames " + std::to_string(segments[k].first) + ".." + std::to_string(segments[k].last);
+  const std::string task = "task " + std::to_string(k + 1) + " (" + frames + "): ";
+  return observed.status == ob::CaptureObservation::Status::kNoChange
+             ? task + "the range images before and after it show no change"
+             : task + "a part appeared but none of the warehouse's remaining parts fits it";
+}
+
+}  // namespace
+
+std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture) {
+  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture);
+  check_image_count(capture, tasks.size());
+  for (std::size_t k = 0; k < capture.depth.size(); ++k) check_still(capture, tasks, k);
+  return tasks;
+}
+
+ObservedCapture observe(const Model& model, const std::filesystem::path& capture_file,
+                        const std::filesystem::path& out, const ObserveSettings& settings) {
+  // The capture, the output folder checked, and the world models known a priori.
+  ObservedCapture result;
+  result.capture = ob::load_capture(capture_file);
+  const ob::Capture& capture = result.capture;
+  ob::check_output_folder(out, capture.manifest, "capture's");
+  const world::ModelResolver resolver = world::kb_model_resolver(model.kb());
+  result.warehouse =
+      std::make_unique<const world::World>(world::load_world(capture.warehouse, resolver, model.cache()));
+  result.initial =
+      std::make_unique<const world::World>(world::load_world(capture.initial, resolver, model.cache()));
+
+  // The tasks from the brightness frames, checked against the range images; every range image read and
+  // checked before any work is done.
+  result.segments = check_segmentation(capture);
+  std::vector<ob::RangeImage> range_images;
+  for (std::size_t k = 0; k < capture.depth.size(); ++k) {
+    range_images.push_back(ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale));
+  }
+
+  // Each task: the pair of range images around it, with the parts not yet placed.
+  ob::CaptureObserverOptions options;
+  options.task.depth_noise_m = settings.depth_noise_m;
+  options.correct = settings.correct;
+  options.contact = model.parameters().contact;
+  result.observed = std::make_unique<const ob::CaptureObservation>(ob::observe_capture(
+      capture.camera, range_images, *result.warehouse, *result.initial, capture.name, options));
+  if (!result.complete()) result.no_answer = no_answer_sentence(*result.observed, result.segments);
+  return result;
+}
+
+}  // namespace apo::pipeline

@@ -1,0 +1,58 @@
+// Observing a sensor capture, as `apo observe` does (paper section IV): the capture and the world models
+// known a priori (warehouse, initial scene) loaded with the model's resolver and mesh cache; the tasks
+// segmented in time from the brightness frames and checked against the range images; every range image
+// read and checked before any work; then each task observed (observation/capture_observer.hpp) with
+// Part II's contact tolerances from the model's parameters.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/observation/capture.hpp"
+#include "engine/observation/temporal_segmentation.hpp"
+
+namespace apo::observation {
+struct CaptureObservation;
+}
+namespace apo::world {
+struct World;
+}
+
+namespace apo::pipeline {
+
+class Model;
+
+/// Settings of an observation.
+struct ObserveSettings {
+  double depth_noise_m = 0.001;  ///< Standard deviation of the sensor's depth noise (metres).
+  bool correct = true;           ///< Apply Part II's correction to each placed part.
+};
+
+/// An observed capture.
+struct ObservedCapture {
+  ObservedCapture();
+  ObservedCapture(ObservedCapture&&) noexcept;
+  ~ObservedCapture();
+  observation::Capture capture;
+  std::vector<observation::TaskSegment> segments;  ///< One per task, from the brightness frames.
+  std::unique_ptr<const world::World> warehouse, initial;
+  std::unique_ptr<const observation::CaptureObservation> observed;
+  /// Whether every task was observed (else `no_answer` says which was not and why).
+  bool complete() const;
+  std::string no_answer;
+};
+
+/// Checks that the brightness frames show one task between each pair of consecutive range images, and
+/// that every range image is taken while the scene is still; returns the tasks. Throws InputError at
+/// the manifest (or at the range image's entry) otherwise.
+std::vector<observation::TaskSegment> check_segmentation(const observation::Capture& capture);
+
+/// Observes the capture of manifest `capture_file`, whose world models and demonstration will be written
+/// into folder `out` (checked first: new or empty, outside the capture's folder). Throws
+/// apo::InputError for bad input; a task with no change or an unidentified part is `no_answer`.
+ObservedCapture observe(const Model& model, const std::filesystem::path& capture_file,
+                        const std::filesystem::path& out, const ObserveSettings& settings);
+
+}  // namespace apo::pipeline

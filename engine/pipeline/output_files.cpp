@@ -1,0 +1,123 @@
+#include "engine/pipeline/output_files.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
+#include "engine/core/input_error.hpp"
+
+namespace apo::pipeline {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What an existing output path is when it is not a regular file, for the refusal.
+std::string non_regular_kind(fs::file_type type) {
+  switch (type) {
+    case fs::file_type::symlink:
+      return "a symbolic link";
+    case fs::file_type::fifo:
+      return "a FIFO";
+    case fs::file_type::character:
+      return "a character device";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::socket:
+      return "a socket";
+    default:
+      return "not a regular file";
+  }
+}
+
+// Throws InputError unless `path` may be written: absent or a regular file (never followed through a
+// symbolic link, never a device, FIFO or socket, whose replacement would lose what it is), in an
+// existing folder.
+void check_output_path(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(path, ec);
+  if (status.type() == fs::file_type::directory) {
+    throw InputError({path.string()}, "the output path is a directory: name a file (in it, say)");
+  }
+  if (fs::exists(status) && status.type() != fs::file_type::regular) {
+    throw InputError({path.string()}, "refusing to replace the output path, which is " +
+                                          non_regular_kind(status.type()) + ", not a regular file");
+  }
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (!fs::is_directory(folder, ec)) {
+    throw InputError({path.string()}, "the output folder " + folder.string() + " does not exist");
+  }
+}
+
+// Writes `content` to a new file `path` (which must not exist: O_EXCL, so that nothing planted there is
+// followed); false on any failure, with errno set.
+bool write_new_file(const fs::path& path, const std::string& content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0666);
+  if (fd < 0) return false;
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = errno;
+      ::close(fd);
+      errno = error;
+      return false;
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  return ::close(fd) == 0;
+}
+
+}  // namespace
+
+void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>& files,
+                            const std::vector<fs::path>& inputs) {
+  // Refuse to write over an input, comparing canonical paths where the files exist, or over anything
+  // but a regular file.
+  std::error_code ec;
+  for (const auto& [path, content] : files) {
+    for (const auto& input : inputs) {
+      if (fs::exists(path, ec) && fs::exists(input, ec) && fs::equivalent(path, input, ec)) {
+        throw InputError({path.string()}, "refusing to write over an input file");
+      }
+    }
+    check_output_path(path);
+  }
+  // Write every file to a new temporary beside it; on any failure remove all temporaries.
+  std::vector<fs::path> temporaries;
+  auto remove_temporaries = [&] {
+    for (const auto& t : temporaries) fs::remove(t, ec);
+  };
+  for (const auto& [path, content] : files) {
+    fs::path tmp = path;
+    tmp += ".tmp." + std::to_string(::getpid());
+    fs::remove(tmp, ec);  // A temporary left by an earlier run of the same process id.
+    if (!write_new_file(tmp, content)) {
+      const std::string reason = std::strerror(errno);
+      fs::remove(tmp, ec);
+      remove_temporaries();
+      throw InputError({path.string()}, "cannot write the output file: " + reason);
+    }
+    temporaries.push_back(tmp);
+  }
+  // Rename them into place, each checked again just before (a path may have changed meanwhile).
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    try {
+      check_output_path(files[i].first);
+    } catch (const InputError&) {
+      remove_temporaries();
+      throw;
+    }
+    fs::rename(temporaries[i], files[i].first, ec);
+    if (ec) {
+      remove_temporaries();
+      throw InputError({files[i].first.string()}, "cannot write the output file: " + ec.message());
+    }
+  }
+}
+
+}  // namespace apo::pipeline
