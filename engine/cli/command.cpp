@@ -134,8 +134,9 @@ pipeline::Model load_model(const CommonOptions& options) {
 
 namespace {
 
-// Whether `text` is valid UTF-8 (shortest forms, no surrogates, at most U+10FFFF).
-bool is_utf8(std::string_view text) {
+// The offset of the first byte of `text` that is not part of valid UTF-8 (shortest forms, no surrogates,
+// at most U+10FFFF), or npos.
+std::size_t first_non_utf8_byte(std::string_view text) {
   std::size_t i = 0;
   while (i < text.size()) {
     const auto c = static_cast<unsigned char>(text[i]);
@@ -151,19 +152,39 @@ bool is_utf8(std::string_view text) {
     } else if (c >= 0xF0 && c <= 0xF4) {
       length = 4, lowest = 0x10000;
     } else {
-      return false;
+      return i;
     }
-    if (i + static_cast<std::size_t>(length) > text.size()) return false;
+    if (i + static_cast<std::size_t>(length) > text.size()) return i;
     unsigned code = c & (0x7Fu >> length);
     for (int k = 1; k < length; ++k) {
       const auto next = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
-      if ((next & 0xC0) != 0x80) return false;
+      if ((next & 0xC0) != 0x80) return i;
       code = (code << 6) | (next & 0x3Fu);
     }
-    if (code < lowest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    if (code < lowest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return i;
     i += static_cast<std::size_t>(length);
   }
-  return true;
+  return std::string_view::npos;
+}
+
+bool is_utf8(std::string_view text) { return first_non_utf8_byte(text) == std::string_view::npos; }
+
+// The 1-based line and column of byte `at` of `text`, in file `file`.
+SourceLocation location_of(const fs::path& file, const std::string& text, std::size_t at) {
+  const std::size_t line_start = text.rfind('\n', at);
+  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  const std::size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+  return {file.string(), static_cast<int>(line), static_cast<int>(column)};
+}
+
+// The text of input file `input`, or "" when it cannot be read (it was read before: the caller only
+// looks for where a string came from).
+std::string input_text(const fs::path& input) {
+  try {
+    return core::read_input_file(input, "input file");
+  } catch (const InputError&) {
+    return "";
+  }
 }
 
 // The first string of `value` (keys included) that is not UTF-8, or nullptr.
@@ -202,32 +223,32 @@ std::string escaped(std::string_view text) {
 // Where `bytes` first occur in one of `inputs`, or the first input when none holds them.
 SourceLocation where_read(std::string_view bytes, const std::vector<fs::path>& inputs) {
   for (const fs::path& input : inputs) {
-    std::string text;
-    try {
-      text = core::read_input_file(input, "input file");
-    } catch (const InputError&) {
-      continue;
-    }
+    const std::string text = input_text(input);
     const std::size_t at = text.find(bytes);
-    if (at == std::string::npos) continue;
-    const std::size_t line_start = text.rfind('\n', at);
-    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
-    const std::size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
-    return {input.string(), static_cast<int>(line), static_cast<int>(column)};
+    if (at != std::string::npos) return location_of(input, text, at);
   }
   return inputs.empty() ? SourceLocation{} : SourceLocation{inputs.front().string()};
 }
+
+constexpr const char* kNotUtf8 = "is not UTF-8 text, which JSON output must be: write names in UTF-8";
 
 }  // namespace
 
 std::string json_text(const nlohmann::json& value, int indent, const std::vector<fs::path>& inputs) {
   std::string key_holder;
   if (const std::string* bad = first_non_utf8(value, key_holder)) {
-    throw InputError(where_read(*bad, inputs), "'" + escaped(*bad) +
-                                                   "' is not UTF-8 text, which JSON output must be: write "
-                                                   "names in UTF-8");
+    throw InputError(where_read(*bad, inputs), "'" + escaped(*bad) + "' " + kNotUtf8);
   }
   return value.dump(indent);
+}
+
+void refuse_non_utf8_inputs(const std::vector<fs::path>& inputs) {
+  for (const fs::path& input : inputs) {
+    const std::string text = input_text(input);
+    const std::size_t at = first_non_utf8_byte(text);
+    if (at == std::string::npos) continue;
+    throw InputError(location_of(input, text, at), "byte " + escaped(text.substr(at, 1)) + " " + kNotUtf8);
+  }
 }
 
 namespace detail {

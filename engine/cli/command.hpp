@@ -81,6 +81,10 @@ pipeline::Model load_model(const CommonOptions& options);
 std::string json_text(const nlohmann::json& value, int indent,
                       const std::vector<std::filesystem::path>& inputs);
 
+/// For JSON made elsewhere (the program exporter) that met a string that is not UTF-8: throws
+/// InputError at the first byte of `inputs` that is not UTF-8, if there is one (else returns).
+void refuse_non_utf8_inputs(const std::vector<std::filesystem::path>& inputs);
+
 namespace detail {
 /// Rewrites `--trace json` and `--trace tree` (the value as a separate word) into `--trace=json`, which
 /// is what CLI11 parses for a flag with an optional value. Other words after --trace are left alone.

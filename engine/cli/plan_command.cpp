@@ -65,7 +65,14 @@ void run_plan(const PlanOptions& o, apo::cli::Context& context) {
     context.exit_code = apo::cli::kNoAnswer;
     return;
   }
-  const std::string text = exported(o, result.program);
+  std::string text;
+  try {
+    text = exported(o, result.program);
+  } catch (const nlohmann::json::type_error& e) {
+    if (e.id != 316) throw;  // 316: a string that is not UTF-8, from a user's file.
+    apo::cli::refuse_non_utf8_inputs(input_files(*planned.demonstration));
+    throw;
+  }
   if (o.out.empty()) {
     std::cout << text;
     return;

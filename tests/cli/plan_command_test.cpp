@@ -362,6 +362,24 @@ TEST(PlanCommand, MissingFileIsBadInput) {
   EXPECT_NE(r.err.find("/nonexistent/demonstration.yaml"), std::string::npos) << r.err;
 }
 
+// Issue 14: a demonstration name that is not UTF-8 reaches the JSON program; that is the file's fault
+// (exit 2 at the byte), not an internal error. The text program prints it as it is.
+TEST_F(PlanScratch, ANameThatIsNotUtf8IsBadInputAtItsByteForTheJsonProgram) {
+  demonstration(std::string(kTable) +
+                "  - {name: cube1, model: cube, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
+  const std::string demo = scratch_
+                               .write("bad-name.yaml",
+                                      "demonstration: scr\xff"
+                                      "atch\nwarehouse: warehouse.yaml\n"
+                                      "observations: [before.yaml, after.yaml]\n")
+                               .string();
+  const auto r = run_apo({"plan", demo});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(demo + ":1:19: byte \\xff is not UTF-8"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(run_apo({"plan", demo, "--format", "text"}).exit_code, 0);
+}
+
 TEST_F(PlanScratch, UnknownObjectModelIsBadInputAtItsPlace) {
   const auto r = run_apo(
       {"plan", demonstration(
