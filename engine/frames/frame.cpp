@@ -1,5 +1,7 @@
 #include "engine/frames/frame.hpp"
 
+#include <algorithm>
+
 namespace apo::frames {
 
 const DemonArgumentBinding* SlotDefinition::arg(std::string_view arg_name) const {
@@ -30,7 +32,7 @@ void Frame::put(std::uint64_t entry) {
 }
 
 bool Frame::is_a(const Frame& ancestor) const {
-  return ancestor.id_ < ancestors_.size() && ancestors_[ancestor.id_];
+  return std::binary_search(ancestors_.begin(), ancestors_.end(), ancestor.id_);
 }
 
 const Value* Frame::static_value(std::string_view slot_name) const {

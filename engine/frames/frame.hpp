@@ -141,7 +141,9 @@ class Frame {
   std::vector<SourceLocation> parent_where_;
   std::vector<const Frame*> parents_;
   std::vector<const Frame*> linearisation_;
-  std::vector<bool> ancestors_;  // Indexed by FrameId: true for this frame and its ancestors.
+  // This frame and its ancestors, sorted by id: as long as the linearisation. (A flag per frame of the
+  // knowledge base made a knowledge base of n frames hold n^2 bits: 1.3 GB for 10^5 frames.)
+  std::vector<FrameId> ancestors_;
   std::vector<SlotDefinition> own_slots_;
   std::vector<EffectiveSlot> slots_;
   // The flattened layout: (slot id << 32 | index in slots_), a power of two at most half full.

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <string_view>
+#include <unordered_set>
 
 #include "engine/core/input_file.hpp"
+#include "engine/frames/limits.hpp"
 #include "engine/frames/suggest.hpp"
 #include "engine/frames/yaml_tree.hpp"
 
@@ -61,11 +64,12 @@ class Parser {
             "'args' of slot '" + def.name + "' in frame '" + frame + "' must be a map NAME: SLOT-OR-VALUE");
       return;
     }
+    std::unordered_set<std::string_view> seen;  // Views of the tree's keys.
     for (const auto& [key, value] : node.pairs()) {
       DemonArgumentBinding b;
       b.name = key->Scalar();
       b.where = place(file_, *value);
-      if (def.arg(b.name) != nullptr) {
+      if (!seen.insert(key->Scalar()).second) {
         error(*key,
               "argument '" + b.name + "' bound twice in slot '" + def.name + "' of frame '" + frame + "'");
         continue;
@@ -168,6 +172,7 @@ class Parser {
         } else if (!v.IsNull()) {
           error(v, "'is-a' of frame '" + frame_name + "' must be a frame name or a list of names");
         }
+        std::unordered_set<std::string_view> seen;  // Views of the tree's scalars.
         for (const YamlNode* item_node : items) {
           const YamlNode& item = *item_node;
           if (!item.IsScalar() || item.Scalar().empty()) {
@@ -175,7 +180,7 @@ class Parser {
             continue;
           }
           auto& names = FrameBuilder::parent_names(*frame);
-          if (std::find(names.begin(), names.end(), item.Scalar()) != names.end()) {
+          if (!seen.insert(item.Scalar()).second) {
             error(item, "frame '" + frame_name + "' lists parent '" + item.Scalar() + "' twice");
             continue;
           }
@@ -201,15 +206,22 @@ class Parser {
           error(v, "'slots' of frame '" + frame_name + "' must be a map SLOT: VALUE-OR-FACETS");
           continue;
         }
+        if (v.size() > kMaxSlotsPerFrame) {
+          error(v, "frame '" + frame_name + "' writes " + std::to_string(v.size()) +
+                       " slots, more than the limit of " + std::to_string(kMaxSlotsPerFrame));
+          continue;
+        }
         auto& slots = FrameBuilder::own_slots(*frame);
+        slots.reserve(v.size());
+        std::unordered_set<std::string_view> seen;  // Views of the tree's keys, which outlive the loop.
+        seen.reserve(v.size());
         for (const auto& [slot_key, slot_value] : v.pairs()) {
           if (!slot_key->IsScalar() || slot_key->Scalar().empty()) {
             error(*slot_key, "a slot name in frame '" + frame_name + "' must be a string");
             continue;
           }
           const std::string& slot = slot_key->Scalar();
-          if (std::any_of(slots.begin(), slots.end(),
-                          [&](const SlotDefinition& s) { return s.name == slot; })) {
+          if (!seen.insert(slot).second) {
             error(*slot_key, "duplicate slot '" + slot + "' in frame '" + frame_name + "'");
             continue;
           }
@@ -318,19 +330,27 @@ const std::vector<std::string>& facet_names() {
 
 std::vector<std::unique_ptr<Frame>> parse_frames(std::string_view text, const std::string& file,
                                                  std::vector<Diagnostic>& diagnostics) {
-  YamlTree tree;
-  try {
-    tree = YamlTree::parse(text);
-  } catch (const YAML::Exception& e) {
-    diagnostics.push_back({Diagnostic::Severity::kError, place(file, e.mark.line, e.mark.column),
-                           "YAML syntax error: " + e.msg});
+  if (text.size() > kMaxFrameFileBytes) {
+    diagnostics.push_back({Diagnostic::Severity::kError,
+                           {file},
+                           "the frame file is " + std::to_string(text.size()) +
+                               " bytes, more than the limit of " + std::to_string(kMaxFrameFileBytes)});
     return {};
   }
   Parser parser(file, diagnostics);
   std::vector<std::unique_ptr<Frame>> frames;
-  for (const YamlNode* doc : tree.documents()) {
-    if (doc->IsNull()) continue;  // An empty document (a file of comments, a trailing ---).
-    if (auto frame = parser.parse_document(*doc)) frames.push_back(std::move(frame));
+  try {
+    YamlTree::for_each_document(text, [&](const YamlNode& doc) {
+      if (doc.IsNull()) return;  // An empty document (a file of comments, a trailing ---).
+      if (auto frame = parser.parse_document(doc)) frames.push_back(std::move(frame));
+    });
+  } catch (const YamlLimitError& e) {
+    diagnostics.push_back({Diagnostic::Severity::kError, place(file, e.mark.line, e.mark.column), e.msg});
+    return {};
+  } catch (const YAML::Exception& e) {
+    diagnostics.push_back({Diagnostic::Severity::kError, place(file, e.mark.line, e.mark.column),
+                           "YAML syntax error: " + e.msg});
+    return {};
   }
   return frames;
 }
@@ -346,7 +366,7 @@ SourceLocation locate_within(const SourceLocation& value_at, const std::vector<s
   std::string text;
   detail::YamlTree tree;
   try {
-    text = core::read_input_file(value_at.file, "frame file");
+    text = core::read_input_file(value_at.file, "frame file", kMaxFrameFileBytes);
     tree = detail::YamlTree::parse(text);
   } catch (const std::exception&) {
     return value_at;

@@ -1,11 +1,16 @@
 #include "engine/frames/knowledge_base.hpp"
 
-#include <algorithm>
-#include <fstream>
-#include <sstream>
+#include <sys/stat.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <optional>
+
+#include "engine/core/input_file.hpp"
 #include "engine/frames/frame_loader.hpp"
 #include "engine/frames/inheritance.hpp"
+#include "engine/frames/limits.hpp"
 #include "engine/frames/suggest.hpp"
 
 namespace apo::frames {
@@ -19,12 +24,64 @@ KnowledgeBase::~KnowledgeBase() = default;
 
 namespace {
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path.string()}, "cannot read the frame file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+// The (device, inode) of a folder, which names it whatever path reaches it.
+using FolderId = std::pair<dev_t, ino_t>;
+
+// Every *.yaml path below `root`, following symbolic links to folders, in no particular order. A link
+// back to a folder above it (a loop, which the standard directory iterator follows until the system
+// says "too many levels of symbolic links"), a link loop, or a folder that cannot be listed is an
+// apo::InputError naming the path. Iterative: the depth of folders is the user's.
+std::vector<fs::path> yaml_files_below(const fs::path& root) {
+  struct Pending {
+    fs::path dir;
+    std::vector<FolderId> chain;  // The folders from root down to dir, dir included.
+  };
+  auto folder_id = [](const fs::path& p, struct stat& st) {
+    if (::stat(p.c_str(), &st) != 0) {
+      const int error = errno;
+      throw InputError({p.string()}, error == ELOOP
+                                         ? "the knowledge base folder holds a loop of symbolic links"
+                                         : std::string("cannot examine a path of the knowledge "
+                                                       "base folder (") +
+                                               std::strerror(error) + ")");
+    }
+    return FolderId{st.st_dev, st.st_ino};
+  };
+  std::vector<fs::path> out;
+  struct stat st {};
+  std::vector<Pending> pending{{root, {folder_id(root, st)}}};
+  while (!pending.empty()) {
+    Pending at = std::move(pending.back());
+    pending.pop_back();
+    std::error_code ec;
+    for (fs::directory_iterator it(at.dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const fs::path& p = it->path();
+      const bool yaml = p.extension() == ".yaml";
+      if (::stat(p.c_str(), &st) != 0) {
+        // A dangling link that is not a frame file is none of the loader's business; a loop is.
+        if (errno == ELOOP || yaml) folder_id(p, st);
+        continue;
+      }
+      if (S_ISDIR(st.st_mode)) {
+        const FolderId id{st.st_dev, st.st_ino};
+        if (std::find(at.chain.begin(), at.chain.end(), id) != at.chain.end()) {
+          throw InputError({p.string()},
+                           "the knowledge base folder holds a loop of symbolic links: this folder is also "
+                           "one of the folders that hold it");
+        }
+        Pending next{p, at.chain};
+        next.chain.push_back(id);
+        pending.push_back(std::move(next));
+      } else if (yaml) {
+        out.push_back(p);  // read_input_file refuses what is not a regular file, by name.
+      }
+    }
+    if (ec) {
+      throw InputError({at.dir.string()},
+                       "cannot list a folder of the knowledge base (" + ec.message() + ")");
+    }
+  }
+  return out;
 }
 
 bool before(const SourceLocation& a, const SourceLocation& b) {
@@ -59,15 +116,13 @@ KnowledgeBase KnowledgeBase::load(const fs::path& dir) {
 KnowledgeBase KnowledgeBase::load(const fs::path& dir, std::vector<Diagnostic>& diagnostics) {
   if (!fs::is_directory(dir)) throw InputError({dir.string()}, "knowledge base folder does not exist");
   // Every *.yaml file below dir, in path order, so that loading is deterministic.
-  std::vector<fs::path> paths;
-  for (const auto& entry :
-       fs::recursive_directory_iterator(dir, fs::directory_options::follow_directory_symlink)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") paths.push_back(entry.path());
-  }
+  std::vector<fs::path> paths = yaml_files_below(dir);
   std::sort(paths.begin(), paths.end());
   std::vector<std::pair<std::string, std::string>> files;
   files.reserve(paths.size());
-  for (const auto& p : paths) files.emplace_back(p.string(), read_file(p));
+  for (const auto& p : paths) {
+    files.emplace_back(p.string(), core::read_input_file(p, "frame file", kMaxFrameFileBytes));
+  }
   return from_texts(files, diagnostics);
 }
 
@@ -84,6 +139,13 @@ KnowledgeBase KnowledgeBase::from_texts(const std::vector<std::pair<std::string,
   for (const auto& [file, text] : files) {
     kb.files_.push_back(file);
     for (auto& frame : detail::parse_frames(text, file, diagnostics)) {
+      if (kb.frames_.size() == kMaxFrames) {
+        diagnostics.push_back({Diagnostic::Severity::kError, frame->where(),
+                               "more than " + std::to_string(kMaxFrames) +
+                                   " frames (the limit of a knowledge base): frame '" + frame->name() +
+                                   "' and those after it are left out"});
+        break;
+      }
       // A second frame of the same name is an error; the first one stays.
       auto it = kb.by_name_.find(frame->name());
       if (it != kb.by_name_.end()) {
@@ -117,13 +179,15 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
   // Resolve parent names; unknown ones are reported and left out.
   std::vector<std::vector<FrameId>> parents(n);
   std::vector<std::vector<SourceLocation>> parent_where(n);
+  std::optional<std::vector<std::string>> all_names;  // For suggestions; made once, when first needed.
   for (auto& f : frames_) {
     for (std::size_t i = 0; i < f->parent_names_.size(); ++i) {
       auto it = by_name_.find(f->parent_names_[i]);
       if (it == by_name_.end()) {
+        if (!all_names) all_names = names();
         diagnostics.push_back({Diagnostic::Severity::kError, f->parent_where_[i],
                                "unknown parent '" + f->parent_names_[i] + "' of frame '" + f->name() + "'" +
-                                   did_you_mean(f->parent_names_[i], names())});
+                                   did_you_mean(f->parent_names_[i], *all_names)});
         continue;
       }
       parents[f->id_].push_back(it->second);
@@ -131,14 +195,25 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
     }
   }
 
-  // Order the frames parents first (depth-first), cutting and reporting every is-a cycle.
-  std::vector<int> colour(n, 0);  // 0 new, 1 on the stack, 2 done.
+  // Order the frames parents first (depth-first), cutting and reporting every is-a cycle. An explicit
+  // stack, not recursion: the depth of is-a is the user's (a 10^5-deep chain overflowed the call stack).
+  std::vector<std::uint8_t> colour(n, 0);  // 0 new, 1 on the stack, 2 done.
+  std::vector<std::size_t> next_parent(n, 0);
   std::vector<FrameId> order, stack;
   order.reserve(n);
-  auto visit = [&](auto&& self, FrameId id) -> void {
-    colour[id] = 1;
-    stack.push_back(id);
-    for (std::size_t i = 0; i < parents[id].size();) {
+  for (FrameId root = 0; root < n; ++root) {
+    if (colour[root] != 0) continue;
+    colour[root] = 1;
+    stack.push_back(root);
+    while (!stack.empty()) {
+      const FrameId id = stack.back();
+      std::size_t& i = next_parent[id];
+      if (i == parents[id].size()) {
+        stack.pop_back();
+        colour[id] = 2;
+        order.push_back(id);
+        continue;
+      }
       const FrameId p = parents[id][i];
       if (colour[p] == 1) {
         std::string chain;
@@ -150,15 +225,28 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
         parent_where[id].erase(parent_where[id].begin() + static_cast<std::ptrdiff_t>(i));
         continue;
       }
-      if (colour[p] == 0) self(self, p);
       ++i;
+      if (colour[p] == 0) {
+        colour[p] = 1;
+        stack.push_back(p);
+      }
     }
-    stack.pop_back();
-    colour[id] = 2;
-    order.push_back(id);
-  };
-  for (FrameId id = 0; id < n; ++id) {
-    if (colour[id] == 0) visit(visit, id);
+  }
+
+  // Bound the length of is-a chains before linearising: a frame's linearisation is as long as its
+  // chain, so a long chain costs its length squared. The first frame past the limit is reported; it and
+  // every frame deeper lose their parents, so that the rest can still be checked.
+  std::vector<std::size_t> depth(n, 1);
+  for (FrameId id : order) {
+    for (FrameId p : parents[id]) depth[id] = std::max(depth[id], depth[p] + 1);
+    if (depth[id] <= kMaxIsADepth) continue;
+    if (depth[id] == kMaxIsADepth + 1) {
+      diagnostics.push_back({Diagnostic::Severity::kError, frames_[id]->where(),
+                             "frame '" + frames_[id]->name() + "' ends an is-a chain of more than " +
+                                 std::to_string(kMaxIsADepth) + " frames (the limit of a knowledge base)"});
+    }
+    parents[id].clear();
+    parent_where[id].clear();
   }
 
   // Linearise each frame (C3) after its parents, then gather its effective slots.
@@ -185,11 +273,10 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
       result = std::move(fallback);
     }
     lin[id] = std::move(*result);
-    f.ancestors_.assign(n, false);
-    for (FrameId a : lin[id]) {
-      f.linearisation_.push_back(frames_[a].get());
-      f.ancestors_[a] = true;
-    }
+    f.linearisation_.reserve(lin[id].size());
+    for (FrameId a : lin[id]) f.linearisation_.push_back(frames_[a].get());
+    f.ancestors_ = lin[id];
+    std::sort(f.ancestors_.begin(), f.ancestors_.end());
     // Effective slots: own slots first, then inherited ones; each facet from the first frame giving it.
     f.symbols_ = symbols_.get();
     for (const Frame* a : f.linearisation_) {

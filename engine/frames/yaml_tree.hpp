@@ -1,15 +1,31 @@
 // A read-only YAML document tree built from yaml-cpp's event parser, for the frame loader. yaml-cpp's own
 // node graph (YAML::Load) costs two thirds of the time of loading a large knowledge base; this tree holds
 // only what the loader reads: the kind, the scalar text and tag, the place, and the children.
+//
+// The reader bounds what a hostile file can make it do (engine/frames/limits.hpp): nesting depth, aliases
+// that contain themselves or expand beyond kMaxAliasExpansion nodes, and map keys that are not scalars
+// (a key read as a string would silently be ""), each refused with a YamlLimitError at its place.
 #pragma once
 
+#include <yaml-cpp/exceptions.h>
+
+#include <cstddef>
 #include <deque>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 namespace apo::frames::detail {
+
+/// A YAML text that is well formed but beyond what a frame file may hold (too deep, a recursive or
+/// expanding alias, a key that is not a string). A ParserException, so that callers catching yaml-cpp's
+/// syntax errors catch it too; `mark` is its place (line and column from 0) and `msg` says what and why.
+class YamlLimitError : public YAML::ParserException {
+ public:
+  YamlLimitError(const YAML::Mark& mark, const std::string& message) : YAML::ParserException(mark, message) {}
+};
 
 /// One node. Maps keep their pairs in file order (duplicate keys included).
 class YamlNode {
@@ -49,13 +65,24 @@ class YamlNode {
   int column_ = -1;
   std::vector<const YamlNode*> items_;
   std::vector<std::pair<const YamlNode*, const YamlNode*>> pairs_;
+  // Bounds of the node once expanded (aliases as copies of their nodes), for the limits: levels of
+  // nesting below and including it, and the number of nodes in it.
+  std::size_t height_ = 1;
+  std::size_t weight_ = 1;
+  bool open_ = false;  // A collection whose end the parser has not reached yet.
 };
 
 /// The documents of one YAML text. Owns its nodes; documents() point into it.
 class YamlTree {
  public:
-  /// Parses `text`. Throws YAML::ParserException (with its mark) on a syntax error, as YAML::LoadAll.
+  /// Parses `text`. Throws YAML::ParserException (with its mark) on a syntax error, as YAML::LoadAll, and
+  /// YamlLimitError past a limit of engine/frames/limits.hpp.
   static YamlTree parse(std::string_view text);
+
+  /// Parses `text` one document at a time, calling `visit` with each root (an empty document is a null
+  /// node) while only that document's nodes are held: a file of 10^5 frames never holds 10^5 trees.
+  /// Throws as parse().
+  static void for_each_document(std::string_view text, const std::function<void(const YamlNode&)>& visit);
 
   /// One root a document, in order; an empty document is a null node.
   const std::vector<const YamlNode*>& documents() const { return documents_; }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/frames/yaml_tree.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::frames {
 namespace {
@@ -60,9 +61,10 @@ TEST(FrameLoader, NumbersWordsAndQuotedScalarsFromText) {
 //   line 4      - {command: move, to: goal}      (item 0 at column 7, key `to` at 23, value at 27)
 //   line 5      - {command: align}
 TEST(FrameLoader, LocateWithinFindsKeysValuesAndItemsBelowAWrittenValue) {
-  const auto file = std::filesystem::temp_directory_path() / ("apo-locate-" + std::to_string(::getpid()));
-  std::ofstream(file) << "frame: m\nslots:\n  steps:\n    - {command: move, to: goal}\n"
-                         "    - {command: align}\n";
+  const apo::testing::ScratchFolder dir("locate");
+  const auto file = dir.write("m.yaml",
+                              "frame: m\nslots:\n  steps:\n    - {command: move, to: goal}\n"
+                              "    - {command: align}\n");
   const SourceLocation steps{file.string(), 4, 5};
   EXPECT_EQ(locate_within(steps, {"0", "to"}, true).str(), file.string() + ":4:23");
   EXPECT_EQ(locate_within(steps, {"0", "to"}, false).str(), file.string() + ":4:27");
@@ -72,7 +74,6 @@ TEST(FrameLoader, LocateWithinFindsKeysValuesAndItemsBelowAWrittenValue) {
   // No value written there, or no file: the place given.
   EXPECT_EQ(locate_within({file.string(), 2, 1}, {"0"}).str(), file.string() + ":2:1");
   EXPECT_EQ(locate_within({"<text>", 3, 5}, {"0"}).str(), "<text>:3:5");
-  std::filesystem::remove(file);
 }
 
 }  // namespace

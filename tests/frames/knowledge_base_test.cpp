@@ -1,10 +1,18 @@
 #include "engine/frames/knowledge_base.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+
+#include "engine/frames/frame_loader.hpp"
+#include "engine/frames/limits.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::frames {
 namespace {
@@ -200,26 +208,223 @@ slots:
 }
 
 TEST(KnowledgeBase, LoadThrowsTheFirstProblemAndCountsTheRest) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("apo-kb-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir / "sub");
-  std::ofstream(dir / "a.yaml") << "frame: a\nis-a: nope\n";
-  std::ofstream(dir / "sub" / "b.yaml") << "frame: b\nis-a: nada\n";
-  std::ofstream(dir / "ignored.txt") << "not yaml: [";
+  const apo::testing::ScratchFolder dir("kb");
+  dir.write("a.yaml", "frame: a\nis-a: nope\n");
+  dir.write("sub/b.yaml", "frame: b\nis-a: nada\n");
+  dir.write("ignored.txt", "not yaml: [");
   try {
-    KnowledgeBase::load(dir);
+    KnowledgeBase::load(dir.path());
     ADD_FAILURE() << "no throw";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().str(), (dir / "a.yaml").string() + ":2:7");
     EXPECT_EQ(e.message(), "unknown parent 'nope' of frame 'a' (and 1 more problems: run 'apo kb check')");
   }
   std::vector<Diagnostic> d;
-  const auto kb = KnowledgeBase::load(dir, d);
+  const auto kb = KnowledgeBase::load(dir.path(), d);
   EXPECT_EQ(d.size(), 2u);
   EXPECT_EQ(kb.size(), 2u);
   EXPECT_EQ(kb.files().size(), 2u);
   EXPECT_THROW(KnowledgeBase::load(dir / "missing"), InputError);
-  fs::remove_all(dir);
+}
+
+// The first problem of one frame file, as "file:line:column: message" ("" when it loads).
+std::string first_problem(const std::string& yaml) {
+  try {
+    KnowledgeBase::from_text(yaml, "kb/x.yaml");
+  } catch (const InputError& e) {
+    return e.where().str() + ": " + e.message();
+  }
+  return "";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The time of reading `yaml` into frames without linking them: the yardstick of a load's time, measured
+// in the same run, so that a check of "linear" holds on a loaded machine.
+double parse_seconds(const std::string& yaml) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Diagnostic> ignored;
+  detail::parse_frames(yaml, "kb/x.yaml", ignored);
+  return seconds_since(start);
+}
+
+TEST(KnowledgeBase, RecursiveAliasInAFrameFileIsAnInputErrorAtTheAlias) {
+  EXPECT_EQ(first_problem("frame: f\nslots:\n  x: &a [1, *a]\n"),
+            "kb/x.yaml:3:13: an alias inside the node its anchor names (a recursive alias)");
+  EXPECT_EQ(first_problem("frame: f\nslots: &s {x: *s}\n"),
+            "kb/x.yaml:2:15: an alias inside the node its anchor names (a recursive alias)");
+}
+
+TEST(KnowledgeBase, BillionLaughsInAFrameFileIsRefusedAtOnce) {
+  std::string yaml = "frame: f\nslots:\n  a0: &a0 [lol]\n";
+  for (int level = 1; level <= 9; ++level) {
+    yaml += "  a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i) yaml += (i ? ", *a" : "*a") + std::to_string(level - 1);
+    yaml += "]\n";
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const std::string problem = first_problem(yaml);
+  EXPECT_LT(seconds_since(start), 1.0);
+  EXPECT_NE(problem.find("kb/x.yaml:8:"), std::string::npos) << problem;
+  EXPECT_NE(problem.find("aliases expand to more than"), std::string::npos) << problem;
+}
+
+TEST(KnowledgeBase, DeepNestingInAFrameFileNamesThePlaceAndTheLimit) {
+  const std::string problem = first_problem("frame: f\nslots:\n  x: " + std::string(50000, '[') + "\n");
+  EXPECT_EQ(problem.substr(0, 12), "kb/x.yaml:3:") << problem;
+  EXPECT_NE(problem.find("nested more than " + std::to_string(kMaxYamlNesting) + " deep"), std::string::npos)
+      << problem;
+}
+
+TEST(KnowledgeBase, MapKeyThatIsNotAStringIsRefusedAnywhereInAFrameFile) {
+  EXPECT_EQ(first_problem("frame: f\nslots:\n  x: {value: {[1, 2]: 3}}\n"),
+            "kb/x.yaml:3:15: a map key must be a string, got a list");
+  EXPECT_EQ(first_problem("frame: f\nslots:\n  x:\n    if-needed: d\n    args: {{a: 1}: y}\n"),
+            "kb/x.yaml:5:12: a map key must be a string, got a map");
+  EXPECT_EQ(first_problem("? [frame]\n: f\n"), "kb/x.yaml:1:3: a map key must be a string, got a list");
+}
+
+TEST(KnowledgeBase, FrameTextPastTheSizeLimitIsRefusedBeforeParsing) {
+  const std::string huge = "frame: \"" + std::string(kMaxFrameFileBytes, 'a') + "\"\n";
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Diagnostic> d;
+  KnowledgeBase::from_texts({{"kb/x.yaml", huge}}, d);
+  EXPECT_LT(seconds_since(start), 1.0);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].str(), "kb/x.yaml: the frame file is " + std::to_string(huge.size()) +
+                            " bytes, more than the limit of " + std::to_string(kMaxFrameFileBytes));
+}
+
+TEST(KnowledgeBase, FrameFilePastTheSizeLimitIsRefusedBeforeReading) {
+  const apo::testing::ScratchFolder dir("kb");
+  const auto file =
+      dir.write("big.yaml", "frame: f\ndoc: \"" + std::string(kMaxFrameFileBytes, 'a') + "\"\n");
+  try {
+    KnowledgeBase::load(dir.path());
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().str(), file.string());
+    EXPECT_NE(e.message().find("more than the limit of " + std::to_string(kMaxFrameFileBytes)),
+              std::string::npos)
+        << e.message();
+  }
+}
+
+// "frame: f0", then "frame: fK / is-a: fK-1" for K up to n - 1: fK ends a chain of K + 1 frames.
+std::string is_a_chain(std::size_t n) {
+  std::string yaml = "frame: f0\n";
+  for (std::size_t k = 1; k < n; ++k) {
+    yaml += "---\nframe: f" + std::to_string(k) + "\nis-a: f" + std::to_string(k - 1) + "\n";
+  }
+  return yaml;
+}
+
+TEST(KnowledgeBase, IsAChainOfAHundredThousandFramesIsRefusedNamingTheFirstPastTheLimit) {
+  const std::string yaml = is_a_chain(100000);
+  const double parse = parse_seconds(yaml);
+  const auto start = std::chrono::steady_clock::now();
+  const std::string problem = first_problem(yaml);
+  EXPECT_LT(seconds_since(start), 3 * parse + 0.1) << "parse alone: " << parse << " s";
+  EXPECT_EQ(problem, "kb/x.yaml:" + std::to_string(3 * kMaxIsADepth) + ":8: frame 'f" +
+                         std::to_string(kMaxIsADepth) + "' ends an is-a chain of more than " +
+                         std::to_string(kMaxIsADepth) + " frames (the limit of a knowledge base)");
+}
+
+TEST(KnowledgeBase, IsAChainOfThreeThousandFramesIsRefusedInTimeNearTheParse) {
+  const std::string yaml = is_a_chain(3000);
+  const double parse = parse_seconds(yaml);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_NE(first_problem(yaml).find("ends an is-a chain of more than"), std::string::npos);
+  EXPECT_LT(seconds_since(start), 5 * parse + 0.1)
+      << "parse alone: " << parse << " s; linearising a chain cost its length cubed: 3 s";
+}
+
+TEST(KnowledgeBase, IsAChainAtTheLimitLoadsInLinearisationOrder) {
+  const auto kb = KnowledgeBase::from_text(is_a_chain(kMaxIsADepth));
+  const Frame& last = kb.frame("f" + std::to_string(kMaxIsADepth - 1));
+  ASSERT_EQ(last.linearisation().size(), kMaxIsADepth);
+  EXPECT_EQ(last.linearisation()[1]->name(), "f" + std::to_string(kMaxIsADepth - 2));
+  EXPECT_EQ(last.linearisation().back()->name(), "f0");
+  EXPECT_TRUE(last.is_a(kb.frame("f0")));
+  EXPECT_FALSE(kb.frame("f0").is_a(last));
+}
+
+TEST(KnowledgeBase, FrameOfAHundredThousandSlotsLoadsInTimeNearTheParse) {
+  std::string yaml = "frame: f\nslots:\n";
+  for (int i = 0; i < 100000; ++i) yaml += "  s" + std::to_string(i) + ": " + std::to_string(i) + "\n";
+  yaml += "  s7: 0\n";
+  const double parse = parse_seconds(yaml);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Diagnostic> d;
+  const auto kb = KnowledgeBase::from_texts({{"kb/x.yaml", yaml}}, d);
+  EXPECT_LT(seconds_since(start), 3 * parse + 0.1)
+      << "parse alone: " << parse << " s; the duplicate check was quadratic: 2x10^4 slots took 1.6 s";
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].str(), "kb/x.yaml:100003:3: duplicate slot 's7' in frame 'f'");
+  EXPECT_EQ(kb.frame("f").slots().size(), 100000u);
+  EXPECT_EQ(*kb.frame("f").static_value("s99999"), Value(99999));
+}
+
+// The peak memory of the process so far, in bytes.
+std::size_t peak_memory() {
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;
+}
+
+TEST(KnowledgeBase, KnowledgeBaseOfAHundredThousandFramesTakesMemoryInProportionToItsText) {
+  std::string yaml;
+  for (int i = 0; i < 100000; ++i) {
+    yaml += "---\nframe: f" + std::to_string(i) + "\nis-a: " + (i == 0 ? "[]" : "f0") + "\n";
+  }
+  const std::size_t before = peak_memory();
+  std::vector<Diagnostic> d;
+  const auto kb = KnowledgeBase::from_texts({{"kb/x.yaml", yaml}}, d);
+  const std::size_t grown = peak_memory() - before;
+  EXPECT_TRUE(d.empty());
+  EXPECT_EQ(kb.size(), 100000u);
+  // A flag per pair of frames took 1.3 GB; what a frame holds now is a few hundred bytes.
+  std::cout << grown / 1000000 << " MB for " << yaml.size() / 1000 << " kB of text\n";
+  EXPECT_LT(grown, 100 * yaml.size()) << grown / 1000000 << " MB for " << yaml.size() / 1000 << " kB of text";
+}
+
+TEST(KnowledgeBase, SymbolicLinkLoopInTheFolderIsAnInputErrorNamingIt) {
+  const apo::testing::ScratchFolder dir("kb");
+  dir.write("a.yaml", "frame: a\n");
+  std::filesystem::create_directory_symlink(dir.path(), dir / "again");
+  try {
+    KnowledgeBase::load(dir.path());
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().str(), (dir / "again").string());
+    EXPECT_NE(e.message().find("loop of symbolic links"), std::string::npos) << e.message();
+  }
+}
+
+TEST(KnowledgeBase, FrameFileThatIsALinkToItselfIsAnInputErrorNamingIt) {
+  const apo::testing::ScratchFolder dir("kb");
+  std::filesystem::create_symlink(dir / "self.yaml", dir / "self.yaml");
+  try {
+    KnowledgeBase::load(dir.path());
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().str(), (dir / "self.yaml").string());
+    EXPECT_NE(e.message().find("loop of symbolic links"), std::string::npos) << e.message();
+  }
+}
+
+TEST(KnowledgeBase, FrameFileThatIsAFifoIsAnInputErrorNotAHang) {
+  const apo::testing::ScratchFolder dir("kb");
+  ASSERT_EQ(::mkfifo((dir / "pipe.yaml").c_str(), 0600), 0);
+  try {
+    KnowledgeBase::load(dir.path());
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().str(), (dir / "pipe.yaml").string());
+    EXPECT_NE(e.message().find("FIFO"), std::string::npos) << e.message();
+  }
 }
 
 TEST(KnowledgeBase, SlotNamesHaveIdsThatFindTheSameSlotAsTheName) {
