@@ -114,7 +114,12 @@ KnowledgeBase KnowledgeBase::load(const fs::path& dir) {
 }
 
 KnowledgeBase KnowledgeBase::load(const fs::path& dir, std::vector<Diagnostic>& diagnostics) {
-  if (!fs::is_directory(dir)) throw InputError({dir.string()}, "knowledge base folder does not exist");
+  std::error_code ec;  // Not the throwing form: a link loop there is the user's, not an internal error.
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError({dir.string()}, ec.value() == ELOOP
+                                         ? "the knowledge base folder is a loop of symbolic links"
+                                         : "knowledge base folder does not exist");
+  }
   // Every *.yaml file below dir, in path order, so that loading is deterministic.
   std::vector<fs::path> paths = yaml_files_below(dir);
   std::sort(paths.begin(), paths.end());

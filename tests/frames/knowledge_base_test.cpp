@@ -403,6 +403,18 @@ TEST(KnowledgeBase, SymbolicLinkLoopInTheFolderIsAnInputErrorNamingIt) {
   }
 }
 
+TEST(KnowledgeBase, FolderThatIsALinkToItselfIsAnInputErrorNamingIt) {
+  const apo::testing::ScratchFolder dir("kb");
+  std::filesystem::create_symlink(dir / "kb", dir / "kb");
+  try {
+    KnowledgeBase::load(dir / "kb");
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().str(), (dir / "kb").string());
+    EXPECT_EQ(e.message(), "the knowledge base folder is a loop of symbolic links");
+  }
+}
+
 TEST(KnowledgeBase, FrameFileThatIsALinkToItselfIsAnInputErrorNamingIt) {
   const apo::testing::ScratchFolder dir("kb");
   std::filesystem::create_symlink(dir / "self.yaml", dir / "self.yaml");
