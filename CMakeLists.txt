@@ -5,6 +5,7 @@ project(apo VERSION 0.1 LANGUAGES CXX)
 option(APO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(APO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(APO_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(APO_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang++; a build folder of their own)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -34,6 +35,15 @@ set(APO_INSTALL_KB_DIR "${CMAKE_INSTALL_FULL_DATADIR}/apo/kb")
 
 include(cmake/ApoModule.cmake)
 
+# Fuzzing instruments every library (coverage for libFuzzer, AddressSanitizer, UndefinedBehaviorSanitizer).
+if(APO_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "APO_BUILD_FUZZERS needs CMAKE_CXX_COMPILER=clang++ (libFuzzer)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The modules, in dependency order (docs/design.md): each depends only on those before it. core holds
 # the failure kinds and the reading of user files, which every module uses.
 set(APO_MODULES core frames geometry world recognition demons planning observation)
@@ -46,6 +56,10 @@ add_subdirectory(engine/cli)
 
 install(DIRECTORY kb/ DESTINATION ${CMAKE_INSTALL_DATADIR}/apo/kb)
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/apo/models OPTIONAL)
+
+if(APO_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(APO_BUILD_TESTS)
   enable_testing()
