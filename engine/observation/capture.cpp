@@ -151,6 +151,12 @@ Capture load_capture(const fs::path& manifest) {
   capture.camera.X_WC = read.pose(camera, "pose");
 
   capture.depth_scale = read.positive(root, "depth_scale");
+  if (capture.depth_scale > kMaxDepthScale) {
+    read.fail(read.field(root, "depth_scale"),
+              "'depth_scale' must be at most " + shortest(kMaxDepthScale) +
+                  " metres per unit of the 16-bit depth images (a range of 65 km), found " +
+                  read.field(root, "depth_scale").Scalar());
+  }
   capture.fps = read.positive(root, "fps");
 
   // The brightness frames.

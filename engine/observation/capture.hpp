@@ -43,12 +43,17 @@ struct DepthFrame {
   SourceLocation where;         ///< Where the entry is written in the manifest.
 };
 
+/// The largest depth_scale a manifest may give (metres per depth unit): 65535 units are then 65 km,
+/// farther than any range sensor sees; a larger scale would make depths overflow what the fit computes.
+inline constexpr double kMaxDepthScale = 1.0;
+
 /// A capture manifest. Paths are resolved against the manifest's folder when loaded.
 struct Capture {
   std::string name;
   Camera camera;
-  double depth_scale = 0.0001;  ///< Metres per unit of the 16-bit depth images; 0 is no return.
-  double fps = 30;              ///< Brightness frames per second.
+  double depth_scale =
+      0.0001;       ///< Metres per unit of the 16-bit depth images (at most kMaxDepthScale); 0 is no return.
+  double fps = 30;  ///< Brightness frames per second.
   std::vector<std::filesystem::path> brightness;  ///< 8-bit grey PNG frames, in time order.
   std::vector<SourceLocation> brightness_where;   ///< Where each frame is named in the manifest.
   std::vector<DepthFrame> depth;                  ///< Range images, in time order.

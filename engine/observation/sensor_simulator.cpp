@@ -2,29 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "engine/core/demand.hpp"
+#include "engine/core/input_error.hpp"
+#include "engine/geometry/angle.hpp"
+#include "engine/geometry/box_mesh.hpp"
 
 namespace apo::observation {
 
 namespace {
-
-// A box [min, max] as 12 outward-facing triangles.
-TriangleMesh box_mesh(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
-  TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices_B.emplace_back((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
-                                 (i & 4) ? max.z() : min.z());
-  }
-  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : faces) {
-    mesh.triangles.emplace_back(f[0], f[1], f[2]);
-    mesh.triangles.emplace_back(f[0], f[2], f[3]);
-  }
-  return mesh;
-}
 
 // A position along the polyline `points` at fraction s in [0, 1] of its length.
 Eigen::Vector3d along(const std::vector<Eigen::Vector3d>& points, double s) {
@@ -53,7 +41,7 @@ double fraction_at(const std::vector<Eigen::Vector3d>& points, std::size_t i) {
 }
 
 // Smooth start and stop: s in [0, 1] to [0, 1].
-double ease(double s) { return 0.5 - 0.5 * std::cos(M_PI * std::clamp(s, 0.0, 1.0)); }
+double ease(double s) { return 0.5 - 0.5 * std::cos(geometry::kPi * std::clamp(s, 0.0, 1.0)); }
 
 // The top centre of the mesh placed at X_WB, in the world: where the hand holds it.
 Eigen::Vector3d top_centre_W(const TriangleMesh& mesh, const Eigen::Isometry3d& X_WB) {
@@ -80,6 +68,21 @@ std::vector<std::uint8_t> quantised(const View& view) {
     out[i] = static_cast<std::uint8_t>(std::clamp(std::lround(view.shade.pixels[i]), 0L, 255L));
   }
   return out;
+}
+
+// Throws InputError when a vertex of `mesh` at X_WB lies beyond kMaxSceneCoordinate (or is not finite):
+// before Embree, which would assert on it.
+void check_placed(const std::string& name, const TriangleMesh& mesh, const Eigen::Isometry3d& X_WB,
+                  const std::string& when) {
+  for (const Eigen::Vector3d& p_B : mesh.vertices_B) {
+    const Eigen::Vector3d p_W = X_WB * p_B;
+    if (p_W.allFinite() && p_W.cwiseAbs().maxCoeff() <= kMaxSceneCoordinate) continue;
+    std::ostringstream message;
+    message << "object " << name << " " << when << " has a vertex at (" << p_W.x() << ", " << p_W.y() << ", "
+            << p_W.z() << ") m, beyond the simulator's range of " << kMaxSceneCoordinate
+            << " m from the world origin";
+    throw InputError({}, message.str());
+  }
 }
 
 }  // namespace
@@ -193,11 +196,11 @@ Camera oblique_camera(int width, int height, const Eigen::Vector3d& p_WT, double
   camera.width = width;
   camera.height = height;
   // About 60 degrees of horizontal field of view; square pixels.
-  camera.fx = camera.fy = 0.5 * width / std::tan(M_PI / 6);
+  camera.fx = camera.fy = 0.5 * width / std::tan(geometry::kPi / 6);
   camera.cx = 0.5 * (width - 1);
   camera.cy = 0.5 * (height - 1);
   // The camera stands on the -y side of the target, looking at it; C's x stays horizontal.
-  const double elevation = elevation_degrees * M_PI / 180;
+  const double elevation = geometry::radians(elevation_degrees);
   const Eigen::Vector3d p_WC =
       p_WT + distance * Eigen::Vector3d(0, -std::cos(elevation), std::sin(elevation));
   const Eigen::Vector3d z_W = (p_WT - p_WC).normalized();
@@ -210,8 +213,12 @@ Camera oblique_camera(int width, int height, const Eigen::Vector3d& p_WT, double
   return camera;
 }
 
-SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::vector<TaskMotion>& tasks,
-                                  const SensorOptions& options) {
+namespace {
+
+// The demonstration's worlds and tasks must agree, and every object must be where the simulator can
+// render it.
+void check_demonstration(const std::vector<Scene>& worlds, const std::vector<TaskMotion>& tasks,
+                         const Camera& camera) {
   if (worlds.size() != tasks.size() + 1) {
     throw std::invalid_argument("simulate_capture needs one more world than tasks");
   }
@@ -220,6 +227,108 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
       throw std::invalid_argument("task object '" + tasks[k].object + "' is not in the next world");
     }
   }
+  for (std::size_t k = 0; k < worlds.size(); ++k) {
+    for (const SceneObject& object : worlds[k]) {
+      APO_DEMAND(object.mesh != nullptr);
+      check_placed(object.name, *object.mesh, object.X_WB, "in world " + std::to_string(k));
+    }
+  }
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const SceneObject& part = *find_object(worlds[k + 1], tasks[k].object);
+    check_placed(part.name, *part.mesh, tasks[k].X_WB_start, "at the start of task " + std::to_string(k + 1));
+  }
+  const Eigen::Vector3d p_WC = camera.X_WC.translation();
+  if (!camera.X_WC.matrix().allFinite() || p_WC.cwiseAbs().maxCoeff() > kMaxSceneCoordinate) {
+    std::ostringstream message;
+    message << "the camera is placed at (" << p_WC.x() << ", " << p_WC.y() << ", " << p_WC.z()
+            << ") m, beyond the simulator's range of " << kMaxSceneCoordinate << " m from the world origin";
+    throw InputError({}, message.str());
+  }
+}
+
+// The hand: a box arm, its origin H at the middle of its lower end, its z axis up and tilted away from
+// the camera.
+struct Hand {
+  TriangleMesh arm;
+  Eigen::Matrix3d R_WH;
+
+  explicit Hand(const Camera& camera) {
+    const double arm_half_width = 0.03, arm_length = 0.7;
+    arm = geometry::box_mesh({-arm_half_width, -arm_half_width, 0},
+                             {arm_half_width, arm_half_width, arm_length});
+    Eigen::Vector3d away = -camera.X_WC.linear().col(2);
+    away = Eigen::Vector3d(-away.x(), -away.y(), 0);
+    away = away.norm() > 1e-9 ? away.normalized() : Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d arm_z = (Eigen::Vector3d::UnitZ() + 0.5 * away).normalized();
+    R_WH.col(2) = arm_z;
+    R_WH.col(0) = arm_z.cross(Eigen::Vector3d::UnitY()).normalized();
+    if (!R_WH.col(0).allFinite() || R_WH.col(0).norm() < 0.5) R_WH.col(0) = Eigen::Vector3d::UnitX();
+    R_WH.col(1) = arm_z.cross(R_WH.col(0)).normalized();
+    R_WH.col(0) = R_WH.col(1).cross(arm_z);
+  }
+
+  Eigen::Isometry3d at(const Eigen::Vector3d& p_WH) const {
+    Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+    X_WH.linear() = R_WH;
+    X_WH.translation() = p_WH;
+    return X_WH;
+  }
+};
+
+// The path of one task: the hand's way in to the part's grasp, the part's carry (lifted, turned on the
+// way), the hand's way out.
+struct TaskPath {
+  std::vector<Eigen::Vector3d> enter, carry, leave;
+  Eigen::Vector3d p_BG;  // The grasp point in the part.
+  Eigen::Quaterniond q_start, q_goal;
+  double turn_begin = 0.0, turn_end = 0.0;
+
+  TaskPath(const Hand& hand, const SceneObject& part, const Eigen::Isometry3d& X_WB_start,
+           const SensorOptions& options) {
+    const Eigen::Vector3d up = options.lift * Eigen::Vector3d::UnitZ();
+    const Eigen::Isometry3d& X_WB_goal = part.X_WB;
+    const Eigen::Vector3d grasp_start = top_centre_W(*part.mesh, X_WB_start) + Eigen::Vector3d(0, 0, 0.002);
+    p_BG = X_WB_start.inverse() * grasp_start;
+    const Eigen::Vector3d grasp_goal = X_WB_goal * p_BG;
+    const Eigen::Vector3d hand_out_start =
+        start_outside_view(options.camera, hand.arm, hand.at(grasp_start + up)).translation();
+    const Eigen::Vector3d hand_out_goal =
+        start_outside_view(options.camera, hand.arm, hand.at(grasp_goal + up)).translation();
+    enter = {hand_out_start, grasp_start + up, grasp_start};
+    carry = {X_WB_start.translation(), X_WB_start.translation() + up, X_WB_goal.translation() + up,
+             X_WB_goal.translation()};
+    leave = {grasp_goal, grasp_goal + up, hand_out_goal};
+    q_start = Eigen::Quaterniond(X_WB_start.linear());
+    q_goal = Eigen::Quaterniond(X_WB_goal.linear());
+    turn_begin = fraction_at(carry, 1);
+    turn_end = fraction_at(carry, 2);
+  }
+
+  // Where the part (X_WB) and the hand (p_WH) are at frame i of the task.
+  void at_frame(int i, const SensorOptions& options, const Eigen::Isometry3d& X_WB_start,
+                const Eigen::Isometry3d& X_WB_goal, Eigen::Isometry3d& X_WB, Eigen::Vector3d& p_WH) const {
+    X_WB = X_WB_start;
+    if (i < options.enter_frames) {
+      p_WH = along(enter, ease((i + 1.0) / options.enter_frames));
+    } else if (i < options.enter_frames + options.carry_frames) {
+      const double s = ease((i - options.enter_frames + 1.0) / options.carry_frames);
+      X_WB.translation() = along(carry, s);
+      const double turn = turn_end > turn_begin ? (s - turn_begin) / (turn_end - turn_begin) : 1.0;
+      X_WB.linear() = q_start.slerp(std::clamp(turn, 0.0, 1.0), q_goal).toRotationMatrix();
+      p_WH = X_WB * p_BG;
+    } else {
+      X_WB = X_WB_goal;
+      p_WH =
+          along(leave, ease((i - options.enter_frames - options.carry_frames + 1.0) / options.leave_frames));
+    }
+  }
+};
+
+}  // namespace
+
+SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::vector<TaskMotion>& tasks,
+                                  const SensorOptions& options) {
+  check_demonstration(worlds, tasks, options.camera);
   const RayCastDevice device;
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> flicker(-options.flicker, options.flicker);
@@ -234,29 +343,7 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
     previous = std::move(levels);
     capture.brightness.push_back(sense_brightness(view, 1.0 + flicker(rng), options, rng));
   };
-
-  // The hand: a box arm, its origin H at the middle of its lower end, its z axis up and tilted away
-  // from the camera.
-  const double arm_half_width = 0.03, arm_length = 0.7;
-  const TriangleMesh arm =
-      box_mesh({-arm_half_width, -arm_half_width, 0}, {arm_half_width, arm_half_width, arm_length});
-  Eigen::Vector3d away = -options.camera.X_WC.linear().col(2);
-  away = Eigen::Vector3d(-away.x(), -away.y(), 0);
-  away = away.norm() > 1e-9 ? away.normalized() : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d arm_z = (Eigen::Vector3d::UnitZ() + 0.5 * away).normalized();
-  Eigen::Matrix3d R_WH;
-  R_WH.col(2) = arm_z;
-  R_WH.col(0) = arm_z.cross(Eigen::Vector3d::UnitY()).normalized();
-  if (!R_WH.col(0).allFinite() || R_WH.col(0).norm() < 0.5) R_WH.col(0) = Eigen::Vector3d::UnitX();
-  R_WH.col(1) = arm_z.cross(R_WH.col(0)).normalized();
-  R_WH.col(0) = R_WH.col(1).cross(arm_z);
-  auto hand_at = [&](const Eigen::Vector3d& p_WH) {
-    Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
-    X_WH.linear() = R_WH;
-    X_WH.translation() = p_WH;
-    return X_WH;
-  };
-  const Eigen::Vector3d up = options.lift * Eigen::Vector3d::UnitZ();
+  const Hand hand(options.camera);
 
   int frame = 0;
   for (std::size_t k = 0; k < worlds.size(); ++k) {
@@ -269,7 +356,7 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
     }
     if (k == tasks.size()) break;
 
-    // Task k: the static scene, the carried part's start and goal, and the hand's way in and out.
+    // Task k: the static scene, the carried part and the hand.
     const TaskMotion& task = tasks[k];
     const SceneObject& part = *find_object(worlds[k + 1], task.object);
     Scene scene;
@@ -278,43 +365,14 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
     }
     const std::size_t part_index = scene.size(), hand_index = part_index + 1;
     scene.push_back(part);
-    scene.push_back({"hand", &arm, Eigen::Isometry3d::Identity(), 0.9});
-    const Eigen::Isometry3d X_WB_start = task.X_WB_start, X_WB_goal = part.X_WB;
-    const Eigen::Vector3d grasp_start = top_centre_W(*part.mesh, X_WB_start) + Eigen::Vector3d(0, 0, 0.002);
-    const Eigen::Vector3d p_BG = X_WB_start.inverse() * grasp_start;  // The grasp point in the part.
-    const Eigen::Vector3d grasp_goal = X_WB_goal * p_BG;
-    const Eigen::Vector3d hand_out_start =
-        start_outside_view(options.camera, arm, hand_at(grasp_start + up)).translation();
-    const Eigen::Vector3d hand_out_goal =
-        start_outside_view(options.camera, arm, hand_at(grasp_goal + up)).translation();
-    const std::vector<Eigen::Vector3d> enter = {hand_out_start, grasp_start + up, grasp_start};
-    const std::vector<Eigen::Vector3d> carry = {X_WB_start.translation(), X_WB_start.translation() + up,
-                                                X_WB_goal.translation() + up, X_WB_goal.translation()};
-    const std::vector<Eigen::Vector3d> leave = {grasp_goal, grasp_goal + up, hand_out_goal};
-    const Eigen::Quaterniond q_start(X_WB_start.linear()), q_goal(X_WB_goal.linear());
-    const double turn_begin = fraction_at(carry, 1), turn_end = fraction_at(carry, 2);
-
+    scene.push_back({"hand", &hand.arm, Eigen::Isometry3d::Identity(), 0.9});
+    const TaskPath path(hand, part, task.X_WB_start, options);
     SimulatedTask truth{task.object, -1, -1, frame, 0};
     const int task_frames = options.enter_frames + options.carry_frames + options.leave_frames;
     for (int i = 0; i < task_frames; ++i, ++frame) {
-      // Where the part and the hand are at this frame.
-      Eigen::Isometry3d X_WB = X_WB_start;
       Eigen::Vector3d p_WH;
-      if (i < options.enter_frames) {
-        p_WH = along(enter, ease((i + 1.0) / options.enter_frames));
-      } else if (i < options.enter_frames + options.carry_frames) {
-        const double s = ease((i - options.enter_frames + 1.0) / options.carry_frames);
-        X_WB.translation() = along(carry, s);
-        const double turn = turn_end > turn_begin ? (s - turn_begin) / (turn_end - turn_begin) : 1.0;
-        X_WB.linear() = q_start.slerp(std::clamp(turn, 0.0, 1.0), q_goal).toRotationMatrix();
-        p_WH = X_WB * p_BG;
-      } else {
-        X_WB = X_WB_goal;
-        p_WH = along(leave,
-                     ease((i - options.enter_frames - options.carry_frames + 1.0) / options.leave_frames));
-      }
-      scene[part_index].X_WB = X_WB;
-      scene[hand_index].X_WB = hand_at(p_WH);
+      path.at_frame(i, options, task.X_WB_start, part.X_WB, scene[part_index].X_WB, p_WH);
+      scene[hand_index].X_WB = hand.at(p_WH);
       add_frame(render_view(device, scene, options));
     }
     truth.end = frame - 1;

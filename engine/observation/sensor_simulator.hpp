@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/input_error.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/png_io.hpp"
 #include "engine/observation/ray_caster.hpp"
@@ -25,6 +26,10 @@ struct SceneObject {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   double albedo = 0.7;  ///< Fraction of light reflected, in (0, 1].
 };
+
+/// The largest distance from the world origin (metres, per coordinate) of a vertex the simulator
+/// renders: Embree works in single precision, and a sensor sees nothing farther.
+inline constexpr double kMaxSceneCoordinate = 1e6;
 
 /// A scene: the objects in view at one moment.
 using Scene = std::vector<SceneObject>;
@@ -99,6 +104,9 @@ struct SimulatedCapture {
 
 /// Renders a demonstration: worlds[0], task 0, worlds[1], ..., worlds[n]. Requires worlds.size() ==
 /// tasks.size() + 1 and each task's object to be in the next world (std::invalid_argument otherwise).
+/// Throws InputError (no file named; naming the object and the world or task) when a vertex of an
+/// object placed in a world or at a task's start, or the camera, is not finite or farther than
+/// kMaxSceneCoordinate from the origin.
 /// During task k the scene is worlds[k + 1] without the carried object, plus the object and the hand.
 SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::vector<TaskMotion>& tasks,
                                   const SensorOptions& options);

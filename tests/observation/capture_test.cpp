@@ -7,6 +7,8 @@
 
 #include <fstream>
 
+#include "engine/geometry/angle.hpp"
+
 namespace apo::observation {
 namespace {
 
@@ -90,8 +92,8 @@ TEST_F(CaptureFile, LoadsEveryFieldWithPathsRelativeToTheManifest) {
   EXPECT_EQ(capture.camera.cy, 2.5);
   EXPECT_TRUE(capture.camera.X_WC.translation().isApprox(Eigen::Vector3d(0, -0.5, 0.6)));
   // R = Rz(10) Ry(0) Rx(-130), degrees.
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(-130 * M_PI / 180, Eigen::Vector3d::UnitX()))
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(geometry::radians(10), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-geometry::radians(130), Eigen::Vector3d::UnitX()))
                                 .toRotationMatrix();
   EXPECT_TRUE(capture.camera.X_WC.linear().isApprox(R, 1e-12));
   EXPECT_EQ(capture.depth_scale, 0.0001);
@@ -111,7 +113,7 @@ TEST_F(CaptureFile, QuaternionPoseIsAccepted) {
       manifest("  pose:",
                "  pose: {position: [1, 2, 3], quaternion: [0.7071067811865476, 0.7071067811865476, 0, 0]}"));
   EXPECT_TRUE(capture.camera.X_WC.linear().isApprox(
-      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(), 1e-12));
+      Eigen::AngleAxisd(geometry::kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(), 1e-12));
 }
 
 TEST_F(CaptureFile, SavedManifestLoadsBackTheSameCapture) {
@@ -144,6 +146,8 @@ TEST_F(CaptureFile, BadManifestsNameTheLineAndColumn) {
   expect_error(manifest("  width: 8", "  width: eight"), 3, 10, "positive integer");
   expect_error(manifest("fps: 30", "fps: [30]"), 11, 6, "finite number");
   expect_error(manifest("depth_scale: 0.0001", "depth_scale: 0"), 10, 14, "must be positive");
+  // Issue 14: a scale that makes every depth overflow is refused where it is written.
+  expect_error(manifest("depth_scale: 0.0001", "depth_scale: 1e300"), 10, 14, "must be at most 1 metres");
   expect_error(manifest("  pose:", "  pose: {position: [0, 0], rpy: [0, 0, 0]}"), 9, 20, "list of 3 numbers");
   expect_error(manifest("  pose:", "  pose: {position: [0, 0, 0], quaternion: [2, 0, 0, 0]}"), 9, 43,
                "unit norm");

@@ -1,7 +1,7 @@
 // Test support for the recognition half of engine/observation: meshes built from filled voxel cells
-// (box, L-shape, block with a through hole, stick), seeded resting poses on a table, and an independent
-// range renderer (a plain Moller-Trumbore loop, deliberately not the project's Embree ray caster) that
-// gives depth images with known truth. Used by the tests and the benchmark only.
+// (L-shape, block with a through hole; boxes are geometry::box_mesh), seeded resting poses on a table, and an
+// independent range renderer (a plain Moller-Trumbore loop, deliberately not the project's Embree ray caster)
+// that gives depth images with known truth. Used by the tests and the benchmark only.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -12,16 +12,19 @@
 #include <random>
 #include <vector>
 
+#include "engine/geometry/angle.hpp"
+#include "engine/geometry/box_mesh.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/point_cloud.hpp"
 #include "engine/observation/ray_caster.hpp"
 
 namespace apo::observation::testing {
 
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 
 /// The closed surface of a set of filled cells of the grid xs x ys x zs (cell boundaries, metres):
-/// a quad wherever a filled cell meets an empty one, counter-clockwise from outside.
+/// a quad wherever a filled cell meets an empty one, counter-clockwise from outside, vertices welded.
+/// Boxes are geometry::box_mesh().
 inline TriangleMesh voxel_mesh(const std::vector<double>& xs, const std::vector<double>& ys,
                                const std::vector<double>& zs,
                                const std::function<bool(int, int, int)>& filled) {
@@ -54,12 +57,14 @@ inline TriangleMesh voxel_mesh(const std::vector<double>& xs, const std::vector<
       }
     }
   }
+  // One vertex per grid point, as load_mesh() leaves a mesh: the quads of a face are edge-connected.
+  geometry::weld_vertices(mesh, 1e-9);
   return mesh;
 }
 
 /// A box sx x sy x sz centred on the z axis, standing on z = 0.
 inline TriangleMesh box_mesh(double sx, double sy, double sz) {
-  return voxel_mesh({-sx / 2, sx / 2}, {-sy / 2, sy / 2}, {0, sz}, [](int, int, int) { return true; });
+  return geometry::box_mesh({-sx / 2, -sy / 2, 0}, {sx / 2, sy / 2, sz});
 }
 
 /// An L: a 60 x 40 x 20 mm slab with a 30 x 40 x 20 mm block on one half.
@@ -78,9 +83,7 @@ inline TriangleMesh block_with_hole_mesh() {
 inline TriangleMesh stick_mesh() { return box_mesh(0.09, 0.018, 0.018); }
 
 /// The table: a 1 m square at z = 0, seen from above.
-inline TriangleMesh table_mesh() {
-  return voxel_mesh({-0.5, 0.5}, {-0.5, 0.5}, {-0.02, 0.0}, [](int, int, int) { return true; });
-}
+inline TriangleMesh table_mesh() { return geometry::box_mesh({-0.5, -0.5, -0.02}, {0.5, 0.5, 0.0}); }
 
 /// A camera of the given size looking from `eye` at `target` (y of the image towards -z of the world).
 inline Camera look_at(int width, int height, double focal, const Eigen::Vector3d& eye,

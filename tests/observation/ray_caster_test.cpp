@@ -12,7 +12,7 @@ namespace apo::observation {
 namespace {
 
 // A box [-h, h] as 12 outward triangles (the reference below is the slab method, not this mesh).
-TriangleMesh box(const Eigen::Vector3d& h) { return testing::box_between(-h, h); }
+TriangleMesh box(const Eigen::Vector3d& h) { return geometry::box_mesh(-h, h); }
 
 struct SlabHit {
   double t;

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
+#include "engine/geometry/angle.hpp"
 #include "tests/observation/simulated_scene.hpp"
 
 namespace apo::observation {
@@ -28,7 +30,7 @@ Camera camera_looking_down(int width, int height) {
   return camera;
 }
 
-const TriangleMesh kTable = box_between({-1, -1, -0.05}, {1, 1, 0});  // Top face at z = 0.
+const TriangleMesh kTable = geometry::box_mesh({-1, -1, -0.05}, {1, 1, 0});  // Top face at z = 0.
 
 //        camera (z = 1), looking down
 //              |
@@ -43,8 +45,9 @@ TEST(SensorSimulator, DepthAndShadingOfBoxOnTableMatchAnalyticValues) {
   for (int trial = 0; trial < 5; ++trial) {
     // A block of random size, position and yaw standing on the table.
     const Eigen::Vector3d half(0.04 + 0.03 * u(rng), 0.04 + 0.03 * u(rng), 0.05 + 0.04 * u(rng));
-    const TriangleMesh block = box_between({-half.x(), -half.y(), 0}, {half.x(), half.y(), 2 * half.z()});
-    const Eigen::Isometry3d X_WB = at(0.1 * u(rng), 0.1 * u(rng), 0, M_PI * u(rng));
+    const TriangleMesh block =
+        geometry::box_mesh({-half.x(), -half.y(), 0}, {half.x(), half.y(), 2 * half.z()});
+    const Eigen::Isometry3d X_WB = at(0.1 * u(rng), 0.1 * u(rng), 0, geometry::kPi * u(rng));
     const Scene scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6},
                          {"block", &block, X_WB, 0.8}};
     const View view = render_view(device, scene, options);
@@ -137,7 +140,7 @@ TEST(SensorSimulator, BrightnessGainAndNoiseAreApplied) {
 
 // A demonstration of one task: a block is carried onto the table.
 struct OneTask {
-  TriangleMesh block = box_between({-0.03, -0.03, 0}, {0.03, 0.03, 0.06});
+  TriangleMesh block = geometry::box_mesh({-0.03, -0.03, 0}, {0.03, 0.03, 0.06});
   std::vector<Scene> worlds;
   std::vector<TaskMotion> tasks;
   SensorOptions options;
@@ -242,11 +245,28 @@ TEST(SensorSimulator, RejectsInconsistentDemonstrations) {
                std::invalid_argument);
 }
 
+// Issue 14: a part placed at z = 1e300 made Embree abort on an assertion.
+TEST(SensorSimulator, PartPlacedBeyondTheSceneRangeIsAnInputErrorNamingIt) {
+  OneTask demo;
+  demo.worlds[1][1].X_WB.translation().z() = 1e300;
+  demo.tasks[0].X_WB_start = demo.worlds[1][1].X_WB;
+  try {
+    simulate_capture(demo.worlds, demo.tasks, demo.options);
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("object block in world 1 has a vertex at"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("1e+300"), std::string::npos) << e.what();
+  }
+  demo.worlds[1][1].X_WB.translation().z() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(simulate_capture(demo.worlds, demo.tasks, demo.options), InputError);
+}
+
 TEST(SensorSimulator, StartOutsideViewProjectsNoVertexIntoTheImage) {
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-1, 1);
   const Camera camera = oblique_camera(160, 120, Eigen::Vector3d::Zero());
-  const TriangleMesh block = box_between({-0.05, -0.05, 0}, {0.05, 0.05, 0.1});
+  const TriangleMesh block = geometry::box_mesh({-0.05, -0.05, 0}, {0.05, 0.05, 0.1});
   for (int trial = 0; trial < 10; ++trial) {
     const Eigen::Isometry3d X_WB =
         start_outside_view(camera, block, at(0.1 * u(rng), 0.1 * u(rng), 0, u(rng)));

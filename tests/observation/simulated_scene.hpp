@@ -1,30 +1,15 @@
-// Test support for the sensor simulator's tests and benchmarks: boxes as meshes, poses on the table, and
-// the simulated demonstration in which blocks are carried onto a table one after the other.
+// Test support for the sensor simulator's tests and benchmarks (boxes: geometry::box_mesh): poses on the
+// table, and the simulated demonstration in which blocks are carried onto a table one after the other.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
+#include "engine/geometry/box_mesh.hpp"
 #include "engine/observation/sensor_simulator.hpp"
 
 namespace apo::observation::testing {
-
-/// The box [min, max] (body frame, metres) as 12 outward triangles.
-inline TriangleMesh box_between(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
-  TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices_B.emplace_back((i & 1) ? max.x() : min.x(), (i & 2) ? max.y() : min.y(),
-                                 (i & 4) ? max.z() : min.z());
-  }
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.emplace_back(q[0], q[1], q[2]);
-    mesh.triangles.emplace_back(q[0], q[2], q[3]);
-  }
-  return mesh;
-}
 
 /// The pose at (x, y, z) metres turned by `yaw` radians about the world's z axis.
 inline Eigen::Isometry3d at(double x, double y, double z, double yaw = 0) {
