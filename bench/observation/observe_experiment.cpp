@@ -12,6 +12,7 @@
 
 #include "engine/demons/parameters.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/capture_observer.hpp"
 #include "engine/observation/temporal_segmentation.hpp"
@@ -98,9 +99,9 @@ int main(int argc, char** argv) {
       const auto show = [&](const char* what, const Eigen::Isometry3d& X_WB) {
         const Eigen::Vector3d d = (X_WB.translation() - part->X_WB.translation()) * 1000;
         const Eigen::AngleAxisd r(part->X_WB.linear().transpose() * X_WB.linear());
-        const Eigen::Vector3d w = part->X_WB.linear() * r.axis() * r.angle() * 180 / M_PI;
+        const Eigen::Vector3d w = part->X_WB.linear() * r.axis() * apo::geometry::degrees(r.angle());
         std::printf("  %s d=(%+.2f %+.2f %+.2f) |%.2f| mm w=(%+.2f %+.2f %+.2f) |%.2f| deg", what, d.x(),
-                    d.y(), d.z(), d.norm(), w.x(), w.y(), w.z(), r.angle() * 180 / M_PI);
+                    d.y(), d.z(), d.norm(), w.x(), w.y(), w.z(), apo::geometry::degrees(r.angle()));
       };
       if (task.object.empty()) {
         show("cand0", task_fit);

@@ -12,6 +12,7 @@
 
 #include "engine/demons/parameters.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/relation.hpp"
 #include "engine/planning/demonstration.hpp"
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
       const auto error = [&](const Eigen::Isometry3d& X_WB) {
         const double mm = (X_WB.translation() - part.X_WB.translation()).norm() * 1000.0;
         const double degrees =
-            Eigen::AngleAxisd(X_WB.linear().transpose() * part.X_WB.linear()).angle() * 180.0 / M_PI;
+            geo::degrees(Eigen::AngleAxisd(X_WB.linear().transpose() * part.X_WB.linear()).angle());
         return std::pair{mm, degrees};
       };
       const auto [mm_after, degrees_after] = error(post.objects[static_cast<std::size_t>(o)].X_WB);

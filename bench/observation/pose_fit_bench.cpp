@@ -10,6 +10,7 @@
 #include <fstream>
 #include <random>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/observation/observer.hpp"
 #include "engine/observation/png_io.hpp"
 #include "tests/observation/observation_scenes.hpp"
@@ -59,7 +60,7 @@ void BM_ObserveTask640x480(benchmark::State& state) {
   state.counters["right_model"] = observation.model == 2 ? 1 : 0;
   state.counters["points"] = static_cast<double>(observation.points.points_W.size());
   state.counters["position_mm"] = error.position_m * 1000;
-  state.counters["angle_deg"] = error.angle_rad * 180 / kPi;
+  state.counters["angle_deg"] = geometry::degrees(error.angle_rad);
 }
 BENCHMARK(BM_ObserveTask640x480)->Arg(0)->Arg(1000)->Unit(benchmark::kMillisecond);
 
@@ -154,9 +155,9 @@ void BM_Accuracy(benchmark::State& state) {
       const PoseError error = pose_error(all[scene.model], observation.X_WB, scene.X_WB);
       // The worst vertex displacement is the position error that survives symmetric equivalents.
       position_sum += error.max_vertex_m * 1000;
-      angle_sum += error.angle_rad * 180 / kPi;
+      angle_sum += geometry::degrees(error.angle_rad);
       position_max = std::max(position_max, error.max_vertex_m * 1000);
-      angle_max = std::max(angle_max, error.angle_rad * 180 / kPi);
+      angle_max = std::max(angle_max, geometry::degrees(error.angle_rad));
     }
   }
   state.counters["right_model_rate"] = right / scenes.size();

@@ -10,7 +10,9 @@
 #include <numeric>
 #include <sstream>
 
+#include "engine/core/demand.hpp"
 #include "engine/core/input_error.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/observation/kd_tree.hpp"
 #include "engine/observation/silhouette.hpp"
 
@@ -18,7 +20,6 @@ namespace apo::observation {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kNeighbours = 6;
 // Model samples probed against the silhouette at each pose.
 constexpr int kSilhouetteProbes = 400;
@@ -134,6 +135,36 @@ double mean_cost(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
   return base + total / n;
 }
 
+// The silhouette's pulls, added to the ICP's normal equations (H, g): each sample the camera saw through
+// is drawn towards its target as a point would be, weighted so that the facing samples count as much as
+// the `pairs` points.
+void add_silhouette_pulls(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const View& view,
+                          double huber, int pairs, Eigen::Matrix<double, 6, 6>& H,
+                          Eigen::Matrix<double, 6, 1>& g) {
+  const Eigen::Isometry3d X_WB = X_BW.inverse();
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pulls;  // (sample in B, target in B)
+  int facing = 0;
+  Eigen::Vector3d target_W;
+  for (int s : view.probe) {
+    const Eigen::Vector3d p_W = X_WB * model.samples_B()[s];
+    if ((X_WB.linear() * model.sample_normals_B()[s]).dot(view.p_WC - p_W) <= 0.0) continue;
+    ++facing;
+    if (view.silhouette->seen_through(p_W, &target_W))
+      pulls.emplace_back(model.samples_B()[s], X_BW * target_W);
+  }
+  const double weight = facing > 0 ? static_cast<double>(pairs) / facing : 0.0;
+  for (const auto& [s_B, q_B] : pulls) {
+    const double r = (q_B - s_B).norm();
+    if (r <= 0.0) continue;
+    const Eigen::Vector3d e_B = (q_B - s_B) / r;
+    const double w = weight * (r <= huber ? 1.0 : huber / r);
+    Eigen::Matrix<double, 6, 1> J;
+    J << q_B.cross(e_B), e_B;
+    H += w * J * J.transpose();
+    g += w * r * J;
+  }
+}
+
 // Point-to-plane ICP on the `used` points, from X_BW; returns the refined X_BW.
 Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                       const std::vector<int>& used, Eigen::Isometry3d X_BW, const View& view, double noise,
@@ -176,32 +207,7 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
       }
     }
     if (pairs < 6) break;
-    // The silhouette's pulls: each sample the camera saw through is drawn towards its target as a point
-    // would be, weighted so that the facing samples count as much as the points.
-    if (view.silhouette != nullptr) {
-      const Eigen::Isometry3d X_WB = X_BW.inverse();
-      std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pulls;  // (sample in B, target in B)
-      int facing = 0;
-      Eigen::Vector3d target_W;
-      for (int s : view.probe) {
-        const Eigen::Vector3d p_W = X_WB * model.samples_B()[s];
-        if ((X_WB.linear() * model.sample_normals_B()[s]).dot(p_WC - p_W) <= 0.0) continue;
-        ++facing;
-        if (view.silhouette->seen_through(p_W, &target_W))
-          pulls.emplace_back(model.samples_B()[s], X_BW * target_W);
-      }
-      const double weight = facing > 0 ? static_cast<double>(pairs) / facing : 0.0;
-      for (const auto& [s_B, q_B] : pulls) {
-        const double r = (q_B - s_B).norm();
-        if (r <= 0.0) continue;
-        const Eigen::Vector3d e_B = (q_B - s_B) / r;
-        const double w = weight * (r <= huber ? 1.0 : huber / r);
-        Eigen::Matrix<double, 6, 1> J;
-        J << q_B.cross(e_B), e_B;
-        H += w * J * J.transpose();
-        g += w * r * J;
-      }
-    }
+    if (view.silhouette != nullptr) add_silhouette_pulls(model, X_BW, view, huber, pairs, H, g);
     // Damped normal equations: directions the points do not constrain stay put.
     const double damping = 1e-6 * H.trace() / 6.0 + 1e-12;
     H.diagonal().array() += damping;
@@ -272,7 +278,7 @@ using detail::align_pairs;
 
 struct ModelSurface::Data {
   std::string name;
-  TriangleMesh mesh;
+  std::shared_ptr<const geometry::Polyhedron> polyhedron;
   std::vector<ModelFace> faces;
   std::vector<Eigen::Vector3d> samples;
   std::vector<Eigen::Vector3d> normals;
@@ -287,183 +293,190 @@ struct ModelSurface::Data {
   std::unique_ptr<KdTree> tree;
 };
 
-ModelSurface::ModelSurface(std::string name, TriangleMesh mesh_B, double sample_spacing_m) {
-  auto data = std::make_shared<Data>();
-  data->name = std::move(name);
-  data->mesh = std::move(mesh_B);
-  data->spacing = sample_spacing_m;
-  const auto& vertices = data->mesh.vertices_B;
-  const int vertex_count = static_cast<int>(vertices.size());
+namespace {
 
-  // Per face group: member triangles (normal within 1 degree, plane offset within 0.1 mm).
-  struct Group {
-    Eigen::Vector3d normal;
-    double offset;
-    std::vector<int> triangles;
-  };
-  std::vector<Group> groups;
-  std::vector<int> group_of_triangle(data->mesh.triangles.size(), -1);
-  std::vector<int> triangle_of_sample;
-  double total_area = 0.0;
-  Eigen::Vector3d weighted_centroid = Eigen::Vector3d::Zero();
-  for (int t = 0; t < static_cast<int>(data->mesh.triangles.size()); ++t) {
-    const Eigen::Vector3i& tri = data->mesh.triangles[t];
+// The mesh's faults that would leave no surface to fit: an index out of range, no triangle of area.
+void check_model_mesh(const std::string& name, const TriangleMesh& mesh) {
+  const int vertex_count = static_cast<int>(mesh.vertices_B.size());
+  bool any_area = false;
+  for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+    const Eigen::Vector3i& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       if (tri[k] < 0 || tri[k] >= vertex_count) {
         std::ostringstream message;
-        message << "model " << data->name << ": triangle " << t << " names vertex " << tri[k] << " of "
+        message << "model " << name << ": triangle " << t << " names vertex " << tri[k] << " of "
                 << vertex_count;
         throw InputError({}, message.str());
       }
     }
-    const Eigen::Vector3d& a = vertices[tri[0]];
-    const Eigen::Vector3d& b = vertices[tri[1]];
-    const Eigen::Vector3d& c = vertices[tri[2]];
-    const Eigen::Vector3d cross = (b - a).cross(c - a);
-    const double area = 0.5 * cross.norm();
-    if (!(area > 1e-12)) continue;
-    const Eigen::Vector3d n = cross.normalized();
-    total_area += area;
-    weighted_centroid += area * (a + b + c) / 3.0;
-    auto group = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
-      return g.normal.dot(n) > std::cos(kPi / 180.0) && std::abs(g.offset - n.dot(a)) < 1e-4;
-    });
-    if (group == groups.end()) {
-      groups.push_back({n, n.dot(a), {}});
-      group = groups.end() - 1;
-    }
-    group->triangles.push_back(t);
-    group_of_triangle[t] = static_cast<int>(group - groups.begin());
+    const auto& V = mesh.vertices_B;
+    any_area = any_area || (V[tri[1]] - V[tri[0]]).cross(V[tri[2]] - V[tri[0]]).norm() > 2e-12;
+  }
+  if (!any_area) throw InputError({}, "model " + name + ": the mesh has no triangle of positive area");
+}
 
-    // Samples: centroids of a k x k subdivision of the triangle.
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const int k = std::clamp(static_cast<int>(std::ceil(longest / sample_spacing_m)), 1, 200);
-    for (int i = 0; i < k; ++i) {
-      for (int j = 0; i + j < k; ++j) {
-        const double u = (i + 1.0 / 3.0) / k, v = (j + 1.0 / 3.0) / k;
-        data->samples.push_back(a + u * (b - a) + v * (c - a));
-        data->normals.push_back(n);
-        triangle_of_sample.push_back(t);
-        if (i + j < k - 1) {
-          const double u2 = (i + 2.0 / 3.0) / k, v2 = (j + 2.0 / 3.0) / k;
-          data->samples.push_back(a + u2 * (b - a) + v2 * (c - a));
-          data->normals.push_back(n);
-          triangle_of_sample.push_back(t);
+// Samples of each triangle of positive area: the centroids of a k x k subdivision, about `spacing`
+// apart, with the triangle's normal; `face_of_sample` receives the polyhedron face of each.
+void sample_faces(const geometry::Polyhedron& polyhedron, double spacing,
+                  std::vector<Eigen::Vector3d>& samples, std::vector<Eigen::Vector3d>& normals,
+                  std::vector<int>& face_of_sample) {
+  const auto& V = polyhedron.mesh.vertices_B;
+  for (int f = 0; f < static_cast<int>(polyhedron.faces.size()); ++f) {
+    for (int t : polyhedron.faces[f].triangles) {
+      const Eigen::Vector3i& tri = polyhedron.mesh.triangles[t];
+      const Eigen::Vector3d &a = V[tri[0]], &b = V[tri[1]], &c = V[tri[2]];
+      const Eigen::Vector3d cross = (b - a).cross(c - a);
+      if (!(0.5 * cross.norm() > 1e-12)) continue;
+      const Eigen::Vector3d n = cross.normalized();
+      const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+      const int k = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, 200);
+      const auto add = [&](double u, double v) {
+        samples.push_back(a + u * (b - a) + v * (c - a));
+        normals.push_back(n);
+        face_of_sample.push_back(f);
+      };
+      for (int i = 0; i < k; ++i) {
+        for (int j = 0; i + j < k; ++j) {
+          add((i + 1.0 / 3.0) / k, (j + 1.0 / 3.0) / k);
+          if (i + j < k - 1) add((i + 2.0 / 3.0) / k, (j + 2.0 / 3.0) / k);
         }
       }
     }
   }
-  if (groups.empty()) {
-    throw InputError({}, "model " + data->name + ": the mesh has no triangle of positive area");
-  }
-  data->centroid = weighted_centroid / total_area;
-  for (const auto& vertex : vertices) data->radius = std::max(data->radius, (vertex - data->centroid).norm());
+}
 
-  // Faces: area, centroid, principal in-plane axes and extents of each group.
-  for (const Group& group : groups) {
-    ModelFace face;
-    face.normal_B = group.normal;
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    std::vector<int> corners;
-    for (int t : group.triangles) {
-      const Eigen::Vector3i& tri = data->mesh.triangles[t];
-      const double area =
-          0.5 * (vertices[tri[1]] - vertices[tri[0]]).cross(vertices[tri[2]] - vertices[tri[0]]).norm();
-      face.area_m2 += area;
-      centroid += area * (vertices[tri[0]] + vertices[tri[1]] + vertices[tri[2]]) / 3.0;
-      corners.insert(corners.end(), {tri[0], tri[1], tri[2]});
-    }
-    face.centroid_B = centroid / face.area_m2;
-    std::sort(corners.begin(), corners.end());
-    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-    // The face's second moment of area about its centroid (as uniform points on it would give):
-    // each triangle contributes A / 12 (sum v v^T + (sum v)(sum v)^T) about the origin.
-    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-    for (int t : group.triangles) {
-      const Eigen::Vector3i& tri = data->mesh.triangles[t];
-      const Eigen::Vector3d &a = vertices[tri[0]], &b = vertices[tri[1]], &c = vertices[tri[2]];
-      const double area = 0.5 * (b - a).cross(c - a).norm();
-      const Eigen::Vector3d sum = a + b + c;
-      scatter +=
-          area / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose());
-    }
-    scatter -= face.area_m2 * face.centroid_B * face.centroid_B.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
-    face.major_axis_B = solver.eigenvectors().col(2);
-    face.minor_axis_B = face.normal_B.cross(face.major_axis_B);
-    double lo_major = std::numeric_limits<double>::infinity(), hi_major = -lo_major;
-    double lo_minor = lo_major, hi_minor = hi_major;
-    for (int v : corners) {
-      const Eigen::Vector3d d = vertices[v] - face.centroid_B;
-      lo_major = std::min(lo_major, d.dot(face.major_axis_B));
-      hi_major = std::max(hi_major, d.dot(face.major_axis_B));
-      lo_minor = std::min(lo_minor, d.dot(face.minor_axis_B));
-      hi_minor = std::max(hi_minor, d.dot(face.minor_axis_B));
-    }
-    face.major_extent_m = hi_major - lo_major;
-    face.minor_extent_m = hi_minor - lo_minor;
-    data->faces.push_back(face);
+// What the initial estimates need of a polyhedron face: its area, centroid, principal in-plane axes
+// (of its second moment of area) and extents along them.
+ModelFace model_face(const geometry::Polyhedron& polyhedron, const geometry::PlanarFace& planar) {
+  const auto& V = polyhedron.mesh.vertices_B;
+  ModelFace face;
+  face.normal_B = planar.n_B;
+  face.centroid_B = planar.X_BF.translation();
+  // Each triangle contributes A / 12 (sum v v^T + (sum v)(sum v)^T) about the origin, as uniform points
+  // on it would.
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (int t : planar.triangles) {
+    const Eigen::Vector3i& tri = polyhedron.mesh.triangles[t];
+    const Eigen::Vector3d &a = V[tri[0]], &b = V[tri[1]], &c = V[tri[2]];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    const Eigen::Vector3d sum = a + b + c;
+    face.area_m2 += area;
+    scatter +=
+        area / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + sum * sum.transpose());
   }
-  std::stable_sort(data->faces.begin(), data->faces.end(),
-                   [](const ModelFace& x, const ModelFace& y) { return x.area_m2 > y.area_m2; });
+  scatter -= face.area_m2 * face.centroid_B * face.centroid_B.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  face.major_axis_B = solver.eigenvectors().col(2);
+  face.minor_axis_B = face.normal_B.cross(face.major_axis_B);
+  double lo_major = std::numeric_limits<double>::infinity(), hi_major = -lo_major;
+  double lo_minor = lo_major, hi_minor = hi_major;
+  for (const Eigen::Vector3d& corner : planar.corners_B) {
+    const Eigen::Vector3d d = corner - face.centroid_B;
+    lo_major = std::min(lo_major, d.dot(face.major_axis_B));
+    hi_major = std::max(hi_major, d.dot(face.major_axis_B));
+    lo_minor = std::min(lo_minor, d.dot(face.minor_axis_B));
+    hi_minor = std::max(hi_minor, d.dot(face.minor_axis_B));
+  }
+  face.major_extent_m = hi_major - lo_major;
+  face.minor_extent_m = hi_minor - lo_minor;
+  return face;
+}
 
-  // The boundary edges of each face: edges whose other triangles all lie on other faces (an edge with no
-  // other triangle, a T-junction, is not taken for a boundary), with their outward in-plane directions.
-  struct BoundaryEdge {
-    Eigen::Vector3d p0, p1, out;
+// An edge of a face's boundary in B, with its outward in-plane direction.
+struct BoundaryEdge {
+  Eigen::Vector3d p0, p1, out;
+};
+
+// The edges of the rings of a face's polygon (outer rings counter-clockwise about the normal, holes
+// clockwise: the outward direction is the edge's direction crossed with the normal for both).
+std::vector<BoundaryEdge> boundary_of(const geometry::PlanarFace& face) {
+  std::vector<BoundaryEdge> edges;
+  const auto add_ring = [&](const geometry::Polygon2::ring_type& ring) {
+    for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+      const Eigen::Vector3d p0 = face.X_BF * Eigen::Vector3d(ring[i].x(), ring[i].y(), 0.0);
+      const Eigen::Vector3d p1 = face.X_BF * Eigen::Vector3d(ring[i + 1].x(), ring[i + 1].y(), 0.0);
+      const Eigen::Vector3d out = (p1 - p0).cross(face.n_B);
+      if (out.norm() > 1e-12) edges.push_back({p0, p1, out.normalized()});
+    }
   };
-  std::vector<std::vector<BoundaryEdge>> boundary(groups.size());
-  std::map<std::pair<int, int>, std::vector<int>> triangles_of_edge;
-  for (int t = 0; t < static_cast<int>(data->mesh.triangles.size()); ++t) {
-    if (group_of_triangle[t] < 0) continue;
-    const Eigen::Vector3i& tri = data->mesh.triangles[t];
-    for (int e = 0; e < 3; ++e) triangles_of_edge[std::minmax(tri[e], tri[(e + 1) % 3])].push_back(t);
+  for (const auto& polygon : face.polygon_F) {
+    add_ring(polygon.outer());
+    for (const auto& inner : polygon.inners()) add_ring(inner);
   }
-  for (int t = 0; t < static_cast<int>(data->mesh.triangles.size()); ++t) {
-    const int g = group_of_triangle[t];
-    if (g < 0) continue;
-    const Eigen::Vector3i& tri = data->mesh.triangles[t];
-    for (int e = 0; e < 3; ++e) {
-      const auto& sharing = triangles_of_edge[std::minmax(tri[e], tri[(e + 1) % 3])];
-      if (sharing.size() < 2) continue;
-      if (std::any_of(sharing.begin(), sharing.end(),
-                      [&](int o) { return o != t && group_of_triangle[o] == g; }))
-        continue;
-      const Eigen::Vector3d &p0 = vertices[tri[e]], &p1 = vertices[tri[(e + 1) % 3]];
-      const Eigen::Vector3d& opposite = vertices[tri[(e + 2) % 3]];
-      Eigen::Vector3d out = (p1 - p0).cross(groups[g].normal);
-      if (!(out.norm() > 1e-12)) continue;
-      out.normalize();
-      if (out.dot(opposite - p0) > 0.0) out = -out;
-      boundary[g].push_back({p0, p1, out});
-    }
-  }
-  // Each sample within two spacings of its face's boundary keeps the nearest boundary edge.
-  data->edge_out.assign(data->samples.size(), Eigen::Vector3d::Zero());
-  data->edge_depth.assign(data->samples.size(), std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < data->samples.size(); ++i) {
-    const Eigen::Vector3d& q = data->samples[i];
-    double best = 2.0 * sample_spacing_m;
-    for (const BoundaryEdge& edge : boundary[group_of_triangle[triangle_of_sample[i]]]) {
+  return edges;
+}
+
+// Each sample within two spacings of its face's boundary keeps the nearest boundary edge.
+void nearest_boundary_edges(const geometry::Polyhedron& polyhedron,
+                            const std::vector<Eigen::Vector3d>& samples,
+                            const std::vector<int>& face_of_sample, double spacing,
+                            std::vector<Eigen::Vector3d>& edge_out, std::vector<double>& edge_depth) {
+  std::vector<std::vector<BoundaryEdge>> boundary;
+  for (const geometry::PlanarFace& face : polyhedron.faces) boundary.push_back(boundary_of(face));
+  edge_out.assign(samples.size(), Eigen::Vector3d::Zero());
+  edge_depth.assign(samples.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Eigen::Vector3d& q = samples[i];
+    double best = 2.0 * spacing;
+    for (const BoundaryEdge& edge : boundary[face_of_sample[i]]) {
       const Eigen::Vector3d d = edge.p1 - edge.p0;
       const double u = std::clamp((q - edge.p0).dot(d) / d.squaredNorm(), 0.0, 1.0);
       const double distance = (edge.p0 + u * d - q).norm();
       if (distance < best) {
         best = distance;
-        data->edge_out[i] = edge.out;
-        data->edge_depth[i] = edge.out.dot(edge.p0 - q);
+        edge_out[i] = edge.out;
+        edge_depth[i] = edge.out.dot(edge.p0 - q);
       }
     }
   }
+}
 
-  // The k-d tree over the samples.
+// The area-weighted centroid of the surface and the largest distance of a vertex from it.
+void centroid_and_radius(const geometry::Polyhedron& polyhedron, Eigen::Vector3d& centroid, double& radius) {
+  double total_area = 0.0;
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  for (const geometry::PlanarFace& face : polyhedron.faces) {
+    total_area += face.area;
+    weighted += face.area * face.X_BF.translation();
+  }
+  centroid = weighted / total_area;
+  radius = 0.0;
+  for (const auto& vertex : polyhedron.mesh.vertices_B) radius = std::max(radius, (vertex - centroid).norm());
+}
+
+}  // namespace
+
+ModelSurface::ModelSurface(std::string name, TriangleMesh mesh_B, double sample_spacing_m)
+    : ModelSurface(name, (check_model_mesh(name, mesh_B), geometry::build_polyhedron(std::move(mesh_B))),
+                   sample_spacing_m) {}
+
+ModelSurface::ModelSurface(std::string name, std::shared_ptr<const geometry::Polyhedron> polyhedron,
+                           double sample_spacing_m) {
+  APO_DEMAND(polyhedron != nullptr && !polyhedron->faces.empty(), "ModelSurface: a polyhedron without faces");
+  auto data = std::make_shared<Data>();
+  data->name = std::move(name);
+  data->spacing = sample_spacing_m;
+  std::vector<int> face_of_sample;
+  sample_faces(*polyhedron, sample_spacing_m, data->samples, data->normals, face_of_sample);
+  if (data->samples.empty())
+    throw InputError({}, "model " + data->name + ": the mesh has no triangle of positive area");
+  for (const geometry::PlanarFace& face : polyhedron->faces)
+    data->faces.push_back(model_face(*polyhedron, face));
+  // Polyhedron faces are by decreasing polygon area; the fit ranks by the triangles' area.
+  std::stable_sort(data->faces.begin(), data->faces.end(),
+                   [](const ModelFace& x, const ModelFace& y) { return x.area_m2 > y.area_m2; });
+  centroid_and_radius(*polyhedron, data->centroid, data->radius);
+  nearest_boundary_edges(*polyhedron, data->samples, face_of_sample, sample_spacing_m, data->edge_out,
+                         data->edge_depth);
+  data->polyhedron = std::move(polyhedron);
   data->adaptor.points = &data->samples;
   data->tree = std::make_unique<KdTree>(3, data->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   data_ = std::move(data);
 }
 
 const std::string& ModelSurface::name() const { return data_->name; }
-const TriangleMesh& ModelSurface::mesh() const { return data_->mesh; }
+const TriangleMesh& ModelSurface::mesh() const { return data_->polyhedron->mesh; }
+const geometry::Polyhedron& ModelSurface::polyhedron() const { return *data_->polyhedron; }
 const std::vector<ModelFace>& ModelSurface::faces() const { return data_->faces; }
 const std::vector<Eigen::Vector3d>& ModelSurface::samples_B() const { return data_->samples; }
 const std::vector<Eigen::Vector3d>& ModelSurface::sample_normals_B() const { return data_->normals; }
@@ -500,27 +513,25 @@ double ModelSurface::beyond_edge(int s, const Eigen::Vector3d& p_B) const {
 
 const Eigen::Vector3d& ModelSurface::edge_out_B(int s) const { return data_->edge_out[s]; }
 
-std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
-                                             const std::vector<PlanarRegion>& regions,
-                                             const std::vector<Eigen::Vector3d>& points_W,
-                                             const Eigen::Vector3d& p_WC) {
-  std::vector<Eigen::Isometry3d> poses;
-  if (regions.empty() || points_W.empty()) return poses;
-  const PlanarRegion& first = regions[0];
-  const Eigen::Vector3d& n1 = first.normal_W;
+namespace {
 
-  // A second region at a clear angle to the first fixes the turn about n1.
-  const PlanarRegion* second = nullptr;
+// A second region at a clear angle to the first, which fixes the turn about the first's normal; null
+// when there is none.
+const PlanarRegion* second_region(const std::vector<PlanarRegion>& regions) {
+  const PlanarRegion& first = regions[0];
   for (std::size_t i = 1; i < regions.size(); ++i) {
-    const double angle = angle_between(n1, regions[i].normal_W);
-    if (angle > 30.0 * kPi / 180.0 && angle < 150.0 * kPi / 180.0 &&
+    const double angle = angle_between(first.normal_W, regions[i].normal_W);
+    if (angle > geometry::radians(30.0) && angle < geometry::radians(150.0) &&
         regions[i].members.size() >= std::max<std::size_t>(15, first.members.size() / 10)) {
-      second = &regions[i];
-      break;
+      return &regions[i];
     }
   }
+  return nullptr;
+}
 
-  // Model faces that the first region may lie on: the region must fit inside the face.
+// Model faces that the first region may lie on: the region must fit inside the face (all faces when
+// none is large enough).
+std::vector<const ModelFace*> faces_holding(const ModelSurface& model, const PlanarRegion& first) {
   const double slack = 0.004 + 2.0 * first.rms_m;
   std::vector<const ModelFace*> faces;
   for (const ModelFace& face : model.faces()) {
@@ -532,20 +543,29 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
   if (faces.empty()) {
     for (const ModelFace& face : model.faces()) faces.push_back(&face);
   }
+  return faces;
+}
 
-  // Rotations: a face on the first region, turned by the second region and by the region's axes.
-  struct Rotation {
-    Eigen::Matrix3d R;
-    const ModelFace* face;   // On the first region.
-    const ModelFace* other;  // On the second region, or null.
-  };
+// A rotation of an initial estimate: a face on the first region, and the face on the second.
+struct Rotation {
+  Eigen::Matrix3d R;
+  const ModelFace* face;   // On the first region.
+  const ModelFace* other;  // On the second region, or null.
+};
+
+// Rotations: a face on the first region, turned by the second region and by the region's axes.
+std::vector<Rotation> candidate_rotations(const ModelSurface& model,
+                                          const std::vector<const ModelFace*>& faces,
+                                          const PlanarRegion& first, const PlanarRegion* second) {
+  const Eigen::Vector3d& n1 = first.normal_W;
   std::vector<Rotation> rotations;
   for (const ModelFace* face : faces) {
     if (second != nullptr) {
       const double observed = angle_between(n1, second->normal_W);
       for (const ModelFace& other : model.faces()) {
         if (&other == face) continue;
-        if (std::abs(angle_between(face->normal_B, other.normal_B) - observed) > 15.0 * kPi / 180.0) continue;
+        if (std::abs(angle_between(face->normal_B, other.normal_B) - observed) > geometry::radians(15.0))
+          continue;
         rotations.push_back(
             {align_pairs(face->normal_B, other.normal_B, n1, second->normal_W), face, &other});
       }
@@ -556,42 +576,66 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
     const double base = std::atan2(n1.dot(a.cross(first.major_axis_W)), a.dot(first.major_axis_W));
     for (int step = 0; step < 12; ++step) {
       rotations.push_back(
-          {Eigen::AngleAxisd(base + step * kPi / 6, n1).toRotationMatrix() * R0, face, nullptr});
+          {Eigen::AngleAxisd(base + step * geometry::kPi / 6, n1).toRotationMatrix() * R0, face, nullptr});
     }
   }
+  return rotations;
+}
 
-  // Translation: the centroid of the model's visible samples onto the points' centroid, then the face's
-  // plane onto the region's plane, and the second face's plane onto the second region's (moving within
-  // the first plane: a part partly hidden, say standing in a hole, is placed by the faces seen).
+// The translation of a rotation: the centroid of the model's visible samples onto the points' centroid,
+// then the face's plane onto the region's plane, and the second face's plane onto the second region's
+// (moving within the first plane: a part partly hidden, say standing in a hole, is placed by the faces
+// seen).
+Eigen::Isometry3d place_rotation(const ModelSurface& model, const Rotation& rotation,
+                                 const Eigen::Vector3d& observed_centroid, const std::vector<int>& probe,
+                                 const PlanarRegion& first, const PlanarRegion* second,
+                                 const Eigen::Vector3d& p_WC) {
+  const auto& [R, face, other] = rotation;
+  const Eigen::Vector3d& n1 = first.normal_W;
+  Eigen::Vector3d t = observed_centroid - R * model.centroid_B();
+  for (int round = 0; round < 2; ++round) {
+    Eigen::Vector3d visible = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (int s : probe) {
+      const Eigen::Vector3d p_W = R * model.samples_B()[s] + t;
+      if ((R * model.sample_normals_B()[s]).dot(p_WC - p_W) > 0.0) {
+        visible += model.samples_B()[s];
+        ++count;
+      }
+    }
+    if (count == 0) break;
+    t = observed_centroid - R * (visible / count);
+  }
+  t += n1 * (n1.dot(first.centroid_W) - n1.dot(R * face->centroid_B + t));
+  if (other != nullptr) {
+    const Eigen::Vector3d& n2 = second->normal_W;
+    const Eigen::Vector3d along = (n2 - n2.dot(n1) * n1).normalized();
+    t += along * (n2.dot(second->centroid_W) - n2.dot(R * other->centroid_B + t)) / n2.dot(along);
+  }
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = R;
+  X_WB.translation() = t;
+  return X_WB;
+}
+
+}  // namespace
+
+std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
+                                             const std::vector<PlanarRegion>& regions,
+                                             const std::vector<Eigen::Vector3d>& points_W,
+                                             const Eigen::Vector3d& p_WC) {
+  std::vector<Eigen::Isometry3d> poses;
+  if (regions.empty() || points_W.empty()) return poses;
+  const PlanarRegion& first = regions[0];
+  const PlanarRegion* second = second_region(regions);
+  const std::vector<Rotation> rotations =
+      candidate_rotations(model, faces_holding(model, first), first, second);
   Eigen::Vector3d observed_centroid = Eigen::Vector3d::Zero();
   for (const auto& p : points_W) observed_centroid += p;
   observed_centroid /= static_cast<double>(points_W.size());
   const std::vector<int> probe = subsample(model.samples_B().size(), 400);
-  for (const auto& [R, face, other] : rotations) {
-    Eigen::Vector3d t = observed_centroid - R * model.centroid_B();
-    for (int round = 0; round < 2; ++round) {
-      Eigen::Vector3d visible = Eigen::Vector3d::Zero();
-      int count = 0;
-      for (int s : probe) {
-        const Eigen::Vector3d p_W = R * model.samples_B()[s] + t;
-        if ((R * model.sample_normals_B()[s]).dot(p_WC - p_W) > 0.0) {
-          visible += model.samples_B()[s];
-          ++count;
-        }
-      }
-      if (count == 0) break;
-      t = observed_centroid - R * (visible / count);
-    }
-    t += n1 * (n1.dot(first.centroid_W) - n1.dot(R * face->centroid_B + t));
-    if (other != nullptr) {
-      const Eigen::Vector3d& n2 = second->normal_W;
-      const Eigen::Vector3d along = (n2 - n2.dot(n1) * n1).normalized();
-      t += along * (n2.dot(second->centroid_W) - n2.dot(R * other->centroid_B + t)) / n2.dot(along);
-    }
-    Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-    X_WB.linear() = R;
-    X_WB.translation() = t;
-    poses.push_back(X_WB);
+  for (const Rotation& rotation : rotations) {
+    poses.push_back(place_rotation(model, rotation, observed_centroid, probe, first, second, p_WC));
   }
   return poses;
 }

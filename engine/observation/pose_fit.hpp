@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/polyhedron.hpp"
 #include "engine/observation/plane_segmentation.hpp"
 #include "engine/observation/ray_caster.hpp"
 
@@ -21,7 +22,8 @@ namespace apo::observation {
 
 class Silhouette;
 
-/// A planar face of a model: coplanar triangles with the same outward normal, merged.
+/// What the initial estimates use of a planar face of the model (geometry::PlanarFace, the model's
+/// polyhedron's face): its plane, centroid, principal axes and extents.
 struct ModelFace {
   Eigen::Vector3d normal_B;      ///< Outward unit normal.
   Eigen::Vector3d centroid_B;    ///< Area-weighted centroid.
@@ -32,16 +34,23 @@ struct ModelFace {
   double minor_extent_m = 0.0;
 };
 
-/// A model prepared for fitting: its faces and a dense sampling of its surface (points with outward
-/// normals) indexed by a k-d tree. Read-only once built; copies share the data.
+/// A model prepared for fitting: the planar faces of its polyhedron (geometry::Polyhedron, the one
+/// definition of a model's faces) and a dense sampling of its surface (points with outward normals)
+/// indexed by a k-d tree, built once. Read-only once built; copies share the data.
 class ModelSurface {
  public:
-  /// Prepares `mesh_B` with samples about `sample_spacing_m` apart. Throws InputError (no file named)
-  /// when the mesh has no triangle of positive area or an index out of range.
+  /// Prepares the faces of `polyhedron` with samples about `sample_spacing_m` apart; each sample near
+  /// its face's polygon boundary keeps the nearest boundary edge. Throws InputError (no file named) when
+  /// no face has a triangle of positive area.
+  ModelSurface(std::string name, std::shared_ptr<const geometry::Polyhedron> polyhedron,
+               double sample_spacing_m = 0.002);
+  /// The same of geometry::build_polyhedron(mesh_B) (a closed, outward-oriented mesh). Throws
+  /// InputError (no file named) when the mesh has no triangle of positive area or an index out of range.
   ModelSurface(std::string name, TriangleMesh mesh_B, double sample_spacing_m = 0.002);
 
   const std::string& name() const;
   const TriangleMesh& mesh() const;
+  const geometry::Polyhedron& polyhedron() const;
   const std::vector<ModelFace>& faces() const;
   const std::vector<Eigen::Vector3d>& samples_B() const;
   const std::vector<Eigen::Vector3d>& sample_normals_B() const;

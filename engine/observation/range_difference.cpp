@@ -38,43 +38,36 @@ std::vector<int> RangeDifference::all_pixels() const {
   return pixels;
 }
 
-RangeDifference range_difference(const RangeImage& before, const RangeImage& after,
-                                 const RangeDifferenceOptions& options) {
-  if (before.width != after.width || before.height != after.height) {
-    std::ostringstream message;
-    message << "range images differ in size: " << before.width << "x" << before.height << " before the task, "
-            << after.width << "x" << after.height << " after it";
-    throw InputError({}, message.str());
-  }
-  const int width = after.width;
-  const int height = after.height;
-  const double pair_sigma = std::sqrt(2.0) * options.depth_noise_m;
-  const double pixel_threshold = std::max(options.min_decrease_m, options.pixel_sigmas * pair_sigma);
+namespace {
 
-  // Per-pixel decrease where both images have a return, summed into integral images.
-  Integral sum(width, height);
-  Integral count(width, height);
-  RangeDifference result;
-  result.width = width;
-  result.height = height;
-  for (int v = 0; v < height; ++v) {
+// The per-pixel decrease where both images have a return, summed into integral images (`sum`, `count`);
+// counts the pixels whose depth grew beyond the threshold into `disappeared`.
+void integrate_decrease(const RangeImage& before, const RangeImage& after, double pixel_threshold,
+                        Integral& sum, Integral& count, int& disappeared) {
+  for (int v = 0; v < after.height; ++v) {
     double row_sum = 0.0;
     double row_count = 0.0;
-    for (int u = 0; u < width; ++u) {
+    for (int u = 0; u < after.width; ++u) {
       const float b = before.at(u, v);
       const float a = after.at(u, v);
       if (has_return(a) && has_return(b)) {
         const double decrease = static_cast<double>(b) - static_cast<double>(a);
         row_sum += decrease;
         row_count += 1.0;
-        if (-decrease > pixel_threshold) ++result.disappeared_pixels;
+        if (-decrease > pixel_threshold) ++disappeared;
       }
       sum.cell(u + 1, v + 1) = sum.cell(u + 1, v) + row_sum;
       count.cell(u + 1, v + 1) = count.cell(u + 1, v) + row_count;
     }
   }
+}
 
-  // A pixel appears when its own decrease and its window's mean decrease are both significant.
+// A pixel appears when its own decrease and its window's mean decrease are both significant.
+std::vector<std::uint8_t> appeared_candidates(const RangeImage& before, const RangeImage& after,
+                                              const Integral& sum, const Integral& count,
+                                              double pixel_threshold, double pair_sigma,
+                                              const RangeDifferenceOptions& options) {
+  const int width = after.width, height = after.height;
   const int r = std::max(0, options.window_radius);
   std::vector<std::uint8_t> candidate(static_cast<std::size_t>(width) * height, 0);
   for (int v = 0; v < height; ++v) {
@@ -93,34 +86,64 @@ RangeDifference range_difference(const RangeImage& before, const RangeImage& aft
       if (mean > window_threshold) candidate[static_cast<std::size_t>(v) * width + u] = 1;
     }
   }
+  return candidate;
+}
 
-  // 8-connected regions of candidate pixels, by flood fill.
-  result.appeared.assign(candidate.size(), 0);
-  std::vector<int> label(candidate.size(), -1);
-  std::vector<int> stack;
-  for (int start = 0; start < static_cast<int>(candidate.size()); ++start) {
-    if (!candidate[start] || label[start] >= 0) continue;
-    ChangedRegion region;
-    stack.assign(1, start);
-    label[start] = start;
-    while (!stack.empty()) {
-      const int pixel = stack.back();
-      stack.pop_back();
-      region.pixels.push_back(pixel);
-      const int u = pixel % width, v = pixel / width;
-      for (int dv = -1; dv <= 1; ++dv) {
-        for (int du = -1; du <= 1; ++du) {
-          const int nu = u + du, nv = v + dv;
-          if (nu < 0 || nv < 0 || nu >= width || nv >= height) continue;
-          const int neighbour = nv * width + nu;
-          if (!candidate[neighbour] || label[neighbour] >= 0) continue;
-          label[neighbour] = start;
-          stack.push_back(neighbour);
-        }
+// The 8-connected region of candidate pixels around `start`, by flood fill (labels it).
+ChangedRegion flood_region(const std::vector<std::uint8_t>& candidate, int width, int height, int start,
+                           std::vector<int>& label) {
+  ChangedRegion region;
+  std::vector<int> stack(1, start);
+  label[start] = start;
+  while (!stack.empty()) {
+    const int pixel = stack.back();
+    stack.pop_back();
+    region.pixels.push_back(pixel);
+    const int u = pixel % width, v = pixel / width;
+    for (int dv = -1; dv <= 1; ++dv) {
+      for (int du = -1; du <= 1; ++du) {
+        const int nu = u + du, nv = v + dv;
+        if (nu < 0 || nv < 0 || nu >= width || nv >= height) continue;
+        const int neighbour = nv * width + nu;
+        if (!candidate[neighbour] || label[neighbour] >= 0) continue;
+        label[neighbour] = start;
+        stack.push_back(neighbour);
       }
     }
+  }
+  return region;
+}
+
+}  // namespace
+
+RangeDifference range_difference(const RangeImage& before, const RangeImage& after,
+                                 const RangeDifferenceOptions& options) {
+  if (before.width != after.width || before.height != after.height) {
+    std::ostringstream message;
+    message << "range images differ in size: " << before.width << "x" << before.height << " before the task, "
+            << after.width << "x" << after.height << " after it";
+    throw InputError({}, message.str());
+  }
+  const int width = after.width;
+  const int height = after.height;
+  const double pair_sigma = std::sqrt(2.0) * options.depth_noise_m;
+  const double pixel_threshold = std::max(options.min_decrease_m, options.pixel_sigmas * pair_sigma);
+  RangeDifference result;
+  result.width = width;
+  result.height = height;
+  Integral sum(width, height);
+  Integral count(width, height);
+  integrate_decrease(before, after, pixel_threshold, sum, count, result.disappeared_pixels);
+  const std::vector<std::uint8_t> candidate =
+      appeared_candidates(before, after, sum, count, pixel_threshold, pair_sigma, options);
+
+  // The regions large enough, with their mean decrease over pixels seen in both images.
+  result.appeared.assign(candidate.size(), 0);
+  std::vector<int> label(candidate.size(), -1);
+  for (int start = 0; start < static_cast<int>(candidate.size()); ++start) {
+    if (!candidate[start] || label[start] >= 0) continue;
+    ChangedRegion region = flood_region(candidate, width, height, start, label);
     if (static_cast<int>(region.pixels.size()) < options.min_region_pixels) continue;
-    // The region's mean decrease over pixels seen in both images.
     double total = 0.0;
     int seen = 0;
     for (int pixel : region.pixels) {

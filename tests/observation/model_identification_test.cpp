@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/observation/range_difference.hpp"
 #include "tests/observation/observation_scenes.hpp"
 
@@ -68,7 +69,7 @@ TEST(ModelIdentification, PlacedModelIsIdentifiedAmongFourCandidates) {
             pose_error(all[placed], identification.candidates[identification.best].fit.X_WB, X_WB);
         EXPECT_LT(error.position_m, 0.003) << scores;
         EXPECT_LT(error.max_vertex_m, 0.005) << scores;
-        EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0) << scores;
+        EXPECT_LT(error.angle_rad, geometry::radians(2.0)) << scores;
       }
     }
   }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/input_error.hpp"
+#include "engine/geometry/angle.hpp"
 #include "tests/observation/observation_scenes.hpp"
 
 namespace apo::observation {
@@ -45,7 +46,7 @@ TEST(Observer, TwoTasksOnAStillEnvironmentGiveTheRightPartsAndPoses) {
     PoseError error = pose_error(block, first.X_WB, X_WBlock);
     EXPECT_LT(error.position_m, 0.003) << first.summary;
     EXPECT_LT(error.max_vertex_m, 0.005) << first.summary;
-    EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0) << first.summary;
+    EXPECT_LT(error.angle_rad, geometry::radians(2.0)) << first.summary;
 
     // Task 2: the stick lies across the block; the block is no longer a candidate.
     const std::vector<ModelSurface> left = {candidates[1], candidates[2]};
@@ -55,7 +56,7 @@ TEST(Observer, TwoTasksOnAStillEnvironmentGiveTheRightPartsAndPoses) {
     error = pose_error(stick, second.X_WB, X_WStick);
     EXPECT_LT(error.position_m, 0.003) << second.summary;
     EXPECT_LT(error.max_vertex_m, 0.005) << second.summary;
-    EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0) << second.summary;
+    EXPECT_LT(error.angle_rad, geometry::radians(2.0)) << second.summary;
   }
 }
 

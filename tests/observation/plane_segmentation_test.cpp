@@ -8,10 +8,12 @@
 #include <random>
 #include <set>
 
+#include "engine/geometry/angle.hpp"
+
 namespace apo::observation {
 namespace {
 
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kDegree = geometry::radians(1.0);
 
 // Points on three mutually perpendicular square patches (a corner of a box seen from outside), turned
 // by a random rotation, with Gaussian noise along each patch's normal.

@@ -9,6 +9,8 @@
 #include <random>
 
 #include "engine/core/input_error.hpp"
+#include "engine/geometry/angle.hpp"
+#include "engine/geometry/polyhedron.hpp"
 #include "engine/observation/plane_segmentation.hpp"
 #include "engine/observation/range_difference.hpp"
 #include "tests/observation/observation_scenes.hpp"
@@ -37,6 +39,39 @@ TEST(ModelSurface, BoxHasSixFacesWithTheirAreasAndSamplesOnTheSurface) {
     EXPECT_NEAR(outside, 0.0, 1e-12);
     EXPECT_GT(model.sample_normals_B()[i].dot(d), 0.0);
   }
+}
+
+// One planar-face concept (issue 11): the model's faces are its polyhedron's, so two coplanar faces that
+// do not touch (the tops of a U's two posts) stay two faces, each with its own centroid and extents.
+TEST(ModelSurface, FacesAreThePolyhedronFacesAndCoplanarFacesApartStayApart) {
+  const TriangleMesh u = voxel_mesh({-0.03, -0.01, 0.01, 0.03}, {-0.015, 0.015}, {0.0, 0.01, 0.03},
+                                    [](int i, int, int k) { return k == 0 || i != 1; });
+  const auto polyhedron = geometry::build_polyhedron(u);
+  const ModelSurface model("u", polyhedron);
+  ASSERT_EQ(model.faces().size(), polyhedron->faces.size());
+  EXPECT_EQ(&model.polyhedron(), polyhedron.get());
+  std::vector<const ModelFace*> tops;
+  for (const ModelFace& face : model.faces()) {
+    if (face.normal_B.z() > 0.999 && std::abs(face.centroid_B.z() - 0.03) < 1e-9) tops.push_back(&face);
+  }
+  ASSERT_EQ(tops.size(), 2u);
+  for (const ModelFace* top : tops) {
+    EXPECT_NEAR(top->area_m2, 0.02 * 0.03, 1e-12);
+    EXPECT_NEAR(top->major_extent_m, 0.03, 1e-9);
+    EXPECT_NEAR(top->minor_extent_m, 0.02, 1e-9);
+    EXPECT_NEAR(std::abs(top->centroid_B.x()), 0.02, 1e-9);
+  }
+  // The samples of a post's top beside its outer edge are bounded by that edge (the polygon's): a point
+  // 3 mm beyond the edge is 3 mm beyond.
+  int bounded = 0;
+  for (int i = 0; i < static_cast<int>(model.samples_B().size()); ++i) {
+    const Eigen::Vector3d& q = model.samples_B()[i];
+    if (model.sample_normals_B()[i].z() < 0.999 || q.x() < 0.029 || std::abs(q.y()) > 0.008) continue;
+    ++bounded;
+    EXPECT_NEAR(model.beyond_edge(i, Eigen::Vector3d(0.033, q.y(), 0.03)), 0.003, 1e-9);
+    EXPECT_NEAR(model.edge_out_B(i).x(), 1.0, 1e-12);
+  }
+  EXPECT_GT(bounded, 0);
 }
 
 TEST(ModelSurface, NearestAgreesWithBruteForce) {
@@ -125,7 +160,7 @@ TEST(PoseFit, SeededRandomRestingPosesAreRecovered) {
         const PoseError error = pose_error(c.mesh, fit.X_WB, X_WB);
         EXPECT_LT(error.position_m, 0.003);
         EXPECT_LT(error.max_vertex_m, 0.005);
-        EXPECT_LT(error.angle_rad, 2.0 * kPi / 180.0);
+        EXPECT_LT(error.angle_rad, geometry::radians(2.0));
         EXPECT_GT(fit.inlier_fraction, 0.85);
       }
     }
@@ -144,7 +179,7 @@ TEST(PoseFit, RefineFromAPerturbedTruthConverges) {
     // Off by about 5 mm and 5 degrees.
     Eigen::Isometry3d start = X_WB;
     const Eigen::Vector3d axis = Eigen::Vector3d(small(random), small(random), small(random)).normalized();
-    start.linear() = Eigen::AngleAxisd(5.0 * kPi / 180.0, axis).toRotationMatrix() * X_WB.linear();
+    start.linear() = Eigen::AngleAxisd(geometry::radians(5.0), axis).toRotationMatrix() * X_WB.linear();
     start.translation() += 0.005 * Eigen::Vector3d(small(random), small(random), small(random)).normalized();
     PoseFitOptions options;
     options.depth_noise_m = 0.0005;
@@ -152,7 +187,7 @@ TEST(PoseFit, RefineFromAPerturbedTruthConverges) {
     const PoseError before = pose_error(mesh, start, X_WB);
     const PoseError after = pose_error(mesh, fit.X_WB, X_WB);
     EXPECT_LT(after.position_m, 0.0015) << "trial " << trial;
-    EXPECT_LT(after.angle_rad, 1.0 * kPi / 180.0) << "trial " << trial;
+    EXPECT_LT(after.angle_rad, geometry::radians(1.0)) << "trial " << trial;
     EXPECT_LT(after.max_vertex_m, before.max_vertex_m);
   }
 }
