@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/core/input_error.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/recognition/task_recognition.hpp"
 
 namespace apo::demons {
@@ -112,21 +113,16 @@ ObservedTask observed_task(recognition::Recognition r, const world::World& pre, 
   return task;
 }
 
-ObservedPoseCorrection correct_observed_pose(const ObservedTask& task, const PlanningParameters& parameters) {
+ObservedPoseCorrection correct_part_pose(const geometry::PlacedPolyhedron& part,
+                                         std::span<const geometry::PlacedPolyhedron> environment,
+                                         const std::vector<geometry::ContactPair>& pairs, double threshold) {
   ObservedPoseCorrection out;
-  const world::WorldObject& object = task.object();
-  out.X_WO_observed = object.X_WB;
-  out.X_WO = object.X_WB;
-  // The environment as recognition placed it: every other post-world object, in order.
-  std::vector<geometry::PlacedPolyhedron> environment;
-  for (const world::WorldObject& other : task.post->objects) {
-    if (other.name != object.name) environment.push_back({other.polyhedron.get(), other.X_WB});
-  }
-  const std::vector<geometry::ContactPair>& pairs = task.path.stages.front().contacts;
+  out.X_WO_observed = part.X_WB;
+  out.X_WO = part.X_WB;
   out.pairs = pairs.size();
-  out.correction = geometry::correct_pose({object.polyhedron.get(), object.X_WB}, environment, pairs);
+  out.correction = geometry::correct_pose(part, environment, pairs);
   // Applied only above the files' own precision.
-  if (out.correction.max_residual_before < parameters.correction_threshold) return out;
+  if (out.correction.max_residual_before < threshold) return out;
   out.applied = true;
   out.X_WO = out.correction.X_WM;
   out.moved = (out.X_WO.translation() - out.X_WO_observed.translation()).norm();
@@ -134,8 +130,18 @@ ObservedPoseCorrection correct_observed_pose(const ObservedTask& task, const Pla
   return out;
 }
 
+ObservedPoseCorrection correct_observed_pose(const ObservedTask& task, const PlanningParameters& parameters) {
+  const world::WorldObject& object = task.object();
+  // The environment as recognition placed it: every other post-world object, in order.
+  std::vector<geometry::PlacedPolyhedron> environment;
+  for (const world::WorldObject& other : task.post->objects) {
+    if (other.name != object.name) environment.push_back({other.polyhedron.get(), other.X_WB});
+  }
+  return correct_part_pose({object.polyhedron.get(), object.X_WB}, environment,
+                           task.path.stages.front().contacts, parameters.correction_threshold);
+}
+
 std::string ObservedPoseCorrection::sentence(const std::string& object) const {
-  const double degree = 180.0 / 3.14159265358979323846;
   const std::string residuals = "largest residual " + fixed(correction.max_residual_before * 1000, "%.4f") +
                                 " before, " + fixed(correction.max_residual_after * 1000, "%.6f") +
                                 " after (mm or mrad)";
@@ -147,8 +153,9 @@ std::string ObservedPoseCorrection::sentence(const std::string& object) const {
   return "Part II correction of " + object + " from " + std::to_string(pairs) + " contact pair(s): moved " +
          fixed(moved * 1000, "%.3f") + " mm (" + fixed(dp.x() * 1000, "%.3f") + ", " +
          fixed(dp.y() * 1000, "%.3f") + ", " + fixed(dp.z() * 1000, "%.3f") + "), turned " +
-         fixed(turned * degree, "%.3f") + " deg; constrained DOF " + std::to_string(correction.rotation_dof) +
-         " rotation + " + std::to_string(correction.translation_dof) + " translation; " + residuals +
+         fixed(geometry::degrees(turned), "%.3f") + " deg; constrained DOF " +
+         std::to_string(correction.rotation_dof) + " rotation + " +
+         std::to_string(correction.translation_dof) + " translation; " + residuals +
          (correction.status == geometry::PoseCorrectionStatus::kInconsistent
               ? "; the contacts are inconsistent, least-squares compromise"
               : "");

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -114,10 +115,7 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
 /// `mesh:` without any, synthesise_grasps(). Throws std::invalid_argument for a malformed grasp.
 std::vector<Grasp> candidate_grasps(const world::WorldObject& object, const FingerGeometry& fingers);
 
-/// Part II's correction of the observed post-world pose of the manipulated object (kFound tasks): its
-/// contact face pairs with the other post-world objects made exactly coplanar by
-/// geometry::correct_pose(), changing only the constrained DOF. `applied` is false when every residual
-/// lies below `parameters.correction_threshold` (then X_WO is the observed pose).
+/// Part II's correction of an observed pose (what correct_part_pose() did).
 struct ObservedPoseCorrection {
   bool applied = false;
   Eigen::Isometry3d X_WO_observed = Eigen::Isometry3d::Identity();
@@ -130,6 +128,20 @@ struct ObservedPoseCorrection {
   /// A sentence in mm and degrees: what was corrected, the constrained DOF, the residuals.
   std::string sentence(const std::string& object) const;
 };
+
+/// Part II's correction, the one policy for every observed pose: the contact face pairs `pairs` of
+/// `part` (found by geometry::find_contacts() or recognition) with the placed `environment` made exactly
+/// coplanar by geometry::correct_pose(), changing only the DOF they constrain. `applied` is false (X_WO
+/// the observed pose) when every residual lies below `threshold` (the files' own precision). It runs
+/// before the interpenetration check of the pose's user: observe_capture() on fitted poses, before the
+/// world models reach recognition; correct_observed_pose() on the post world of a task.
+ObservedPoseCorrection correct_part_pose(const geometry::PlacedPolyhedron& part,
+                                         std::span<const geometry::PlacedPolyhedron> environment,
+                                         const std::vector<geometry::ContactPair>& pairs, double threshold);
+
+/// correct_part_pose() of the manipulated object of a kFound task in its post world: its contact pairs
+/// of the path's post configuration with every other post-world object, at
+/// `parameters.correction_threshold`.
 ObservedPoseCorrection correct_observed_pose(const ObservedTask& task, const PlanningParameters& parameters);
 
 /// The demons' view of one task being instantiated.

@@ -12,4 +12,4 @@ apo_module(observation
 # Object recognition and pose fit from range images (range difference, planes, identification, ICP).
 target_sources(apo_observation PRIVATE
   point_cloud.cpp range_difference.cpp silhouette.cpp plane_segmentation.cpp pose_fit.cpp model_symmetry.cpp model_identification.cpp observer.cpp capture_observer.cpp)
-target_link_libraries(apo_observation PUBLIC nanoflann::nanoflann NLopt::nlopt apo::world)
+target_link_libraries(apo_observation PUBLIC nanoflann::nanoflann NLopt::nlopt apo::world apo::demons)

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/demons/task_environment.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/penetration.hpp"
 #include "engine/geometry/pose_correction.hpp"
 #include "engine/observation/model_symmetry.hpp"
@@ -33,7 +35,7 @@ geometry::ContactTolerances widened_tolerances(const geometry::ContactTolerances
   const double sigma = std::sqrt(
       std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(rotation).eigenvalues().maxCoeff()));
   geometry::ContactTolerances wide = base;
-  wide.angle = std::clamp(3.0 * sigma, base.angle, 10.0 * 3.14159265358979323846 / 180.0);
+  wide.angle = std::clamp(3.0 * sigma, base.angle, geometry::radians(10.0));
   wide.distance = std::clamp(base.distance + 3.0 * sigma * radius, base.distance, 0.010);
   return wide;
 }
@@ -71,10 +73,18 @@ std::vector<int> candidate_parts(const world::World& warehouse, const world::Wor
   return parts;
 }
 
-CaptureObservation observe_capture(const Camera& camera, const std::vector<RangeImage>& range_images,
-                                   const world::World& warehouse, const world::World& initial,
-                                   const std::string& name, const CaptureObserverOptions& options) {
-  // Every image is checked before any work is done.
+namespace {
+
+// A candidate part of the warehouse, with its symmetries.
+struct Part {
+  int object;  // Index in warehouse.objects.
+  ModelSurface surface;
+  std::vector<Eigen::Isometry3d> symmetries;
+  bool placed = false;
+};
+
+// Every image is checked before any work is done.
+void check_range_images(const Camera& camera, const std::vector<RangeImage>& range_images) {
   if (range_images.size() < 2) {
     throw InputError({}, "range images: " + std::to_string(range_images.size()) +
                              " given; observing needs one before the first task and one after each task");
@@ -82,21 +92,117 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
   for (std::size_t k = 0; k < range_images.size(); ++k) {
     check_range_image(camera, range_images[k], "range image " + std::to_string(k));
   }
+}
 
-  // The candidate surfaces, with their symmetries.
-  struct Part {
-    int object;  // Index in warehouse.objects.
-    ModelSurface surface;
-    std::vector<Eigen::Isometry3d> symmetries;
-    bool placed = false;
-  };
+std::vector<Part> prepare_parts(const world::World& warehouse, const world::World& initial) {
   std::vector<Part> parts;
   for (int i : candidate_parts(warehouse, initial)) {
     const world::WorldObject& object = warehouse.objects[static_cast<std::size_t>(i)];
-    ModelSurface surface(object.name, object.polyhedron->mesh);
+    ModelSurface surface(object.name, object.polyhedron);
     std::vector<Eigen::Isometry3d> symmetries = model_symmetries(surface);
     parts.push_back({i, std::move(surface), std::move(symmetries)});
   }
+  return parts;
+}
+
+// Every object of `world`, placed.
+std::vector<geometry::PlacedPolyhedron> placed_objects(const world::World& world) {
+  std::vector<geometry::PlacedPolyhedron> placed;
+  for (const world::WorldObject& object : world.objects)
+    placed.push_back({object.polyhedron.get(), object.X_WB});
+  return placed;
+}
+
+// Part II's correction (demons::correct_part_pose) of the contacts found within `tolerances`, kept
+// when exact. Every correction of an observed pose is made here, before the world model reaches
+// recognition and its interpenetration check.
+bool correct_within(ObservedTask& task, const geometry::PlacedPolyhedron& fitted,
+                    const std::vector<geometry::PlacedPolyhedron>& environment,
+                    const geometry::ContactTolerances& tolerances, geometry::ContactReport& report) {
+  report = geometry::find_contacts(fitted, environment, tolerances);
+  if (report.status != geometry::ContactStatus::kOk || report.pairs.empty()) return false;
+  // Threshold 0: a fitted pose is never exact to the files' precision, every correction counts.
+  const demons::ObservedPoseCorrection correction =
+      demons::correct_part_pose(fitted, environment, report.pairs, 0.0);
+  if (correction.correction.status != geometry::PoseCorrectionStatus::kExact) return false;
+  task.X_WB = correction.X_WO;
+  task.constrained_dof = correction.correction.constrained_dof();
+  return true;
+}
+
+// Part II: the contacts with the environment, within the sensor's noise, made exact. A part seen by few
+// points is fitted less surely than the noise alone says (a stick seen by its end face tilts by
+// degrees): it penetrates what it stands in, or its contacts lie beyond the noise's tolerances. The
+// contacts are then looked for within the fit's own uncertainty, and the correction they give is kept
+// when it penetrates nothing and the points allow it (within the 99% ellipsoid of their information,
+// chi-square of 6 degrees of freedom).
+void correct_placed_part(ObservedTask& task, const Part& part, const geometry::Polyhedron& polyhedron,
+                         const std::vector<geometry::PlacedPolyhedron>& environment, const Camera& camera,
+                         const CaptureObserverOptions& options) {
+  geometry::ContactTolerances tolerances = options.contact;
+  tolerances.distance = std::max(tolerances.distance, options.noise_factor * options.task.depth_noise_m);
+  tolerances.angle = std::max(tolerances.angle, options.min_angle_rad);
+  const geometry::PlacedPolyhedron fitted{&polyhedron, task.X_WB_fit};
+  geometry::ContactReport report;
+  task.corrected = correct_within(task, fitted, environment, tolerances, report);
+  if (report.status == geometry::ContactStatus::kOk) task.contacts = static_cast<int>(report.pairs.size());
+  if (task.corrected) return;
+
+  const Eigen::Matrix<double, 6, 6> information =
+      pose_information(part.surface, task.observation.fit_points, task.X_WB_fit, camera.X_WC.translation(),
+                       options.task.depth_noise_m);
+  const geometry::ContactTolerances wide = widened_tolerances(tolerances, information, part.surface.radius());
+  if (!(wide.angle > tolerances.angle || wide.distance > tolerances.distance)) return;
+  ObservedTask widened = task;
+  geometry::ContactReport near;
+  if (!correct_within(widened, fitted, environment, wide, near)) return;
+  const bool sound = mahalanobis_sq(information, task.X_WB_fit, widened.X_WB) <= 16.81 &&
+                     geometry::find_contacts({&polyhedron, widened.X_WB}, environment, tolerances).status ==
+                         geometry::ContactStatus::kOk;
+  if (!sound) return;
+  task.X_WB = widened.X_WB;
+  task.constrained_dof = widened.constrained_dof;
+  task.corrected = true;
+  task.widened = true;
+  task.contacts = static_cast<int>(near.pairs.size());
+}
+
+// A part cannot be inside the environment: pose estimates that penetrate it deeper than they may be
+// off (a stick lying across the hole it stands in) are not refined.
+ObserverOptions task_options_in(const std::vector<geometry::PlacedPolyhedron>& scene,
+                                const CaptureObserverOptions& options) {
+  ObserverOptions task_options = options.task;
+  task_options.identification.fit.admissible_depth_m =
+      std::max(options.admissible_depth_m, 5.0 * options.task.depth_noise_m);
+  task_options.identification.fit.admissible = [scene](const ModelSurface& model,
+                                                       const Eigen::Isometry3d& X_WB, double depth) {
+    return std::none_of(scene.begin(), scene.end(), [&](const geometry::PlacedPolyhedron& other) {
+      return geometry::penetrates(model.polyhedron(), X_WB, *other.polyhedron, other.X_WB, depth);
+    });
+  };
+  return task_options;
+}
+
+// The environment carries over; the part joins it under its warehouse name.
+world::World world_after(const world::World& before, const world::WorldObject& waiting,
+                         const Eigen::Isometry3d& X_WB, const std::string& name) {
+  world::WorldObject placed = waiting;
+  placed.X_WB = X_WB;
+  placed.where = {};
+  world::World next = before;
+  next.name = name + "/after-" + placed.name;
+  next.file.clear();
+  next.objects.push_back(std::move(placed));
+  return next;
+}
+
+}  // namespace
+
+CaptureObservation observe_capture(const Camera& camera, const std::vector<RangeImage>& range_images,
+                                   const world::World& warehouse, const world::World& initial,
+                                   const std::string& name, const CaptureObserverOptions& options) {
+  check_range_images(camera, range_images);
+  std::vector<Part> parts = prepare_parts(warehouse, initial);
 
   // Each task: the pair of images around it, with the parts not yet placed.
   CaptureObservation result;
@@ -109,28 +215,10 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
       candidates.push_back(parts[p].surface);
       candidate_part.push_back(p);
     }
-    // A part cannot be inside the environment: pose estimates that penetrate it deeper than they may be
-    // off (a stick lying across the hole it stands in) are not refined.
-    std::vector<geometry::PlacedPolyhedron> scene;
-    for (const world::WorldObject& other : result.worlds.back().objects) {
-      scene.push_back({other.polyhedron.get(), other.X_WB});
-    }
-    ObserverOptions task_options = options.task;
-    task_options.identification.fit.admissible_depth_m =
-        std::max(options.admissible_depth_m, 5.0 * options.task.depth_noise_m);
-    task_options.identification.fit.admissible = [&](const ModelSurface& model, const Eigen::Isometry3d& X_WB,
-                                                     double depth) {
-      const auto part = std::find_if(parts.begin(), parts.end(),
-                                     [&](const Part& p) { return p.surface.name() == model.name(); });
-      if (part == parts.end()) return true;
-      const geometry::Polyhedron& polyhedron =
-          *warehouse.objects[static_cast<std::size_t>(part->object)].polyhedron;
-      return std::none_of(scene.begin(), scene.end(), [&](const geometry::PlacedPolyhedron& other) {
-        return geometry::penetrates(polyhedron, X_WB, *other.polyhedron, other.X_WB, depth);
-      });
-    };
+    const std::vector<geometry::PlacedPolyhedron> environment = placed_objects(result.worlds.back());
     ObservedTask task;
-    task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates, task_options);
+    task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates,
+                                    task_options_in(environment, options));
     if (task.observation.status != TaskObservation::Status::kObserved) {
       result.status = task.observation.status;
       result.failed_task = static_cast<int>(k);
@@ -146,70 +234,9 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
     task.symmetries = static_cast<int>(part.symmetries.size());
     task.X_WB_fit = nearest_symmetric_pose(task.observation.X_WB, part.symmetries, waiting.X_WB.linear());
     task.X_WB = task.X_WB_fit;
+    if (options.correct) correct_placed_part(task, part, *waiting.polyhedron, environment, camera, options);
 
-    // Part II: the contacts with the environment, within the sensor's noise, made exact.
-    if (options.correct) {
-      std::vector<geometry::PlacedPolyhedron> environment;
-      for (const world::WorldObject& other : result.worlds.back().objects) {
-        environment.push_back({other.polyhedron.get(), other.X_WB});
-      }
-      geometry::ContactTolerances tolerances = options.contact;
-      tolerances.distance = std::max(tolerances.distance, options.noise_factor * options.task.depth_noise_m);
-      tolerances.angle = std::max(tolerances.angle, options.min_angle_rad);
-      const geometry::PlacedPolyhedron manipulated{waiting.polyhedron.get(), task.X_WB_fit};
-      const geometry::ContactReport report = geometry::find_contacts(manipulated, environment, tolerances);
-      if (report.status == geometry::ContactStatus::kOk && !report.pairs.empty()) {
-        task.contacts = static_cast<int>(report.pairs.size());
-        const geometry::PoseCorrection correction =
-            geometry::correct_pose(manipulated, environment, report.pairs);
-        if (correction.status == geometry::PoseCorrectionStatus::kExact) {
-          task.X_WB = correction.X_WM;
-          task.corrected = true;
-          task.constrained_dof = correction.constrained_dof();
-        }
-      }
-      // A part seen by few points is fitted less surely than the noise alone says (a stick seen by its
-      // end face tilts by degrees): it penetrates what it stands in, or its contacts lie beyond the
-      // noise's tolerances. The contacts are then looked for within the fit's own uncertainty, and the
-      // correction they give is kept when it penetrates nothing and the points allow it (within the
-      // 99% ellipsoid of their information, chi-square of 6 degrees of freedom).
-      if (!task.corrected) {
-        const Eigen::Matrix<double, 6, 6> information =
-            pose_information(part.surface, task.observation.fit_points, task.X_WB_fit,
-                             camera.X_WC.translation(), options.task.depth_noise_m);
-        const geometry::ContactTolerances wide =
-            widened_tolerances(tolerances, information, part.surface.radius());
-        if (wide.angle > tolerances.angle || wide.distance > tolerances.distance) {
-          const geometry::ContactReport near = geometry::find_contacts(manipulated, environment, wide);
-          if (near.status == geometry::ContactStatus::kOk && !near.pairs.empty()) {
-            const geometry::PoseCorrection correction =
-                geometry::correct_pose(manipulated, environment, near.pairs);
-            const bool sound =
-                correction.status == geometry::PoseCorrectionStatus::kExact &&
-                mahalanobis_sq(information, task.X_WB_fit, correction.X_WM) <= 16.81 &&
-                geometry::find_contacts({waiting.polyhedron.get(), correction.X_WM}, environment, tolerances)
-                        .status == geometry::ContactStatus::kOk;
-            if (sound) {
-              task.X_WB = correction.X_WM;
-              task.corrected = true;
-              task.widened = true;
-              task.contacts = static_cast<int>(near.pairs.size());
-              task.constrained_dof = correction.constrained_dof();
-            }
-          }
-        }
-      }
-    }
-
-    // The environment carries over; the part joins it under its warehouse name.
-    world::WorldObject placed = waiting;
-    placed.X_WB = task.X_WB;
-    placed.where = {};
-    world::World next = result.worlds.back();
-    next.name = name + "/after-" + placed.name;
-    next.file.clear();
-    next.objects.push_back(std::move(placed));
-    result.worlds.push_back(std::move(next));
+    result.worlds.push_back(world_after(result.worlds.back(), waiting, task.X_WB, name));
     result.tasks.push_back(std::move(task));
   }
   return result;

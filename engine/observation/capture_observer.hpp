@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/observation/observer.hpp"
 #include "engine/world/world.hpp"
@@ -52,7 +53,7 @@ struct CaptureObserverOptions {
   /// times the depth noise) are set aside (pose_fit.hpp, PoseFitOptions::admissible): an estimate may be
   /// off by that much, a part cannot be inside another.
   double admissible_depth_m = 0.005;
-  double min_angle_rad = 3.0 * 3.14159265358979323846 / 180.0;
+  double min_angle_rad = geometry::radians(3.0);
 };
 
 /// The outcome of observing a capture.

@@ -10,6 +10,8 @@
 
 #include <random>
 
+#include "engine/demons/task_environment.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/polyhedron.hpp"
 #include "engine/observation/model_symmetry.hpp"
 #include "tests/observation/observation_scenes.hpp"
@@ -97,7 +99,7 @@ TEST(CaptureObserver, TwoTasksAreObservedAtTheirTruePosesUpright) {
       for (int k = 0; k < 2; ++k) {
         const Eigen::Isometry3d& X_WB = result.tasks[k].X_WB;
         EXPECT_LT((X_WB.translation() - truth[k].translation()).norm(), 0.003) << k;
-        EXPECT_LT(rotation_angle(X_WB.linear(), truth[k].linear()), 2.0 * kPi / 180.0) << k;
+        EXPECT_LT(rotation_angle(X_WB.linear(), truth[k].linear()), geometry::radians(2.0)) << k;
         // Part II: resting on the table fixes z, roll and pitch exactly and keeps the fit's x, y and yaw.
         const Eigen::Isometry3d& X_WB_fit = result.tasks[k].X_WB_fit;
         ASSERT_TRUE(result.tasks[k].corrected) << k;
@@ -116,6 +118,41 @@ TEST(CaptureObserver, TwoTasksAreObservedAtTheirTruePosesUpright) {
       EXPECT_EQ(result.worlds[2].objects[2].name, "stick1");
     }
   }
+}
+
+// Part II runs once: observe_capture() corrects each fitted pose with demons::correct_part_pose(), the
+// one policy, before the world model reaches recognition; the same policy on the observed post world
+// (what the goal demons run, at the files' precision) then finds nothing left to correct.
+TEST(CaptureObserver, ObservedPosesLeavePartTwoNothingToCorrectAfterwards) {
+  const Workshop setup;
+  const Camera camera = test_camera();
+  const Placed table{&setup.table, Eigen::Isometry3d::Identity()};
+  const Eigen::Isometry3d X_WBox = at(0.01, -0.02, 0.0, 0.3);
+  const std::vector<RangeImage> images = {
+      add_noise(render_depth(camera, {table}), 0.001, 0.01, 7),
+      add_noise(render_depth(camera, {table, {&setup.box, X_WBox}}), 0.001, 0.01, 8)};
+  CaptureObserverOptions options;
+  options.task.depth_noise_m = 0.001;
+  const CaptureObservation result =
+      observe_capture(camera, images, setup.warehouse, setup.initial, "one", options);
+  ASSERT_EQ(result.status, CaptureObservation::Status::kObserved) << result.tasks.back().observation.summary;
+  ASSERT_TRUE(result.tasks[0].corrected);
+  const world::WorldObject& box = result.worlds[1].objects[1];
+  const std::vector<geometry::PlacedPolyhedron> environment = {
+      {result.worlds[1].objects[0].polyhedron.get(), result.worlds[1].objects[0].X_WB}};
+  const geometry::PlacedPolyhedron placed{box.polyhedron.get(), box.X_WB};
+  const geometry::ContactReport report = geometry::find_contacts(placed, environment, options.contact);
+  ASSERT_EQ(report.status, geometry::ContactStatus::kOk);
+  ASSERT_FALSE(report.pairs.empty());
+  const demons::ObservedPoseCorrection again =
+      demons::correct_part_pose(placed, environment, report.pairs, 1e-6);
+  EXPECT_FALSE(again.applied) << again.sentence("box1");
+  EXPECT_LT(again.correction.max_residual_before, 1e-9);
+  // The fitted pose itself, given to the same policy, is corrected as observe_capture() corrected it.
+  const demons::ObservedPoseCorrection first = demons::correct_part_pose(
+      {box.polyhedron.get(), result.tasks[0].X_WB_fit}, environment, report.pairs, 1e-6);
+  EXPECT_TRUE(first.applied);
+  EXPECT_TRUE(first.X_WO.isApprox(box.X_WB, 1e-9));
 }
 
 //   stick 20 x 20 mm, 2 mm proud      the camera sees its end face alone (about 60 points at
