@@ -11,8 +11,8 @@ namespace {
 using namespace testing;
 
 struct Fixture {
-  TriangleMesh table = box_between({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
-  TriangleMesh block = box_between({-0.03, -0.03, 0}, {0.03, 0.03, 0.06});
+  TriangleMesh table = geometry::box_mesh({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
+  TriangleMesh block = geometry::box_mesh({-0.03, -0.03, 0}, {0.03, 0.03, 0.06});
   Scene scene;
   SensorOptions options;
   Fixture() {

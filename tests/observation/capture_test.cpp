@@ -3,11 +3,11 @@
 #include "engine/observation/capture.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 
 #include "engine/geometry/angle.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::observation {
 namespace {
@@ -17,7 +17,6 @@ namespace fs = std::filesystem;
 class CaptureFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-capture-" + std::to_string(::getpid()));
     fs::create_directories(dir_ / "frames");
     for (int i = 0; i < 3; ++i)
       write_bytes("frames/b" + std::to_string(i) + ".png", encode_png(GreyImage(8, 6, 50)));
@@ -28,7 +27,6 @@ class CaptureFile : public ::testing::Test {
     write_bytes("warehouse.yaml", "world: w\nobjects: []\n");
     write_bytes("initial.yaml", "world: i\nobjects: []\n");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   void write_bytes(const std::string& name, const std::string& bytes) {
     std::ofstream(dir_ / name, std::ios::binary) << bytes;
@@ -78,7 +76,7 @@ class CaptureFile : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
+  apo::testing::ScratchFolder dir_{"capture"};
 };
 
 TEST_F(CaptureFile, LoadsEveryFieldWithPathsRelativeToTheManifest) {

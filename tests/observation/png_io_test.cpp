@@ -3,13 +3,13 @@
 
 #include <gtest/gtest.h>
 #include <png.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
 
 #include "engine/core/input_error.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::observation {
 namespace {
@@ -18,11 +18,6 @@ namespace fs = std::filesystem;
 
 class PngIo : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-png-io-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path write(const std::string& name, const std::string& bytes) {
     const fs::path path = dir_ / name;
     std::ofstream(path, std::ios::binary) << bytes;
@@ -39,7 +34,7 @@ class PngIo : public ::testing::Test {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
   }
-  fs::path dir_;
+  apo::testing::ScratchFolder dir_{"png-io"};
 };
 
 TEST_F(PngIo, GreyRoundTripKeepsEveryPixel) {
@@ -115,7 +110,9 @@ TEST_F(PngIo, ColourPngIsInputError) {
   expect_input_error(read_grey_png, path, "found a 8-bit RGB PNG");
 }
 
-TEST_F(PngIo, FolderIsInputError) { expect_input_error(read_grey_png, dir_, "image file is a directory"); }
+TEST_F(PngIo, FolderIsInputError) {
+  expect_input_error(read_grey_png, dir_.path(), "image file is a directory");
+}
 
 TEST_F(PngIo, DeviceIsRefusedUnread) {
   // A depth image linked to the random device said "does not exist".

@@ -112,8 +112,8 @@ TEST(TemporalSegmentation, HysteresisAndMinimumDurations) {
   EXPECT_TRUE(segment_activity({}, options).empty());
 }
 
-const TriangleMesh kTable = box_between({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
-const TriangleMesh kBlock = box_between({-0.025, -0.025, 0}, {0.025, 0.025, 0.05});
+const TriangleMesh kTable = geometry::box_mesh({-0.5, -0.5, -0.05}, {0.5, 0.5, 0});
+const TriangleMesh kBlock = geometry::box_mesh({-0.025, -0.025, 0}, {0.025, 0.025, 0.05});
 
 TEST(TemporalSegmentation, NoiseAndFlickerWithoutMotionGiveNoTask) {
   for (const std::uint64_t seed : {1, 2, 3}) {
