@@ -3,9 +3,11 @@
 #include "engine/observation/capture.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
+
+#include "engine/geometry/angle.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::observation {
 namespace {
@@ -15,7 +17,6 @@ namespace fs = std::filesystem;
 class CaptureFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-capture-" + std::to_string(::getpid()));
     fs::create_directories(dir_ / "frames");
     for (int i = 0; i < 3; ++i)
       write_bytes("frames/b" + std::to_string(i) + ".png", encode_png(GreyImage(8, 6, 50)));
@@ -26,7 +27,6 @@ class CaptureFile : public ::testing::Test {
     write_bytes("warehouse.yaml", "world: w\nobjects: []\n");
     write_bytes("initial.yaml", "world: i\nobjects: []\n");
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   void write_bytes(const std::string& name, const std::string& bytes) {
     std::ofstream(dir_ / name, std::ios::binary) << bytes;
@@ -76,7 +76,7 @@ class CaptureFile : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
+  apo::testing::ScratchFolder dir_{"capture"};
 };
 
 TEST_F(CaptureFile, LoadsEveryFieldWithPathsRelativeToTheManifest) {
@@ -90,8 +90,8 @@ TEST_F(CaptureFile, LoadsEveryFieldWithPathsRelativeToTheManifest) {
   EXPECT_EQ(capture.camera.cy, 2.5);
   EXPECT_TRUE(capture.camera.X_WC.translation().isApprox(Eigen::Vector3d(0, -0.5, 0.6)));
   // R = Rz(10) Ry(0) Rx(-130), degrees.
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(-130 * M_PI / 180, Eigen::Vector3d::UnitX()))
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(geometry::radians(10), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-geometry::radians(130), Eigen::Vector3d::UnitX()))
                                 .toRotationMatrix();
   EXPECT_TRUE(capture.camera.X_WC.linear().isApprox(R, 1e-12));
   EXPECT_EQ(capture.depth_scale, 0.0001);
@@ -111,7 +111,7 @@ TEST_F(CaptureFile, QuaternionPoseIsAccepted) {
       manifest("  pose:",
                "  pose: {position: [1, 2, 3], quaternion: [0.7071067811865476, 0.7071067811865476, 0, 0]}"));
   EXPECT_TRUE(capture.camera.X_WC.linear().isApprox(
-      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(), 1e-12));
+      Eigen::AngleAxisd(geometry::kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(), 1e-12));
 }
 
 TEST_F(CaptureFile, SavedManifestLoadsBackTheSameCapture) {
@@ -144,6 +144,8 @@ TEST_F(CaptureFile, BadManifestsNameTheLineAndColumn) {
   expect_error(manifest("  width: 8", "  width: eight"), 3, 10, "positive integer");
   expect_error(manifest("fps: 30", "fps: [30]"), 11, 6, "finite number");
   expect_error(manifest("depth_scale: 0.0001", "depth_scale: 0"), 10, 14, "must be positive");
+  // Issue 14: a scale that makes every depth overflow is refused where it is written.
+  expect_error(manifest("depth_scale: 0.0001", "depth_scale: 1e300"), 10, 14, "must be at most 1 metres");
   expect_error(manifest("  pose:", "  pose: {position: [0, 0], rpy: [0, 0, 0]}"), 9, 20, "list of 3 numbers");
   expect_error(manifest("  pose:", "  pose: {position: [0, 0, 0], quaternion: [2, 0, 0, 0]}"), 9, 43,
                "unit norm");
