@@ -3,11 +3,12 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <boost/container/small_vector.hpp>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "engine/core/demand.hpp"
 
@@ -60,8 +61,6 @@ namespace detail {
 namespace {
 
 using Eigen::Vector3d;
-
-constexpr double kPi = std::numbers::pi;
 
 // A unit vector perpendicular to the unit vector `u`.
 Vector3d any_perpendicular(const Vector3d& u) {
@@ -144,6 +143,23 @@ Eigen::Matrix3d scatter_of(std::span<const Vector3d> directions) {
   return scatter;
 }
 
+// The plane through two directions nearly farthest apart (the farthest from the first direction, then
+// the farthest from that one), in time linear in the directions.
+PlaneFit extreme_pair_plane(std::span<const Vector3d> directions) {
+  auto farthest_from = [&](const Vector3d& u) {
+    return *std::min_element(directions.begin(), directions.end(),
+                             [&](const Vector3d& a, const Vector3d& b) { return u.dot(a) < u.dot(b); });
+  };
+  const Vector3d a = farthest_from(directions[0]);
+  const Vector3d b = farthest_from(a);
+  const Vector3d cross = a.cross(b);
+  if (!(cross.norm() > 1e-12)) return {};
+  const Vector3d pole = cross.normalized();
+  double worst = 0.0;
+  for (const auto& n : directions) worst = std::max(worst, std::abs(n.dot(pole)));
+  return {pole, worst};
+}
+
 }  // namespace
 
 PlaneFit best_plane(std::span<const Vector3d> directions) {
@@ -165,20 +181,89 @@ std::optional<PlaneFit> plane_within(std::span<const Vector3d> directions, doubl
   if (k <= 2) return best_plane(directions);
   // A quick rejection: a plane with every |n . pole| <= m has sum (n . pole)^2 <= k m^2, which bounds the
   // smallest eigenvalue of the scatter sum n n^T, itself at least 4 det / trace^2.
+  // Both rejections hold only where max_abs_dot is well above rounding (the determinant is rounded to
+  // about 1e-16 of trace^3, the least-squares pole to about 1e-8): below, at a tolerance of zero say,
+  // directions coplanar up to rounding would be rejected.
+  const bool rejections_sound = max_abs_dot > 1e-7;
   const Eigen::Matrix3d scatter = scatter_of(directions);
   const double trace = scatter.trace();
-  if (4.0 * scatter.determinant() > static_cast<double>(k) * max_abs_dot * max_abs_dot * trace * trace) {
+  if (rejections_sound &&
+      4.0 * scatter.determinant() > static_cast<double>(k) * max_abs_dot * max_abs_dot * trace * trace) {
     return std::nullopt;
   }
   // The least-squares plane next: often good enough, and its sum of squares bounds the minimax from
   // below (minimax >= largest |n . pole| of the least-squares plane / sqrt(k)), which rejects most sets.
   const PlaneFit least_squares = least_squares_plane(directions, scatter);
   if (least_squares.max_abs_dot <= max_abs_dot) return least_squares;
-  if (least_squares.max_abs_dot > max_abs_dot * std::sqrt(static_cast<double>(k))) return std::nullopt;
+  if (rejections_sound && least_squares.max_abs_dot > max_abs_dot * std::sqrt(static_cast<double>(k))) {
+    return std::nullopt;
+  }
+  // Many directions: the plane through the two farthest apart as well (exact for directions on one great
+  // circle), instead of the search over every pair, which is cubic in the directions.
+  if (k > kMaxPairwisePlaneDirections) {
+    const PlaneFit fit =
+        std::min(least_squares, extreme_pair_plane(directions),
+                 [](const PlaneFit& a, const PlaneFit& b) { return a.max_abs_dot < b.max_abs_dot; });
+    if (fit.max_abs_dot <= max_abs_dot) return fit;
+    return std::nullopt;
+  }
   const PlaneFit fit = best_plane_from(directions, least_squares);
   if (fit.max_abs_dot <= max_abs_dot) return fit;
   return std::nullopt;
 }
+
+namespace {
+
+// Unit directions (group means) bucketed on a grid over [-1, 1]^3 whose cells are no narrower than the
+// chord between two directions the grouping joins, so that a direction's partners are all in the 27 cells
+// around it: grouping takes time near-linear in the directions, however many distinct groups they make.
+class DirectionGrid {
+ public:
+  explicit DirectionGrid(double cos_tol) : cell_(std::sqrt(std::max(0.0, 2.0 * (1.0 - cos_tol))) + 1e-7) {}
+
+  void insert(int id, const Vector3d& u) { cells_[key(u)].push_back(id); }
+  void erase(int id, const Vector3d& u) {
+    auto& ids = cells_[key(u)];
+    ids.erase(std::find(ids.begin(), ids.end(), id));
+  }
+  /// Calls visit(id) for every id whose direction lies in the cells around `u`.
+  template <typename Visit>
+  void visit_near(const Vector3d& u, Visit visit) const {
+    const Key centre = key(u);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy)
+        for (std::int64_t dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find({centre[0] + dx, centre[1] + dy, centre[2] + dz});
+          if (it == cells_.end()) continue;
+          for (int id : it->second) visit(id);
+        }
+  }
+
+ private:
+  using Key = std::array<std::int64_t, 3>;
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {  // splitmix64's finaliser, over the three cells
+      auto mix = [](std::uint64_t x) {
+        x += 0x9e3779b97f4a7c15ULL;
+        x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+        return x ^ (x >> 31);
+      };
+      return static_cast<std::size_t>(
+          mix(static_cast<std::uint64_t>(k[0]) ^
+              mix(static_cast<std::uint64_t>(k[1]) ^ mix(static_cast<std::uint64_t>(k[2])))));
+    }
+  };
+  Key key(const Vector3d& u) const {
+    return {static_cast<std::int64_t>(std::floor(u.x() / cell_)),
+            static_cast<std::int64_t>(std::floor(u.y() / cell_)),
+            static_cast<std::int64_t>(std::floor(u.z() / cell_))};
+  }
+  double cell_;
+  std::unordered_map<Key, std::vector<int>, KeyHash> cells_;
+};
+
+}  // namespace
 
 std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, double angle_tolerance,
                                        std::vector<int>& group_of_input) {
@@ -189,58 +274,88 @@ std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, d
     last_cos = std::cos(angle_tolerance);
   }
   const double cos_tol = last_cos;
-  boost::container::small_vector<Vector3d, 8> sums;
-  std::vector<Vector3d> means;
-  means.reserve(unit_normals.size());
+  // Groups by creation id; the grid holds the means of the groups alive.
+  std::vector<Vector3d> sums, means;
+  DirectionGrid grid(cos_tol);
   group_of_input.assign(unit_normals.size(), -1);
   // Each direction joins the first group whose mean is within the tolerance, else starts a group.
   for (std::size_t i = 0; i < unit_normals.size(); ++i) {
     const Vector3d& u = unit_normals[i];
     int found = -1;
-    for (std::size_t g = 0; g < means.size(); ++g) {
-      if (u.dot(means[g]) >= cos_tol) {
-        found = static_cast<int>(g);
-        break;
-      }
-    }
+    grid.visit_near(u, [&](int g) {
+      if ((found < 0 || g < found) && u.dot(means[g]) >= cos_tol) found = g;
+    });
     if (found < 0) {
+      found = static_cast<int>(means.size());
       sums.push_back(u);
       means.push_back(u);
-      found = static_cast<int>(means.size()) - 1;
+      grid.insert(found, u);
     } else {
+      grid.erase(found, means[found]);
       sums[found] += u;
       means[found] = sums[found].normalized();
+      grid.insert(found, means[found]);
     }
     group_of_input[i] = found;
   }
   // Means may drift together as groups grow: merge groups whose means come within the tolerance, so that
-  // distinct groups are always more than the tolerance apart.
-  for (bool merged = true; merged;) {
-    merged = false;
-    for (std::size_t a = 0; a < means.size() && !merged; ++a) {
-      for (std::size_t b = a + 1; b < means.size() && !merged; ++b) {
-        if (means[a].dot(means[b]) < cos_tol) continue;
-        sums[a] += sums[b];
-        means[a] = sums[a].normalized();
-        sums.erase(sums.begin() + static_cast<std::ptrdiff_t>(b));
-        means.erase(means.begin() + static_cast<std::ptrdiff_t>(b));
-        for (int& g : group_of_input) {
-          if (g == static_cast<int>(b)) g = static_cast<int>(a);
-          if (g > static_cast<int>(b)) --g;
-        }
-        merged = true;
-      }
+  // distinct groups are always more than the tolerance apart. Pairs merge (the later group into the
+  // earlier) in the order a rescan from the first group after each merge finds them: since a merge moves
+  // one mean only, the next pair is that mean with the first earlier group near it, else one further on.
+  const int count = static_cast<int>(means.size());
+  std::vector<int> merged_into(count, -1);
+  auto partner = [&](int a, bool earlier) {
+    int best = -1;
+    grid.visit_near(means[a], [&](int b) {
+      if (b == a || (earlier ? b > a : b < a) || (best >= 0 && b > best)) return;
+      if (means[a].dot(means[b]) >= cos_tol) best = b;
+    });
+    return best;
+  };
+  auto merge = [&](int a, int b) {  // b into a
+    grid.erase(b, means[b]);
+    grid.erase(a, means[a]);
+    merged_into[b] = a;
+    sums[a] += sums[b];
+    means[a] = sums[a].normalized();
+    grid.insert(a, means[a]);
+  };
+  for (int a = 0; a < count;) {
+    const int b = merged_into[a] >= 0 ? -1 : partner(a, false);
+    if (b < 0) {
+      ++a;
+      continue;
+    }
+    merge(a, b);
+    for (int p = partner(a, true); p >= 0; p = partner(a, true)) {
+      merge(p, a);
+      a = p;
     }
   }
-  return means;
+  // The groups left, in creation order.
+  std::vector<int> index(count, -1);
+  std::vector<Vector3d> kept;
+  for (int g = 0; g < count; ++g) {
+    if (merged_into[g] >= 0) continue;
+    index[g] = static_cast<int>(kept.size());
+    kept.push_back(means[g]);
+  }
+  for (int& g : group_of_input) {
+    while (merged_into[g] >= 0) g = merged_into[g];
+    g = index[g];
+  }
+  return kept;
 }
 
 }  // namespace detail
 
 namespace {
 
-using detail::kPi;
 using Eigen::Vector3d;
+
+// The sine of the angle below which two directions computed by rounding from one are the same: the
+// rounding of a normalised direction is about 1e-16.
+constexpr double kRoundingSin = 1e-12;
 
 // The angle tolerance and the trigonometric values of it that the tests use, computed once.
 struct Tolerance {
@@ -367,41 +482,39 @@ std::optional<Vector3d> pole_of_spanned_plane(const std::vector<Vector3d>& n, co
   return pole;
 }
 
-// Rank 3: F, G, H or I, from the admissible vertices of the cone. When the directions span space the
-// admissible cone is pointed, so it is the cone of its extreme rays, each of which lies on two constraint
-// planes: a vertex candidate is +-(n_i x n_j), admissible when no constraint forbids it (within the
-// tolerance). The dimension of what they span is the detaching DOF.
-void classify_spatial(Classification& out, const Tolerance& t) {
-  const auto& n = out.directions_W;
+// The admissible vertices of the cone of the directions `n`, without near-duplicates: when the directions
+// span space the admissible cone is pointed, so it is the cone of its extreme rays, each of which lies on
+// two constraint planes: a vertex candidate is +-(n_i x n_j), admissible when no constraint forbids it
+// (within the tolerance). A candidate near a vertex already found is skipped before its constraints are
+// tested, and the test stops at the first constraint that forbids it.
+boost::container::small_vector<Vector3d, 16> admissible_vertices(const std::vector<Vector3d>& n,
+                                                                 const Tolerance& t) {
   const double sin_tol = t.sin, cos_tol = t.cos;
-  // The admissible vertex candidates, without near-duplicates.
   boost::container::small_vector<Vector3d, 16> vertices;
   for (std::size_t i = 0; i < n.size(); ++i) {
     for (std::size_t j = i + 1; j < n.size(); ++j) {
       const Vector3d cross = n[i].cross(n[j]);
       if (cross.norm() < std::max(sin_tol, 1e-12)) continue;  // parallel or opposite: no vertex of their own
       for (const Vector3d& v : {Vector3d(cross.normalized()), Vector3d(-cross.normalized())}) {
-        bool admissible = true;
-        for (const auto& m : n) admissible = admissible && m.dot(v) >= -sin_tol;
-        if (!admissible) continue;
         const bool seen = std::any_of(vertices.begin(), vertices.end(),
                                       [&](const Vector3d& w) { return w.dot(v) >= cos_tol; });
-        if (!seen) vertices.push_back(v);
+        if (seen) continue;
+        const bool admissible =
+            std::all_of(n.begin(), n.end(), [&](const Vector3d& m) { return m.dot(v) >= -sin_tol; });
+        if (admissible) vertices.push_back(v);
       }
     }
   }
-  out.maintaining_basis_W = DirectionBasis(3, 0);
-  if (vertices.empty()) {
-    out.relation = Relation::I;
-    out.detaching_basis_W = DirectionBasis(3, 0);
-    out.region = {RegionKind::kEmpty, Vector3d::Zero(), Vector3d::Zero(), {}};
-    return;
-  }
-  // H: near some admissible vertex lies the pole of a plane that some of the directions lie on (within the
-  // tolerance) and positively span, with all the others strictly on the pole's side. The pole is refitted
-  // to those directions: vertices from two close directions are too unsteady to compare with each other.
-  Vector3d mean = Vector3d::Zero();
-  for (const auto& v : vertices) mean += v;
+  return vertices;
+}
+
+// H: near some admissible vertex (or their mean `mean`) lies the pole of a plane that some of the
+// directions lie on (within the tolerance) and positively span, with all the others strictly on the pole's
+// side. The pole is refitted to those directions: vertices from two close directions are too unsteady to
+// compare with each other.
+std::optional<Vector3d> pole_near_vertices(const std::vector<Vector3d>& n,
+                                           const boost::container::small_vector<Vector3d, 16>& vertices,
+                                           const Vector3d& mean, const Tolerance& t) {
   boost::container::small_vector<Vector3d, 16> rough(vertices.begin(), vertices.end());
   if (mean.norm() > 1e-9) rough.push_back(mean.normalized());
   boost::container::small_vector<std::uint64_t, 16> tried;  // sets of directions near each rough pole tried
@@ -412,46 +525,68 @@ void classify_spatial(Classification& out, const Tolerance& t) {
     }
     if (n.size() <= 64 && std::find(tried.begin(), tried.end(), near) != tried.end()) continue;
     tried.push_back(near);
-    if (const auto pole = pole_of_spanned_plane(n, v, t)) {
-      out.relation = Relation::H;
-      out.detaching_basis_W = columns({*pole});
-      out.region = {RegionKind::kPole, Vector3d::Zero(), *pole, {}};
-      return;
-    }
+    if (const auto pole = pole_of_spanned_plane(n, v, t)) return pole;
   }
-  // An arc of a great circle (all vertices within half the tolerance of one plane, as an opposite pair
-  // within the tolerance makes): G. Its ends are the two vertices farthest apart.
-  const auto plane = detail::plane_within({vertices.data(), vertices.size()}, t.sin_half);
-  if (plane) {
-    std::size_t s = 0, e = 0;
-    double smallest = 2.0;
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-      for (std::size_t j = i + 1; j < vertices.size(); ++j) {
-        if (vertices[i].dot(vertices[j]) < smallest) {
-          smallest = vertices[i].dot(vertices[j]);
-          s = i;
-          e = j;
-        }
+  return std::nullopt;
+}
+
+// G: the vertices on an arc of the great circle of pole `q`. Its ends are the two vertices farthest apart.
+void classify_arc(Classification& out, const boost::container::small_vector<Vector3d, 16>& vertices,
+                  const Vector3d& q) {
+  std::size_t s = 0, e = 0;
+  double smallest = 2.0;
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    for (std::size_t j = i + 1; j < vertices.size(); ++j) {
+      if (vertices[i].dot(vertices[j]) < smallest) {
+        smallest = vertices[i].dot(vertices[j]);
+        s = i;
+        e = j;
       }
     }
-    const Vector3d q = plane->pole;
-    auto onto_plane = [&](const Vector3d& v) -> Vector3d { return (v - v.dot(q) * q).normalized(); };
-    const Vector3d start = onto_plane(vertices[s]);
-    const Vector3d end = onto_plane(vertices[e]);
-    // The middle of the arc: of the two directions perpendicular to its chord, the one the constraints
-    // admit (the only sound choice when the arc is a half circle).
-    Vector3d middle = start + end;
-    if (middle.norm() < 1e-6) middle = q.cross(start);
-    middle = onto_plane(middle);
-    double worst_plus = 1.0, worst_minus = 1.0;
-    for (const auto& m : n) {
-      worst_plus = std::min(worst_plus, m.dot(middle));
-      worst_minus = std::min(worst_minus, -m.dot(middle));
-    }
-    if (worst_minus > worst_plus) middle = -middle;
-    out.relation = Relation::G;
-    out.detaching_basis_W = plane_basis(detail::canonical_axis(q));
-    out.region = {RegionKind::kArc, Vector3d::Zero(), Vector3d::Zero(), {start, middle, end}};
+  }
+  auto onto_plane = [&](const Vector3d& v) -> Vector3d { return (v - v.dot(q) * q).normalized(); };
+  const Vector3d start = onto_plane(vertices[s]);
+  const Vector3d end = onto_plane(vertices[e]);
+  // The middle of the arc: of the two directions perpendicular to its chord, the one the constraints
+  // admit (the only sound choice when the arc is a half circle).
+  Vector3d middle = start + end;
+  if (middle.norm() < 1e-6) middle = q.cross(start);
+  middle = onto_plane(middle);
+  double worst_plus = 1.0, worst_minus = 1.0;
+  for (const auto& m : out.directions_W) {
+    worst_plus = std::min(worst_plus, m.dot(middle));
+    worst_minus = std::min(worst_minus, -m.dot(middle));
+  }
+  if (worst_minus > worst_plus) middle = -middle;
+  out.relation = Relation::G;
+  out.detaching_basis_W = plane_basis(detail::canonical_axis(q));
+  out.region = {RegionKind::kArc, Vector3d::Zero(), Vector3d::Zero(), {start, middle, end}};
+}
+
+// Rank 3: F, G, H or I, from the admissible vertices of the cone. The dimension of what they span is the
+// detaching DOF.
+void classify_spatial(Classification& out, const Tolerance& t) {
+  const auto& n = out.directions_W;
+  auto vertices = admissible_vertices(n, t);
+  out.maintaining_basis_W = DirectionBasis(3, 0);
+  if (vertices.empty()) {
+    out.relation = Relation::I;
+    out.detaching_basis_W = DirectionBasis(3, 0);
+    out.region = {RegionKind::kEmpty, Vector3d::Zero(), Vector3d::Zero(), {}};
+    return;
+  }
+  Vector3d mean = Vector3d::Zero();
+  for (const auto& v : vertices) mean += v;
+  if (const auto pole = pole_near_vertices(n, vertices, mean, t)) {
+    out.relation = Relation::H;
+    out.detaching_basis_W = columns({*pole});
+    out.region = {RegionKind::kPole, Vector3d::Zero(), *pole, {}};
+    return;
+  }
+  // An arc of a great circle (all vertices within half the tolerance of one plane, as an opposite pair
+  // within the tolerance makes): G.
+  if (const auto plane = detail::plane_within({vertices.data(), vertices.size()}, t.sin_half)) {
+    classify_arc(out, vertices, plane->pole);
     return;
   }
   // A spherical polygon: F. Its vertices in counterclockwise order about their mean.
@@ -499,7 +634,10 @@ Classification classify(std::span<const Eigen::Vector3d> normals_W, double angle
     // Distinct groups are more than the tolerance apart, so only one group, or an opposite pair, is
     // collinear.
     classify_collinear(out);
-  } else if (const auto plane = detail::plane_within(n, t.sin)) {
+  } else if (const auto plane = detail::plane_within(n, std::max(t.sin, kRoundingSin))) {
+    // Directions coplanar up to rounding (exactly coplanar ones, once normalised) are coplanar whatever
+    // the tolerance: at a tolerance of zero they would otherwise go to the spatial classification, which
+    // is quadratic in the directions and sees the rounding as a cone.
     classify_coplanar(out, plane->pole, tol);
   } else {
     classify_spatial(out, t);

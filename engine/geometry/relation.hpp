@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/angle.hpp"
+
 namespace apo::geometry {
 
 /// S: no contact; A..I as in Fig. 8 of the paper.
@@ -82,7 +84,7 @@ struct Classification {
 };
 
 /// Default angle tolerance for grouping contact directions: 2 degrees.
-inline constexpr double kDefaultAngleTolerance = 2.0 * 3.14159265358979323846 / 180.0;
+inline constexpr double kDefaultAngleTolerance = radians(2.0);
 
 /// Classifies contact directions (outward normals of the environment faces, pointing towards the
 /// manipulated object) into one of the ten relations. Normals need not be unit length but must be finite
@@ -106,6 +108,11 @@ namespace detail {
 /// least-squares plane and the planes through two directions.
 inline constexpr std::size_t kMaxExhaustivePlaneDirections = 12;
 
+/// Above this many directions plane_within() tries the least-squares plane and the plane through two
+/// directions farthest apart only, not the planes through every two directions (which takes time cubic in
+/// the directions).
+inline constexpr std::size_t kMaxPairwisePlaneDirections = 64;
+
 /// A plane through the origin (its unit `pole`) and the largest |n . pole| over the directions fitted.
 struct PlaneFit {
   Eigen::Vector3d pole = Eigen::Vector3d::UnitZ();
@@ -117,7 +124,8 @@ struct PlaneFit {
 PlaneFit best_plane(std::span<const Eigen::Vector3d> directions);
 
 /// A plane through the origin with every unit direction within `max_abs_dot` of it (|n . pole|), or
-/// nullopt when there is none; cheaper than best_plane() when the answer is clear.
+/// nullopt when there is none; cheaper than best_plane() when the answer is clear. Above
+/// kMaxPairwisePlaneDirections directions it may miss a plane that only a search over pairs finds.
 std::optional<PlaneFit> plane_within(std::span<const Eigen::Vector3d> directions, double max_abs_dot);
 
 /// Groups unit directions: each joins the first group whose mean is within `angle_tolerance`, and groups

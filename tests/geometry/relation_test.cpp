@@ -9,12 +9,14 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <random>
 #include <stdexcept>
 #include <vector>
+
+#include "engine/geometry/angle.hpp"
 
 namespace apo::geometry {
 namespace {
@@ -22,8 +24,7 @@ namespace {
 using Eigen::Vector3d;
 using Normals = std::vector<Vector3d>;
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = radians(1.0);
 
 Relation relation_of(const Normals& normals, double tol = kDefaultAngleTolerance) {
   return classify(normals, tol).relation;
@@ -658,6 +659,80 @@ TEST(Relation, NearDuplicatesWithinToleranceAreOneGroup) {
   EXPECT_EQ(c.relation, Relation::A);
   EXPECT_EQ(c.directions_W.size(), 1u);
   EXPECT_EQ(relation_of(Normals{polar(0), polar(3 * kDeg)}), Relation::C);
+}
+
+// The grouping as the definition states it, by a scan of every group: each direction joins the first group
+// whose mean is within the tolerance, then the first pair of groups within it is merged, again and again.
+std::vector<Vector3d> reference_groups(const Normals& unit, double tol, std::vector<int>& group_of) {
+  const double cos_tol = std::cos(tol);
+  std::vector<Vector3d> sums, means;
+  group_of.assign(unit.size(), -1);
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    int found = -1;
+    for (std::size_t g = 0; g < means.size() && found < 0; ++g)
+      if (unit[i].dot(means[g]) >= cos_tol) found = static_cast<int>(g);
+    if (found < 0) {
+      sums.push_back(unit[i]);
+      means.push_back(unit[i]);
+      found = static_cast<int>(means.size()) - 1;
+    } else {
+      sums[found] += unit[i];
+      means[found] = sums[found].normalized();
+    }
+    group_of[i] = found;
+  }
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t a = 0; a < means.size() && !merged; ++a)
+      for (std::size_t b = a + 1; b < means.size() && !merged; ++b) {
+        if (means[a].dot(means[b]) < cos_tol) continue;
+        sums[a] += sums[b];
+        means[a] = sums[a].normalized();
+        sums.erase(sums.begin() + static_cast<std::ptrdiff_t>(b));
+        means.erase(means.begin() + static_cast<std::ptrdiff_t>(b));
+        for (int& g : group_of)
+          g = g == static_cast<int>(b) ? static_cast<int>(a) : g > static_cast<int>(b) ? g - 1 : g;
+        merged = true;
+      }
+  }
+  return means;
+}
+
+TEST(Relation, GroupingMatchesTheScanOfEveryGroup) {
+  // Seeded clusters of directions whose means drift together as they grow, at several tolerances.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double tol = std::uniform_real_distribution<double>(0.0, 10.0)(rng) * kDeg;
+    const int clusters = 1 + trial % 7;
+    Normals centres, unit;
+    for (int c = 0; c < clusters; ++c)
+      centres.push_back(Vector3d(normal(rng), normal(rng), normal(rng)).normalized());
+    for (int i = 0; i < 60; ++i) {
+      const Vector3d& centre = centres[static_cast<std::size_t>(i) % centres.size()];
+      unit.push_back((centre + 1.5 * tol * Vector3d(normal(rng), normal(rng), normal(rng))).normalized());
+    }
+    std::vector<int> expected_of, actual_of;
+    const auto expected = reference_groups(unit, tol, expected_of);
+    const auto actual = detail::group_directions(unit, tol, actual_of);
+    ASSERT_EQ(actual.size(), expected.size()) << trial;
+    for (std::size_t g = 0; g < expected.size(); ++g) EXPECT_EQ(actual[g], expected[g]) << trial;
+    EXPECT_EQ(actual_of, expected_of) << trial;
+  }
+}
+
+TEST(Relation, HundredThousandDistinctNormalsOnALineAreClassifiedInNearLinearTime) {
+  // Normals (1, t, 1 + t/2) for t on a grid: a line, so their directions lie on one plane through the
+  // origin (C). Before, a zero tolerance sent them to the cubic spatial classification (1,000 took 0.9 s)
+  // and grouping scanned every group for each normal.
+  Normals line;
+  for (int i = 0; i < 100000; ++i) line.emplace_back(1.0, 1e-3 * i, 1.0 + 0.5e-3 * i);
+  for (const double tol : {0.0, 1e-9, kDefaultAngleTolerance}) {
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(relation_of(line, tol), Relation::C) << tol;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 20.0) << tol;
+  }
 }
 
 TEST(Relation, SlotWithWallsAHairFromParallelIsStillD) {
