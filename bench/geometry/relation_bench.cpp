@@ -6,9 +6,9 @@
 
 #include <Eigen/SVD>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/relation.hpp"
 
 namespace {
@@ -18,7 +18,7 @@ using Eigen::Vector3d;
 
 // Contact sets of the paper's examples, by relation.
 std::vector<Vector3d> contact_set(int which) {
-  const double c = std::cos(2 * std::numbers::pi / 3), s = std::sin(2 * std::numbers::pi / 3);
+  const double c = std::cos(2 * geometry::kPi / 3), s = std::sin(2 * geometry::kPi / 3);
   switch (which) {
     case 0:
       return {{0, 0, 1}};  // A: box on table

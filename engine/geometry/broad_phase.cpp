@@ -1,4 +1,4 @@
-#include "engine/geometry/broad_phase.hpp"
+#include "engine/geometry/detail/broad_phase.hpp"
 
 #include <algorithm>
 #include <cmath>

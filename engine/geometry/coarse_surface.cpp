@@ -1,4 +1,4 @@
-#include "engine/geometry/coarse_surface.hpp"
+#include "engine/geometry/detail/coarse_surface.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -143,79 +143,84 @@ double ring_signed_area(const std::vector<Point2>& ring) {
   return 0.5 * twice;
 }
 
-std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygon(
-    const std::vector<std::vector<Point2>>& rings) {
-  using Triangles = std::vector<std::array<std::array<int, 2>, 3>>;
-  std::size_t total = 0;
-  Eigen::AlignedBox2d box;
-  for (const auto& ring : rings) {
-    total += ring.size();
-    if (ring.size() < 3) return std::nullopt;
-    for (const auto& p : ring) box.extend(Eigen::Vector2d(p.x(), p.y()));
-  }
-  if (rings.empty() || total > 4000) return std::nullopt;
-  const double scale = box.diagonal().norm();
-  const double eps = 1e-14 * scale * scale;  // zero for twice-areas
-  // The edges and corners tested so far, bounded so that no polygon takes long (about 0.1 s).
-  std::int64_t work = 0;
-  constexpr std::int64_t kMaxWork = 30'000'000;
+namespace {
 
-  // The outer ring, then each hole spliced in through a bridge from its rightmost corner to the nearest
-  // corner it sees (Eberly, "Triangulation by ear clipping"), rightmost holes first.
+using Triangles = std::vector<std::array<std::array<int, 2>, 3>>;
+
+// The edges and corners tested so far by one triangulation, bounded so that no polygon takes long (about
+// 0.1 s).
+constexpr std::int64_t kMaxWork = 30'000'000;
+
+// The index of the rightmost corner of a ring (the highest of those).
+int rightmost(const std::vector<Point2>& ring) {
+  return static_cast<int>(std::max_element(ring.begin(), ring.end(),
+                                           [](const Point2& a, const Point2& b) {
+                                             return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+                                           }) -
+                          ring.begin());
+}
+
+// The corner of `polygon` that a bridge from the rightmost corner of hole holes[h] goes to: the nearest
+// one in whose angle the hole's corner lies (and the reverse) and that it sees past the edges of the
+// polygon and of the holes not yet spliced in. -1 when there is none or the work runs out.
+int find_bridge(const std::vector<Corner>& polygon, const std::vector<std::vector<Point2>>& rings,
+                const std::vector<int>& holes, std::size_t h, double eps, std::int64_t& work) {
+  const auto& hole = rings[holes[h]];
+  const int n_hole = static_cast<int>(hole.size());
+  const int m = rightmost(hole);
+  const Point2 M = hole[m];
+  const Point2& M_prev = hole[(m + n_hole - 1) % n_hole];
+  const Point2& M_next = hole[(m + 1) % n_hole];
+  // Whether the segment M p crosses no edge of the polygon so far or of the holes still apart.
+  auto visible = [&](const Point2& p) {
+    const int n = static_cast<int>(polygon.size());
+    work += n;
+    for (int i = 0; i < n; ++i)
+      if (segments_meet(M, p, polygon[i].p, polygon[(i + 1) % n].p, eps)) return false;
+    for (std::size_t k = h; k < holes.size(); ++k) {
+      const auto& ring = rings[holes[k]];
+      for (std::size_t i = 0; i < ring.size(); ++i)
+        if (segments_meet(M, p, ring[i], ring[(i + 1) % ring.size()], eps)) return false;
+    }
+    return true;
+  };
+  std::vector<int> order(polygon.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto distance2 = [&](int i) {
+    const double dx = polygon[i].p.x() - M.x(), dy = polygon[i].p.y() - M.y();
+    return dx * dx + dy * dy;
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return distance2(a) < distance2(b); });
+  const int n = static_cast<int>(polygon.size());
+  for (int i : order) {
+    const Point2& P = polygon[i].p;
+    if (same(P, M)) continue;
+    if (!in_wedge(polygon[(i + n - 1) % n].p, P, polygon[(i + 1) % n].p, M)) continue;
+    if (!in_wedge(M_prev, M, M_next, P)) continue;
+    if (work > kMaxWork) return -1;
+    if (visible(P)) return i;
+  }
+  return -1;
+}
+
+// The outer ring with each hole spliced in through a bridge from its rightmost corner to the nearest
+// corner it sees (Eberly, "Triangulation by ear clipping"), rightmost holes first; nullopt when a hole
+// finds no bridge.
+std::optional<std::vector<Corner>> bridge_holes(const std::vector<std::vector<Point2>>& rings, double eps,
+                                                std::int64_t& work) {
   std::vector<Corner> polygon;
   for (int i = 0; i < static_cast<int>(rings[0].size()); ++i) polygon.push_back({rings[0][i], {0, i}});
   std::vector<int> holes(rings.size() - 1);
   std::iota(holes.begin(), holes.end(), 1);
-  auto rightmost = [&](int r) {
-    const auto& ring = rings[r];
-    return static_cast<int>(std::max_element(ring.begin(), ring.end(),
-                                             [](const Point2& a, const Point2& b) {
-                                               return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-                                             }) -
-                            ring.begin());
-  };
-  std::sort(holes.begin(), holes.end(),
-            [&](int a, int b) { return rings[a][rightmost(a)].x() > rings[b][rightmost(b)].x(); });
+  std::sort(holes.begin(), holes.end(), [&](int a, int b) {
+    return rings[a][rightmost(rings[a])].x() > rings[b][rightmost(rings[b])].x();
+  });
   for (std::size_t h = 0; h < holes.size(); ++h) {
+    const int bridge = find_bridge(polygon, rings, holes, h, eps, work);
+    if (bridge < 0) return std::nullopt;
     const auto& hole = rings[holes[h]];
     const int n_hole = static_cast<int>(hole.size());
-    const int m = rightmost(holes[h]);
-    const Point2 M = hole[m];
-    const Point2& M_prev = hole[(m + n_hole - 1) % n_hole];
-    const Point2& M_next = hole[(m + 1) % n_hole];
-    // Whether the segment M p crosses no edge of the polygon so far or of the holes still apart.
-    auto visible = [&](const Point2& p) {
-      const int n = static_cast<int>(polygon.size());
-      work += n;
-      for (int i = 0; i < n; ++i)
-        if (segments_meet(M, p, polygon[i].p, polygon[(i + 1) % n].p, eps)) return false;
-      for (std::size_t k = h; k < holes.size(); ++k) {
-        const auto& ring = rings[holes[k]];
-        for (std::size_t i = 0; i < ring.size(); ++i)
-          if (segments_meet(M, p, ring[i], ring[(i + 1) % ring.size()], eps)) return false;
-      }
-      return true;
-    };
-    std::vector<int> order(polygon.size());
-    std::iota(order.begin(), order.end(), 0);
-    auto distance2 = [&](int i) {
-      const double dx = polygon[i].p.x() - M.x(), dy = polygon[i].p.y() - M.y();
-      return dx * dx + dy * dy;
-    };
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return distance2(a) < distance2(b); });
-    int bridge = -1;
-    const int n = static_cast<int>(polygon.size());
-    for (int i : order) {
-      const Point2& P = polygon[i].p;
-      if (same(P, M)) continue;
-      if (!in_wedge(polygon[(i + n - 1) % n].p, P, polygon[(i + 1) % n].p, M)) continue;
-      if (!in_wedge(M_prev, M, M_next, P)) continue;
-      if (work > kMaxWork) return std::nullopt;
-      if (!visible(P)) continue;
-      bridge = i;
-      break;
-    }
-    if (bridge < 0) return std::nullopt;
+    const int m = rightmost(hole);
     std::vector<Corner> spliced(polygon.begin(), polygon.begin() + bridge + 1);
     for (int k = 0; k <= n_hole; ++k) {
       const int index = (m + k) % n_hole;
@@ -225,9 +230,12 @@ std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygo
     spliced.insert(spliced.end(), polygon.begin() + bridge + 1, polygon.end());
     polygon = std::move(spliced);
   }
+  return polygon;
+}
 
-  // Ear clipping: a strictly convex corner whose triangle holds no other corner (corners at the same
-  // place as one of its three, left by the bridges, aside) is cut off, until three corners are left.
+// Ear clipping: a strictly convex corner whose triangle holds no other corner (corners at the same place
+// as one of its three, left by the bridges, aside) is cut off, until three corners are left.
+std::optional<Triangles> clip_ears(const std::vector<Corner>& polygon, double eps, std::int64_t& work) {
   const int n = static_cast<int>(polygon.size());
   std::vector<int> prev(n), next(n);
   for (int i = 0; i < n; ++i) {
@@ -273,6 +281,26 @@ std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygo
   if (!convex(prev[v], v, next[v])) return std::nullopt;
   triangles.push_back({polygon[prev[v]].id, polygon[v].id, polygon[next[v]].id});
   return triangles;
+}
+
+}  // namespace
+
+std::optional<std::vector<std::array<std::array<int, 2>, 3>>> triangulate_polygon(
+    const std::vector<std::vector<Point2>>& rings) {
+  std::size_t total = 0;
+  Eigen::AlignedBox2d box;
+  for (const auto& ring : rings) {
+    total += ring.size();
+    if (ring.size() < 3) return std::nullopt;
+    for (const auto& p : ring) box.extend(Eigen::Vector2d(p.x(), p.y()));
+  }
+  if (rings.empty() || total > 4000) return std::nullopt;
+  const double scale = box.diagonal().norm();
+  const double eps = 1e-14 * scale * scale;  // zero for twice-areas
+  std::int64_t work = 0;
+  const auto polygon = bridge_holes(rings, eps, work);
+  if (!polygon) return std::nullopt;
+  return clip_ears(*polygon, eps, work);
 }
 
 }  // namespace detail
@@ -397,17 +425,11 @@ std::optional<std::vector<Eigen::Vector3i>> triangulate_face(const TriangleMesh&
   return triangles;
 }
 
-}  // namespace
-
-TriangleMesh coarse_surface(const TriangleMesh& mesh, std::span<const FaceBoundary> faces) {
+// The faces that may be re-triangulated: all their vertices on their plane (within 1e-9 of `diagonal`).
+std::vector<char> planar_faces(const TriangleMesh& mesh, std::span<const FaceBoundary> faces,
+                               double diagonal) {
   const auto& V = mesh.vertices_B;
-  Eigen::AlignedBox3d box;
-  for (const auto& p : V) box.extend(p);
-  const double diagonal = box.diagonal().norm();
-  const double line_tolerance = 1e-10 * diagonal;
   const int n_faces = static_cast<int>(faces.size());
-
-  // Faces that may be re-triangulated: all their vertices on their plane.
   std::vector<char> simplify(n_faces, 0);
   for (int f = 0; f < n_faces; ++f) {
     const Eigen::Vector3d n_B = faces[f].X_BF.linear().col(2), o_B = faces[f].X_BF.translation();
@@ -417,83 +439,85 @@ TriangleMesh coarse_surface(const TriangleMesh& mesh, std::span<const FaceBounda
         planar = std::abs(n_B.dot(V[mesh.triangles[t][c]] - o_B)) <= 1e-9 * diagonal;
     simplify[f] = planar;
   }
+  return simplify;
+}
 
-  std::vector<std::vector<Eigen::Vector3i>> triangles_of(n_faces);
-  for (int round = 0;; ++round) {
-    if (round == 4) return mesh;
-    // The vertices kept: those of faces kept as they are, those on no loop or on loops of more than two
-    // faces or twice on one, and those where a loop turns.
-    std::vector<char> keep(V.size(), 0);
-    std::vector<int> occurrences(V.size(), 0), last_face(V.size(), -1);
-    for (int f = 0; f < n_faces; ++f) {
-      if (simplify[f]) continue;
-      for (int t : faces[f].triangles)
-        for (int c = 0; c < 3; ++c) keep[mesh.triangles[t][c]] = 1;
-    }
-    for (int f = 0; f < n_faces; ++f) {
-      if (!simplify[f]) continue;
-      for (const auto& loop : faces[f].loops) {
-        const std::size_t n = loop.size();
-        for (std::size_t i = 0; i < n; ++i) {
-          const int v = loop[i];
-          if (last_face[v] == f) keep[v] = 1;
-          last_face[v] = f;
-          ++occurrences[v];
-          if (!between(V[loop[(i + n - 1) % n]], V[v], V[loop[(i + 1) % n]], line_tolerance)) keep[v] = 1;
-        }
+// The vertices kept: those of faces kept as they are, those on no loop or on loops of more than two faces
+// or twice on one, and those where a loop turns (beyond `line_tolerance`, metres).
+std::vector<char> turning_vertices(const TriangleMesh& mesh, std::span<const FaceBoundary> faces,
+                                   const std::vector<char>& simplify, double line_tolerance) {
+  const auto& V = mesh.vertices_B;
+  const int n_faces = static_cast<int>(faces.size());
+  std::vector<char> keep(V.size(), 0);
+  std::vector<int> occurrences(V.size(), 0), last_face(V.size(), -1);
+  for (int f = 0; f < n_faces; ++f) {
+    if (simplify[f]) continue;
+    for (int t : faces[f].triangles)
+      for (int c = 0; c < 3; ++c) keep[mesh.triangles[t][c]] = 1;
+  }
+  for (int f = 0; f < n_faces; ++f) {
+    if (!simplify[f]) continue;
+    for (const auto& loop : faces[f].loops) {
+      const std::size_t n = loop.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const int v = loop[i];
+        if (last_face[v] == f) keep[v] = 1;
+        last_face[v] = f;
+        ++occurrences[v];
+        if (!between(V[loop[(i + n - 1) % n]], V[v], V[loop[(i + 1) % n]], line_tolerance)) keep[v] = 1;
       }
     }
-    for (std::size_t v = 0; v < V.size(); ++v)
-      if (occurrences[v] != 0 && occurrences[v] != 2) keep[v] = 1;
-    // A run of dropped vertices must stay near the segment between the kept ones at its ends (the same run
-    // is seen from the face on its other side, so both drop it or keep it).
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (int f = 0; f < n_faces; ++f) {
-        if (!simplify[f]) continue;
-        for (const auto& loop : faces[f].loops) {
-          const int n = static_cast<int>(loop.size());
-          int first_kept = -1;
-          for (int i = 0; i < n && first_kept < 0; ++i)
-            if (keep[loop[i]]) first_kept = i;
-          if (first_kept < 0) {
-            for (int v : loop) keep[v] = 1;
-            changed = true;
-            continue;
-          }
-          for (int k = 0; k < n;) {
-            const int start = (first_kept + k) % n;
-            int length = 1;
-            while (length <= n && !keep[loop[(start + length) % n]]) ++length;
-            const int end = (start + length) % n;
-            bool near = true;
-            for (int j = 1; j < length && near; ++j)
-              near = between(V[loop[start]], V[loop[(start + j) % n]], V[loop[end]], line_tolerance);
-            if (!near) {
-              for (int j = 1; j < length; ++j) keep[loop[(start + j) % n]] = 1;
-              changed = true;
-            }
-            k += length;
-          }
-        }
-      }
-    }
-    // Each face triangulated from its kept loop vertices; a face that fails keeps its triangles.
-    bool failed = false;
-    for (int f = 0; f < n_faces; ++f) {
-      if (!simplify[f]) continue;
-      auto triangles = triangulate_face(mesh, faces[f], keep);
-      if (!triangles) {
-        simplify[f] = 0;
-        failed = true;
+  }
+  for (std::size_t v = 0; v < V.size(); ++v)
+    if (occurrences[v] != 0 && occurrences[v] != 2) keep[v] = 1;
+  return keep;
+}
+
+// Keeps more vertices until every run of dropped vertices of a loop stays near the segment between the
+// kept ones at its ends (the same run is seen from the face on its other side, so both drop it or keep
+// it). Returns whether a vertex was added.
+bool keep_far_runs(const TriangleMesh& mesh, std::span<const FaceBoundary> faces,
+                   const std::vector<char>& simplify, double line_tolerance, std::vector<char>& keep) {
+  const auto& V = mesh.vertices_B;
+  bool changed = false;
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+    if (!simplify[f]) continue;
+    for (const auto& loop : faces[f].loops) {
+      const int n = static_cast<int>(loop.size());
+      int first_kept = -1;
+      for (int i = 0; i < n && first_kept < 0; ++i)
+        if (keep[loop[i]]) first_kept = i;
+      if (first_kept < 0) {
+        for (int v : loop) keep[v] = 1;
+        changed = true;
         continue;
       }
-      triangles_of[f] = std::move(*triangles);
+      for (int k = 0; k < n;) {
+        const int start = (first_kept + k) % n;
+        int length = 1;
+        while (length <= n && !keep[loop[(start + length) % n]]) ++length;
+        const int end = (start + length) % n;
+        bool near = true;
+        for (int j = 1; j < length && near; ++j)
+          near = between(V[loop[start]], V[loop[(start + j) % n]], V[loop[end]], line_tolerance);
+        if (!near) {
+          for (int j = 1; j < length; ++j) keep[loop[(start + j) % n]] = 1;
+          changed = true;
+        }
+        k += length;
+      }
     }
-    if (!failed) break;
   }
+  return changed;
+}
 
-  // The surface, with only the vertices it uses.
+// The surface of the faces' new triangles (those re-triangulated) and of their own triangles (the
+// others), with only the vertices it uses; `mesh` itself when it would not enclose the same volume or
+// would be open where the mesh is not (T-junctions as CAD exports have them).
+TriangleMesh assemble_surface(const TriangleMesh& mesh, std::span<const FaceBoundary> faces,
+                              const std::vector<char>& simplify,
+                              const std::vector<std::vector<Eigen::Vector3i>>& triangles_of) {
+  const auto& V = mesh.vertices_B;
   TriangleMesh coarse;
   std::vector<int> index(V.size(), -1);
   std::unordered_map<std::uint64_t, int> boundary;
@@ -509,14 +533,13 @@ TriangleMesh coarse_surface(const TriangleMesh& mesh, std::span<const FaceBounda
     }
     coarse.triangles.push_back(u);
   };
-  for (int f = 0; f < n_faces; ++f) {
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
     if (simplify[f]) {
       for (const auto& t : triangles_of[f]) add(t);
     } else {
       for (int t : faces[f].triangles) add(mesh.triangles[t]);
     }
   }
-  // The same volume, and open only where the mesh is (T-junctions as CAD exports have them).
   const double volume = signed_volume(mesh);
   if (!(std::abs(signed_volume(coarse) - volume) <= 1e-9 * std::abs(volume))) return mesh;
   if (!is_zero(boundary)) {
@@ -524,6 +547,40 @@ TriangleMesh coarse_surface(const TriangleMesh& mesh, std::span<const FaceBounda
     if (!is_zero(boundary)) return mesh;
   }
   return coarse;
+}
+
+}  // namespace
+
+TriangleMesh coarse_surface(const TriangleMesh& mesh, std::span<const FaceBoundary> faces) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : mesh.vertices_B) box.extend(p);
+  const double diagonal = box.diagonal().norm();
+  const double line_tolerance = 1e-10 * diagonal;
+  const int n_faces = static_cast<int>(faces.size());
+  std::vector<char> simplify = planar_faces(mesh, faces, diagonal);
+
+  // Each face triangulated from its kept loop vertices; a face that fails keeps its triangles, which
+  // keeps more vertices of its neighbours: a few rounds.
+  std::vector<std::vector<Eigen::Vector3i>> triangles_of(n_faces);
+  for (int round = 0;; ++round) {
+    if (round == 4) return mesh;
+    std::vector<char> keep = turning_vertices(mesh, faces, simplify, line_tolerance);
+    while (keep_far_runs(mesh, faces, simplify, line_tolerance, keep)) {
+    }
+    bool failed = false;
+    for (int f = 0; f < n_faces; ++f) {
+      if (!simplify[f]) continue;
+      auto triangles = triangulate_face(mesh, faces[f], keep);
+      if (!triangles) {
+        simplify[f] = 0;
+        failed = true;
+        continue;
+      }
+      triangles_of[f] = std::move(*triangles);
+    }
+    if (!failed) break;
+  }
+  return assemble_surface(mesh, faces, simplify, triangles_of);
 }
 
 }  // namespace apo::geometry

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <boost/geometry.hpp>
 #include <cmath>
+#include <optional>
+
+#include "engine/geometry/detail/face_polygon.hpp"
 
 namespace bg = boost::geometry;
 
@@ -22,6 +25,65 @@ Eigen::AlignedBox3d inflated(Eigen::AlignedBox3d box, double margin) {
   box.min().array() -= margin;
   box.max().array() += margin;
   return box;
+}
+
+// The manipulated face's region (in its frame G) projected on the plane of an environment face's frame F,
+// rings reversed since its normal points the other way.
+MultiPolygon2 projected_region(const MultiPolygon2& region_G, const Eigen::Isometry3d& X_FG) {
+  MultiPolygon2 projected;
+  for (const auto& polygon : region_G) {
+    Polygon2 piece;
+    auto project_ring = [&](const Polygon2::ring_type& ring, Polygon2::ring_type& out) {
+      for (auto it = ring.rbegin(); it != ring.rend(); ++it) {
+        const Eigen::Vector3d p_F = X_FG * Eigen::Vector3d(it->x(), it->y(), 0.0);
+        out.push_back(Point2(p_F.x(), p_F.y()));
+      }
+    };
+    project_ring(polygon.outer(), piece.outer());
+    for (const auto& inner : polygon.inners()) {
+      piece.inners().emplace_back();
+      project_ring(inner, piece.inners().back());
+    }
+    projected.push_back(std::move(piece));
+  }
+  return projected;
+}
+
+// The contact of a manipulated face (frame G, at X_EG in the environment's frame E) with an environment
+// face facing it, E being at X_WE: their overlap when it has at least the minimum area and the planes
+// coincide over it within the distance tolerance, else nullopt. The ids of the pair are left unset.
+std::optional<ContactPair> face_contact(const PlanarFace& face_m, const PlanarFace& face_e,
+                                        const Eigen::Isometry3d& X_EG, const Eigen::Isometry3d& X_WE,
+                                        const ContactTolerances& tolerances) {
+  const Eigen::Isometry3d X_FG = face_e.X_BF.inverse() * X_EG;
+  MultiPolygon2 overlap;
+  bg::intersection(polygon_F(face_e), projected_region(polygon_F(face_m), X_FG), overlap);
+  const double area = bg::area(overlap);
+  if (!(area >= tolerances.min_area)) return std::nullopt;
+
+  // The planes must coincide over the whole overlap: the manipulated plane's height above F there.
+  const Eigen::Vector3d n_F = X_FG.linear().col(2), o_F = X_FG.translation();
+  if (std::abs(n_F.z()) < 1e-9) return std::nullopt;
+  double gap = 0.0;
+  ContactPair pair;
+  const Eigen::Isometry3d X_WF = X_WE * face_e.X_BF;
+  auto visit_ring = [&](const Polygon2::ring_type& ring) {
+    for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+      const double x = ring[i].x(), y = ring[i].y();
+      const double z = o_F.z() - (n_F.x() * (x - o_F.x()) + n_F.y() * (y - o_F.y())) / n_F.z();
+      gap = std::max(gap, std::abs(z));
+      pair.overlap_W.push_back(X_WF * Eigen::Vector3d(x, y, 0.0));
+    }
+  };
+  for (const auto& polygon : overlap) {
+    visit_ring(polygon.outer());
+    for (const auto& inner : polygon.inners()) visit_ring(inner);
+  }
+  if (gap > tolerances.distance) return std::nullopt;
+  pair.n_W = X_WF.linear().col(2);
+  pair.area = area;
+  pair.gap = gap;
+  return pair;
 }
 
 }  // namespace
@@ -59,56 +121,12 @@ std::vector<ContactPair> contact_pairs(const PlacedPolyhedron& manipulated,
       const PlanarFace& face_e = E.faces[f];
       if (face_e.n_B.dot(-n_E) < min_cos || !face_e.box_B.intersects(face_box_E)) continue;
 
-      // The manipulated face seen in the environment face's frame F: its polygon projected on F's plane
-      // (rings reversed, since its normal points the other way).
-      const Eigen::Isometry3d X_FG = face_e.X_BF.inverse() * X_EG;
-      MultiPolygon2 projected;
-      for (const auto& polygon : face_m.polygon_F) {
-        Polygon2 piece;
-        auto project_ring = [&](const Polygon2::ring_type& ring, Polygon2::ring_type& out) {
-          for (auto it = ring.rbegin(); it != ring.rend(); ++it) {
-            const Eigen::Vector3d p_F = X_FG * Eigen::Vector3d(it->x(), it->y(), 0.0);
-            out.push_back(Point2(p_F.x(), p_F.y()));
-          }
-        };
-        project_ring(polygon.outer(), piece.outer());
-        for (const auto& inner : polygon.inners()) {
-          piece.inners().emplace_back();
-          project_ring(inner, piece.inners().back());
-        }
-        projected.push_back(std::move(piece));
-      }
-      MultiPolygon2 overlap;
-      bg::intersection(face_e.polygon_F, projected, overlap);
-      const double area = bg::area(overlap);
-      if (!(area >= tolerances.min_area)) continue;
-
-      // The planes must coincide over the whole overlap: the manipulated plane's height above F there.
-      const Eigen::Vector3d n_F = X_FG.linear().col(2), o_F = X_FG.translation();
-      if (std::abs(n_F.z()) < 1e-9) continue;
-      double gap = 0.0;
-      ContactPair pair;
-      const Eigen::Isometry3d X_WF = environment.X_WB * face_e.X_BF;
-      auto visit_ring = [&](const Polygon2::ring_type& ring) {
-        for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
-          const double x = ring[i].x(), y = ring[i].y();
-          const double z = o_F.z() - (n_F.x() * (x - o_F.x()) + n_F.y() * (y - o_F.y())) / n_F.z();
-          gap = std::max(gap, std::abs(z));
-          pair.overlap_W.push_back(X_WF * Eigen::Vector3d(x, y, 0.0));
-        }
-      };
-      for (const auto& polygon : overlap) {
-        visit_ring(polygon.outer());
-        for (const auto& inner : polygon.inners()) visit_ring(inner);
-      }
-      if (gap > tolerances.distance) continue;
-      pair.environment = environment_index;
-      pair.face_manipulated = g;
-      pair.face_environment = f;
-      pair.n_W = X_WF.linear().col(2);
-      pair.area = area;
-      pair.gap = gap;
-      pairs.push_back(std::move(pair));
+      auto pair = face_contact(face_m, face_e, X_EG, environment.X_WB, tolerances);
+      if (!pair) continue;
+      pair->environment = environment_index;
+      pair->face_manipulated = g;
+      pair->face_environment = f;
+      pairs.push_back(std::move(*pair));
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const ContactPair& a, const ContactPair& b) {

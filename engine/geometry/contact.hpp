@@ -7,10 +7,10 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <numbers>
 #include <span>
 #include <vector>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/penetration.hpp"
 #include "engine/geometry/polyhedron.hpp"
 
@@ -18,9 +18,9 @@ namespace apo::geometry {
 
 /// Tolerances of contact extraction (the defaults of kb/parameters.yaml).
 struct ContactTolerances {
-  double distance = 1e-3;                         ///< Metres.
-  double angle = 2.0 * std::numbers::pi / 180.0;  ///< Radians.
-  double min_area = 1e-6;                         ///< Square metres.
+  double distance = 1e-3;       ///< Metres.
+  double angle = radians(2.0);  ///< Radians.
+  double min_area = 1e-6;       ///< Square metres.
 };
 
 /// A polyhedron placed in the world.

@@ -16,7 +16,7 @@
 
 #include "engine/core/input_error.hpp"
 #include "engine/core/input_file.hpp"
-#include "engine/geometry/coarse_surface.hpp"
+#include "engine/geometry/detail/coarse_surface.hpp"
 
 namespace apo::geometry {
 
@@ -294,11 +294,9 @@ std::pair<int, int> crossing_components(const TriangleMesh& mesh, const std::vec
   return {-1, -1};
 }
 
-}  // namespace
-
-void validate_solid(TriangleMesh& mesh, const std::string& source) {
-  const SourceLocation where{source};
-  // Finite coordinates in range, and valid indices.
+// Throws at `where` unless the coordinates are finite and in range, every index names a vertex and
+// there is a triangle.
+void check_vertices_and_indices(const TriangleMesh& mesh, const SourceLocation& where) {
   check_coordinates(mesh.vertices_B, where, "");
   for (const auto& t : mesh.triangles) {
     for (int c = 0; c < 3; ++c) {
@@ -309,28 +307,35 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
     }
   }
   if (mesh.triangles.empty()) throw InputError(where, "the mesh holds no triangle");
-  const double diagonal = bounding_diagonal(mesh.vertices_B);
+}
 
-  // Drop triangles of (numerically) zero area: they carry no face and no orientation.
-  {
-    const double min_double_area = 1e-14 * diagonal * diagonal;
-    std::vector<Eigen::Vector3i> kept;
-    for (const auto& t : mesh.triangles) {
-      const double double_area = (mesh.vertices_B[t[1]] - mesh.vertices_B[t[0]])
-                                     .cross(mesh.vertices_B[t[2]] - mesh.vertices_B[t[0]])
-                                     .norm();
-      if (double_area > min_double_area) kept.push_back(t);
-    }
-    if (kept.size() != mesh.triangles.size()) {
-      mesh.notes.push_back("dropped " + std::to_string(mesh.triangles.size() - kept.size()) +
-                           " degenerate triangles of zero area");
-      mesh.triangles = std::move(kept);
-    }
-    if (mesh.triangles.empty()) throw InputError(where, "the mesh holds no triangle of non-zero area");
+// Drops triangles of (numerically) zero area: they carry no face and no orientation.
+void drop_degenerate_triangles(TriangleMesh& mesh, double diagonal, const SourceLocation& where) {
+  const double min_double_area = 1e-14 * diagonal * diagonal;
+  std::vector<Eigen::Vector3i> kept;
+  for (const auto& t : mesh.triangles) {
+    const double double_area = (mesh.vertices_B[t[1]] - mesh.vertices_B[t[0]])
+                                   .cross(mesh.vertices_B[t[2]] - mesh.vertices_B[t[0]])
+                                   .norm();
+    if (double_area > min_double_area) kept.push_back(t);
   }
+  if (kept.size() != mesh.triangles.size()) {
+    mesh.notes.push_back("dropped " + std::to_string(mesh.triangles.size() - kept.size()) +
+                         " degenerate triangles of zero area");
+    mesh.triangles = std::move(kept);
+  }
+  if (mesh.triangles.empty()) throw InputError(where, "the mesh holds no triangle of non-zero area");
+}
 
-  // Match the sides of every edge; the unmatched ones must pair up once split at T-junctions. An edge of
-  // more than two sides is checked once the orientation is known.
+// The edges of a mesh: pairs of sides, and the sides of each edge of more than two.
+struct EdgeSides {
+  std::vector<Adjacency> adjacency;
+  std::vector<std::vector<HalfEdge>> non_manifold;
+};
+
+// Matches the sides of every edge; the unmatched ones must pair up once split at T-junctions, else the
+// mesh is not closed. An edge of more than two sides is checked once the orientation is known.
+EdgeSides match_edges(const TriangleMesh& mesh, double diagonal, const SourceLocation& where) {
   const int triangle_count = static_cast<int>(mesh.triangles.size());
   std::vector<HalfEdge> half_edges;
   half_edges.reserve(3 * mesh.triangles.size());
@@ -338,14 +343,14 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
     for (int c = 0; c < 3; ++c)
       half_edges.push_back({mesh.triangles[t][c], mesh.triangles[t][(c + 1) % 3], t});
   }
-  std::vector<Adjacency> adjacency;
-  std::vector<std::vector<HalfEdge>> non_manifold;
-  std::vector<HalfEdge> unmatched = match_half_edges(std::move(half_edges), adjacency, non_manifold);
+  EdgeSides sides;
+  std::vector<HalfEdge> unmatched =
+      match_half_edges(std::move(half_edges), sides.adjacency, sides.non_manifold);
   if (!unmatched.empty()) {
     constexpr std::size_t kMaxBoundary = 20000;
     if (unmatched.size() <= kMaxBoundary) {
       unmatched = match_half_edges(split_at_t_junctions(unmatched, mesh.vertices_B, 1e-7 * diagonal),
-                                   adjacency, non_manifold);
+                                   sides.adjacency, sides.non_manifold);
     }
   }
   if (!unmatched.empty()) {
@@ -354,8 +359,22 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
                                 format_point(mesh.vertices_B[unmatched[0].a]) + " to " +
                                 format_point(mesh.vertices_B[unmatched[0].b]));
   }
+  return sides;
+}
 
-  // Orient each edge-connected component consistently (breadth first from its first triangle).
+// The edge-connected components (shells) of a mesh, each oriented consistently: `flip[t]` when triangle
+// t must be turned over to agree with its component's first triangle.
+struct Shells {
+  std::vector<int> component;
+  std::vector<bool> flip;
+  int count = 0;
+};
+
+// Orients each edge-connected component consistently (breadth first from its first triangle); throws at
+// `where` when a component cannot be.
+Shells orient_shells(const TriangleMesh& mesh, const std::vector<Adjacency>& adjacency,
+                     const SourceLocation& where) {
+  const int triangle_count = static_cast<int>(mesh.triangles.size());
   struct Neighbour {
     int triangle;
     bool same;
@@ -366,9 +385,8 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
     neighbours[a.t1].push_back({a.t2, a.same_direction, a.a, a.b});
     neighbours[a.t2].push_back({a.t1, a.same_direction, a.a, a.b});
   }
-  std::vector<int> component(triangle_count, -1);
-  std::vector<bool> flip(triangle_count, false);
-  int component_count = 0;
+  Shells shells{std::vector<int>(triangle_count, -1), std::vector<bool>(triangle_count, false), 0};
+  auto& [component, flip, component_count] = shells;
   for (int seed = 0; seed < triangle_count; ++seed) {
     if (component[seed] >= 0) continue;
     std::queue<int> queue;
@@ -394,33 +412,41 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
     }
     ++component_count;
   }
+  return shells;
+}
 
-  // Shells (components) may nest, as a cavity in a block, but not cross.
-  if (component_count > 1) {
-    const auto [s, t] = crossing_components(mesh, component, 1e-9 * diagonal);
-    if (s >= 0) {
-      auto corners = [&](int k) {
-        return format_point(mesh.vertices_B[mesh.triangles[k][0]]) + " " +
-               format_point(mesh.vertices_B[mesh.triangles[k][1]]) + " " +
-               format_point(mesh.vertices_B[mesh.triangles[k][2]]);
-      };
-      throw InputError(where, "two shells of the mesh cross: the triangle " + corners(s) +
-                                  " passes through the triangle " + corners(t) +
-                                  " (a solid's separate shells must be apart or nested)");
-    }
-  }
+// Shells may nest, as a cavity in a block, but not cross: throws at `where` when two do.
+void check_shells_apart(const TriangleMesh& mesh, const Shells& shells, double diagonal,
+                        const SourceLocation& where) {
+  if (shells.count <= 1) return;
+  const auto [s, t] = crossing_components(mesh, shells.component, 1e-9 * diagonal);
+  if (s < 0) return;
+  auto corners = [&](int k) {
+    return format_point(mesh.vertices_B[mesh.triangles[k][0]]) + " " +
+           format_point(mesh.vertices_B[mesh.triangles[k][1]]) + " " +
+           format_point(mesh.vertices_B[mesh.triangles[k][2]]);
+  };
+  throw InputError(where, "two shells of the mesh cross: the triangle " + corners(s) +
+                              " passes through the triangle " + corners(t) +
+                              " (a solid's separate shells must be apart or nested)");
+}
 
+// The shells to turn over: those of negative volume that no other shell encloses (inside out), not the
+// enclosed ones (cavities keep their inward orientation). Throws at `where` for a shell that encloses no
+// volume.
+std::vector<bool> inside_out_shells(const TriangleMesh& mesh, const Shells& shells, double diagonal,
+                                    const SourceLocation& where) {
+  const int triangle_count = static_cast<int>(mesh.triangles.size());
+  const int component_count = shells.count;
   auto corner = [&](int t, int c) { return mesh.vertices_B[mesh.triangles[t][c]]; };
   // Each component's volume and box, after the consistent orientation.
   std::vector<double> volume(component_count, 0.0);
   std::vector<Eigen::AlignedBox3d> box(component_count);
   for (int t = 0; t < triangle_count; ++t) {
     const double v = corner(t, 0).dot(corner(t, 1).cross(corner(t, 2))) / 6.0;
-    volume[component[t]] += flip[t] ? -v : v;
-    for (int c = 0; c < 3; ++c) box[component[t]].extend(corner(t, c));
+    volume[shells.component[t]] += shells.flip[t] ? -v : v;
+    for (int c = 0; c < 3; ++c) box[shells.component[t]].extend(corner(t, c));
   }
-  // A component of negative volume that no other component encloses is inside out: turn it over. One
-  // enclosed by another is a cavity and keeps its inward orientation.
   std::vector<bool> turn(component_count, false);
   for (int k = 0; k < component_count; ++k) {
     if (volume[k] >= 0.0) continue;
@@ -439,12 +465,19 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
                            format_point(box[k].min()) + " to " + format_point(box[k].max()));
     }
   }
-  // An edge of more than two sides is where solids touch along an edge (as voxels do) when its sides,
-  // oriented, come in opposite pairs; otherwise (three sides, an internal wall) the mesh is no solid.
-  auto final_flip = [&](int t) { return flip[t] != turn[component[t]]; };
+  return turn;
+}
+
+// An edge of more than two sides is where solids touch along an edge (as voxels do) when its sides,
+// oriented (`flipped(t)` when triangle t is to be turned over), come in opposite pairs; otherwise (three
+// sides, an internal wall) the mesh is no solid and this throws at `where`.
+template <typename Flipped>
+void check_edges_of_many_sides(const TriangleMesh& mesh,
+                               const std::vector<std::vector<HalfEdge>>& non_manifold, Flipped flipped,
+                               const SourceLocation& where) {
   for (const auto& sides : non_manifold) {
     int balance = 0;
-    for (const HalfEdge& h : sides) balance += (h.a < h.b) != final_flip(h.triangle) ? 1 : -1;
+    for (const HalfEdge& h : sides) balance += (h.a < h.b) != flipped(h.triangle) ? 1 : -1;
     if (balance != 0) {
       throw InputError(where, "the mesh is not manifold: the edge from " +
                                   format_point(mesh.vertices_B[sides.front().a]) + " to " +
@@ -453,6 +486,23 @@ void validate_solid(TriangleMesh& mesh, const std::string& source) {
                                   " triangles, not in pairs facing each other (an internal wall or a fin)");
     }
   }
+}
+
+}  // namespace
+
+void validate_solid(TriangleMesh& mesh, const std::string& source) {
+  const SourceLocation where{source};
+  check_vertices_and_indices(mesh, where);
+  const double diagonal = bounding_diagonal(mesh.vertices_B);
+  drop_degenerate_triangles(mesh, diagonal, where);
+  const EdgeSides sides = match_edges(mesh, diagonal, where);
+  const Shells shells = orient_shells(mesh, sides.adjacency, where);
+  check_shells_apart(mesh, shells, diagonal, where);
+  const std::vector<bool> turn = inside_out_shells(mesh, shells, diagonal, where);
+  auto final_flip = [&](int t) { return shells.flip[t] != turn[shells.component[t]]; };
+  check_edges_of_many_sides(mesh, sides.non_manifold, final_flip, where);
+
+  const int triangle_count = static_cast<int>(mesh.triangles.size());
   int reoriented = 0;
   for (int t = 0; t < triangle_count; ++t) {
     if (final_flip(t)) {
@@ -560,18 +610,12 @@ std::vector<Eigen::Vector3i> triangulate_face(const std::vector<int>& polygon,
   return triangles;
 }
 
-}  // namespace
-
-TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
-  const SourceLocation where{path.string()};
-  if (!(std::isfinite(scale) && scale > 0.0)) {
-    throw InputError(where, "mesh scale " + std::to_string(scale) + " is not a positive number");
-  }
-  core::require_input_file(path, "mesh file", kMaxMeshFileBytes);
-
-  // Read with assimp and have it check its own data structure (face indices among them) before any
-  // post-processing step, which would crash on a face index out of range.
-  Assimp::Importer importer;
+// Reads the mesh file with assimp, which checks its own data structure (face indices among them) before
+// any post-processing step, which would crash on a face index out of range; then checks the indices
+// itself and applies the post-processing: node transforms applied, per-vertex attributes dropped so
+// that identical positions are joined (polygons are triangulated by the caller, not by assimp).
+const aiScene* read_scene(Assimp::Importer& importer, const std::filesystem::path& path,
+                          const SourceLocation& where) {
   auto* io = new MeshFolderIOSystem(path);
   importer.SetIOHandler(io);  // The importer owns it.
   const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
@@ -597,8 +641,6 @@ TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
       }
     }
   }
-  // Node transforms applied, per-vertex attributes dropped so that identical positions are joined;
-  // polygons are triangulated below, not by assimp.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
                                   aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
@@ -609,13 +651,16 @@ TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
   if (scene == nullptr) {
     throw InputError(where, "cannot read the mesh: " + assimp_message(importer.GetErrorString()));
   }
+  return scene;
+}
 
-  // Gather the vertices of every mesh of the scene, in range, then its polygons as triangles (points and
-  // lines are not surfaces).
+// The vertices of every mesh of the scene, scaled and checked to be in range, then its polygons as
+// triangles (points and lines are not surfaces).
+TriangleMesh scene_triangles(const aiScene& scene, double scale, const SourceLocation& where) {
   TriangleMesh mesh;
   std::vector<int> base;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* part = scene->mMeshes[m];
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* part = scene.mMeshes[m];
     base.push_back(static_cast<int>(mesh.vertices_B.size()));
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
       const aiVector3D& p = part->mVertices[v];
@@ -627,8 +672,8 @@ TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
   if (scale != 1.0) scale_note << " (after the scale " << scale << ")";
   check_coordinates(mesh.vertices_B, where, scale_note.str());
   int face_number = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* part = scene->mMeshes[m];
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* part = scene.mMeshes[m];
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       ++face_number;
       const aiFace& face = part->mFaces[f];
@@ -644,6 +689,19 @@ TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
         mesh.triangles.push_back(t);
     }
   }
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const std::filesystem::path& path, double scale) {
+  const SourceLocation where{path.string()};
+  if (!(std::isfinite(scale) && scale > 0.0)) {
+    throw InputError(where, "mesh scale " + std::to_string(scale) + " is not a positive number");
+  }
+  core::require_input_file(path, "mesh file", kMaxMeshFileBytes);
+  Assimp::Importer importer;
+  TriangleMesh mesh = scene_triangles(*read_scene(importer, path, where), scale, where);
   if (mesh.triangles.empty()) throw InputError(where, "the mesh holds no triangle");
   weld_vertices(mesh, 1e-9 * bounding_diagonal(mesh.vertices_B));
   validate_solid(mesh, path.string());

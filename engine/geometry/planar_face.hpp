@@ -1,22 +1,19 @@
 // A planar face of a polyhedron: a polygon with holes lying in its own face frame F, whose z axis is the
-// outward normal and whose origin is on the face plane. Polygons are Boost.Geometry polygons in F's x-y
-// plane, outer ring counter-clockwise seen from outside (along -z_F), holes clockwise.
+// outward normal and whose origin is on the face plane. The polygons themselves are Boost.Geometry
+// polygons in F's x-y plane, kept behind a pointer so that this header (which every module after
+// geometry reaches through polyhedron.hpp) includes no Boost: geometry's own .cpp files and tests read
+// them through detail/face_polygon.hpp's polygon_F(face).
 #pragma once
 
 #include <Eigen/Geometry>
-#include <boost/geometry/geometries/multi_polygon.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
+#include <memory>
 #include <vector>
 
 namespace apo::geometry {
 
-/// A point of a face frame's x-y plane, metres.
-using Point2 = boost::geometry::model::d2::point_xy<double>;
-/// A polygon with holes: counter-clockwise outer ring, closed rings (first point repeated last).
-using Polygon2 = boost::geometry::model::polygon<Point2, /*ClockWise=*/false, /*Closed=*/true>;
-/// Several polygons with holes.
-using MultiPolygon2 = boost::geometry::model::multi_polygon<Polygon2>;
+namespace detail {
+struct FaceRegion;  // The face's Boost.Geometry polygons (detail/face_polygon.hpp).
+}  // namespace detail
 
 /// One planar face of a polyhedron in body frame B.
 struct PlanarFace {
@@ -26,10 +23,11 @@ struct PlanarFace {
   Eigen::Vector3d n_B = Eigen::Vector3d::UnitZ();
   /// Plane offset: n_B . p_B == offset for points p_B of the face (metres).
   double offset = 0.0;
-  /// Area in square metres (of `polygon_F`).
+  /// Area in square metres (of the region).
   double area = 0.0;
-  /// The face region in F's x-y plane (one polygon per connected piece, holes included).
-  MultiPolygon2 polygon_F;
+  /// The face region in F's x-y plane (one polygon per connected piece, holes included); read it with
+  /// polygon_F(face) of detail/face_polygon.hpp. Shared, read-only.
+  std::shared_ptr<const detail::FaceRegion> region_F;
   /// The polygon corners in B (every ring of every piece, without the closing repeat).
   std::vector<Eigen::Vector3d> corners_B;
   /// Bounding box of the face in B.

@@ -6,11 +6,11 @@
 
 #include <Eigen/Geometry>
 #include <memory>
-#include <numbers>
 #include <string>
 #include <vector>
 
-#include "engine/geometry/broad_phase.hpp"
+#include "engine/geometry/angle.hpp"
+#include "engine/geometry/detail/broad_phase.hpp"
 #include "engine/geometry/mesh.hpp"
 #include "engine/geometry/planar_face.hpp"
 
@@ -23,7 +23,7 @@ struct CollisionModel;  // The mesh as an FCL bounding-volume hierarchy (penetra
 /// When two triangles belong to one face.
 struct MergeTolerances {
   /// Largest angle (radians) between a triangle's normal and the normal of the face's first triangle.
-  double angle = 0.5 * std::numbers::pi / 180.0;
+  double angle = radians(0.5);
   /// Largest distance (metres) of a triangle's corner from the plane of the face's first triangle.
   double distance = 1e-5;
 };

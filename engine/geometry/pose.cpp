@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
+
+#include "engine/geometry/angle.hpp"
 
 namespace apo::geometry {
 
 namespace {
-constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kDegree = radians(1.0);
 }  // namespace
 
 Eigen::Isometry3d pose_from_rpy_degrees(const Eigen::Vector3d& p_AoBo_A, const Eigen::Vector3d& rpy_degrees) {

@@ -23,15 +23,15 @@ Eigen::Vector3d checked_unit(const Eigen::Vector3d& n, const std::string& what) 
   return n.normalized();
 }
 
-// The residuals of every pair at the pose (R_WM, p_WoMo_W).
-std::vector<ContactResidual> residuals(const Eigen::Matrix3d& R_WM, const Eigen::Vector3d& p_WoMo_W,
+// The residuals of every pair at the pose (R_WB, p_WoBo_W).
+std::vector<ContactResidual> residuals(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& p_WoBo_W,
                                        std::span<const ContactPlanes> contacts) {
   std::vector<ContactResidual> result;
   result.reserve(contacts.size());
   for (const ContactPlanes& c : contacts) {
     const Eigen::Vector3d& n_W = c.environment_W.n;
-    const Eigen::Vector3d a_W = R_WM * c.manipulated_M.n;
-    const Eigen::Vector3d p_WoC_W = R_WM * (c.manipulated_M.offset * c.manipulated_M.n) + p_WoMo_W;
+    const Eigen::Vector3d a_W = R_WB * c.manipulated_B.n;
+    const Eigen::Vector3d p_WoC_W = R_WB * (c.manipulated_B.offset * c.manipulated_B.n) + p_WoBo_W;
     result.push_back(
         {std::atan2(a_W.cross(-n_W).norm(), a_W.dot(-n_W)), n_W.dot(p_WoC_W) - c.environment_W.offset});
   }
@@ -60,34 +60,34 @@ Eigen::VectorXd min_norm_solve(const Eigen::MatrixXd& A, const Eigen::VectorXd& 
 
 }  // namespace
 
-PoseCorrection correct_pose(const Eigen::Isometry3d& X_WM, std::span<const ContactPlanes> contacts,
+PoseCorrection correct_pose(const Eigen::Isometry3d& X_WB, std::span<const ContactPlanes> contacts,
                             const PoseCorrectionOptions& options) {
-  if (!X_WM.matrix().allFinite())
+  if (!X_WB.matrix().allFinite())
     throw std::invalid_argument("correct_pose: the observed pose is not finite");
   // Validate the planes and make their normals exactly unit.
   std::vector<ContactPlanes> planes(contacts.begin(), contacts.end());
   for (std::size_t i = 0; i < planes.size(); ++i) {
     const std::string which = "contact " + std::to_string(i);
     planes[i].environment_W.n = checked_unit(planes[i].environment_W.n, which + " environment normal");
-    planes[i].manipulated_M.n = checked_unit(planes[i].manipulated_M.n, which + " manipulated normal");
-    if (!std::isfinite(planes[i].environment_W.offset) || !std::isfinite(planes[i].manipulated_M.offset))
+    planes[i].manipulated_B.n = checked_unit(planes[i].manipulated_B.n, which + " manipulated normal");
+    if (!std::isfinite(planes[i].environment_W.offset) || !std::isfinite(planes[i].manipulated_B.offset))
       throw std::invalid_argument("correct_pose: " + which + " has a non-finite plane offset");
   }
   const int k = static_cast<int>(planes.size());
 
   PoseCorrection result;
-  Eigen::Matrix3d R_WM = X_WM.linear();
-  Eigen::Vector3d p_WoMo_W = X_WM.translation();
-  result.before = residuals(R_WM, p_WoMo_W, planes);
+  Eigen::Matrix3d R_WB = X_WB.linear();
+  Eigen::Vector3d p_WoBo_W = X_WB.translation();
+  result.before = residuals(R_WB, p_WoBo_W, planes);
   result.max_residual_before = max_residual(result.before);
 
-  // Rotation: Gauss-Newton on R_WM m_i + n_i = 0, whose derivative along w_W is -[a_i]x w_W with
-  // a_i = R_WM m_i; each step the minimum-norm least-squares w_W, applied on the left.
+  // Rotation: Gauss-Newton on R_WB m_i + n_i = 0, whose derivative along w_W is -[a_i]x w_W with
+  // a_i = R_WB m_i; each step the minimum-norm least-squares w_W, applied on the left.
   Eigen::MatrixXd J(3 * k, 3);
   Eigen::VectorXd r(3 * k);
   const auto linearise = [&] {
     for (int i = 0; i < k; ++i) {
-      const Eigen::Vector3d a_W = R_WM * planes[i].manipulated_M.n;
+      const Eigen::Vector3d a_W = R_WB * planes[i].manipulated_B.n;
       J.block<3, 3>(3 * i, 0) = -skew(a_W);
       r.segment<3>(3 * i) = a_W + planes[i].environment_W.n;
     }
@@ -98,36 +98,36 @@ PoseCorrection correct_pose(const Eigen::Isometry3d& X_WM, std::span<const Conta
     const Eigen::Vector3d w_W = min_norm_solve(J, -r, options.rank_threshold);
     const double angle = w_W.norm();
     if (angle < 1e-16) break;
-    R_WM = Eigen::AngleAxisd(angle, w_W / angle).toRotationMatrix() * R_WM;
+    R_WB = Eigen::AngleAxisd(angle, w_W / angle).toRotationMatrix() * R_WB;
     ++result.iterations;
     if (angle < 1e-15) break;
   }
   // Keep the rotation orthonormal after the updates.
-  R_WM = Eigen::Quaterniond(R_WM).normalized().toRotationMatrix();
+  R_WB = Eigen::Quaterniond(R_WB).normalized().toRotationMatrix();
   if (k > 0) {
     linearise();
     result.rotation_dof = rank_of(J, options.rank_threshold);
   }
 
-  // Translation: the offsets n_i . (R_WM c_i + p + v) - d_i are linear in v; minimum-norm least squares.
+  // Translation: the offsets n_i . (R_WB c_i + p + v) - d_i are linear in v; minimum-norm least squares.
   if (k > 0) {
     Eigen::MatrixXd N(k, 3);
     Eigen::VectorXd offsets(k);
-    const std::vector<ContactResidual> current = residuals(R_WM, p_WoMo_W, planes);
+    const std::vector<ContactResidual> current = residuals(R_WB, p_WoBo_W, planes);
     for (int i = 0; i < k; ++i) {
       N.row(i) = planes[i].environment_W.n.transpose();
       offsets(i) = current[i].offset;
     }
-    p_WoMo_W += min_norm_solve(N, -offsets, options.rank_threshold);
+    p_WoBo_W += min_norm_solve(N, -offsets, options.rank_threshold);
     result.translation_dof = rank_of(N, options.rank_threshold);
   }
 
   // The corrected pose and its residuals.
   result.X_WM = Eigen::Isometry3d::Identity();
-  result.X_WM.linear() = R_WM;
-  result.X_WM.translation() = p_WoMo_W;
-  if (k == 0) result.X_WM = X_WM;
-  result.after = residuals(R_WM, p_WoMo_W, planes);
+  result.X_WM.linear() = R_WB;
+  result.X_WM.translation() = p_WoBo_W;
+  if (k == 0) result.X_WM = X_WB;
+  result.after = residuals(R_WB, p_WoBo_W, planes);
   result.max_residual_after = max_residual(result.after);
   result.status = result.max_residual_after < options.tolerance ? PoseCorrectionStatus::kExact
                                                                 : PoseCorrectionStatus::kInconsistent;
@@ -152,12 +152,12 @@ std::vector<ContactPlanes> contact_planes(const PlacedPolyhedron& manipulated,
     if (pair.face_environment < 0 || pair.face_environment >= static_cast<int>(env_faces.size()) ||
         pair.face_manipulated < 0 || pair.face_manipulated >= static_cast<int>(man_faces.size()))
       throw std::invalid_argument("contact_planes: pair names a face that does not exist");
-    // The environment face's plane placed in W; the manipulated face's plane stays in M.
+    // The environment face's plane placed in W; the manipulated face's plane stays in its body frame B.
     const PlanarFace& face_E = env_faces[pair.face_environment];
-    const PlanarFace& face_M = man_faces[pair.face_manipulated];
+    const PlanarFace& face_B = man_faces[pair.face_manipulated];
     const Eigen::Vector3d n_W = (env.X_WB.linear() * face_E.n_B).normalized();
     const double offset_W = n_W.dot(env.X_WB * face_E.X_BF.translation());
-    planes.push_back({{n_W, offset_W}, {face_M.n_B.normalized(), face_M.offset}});
+    planes.push_back({{n_W, offset_W}, {face_B.n_B.normalized(), face_B.offset}});
   }
   return planes;
 }

@@ -1,12 +1,11 @@
 // The face-plane index never misses a face that the exact test accepts (seeded random faces against a
 // brute-force scan), and it leaves most faces out.
-#include "engine/geometry/broad_phase.hpp"
+#include "engine/geometry/detail/broad_phase.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <set>
 
@@ -22,7 +21,7 @@ TEST(FacePlaneIndex, ReturnsEveryOppositeCoplanarFace) {
     f.n_B = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
     f.offset = offset(rng);
   }
-  const double angle = 2.0 * std::numbers::pi / 180.0, margin = 0.01;
+  const double angle = radians(2.0), margin = 0.01;
   const FacePlaneIndex index(faces, angle);
   std::size_t returned = 0;
   for (int q = 0; q < 300; ++q) {

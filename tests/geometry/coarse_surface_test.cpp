@@ -4,7 +4,7 @@
 // against the voxels themselves (a point is inside the coarse surface, by brute-force ray parity, exactly
 // when its voxel is filled), with the invariants of a closed surface: every edge met once each way, the
 // same volume and area, vertices of the mesh only.
-#include "engine/geometry/coarse_surface.hpp"
+#include "engine/geometry/detail/coarse_surface.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include <map>
 #include <random>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/penetration.hpp"
 #include "tests/geometry/geometry_test_util.hpp"
 
@@ -141,7 +142,7 @@ TEST(CoarseSurface, RandomStarPolygonsWithHolesTriangulateExactly) {
   auto star = [&](double cx, double cy, double r_min, double r_max, int n, bool clockwise) {
     Polygon2::ring_type ring;
     for (int k = 0; k < n; ++k) {
-      const double angle = (clockwise ? -1.0 : 1.0) * 2.0 * std::numbers::pi * (k + 0.8 * unit(rng)) / n;
+      const double angle = (clockwise ? -1.0 : 1.0) * 2.0 * kPi * (k + 0.8 * unit(rng)) / n;
       const double r = r_min + (r_max - r_min) * unit(rng);
       ring.push_back(Point2(cx + r * std::cos(angle), cy + r * std::sin(angle)));
     }
@@ -153,7 +154,7 @@ TEST(CoarseSurface, RandomStarPolygonsWithHolesTriangulateExactly) {
     polygon.outer() = star(0.0, 0.0, 0.6, 1.0, 5 + trial % 40, false);
     const int n_holes = trial % 4;
     for (int h = 0; h < n_holes; ++h) {
-      const double angle = 2.0 * std::numbers::pi * h / std::max(n_holes, 1);
+      const double angle = 2.0 * kPi * h / std::max(n_holes, 1);
       const double d = n_holes == 1 ? 0.0 : 0.3;
       polygon.inners().push_back(
           star(d * std::cos(angle), d * std::sin(angle), 0.05, 0.12, 3 + trial % 7, true));
@@ -177,7 +178,7 @@ TEST(CoarseSurface, LargeRingsTriangulateOrAreLeftAlone) {
   auto circle = [](int n) {
     std::vector<Point2> ring;
     for (int k = 0; k < n; ++k) {
-      const double angle = 2.0 * std::numbers::pi * k / n;
+      const double angle = 2.0 * kPi * k / n;
       ring.push_back(Point2(std::cos(angle), std::sin(angle)));
     }
     return std::vector<std::vector<Point2>>{ring};

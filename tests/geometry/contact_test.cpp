@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/relation.hpp"
 #include "tests/geometry/geometry_test_util.hpp"
 
@@ -192,8 +193,7 @@ TEST(Contact, TiltBeyondAngleToleranceIsNoContact) {
   const Built built = build({"tilt", cube(), {slab()}, 'S'});
   // Tilted 3 degrees about the cube's bottom edge x = 0 (its far edge lifts 1 mm).
   Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
-  X_WM.linear() =
-      Eigen::AngleAxisd(-3.0 * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X_WM.linear() = Eigen::AngleAxisd(radians(-3.0), Eigen::Vector3d::UnitY()).toRotationMatrix();
   EXPECT_TRUE(contacts(built, X_WM, {Eigen::Isometry3d::Identity()}).pairs.empty());
 }
 
@@ -214,7 +214,7 @@ TEST(Contact, TessellatedCylinderGivesNoFalseContacts) {
   const int n = 64;
   const double r = 0.02, length = 0.05;
   const auto slab_polyhedron = testing::polyhedron_of(slab());
-  const double apothem = r * std::cos(std::numbers::pi / n);
+  const double apothem = r * std::cos(kPi / n);
   // On a facet: the facet centre is at -apothem.
   const auto flat = build_polyhedron(testing::cylinder_mesh(n, r, length, 0.0));
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
@@ -224,9 +224,9 @@ TEST(Contact, TessellatedCylinderGivesNoFalseContacts) {
                     std::vector<PlacedPolyhedron>{{slab_polyhedron.get(), Eigen::Isometry3d::Identity()}},
                     ContactTolerances{});
   ASSERT_EQ(report.pairs.size(), 1u);
-  EXPECT_NEAR(report.pairs[0].area, length * 2.0 * r * std::sin(std::numbers::pi / n), 1e-9);
+  EXPECT_NEAR(report.pairs[0].area, length * 2.0 * r * std::sin(kPi / n), 1e-9);
   // On an edge: turned half a facet, the lowest corner line at -r.
-  const auto edge = build_polyhedron(testing::cylinder_mesh(n, r, length, std::numbers::pi / n));
+  const auto edge = build_polyhedron(testing::cylinder_mesh(n, r, length, kPi / n));
   X_WC.translation().z() = r;
   report =
       find_contacts({edge.get(), X_WC},

@@ -2,9 +2,9 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <numbers>
 #include <random>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/mesh.hpp"
 #include "engine/geometry/polyhedron.hpp"
 #include "tests/geometry/test_solids.hpp"
@@ -95,7 +95,7 @@ inline geometry::TriangleMesh cylinder_mesh(int n, double r, double length, doub
   geometry::TriangleMesh mesh;
   for (int i = 0; i < n; ++i) {
     // Corner i lies half a facet before facet i's normal.
-    const double a = -0.5 * std::numbers::pi + phase + 2.0 * std::numbers::pi * (i - 0.5) / n;
+    const double a = -0.5 * geometry::kPi + phase + 2.0 * geometry::kPi * (i - 0.5) / n;
     mesh.vertices_B.emplace_back(0.0, r * std::cos(a), r * std::sin(a));
     mesh.vertices_B.emplace_back(length, r * std::cos(a), r * std::sin(a));
   }

@@ -6,7 +6,6 @@
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
@@ -19,6 +18,7 @@
 #include "engine/geometry/polyhedron.hpp"
 #include "engine/geometry/relation.hpp"
 #include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::geometry {
 namespace {
@@ -28,14 +28,10 @@ using testing::VoxelSolid;
 
 class MeshFiles : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-mesh-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
-  fs::path dir_;
+  testing::ScratchFolder scratch_{"mesh-test"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 // Block with a through hole: 4 x 4 x 2 cells of 1 cm, hole 2 x 2.

@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 
+#include "engine/geometry/angle.hpp"
 #include "tests/geometry/geometry_test_util.hpp"
 
 namespace apo::geometry {
@@ -64,7 +65,7 @@ TEST(Penetration, EdgeAndVertexTouchingIsNotPenetration) {
   // A cube turned 45 degrees about y, standing on one edge on the slab.
   const auto s = slab();
   Eigen::Isometry3d X_on_edge = Eigen::Isometry3d::Identity();
-  X_on_edge.linear() = Eigen::AngleAxisd(-std::numbers::pi / 4, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X_on_edge.linear() = Eigen::AngleAxisd(-kPi / 4, Eigen::Vector3d::UnitY()).toRotationMatrix();
   EXPECT_FALSE(find_penetration(*a, X_on_edge, *s, Eigen::Isometry3d::Identity(), kTolerance).penetrating);
   // The same, 3 mm down: the overlap is a prism of 6 mm width and 3 mm height; its largest ball is
   // the inscribed circle of the right isosceles triangle with legs 3 sqrt(2) mm.

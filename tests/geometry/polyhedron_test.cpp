@@ -7,11 +7,12 @@
 
 #include <boost/geometry.hpp>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <set>
 
 #include "engine/core/input_error.hpp"
+#include "engine/geometry/angle.hpp"
+#include "engine/geometry/detail/face_polygon.hpp"
 #include "tests/geometry/geometry_test_util.hpp"
 
 namespace apo::geometry {
@@ -29,7 +30,7 @@ int euler_poincare(const Polyhedron& p) {
   for (const auto& face : p.faces) {
     for (const auto& c : face.corners_B) vertices.insert(key(c));
     ring_edges += static_cast<int>(face.corners_B.size());
-    for (const auto& polygon : face.polygon_F) inner_rings += static_cast<int>(polygon.inners().size());
+    for (const auto& polygon : polygon_F(face)) inner_rings += static_cast<int>(polygon.inners().size());
   }
   return static_cast<int>(vertices.size()) - ring_edges / 2 + static_cast<int>(p.faces.size()) - inner_rings;
 }
@@ -62,8 +63,8 @@ TEST(Polyhedron, ThroughHoleGivesTenFacesAndGenusOne) {
   ASSERT_EQ(p->faces.size(), 10u);
   int faces_with_hole = 0;
   for (const auto& f : p->faces) {
-    ASSERT_EQ(f.polygon_F.size(), 1u);
-    if (f.polygon_F[0].inners().size() == 1) {
+    ASSERT_EQ(polygon_F(f).size(), 1u);
+    if (polygon_F(f)[0].inners().size() == 1) {
       ++faces_with_hole;
       EXPECT_NEAR(f.area, (16 - 4) * 1e-4, 1e-12);
     }
@@ -99,8 +100,8 @@ TEST(Polyhedron, NormalsPointOutOfTheSolid) {
     // A point of the face: the first corner moved a little towards the inside of its polygon, checked
     // through Boost's own centroid of the first piece.
     Point2 c;
-    boost::geometry::centroid(f.polygon_F[0], c);
-    if (!boost::geometry::within(c, f.polygon_F[0])) continue;  // a non-convex piece; skip
+    boost::geometry::centroid(polygon_F(f)[0], c);
+    if (!boost::geometry::within(c, polygon_F(f)[0])) continue;  // a non-convex piece; skip
     const Eigen::Vector3d p_B = f.X_BF * Eigen::Vector3d(c.x(), c.y(), 0.0);
     const Eigen::Vector3d outside = (p_B + 1e-4 * f.n_B) / solid.h;
     const Eigen::Vector3d inside = (p_B - 1e-4 * f.n_B) / solid.h;
@@ -122,8 +123,8 @@ TEST(Polyhedron, TJunctionDoesNotSplitAFace) {
   EXPECT_NEAR(p->faces[0].area, 2e-4, 1e-12);
   EXPECT_NEAR(p->faces[1].area, 2e-4, 1e-12);
   for (const auto& f : p->faces) {
-    EXPECT_EQ(f.polygon_F.size(), 1u);
-    EXPECT_TRUE(f.polygon_F[0].inners().empty());
+    EXPECT_EQ(polygon_F(f).size(), 1u);
+    EXPECT_TRUE(polygon_F(f)[0].inners().empty());
   }
   EXPECT_NEAR(face_area_sum(*p), surface_area(p->mesh), 1e-12);
 }
@@ -178,7 +179,7 @@ TEST(Polyhedron, TessellatedCylinderGivesOneFacePerFacet) {
   const int n = 48;
   const double r = 0.02, height = 0.05;
   for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / n;
+    const double a = 2.0 * kPi * i / n;
     mesh.vertices_B.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
     mesh.vertices_B.emplace_back(r * std::cos(a), r * std::sin(a), height);
   }

@@ -6,51 +6,51 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
 #include <random>
 #include <vector>
 
+#include "engine/geometry/angle.hpp"
 #include "engine/geometry/contact.hpp"
 #include "tests/geometry/geometry_test_util.hpp"
 
 namespace apo::geometry {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = radians(1.0);
 constexpr double kExact = 1e-9;
 
-// A face of the manipulated object in M: outward normal and plane offset.
+// A face of the manipulated object in B: outward normal and plane offset.
 struct FaceM {
-  Eigen::Vector3d m_M;
+  Eigen::Vector3d m_B;
   double offset;
 };
 
-// The faces of a box of half sizes `half` centred at `centre_M` in M, by outward normal direction.
-FaceM box_face(const Eigen::Vector3d& centre_M, const Eigen::Vector3d& half, const Eigen::Vector3d& m_M) {
-  return {m_M, m_M.dot(centre_M) + half.cwiseAbs().dot(m_M.cwiseAbs())};
+// The faces of a box of half sizes `half` centred at `centre_B` in B, by outward normal direction.
+FaceM box_face(const Eigen::Vector3d& centre_B, const Eigen::Vector3d& half, const Eigen::Vector3d& m_B) {
+  return {m_B, m_B.dot(centre_B) + half.cwiseAbs().dot(m_B.cwiseAbs())};
 }
 
-// Exact contacts: each face of M placed by the true pose, touched by an environment plane facing it.
-std::vector<ContactPlanes> exact_contacts(const Eigen::Isometry3d& X_WM_true,
+// Exact contacts: each face of B placed by the true pose, touched by an environment plane facing it.
+std::vector<ContactPlanes> exact_contacts(const Eigen::Isometry3d& X_WB_true,
                                           const std::vector<FaceM>& faces) {
   std::vector<ContactPlanes> contacts;
   for (const FaceM& f : faces) {
-    const Eigen::Vector3d n_W = -(X_WM_true.linear() * f.m_M);
-    const Eigen::Vector3d p_W = X_WM_true * (f.offset * f.m_M);
-    contacts.push_back({{n_W, n_W.dot(p_W)}, {f.m_M, f.offset}});
+    const Eigen::Vector3d n_W = -(X_WB_true.linear() * f.m_B);
+    const Eigen::Vector3d p_W = X_WB_true * (f.offset * f.m_B);
+    contacts.push_back({{n_W, n_W.dot(p_W)}, {f.m_B, f.offset}});
   }
   return contacts;
 }
 
-// Observation noise: a rotation of 0.2-0.5 degree about a random axis through M's origin and a
+// Observation noise: a rotation of 0.2-0.5 degree about a random axis through B's origin and a
 // translation of 0.3-1 mm in a random direction.
-Eigen::Isometry3d observe(std::mt19937& rng, const Eigen::Isometry3d& X_WM_true) {
+Eigen::Isometry3d observe(std::mt19937& rng, const Eigen::Isometry3d& X_WB_true) {
   std::uniform_real_distribution<double> distance(0.3e-3, 1e-3), angle(0.2 * kDeg, 0.5 * kDeg);
   const Eigen::Isometry3d D = testing::small_motion(rng, distance(rng), angle(rng));
-  Eigen::Isometry3d X_WM = X_WM_true;
-  X_WM.linear() = D.linear() * X_WM_true.linear();
-  X_WM.translation() += D.translation();
-  return X_WM;
+  Eigen::Isometry3d X_WB = X_WB_true;
+  X_WB.linear() = D.linear() * X_WB_true.linear();
+  X_WB.translation() += D.translation();
+  return X_WB;
 }
 
 Eigen::Vector3d random_point(std::mt19937& rng, double reach) {
@@ -68,49 +68,49 @@ void expect_exact(const PoseCorrection& c, std::size_t pairs) {
   }
 }
 
-//   M: box, origin anywhere inside; its bottom face on the table plane z = 0.
+//   B: box, origin anywhere inside; its bottom face on the table plane z = 0.
 //        +------+
-//        |  M o |
+//        |  B o |
 //   =====+------+===== table (n = +z)
 TEST(PoseCorrection, BoxOnTableKeepsObservedXYAndYaw) {
   std::mt19937 rng(501);
-  std::uniform_real_distribution<double> size(0.02, 0.1), yaw(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> size(0.02, 0.1), yaw(-kPi, kPi);
   for (int trial = 0; trial < 100; ++trial) {
     const Eigen::Vector3d half(size(rng), size(rng), size(rng));
-    const Eigen::Vector3d centre_M = random_point(rng, 0.02);
-    const FaceM bottom = box_face(centre_M, half, -Eigen::Vector3d::UnitZ());
-    Eigen::Isometry3d X_WM_true = Eigen::Isometry3d::Identity();
-    X_WM_true.linear() = Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    X_WM_true.translation() = Eigen::Vector3d(0.3, -0.2, 0.0) + random_point(rng, 0.1);
-    X_WM_true.translation().z() = bottom.offset;  // the bottom plane z_M = -offset touches z_W = 0
-    const auto contacts = exact_contacts(X_WM_true, {bottom});
+    const Eigen::Vector3d centre_B = random_point(rng, 0.02);
+    const FaceM bottom = box_face(centre_B, half, -Eigen::Vector3d::UnitZ());
+    Eigen::Isometry3d X_WB_true = Eigen::Isometry3d::Identity();
+    X_WB_true.linear() = Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X_WB_true.translation() = Eigen::Vector3d(0.3, -0.2, 0.0) + random_point(rng, 0.1);
+    X_WB_true.translation().z() = bottom.offset;  // the bottom plane z_B = -offset touches z_W = 0
+    const auto contacts = exact_contacts(X_WB_true, {bottom});
     ASSERT_NEAR(contacts[0].environment_W.n.z(), 1.0, 1e-15);
     ASSERT_NEAR(contacts[0].environment_W.offset, 0.0, 1e-15);
 
-    const Eigen::Isometry3d X_WM_obs = observe(rng, X_WM_true);
-    const PoseCorrection c = correct_pose(X_WM_obs, contacts);
+    const Eigen::Isometry3d X_WB_obs = observe(rng, X_WB_true);
+    const PoseCorrection c = correct_pose(X_WB_obs, contacts);
     expect_exact(c, 1);
     EXPECT_GT(c.max_residual_before, 1e-4);
     EXPECT_EQ(c.rotation_dof, 2);
     EXPECT_EQ(c.translation_dof, 1);
     EXPECT_EQ(c.constrained_dof(), 3);
 
-    // The constrained DOF are back to truth: height and the direction of M's z axis.
-    EXPECT_NEAR(c.X_WM.translation().z(), X_WM_true.translation().z(), kExact);
+    // The constrained DOF are back to truth: height and the direction of B's z axis.
+    EXPECT_NEAR(c.X_WM.translation().z(), X_WB_true.translation().z(), kExact);
     EXPECT_LT((c.X_WM.linear().col(2) - Eigen::Vector3d::UnitZ()).norm(), kExact);
-    // The free DOF keep their observed values: x, y of M's origin, and the rotation about the table
+    // The free DOF keep their observed values: x, y of B's origin, and the rotation about the table
     // normal (the correction is the minimal rotation taking the observed bottom normal onto -z).
-    EXPECT_NEAR(c.X_WM.translation().x(), X_WM_obs.translation().x(), kExact);
-    EXPECT_NEAR(c.X_WM.translation().y(), X_WM_obs.translation().y(), kExact);
+    EXPECT_NEAR(c.X_WM.translation().x(), X_WB_obs.translation().x(), kExact);
+    EXPECT_NEAR(c.X_WM.translation().y(), X_WB_obs.translation().y(), kExact);
     const Eigen::Matrix3d swing =
-        Eigen::Quaterniond::FromTwoVectors(X_WM_obs.linear() * bottom.m_M, -Eigen::Vector3d::UnitZ())
+        Eigen::Quaterniond::FromTwoVectors(X_WB_obs.linear() * bottom.m_B, -Eigen::Vector3d::UnitZ())
             .toRotationMatrix();
-    EXPECT_LT((c.X_WM.linear() - swing * X_WM_obs.linear()).norm(), kExact);
+    EXPECT_LT((c.X_WM.linear() - swing * X_WB_obs.linear()).norm(), kExact);
   }
 }
 
 //   A square stick in a square hole of the same width: four side walls, no bottom.
-//        |  | M|  |
+//        |  | B|  |
 //        |  |  |  |      walls x = +-w, y = +-w (normals pointing into the hole)
 //        |  +--+  |
 TEST(PoseCorrection, StickInSquareHoleKeepsObservedDepth) {
@@ -119,25 +119,25 @@ TEST(PoseCorrection, StickInSquareHoleKeepsObservedDepth) {
   for (int trial = 0; trial < 100; ++trial) {
     const double w = width(rng);
     const Eigen::Vector3d half(w, w, length(rng));
-    const Eigen::Vector3d centre_M = random_point(rng, 0.01);
-    const std::vector<FaceM> sides = {box_face(centre_M, half, Eigen::Vector3d::UnitX()),
-                                      box_face(centre_M, half, -Eigen::Vector3d::UnitX()),
-                                      box_face(centre_M, half, Eigen::Vector3d::UnitY()),
-                                      box_face(centre_M, half, -Eigen::Vector3d::UnitY())};
-    const Eigen::Isometry3d X_WM_true = testing::random_pose(rng, 0.5);
-    const auto contacts = exact_contacts(X_WM_true, sides);
-    const Eigen::Vector3d axis_W = X_WM_true.linear().col(2);
+    const Eigen::Vector3d centre_B = random_point(rng, 0.01);
+    const std::vector<FaceM> sides = {box_face(centre_B, half, Eigen::Vector3d::UnitX()),
+                                      box_face(centre_B, half, -Eigen::Vector3d::UnitX()),
+                                      box_face(centre_B, half, Eigen::Vector3d::UnitY()),
+                                      box_face(centre_B, half, -Eigen::Vector3d::UnitY())};
+    const Eigen::Isometry3d X_WB_true = testing::random_pose(rng, 0.5);
+    const auto contacts = exact_contacts(X_WB_true, sides);
+    const Eigen::Vector3d axis_W = X_WB_true.linear().col(2);
 
-    const Eigen::Isometry3d X_WM_obs = observe(rng, X_WM_true);
-    const PoseCorrection c = correct_pose(X_WM_obs, contacts);
+    const Eigen::Isometry3d X_WB_obs = observe(rng, X_WB_true);
+    const PoseCorrection c = correct_pose(X_WB_obs, contacts);
     expect_exact(c, 4);
     EXPECT_EQ(c.rotation_dof, 3);
     EXPECT_EQ(c.translation_dof, 2);
     // The rotation and the position across the axis are back to truth; the depth is as observed.
-    EXPECT_LT((c.X_WM.linear() - X_WM_true.linear()).norm(), kExact);
-    const Eigen::Vector3d moved = c.X_WM.translation() - X_WM_obs.translation();
+    EXPECT_LT((c.X_WM.linear() - X_WB_true.linear()).norm(), kExact);
+    const Eigen::Vector3d moved = c.X_WM.translation() - X_WB_obs.translation();
     EXPECT_NEAR(moved.dot(axis_W), 0.0, kExact);
-    const Eigen::Vector3d off_truth = c.X_WM.translation() - X_WM_true.translation();
+    const Eigen::Vector3d off_truth = c.X_WM.translation() - X_WB_true.translation();
     EXPECT_LT((off_truth - off_truth.dot(axis_W) * axis_W).norm(), kExact);
   }
 }
@@ -148,17 +148,17 @@ TEST(PoseCorrection, BoxInCornerReturnsToTruth) {
   std::uniform_real_distribution<double> size(0.01, 0.1);
   for (int trial = 0; trial < 100; ++trial) {
     const Eigen::Vector3d half(size(rng), size(rng), size(rng));
-    const Eigen::Vector3d centre_M = random_point(rng, 0.02);
-    const std::vector<FaceM> faces = {box_face(centre_M, half, -Eigen::Vector3d::UnitX()),
-                                      box_face(centre_M, half, -Eigen::Vector3d::UnitY()),
-                                      box_face(centre_M, half, -Eigen::Vector3d::UnitZ())};
-    const Eigen::Isometry3d X_WM_true = testing::random_pose(rng, 0.5);
-    const auto contacts = exact_contacts(X_WM_true, faces);
-    const PoseCorrection c = correct_pose(observe(rng, X_WM_true), contacts);
+    const Eigen::Vector3d centre_B = random_point(rng, 0.02);
+    const std::vector<FaceM> faces = {box_face(centre_B, half, -Eigen::Vector3d::UnitX()),
+                                      box_face(centre_B, half, -Eigen::Vector3d::UnitY()),
+                                      box_face(centre_B, half, -Eigen::Vector3d::UnitZ())};
+    const Eigen::Isometry3d X_WB_true = testing::random_pose(rng, 0.5);
+    const auto contacts = exact_contacts(X_WB_true, faces);
+    const PoseCorrection c = correct_pose(observe(rng, X_WB_true), contacts);
     expect_exact(c, 3);
     EXPECT_EQ(c.constrained_dof(), 6);
-    EXPECT_LT((c.X_WM.linear() - X_WM_true.linear()).norm(), kExact);
-    EXPECT_LT((c.X_WM.translation() - X_WM_true.translation()).norm(), kExact);
+    EXPECT_LT((c.X_WM.linear() - X_WB_true.linear()).norm(), kExact);
+    EXPECT_LT((c.X_WM.translation() - X_WB_true.translation()).norm(), kExact);
   }
 }
 
@@ -168,13 +168,13 @@ TEST(PoseCorrection, InvariantUnderRigidMotionOfScene) {
   std::mt19937 rng(504);
   for (int trial = 0; trial < 60; ++trial) {
     const Eigen::Vector3d half(0.03, 0.02, 0.05);
-    const Eigen::Vector3d centre_M = random_point(rng, 0.01);
-    std::vector<FaceM> faces = {box_face(centre_M, half, -Eigen::Vector3d::UnitZ())};
-    if (trial % 3 >= 1) faces.push_back(box_face(centre_M, half, Eigen::Vector3d::UnitX()));
-    if (trial % 3 >= 2) faces.push_back(box_face(centre_M, half, -Eigen::Vector3d::UnitX()));
-    const Eigen::Isometry3d X_WM_true = testing::random_pose(rng, 0.3);
-    const auto contacts_W = exact_contacts(X_WM_true, faces);
-    const Eigen::Isometry3d X_WM_obs = observe(rng, X_WM_true);
+    const Eigen::Vector3d centre_B = random_point(rng, 0.01);
+    std::vector<FaceM> faces = {box_face(centre_B, half, -Eigen::Vector3d::UnitZ())};
+    if (trial % 3 >= 1) faces.push_back(box_face(centre_B, half, Eigen::Vector3d::UnitX()));
+    if (trial % 3 >= 2) faces.push_back(box_face(centre_B, half, -Eigen::Vector3d::UnitX()));
+    const Eigen::Isometry3d X_WB_true = testing::random_pose(rng, 0.3);
+    const auto contacts_W = exact_contacts(X_WB_true, faces);
+    const Eigen::Isometry3d X_WB_obs = observe(rng, X_WB_true);
 
     const Eigen::Isometry3d X_VW = testing::random_pose(rng, 1.0);
     std::vector<ContactPlanes> contacts_V = contacts_W;
@@ -182,8 +182,8 @@ TEST(PoseCorrection, InvariantUnderRigidMotionOfScene) {
       c.environment_W.n = X_VW.linear() * c.environment_W.n;
       c.environment_W.offset += c.environment_W.n.dot(X_VW.translation());
     }
-    const PoseCorrection in_W = correct_pose(X_WM_obs, contacts_W);
-    const PoseCorrection in_V = correct_pose(X_VW * X_WM_obs, contacts_V);
+    const PoseCorrection in_W = correct_pose(X_WB_obs, contacts_W);
+    const PoseCorrection in_V = correct_pose(X_VW * X_WB_obs, contacts_V);
     expect_exact(in_W, faces.size());
     expect_exact(in_V, faces.size());
     EXPECT_EQ(in_W.constrained_dof(), in_V.constrained_dof());
@@ -193,10 +193,10 @@ TEST(PoseCorrection, InvariantUnderRigidMotionOfScene) {
 
 TEST(PoseCorrection, EmptyContactListLeavesPoseUnchanged) {
   std::mt19937 rng(505);
-  const Eigen::Isometry3d X_WM = testing::random_pose(rng, 1.0);
-  const PoseCorrection c = correct_pose(X_WM, std::span<const ContactPlanes>{});
+  const Eigen::Isometry3d X_WB = testing::random_pose(rng, 1.0);
+  const PoseCorrection c = correct_pose(X_WB, std::span<const ContactPlanes>{});
   EXPECT_EQ(c.status, PoseCorrectionStatus::kExact);
-  EXPECT_TRUE(c.X_WM.matrix() == X_WM.matrix());
+  EXPECT_TRUE(c.X_WM.matrix() == X_WB.matrix());
   EXPECT_EQ(c.constrained_dof(), 0);
   EXPECT_TRUE(c.before.empty());
   EXPECT_TRUE(c.after.empty());
@@ -209,16 +209,16 @@ TEST(PoseCorrection, TooWideStickIsInconsistentLeastSquares) {
   for (int trial = 0; trial < 20; ++trial) {
     const double w = 0.01, excess = 0.1e-3;
     const Eigen::Vector3d half(w, w, 0.1);
-    const Eigen::Vector3d centre_M = random_point(rng, 0.01);
-    const std::vector<FaceM> sides = {box_face(centre_M, half, Eigen::Vector3d::UnitX()),
-                                      box_face(centre_M, half, -Eigen::Vector3d::UnitX()),
-                                      box_face(centre_M, half, Eigen::Vector3d::UnitY()),
-                                      box_face(centre_M, half, -Eigen::Vector3d::UnitY())};
-    const Eigen::Isometry3d X_WM_true = testing::random_pose(rng, 0.5);
-    std::vector<ContactPlanes> contacts = exact_contacts(X_WM_true, sides);
+    const Eigen::Vector3d centre_B = random_point(rng, 0.01);
+    const std::vector<FaceM> sides = {box_face(centre_B, half, Eigen::Vector3d::UnitX()),
+                                      box_face(centre_B, half, -Eigen::Vector3d::UnitX()),
+                                      box_face(centre_B, half, Eigen::Vector3d::UnitY()),
+                                      box_face(centre_B, half, -Eigen::Vector3d::UnitY())};
+    const Eigen::Isometry3d X_WB_true = testing::random_pose(rng, 0.5);
+    std::vector<ContactPlanes> contacts = exact_contacts(X_WB_true, sides);
     // The +x wall moves inwards by 2 * excess (0.2 mm narrower hole).
     contacts[0].environment_W.offset += 2 * excess;
-    const PoseCorrection c = correct_pose(observe(rng, X_WM_true), contacts);
+    const PoseCorrection c = correct_pose(observe(rng, X_WB_true), contacts);
     EXPECT_EQ(c.status, PoseCorrectionStatus::kInconsistent);
     EXPECT_NEAR(c.max_residual_after, excess, 1e-9);
     for (const ContactResidual& r : c.after) EXPECT_LT(std::abs(r.angle), kExact);
@@ -234,9 +234,9 @@ TEST(PoseCorrection, RejectsBadPlanes) {
   std::vector<ContactPlanes> contacts = {{{Eigen::Vector3d(0, 0, 2), 0.0}, {-Eigen::Vector3d::UnitZ(), 0.0}}};
   EXPECT_THROW(correct_pose(X, contacts), std::invalid_argument);
   contacts[0].environment_W.n = Eigen::Vector3d::UnitZ();
-  contacts[0].manipulated_M.offset = std::nan("");
+  contacts[0].manipulated_B.offset = std::nan("");
   EXPECT_THROW(correct_pose(X, contacts), std::invalid_argument);
-  contacts[0].manipulated_M.offset = 0.0;
+  contacts[0].manipulated_B.offset = 0.0;
   Eigen::Isometry3d bad = X;
   bad.translation().x() = std::numeric_limits<double>::infinity();
   EXPECT_THROW(correct_pose(bad, contacts), std::invalid_argument);
@@ -255,21 +255,21 @@ TEST(PoseCorrection, FromFindContactsBoxOnSlab) {
   for (int trial = 0; trial < 20; ++trial) {
     // A true pose on the slab (yaw, x, y random), observed with noise that keeps the box above the slab.
     std::uniform_real_distribution<double> yaw(-0.5, 0.5), xy(-0.005, 0.005);
-    Eigen::Isometry3d X_WM_true = Eigen::Isometry3d::Identity();
-    X_WM_true.linear() = Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    X_WM_true.translation() = Eigen::Vector3d(xy(rng), xy(rng), 0.0);
-    Eigen::Isometry3d X_WM_obs = observe(rng, X_WM_true);
-    X_WM_obs.translation().z() = X_WM_true.translation().z() + 1.5e-3;
+    Eigen::Isometry3d X_WB_true = Eigen::Isometry3d::Identity();
+    X_WB_true.linear() = Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X_WB_true.translation() = Eigen::Vector3d(xy(rng), xy(rng), 0.0);
+    Eigen::Isometry3d X_WB_obs = observe(rng, X_WB_true);
+    X_WB_obs.translation().z() = X_WB_true.translation().z() + 1.5e-3;
     const std::vector<PlacedPolyhedron> environment = {{slab.get(), Eigen::Isometry3d::Identity()}};
-    const ContactReport found = find_contacts({box.get(), X_WM_obs}, environment, loose);
+    const ContactReport found = find_contacts({box.get(), X_WB_obs}, environment, loose);
     ASSERT_EQ(found.status, ContactStatus::kOk);
     ASSERT_EQ(found.pairs.size(), 1u);
 
-    const PoseCorrection c = correct_pose({box.get(), X_WM_obs}, environment, found.pairs);
+    const PoseCorrection c = correct_pose({box.get(), X_WB_obs}, environment, found.pairs);
     expect_exact(c, 1);
     EXPECT_EQ(c.constrained_dof(), 3);
-    EXPECT_NEAR(c.X_WM.translation().x(), X_WM_obs.translation().x(), kExact);
-    EXPECT_NEAR(c.X_WM.translation().y(), X_WM_obs.translation().y(), kExact);
+    EXPECT_NEAR(c.X_WM.translation().x(), X_WB_obs.translation().x(), kExact);
+    EXPECT_NEAR(c.X_WM.translation().y(), X_WB_obs.translation().y(), kExact);
 
     ContactTolerances tight;
     tight.distance = 1e-8;

@@ -4,9 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <stdexcept>
+
+#include "engine/geometry/angle.hpp"
 
 namespace apo::geometry {
 namespace {
@@ -30,7 +31,7 @@ Eigen::Matrix3d rz(double a) {
 TEST(Pose, RpyIsYawPitchRollAboutFixedAxes) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> angle(-180.0, 180.0);
-  const double deg = std::numbers::pi / 180.0;
+  const double deg = radians(1.0);
   for (int i = 0; i < 100; ++i) {
     const Eigen::Vector3d rpy(angle(rng), angle(rng) / 2.0, angle(rng));
     const Eigen::Vector3d p(angle(rng), angle(rng), angle(rng));
@@ -60,7 +61,7 @@ TEST(Pose, QuaternionIsWxyz) {
   // 90 degrees about z: w = cos 45, z = sin 45.
   const double h = std::sqrt(0.5);
   const Eigen::Isometry3d X = pose_from_quaternion(Eigen::Vector3d(1, 2, 3), Eigen::Vector4d(h, 0, 0, h));
-  EXPECT_LT((X.linear() - rz(std::numbers::pi / 2)).norm(), 1e-12);
+  EXPECT_LT((X.linear() - rz(kPi / 2)).norm(), 1e-12);
   EXPECT_THROW(pose_from_quaternion(Eigen::Vector3d::Zero(), Eigen::Vector4d(2, 0, 0, 0)),
                std::invalid_argument);
   EXPECT_THROW(pose_from_quaternion(Eigen::Vector3d::Zero(), Eigen::Vector4d(NAN, 0, 0, 1)),
@@ -98,7 +99,7 @@ TEST(Pose, ReadPoseTakesRpyInDegreesOrAQuaternion) {
   q.numbers = {h, 0.0, 0.0, h};
   const Eigen::Isometry3d by_quaternion = read_pose({entry("position", {1, 2, 3}), q});
   for (const Eigen::Isometry3d& X : {by_rpy, by_quaternion}) {
-    EXPECT_LT((X.linear() - rz(std::numbers::pi / 2)).norm(), 1e-12);
+    EXPECT_LT((X.linear() - rz(kPi / 2)).norm(), 1e-12);
     EXPECT_LT((X.translation() - Eigen::Vector3d(1, 2, 3)).norm(), 1e-15);
   }
   // Neither is no rotation.

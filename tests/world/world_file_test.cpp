@@ -4,16 +4,15 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <random>
 
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/world/kb_models.hpp"
 #include "tests/geometry/test_solids.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::world {
 namespace {
@@ -23,14 +22,14 @@ namespace fs = std::filesystem;
 class WorldFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("apo-world-test-" + std::to_string(::getpid()));
     fs::create_directories(dir_ / "meshes");
     testing::write_obj(testing::VoxelSolid{}.fill(0, 4, 0, 4, 0, 1).mesh(),
                        (dir_ / "meshes" / "slab.obj").string());
     testing::write_obj(testing::VoxelSolid{}.fill(0, 2, 0, 2, 0, 2).mesh(),
                        (dir_ / "meshes" / "cube.obj").string());
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  testing::ScratchFolder scratch_{"world-test"};
+  const fs::path& dir_ = scratch_.path();
 
   World parse(const std::string& text, const ModelResolver& resolver = no_models()) {
     return parse_world(text, dir_ / "world.yaml", resolver, cache_);
@@ -48,7 +47,6 @@ class WorldFile : public ::testing::Test {
     return (dir_ / "world.yaml").string() + ":" + std::to_string(line) + ":" + std::to_string(column) + ":";
   }
 
-  fs::path dir_;
   ModelCache cache_;
 };
 

@@ -13,8 +13,8 @@
 #include <span>
 #include <vector>
 
+#include "engine/geometry/detail/face_polygon.hpp"
 #include "engine/geometry/mesh.hpp"
-#include "engine/geometry/planar_face.hpp"
 
 namespace apo::geometry {
 
