@@ -6,12 +6,24 @@
 //
 // find_contacts' interpenetration check erodes and crosses each polyhedron's coarse surface (a few
 // triangles a planar face, built with the polyhedron: BM_RidgedBuildPolyhedron includes it).
+//
+// Issue 15's mesh row: BM_RidgedPolyhedronVersusAssimpRead times, in one run and alternately, assimp
+// reading the top plate's OBJ file (101,000 triangles, identical vertices joined) and building the
+// polyhedron from the same triangles (welding, solid check, planar faces, coarse surface); its counters
+// are the CPU-time medians and their ratio (target: at most 2).
+//
+//   build/bench/geometry/contact_bench --benchmark_filter=VersusAssimp --benchmark_min_time=0.2s
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <benchmark/benchmark.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+#include <time.h>
 
+#include <algorithm>
+#include <assimp/Importer.hpp>
 #include <filesystem>
 
 #include "engine/geometry/contact.hpp"
@@ -19,6 +31,7 @@
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
 #include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace {
 
@@ -128,6 +141,61 @@ void BM_RidgedBuildPolyhedron(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(build_polyhedron(pair.top->mesh));
 }
 BENCHMARK(BM_RidgedBuildPolyhedron)->Unit(benchmark::kMillisecond);
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+void BM_RidgedPolyhedronVersusAssimpRead(benchmark::State& state) {
+  const auto& pair = ridged();
+  const apo::testing::ScratchFolder folder("contact-bench");
+  const std::string obj = (folder / "ridged-top.obj").string();
+  {
+    apo::testing::SimpleMesh simple;
+    for (const auto& p : pair.top->mesh.vertices_B) simple.vertices.push_back({p.x(), p.y(), p.z()});
+    for (const auto& t : pair.top->mesh.triangles) simple.triangles.push_back({t[0], t[1], t[2]});
+    apo::testing::write_obj(simple, obj);
+  }
+  Eigen::AlignedBox3d box;
+  for (const auto& p : pair.top->mesh.vertices_B) box.extend(p);
+  const double weld_tolerance = 1e-9 * box.diagonal().norm();
+  std::vector<double> reads, builds;
+  for (auto _ : state) {
+    const double start = cpu_seconds();
+    {
+      Assimp::Importer importer;
+      const aiScene* scene =
+          importer.ReadFile(obj, aiProcess_ValidateDataStructure | aiProcess_JoinIdenticalVertices);
+      if (scene == nullptr || scene->mNumMeshes == 0) {
+        state.SkipWithError("assimp cannot read the mesh");
+        return;
+      }
+      benchmark::DoNotOptimize(scene->mMeshes[0]->mNumFaces);
+    }
+    const double read = cpu_seconds();
+    {
+      TriangleMesh mesh = pair.top->mesh;
+      weld_vertices(mesh, weld_tolerance);
+      validate_solid(mesh, "ridged-top");
+      benchmark::DoNotOptimize(build_polyhedron(std::move(mesh)));
+    }
+    const double built = cpu_seconds();
+    reads.push_back(read - start);
+    builds.push_back(built - read);
+  }
+  state.counters["triangles"] = static_cast<double>(pair.top->mesh.triangles.size());
+  state.counters["assimp_read_ms"] = 1e3 * median(reads);
+  state.counters["polyhedron_ms"] = 1e3 * median(builds);
+  state.counters["ratio"] = median(builds) / median(reads);
+}
+BENCHMARK(BM_RidgedPolyhedronVersusAssimpRead)->Unit(benchmark::kMillisecond);
 
 // The paper's scene after the stick is inserted: the stick's contacts with block, castle and table, and
 // its relation.

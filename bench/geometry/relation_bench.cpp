@@ -18,7 +18,7 @@ using Eigen::Vector3d;
 
 // Contact sets of the paper's examples, by relation.
 std::vector<Vector3d> contact_set(int which) {
-  const double c = std::cos(2 * geometry::kPi / 3), s = std::sin(2 * geometry::kPi / 3);
+  const double c = std::cos(2 * apo::geometry::kPi / 3), s = std::sin(2 * apo::geometry::kPi / 3);
   switch (which) {
     case 0:
       return {{0, 0, 1}};  // A: box on table

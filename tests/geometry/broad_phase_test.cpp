@@ -9,6 +9,8 @@
 #include <random>
 #include <set>
 
+#include "engine/geometry/angle.hpp"
+
 namespace apo::geometry {
 namespace {
 
