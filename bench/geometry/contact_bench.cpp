@@ -12,7 +12,7 @@
 // polyhedron from the same triangles (welding, solid check, planar faces, coarse surface); its counters
 // are the CPU-time medians and their ratio (target: at most 2).
 //
-//   build/bench/geometry/contact_bench --benchmark_filter=VersusAssimp --benchmark_min_time=0.2s
+//   build/bench/geometry/contact_bench --benchmark_filter=VersusAssimp --benchmark_min_time=0.2
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
