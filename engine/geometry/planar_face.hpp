@@ -38,4 +38,9 @@ struct PlanarFace {
   double radius = 0.0;
 };
 
+/// The rings of `face`'s region in F's x-y plane (metres), for modules after geometry that must not see
+/// Boost: each piece's outer ring (counter-clockwise seen from outside) followed by its holes
+/// (clockwise), every ring closed (first point repeated last). Empty for a default PlanarFace.
+std::vector<std::vector<Eigen::Vector2d>> rings_F(const PlanarFace& face);
+
 }  // namespace apo::geometry

@@ -391,17 +391,13 @@ struct BoundaryEdge {
 // clockwise: the outward direction is the edge's direction crossed with the normal for both).
 std::vector<BoundaryEdge> boundary_of(const geometry::PlanarFace& face) {
   std::vector<BoundaryEdge> edges;
-  const auto add_ring = [&](const geometry::Polygon2::ring_type& ring) {
+  for (const std::vector<Eigen::Vector2d>& ring : geometry::rings_F(face)) {
     for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
       const Eigen::Vector3d p0 = face.X_BF * Eigen::Vector3d(ring[i].x(), ring[i].y(), 0.0);
       const Eigen::Vector3d p1 = face.X_BF * Eigen::Vector3d(ring[i + 1].x(), ring[i + 1].y(), 0.0);
       const Eigen::Vector3d out = (p1 - p0).cross(face.n_B);
       if (out.norm() > 1e-12) edges.push_back({p0, p1, out.normalized()});
     }
-  };
-  for (const auto& polygon : face.polygon_F) {
-    add_ring(polygon.outer());
-    for (const auto& inner : polygon.inners()) add_ring(inner);
   }
   return edges;
 }
