@@ -31,7 +31,7 @@ Value clamp(DemonContext& c) {
 
 // 2. Its registration: name, arguments (name, required, doc, type), what it does, what it returns.
 //    In apo the call goes into add_assembly_demons() (engine/demons/assembly_demons.cpp) for a demon
-//    that needs the worlds, or add_generic_demons() (engine/cli/standard_demons.cpp) for one that
+//    that needs the worlds, or add_generic_demons() (engine/frames/generic_demons.cpp) for one that
 //    does not; then `apo kb demons --markdown > kb/DEMONS.md` documents it.
 void add_clamp(apo::frames::DemonRegistry& registry) {
   registry.add({"clamp",
