@@ -164,28 +164,31 @@ class ViewBuffer : public std::streambuf {
 
 }  // namespace
 
-YamlTree YamlTree::parse(std::string_view text) {
-  YamlTree tree;
+void YamlTree::read_documents(std::string_view text, YamlTree& tree,
+                              const std::function<void()>& after_each) {
+  // yaml-cpp reads the caller's text in place (no copy) and builds the nodes into `tree`.
   ViewBuffer buffer(text);
   std::istream in(&buffer);
   YAML::Parser parser(in);
   YamlTreeBuilder builder(tree);
   while (parser.HandleNextDocument(builder)) {
+    if (after_each) after_each();
   }
+}
+
+YamlTree YamlTree::parse(std::string_view text) {
+  YamlTree tree;
+  read_documents(text, tree, nullptr);
   return tree;
 }
 
 void YamlTree::for_each_document(std::string_view text, const std::function<void(const YamlNode&)>& visit) {
   YamlTree tree;
-  ViewBuffer buffer(text);
-  std::istream in(&buffer);
-  YAML::Parser parser(in);
-  YamlTreeBuilder builder(tree);
-  while (parser.HandleNextDocument(builder)) {
+  read_documents(text, tree, [&] {
     visit(*tree.documents_.back());
     tree.documents_.clear();
     tree.nodes_.clear();
-  }
+  });
 }
 
 }  // namespace apo::frames::detail

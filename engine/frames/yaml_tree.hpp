@@ -89,6 +89,8 @@ class YamlTree {
 
  private:
   friend class YamlTreeBuilder;
+  // Parses the documents of `text` into `tree`, calling `after_each` (if any) after each one.
+  static void read_documents(std::string_view text, YamlTree& tree, const std::function<void()>& after_each);
   std::deque<YamlNode> nodes_;  // A deque: adding nodes never moves those already made.
   std::vector<const YamlNode*> documents_;
 };

@@ -87,23 +87,23 @@ class Reader {
   }
 
   // The demons' readers' InputError is the program's fault, reported at the command.
-  Eigen::Isometry3d pose(const Value& v, const std::string& what) const {
+  template <typename Read>
+  auto at_command(const Read& read, const Value& v, const std::string& what) const {
     try {
-      return demons::pose_from_value(v, what);
+      return read(v, what, SourceLocation{});
     } catch (const InputError& e) {
       fail(e.message());
     }
+  }
+  Eigen::Isometry3d pose(const Value& v, const std::string& what) const {
+    return at_command(demons::pose_from_value, v, what);
   }
   Eigen::Isometry3d pose(const char* key) const {
     return pose(need(key), std::string("field '") + key + "'");
   }
 
   Eigen::Vector3d direction(const Value& v, const std::string& what) const {
-    try {
-      return demons::direction_from_value(v, what);
-    } catch (const InputError& e) {
-      fail(e.message());
-    }
+    return at_command(demons::direction_from_value, v, what);
   }
   Eigen::Vector3d direction(const char* key) const {
     return direction(need(key), std::string("field '") + key + "'");
