@@ -168,40 +168,24 @@ KnowledgeBase KnowledgeBase::from_texts(const std::vector<std::pair<std::string,
   return kb;
 }
 
-void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
-  const std::size_t n = frames_.size();
-  // Intern the slot names demon arguments bind to, and number the demon facets (for per-run caches).
-  for (auto& f : frames_) {
-    for (SlotDefinition& def : f->own_slots_) {
-      symbols_->intern(def.name);
-      for (DemonArgumentBinding& b : def.args) {
-        if (b.is_slot) b.slot_id = symbols_->intern(b.slot);
-      }
-      if (def.if_needed) def.if_needed->id = static_cast<std::uint32_t>(demon_calls_++);
-      if (def.if_added) def.if_added->id = static_cast<std::uint32_t>(demon_calls_++);
-    }
-  }
-  // Resolve parent names; unknown ones are reported and left out.
-  std::vector<std::vector<FrameId>> parents(n);
-  std::vector<std::vector<SourceLocation>> parent_where(n);
-  std::optional<std::vector<std::string>> all_names;  // For suggestions; made once, when first needed.
-  for (auto& f : frames_) {
-    for (std::size_t i = 0; i < f->parent_names_.size(); ++i) {
-      auto it = by_name_.find(f->parent_names_[i]);
-      if (it == by_name_.end()) {
-        if (!all_names) all_names = names();
-        diagnostics.push_back({Diagnostic::Severity::kError, f->parent_where_[i],
-                               "unknown parent '" + f->parent_names_[i] + "' of frame '" + f->name() + "'" +
-                                   did_you_mean(f->parent_names_[i], *all_names)});
-        continue;
-      }
-      parents[f->id_].push_back(it->second);
-      parent_where[f->id_].push_back(f->parent_where_[i]);
-    }
-  }
+namespace {
 
-  // Order the frames parents first (depth-first), cutting and reporting every is-a cycle. An explicit
-  // stack, not recursion: the depth of is-a is the user's (a 10^5-deep chain overflowed the call stack).
+// The resolved parents of each frame, indexed by FrameId, with where each is written.
+struct ParentLinks {
+  std::vector<std::vector<FrameId>> ids;
+  std::vector<std::vector<SourceLocation>> where;
+
+  void erase(FrameId id, std::size_t i) {
+    ids[id].erase(ids[id].begin() + static_cast<std::ptrdiff_t>(i));
+    where[id].erase(where[id].begin() + static_cast<std::ptrdiff_t>(i));
+  }
+};
+
+// The frames, parents first (depth-first), cutting and reporting every is-a cycle. An explicit stack,
+// not recursion: the depth of is-a is the user's (a 10^5-deep chain overflowed the call stack).
+std::vector<FrameId> parents_first(const std::vector<std::unique_ptr<Frame>>& frames, ParentLinks& links,
+                                   std::vector<Diagnostic>& diagnostics) {
+  const std::size_t n = frames.size();
   std::vector<std::uint8_t> colour(n, 0);  // 0 new, 1 on the stack, 2 done.
   std::vector<std::size_t> next_parent(n, 0);
   std::vector<FrameId> order, stack;
@@ -213,21 +197,20 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
     while (!stack.empty()) {
       const FrameId id = stack.back();
       std::size_t& i = next_parent[id];
-      if (i == parents[id].size()) {
+      if (i == links.ids[id].size()) {
         stack.pop_back();
         colour[id] = 2;
         order.push_back(id);
         continue;
       }
-      const FrameId p = parents[id][i];
+      const FrameId p = links.ids[id][i];
       if (colour[p] == 1) {
         std::string chain;
         auto from = std::find(stack.begin(), stack.end(), p);
-        for (auto it = from; it != stack.end(); ++it) chain += frames_[*it]->name() + " -> ";
-        chain += frames_[p]->name();
-        diagnostics.push_back({Diagnostic::Severity::kError, parent_where[id][i], "is-a cycle: " + chain});
-        parents[id].erase(parents[id].begin() + static_cast<std::ptrdiff_t>(i));
-        parent_where[id].erase(parent_where[id].begin() + static_cast<std::ptrdiff_t>(i));
+        for (auto it = from; it != stack.end(); ++it) chain += frames[*it]->name() + " -> ";
+        chain += frames[p]->name();
+        diagnostics.push_back({Diagnostic::Severity::kError, links.where[id][i], "is-a cycle: " + chain});
+        links.erase(id, i);
         continue;
       }
       ++i;
@@ -237,75 +220,127 @@ void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
       }
     }
   }
+  return order;
+}
 
-  // Bound the length of is-a chains before linearising: a frame's linearisation is as long as its
-  // chain, so a long chain costs its length squared. The first frame past the limit is reported; it and
-  // every frame deeper lose their parents, so that the rest can still be checked.
-  std::vector<std::size_t> depth(n, 1);
+// Bounds the length of is-a chains before linearising: a frame's linearisation is as long as its chain,
+// so a long chain costs its length squared. The first frame past the limit is reported; it and every
+// frame deeper lose their parents, so that the rest can still be checked.
+void bound_is_a_depth(const std::vector<std::unique_ptr<Frame>>& frames, const std::vector<FrameId>& order,
+                      ParentLinks& links, std::vector<Diagnostic>& diagnostics) {
+  std::vector<std::size_t> depth(frames.size(), 1);
   for (FrameId id : order) {
-    for (FrameId p : parents[id]) depth[id] = std::max(depth[id], depth[p] + 1);
+    for (FrameId p : links.ids[id]) depth[id] = std::max(depth[id], depth[p] + 1);
     if (depth[id] <= kMaxIsADepth) continue;
     if (depth[id] == kMaxIsADepth + 1) {
-      diagnostics.push_back({Diagnostic::Severity::kError, frames_[id]->where(),
-                             "frame '" + frames_[id]->name() + "' ends an is-a chain of more than " +
+      diagnostics.push_back({Diagnostic::Severity::kError, frames[id]->where(),
+                             "frame '" + frames[id]->name() + "' ends an is-a chain of more than " +
                                  std::to_string(kMaxIsADepth) + " frames (the limit of a knowledge base)"});
     }
-    parents[id].clear();
-    parent_where[id].clear();
+    links.ids[id].clear();
+    links.where[id].clear();
   }
+}
+
+// The C3 linearisation of frame `id` from its parents' (`lin`); when their orders contradict each other
+// (reported), depth-first order without repeats, so that the rest can still be checked.
+std::vector<FrameId> linearise(FrameId id, const std::vector<std::unique_ptr<Frame>>& frames,
+                               const std::vector<FrameId>& parents,
+                               const std::vector<std::vector<FrameId>>& lin,
+                               std::vector<Diagnostic>& diagnostics) {
+  std::vector<std::vector<FrameId>> parent_lins;
+  for (FrameId p : parents) parent_lins.push_back(lin[p]);
+  if (auto result = c3_linearise(id, parents, parent_lins)) return std::move(*result);
+  std::string names;
+  for (FrameId p : parents) names += (names.empty() ? "" : ", ") + frames[p]->name();
+  diagnostics.push_back({Diagnostic::Severity::kError, frames[id]->where(),
+                         "cannot linearise frame '" + frames[id]->name() + "': the orders of its parents (" +
+                             names + ") contradict each other"});
+  std::vector<FrameId> fallback{id};
+  for (FrameId p : parents) {
+    for (FrameId a : lin[p]) {
+      if (std::find(fallback.begin(), fallback.end(), a) == fallback.end()) fallback.push_back(a);
+    }
+  }
+  return fallback;
+}
+
+}  // namespace
+
+void KnowledgeBase::intern_slot_names() {
+  // Intern the slot names demon arguments bind to, and number the demon facets (for per-run caches).
+  for (auto& f : frames_) {
+    for (SlotDefinition& def : f->own_slots_) {
+      symbols_->intern(def.name);
+      for (DemonArgumentBinding& b : def.args) {
+        if (b.is_slot) b.slot_id = symbols_->intern(b.slot);
+      }
+      if (def.if_needed) def.if_needed->id = static_cast<std::uint32_t>(demon_calls_++);
+      if (def.if_added) def.if_added->id = static_cast<std::uint32_t>(demon_calls_++);
+    }
+  }
+}
+
+void KnowledgeBase::inherit(Frame& f, const std::vector<FrameId>& parents, const std::vector<FrameId>& lin) {
+  for (FrameId p : parents) f.parents_.push_back(frames_[p].get());
+  f.linearisation_.reserve(lin.size());
+  for (FrameId a : lin) f.linearisation_.push_back(frames_[a].get());
+  f.ancestors_ = lin;
+  std::sort(f.ancestors_.begin(), f.ancestors_.end());
+  // Effective slots: own slots first, then inherited ones; each facet from the first frame giving it.
+  f.symbols_ = symbols_.get();
+  for (const Frame* a : f.linearisation_) {
+    for (const SlotDefinition& def : a->own_slots_) {
+      const SlotId slot_id = symbols_->intern(def.name);
+      int at = f.slot_index(slot_id);
+      if (at < 0) {
+        at = static_cast<int>(f.slots_.size());
+        f.slots_.push_back(EffectiveSlot{def.name});
+        f.slots_.back().first = &def;
+        f.slots_.back().id = slot_id;
+        f.add_to_layout(slot_id, static_cast<std::uint32_t>(at));
+      }
+      EffectiveSlot& e = f.slots_[static_cast<std::size_t>(at)];
+      if (def.value && !e.value) e.value = &def;
+      if (def.default_value && !e.default_value) e.default_value = &def;
+      if (def.if_needed && !e.if_needed) e.if_needed = &def;
+      if (def.if_added && !e.if_added) e.if_added = &def;
+      if (def.type && !e.type) e.type = &def;
+      if (def.doc && !e.doc) e.doc = &def;
+      if (def.required && !e.required) e.required = &def;
+      if (def.units && !e.units) e.units = &def;
+    }
+  }
+}
+
+void KnowledgeBase::link(std::vector<Diagnostic>& diagnostics) {
+  const std::size_t n = frames_.size();
+  intern_slot_names();
+  // Resolve parent names; unknown ones are reported and left out.
+  ParentLinks links{std::vector<std::vector<FrameId>>(n), std::vector<std::vector<SourceLocation>>(n)};
+  std::optional<std::vector<std::string>> all_names;  // For suggestions; made once, when first needed.
+  for (auto& f : frames_) {
+    for (std::size_t i = 0; i < f->parent_names_.size(); ++i) {
+      auto it = by_name_.find(f->parent_names_[i]);
+      if (it == by_name_.end()) {
+        if (!all_names) all_names = names();
+        diagnostics.push_back({Diagnostic::Severity::kError, f->parent_where_[i],
+                               "unknown parent '" + f->parent_names_[i] + "' of frame '" + f->name() + "'" +
+                                   did_you_mean(f->parent_names_[i], *all_names)});
+        continue;
+      }
+      links.ids[f->id_].push_back(it->second);
+      links.where[f->id_].push_back(f->parent_where_[i]);
+    }
+  }
+  const std::vector<FrameId> order = parents_first(frames_, links, diagnostics);
+  bound_is_a_depth(frames_, order, links, diagnostics);
 
   // Linearise each frame (C3) after its parents, then gather its effective slots.
   std::vector<std::vector<FrameId>> lin(n);
   for (FrameId id : order) {
-    Frame& f = *frames_[id];
-    for (FrameId p : parents[id]) f.parents_.push_back(frames_[p].get());
-    std::vector<std::vector<FrameId>> parent_lins;
-    for (FrameId p : parents[id]) parent_lins.push_back(lin[p]);
-    auto result = c3_linearise(id, parents[id], parent_lins);
-    if (!result) {
-      std::string names;
-      for (FrameId p : parents[id]) names += (names.empty() ? "" : ", ") + frames_[p]->name();
-      diagnostics.push_back({Diagnostic::Severity::kError, f.where(),
-                             "cannot linearise frame '" + f.name() + "': the orders of its parents (" +
-                                 names + ") contradict each other"});
-      // Fall back to depth-first order without repeats so that the rest can still be checked.
-      std::vector<FrameId> fallback{id};
-      for (FrameId p : parents[id]) {
-        for (FrameId a : lin[p]) {
-          if (std::find(fallback.begin(), fallback.end(), a) == fallback.end()) fallback.push_back(a);
-        }
-      }
-      result = std::move(fallback);
-    }
-    lin[id] = std::move(*result);
-    f.linearisation_.reserve(lin[id].size());
-    for (FrameId a : lin[id]) f.linearisation_.push_back(frames_[a].get());
-    f.ancestors_ = lin[id];
-    std::sort(f.ancestors_.begin(), f.ancestors_.end());
-    // Effective slots: own slots first, then inherited ones; each facet from the first frame giving it.
-    f.symbols_ = symbols_.get();
-    for (const Frame* a : f.linearisation_) {
-      for (const SlotDefinition& def : a->own_slots_) {
-        const SlotId slot_id = symbols_->intern(def.name);
-        int at = f.slot_index(slot_id);
-        if (at < 0) {
-          at = static_cast<int>(f.slots_.size());
-          f.slots_.push_back(EffectiveSlot{def.name});
-          f.slots_.back().first = &def;
-          f.slots_.back().id = slot_id;
-          f.add_to_layout(slot_id, static_cast<std::uint32_t>(at));
-        }
-        EffectiveSlot& e = f.slots_[static_cast<std::size_t>(at)];
-        if (def.value && !e.value) e.value = &def;
-        if (def.default_value && !e.default_value) e.default_value = &def;
-        if (def.if_needed && !e.if_needed) e.if_needed = &def;
-        if (def.if_added && !e.if_added) e.if_added = &def;
-        if (def.type && !e.type) e.type = &def;
-        if (def.doc && !e.doc) e.doc = &def;
-        if (def.required && !e.required) e.required = &def;
-        if (def.units && !e.units) e.units = &def;
-      }
-    }
+    lin[id] = linearise(id, frames_, links.ids[id], lin, diagnostics);
+    inherit(*frames_[id], links.ids[id], lin[id]);
   }
 
   // The name-sorted view.

@@ -73,6 +73,9 @@ class KnowledgeBase {
 
  private:
   void link(std::vector<Diagnostic>& diagnostics);
+  void intern_slot_names();
+  // Gives `f` its parents, its linearisation `lin` and its effective slots.
+  void inherit(Frame& f, const std::vector<FrameId>& parents, const std::vector<FrameId>& lin);
   std::vector<std::unique_ptr<Frame>> frames_;  // Indexed by FrameId.
   std::vector<const Frame*> sorted_;
   std::unordered_map<std::string_view, FrameId> by_name_;
