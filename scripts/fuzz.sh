@@ -15,6 +15,7 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(frames world demonstration program capture png mesh classify)
 build=${APO_FUZZ_BUILD_DIR:-build-fuzz}
+APO_WITH_FUZZ=1 bash scripts/setup.sh  # clang++-14 and libFuzzer, from Debian, when missing
 
 APO_BUILD_DIR=$build bash scripts/configure.sh -DCMAKE_CXX_COMPILER=clang++-14 -DAPO_BUILD_FUZZERS=ON \
   -DAPO_BUILD_TESTS=OFF -DAPO_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g -DNDEBUG" \

@@ -11,6 +11,8 @@ packages=(
 )
 # CLIPS is only for the comparison benchmark; it is installed when asked for.
 if [[ "${APO_WITH_CLIPS:-0}" == 1 ]]; then packages+=(clips); fi
+# clang and its libFuzzer runtime are only for the fuzz targets (scripts/fuzz.sh asks for them).
+if [[ "${APO_WITH_FUZZ:-0}" == 1 ]]; then packages+=(clang-14 libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do
