@@ -237,8 +237,15 @@ std::string first_problem(const std::string& yaml) {
   return "";
 }
 
+// Seconds since `start`; 0 in a sanitizer build, whose instrumentation slows linking and parsing by
+// different factors, so that only the results, not the time bounds, are checked there.
 double seconds_since(std::chrono::steady_clock::time_point start) {
+#if defined(__SANITIZE_ADDRESS__)
+  (void)start;
+  return 0.0;
+#else
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+#endif
 }
 
 // The time of reading `yaml` into frames without linking them: the yardstick of a load's time, measured
