@@ -81,7 +81,10 @@ Eigen::Isometry3d pose_from_yaml(const std::string& file, const YAML::Node& pose
     e.is_list = it->second.IsSequence();
     e.seen = flow_text(it->second);
     if (e.is_list) {
-      for (const YAML::Node& x : it->second) {
+      // A copy: `it->second` is a member of a proxy that dies with its statement, so a range-for over it
+      // would read a dead object (AddressSanitizer: stack-use-after-scope).
+      const YAML::Node values = it->second;
+      for (const YAML::Node& x : values) {
         double value = 0.0;
         const bool ok = x.IsScalar() && YAML::convert<double>::decode(x, value);
         e.numbers.push_back(ok ? std::optional<double>(value) : std::nullopt);
