@@ -114,7 +114,8 @@ std::vector<std::vector<int>> grow_faces(const TriangleMesh& mesh, const Triangl
                                          const MergeTolerances& tolerances) {
   const int n = static_cast<int>(mesh.triangles.size());
   const auto& V = mesh.vertices_B;
-  const auto& [normal, area] = shapes;
+  const std::vector<Eigen::Vector3d>& normal = shapes.normal;  // Not a structured binding: clang 14
+  const std::vector<double>& area = shapes.area;                 // cannot capture one in a lambda.
   const VertexTriangles rows = triangles_around_vertices(mesh);
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
