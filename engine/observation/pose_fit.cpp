@@ -95,24 +95,35 @@ View make_view(const ModelSurface& model, const Eigen::Vector3d& p_WC, const Sil
   return view;
 }
 
-// The silhouette's share of the cost at pose X_BW: the mean robust cost of the pulls of the probed
-// samples that face the camera (a sample the camera did not see through costs nothing), so that an
-// overhang costs what the same area of points off the model would.
-double silhouette_cost(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const View& view,
-                       double scale) {
-  if (view.silhouette == nullptr) return 0.0;
-  const Eigen::Isometry3d X_WB = X_BW.inverse();
-  double total = 0.0;
+// Calls pull(s, p_W, target_W) for each probed sample s at pose X_WB that faces the camera and that the
+// camera saw through (the silhouette draws it towards target_W); returns how many probed samples face
+// the camera.
+template <typename Pull>
+int for_each_silhouette_pull(const ModelSurface& model, const Eigen::Isometry3d& X_WB, const View& view,
+                             Pull&& pull) {
   int facing = 0;
   Eigen::Vector3d target_W;
   for (int s : view.probe) {
     const Eigen::Vector3d p_W = X_WB * model.samples_B()[s];
     if ((X_WB.linear() * model.sample_normals_B()[s]).dot(view.p_WC - p_W) <= 0.0) continue;
     ++facing;
-    if (!view.silhouette->seen_through(p_W, &target_W)) continue;
-    const double d = (target_W - p_W).norm() / scale;
-    total += std::log1p(d * d);
+    if (view.silhouette->seen_through(p_W, &target_W)) pull(s, p_W, target_W);
   }
+  return facing;
+}
+
+// The silhouette's share of the cost at pose X_BW: the mean robust cost of the pulls of the probed
+// samples that face the camera (a sample the camera did not see through costs nothing), so that an
+// overhang costs what the same area of points off the model would.
+double silhouette_cost(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const View& view,
+                       double scale) {
+  if (view.silhouette == nullptr) return 0.0;
+  double total = 0.0;
+  const int facing = for_each_silhouette_pull(
+      model, X_BW.inverse(), view, [&](int, const Eigen::Vector3d& p_W, const Eigen::Vector3d& target_W) {
+        const double d = (target_W - p_W).norm() / scale;
+        total += std::log1p(d * d);
+      });
   return facing > 0 ? total / facing : 0.0;
 }
 
@@ -141,17 +152,11 @@ double mean_cost(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
 void add_silhouette_pulls(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const View& view,
                           double huber, int pairs, Eigen::Matrix<double, 6, 6>& H,
                           Eigen::Matrix<double, 6, 1>& g) {
-  const Eigen::Isometry3d X_WB = X_BW.inverse();
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pulls;  // (sample in B, target in B)
-  int facing = 0;
-  Eigen::Vector3d target_W;
-  for (int s : view.probe) {
-    const Eigen::Vector3d p_W = X_WB * model.samples_B()[s];
-    if ((X_WB.linear() * model.sample_normals_B()[s]).dot(view.p_WC - p_W) <= 0.0) continue;
-    ++facing;
-    if (view.silhouette->seen_through(p_W, &target_W))
-      pulls.emplace_back(model.samples_B()[s], X_BW * target_W);
-  }
+  const int facing = for_each_silhouette_pull(
+      model, X_BW.inverse(), view, [&](int s, const Eigen::Vector3d&, const Eigen::Vector3d& target_W) {
+        pulls.emplace_back(model.samples_B()[s], X_BW * target_W);
+      });
   const double weight = facing > 0 ? static_cast<double>(pairs) / facing : 0.0;
   for (const auto& [s_B, q_B] : pulls) {
     const double r = (q_B - s_B).norm();
