@@ -20,6 +20,7 @@
 #include "engine/recognition/parameters.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/model_cache.hpp"
+#include "engine/world/placed_environment.hpp"
 #include "engine/world/world_file.hpp"
 
 namespace {
@@ -86,21 +87,15 @@ std::string format_vector(const Eigen::Vector3d& v) {
 json contacts_of(const apo::world::World& world, int index, const ContactTolerances& tolerances,
                  bool& interpenetrating) {
   const auto& object = world.objects[index];
-  std::vector<apo::geometry::PlacedPolyhedron> environment;
-  std::vector<int> environment_object;
-  for (int k = 0; k < static_cast<int>(world.objects.size()); ++k) {
-    if (k == index) continue;
-    environment.push_back({world.objects[k].polyhedron.get(), world.objects[k].X_WB});
-    environment_object.push_back(k);
-  }
+  const apo::world::PlacedEnvironment environment = apo::world::placed_environment(world, object.name);
   const auto report =
-      apo::geometry::find_contacts({object.polyhedron.get(), object.X_WB}, environment, tolerances);
+      apo::geometry::find_contacts({object.polyhedron.get(), object.X_WB}, environment.placed, tolerances);
   json out;
   out["object"] = object.name;
   out["world"] = world.name;
   json contacts = json::array();
   for (const auto& pair : report.pairs) {
-    contacts.push_back({{"with", world.objects[environment_object[pair.environment]].name},
+    contacts.push_back({{"with", environment.names[pair.environment]},
                         {"object_face", pair.face_manipulated},
                         {"with_face", pair.face_environment},
                         {"normal", vector_json(pair.n_W)},
@@ -109,15 +104,15 @@ json contacts_of(const apo::world::World& world, int index, const ContactToleran
   }
   if (report.status == apo::geometry::ContactStatus::kInterpenetrating) {
     interpenetrating = true;
-    const auto& other = world.objects[environment_object[report.penetrated]];
+    const std::string& other = environment.names[report.penetrated];
     std::ostringstream sentence;
     sentence << std::setprecision(3) << object.name << " reaches " << report.penetration.depth * 1000.0
-             << " mm into " << other.name << " near " << format_vector(report.penetration.p_W)
+             << " mm into " << other << " near " << format_vector(report.penetration.p_W)
              << " (distance tolerance " << tolerances.distance * 1000.0
              << " mm): the objects interpenetrate, so their contacts give no relation.";
     out["status"] = "interpenetrating";
     out["message"] = sentence.str();
-    out["penetration"] = {{"with", other.name},
+    out["penetration"] = {{"with", other},
                           {"depth", report.penetration.depth},
                           {"point", vector_json(report.penetration.p_W)}};
     out["relation"] = nullptr;

@@ -8,6 +8,7 @@
 #include "engine/frames/frame_loader.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/recognition/task_recognition.hpp"
+#include "engine/world/placed_environment.hpp"
 
 namespace apo::demons {
 
@@ -134,11 +135,8 @@ ObservedPoseCorrection correct_part_pose(const geometry::PlacedPolyhedron& part,
 ObservedPoseCorrection correct_observed_pose(const ObservedTask& task, const PlanningParameters& parameters) {
   const world::WorldObject& object = task.object();
   // The environment as recognition placed it: every other post-world object, in order.
-  std::vector<geometry::PlacedPolyhedron> environment;
-  for (const world::WorldObject& other : task.post->objects) {
-    if (other.name != object.name) environment.push_back({other.polyhedron.get(), other.X_WB});
-  }
-  return correct_part_pose({object.polyhedron.get(), object.X_WB}, environment,
+  const world::PlacedEnvironment environment = world::placed_environment(*task.post, object.name);
+  return correct_part_pose({object.polyhedron.get(), object.X_WB}, environment.placed,
                            task.path.stages.front().contacts, parameters.correction_threshold);
 }
 
