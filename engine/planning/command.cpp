@@ -32,12 +32,6 @@ const std::vector<Kind>& kinds() {
   return table;
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 // A positive finite number, keeping whether it was written as an integer.
 std::optional<Number> positive_number(const Value& v) {
   if (!v.is_number()) return std::nullopt;

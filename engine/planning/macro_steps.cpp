@@ -45,12 +45,6 @@ std::vector<std::string> all_keys(const CommandSchema& s) {
   return keys;
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 bool positive_finite(const Value& v) {
   return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0.0;
 }
@@ -74,6 +68,12 @@ const CommandSchema* command_schema(std::string_view command) {
     if (s.command == command) return &s;
   }
   return nullptr;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 // The known key nearest a misspelt one, or "" (frames' one rule for what is near).

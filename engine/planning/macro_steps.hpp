@@ -63,4 +63,7 @@ void append_macro_diagnostics(const std::filesystem::path& dir, std::vector<fram
 /// The known key nearest to `key` in edit distance, or "" when none is close enough to be a typo.
 std::string nearest_key(std::string_view key, const std::vector<std::string>& known);
 
+/// "a, b, c": the names in order, for the lists of known commands and keys in messages.
+std::string joined(const std::vector<std::string>& names);
+
 }  // namespace apo::planning
