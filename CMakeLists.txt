@@ -35,12 +35,15 @@ set(APO_INSTALL_KB_DIR "${CMAKE_INSTALL_FULL_DATADIR}/apo/kb")
 
 include(cmake/ApoModule.cmake)
 
-# Fuzzing instruments every library (coverage for libFuzzer, AddressSanitizer, UndefinedBehaviorSanitizer).
+# Fuzzing instruments every library (coverage for libFuzzer, AddressSanitizer, UndefinedBehaviorSanitizer)
+# and the tests built beside the targets (scripts/configure.sh with APO_SANITIZE=1). Undefined behaviour
+# aborts, so that a test fails and libFuzzer records a finding.
 if(APO_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "APO_BUILD_FUZZERS needs CMAKE_CXX_COMPILER=clang++ (libFuzzer)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,6 +1,6 @@
 # libFuzzer targets, one per loader of user input (docs/fuzzing.md). Built only with APO_BUILD_FUZZERS=ON
-# and clang++, in a build folder of their own (scripts/fuzz.sh makes build-fuzz): the top CMakeLists.txt
-# then compiles every library with -fsanitize=fuzzer-no-link,address,undefined.
+# and clang++, in the sanitizer build folder (scripts/configure.sh with APO_SANITIZE=1, build-asan): the
+# top CMakeLists.txt then compiles every library with -fsanitize=fuzzer-no-link,address,undefined.
 set(APO_FUZZ_TARGETS frames world demonstration program capture png mesh classify)
 foreach(stem IN LISTS APO_FUZZ_TARGETS)
   add_executable(${stem}_fuzz ${stem}_fuzz.cpp)
@@ -16,15 +16,8 @@ target_link_libraries(program_fuzz PRIVATE apo::planning)
 target_link_libraries(capture_fuzz PRIVATE apo::observation)
 target_link_libraries(png_fuzz PRIVATE apo::observation)
 target_link_libraries(mesh_fuzz PRIVATE apo::geometry)
-# The command's file brings its command plumbing (engine/cli/command.cpp, CLI11) and the knowledge base
-# reader of parameters.yaml.
-target_sources(classify_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/engine/cli/command.cpp)
-target_link_libraries(classify_fuzz PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json)
-foreach(module IN LISTS APO_MODULES)
-  if(TARGET apo_${module})
-    target_link_libraries(classify_fuzz PRIVATE apo::${module})
-  endif()
-endforeach()
+# The command's plumbing (engine/cli/command.cpp, CLI11) and the knowledge base reader of parameters.yaml.
+target_link_libraries(classify_fuzz PRIVATE apo_command)
 
 # The seeds no shipped file provides (PNGs, a capture), written by the project's own writers.
 add_executable(fuzz_make_seeds make_seeds.cpp)

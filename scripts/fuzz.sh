@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of fuzz/ in their own build folder (clang++, AddressSanitizer and
-# UndefinedBehaviorSanitizer, libFuzzer's coverage) and runs each for SECONDS seconds (default 60) on
-# seeds taken at run time from the shipped files. A finding (a crash, a sanitizer report, a timeout, an
-# exception other than apo::InputError) stops with a non-zero exit; its input is saved as
-# build-fuzz/findings/TARGET/crash-* for replay with `build-fuzz/fuzz/TARGET_fuzz FILE`.
+# Builds the libFuzzer targets of fuzz/ in the sanitizer build folder (scripts/configure.sh with
+# APO_SANITIZE=1: clang++-14, AddressSanitizer and UndefinedBehaviorSanitizer, libFuzzer's coverage)
+# and runs each for SECONDS seconds (default 60) on seeds taken at run time from the shipped files. A
+# finding (a crash, a sanitizer report, a timeout, an exception other than apo::InputError) stops with a
+# non-zero exit; its input is saved as build-asan/findings/TARGET/crash-* for replay with
+# `build-asan/fuzz/TARGET_fuzz FILE`.
 #
 #   bash scripts/fuzz.sh [SECONDS] [TARGET...]     # targets: frames world demonstration program capture
 #                                                   #          png mesh classify (default: all)
@@ -14,12 +15,10 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(frames world demonstration program capture png mesh classify)
-build=${APO_FUZZ_BUILD_DIR:-build-fuzz}
+build=${APO_BUILD_DIR:-build-asan}
 APO_WITH_FUZZ=1 bash scripts/setup.sh  # clang++-14 and libFuzzer, from Debian, when missing
 
-APO_BUILD_DIR=$build bash scripts/configure.sh -DCMAKE_CXX_COMPILER=clang++-14 -DAPO_BUILD_FUZZERS=ON \
-  -DAPO_BUILD_TESTS=OFF -DAPO_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g -DNDEBUG" \
-  -DAPO_WERROR=OFF -DCMAKE_CXX_FLAGS=-Wno-unknown-warning-option \
+APO_BUILD_DIR=$build APO_SANITIZE=1 bash scripts/configure.sh \
   ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER}
 cmake --build "$build" -j"$(nproc)" --target fuzz_make_seeds $(printf -- '--target %s_fuzz ' "${targets[@]}")
 

@@ -1,7 +1,7 @@
 // Speed of the relation classifier (target: under 1 us for one contact set), against a baseline in the same
 // run: an Eigen SVD of the same 3xN matrix of normals, the least any rank-based classifier must pay.
 //
-//   build-x/bench/geometry/relation_bench --benchmark_min_time=0.2
+//   build/bench/geometry/relation_bench --benchmark_min_time=0.2
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SVD>
@@ -64,6 +64,50 @@ void BM_BaselineEigenSvd(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BaselineEigenSvd)->DenseRange(0, 7);
+
+// Many distinct normals, as a fine mesh's contact gives: n on a line (directions on one great circle, C)
+// and n random in the upper half-space (spatial). The fitted complexity says how the classifier grows.
+std::vector<Vector3d> normals_on_a_line(std::int64_t n) {
+  std::vector<Vector3d> line;
+  for (std::int64_t i = 0; i < n; ++i) line.emplace_back(1.0, 1e-3 * i, 1.0 + 0.5e-3 * i);
+  return line;
+}
+
+std::vector<Vector3d> normals_in_a_half_space(std::int64_t n) {
+  std::vector<Vector3d> normals;
+  unsigned seed = 12345;
+  const auto next = [&seed] {
+    seed = seed * 1103515245u + 12345u;
+    return static_cast<double>((seed >> 8) & 0xffff) / 65535.0;
+  };
+  while (static_cast<std::int64_t>(normals.size()) < n) {
+    const Vector3d v(2 * next() - 1, 2 * next() - 1, next());
+    if (v.norm() > 0.1 && v.norm() < 1) normals.push_back(v.normalized());
+  }
+  return normals;
+}
+
+void BM_ClassifyNormalsOnALine(benchmark::State& state) {
+  const auto normals = normals_on_a_line(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(classify(normals));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_ClassifyNormalsOnALine)
+    ->RangeMultiplier(4)
+    ->Range(256, 1 << 16)
+    ->Complexity()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_ClassifyNormalsInAHalfSpace(benchmark::State& state) {
+  const auto normals = normals_in_a_half_space(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(classify(normals));
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_ClassifyNormalsInAHalfSpace)
+    ->RangeMultiplier(4)
+    ->Range(64, 1 << 14)
+    ->Complexity()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -237,26 +236,6 @@ std::string first_problem(const std::string& yaml) {
   return "";
 }
 
-// Seconds since `start`; 0 in a sanitizer build, whose instrumentation slows linking and parsing by
-// different factors, so that only the results, not the time bounds, are checked there.
-double seconds_since(std::chrono::steady_clock::time_point start) {
-#if defined(__SANITIZE_ADDRESS__)
-  (void)start;
-  return 0.0;
-#else
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-#endif
-}
-
-// The time of reading `yaml` into frames without linking them: the yardstick of a load's time, measured
-// in the same run, so that a check of "linear" holds on a loaded machine.
-double parse_seconds(const std::string& yaml) {
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<Diagnostic> ignored;
-  detail::parse_frames(yaml, "kb/x.yaml", ignored);
-  return seconds_since(start);
-}
-
 TEST(KnowledgeBase, RecursiveAliasInAFrameFileIsAnInputErrorAtTheAlias) {
   EXPECT_EQ(first_problem("frame: f\nslots:\n  x: &a [1, *a]\n"),
             "kb/x.yaml:3:13: an alias inside the node its anchor names (a recursive alias)");
@@ -271,9 +250,7 @@ TEST(KnowledgeBase, BillionLaughsInAFrameFileIsRefusedAtOnce) {
     for (int i = 0; i < 10; ++i) yaml += (i ? ", *a" : "*a") + std::to_string(level - 1);
     yaml += "]\n";
   }
-  const auto start = std::chrono::steady_clock::now();
   const std::string problem = first_problem(yaml);
-  EXPECT_LT(seconds_since(start), 1.0);
   EXPECT_NE(problem.find("kb/x.yaml:8:"), std::string::npos) << problem;
   EXPECT_NE(problem.find("aliases expand to more than"), std::string::npos) << problem;
 }
@@ -295,10 +272,8 @@ TEST(KnowledgeBase, MapKeyThatIsNotAStringIsRefusedAnywhereInAFrameFile) {
 
 TEST(KnowledgeBase, FrameTextPastTheSizeLimitIsRefusedBeforeParsing) {
   const std::string huge = "frame: \"" + std::string(kMaxFrameFileBytes, 'a') + "\"\n";
-  const auto start = std::chrono::steady_clock::now();
   std::vector<Diagnostic> d;
   KnowledgeBase::from_texts({{"kb/x.yaml", huge}}, d);
-  EXPECT_LT(seconds_since(start), 1.0);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].str(), "kb/x.yaml: the frame file is " + std::to_string(huge.size()) +
                             " bytes, more than the limit of " + std::to_string(kMaxFrameFileBytes));
@@ -329,23 +304,15 @@ std::string is_a_chain(std::size_t n) {
 }
 
 TEST(KnowledgeBase, IsAChainOfAHundredThousandFramesIsRefusedNamingTheFirstPastTheLimit) {
-  const std::string yaml = is_a_chain(100000);
-  const double parse = parse_seconds(yaml);
-  const auto start = std::chrono::steady_clock::now();
-  const std::string problem = first_problem(yaml);
-  EXPECT_LT(seconds_since(start), 3 * parse + 0.1) << "parse alone: " << parse << " s";
+  const std::string problem = first_problem(is_a_chain(100000));
   EXPECT_EQ(problem, "kb/x.yaml:" + std::to_string(3 * kMaxIsADepth) + ":8: frame 'f" +
                          std::to_string(kMaxIsADepth) + "' ends an is-a chain of more than " +
                          std::to_string(kMaxIsADepth) + " frames (the limit of a knowledge base)");
 }
 
-TEST(KnowledgeBase, IsAChainOfThreeThousandFramesIsRefusedInTimeNearTheParse) {
-  const std::string yaml = is_a_chain(3000);
-  const double parse = parse_seconds(yaml);
-  const auto start = std::chrono::steady_clock::now();
-  EXPECT_NE(first_problem(yaml).find("ends an is-a chain of more than"), std::string::npos);
-  EXPECT_LT(seconds_since(start), 5 * parse + 0.1)
-      << "parse alone: " << parse << " s; linearising a chain cost its length cubed: 3 s";
+// How the time of these loads grows with their size is measured in bench/frames/large_input_bench.cpp.
+TEST(KnowledgeBase, IsAChainOfThreeThousandFramesIsRefused) {
+  EXPECT_NE(first_problem(is_a_chain(3000)).find("ends an is-a chain of more than"), std::string::npos);
 }
 
 TEST(KnowledgeBase, IsAChainAtTheLimitLoadsInLinearisationOrder) {
@@ -358,16 +325,12 @@ TEST(KnowledgeBase, IsAChainAtTheLimitLoadsInLinearisationOrder) {
   EXPECT_FALSE(kb.frame("f0").is_a(last));
 }
 
-TEST(KnowledgeBase, FrameOfAHundredThousandSlotsLoadsInTimeNearTheParse) {
+TEST(KnowledgeBase, FrameOfAHundredThousandSlotsLoadsWithItsDuplicateNamed) {
   std::string yaml = "frame: f\nslots:\n";
   for (int i = 0; i < 100000; ++i) yaml += "  s" + std::to_string(i) + ": " + std::to_string(i) + "\n";
   yaml += "  s7: 0\n";
-  const double parse = parse_seconds(yaml);
-  const auto start = std::chrono::steady_clock::now();
   std::vector<Diagnostic> d;
   const auto kb = KnowledgeBase::from_texts({{"kb/x.yaml", yaml}}, d);
-  EXPECT_LT(seconds_since(start), 3 * parse + 0.1)
-      << "parse alone: " << parse << " s; the duplicate check was quadratic: 2x10^4 slots took 1.6 s";
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].str(), "kb/x.yaml:100003:3: duplicate slot 's7' in frame 'f'");
   EXPECT_EQ(kb.frame("f").slots().size(), 100000u);

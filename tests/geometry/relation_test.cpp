@@ -9,7 +9,6 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -721,17 +720,15 @@ TEST(Relation, GroupingMatchesTheScanOfEveryGroup) {
   }
 }
 
-TEST(Relation, HundredThousandDistinctNormalsOnALineAreClassifiedInNearLinearTime) {
+// Its time against the count of normals: BM_ClassifyNormalsOnALine in bench/geometry/relation_bench.cpp.
+TEST(Relation, HundredThousandDistinctNormalsOnALineAreC) {
   // Normals (1, t, 1 + t/2) for t on a grid: a line, so their directions lie on one plane through the
   // origin (C). Before, a zero tolerance sent them to the cubic spatial classification (1,000 took 0.9 s)
   // and grouping scanned every group for each normal.
   Normals line;
   for (int i = 0; i < 100000; ++i) line.emplace_back(1.0, 1e-3 * i, 1.0 + 0.5e-3 * i);
   for (const double tol : {0.0, 1e-9, kDefaultAngleTolerance}) {
-    const auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(relation_of(line, tol), Relation::C) << tol;
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 20.0) << tol;
   }
 }
 

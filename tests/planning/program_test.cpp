@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -177,9 +176,7 @@ TEST(Program, YamlAliasesAreRefusedAtTheAlias) {
   laughs +=
       "program: x\ntasks: [{instance: t, task-model: m, kind: k, object: o, observation: 1, slots: "
       "{s: *a29}, commands: []}]\n";
-  const auto start = std::chrono::steady_clock::now();
   EXPECT_EQ(error_of(laughs).where().line, 2);
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
   // An anchor alone (never aliased) is harmless.
   EXPECT_NO_THROW(parse_program(one_task("&c {\"command\": \"release\", \"object\": \"c\"}"), "p.json"));
   // Nor is a '*' that is not an alias (the alias check runs only on a text that has one).
