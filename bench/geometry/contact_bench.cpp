@@ -30,7 +30,7 @@
 #include "engine/geometry/relation.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
-#include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/test_solids.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace {

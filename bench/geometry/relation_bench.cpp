@@ -87,26 +87,15 @@ std::vector<Vector3d> normals_in_a_half_space(std::int64_t n) {
   return normals;
 }
 
-void BM_ClassifyNormalsOnALine(benchmark::State& state) {
-  const auto normals = normals_on_a_line(state.range(0));
+template <std::vector<Vector3d> (*normals_of)(std::int64_t)>
+void BM_ClassifyNormals(benchmark::State& state) {
+  const auto normals = normals_of(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(classify(normals));
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_ClassifyNormalsOnALine)
-    ->RangeMultiplier(4)
-    ->Range(256, 1 << 16)
-    ->Complexity()
+BENCHMARK(BM_ClassifyNormals<normals_on_a_line>)->RangeMultiplier(4)->Range(256, 1 << 16)->Complexity()
     ->Unit(benchmark::kMillisecond);
-
-void BM_ClassifyNormalsInAHalfSpace(benchmark::State& state) {
-  const auto normals = normals_in_a_half_space(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(classify(normals));
-  state.SetComplexityN(state.range(0));
-}
-BENCHMARK(BM_ClassifyNormalsInAHalfSpace)
-    ->RangeMultiplier(4)
-    ->Range(64, 1 << 14)
-    ->Complexity()
+BENCHMARK(BM_ClassifyNormals<normals_in_a_half_space>)->RangeMultiplier(4)->Range(64, 1 << 14)->Complexity()
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -174,26 +174,20 @@ void run_classify(const ClassifyOptions& options) {
     const auto c = apo::geometry::classify(normals, tolerance);
     const char letter = apo::geometry::relation_letter(c.relation);
     const auto digit = [](int d) { return static_cast<char>('0' + d); };
-    if (options.common.json) {
-      out += "{\"relation\": \"";
-      out += letter;
-      out += "\", \"dof\": {\"maintaining\": ";
-      out += digit(c.dof.maintaining);
-      out += ", \"detaching\": ";
-      out += digit(c.dof.detaching);
-      out += ", \"constraining\": ";
-      out += digit(c.dof.constraining);
-      out += "}}\n";
-    } else {
-      out += letter;
-      out += ' ';
-      out += digit(c.dof.maintaining);
-      out += ' ';
-      out += digit(c.dof.detaching);
-      out += ' ';
-      out += digit(c.dof.constraining);
-      out += '\n';
-    }
+    // The two formats differ only in what stands around the four fields.
+    static constexpr const char* kJson[] = {"{\"relation\": \"", "\", \"dof\": {\"maintaining\": ",
+                                            ", \"detaching\": ", ", \"constraining\": ", "}}\n"};
+    static constexpr const char* kText[] = {"", " ", " ", " ", "\n"};
+    const char* const* around = options.common.json ? kJson : kText;
+    out += around[0];
+    out += letter;
+    out += around[1];
+    out += digit(c.dof.maintaining);
+    out += around[2];
+    out += digit(c.dof.detaching);
+    out += around[3];
+    out += digit(c.dof.constraining);
+    out += around[4];
   }
   std::fwrite(out.data(), 1, out.size(), stdout);
   std::fflush(stdout);

@@ -396,7 +396,7 @@ std::string demons_markdown(const apo::frames::DemonRegistry& registry) {
       "are\n"
       "constants; an argument of type `slot` is read as written (the slot's name). Poses are object poses "
       "in\n"
-      "the world (`X_WO`), directions unit vectors in the world, lengths metres. \"The run\" is one\n"
+      "the world (`X_WB`), directions unit vectors in the world, lengths metres. \"The run\" is one\n"
       "recognition or planning run: its pre, post and warehouse world models, the manipulated object, and "
       "the\n"
       "path of task models recognition found.\n"

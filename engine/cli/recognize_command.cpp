@@ -79,7 +79,7 @@ json result_json(const rec::Recognition& r, const Instances& instances) {
                           {"area", tidy(pair.area)}});
     }
     out["contacts"] = contacts;
-    out["pose"] = pose_json(r.X_WO_post);
+    out["pose"] = pose_json(r.X_WB_post);
   }
   json tasks = json::array(), path = json::array();
   for (const auto& task : r.tasks) {
@@ -90,7 +90,7 @@ json result_json(const rec::Recognition& r, const Instances& instances) {
                     {"start-relation", letter(task.start)},
                     {"end-relation", letter(task.end)},
                     {"action", task.action},
-                    {"goal-configuration", pose_json(task.X_WO_goal)},
+                    {"goal-configuration", pose_json(task.X_WB_goal)},
                     {"approach-direction", vector_json(task.d_W)},
                     {"sweep-distance", tidy(task.distance)},
                     {"contact-directions", directions},
@@ -133,8 +133,8 @@ void print_text(const rec::Recognition& r, const Instances& instances) {
     int k = 1;
     for (const auto& task : r.tasks) {
       std::cout << "  " << k++ << ". " << task.task_model << " (" << task.action << "): goal at "
-                << vector_text(task.X_WO_goal.translation()) << ", rpy "
-                << vector_text(apo::geometry::rpy_degrees_of(task.X_WO_goal.rotation()))
+                << vector_text(task.X_WB_goal.translation()) << ", rpy "
+                << vector_text(apo::geometry::rpy_degrees_of(task.X_WB_goal.rotation()))
                 << " deg, approach along -" << vector_text(task.d_W) << "\n";
       // Why this task model, where several cover the transition (k is already the next task's number).
       const auto& choice = r.choices.at(static_cast<std::size_t>(k - 2));

@@ -15,12 +15,15 @@ namespace {
 
 // What a path that is not a regular file is, for the message.
 std::string kind_of(mode_t mode) {
+  namespace fs = std::filesystem;
   if (S_ISDIR(mode)) return "is a directory";
-  if (S_ISFIFO(mode)) return "is not a regular file (a FIFO)";
-  if (S_ISCHR(mode)) return "is not a regular file (a character device)";
-  if (S_ISBLK(mode)) return "is not a regular file (a block device)";
-  if (S_ISSOCK(mode)) return "is not a regular file (a socket)";
-  return "is not a regular file";
+  const fs::file_type type = S_ISFIFO(mode)   ? fs::file_type::fifo
+                             : S_ISCHR(mode)  ? fs::file_type::character
+                             : S_ISBLK(mode)  ? fs::file_type::block
+                             : S_ISSOCK(mode) ? fs::file_type::socket
+                                              : fs::file_type::unknown;
+  const std::string name = file_type_name(type);
+  return name.empty() ? "is not a regular file" : "is not a regular file (" + name + ")";
 }
 
 // Why opening or examining a path failed, for the message.
@@ -76,6 +79,26 @@ void open_checked(const std::filesystem::path& path, const std::string& what, st
 }
 
 }  // namespace
+
+std::string file_type_name(std::filesystem::file_type type) {
+  using std::filesystem::file_type;
+  switch (type) {
+    case file_type::directory:
+      return "a directory";
+    case file_type::fifo:
+      return "a FIFO";
+    case file_type::character:
+      return "a character device";
+    case file_type::block:
+      return "a block device";
+    case file_type::socket:
+      return "a socket";
+    case file_type::symlink:
+      return "a symbolic link";
+    default:
+      return "";
+  }
+}
 
 void require_input_file(const std::filesystem::path& path, const std::string& what,
                         std::uintmax_t max_bytes) {

@@ -21,6 +21,10 @@ inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{1} << 30;
 void require_input_file(const std::filesystem::path& path, const std::string& what,
                         std::uintmax_t max_bytes = kMaxInputFileBytes);
 
+/// What a path of this type is, for a message: "a directory", "a FIFO", "a character device", "a block
+/// device", "a socket", "a symbolic link"; "" for a regular file and for a type not known.
+std::string file_type_name(std::filesystem::file_type type);
+
 /// The whole content of the regular file `path` after the checks of require_input_file().
 std::string read_input_file(const std::filesystem::path& path, const std::string& what,
                             std::uintmax_t max_bytes = kMaxInputFileBytes);

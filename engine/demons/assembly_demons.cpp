@@ -100,15 +100,15 @@ Value goal_pose(DemonContext& c) {
     c.record_input(world_name(env.post_file, *t.post) + ", object " + t.object().name +
                    " (the last task of the path ends at the observed pose" +
                    (corrected.applied ? ", corrected)" : ")"));
-    return pose_to_value(corrected.X_WO);
+    return pose_to_value(corrected.X_WB);
   }
   // A sweep configuration is the observed pose moved; it moves the corrected pose the same way.
   const recognition::DisassemblyStage& end = t.end_stage(i);
   c.record_input("disassembly sweep of " + t.object().name + ": relation " + letter(end.relation) +
-                 " holds at " + text(end.X_WO.translation()) + " (" + end.reason + ")" +
+                 " holds at " + text(end.X_WB.translation()) + " (" + end.reason + ")" +
                  (corrected.applied ? ", moved with the corrected pose" : ""));
-  if (!corrected.applied) return pose_to_value(end.X_WO);
-  return pose_to_value(end.X_WO * corrected.X_WO_observed.inverse() * corrected.X_WO);
+  if (!corrected.applied) return pose_to_value(end.X_WB);
+  return pose_to_value(end.X_WB * corrected.X_WB_observed.inverse() * corrected.X_WB);
 }
 
 Value entry_pose(DemonContext& c) {
@@ -119,10 +119,10 @@ Value entry_pose(DemonContext& c) {
 }
 
 Value offset_along(DemonContext& c) {
-  const Eigen::Isometry3d X_WO = pose_arg(c, "from");
+  const Eigen::Isometry3d X_WB = pose_arg(c, "from");
   const Eigen::Vector3d d_W = direction_arg(c, "along");
   const double distance = number_arg(c, "distance");
-  return pose_to_value(Eigen::Translation3d(d_W * distance) * X_WO);
+  return pose_to_value(Eigen::Translation3d(d_W * distance) * X_WB);
 }
 
 Value contact_normal(DemonContext& c) {
@@ -315,9 +315,8 @@ Value transport_path(DemonContext& c) {
   return Value::array({pose_to_value(raised(from)), pose_to_value(raised(to))});
 }
 
-}  // namespace
-
-void add_assembly_demons(frames::DemonRegistry& registry) {
+// The object and its configurations: which object, where each task starts and ends.
+void add_configuration_demons(frames::DemonRegistry& registry) {
   registry.add({"manipulated-object",
                 {},
                 "the name of the object recognition found manipulated",
@@ -348,6 +347,10 @@ void add_assembly_demons(frames::DemonRegistry& registry) {
                 "the pose `from` translated by `distance` along the direction `along` (orientation kept)",
                 offset_along,
                 {"pose", "`from` moved by `distance` along `along`"}});
+}
+
+// The directions of the motion macros, from the relations before and after a task.
+void add_direction_demons(frames::DemonRegistry& registry) {
   registry.add({"contact-normal",
                 {},
                 "the mean contact normal (environment to object) of the contact groups the task adds: those "
@@ -381,6 +384,10 @@ void add_assembly_demons(frames::DemonRegistry& registry) {
                 "opposite pair (its largest component positive), for A its contact normal",
                 constraint_axis,
                 {"direction", "a unit vector in the world"}});
+}
+
+// The grasp, chosen once per object and kept from pick-up to goal.
+void add_grasp_demons(frames::DemonRegistry& registry) {
   registry.add(
       {"select-grasp",
        {{"goal", true, "the goal configuration (read so that it is filled first)", "pose"},
@@ -399,6 +406,10 @@ void add_assembly_demons(frames::DemonRegistry& registry) {
                 "from pick-up to goal",
                 same_grasp,
                 {"grasp", "the grasp of the last assembly task of the object"}});
+}
+
+// Pick-up and transport through free space, from the warehouse to the first assembly task.
+void add_transport_demons(frames::DemonRegistry& registry) {
   registry.add({"pose-in-warehouse",
                 {},
                 "the object's pose in the warehouse world (where it waits, known a priori), or in the pre "
@@ -429,6 +440,15 @@ void add_assembly_demons(frames::DemonRegistry& registry) {
                 "the paper's path through free space above a certain height",
                 transport_path,
                 {"list", "two poses in the world: the via configurations of the move"}});
+}
+
+}  // namespace
+
+void add_assembly_demons(frames::DemonRegistry& registry) {
+  add_configuration_demons(registry);
+  add_direction_demons(registry);
+  add_grasp_demons(registry);
+  add_transport_demons(registry);
 }
 
 frames::DemonRegistry standard_demons() {

@@ -75,12 +75,12 @@ FingerBoxes finger_boxes(const Grasp& grasp, const FingerGeometry& fingers) {
 }
 
 FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
-                              const Eigen::Isometry3d& X_WO, std::span<const Obstacle> obstacles,
+                              const Eigen::Isometry3d& X_WB, std::span<const Obstacle> obstacles,
                               double cap) {
   FingerClearance result;
   result.distance = cap;
   const FingerBoxes boxes = finger_boxes(grasp, fingers);
-  const Eigen::Isometry3d X_WG = X_WO * grasp.X_OG();
+  const Eigen::Isometry3d X_WG = X_WB * grasp.X_BG();
   auto shape = std::make_shared<fcl::Boxd>(boxes.size.x(), boxes.size.y(), boxes.size.z());
   for (const Eigen::Isometry3d& X_GF : boxes.X_GF) {
     const Eigen::Isometry3d X_WF = X_WG * X_GF;

@@ -42,10 +42,10 @@ struct FingerClearance {
   std::string obstacle;  ///< The nearest (or colliding) obstacle, "" when none is near.
 };
 
-/// Checks the fingers of `grasp` with the object O at X_WO against `obstacles`. Distances above `cap`
+/// Checks the fingers of `grasp` with the object (body B) at X_WB against `obstacles`. Distances above `cap`
 /// metres are reported as `cap`.
 FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
-                              const Eigen::Isometry3d& X_WO, std::span<const Obstacle> obstacles,
+                              const Eigen::Isometry3d& X_WB, std::span<const Obstacle> obstacles,
                               double cap = 0.05);
 
 }  // namespace apo::demons

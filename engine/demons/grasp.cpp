@@ -11,16 +11,16 @@ namespace apo::demons {
 
 using frames::Value;
 
-Eigen::Isometry3d Grasp::X_OG() const {
-  Eigen::Matrix3d R_OG;
-  const Eigen::Vector3d z = approach_O.normalized();
-  const Eigen::Vector3d x = (closing_O - z * z.dot(closing_O)).normalized();
-  R_OG.col(0) = x;
-  R_OG.col(1) = z.cross(x);
-  R_OG.col(2) = z;
+Eigen::Isometry3d Grasp::X_BG() const {
+  Eigen::Matrix3d R_BG;
+  const Eigen::Vector3d z = approach_B.normalized();
+  const Eigen::Vector3d x = (closing_B - z * z.dot(closing_B)).normalized();
+  R_BG.col(0) = x;
+  R_BG.col(1) = z.cross(x);
+  R_BG.col(2) = z;
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R_OG;
-  X.translation() = p_OG;
+  X.linear() = R_BG;
+  X.translation() = p_BG;
   return X;
 }
 
@@ -56,15 +56,15 @@ Grasp grasp_from_value(const Value& value, const SourceLocation& where) {
   Grasp g;
   if (!value.contains("name") || !value["name"].is_string()) throw InputError(where, "grasp has no 'name'");
   g.name = value["name"].get<std::string>();
-  g.p_OG = vector3(value, "position", where);
-  g.approach_O = vector3(value, "approach", where);
-  g.closing_O = vector3(value, "closing", where);
-  if (g.approach_O.norm() < 1e-9 || g.closing_O.norm() < 1e-9) {
+  g.p_BG = vector3(value, "position", where);
+  g.approach_B = vector3(value, "approach", where);
+  g.closing_B = vector3(value, "closing", where);
+  if (g.approach_B.norm() < 1e-9 || g.closing_B.norm() < 1e-9) {
     throw InputError(where, "grasp " + g.name + ": approach and closing must be non-zero");
   }
-  g.approach_O.normalize();
-  g.closing_O.normalize();
-  if (std::abs(g.approach_O.dot(g.closing_O)) > std::sin(geometry::radians(1.0))) {
+  g.approach_B.normalize();
+  g.closing_B.normalize();
+  if (std::abs(g.approach_B.dot(g.closing_B)) > std::sin(geometry::radians(1.0))) {
     throw InputError(field_at(where, "closing"),
                      "grasp " + g.name + ": closing direction is not perpendicular to the approach");
   }
@@ -79,9 +79,9 @@ Grasp grasp_from_value(const Value& value, const SourceLocation& where) {
 
 Value grasp_to_value(const Grasp& g) {
   Value v{{"name", g.name},
-          {"position", vector_value(g.p_OG)},
-          {"approach", vector_value(g.approach_O)},
-          {"closing", vector_value(g.closing_O)},
+          {"position", vector_value(g.p_BG)},
+          {"approach", vector_value(g.approach_B)},
+          {"closing", vector_value(g.closing_B)},
           {"width", rounded(g.width)}};
   if (g.synthesised) v["synthesised"] = true;
   return v;
@@ -113,10 +113,10 @@ std::vector<Grasp> synthesise_grasps(const geometry::Polyhedron& poly, const Fin
         const double depth = std::min(below, 0.25 * fingers.length);
         Grasp g;
         g.name = "faces-" + std::to_string(i) + "-" + std::to_string(j) + "-from-" + std::to_string(k);
-        g.approach_O = -n_k;
-        g.closing_O = n_i;
+        g.approach_B = -n_k;
+        g.closing_B = n_i;
         g.width = width;
-        g.p_OG = mid + n_k * (below - depth);
+        g.p_BG = mid + n_k * (below - depth);
         g.synthesised = true;
         out.push_back(std::move(g));
       }

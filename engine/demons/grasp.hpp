@@ -1,4 +1,4 @@
-// Grasps of a parallel-jaw gripper on a polyhedral object O: the candidates an object frame lists
+// Grasps of a parallel-jaw gripper on a polyhedral object (its body frame B): the candidates an object frame lists
 // (`grasps:` of DESIGN.md), or, for an object given by `mesh:` with none, grasps synthesised from pairs of
 // opposite parallel faces. A grasp's frame G has its origin midway between the finger pads, z along the
 // approach (the direction in which the gripper moves onto the object) and x along the closing direction.
@@ -15,17 +15,17 @@
 
 namespace apo::demons {
 
-/// One grasp, in the object frame O.
+/// One grasp, in the object's body frame B.
 struct Grasp {
   std::string name;
-  Eigen::Vector3d p_OG = Eigen::Vector3d::Zero();          ///< Midway between the pads (m).
-  Eigen::Vector3d approach_O = -Eigen::Vector3d::UnitZ();  ///< Unit.
-  Eigen::Vector3d closing_O = Eigen::Vector3d::UnitX();    ///< Unit, perpendicular to the approach.
+  Eigen::Vector3d p_BG = Eigen::Vector3d::Zero();          ///< Midway between the pads (m).
+  Eigen::Vector3d approach_B = -Eigen::Vector3d::UnitZ();  ///< Unit.
+  Eigen::Vector3d closing_B = Eigen::Vector3d::UnitX();    ///< Unit, perpendicular to the approach.
   double width = 0.0;                                      ///< Opening across the object at the pads (m).
   bool synthesised = false;                                ///< Made from the faces, not listed in a frame.
 
-  /// The grasp frame G in O: z = approach, x = closing, y = z cross x.
-  Eigen::Isometry3d X_OG() const;
+  /// The grasp frame G in B: z = approach, x = closing, y = z cross x.
+  Eigen::Isometry3d X_BG() const;
 };
 
 /// A grasp as written in an object frame: {name, position, approach, closing, width}; `where` is where the

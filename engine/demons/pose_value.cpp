@@ -43,8 +43,8 @@ Eigen::VectorXd numbers(const Value& value, int count, const std::string& what, 
 
 }  // namespace
 
-Value pose_to_value(const Eigen::Isometry3d& X_WO) {
-  Eigen::Quaterniond q(X_WO.rotation());
+Value pose_to_value(const Eigen::Isometry3d& X_WB) {
+  Eigen::Quaterniond q(X_WB.rotation());
   q.normalize();
   // One sign for the quaternion: w >= 0 (and the first non-zero component positive when w == 0).
   Eigen::Vector4d wxyz(q.w(), q.x(), q.y(), q.z());
@@ -54,7 +54,7 @@ Value pose_to_value(const Eigen::Isometry3d& X_WO) {
       break;
     }
   }
-  return Value{{"position", vector_value(X_WO.translation())}, {"quaternion", vector_value(wxyz)}};
+  return Value{{"position", vector_value(X_WB.translation())}, {"quaternion", vector_value(wxyz)}};
 }
 
 Eigen::Isometry3d pose_from_value(const Value& value, const std::string& what, const SourceLocation& where) {
@@ -90,8 +90,8 @@ Eigen::Vector3d direction_from_value(const Value& value, const std::string& what
   return d.normalized();
 }
 
-Eigen::Vector3d rpy_degrees(const Eigen::Isometry3d& X_WO) {
-  return geometry::rpy_degrees_of(X_WO.rotation());
+Eigen::Vector3d rpy_degrees(const Eigen::Isometry3d& X_WB) {
+  return geometry::rpy_degrees_of(X_WB.rotation());
 }
 
 }  // namespace apo::demons

@@ -16,10 +16,10 @@ namespace apo::demons {
 /// `x` rounded to 1e-9, with -0 made 0.
 double rounded(double x);
 
-/// The pose X_WO as a slot value.
-frames::Value pose_to_value(const Eigen::Isometry3d& X_WO);
+/// The pose X_WB as a slot value.
+frames::Value pose_to_value(const Eigen::Isometry3d& X_WB);
 
-/// A pose slot value back to X_WO: {position, rpy} (degrees) or {position, quaternion}, read by
+/// A pose slot value back to X_WB: {position, rpy} (degrees) or {position, quaternion}, read by
 /// geometry::read_pose, the reader of world files' poses. Throws apo::InputError at `where` (where the value
 /// is written), naming `what`, the key and the value seen, for a value that is not a pose: an unknown or
 /// missing key, both rpy and quaternion, a list of the wrong length or with a non-number, a quaternion whose
@@ -36,6 +36,6 @@ Eigen::Vector3d direction_from_value(const frames::Value& value, const std::stri
                                      const SourceLocation& where = {});
 
 /// Roll, pitch, yaw in degrees of a pose's rotation, for printing.
-Eigen::Vector3d rpy_degrees(const Eigen::Isometry3d& X_WO);
+Eigen::Vector3d rpy_degrees(const Eigen::Isometry3d& X_WB);
 
 }  // namespace apo::demons

@@ -119,16 +119,16 @@ ObservedPoseCorrection correct_part_pose(const geometry::PlacedPolyhedron& part,
                                          std::span<const geometry::PlacedPolyhedron> environment,
                                          const std::vector<geometry::ContactPair>& pairs, double threshold) {
   ObservedPoseCorrection out;
-  out.X_WO_observed = part.X_WB;
-  out.X_WO = part.X_WB;
+  out.X_WB_observed = part.X_WB;
+  out.X_WB = part.X_WB;
   out.pairs = pairs.size();
   out.correction = geometry::correct_pose(part, environment, pairs);
   // Applied only above the files' own precision.
   if (out.correction.max_residual_before < threshold) return out;
   out.applied = true;
-  out.X_WO = out.correction.X_WM;
-  out.moved = (out.X_WO.translation() - out.X_WO_observed.translation()).norm();
-  out.turned = Eigen::AngleAxisd(out.X_WO.linear() * out.X_WO_observed.linear().transpose()).angle();
+  out.X_WB = out.correction.X_WB;
+  out.moved = (out.X_WB.translation() - out.X_WB_observed.translation()).norm();
+  out.turned = Eigen::AngleAxisd(out.X_WB.linear() * out.X_WB_observed.linear().transpose()).angle();
   return out;
 }
 
@@ -148,7 +148,7 @@ std::string ObservedPoseCorrection::sentence(const std::string& object) const {
     return "Part II correction of " + object + ": none, its " + std::to_string(pairs) +
            " contact pair(s) are coplanar within the threshold (" + residuals + ")";
   }
-  const Eigen::Vector3d dp = X_WO.translation() - X_WO_observed.translation();
+  const Eigen::Vector3d dp = X_WB.translation() - X_WB_observed.translation();
   return "Part II correction of " + object + " from " + std::to_string(pairs) + " contact pair(s): moved " +
          fixed(moved * 1000, "%.3f") + " mm (" + fixed(dp.x() * 1000, "%.3f") + ", " +
          fixed(dp.y() * 1000, "%.3f") + ", " + fixed(dp.z() * 1000, "%.3f") + "), turned " +
@@ -195,8 +195,8 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
   const bool pickup = task.has_pickup();
   const std::vector<Obstacle> pickup_obstacles =
       pickup ? obstacles_of(task.pickup_world(), object.name) : std::vector<Obstacle>{};
-  const Eigen::Isometry3d X_WO_pickup = pickup ? task.pickup_object().X_WB : Eigen::Isometry3d::Identity();
-  const Eigen::Vector3d c_O = centre_of_mass(*object.polyhedron);
+  const Eigen::Isometry3d X_WB_pickup = pickup ? task.pickup_object().X_WB : Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d c_B = centre_of_mass(*object.polyhedron);
   const double radius = std::max(1e-6, 0.5 * object.polyhedron->box_B.diagonal().norm());
   const Eigen::Vector3d motion_W = -approach_W.normalized();
   const FingerGeometry& fingers = parameters.fingers;
@@ -215,14 +215,14 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
     double clearance = 0.05;
     std::string collision;
     for (std::size_t i = 0; i < task.task_count() && collision.empty(); ++i) {
-      const FingerClearance f = check_fingers(g, fingers, task.end_stage(i).X_WO, post_obstacles);
+      const FingerClearance f = check_fingers(g, fingers, task.end_stage(i).X_WB, post_obstacles);
       if (f.collides)
         collision =
             "a finger collides with " + f.obstacle + " at the goal of " + task.path.arcs[i]->task_model;
       clearance = std::min(clearance, f.distance);
     }
     if (collision.empty() && pickup) {
-      const FingerClearance f = check_fingers(g, fingers, X_WO_pickup, pickup_obstacles);
+      const FingerClearance f = check_fingers(g, fingers, X_WB_pickup, pickup_obstacles);
       if (f.collides) collision = "a finger collides with " + f.obstacle + " at the pick-up pose";
       clearance = std::min(clearance, f.distance);
     }
@@ -234,8 +234,8 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
     // The evaluation function.
     e.feasible = true;
     e.clearance = clearance;
-    e.alignment = (object.X_WB.linear() * g.approach_O).dot(motion_W);
-    e.centring = 1.0 - std::min(1.0, (g.p_OG - c_O).norm() / radius);
+    e.alignment = (object.X_WB.linear() * g.approach_B).dot(motion_W);
+    e.centring = 1.0 - std::min(1.0, (g.p_BG - c_B).norm() / radius);
     e.score = 0.5 * e.alignment + 0.3 * std::min(1.0, clearance / 0.02) + 0.2 * e.centring;
     e.why = "score " + fixed(e.score) + " = 0.5*alignment " + fixed(e.alignment) + " + 0.3*clearance " +
             fixed(std::min(1.0, clearance / 0.02)) + " (" + fixed(clearance * 1000, "%.1f") +

@@ -118,8 +118,8 @@ std::vector<Grasp> candidate_grasps(const world::WorldObject& object, const Fing
 /// Part II's correction of an observed pose (what correct_part_pose() did).
 struct ObservedPoseCorrection {
   bool applied = false;
-  Eigen::Isometry3d X_WO_observed = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< The pose the goals use.
+  Eigen::Isometry3d X_WB_observed = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< The pose the goals use.
   geometry::PoseCorrection correction;
   double moved = 0.0;   ///< |translation change| (m).
   double turned = 0.0;  ///< Rotation angle of the change (rad).
@@ -131,7 +131,7 @@ struct ObservedPoseCorrection {
 
 /// Part II's correction, the one policy for every observed pose: the contact face pairs `pairs` of
 /// `part` (found by geometry::find_contacts() or recognition) with the placed `environment` made exactly
-/// coplanar by geometry::correct_pose(), changing only the DOF they constrain. `applied` is false (X_WO
+/// coplanar by geometry::correct_pose(), changing only the DOF they constrain. `applied` is false (X_WB
 /// the observed pose) when every residual lies below `threshold` (the files' own precision). It runs
 /// before the interpenetration check of the pose's user: observe_capture() on fitted poses, before the
 /// world models reach recognition; correct_observed_pose() on the post world of a task.

@@ -10,7 +10,7 @@
 #include "engine/core/input_file.hpp"
 #include "engine/frames/limits.hpp"
 #include "engine/frames/suggest.hpp"
-#include "engine/frames/yaml_tree.hpp"
+#include "engine/frames/detail/yaml_tree.hpp"
 
 namespace apo::frames {
 

@@ -1,4 +1,4 @@
-#include "engine/frames/inheritance.hpp"
+#include "engine/frames/detail/inheritance.hpp"
 
 #include <set>
 #include <unordered_map>

@@ -9,7 +9,7 @@
 
 #include "engine/core/input_file.hpp"
 #include "engine/frames/frame_loader.hpp"
-#include "engine/frames/inheritance.hpp"
+#include "engine/frames/detail/inheritance.hpp"
 #include "engine/frames/limits.hpp"
 #include "engine/frames/suggest.hpp"
 

@@ -7,7 +7,7 @@
 
 #include "engine/frames/frame_loader.hpp"
 #include "engine/frames/suggest.hpp"
-#include "engine/frames/yaml_tree.hpp"
+#include "engine/frames/detail/yaml_tree.hpp"
 
 namespace apo::frames {
 

@@ -26,10 +26,10 @@ std::string describe(const SlotDefinition& d) {
 }
 
 // The names of the frame's slots that some frame declares with a type (for suggestions).
-std::vector<std::string> declared_slots(const Frame& f, std::string_view except) {
+std::vector<std::string> declared_slots(const Frame& f) {
   std::vector<std::string> out;
   for (const EffectiveSlot& s : f.slots()) {
-    if (s.type != nullptr && s.name != except) out.push_back(s.name);
+    if (s.type != nullptr) out.push_back(s.name);
   }
   return out;
 }
@@ -40,13 +40,11 @@ std::vector<std::string> slot_names(const Frame& f) {
   return out;
 }
 
-// True when a frame of f's linearisation other than f itself writes slot `name`.
-bool inherits_slot(const Frame& f, std::string_view name) {
-  for (const Frame* a : f.linearisation()) {
-    if (a == &f) continue;
-    for (const SlotDefinition& d : a->own_slots()) {
-      if (d.name == name) return true;
-    }
+// True when a frame of f's linearisation other than f itself writes slot `name`: then one of f's parents
+// has the slot, since a parent's slots are those its own linearisation writes.
+bool inherits_slot(const Frame& f, const std::string& name) {
+  for (const Frame* parent : f.parents()) {
+    if (parent->slot(name) != nullptr) return true;
   }
   return false;
 }
@@ -123,7 +121,7 @@ class Checker {
     error(def.where, "slot '" + def.name + "' of frame '" + f.name() + "' is declared nowhere: no frame of " +
                          (chain.empty() ? std::string("its is-a chain") : "its is-a chain (" + chain + ")") +
                          " gives it a type; declare it with type and doc in the frame that introduces it" +
-                         did_you_mean(def.name, declared_slots(f, def.name)));
+                         did_you_mean(def.name, frame_names(f).declared));
   }
 
   // A concrete frame (every frame not marked `abstract: true`, whether or not others are is-a it: a task
@@ -174,7 +172,7 @@ class Checker {
         if (b.is_slot && f.slot(b.slot) == nullptr) {
           error(b.where, "argument '" + b.name + "' of slot '" + def.name + "' in frame '" + f.name() +
                              "' names '" + b.slot + "', which is no slot of frame '" + f.name() + "'" +
-                             did_you_mean(b.slot, slot_names(f)));
+                             did_you_mean(b.slot, frame_names(f).all));
         }
         const bool known_demons =
             (def.if_needed ? needed != nullptr : true) && (def.if_added ? added != nullptr : true);
@@ -244,9 +242,21 @@ class Checker {
     return out;
   }
 
+  // The slot names of the frame being checked, for suggestions: listed once per frame, when a first
+  // message needs them (a frame of 10^5 misspelt slots listed them once for each).
+  struct SlotNames {
+    const Frame* frame = nullptr;
+    std::vector<std::string> all, declared;
+  };
+  const SlotNames& frame_names(const Frame& f) {
+    if (names_.frame != &f) names_ = {&f, slot_names(f), declared_slots(f)};
+    return names_;
+  }
+
   const KnowledgeBase& kb_;
   const DemonRegistry& demons_;
   std::vector<std::string> demon_names_;
+  SlotNames names_;
   std::vector<Diagnostic> out_;
 };
 

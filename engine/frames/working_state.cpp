@@ -108,6 +108,18 @@ decltype(auto) WorkingState::transaction(F&& body) {
   }
 }
 
+TraceEvent& WorkingState::begin_event(EventKind kind, std::uint64_t cause, const Instance& instance,
+                                      std::string_view slot) {
+  TraceEvent& e = trace_.append();
+  e.kind = kind;
+  e.cause = cause;
+  e.depth = demon_depth_;
+  e.instance = instance.name;
+  e.frame = instance.frame->name();
+  e.slot = slot;
+  return e;
+}
+
 InstanceId WorkingState::make_instance(std::string_view frame_name) {
   const Frame* f = kb_->find(frame_name);
   if (f == nullptr) throw InputError({}, "unknown frame '" + std::string(frame_name) + "'");
@@ -129,13 +141,7 @@ InstanceId WorkingState::make_instance(const Frame& f) {
   // The slot table is allocated on the first write: many instances are only ever read.
   of_frame.push_back(id);
   if (trace_.enabled()) {
-    TraceEvent& e = trace_.append();
-    e.kind = EventKind::kInstance;
-    e.cause = cause();
-    e.depth = demon_depth_;
-    e.instance = instance.name;
-    e.frame = f.name();
-    trace_.commit(e);
+    trace_.commit(begin_event(EventKind::kInstance, cause(), instance));
   } else {
     trace_.add_unrecorded();
   }
@@ -368,13 +374,7 @@ void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_p
   f.definition = definition;
   f.seq = 0;
   if (trace_.enabled()) {
-    TraceEvent& e = trace_.append();
-    e.kind = EventKind::kSet;
-    e.cause = by;
-    e.depth = demon_depth_;
-    e.instance = i.name;
-    e.frame = i.frame->name();
-    e.slot = s.name;
+    TraceEvent& e = begin_event(EventKind::kSet, by, i, s.name);
     e.value = f.value;
     e.source = source;
     e.definition = source == ValueSource::kDefault ? definition : nullptr;
@@ -447,13 +447,7 @@ std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const 
   const Instance& i = at(instance);
   std::uint64_t enter_seq = 0;
   if (trace_.enabled()) {
-    TraceEvent& enter = trace_.append();
-    enter.kind = EventKind::kDemonEnter;
-    enter.cause = cause_seq;
-    enter.depth = demon_depth_;
-    enter.instance = i.name;
-    enter.frame = i.frame->name();
-    enter.slot = slot.name;
+    TraceEvent& enter = begin_event(EventKind::kDemonEnter, cause_seq, i, slot.name);
     enter.demon = demon->name;
     enter.args = &definition;
     enter_seq = trace_.commit(enter);
@@ -471,13 +465,7 @@ std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const 
       trace_.add_unrecorded();
       return;
     }
-    TraceEvent& e = trace_.append();
-    e.kind = kind;
-    e.cause = enter_seq;
-    e.depth = demon_depth_;
-    e.instance = i.name;
-    e.frame = i.frame->name();
-    e.slot = slot.name;
+    TraceEvent& e = begin_event(kind, enter_seq, i, slot.name);
     e.demon = demon->name;
     e.value = std::move(value);
     e.duration = seconds_since(start);
@@ -559,13 +547,7 @@ const Value& DemonContext::slot_value_at(InstanceId other, std::uint32_t index) 
   // Record the read, with the event that set the value (or the frame that gives it).
   if (s.trace_.enabled()) {
     const auto& inst = s.at(other);
-    TraceEvent& e = s.trace_.append();
-    e.kind = EventKind::kRead;
-    e.cause = enter_seq_;
-    e.depth = s.demon_depth_;
-    e.instance = inst.name;
-    e.frame = inst.frame->name();
-    e.slot = inst.frame->slots()[index].name;
+    TraceEvent& e = s.begin_event(EventKind::kRead, enter_seq_, inst, inst.frame->slots()[index].name);
     e.demon = demon_->name;
     if (filled != nullptr) {
       e.value = filled->value;

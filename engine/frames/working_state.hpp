@@ -124,6 +124,10 @@ class WorkingState {
     return instance_chunks_[id / kInstanceChunk][id % kInstanceChunk];
   }
   const Instance& checked(InstanceId id) const;
+  // A new trace event of `kind` inside event `cause`, at the current demon depth, about `instance` (and
+  // its slot `slot`, when given); the caller fills in the rest and commits it.
+  TraceEvent& begin_event(EventKind kind, std::uint64_t cause, const Instance& instance,
+                          std::string_view slot = {});
   std::uint32_t slot_index(InstanceId instance, std::string_view slot) const;
   std::uint32_t slot_index(InstanceId instance, SlotId slot) const;
   [[noreturn]] void unknown_slot(const Instance& instance, std::string_view slot) const;

@@ -1,4 +1,4 @@
-#include "engine/frames/yaml_tree.hpp"
+#include "engine/frames/detail/yaml_tree.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/mark.h>

@@ -123,10 +123,10 @@ PoseCorrection correct_pose(const Eigen::Isometry3d& X_WB, std::span<const Conta
   }
 
   // The corrected pose and its residuals.
-  result.X_WM = Eigen::Isometry3d::Identity();
-  result.X_WM.linear() = R_WB;
-  result.X_WM.translation() = p_WoBo_W;
-  if (k == 0) result.X_WM = X_WB;
+  result.X_WB = Eigen::Isometry3d::Identity();
+  result.X_WB.linear() = R_WB;
+  result.X_WB.translation() = p_WoBo_W;
+  if (k == 0) result.X_WB = X_WB;
   result.after = residuals(R_WB, p_WoBo_W, planes);
   result.max_residual_after = max_residual(result.after);
   result.status = result.max_residual_after < options.tolerance ? PoseCorrectionStatus::kExact

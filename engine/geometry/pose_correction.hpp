@@ -43,7 +43,7 @@ struct PoseCorrectionOptions {
 /// How the correction ended.
 enum class PoseCorrectionStatus {
   kExact,         ///< Every pair is coplanar within the tolerance.
-  kInconsistent,  ///< No pose satisfies every pair; `X_WM` is the least-squares compromise.
+  kInconsistent,  ///< No pose satisfies every pair; `X_WB` is the least-squares compromise.
 };
 
 /// The residuals of one pair at a pose.
@@ -56,8 +56,8 @@ struct ContactResidual {
 /// The corrected pose and what the correction did.
 struct PoseCorrection {
   PoseCorrectionStatus status = PoseCorrectionStatus::kExact;
-  /// The corrected pose of the body B (named X_WM until the merger renames it X_WB in every module).
-  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
+  /// The corrected pose of the body B.
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   std::vector<ContactResidual> before;  ///< Per pair, at the observed pose.
   std::vector<ContactResidual> after;   ///< Per pair, at the corrected pose.
   int rotation_dof = 0;                 ///< Rotational DOF the contacts constrain (0..3).

@@ -263,24 +263,14 @@ class DirectionGrid {
   std::unordered_map<Key, std::vector<int>, KeyHash> cells_;
 };
 
-}  // namespace
+// Groups of directions as group_directions() grows them, by creation id: their sums, their means, and
+// a grid of the means of the groups alive.
+struct DirectionGroups {
+  explicit DirectionGroups(double cos_tol) : cos_tol(cos_tol), grid(cos_tol) {}
 
-std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, double angle_tolerance,
-                                       std::vector<int>& group_of_input) {
-  // The cosine of the last tolerance seen (one tolerance serves a whole run).
-  thread_local double last_tolerance = 0.0, last_cos = 1.0;
-  if (angle_tolerance != last_tolerance) {
-    last_tolerance = angle_tolerance;
-    last_cos = std::cos(angle_tolerance);
-  }
-  const double cos_tol = last_cos;
-  // Groups by creation id; the grid holds the means of the groups alive.
-  std::vector<Vector3d> sums, means;
-  DirectionGrid grid(cos_tol);
-  group_of_input.assign(unit_normals.size(), -1);
-  // Each direction joins the first group whose mean is within the tolerance, else starts a group.
-  for (std::size_t i = 0; i < unit_normals.size(); ++i) {
-    const Vector3d& u = unit_normals[i];
+  // The first group whose mean is within the tolerance of `u` takes it, else `u` starts a group; the
+  // group's id.
+  int add(const Vector3d& u) {
     int found = -1;
     grid.visit_near(u, [&](int g) {
       if ((found < 0 || g < found) && u.dot(means[g]) >= cos_tol) found = g;
@@ -296,55 +286,88 @@ std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, d
       means[found] = sums[found].normalized();
       grid.insert(found, means[found]);
     }
-    group_of_input[i] = found;
+    return found;
   }
-  // Means may drift together as groups grow: merge groups whose means come within the tolerance, so that
-  // distinct groups are always more than the tolerance apart. Pairs merge (the later group into the
+
+  // Means may drift together as groups grow: merges groups whose means come within the tolerance, so
+  // that distinct groups are always more than the tolerance apart. Pairs merge (the later group into the
   // earlier) in the order a rescan from the first group after each merge finds them: since a merge moves
   // one mean only, the next pair is that mean with the first earlier group near it, else one further on.
-  const int count = static_cast<int>(means.size());
-  std::vector<int> merged_into(count, -1);
-  auto partner = [&](int a, bool earlier) {
+  void merge_close() {
+    const int count = static_cast<int>(means.size());
+    merged_into.assign(count, -1);
+    for (int a = 0; a < count;) {
+      const int b = merged_into[a] >= 0 ? -1 : partner(a, false);
+      if (b < 0) {
+        ++a;
+        continue;
+      }
+      merge(a, b);
+      for (int p = partner(a, true); p >= 0; p = partner(a, true)) {
+        merge(p, a);
+        a = p;
+      }
+    }
+  }
+
+  // The first group near `a`'s mean before it (`earlier`) or after it, or -1.
+  int partner(int a, bool earlier) {
     int best = -1;
     grid.visit_near(means[a], [&](int b) {
       if (b == a || (earlier ? b > a : b < a) || (best >= 0 && b > best)) return;
       if (means[a].dot(means[b]) >= cos_tol) best = b;
     });
     return best;
-  };
-  auto merge = [&](int a, int b) {  // b into a
+  }
+
+  // Group b into group a.
+  void merge(int a, int b) {
     grid.erase(b, means[b]);
     grid.erase(a, means[a]);
     merged_into[b] = a;
     sums[a] += sums[b];
     means[a] = sums[a].normalized();
     grid.insert(a, means[a]);
-  };
-  for (int a = 0; a < count;) {
-    const int b = merged_into[a] >= 0 ? -1 : partner(a, false);
-    if (b < 0) {
-      ++a;
-      continue;
+  }
+
+  // The means of the groups left, in creation order; `group_of_input` renumbered to them.
+  std::vector<Vector3d> kept(std::vector<int>& group_of_input) const {
+    const int count = static_cast<int>(means.size());
+    std::vector<int> index(count, -1);
+    std::vector<Vector3d> result;
+    for (int g = 0; g < count; ++g) {
+      if (merged_into[g] >= 0) continue;
+      index[g] = static_cast<int>(result.size());
+      result.push_back(means[g]);
     }
-    merge(a, b);
-    for (int p = partner(a, true); p >= 0; p = partner(a, true)) {
-      merge(p, a);
-      a = p;
+    for (int& g : group_of_input) {
+      while (merged_into[g] >= 0) g = merged_into[g];
+      g = index[g];
     }
+    return result;
   }
-  // The groups left, in creation order.
-  std::vector<int> index(count, -1);
-  std::vector<Vector3d> kept;
-  for (int g = 0; g < count; ++g) {
-    if (merged_into[g] >= 0) continue;
-    index[g] = static_cast<int>(kept.size());
-    kept.push_back(means[g]);
+
+  double cos_tol;
+  std::vector<Vector3d> sums, means;
+  std::vector<int> merged_into;
+  DirectionGrid grid;
+};
+
+}  // namespace
+
+std::vector<Vector3d> group_directions(std::span<const Vector3d> unit_normals, double angle_tolerance,
+                                       std::vector<int>& group_of_input) {
+  // The cosine of the last tolerance seen (one tolerance serves a whole run).
+  thread_local double last_tolerance = 0.0, last_cos = 1.0;
+  if (angle_tolerance != last_tolerance) {
+    last_tolerance = angle_tolerance;
+    last_cos = std::cos(angle_tolerance);
   }
-  for (int& g : group_of_input) {
-    while (merged_into[g] >= 0) g = merged_into[g];
-    g = index[g];
-  }
-  return kept;
+  DirectionGroups groups(last_cos);
+  group_of_input.resize(unit_normals.size());
+  for (std::size_t i = 0; i < unit_normals.size(); ++i) group_of_input[i] = groups.add(unit_normals[i]);
+  groups.merge_close();
+  return groups.kept(group_of_input);
 }
 
 }  // namespace detail

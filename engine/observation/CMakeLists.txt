@@ -7,9 +7,13 @@ apo_module(observation
     capture.cpp
     sensor_simulator.cpp
     temporal_segmentation.cpp
-  DEPS Eigen3::Eigen embree PNG::PNG yaml-cpp apo::frames apo::geometry)
+  DEPS Eigen3::Eigen embree apo::frames apo::geometry)
 
 # Object recognition and pose fit from range images (range difference, planes, identification, ICP).
 target_sources(apo_observation PRIVATE
-  point_cloud.cpp range_difference.cpp silhouette.cpp plane_segmentation.cpp pose_fit.cpp model_symmetry.cpp model_identification.cpp observer.cpp capture_observer.cpp)
-target_link_libraries(apo_observation PUBLIC nanoflann::nanoflann NLopt::nlopt apo::world apo::demons)
+  point_cloud.cpp range_difference.cpp silhouette.cpp plane_segmentation.cpp pose_fit.cpp model_symmetry.cpp
+  model_identification.cpp observer.cpp capture_observer.cpp)
+target_link_libraries(apo_observation PUBLIC apo::world apo::demons)
+# Embree is in ray_caster.hpp's interface; PNG, the capture's YAML, nanoflann (detail/kd_tree.hpp) and
+# NLopt stay behind the headers.
+target_link_libraries(apo_observation PRIVATE PNG::PNG yaml-cpp nanoflann::nanoflann NLopt::nlopt)

@@ -8,7 +8,8 @@
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/penetration.hpp"
 #include "engine/geometry/pose_correction.hpp"
-#include "engine/observation/model_symmetry.hpp"
+#include "engine/observation/detail/model_symmetry.hpp"
+#include "engine/world/placed_environment.hpp"
 
 namespace apo::observation {
 
@@ -105,14 +106,6 @@ std::vector<Part> prepare_parts(const world::World& warehouse, const world::Worl
   return parts;
 }
 
-// Every object of `world`, placed.
-std::vector<geometry::PlacedPolyhedron> placed_objects(const world::World& world) {
-  std::vector<geometry::PlacedPolyhedron> placed;
-  for (const world::WorldObject& object : world.objects)
-    placed.push_back({object.polyhedron.get(), object.X_WB});
-  return placed;
-}
-
 // Part II's correction (demons::correct_part_pose) of the contacts found within `tolerances`, kept
 // when exact. Every correction of an observed pose is made here, before the world model reaches
 // recognition and its interpenetration check.
@@ -125,7 +118,7 @@ bool correct_within(ObservedTask& task, const geometry::PlacedPolyhedron& fitted
   const demons::ObservedPoseCorrection correction =
       demons::correct_part_pose(fitted, environment, report.pairs, 0.0);
   if (correction.correction.status != geometry::PoseCorrectionStatus::kExact) return false;
-  task.X_WB = correction.X_WO;
+  task.X_WB = correction.X_WB;
   task.constrained_dof = correction.correction.constrained_dof();
   return true;
 }
@@ -215,7 +208,8 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
       candidates.push_back(parts[p].surface);
       candidate_part.push_back(p);
     }
-    const std::vector<geometry::PlacedPolyhedron> environment = placed_objects(result.worlds.back());
+    const std::vector<geometry::PlacedPolyhedron> environment =
+        world::placed_environment(result.worlds.back(), "").placed;
     ObservedTask task;
     task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates,
                                     task_options_in(environment, options));

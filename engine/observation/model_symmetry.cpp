@@ -1,4 +1,4 @@
-#include "engine/observation/model_symmetry.hpp"
+#include "engine/observation/detail/model_symmetry.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <iterator>
 #include <random>
 
-#include "engine/observation/kd_tree.hpp"
+#include "engine/observation/detail/kd_tree.hpp"
 
 namespace apo::observation {
 

@@ -13,7 +13,7 @@
 #include "engine/core/demand.hpp"
 #include "engine/core/input_error.hpp"
 #include "engine/geometry/angle.hpp"
-#include "engine/observation/kd_tree.hpp"
+#include "engine/observation/detail/kd_tree.hpp"
 #include "engine/observation/silhouette.hpp"
 
 namespace apo::observation {

@@ -106,14 +106,14 @@ RayCaster& RayCaster::operator=(RayCaster&& other) noexcept {
   return *this;
 }
 
-std::optional<RayHit> RayCaster::cast(const Eigen::Vector3d& p_WO, const Eigen::Vector3d& d_W,
+std::optional<RayHit> RayCaster::cast(const Eigen::Vector3d& p_WR, const Eigen::Vector3d& d_W,
                                       double max_distance, double min_distance) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit ray{};
-  ray.ray.org_x = static_cast<float>(p_WO.x());
-  ray.ray.org_y = static_cast<float>(p_WO.y());
-  ray.ray.org_z = static_cast<float>(p_WO.z());
+  ray.ray.org_x = static_cast<float>(p_WR.x());
+  ray.ray.org_y = static_cast<float>(p_WR.y());
+  ray.ray.org_z = static_cast<float>(p_WR.z());
   ray.ray.dir_x = static_cast<float>(d_W.x());
   ray.ray.dir_y = static_cast<float>(d_W.y());
   ray.ray.dir_z = static_cast<float>(d_W.z());
@@ -127,7 +127,7 @@ std::optional<RayHit> RayCaster::cast(const Eigen::Vector3d& p_WO, const Eigen::
                   ray.hit.primID);
 }
 
-void RayCaster::cast16(const Eigen::Vector3d& p_WO, const Eigen::Vector3d* d_W, int count,
+void RayCaster::cast16(const Eigen::Vector3d& p_WR, const Eigen::Vector3d* d_W, int count,
                        std::optional<RayHit>* hits) const {
   APO_DEMAND(count >= 0 && count <= 16);
   RTCIntersectContext context;
@@ -137,9 +137,9 @@ void RayCaster::cast16(const Eigen::Vector3d& p_WO, const Eigen::Vector3d* d_W, 
   for (int i = 0; i < 16; ++i) {
     valid[i] = i < count ? -1 : 0;
     const Eigen::Vector3d d = i < count ? d_W[i] : Eigen::Vector3d::UnitZ();
-    rays.ray.org_x[i] = static_cast<float>(p_WO.x());
-    rays.ray.org_y[i] = static_cast<float>(p_WO.y());
-    rays.ray.org_z[i] = static_cast<float>(p_WO.z());
+    rays.ray.org_x[i] = static_cast<float>(p_WR.x());
+    rays.ray.org_y[i] = static_cast<float>(p_WR.y());
+    rays.ray.org_z[i] = static_cast<float>(p_WR.z());
     rays.ray.dir_x[i] = static_cast<float>(d.x());
     rays.ray.dir_y[i] = static_cast<float>(d.y());
     rays.ray.dir_z[i] = static_cast<float>(d.z());

@@ -60,14 +60,14 @@ class RayCaster {
   RayCaster(RayCaster&& other) noexcept;
   RayCaster& operator=(RayCaster&& other) noexcept;
 
-  /// The first hit of the ray p_WO + t d_W for t in (min_distance, max_distance), or nothing.
-  std::optional<RayHit> cast(const Eigen::Vector3d& p_WO, const Eigen::Vector3d& d_W,
+  /// The first hit of the ray p_WR + t d_W for t in (min_distance, max_distance), or nothing.
+  std::optional<RayHit> cast(const Eigen::Vector3d& p_WR, const Eigen::Vector3d& d_W,
                              double max_distance = std::numeric_limits<double>::infinity(),
                              double min_distance = 0) const;
 
-  /// Casts 16 rays sharing the origin p_WO at once (Embree ray packets): for each i < count, hits[i] is
-  /// the first hit of p_WO + t d_W[i] or nothing. count <= 16.
-  void cast16(const Eigen::Vector3d& p_WO, const Eigen::Vector3d* d_W, int count,
+  /// Casts 16 rays sharing the origin p_WR at once (Embree ray packets): for each i < count, hits[i] is
+  /// the first hit of p_WR + t d_W[i] or nothing. count <= 16.
+  void cast16(const Eigen::Vector3d& p_WR, const Eigen::Vector3d* d_W, int count,
               std::optional<RayHit>* hits) const;
 
  private:

@@ -3,4 +3,5 @@
 # demonstration. Each command of engine/cli parses its options, loads the Model and calls one of them.
 apo_module(pipeline
   SOURCES model.cpp run.cpp recognize_pair.cpp plan.cpp observe.cpp demonstration_writer.cpp output_files.cpp
-  DEPS apo::observation apo::planning apo::demons apo::recognition apo::world apo::frames apo::core yaml-cpp)
+  DEPS apo::observation apo::planning apo::demons apo::recognition apo::world apo::frames apo::core)
+target_link_libraries(apo_pipeline PRIVATE yaml-cpp)  # the demonstration writer's emitter

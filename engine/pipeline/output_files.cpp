@@ -8,30 +8,13 @@
 #include <system_error>
 
 #include "engine/core/input_error.hpp"
+#include "engine/core/input_file.hpp"
 
 namespace apo::pipeline {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// What an existing output path is when it is not a regular file, for the refusal.
-std::string non_regular_kind(fs::file_type type) {
-  switch (type) {
-    case fs::file_type::symlink:
-      return "a symbolic link";
-    case fs::file_type::fifo:
-      return "a FIFO";
-    case fs::file_type::character:
-      return "a character device";
-    case fs::file_type::block:
-      return "a block device";
-    case fs::file_type::socket:
-      return "a socket";
-    default:
-      return "not a regular file";
-  }
-}
 
 // Throws InputError unless `path` may be written: absent or a regular file (never followed through a
 // symbolic link, never a device, FIFO or socket, whose replacement would lose what it is), in an
@@ -43,8 +26,9 @@ void check_output_path(const fs::path& path) {
     throw InputError({path.string()}, "the output path is a directory: name a file (in it, say)");
   }
   if (fs::exists(status) && status.type() != fs::file_type::regular) {
+    const std::string kind = core::file_type_name(status.type());
     throw InputError({path.string()}, "refusing to replace the output path, which is " +
-                                          non_regular_kind(status.type()) + ", not a regular file");
+                                          (kind.empty() ? "not a regular file" : kind + ", not a regular file"));
   }
   const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   if (!fs::is_directory(folder, ec)) {

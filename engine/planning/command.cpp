@@ -205,15 +205,15 @@ Command command_from_value(const Value& value, const std::string& label, const S
   switch (index) {
     case 0: {
       MoveCommand m;
-      m.X_WO_from = read.pose("from");
-      if (read.find("via") != nullptr) m.X_WO_via = read.via();
-      m.X_WO_to = read.pose("to");
+      m.X_WB_from = read.pose("from");
+      if (read.find("via") != nullptr) m.X_WB_via = read.via();
+      m.X_WB_to = read.pose("to");
       out.motion = m;
       break;
     }
     case 1: {
       GuardedMoveCommand g;
-      g.X_WO_from = read.pose("from");
+      g.X_WB_from = read.pose("from");
       g.direction_W = read.direction("direction");
       g.until = read.optional_text("until");
       g.max_distance = read.positive("max-distance", "m");
@@ -222,7 +222,7 @@ Command command_from_value(const Value& value, const std::string& label, const S
     }
     case 2: {
       AlignCommand a;
-      a.X_WO_to = read.pose("to");
+      a.X_WB_to = read.pose("to");
       a.comply = read.comply();
       a.mode = read.optional_text("mode");
       out.motion = a;
@@ -230,9 +230,9 @@ Command command_from_value(const Value& value, const std::string& label, const S
     }
     case 3: {
       InsertCommand i;
-      i.X_WO_from = read.pose("from");
+      i.X_WB_from = read.pose("from");
       i.direction_W = read.direction("direction");
-      i.X_WO_to = read.pose("to");
+      i.X_WB_to = read.pose("to");
       i.comply = read.comply();
       i.until = read.optional_text("until");
       out.motion = i;
@@ -254,28 +254,28 @@ namespace {
 struct Writer {
   Value& out;
   void operator()(const MoveCommand& m) const {
-    out["from"] = demons::pose_to_value(m.X_WO_from);
-    if (m.X_WO_via) {
+    out["from"] = demons::pose_to_value(m.X_WB_from);
+    if (m.X_WB_via) {
       out["via"] = Value::array();
-      for (const Eigen::Isometry3d& X : *m.X_WO_via) out["via"].push_back(demons::pose_to_value(X));
+      for (const Eigen::Isometry3d& X : *m.X_WB_via) out["via"].push_back(demons::pose_to_value(X));
     }
-    out["to"] = demons::pose_to_value(m.X_WO_to);
+    out["to"] = demons::pose_to_value(m.X_WB_to);
   }
   void operator()(const GuardedMoveCommand& g) const {
-    out["from"] = demons::pose_to_value(g.X_WO_from);
+    out["from"] = demons::pose_to_value(g.X_WB_from);
     out["direction"] = demons::direction_to_value(g.direction_W);
     if (g.until) out["until"] = *g.until;
     out["max-distance"] = number_value(g.max_distance);
   }
   void operator()(const AlignCommand& a) const {
-    out["to"] = demons::pose_to_value(a.X_WO_to);
+    out["to"] = demons::pose_to_value(a.X_WB_to);
     if (a.comply) out["comply"] = compliance_value(*a.comply);
     if (a.mode) out["mode"] = *a.mode;
   }
   void operator()(const InsertCommand& i) const {
-    out["from"] = demons::pose_to_value(i.X_WO_from);
+    out["from"] = demons::pose_to_value(i.X_WB_from);
     out["direction"] = demons::direction_to_value(i.direction_W);
-    out["to"] = demons::pose_to_value(i.X_WO_to);
+    out["to"] = demons::pose_to_value(i.X_WB_to);
     if (i.comply) out["comply"] = compliance_value(*i.comply);
     if (i.until) out["until"] = *i.until;
   }

@@ -1,6 +1,6 @@
 // The robot commands of a program (program.hpp), typed: one struct per command with its fields, and one
 // reader and one writer of their JSON form, which the program reader, the planner, the exporters and the
-// replay share. Poses are object poses X_WO in the world, directions unit vectors in the world frame W.
+// replay share. Poses are object poses X_WB in the world, directions unit vectors in the world frame W.
 //   move          from, via (optional list), to
 //   guarded-move  from, direction, until (optional), max-distance (m)
 //   align         to, comply (optional), mode (optional)
@@ -37,28 +37,28 @@ struct Compliance {
 };
 
 struct MoveCommand {
-  Eigen::Isometry3d X_WO_from = Eigen::Isometry3d::Identity();
-  std::optional<std::vector<Eigen::Isometry3d>> X_WO_via;
-  Eigen::Isometry3d X_WO_to = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_from = Eigen::Isometry3d::Identity();
+  std::optional<std::vector<Eigen::Isometry3d>> X_WB_via;
+  Eigen::Isometry3d X_WB_to = Eigen::Isometry3d::Identity();
 };
 
 struct GuardedMoveCommand {
-  Eigen::Isometry3d X_WO_from = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_from = Eigen::Isometry3d::Identity();
   Eigen::Vector3d direction_W = Eigen::Vector3d::UnitZ();  ///< Of the motion.
   std::optional<std::string> until;
   Number max_distance;  ///< Metres, positive and finite.
 };
 
 struct AlignCommand {
-  Eigen::Isometry3d X_WO_to = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_to = Eigen::Isometry3d::Identity();
   std::optional<Compliance> comply;
   std::optional<std::string> mode;
 };
 
 struct InsertCommand {
-  Eigen::Isometry3d X_WO_from = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_from = Eigen::Isometry3d::Identity();
   Eigen::Vector3d direction_W = Eigen::Vector3d::UnitZ();  ///< Of the motion.
-  Eigen::Isometry3d X_WO_to = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_to = Eigen::Isometry3d::Identity();
   std::optional<Compliance> comply;
   std::optional<std::string> until;
 };

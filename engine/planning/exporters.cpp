@@ -26,9 +26,9 @@ std::string num(double x, const char* format = "%.4f") {
   return s;
 }
 
-std::string pose_text(const Eigen::Isometry3d& X_WO) {
-  const Eigen::Vector3d p = X_WO.translation();
-  const Eigen::Vector3d rpy = demons::rpy_degrees(X_WO);
+std::string pose_text(const Eigen::Isometry3d& X_WB) {
+  const Eigen::Vector3d p = X_WB.translation();
+  const Eigen::Vector3d rpy = demons::rpy_degrees(X_WB);
   return "(" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) + ") m rpy (" + num(rpy.x(), "%.1f") +
          ", " + num(rpy.y(), "%.1f") + ", " + num(rpy.z(), "%.1f") + ") deg";
 }
@@ -58,23 +58,23 @@ std::string parameters_text(const Command& c) {
 struct TextLine {
   std::ostream& out;
   void operator()(const MoveCommand& m) const {
-    out << " " << pose_text(m.X_WO_from);
-    if (m.X_WO_via) {
-      for (const Eigen::Isometry3d& via : *m.X_WO_via) out << "\n      via " << pose_text(via);
+    out << " " << pose_text(m.X_WB_from);
+    if (m.X_WB_via) {
+      for (const Eigen::Isometry3d& via : *m.X_WB_via) out << "\n      via " << pose_text(via);
     }
-    out << "\n      to " << pose_text(m.X_WO_to);
+    out << "\n      to " << pose_text(m.X_WB_to);
   }
   void operator()(const GuardedMoveCommand& g) const {
-    out << " from " << pose_text(g.X_WO_from) << "\n      along " << vector_text(g.direction_W) << " until "
+    out << " from " << pose_text(g.X_WB_from) << "\n      along " << vector_text(g.direction_W) << " until "
         << g.until.value_or("contact") << ", at most " << num(g.max_distance.value, "%.3f") << " m";
   }
   void operator()(const AlignCommand& a) const {
-    out << " to " << pose_text(a.X_WO_to) << "\n      comply " << comply_text(a.comply) << ", "
+    out << " to " << pose_text(a.X_WB_to) << "\n      comply " << comply_text(a.comply) << ", "
         << a.mode.value_or("");
   }
   void operator()(const InsertCommand& i) const {
-    out << " from " << pose_text(i.X_WO_from) << "\n      along " << vector_text(i.direction_W) << " to "
-        << pose_text(i.X_WO_to) << "\n      comply " << comply_text(i.comply) << " until "
+    out << " from " << pose_text(i.X_WB_from) << "\n      along " << vector_text(i.direction_W) << " to "
+        << pose_text(i.X_WB_to) << "\n      comply " << comply_text(i.comply) << " until "
         << i.until.value_or("goal");
   }
   void operator()(const GraspCommand& g) const {
@@ -135,7 +135,7 @@ std::string ur_av(const Command& c) {
   return "a=" + ur_parameter(c, "acceleration") + ", v=" + ur_parameter(c, "speed");
 }
 
-// A pose slot value of task `t` as X_WO (the grasp's entry configuration).
+// A pose slot value of task `t` as X_WB (the grasp's entry configuration).
 Eigen::Isometry3d slot_pose(const ProgramTask& t, const char* slot) {
   try {
     return demons::pose_from_value(t.slots.contains(slot) ? t.slots[slot] : Value(),
@@ -158,31 +158,31 @@ std::pair<std::string, std::string> ur_compliance(const std::optional<Compliance
   return {"p[0, 0, 0, 0, 0, 0]", "[0, 0, 0, 0, 0, 0]"};
 }
 
-// The URScript lines of each command of task `t`, whose grasp is X_OG.
+// The URScript lines of each command of task `t`, whose grasp is X_BG.
 struct UrLines {
   std::ostream& out;
   const Command& c;
   const ProgramTask& t;
-  const Eigen::Isometry3d& X_OG;
+  const Eigen::Isometry3d& X_BG;
 
-  std::string tool(const Eigen::Isometry3d& X_WO) const { return ur_pose(X_WO * X_OG); }
+  std::string tool(const Eigen::Isometry3d& X_WB) const { return ur_pose(X_WB * X_BG); }
 
   void operator()(const MoveCommand& m) const {
-    if (m.X_WO_via) {
-      for (const Eigen::Isometry3d& via : *m.X_WO_via)
+    if (m.X_WB_via) {
+      for (const Eigen::Isometry3d& via : *m.X_WB_via)
         out << "  movel(" << tool(via) << ", " << ur_av(c) << ")\n";
     }
-    out << "  movel(" << tool(m.X_WO_to) << ", " << ur_av(c) << ")\n";
+    out << "  movel(" << tool(m.X_WB_to) << ", " << ur_av(c) << ")\n";
   }
   void operator()(const GuardedMoveCommand& g) const {
     const double distance = g.max_distance.value;
-    const Eigen::Isometry3d end = Eigen::Translation3d(g.direction_W * distance) * g.X_WO_from;
+    const Eigen::Isometry3d end = Eigen::Translation3d(g.direction_W * distance) * g.X_WB_from;
     out << "  apo_guarded_move(" << tool(end) << ", " << ur_parameter(c, "contact-force") << ", "
         << ur_parameter(c, "acceleration") << ", " << ur_parameter(c, "speed") << ", "
         << ur_parameter(c, "timeout") << ")  # at most " << num(distance, "%.3f") << " m\n";
   }
-  void operator()(const AlignCommand& a) const { compliant(a.X_WO_to, a.comply, nullptr); }
-  void operator()(const InsertCommand& i) const { compliant(i.X_WO_to, i.comply, &i.direction_W); }
+  void operator()(const AlignCommand& a) const { compliant(a.X_WB_to, a.comply, nullptr); }
+  void operator()(const InsertCommand& i) const { compliant(i.X_WB_to, i.comply, &i.direction_W); }
   void operator()(const GraspCommand& g) const {
     out << "  set_tool_digital_out(0, False)  # open\n"
         << "  movel(" << tool(slot_pose(t, "entry-configuration")) << ", " << ur_av(c) << ")\n"
@@ -198,13 +198,13 @@ struct UrLines {
   // An align or insert under force mode. Its limits: the speed along the complied axes (m/s), the
   // deviation (rad) about them. UR force mode has no stiffness: the compliance gain is the replay's and
   // other controllers', written here as a comment.
-  void compliant(const Eigen::Isometry3d& X_WO_to, const std::optional<Compliance>& comply,
+  void compliant(const Eigen::Isometry3d& X_WB_to, const std::optional<Compliance>& comply,
                  const Eigen::Vector3d* direction_W) const {
     const auto [frame, selection] = ur_compliance(comply, direction_W);
     const std::string v = ur_parameter(c, "speed");
     out << "  force_mode(" << frame << ", " << selection << ", [0, 0, 0, 0, 0, 0], 2, [" << v << ", " << v
         << ", " << v << ", 0.1, 0.1, 0.1])\n"
-        << "  apo_compliant_move(" << tool(X_WO_to) << ", " << ur_parameter(c, "force-limit") << ", "
+        << "  apo_compliant_move(" << tool(X_WB_to) << ", " << ur_parameter(c, "force-limit") << ", "
         << ur_parameter(c, "acceleration") << ", " << v << ", " << ur_parameter(c, "timeout") << ")  # "
         << c.name() << ", compliance " << ur_parameter(c, "compliance-gain") << " N/m\n"
         << "  end_force_mode()\n";
@@ -268,13 +268,13 @@ std::string export_urscript(const Program& program) {
     if (!t.slots.contains("grasp") || !t.slots["grasp"].is_object()) {
       throw InputError(t.where, "task " + t.instance + " has no grasp: URScript needs the tool pose");
     }
-    Eigen::Isometry3d X_OG;
+    Eigen::Isometry3d X_BG;
     try {
-      X_OG = demons::grasp_from_value(t.slots["grasp"]).X_OG();
+      X_BG = demons::grasp_from_value(t.slots["grasp"]).X_BG();
     } catch (const InputError& e) {
       throw InputError(t.where, "task " + t.instance + ": " + e.message());
     }
-    for (const Command& c : t.commands) std::visit(UrLines{out, c, t, X_OG}, c.motion);
+    for (const Command& c : t.commands) std::visit(UrLines{out, c, t, X_BG}, c.motion);
   }
   out << "end\n"
       << "apo_program()\n";

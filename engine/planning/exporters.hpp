@@ -1,6 +1,6 @@
 // Exporters of the robot program: JSON (the canonical form, program.hpp), plain text for people, and
-// URScript for a Universal Robots arm. In URScript every object pose X_WO of a command becomes the tool
-// pose X_WG = X_WO * X_OG of the task's grasp (tool z along the grasp's approach, x along its closing),
+// URScript for a Universal Robots arm. In URScript every object pose X_WB of a command becomes the tool
+// pose X_WG = X_WB * X_BG of the task's grasp (tool z along the grasp's approach, x along its closing),
 // written p[x, y, z, rx, ry, rz] in metres and axis-angle radians in the robot's base frame (taken to be
 // the world frame). Every motion takes its command's own parameters (macro_steps.hpp): movel's a and v
 // are its acceleration and speed; guarded moves run a movel in a thread stopped at the first force above

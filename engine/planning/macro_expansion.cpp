@@ -1,4 +1,4 @@
-#include "engine/planning/macro_expansion.hpp"
+#include "engine/planning/detail/macro_expansion.hpp"
 
 #include <cmath>
 

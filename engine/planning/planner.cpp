@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "engine/demons/instantiation.hpp"
-#include "engine/planning/macro_expansion.hpp"
+#include "engine/planning/detail/macro_expansion.hpp"
 #include "engine/planning/macro_steps.hpp"
 
 namespace apo::planning {

@@ -212,8 +212,8 @@ class Replayer {
                     " m/s, past its timeout of " + seconds(c.parameter("timeout")));
   }
 
-  // Moves the held object to X_WO at the end of a motion; its grasp's fingers must be clear there.
-  bool arrive(ReplayResult& r, const Step& step, const Eigen::Isometry3d& X_WO);
+  // Moves the held object to X_WB at the end of a motion; its grasp's fingers must be clear there.
+  bool arrive(ReplayResult& r, const Step& step, const Eigen::Isometry3d& X_WB);
 
   const Demonstration& demo_;
   const demons::PlanningParameters& params_;
@@ -283,12 +283,12 @@ void Replayer::check_workspace(const Step& step) {
   };
   const Command& c = step.command;
   if (const auto* m = std::get_if<MoveCommand>(&c.motion)) {
-    check(m->X_WO_from, "field 'from'");
-    for (std::size_t v = 0; m->X_WO_via && v < m->X_WO_via->size(); ++v)
-      check((*m->X_WO_via)[v], "via pose " + std::to_string(v + 1));
-    check(m->X_WO_to, "field 'to'");
+    check(m->X_WB_from, "field 'from'");
+    for (std::size_t v = 0; m->X_WB_via && v < m->X_WB_via->size(); ++v)
+      check((*m->X_WB_via)[v], "via pose " + std::to_string(v + 1));
+    check(m->X_WB_to, "field 'to'");
   } else if (const auto* g = std::get_if<GuardedMoveCommand>(&c.motion)) {
-    check(g->X_WO_from, "field 'from'");
+    check(g->X_WB_from, "field 'from'");
     // Bounded (1 mm steps), so that a huge one is refused instead of run.
     if (!(g->max_distance.value <= kWorkspaceExtent)) {
       throw InputError(step.where,
@@ -296,10 +296,10 @@ void Replayer::check_workspace(const Step& step) {
                            num(kWorkspaceExtent) + " (the workspace), got " + num(g->max_distance.value));
     }
   } else if (const auto* a = std::get_if<AlignCommand>(&c.motion)) {
-    check(a->X_WO_to, "field 'to'");
+    check(a->X_WB_to, "field 'to'");
   } else if (const auto* i = std::get_if<InsertCommand>(&c.motion)) {
-    check(i->X_WO_from, "field 'from'");
-    check(i->X_WO_to, "field 'to'");
+    check(i->X_WB_from, "field 'from'");
+    check(i->X_WB_to, "field 'to'");
   }
 }
 
@@ -333,10 +333,10 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const ReleaseCommand&)
 // Straight segments through the via poses.
 bool Replayer::perform(ReplayResult& r, const Step& step, const MoveCommand& m) {
   std::string why;
-  if (!at(m.X_WO_from, &why)) return fail(r, step.label, why);
-  std::vector<Eigen::Isometry3d> points{m.X_WO_from};
-  if (m.X_WO_via) points.insert(points.end(), m.X_WO_via->begin(), m.X_WO_via->end());
-  points.push_back(m.X_WO_to);
+  if (!at(m.X_WB_from, &why)) return fail(r, step.label, why);
+  std::vector<Eigen::Isometry3d> points{m.X_WB_from};
+  if (m.X_WB_via) points.insert(points.end(), m.X_WB_via->begin(), m.X_WB_via->end());
+  points.push_back(m.X_WB_to);
   for (std::size_t s = 1; s < points.size(); ++s) {
     if (!clear_segment(points[s - 1], points[s], &why, step.where, step.label))
       return fail(r, step.label, why);
@@ -347,10 +347,10 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const MoveCommand& m) 
 // Along the direction until the first contact, found by bisection, met within the timeout.
 bool Replayer::perform(ReplayResult& r, const Step& step, const GuardedMoveCommand& g) {
   std::string why;
-  if (!at(g.X_WO_from, &why)) return fail(r, step.label, why);
+  if (!at(g.X_WB_from, &why)) return fail(r, step.label, why);
   const double max_distance = g.max_distance.value;
   const auto X_at = [&](double s) -> Eigen::Isometry3d {
-    return Eigen::Translation3d(g.direction_W * s) * g.X_WO_from;
+    return Eigen::Translation3d(g.direction_W * s) * g.X_WB_from;
   };
   const double touch = 1e-5;
   double free = 0.0, hit = -1.0;
@@ -383,7 +383,7 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const GuardedMoveComma
 // force limit and in time.
 bool Replayer::perform(ReplayResult& r, const Step& step, const AlignCommand& a) {
   const Body& held = scene_[static_cast<std::size_t>(held_)];
-  const auto change = recognition::pose_change(held.X_WB, a.X_WO_to);
+  const auto change = recognition::pose_change(held.X_WB, a.X_WB_to);
   if (change.position > params_.start_distance + 1e-9 || change.angle > params_.pose_change.angle) {
     return fail(r, step.label,
                 "the target is " + mm(change.position) + " and " + deg(change.angle) +
@@ -399,25 +399,25 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const AlignCommand& a)
   }
   if (!in_time(r, step, change.position)) return false;
   std::string why;
-  if (!clear_segment(held.X_WB, a.X_WO_to, &why, step.where, step.label)) return fail(r, step.label, why);
-  return arrive(r, step, a.X_WO_to);
+  if (!clear_segment(held.X_WB, a.X_WB_to, &why, step.where, step.label)) return fail(r, step.label, why);
+  return arrive(r, step, a.X_WB_to);
 }
 
 // Along its direction from `from` to `to`.
 bool Replayer::perform(ReplayResult& r, const Step& step, const InsertCommand& i) {
   std::string why;
-  if (!at(i.X_WO_from, &why)) return fail(r, step.label, why);
-  const Eigen::Vector3d travel = i.X_WO_to.translation() - i.X_WO_from.translation();
+  if (!at(i.X_WB_from, &why)) return fail(r, step.label, why);
+  const Eigen::Vector3d travel = i.X_WB_to.translation() - i.X_WB_from.translation();
   if (travel.norm() > 1e-6 && travel.normalized().dot(i.direction_W) < std::cos(params_.contact.angle))
     return fail(r, step.label, "the target does not lie along the insertion direction");
   if (!in_time(r, step, travel.norm())) return false;
-  if (!clear_segment(i.X_WO_from, i.X_WO_to, &why, step.where, step.label)) return fail(r, step.label, why);
-  return arrive(r, step, i.X_WO_to);
+  if (!clear_segment(i.X_WB_from, i.X_WB_to, &why, step.where, step.label)) return fail(r, step.label, why);
+  return arrive(r, step, i.X_WB_to);
 }
 
-bool Replayer::arrive(ReplayResult& r, const Step& step, const Eigen::Isometry3d& X_WO) {
+bool Replayer::arrive(ReplayResult& r, const Step& step, const Eigen::Isometry3d& X_WB) {
   Body& held = scene_[static_cast<std::size_t>(held_)];
-  held.X_WB = X_WO;
+  held.X_WB = X_WB;
   std::string why;
   if (!fingers_clear(grasp_, &why)) return fail(r, step.label, why + " where the motion ends");
   r.log.push_back(step.label + ": " + held.name + " at " +

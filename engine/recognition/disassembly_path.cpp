@@ -10,7 +10,7 @@
 
 #include "engine/core/demand.hpp"
 #include "engine/geometry/sweep.hpp"
-#include "engine/recognition/interpenetration.hpp"
+#include "engine/recognition/detail/interpenetration.hpp"
 
 namespace apo::recognition {
 
@@ -106,8 +106,8 @@ class Search {
     return "environment object " + std::to_string(environment);
   }
 
-  // The contacts and relation of the object at X_WO; false when it interpenetrates something.
-  bool stage_at(const Eigen::Isometry3d& X_WO, DisassemblyStage& stage, std::string* why) const;
+  // The contacts and relation of the object at X_WB; false when it interpenetrates something.
+  bool stage_at(const Eigen::Isometry3d& X_WB, DisassemblyStage& stage, std::string* why) const;
   // The groups of the stage's contact pairs.
   std::vector<Group> groups_of(const DisassemblyStage& stage) const;
   // The candidate motions out of the stage's relation, each swept (blocked ones left out).
@@ -115,8 +115,8 @@ class Search {
                                     DisassemblyPath& path) const;
   // Sweeps the stage's contacts along d; false when a contact forbids d or nothing changes.
   bool sweep(const DisassemblyStage& stage, Candidate& candidate) const;
-  // Whether moving the object from X_WO by up to `distance` along d runs into an environment object.
-  bool collides(const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& d_W, double distance,
+  // Whether moving the object from X_WB by up to `distance` along d runs into an environment object.
+  bool collides(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& d_W, double distance,
                 std::string* what) const;
 
   const PlacedPolyhedron& manipulated_;
@@ -128,8 +128,8 @@ class Search {
   std::vector<Eigen::AlignedBox3d> environment_boxes_;
 };
 
-bool Search::stage_at(const Eigen::Isometry3d& X_WO, DisassemblyStage& stage, std::string* why) const {
-  const PlacedPolyhedron moved{manipulated_.polyhedron, X_WO};
+bool Search::stage_at(const Eigen::Isometry3d& X_WB, DisassemblyStage& stage, std::string* why) const {
+  const PlacedPolyhedron moved{manipulated_.polyhedron, X_WB};
   // The environment objects within the contact tolerance of the object's bounding box.
   Eigen::AlignedBox3d box = world_box(moved);
   box.min().array() -= options_.contact.distance;
@@ -138,7 +138,7 @@ bool Search::stage_at(const Eigen::Isometry3d& X_WO, DisassemblyStage& stage, st
   for (std::size_t e = 0; e < environment_.size(); ++e) {
     if (box.intersects(environment_boxes_[e])) near.push_back(e);
   }
-  const int penetrated = checker_.penetrated(X_WO, near);
+  const int penetrated = checker_.penetrated(X_WB, near);
   if (penetrated >= 0) {
     if (why != nullptr) *why = "it reaches into " + name_of(penetrated);
     return false;
@@ -149,7 +149,7 @@ bool Search::stage_at(const Eigen::Isometry3d& X_WO, DisassemblyStage& stage, st
         geometry::contact_pairs(moved, environment_[e], options_.contact, static_cast<int>(e));
     stage.contacts.insert(stage.contacts.end(), pairs.begin(), pairs.end());
   }
-  stage.X_WO = X_WO;
+  stage.X_WB = X_WB;
   stage.classification =
       geometry::classify(geometry::contact_normals(stage.contacts), options_.contact.angle);
   stage.relation = stage.classification.relation;
@@ -175,9 +175,9 @@ bool Search::sweep(const DisassemblyStage& stage, Candidate& candidate) const {
   for (const ContactPair& pair : stage.contacts) {
     geometry::SweepContact contact;
     contact.normal_W = pair.n_W;
-    const auto& face_O = manipulated_.polyhedron->faces[static_cast<std::size_t>(pair.face_manipulated)];
-    for (const Eigen::Vector3d& p_O : face_O.corners_B)
-      contact.manipulated_face_W.push_back(stage.X_WO * p_O);
+    const auto& face_B = manipulated_.polyhedron->faces[static_cast<std::size_t>(pair.face_manipulated)];
+    for (const Eigen::Vector3d& p_B : face_B.corners_B)
+      contact.manipulated_face_W.push_back(stage.X_WB * p_B);
     const PlacedPolyhedron& env = environment_[static_cast<std::size_t>(pair.environment)];
     const auto& face_E = env.polyhedron->faces[static_cast<std::size_t>(pair.face_environment)];
     for (const Eigen::Vector3d& p_E : face_E.corners_B) contact.environment_face_W.push_back(env.X_WB * p_E);
@@ -275,11 +275,11 @@ std::vector<Candidate> Search::candidates(const DisassemblyStage& stage, const s
   return result;
 }
 
-bool Search::collides(const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& d_W, double distance,
+bool Search::collides(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& d_W, double distance,
                       std::string* what) const {
   // The environment objects near the swept volume.
-  Eigen::AlignedBox3d swept = world_box({manipulated_.polyhedron, X_WO});
-  const Eigen::Isometry3d X_end = Eigen::Translation3d(d_W * distance) * X_WO;
+  Eigen::AlignedBox3d swept = world_box({manipulated_.polyhedron, X_WB});
+  const Eigen::Isometry3d X_end = Eigen::Translation3d(d_W * distance) * X_WB;
   swept.extend(world_box({manipulated_.polyhedron, X_end}));
   const double margin = options_.contact.distance;
   swept.min().array() -= margin;
@@ -294,8 +294,8 @@ bool Search::collides(const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& d_W,
   const int steps = std::max(1, static_cast<int>(std::ceil(distance / options_.step)));
   for (int s = 1; s <= steps; ++s) {
     const double travelled = distance * s / steps;
-    const Eigen::Isometry3d X_WO_s = Eigen::Translation3d(d_W * travelled) * X_WO;
-    const int penetrated = checker_.penetrated(X_WO_s, near);
+    const Eigen::Isometry3d X_WB_s = Eigen::Translation3d(d_W * travelled) * X_WB;
+    const int penetrated = checker_.penetrated(X_WB_s, near);
     if (penetrated >= 0) {
       if (what != nullptr) {
         *what =
@@ -325,12 +325,12 @@ bool Search::step_back(DisassemblyStage& current, const std::set<Relation>& sour
         std::min(options_.clearance, 0.5 * (candidate.next_change - candidate.first_change));
     const double distance = candidate.first_change + clearance;
     std::string what;
-    if (collides(current.X_WO, candidate.d_W, distance, &what)) {
+    if (collides(current.X_WB, candidate.d_W, distance, &what)) {
       path.notes.push_back("  " + candidate.description + ": " + what);
       continue;
     }
     DisassemblyStage previous;
-    const Eigen::Isometry3d X_prev = Eigen::Translation3d(candidate.d_W * distance) * current.X_WO;
+    const Eigen::Isometry3d X_prev = Eigen::Translation3d(candidate.d_W * distance) * current.X_WB;
     if (!stage_at(X_prev, previous, &what)) {
       path.notes.push_back("  " + candidate.description + ": " + what);
       continue;

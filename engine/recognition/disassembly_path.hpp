@@ -13,7 +13,7 @@
 // result is a chain of arcs of the graph from S (or a given start relation) to the observed relation,
 // with the object's configuration at each intermediate relation: the goals of the earlier tasks.
 //
-// Poses X_WO of the manipulated object O in the world W; directions unit vectors in W; metres.
+// Poses X_WB of the manipulated object (body B) in the world W; directions unit vectors in W; metres.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -42,7 +42,7 @@ struct DisassemblyOptions {
 /// The manipulated object at one relation of the path.
 struct DisassemblyStage {
   geometry::Relation relation = geometry::Relation::S;
-  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();  ///< Where the relation holds.
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< Where the relation holds.
   std::vector<geometry::ContactPair> contacts;             ///< The contact pairs there.
   geometry::Classification classification;
   /// The unit direction along which the object was moved out of this relation (zero for the last stage).

@@ -1,4 +1,4 @@
-#include "engine/recognition/interpenetration.hpp"
+#include "engine/recognition/detail/interpenetration.hpp"
 
 #include <stdexcept>
 
@@ -14,11 +14,11 @@ InterpenetrationChecker::InterpenetrationChecker(const geometry::Polyhedron& man
     throw std::invalid_argument("InterpenetrationChecker: the tolerance must be positive");
 }
 
-int InterpenetrationChecker::penetrated(const Eigen::Isometry3d& X_WO,
+int InterpenetrationChecker::penetrated(const Eigen::Isometry3d& X_WB,
                                         std::span<const std::size_t> candidates) const {
   auto test = [&](std::size_t e) {
     const geometry::PlacedPolyhedron& other = environment_[e];
-    return geometry::penetrates(manipulated_, X_WO, *other.polyhedron, other.X_WB, tolerance_);
+    return geometry::penetrates(manipulated_, X_WB, *other.polyhedron, other.X_WB, tolerance_);
   };
   if (candidates.empty()) {
     for (std::size_t e = 0; e < environment_.size(); ++e) {

@@ -85,7 +85,7 @@ bool find_relation_before(Recognition& result, const world::World& pre, const Pr
   const std::string& name = result.manipulated.name;
   const int pre_index = pre.index_of(name);
   const world::WorldObject& before = pre.objects[static_cast<std::size_t>(pre_index)];
-  result.X_WO_pre = before.X_WB;
+  result.X_WB_pre = before.X_WB;
   const world::PlacedEnvironment environment = world::placed_environment(pre, name);
   const DisassemblyPath at_rest =
       find_disassembly_path({before.polyhedron.get(), before.X_WB}, environment.placed, environment.names,
@@ -203,7 +203,7 @@ void list_tasks(Recognition& result, DisassemblyPath path) {
     task.start = arc->start;
     task.end = arc->end;
     task.action = arc->action;
-    task.X_WO_goal = goal.X_WO;
+    task.X_WB_goal = goal.X_WB;
     task.d_W = goal.d_W;
     task.distance = goal.distance;
     task.contact_directions_W = goal.classification.directions_W;
@@ -226,7 +226,7 @@ Recognition recognize(const world::World& pre, const world::World& post, const P
   if (!find_manipulated(result, pre, post, options)) return result;
   const int post_index = post.index_of(result.manipulated.name);
   const world::WorldObject& object = post.objects[static_cast<std::size_t>(post_index)];
-  result.X_WO_post = object.X_WB;
+  result.X_WB_post = object.X_WB;
   if (!find_relation_before(result, pre, graph, sweep)) return result;
   const world::PlacedEnvironment environment = world::placed_environment(post, result.manipulated.name);
   DisassemblyPath path;

@@ -18,7 +18,7 @@
 // transition no task model achieves or none applies to) is a status with a sentence, never an exception;
 // two equally specific applicable task models are the knowledge base's fault: apo::InputError.
 //
-// Poses X_WO of the manipulated object O in the world W, unit directions in W, metres and radians.
+// Poses X_WB of the manipulated object (body B) in the world W, unit directions in W, metres and radians.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -67,7 +67,7 @@ struct RecognizedTask {
   std::string action;  ///< The motion macro.
   /// The object where the task's end relation holds: the post-world pose for the last task, else the
   /// configuration the disassembly sweep found.
-  Eigen::Isometry3d X_WO_goal = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_goal = Eigen::Isometry3d::Identity();
   /// The unit direction along which the sweep moved the object out of the end relation: the task's
   /// approach comes along its opposite (the contact normal, or the insertion axis pointing out).
   Eigen::Vector3d d_W = Eigen::Vector3d::Zero();
@@ -99,8 +99,8 @@ struct Recognition {
   /// detached (lifted) first.
   bool lifted = false;
   /// The manipulated object's pose in the pre world (when it moved) and in the post world.
-  Eigen::Isometry3d X_WO_pre = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d X_WO_post = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_pre = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_post = Eigen::Isometry3d::Identity();
   /// The reasoning, line by line (for --trace).
   std::vector<std::string> notes;
 };

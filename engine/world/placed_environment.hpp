@@ -18,8 +18,8 @@ struct PlacedEnvironment {
   std::vector<std::string> names;
 };
 
-/// The objects of `world` other than the one named `except`, in file order. They point into `world`,
-/// which must outlive the result.
+/// The objects of `world` other than the one named `except` (every object when `except` is empty: no
+/// object has an empty name), in file order. They point into `world`, which must outlive the result.
 PlacedEnvironment placed_environment(const World& world, std::string_view except);
 
 }  // namespace apo::world

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_apo.hpp"
-#include "tests/geometry/test_solids.hpp"
+#include "tests/support/test_solids.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace {

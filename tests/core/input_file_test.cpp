@@ -90,5 +90,20 @@ TEST_F(InputFileTest, FileOverTheSizeLimitIsRefusedBeforeReading) {
   EXPECT_THROW(require_input_file(dir_ / "big.yaml", "mesh file", 1000), InputError);
 }
 
+// The names that input and output refusals both use, checked on the file system's own answer for each
+// kind of path that can be made here.
+TEST_F(InputFileTest, FileTypeNameSaysWhatAPathIs) {
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  fs::create_symlink(dir_ / "fifo", dir_ / "link");
+  std::ofstream(dir_ / "plain") << "x";
+  EXPECT_EQ(file_type_name(fs::symlink_status(dir_ / "fifo").type()), "a FIFO");
+  EXPECT_EQ(file_type_name(fs::symlink_status(dir_ / "link").type()), "a symbolic link");
+  EXPECT_EQ(file_type_name(fs::symlink_status(dir_).type()), "a directory");
+  EXPECT_EQ(file_type_name(fs::symlink_status("/dev/null").type()), "a character device");
+  EXPECT_EQ(file_type_name(fs::symlink_status(dir_ / "plain").type()), "");
+  EXPECT_EQ(file_type_name(fs::file_type::block), "a block device");
+  EXPECT_EQ(file_type_name(fs::file_type::socket), "a socket");
+}
+
 }  // namespace
 }  // namespace apo::core

@@ -101,11 +101,11 @@ TEST(AssemblyDemons, GoalOfANoisyStickIsCorrectedOntoTheHoleWallsAtTheObservedDe
   const world::World& pre = d.observations[2];
   world::World post = d.observations[3];
   world::WorldObject& stick = post.objects[static_cast<std::size_t>(post.index_of("stick1"))];
-  const Eigen::Isometry3d X_WO_true = stick.X_WB;
-  const Eigen::Isometry3d X_WO_observed =
-      Eigen::Translation3d(0.0006, 0, 0) * X_WO_true *
+  const Eigen::Isometry3d X_WB_true = stick.X_WB;
+  const Eigen::Isometry3d X_WB_observed =
+      Eigen::Translation3d(0.0006, 0, 0) * X_WB_true *
       Eigen::AngleAxisd(0.3 * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY());
-  stick.X_WB = X_WO_observed;
+  stick.X_WB = X_WB_observed;
 
   // Recognised and instantiated as apo plan does.
   const ObservedTask observed = observe_task(pre, post, &d.warehouse, s.graph, s.parameters);
@@ -117,21 +117,21 @@ TEST(AssemblyDemons, GoalOfANoisyStickIsCorrectedOntoTheHoleWallsAtTheObservedDe
   const InstantiationResult made = instantiate_task(state, env);
   ASSERT_TRUE(made.found) << made.no_answer;
   const frames::InstanceId insert = env.assembly.back();
-  const Eigen::Isometry3d X_WO = pose_from_value(state.get(insert, "goal-configuration"));
+  const Eigen::Isometry3d X_WB = pose_from_value(state.get(insert, "goal-configuration"));
   state.set_environment({});
 
   // Independently: every vertex of the stick on the walls' planes x in {0.09, 0.11}, y in {0.04, 0.06}
   // (block1 at (0.1, 0.05) with its 0.02 m hole), or strictly between them.
   const Eigen::Vector3d p_hole(0.1, 0.05, 0);
-  for (const Eigen::Vector3d& v_O : stick.polyhedron->mesh.vertices_B) {
-    const Eigen::Vector3d v_W = X_WO * v_O - p_hole;
+  for (const Eigen::Vector3d& v_B : stick.polyhedron->mesh.vertices_B) {
+    const Eigen::Vector3d v_W = X_WB * v_B - p_hole;
     EXPECT_NEAR(std::abs(v_W.x()), 0.01, 1e-6) << v_W.transpose();
     EXPECT_NEAR(std::abs(v_W.y()), 0.01, 1e-6) << v_W.transpose();
   }
   // Upright, the yaw as observed (zero), at the observed depth.
-  EXPECT_LT(Eigen::AngleAxisd(X_WO.linear() * X_WO_true.linear().transpose()).angle(), 1e-6);
-  EXPECT_NEAR(X_WO.translation().z(), X_WO_observed.translation().z(), 1e-9);
-  EXPECT_GT(std::abs(X_WO_observed.translation().x() - 0.1), 5e-4);  // The observation was off.
+  EXPECT_LT(Eigen::AngleAxisd(X_WB.linear() * X_WB_true.linear().transpose()).angle(), 1e-6);
+  EXPECT_NEAR(X_WB.translation().z(), X_WB_observed.translation().z(), 1e-9);
+  EXPECT_GT(std::abs(X_WB_observed.translation().x() - 0.1), 5e-4);  // The observation was off.
 
   // The trace shows the correction in mm and degrees.
   bool said = false;

@@ -24,9 +24,9 @@ bool boxes_overlap(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
 Grasp top_grasp() {
   Grasp g;
   g.name = "top-x";
-  g.p_OG = {0, 0, 0.03};
-  g.approach_O = {0, 0, -1};
-  g.closing_O = {1, 0, 0};
+  g.p_BG = {0, 0, 0.03};
+  g.approach_B = {0, 0, -1};
+  g.closing_B = {1, 0, 0};
   g.width = 0.04;
   return g;
 }
@@ -71,7 +71,7 @@ TEST(FingerCheck, DistanceToRandomBoxesMatchesAxisAlignedComputation) {
 TEST(FingerCheck, RigidMotionOfTheWholeSceneKeepsTheClearance) {
   const auto cube = geometry::load_polyhedron(std::string(APO_SOURCE_DIR) + "/models/cube.obj");
   const Grasp g = top_grasp();
-  const Eigen::Isometry3d X_WO_obstacle(Eigen::Translation3d(0.065, 0.0, 0.0));  // 0.015 m right of a finger.
+  const Eigen::Isometry3d X_WB_obstacle(Eigen::Translation3d(0.065, 0.0, 0.0));  // 0.015 m right of a finger.
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 20; ++i) {
@@ -79,7 +79,7 @@ TEST(FingerCheck, RigidMotionOfTheWholeSceneKeepsTheClearance) {
     M.linear() =
         Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
     M.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
-    const std::vector<Obstacle> obstacles{{"cube", cube, M * X_WO_obstacle}};
+    const std::vector<Obstacle> obstacles{{"cube", cube, M * X_WB_obstacle}};
     const FingerClearance f = check_fingers(g, FingerGeometry{}, M, obstacles);
     EXPECT_FALSE(f.collides);
     EXPECT_NEAR(f.distance, 0.015, 1e-6);

@@ -6,7 +6,7 @@
 #include <random>
 #include <set>
 
-#include "tests/geometry/test_solids.hpp"
+#include "tests/support/test_solids.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace apo::demons {
@@ -18,10 +18,10 @@ std::shared_ptr<const geometry::Polyhedron> load(const std::string& name) {
 
 TEST(Grasp, FrameHasApproachAsZAndClosingAsX) {
   Grasp g;
-  g.p_OG = {0.0, 0.0, 0.03};
-  g.approach_O = {0, 0, -1};
-  g.closing_O = {1, 0, 0};
-  const Eigen::Isometry3d X = g.X_OG();
+  g.p_BG = {0.0, 0.0, 0.03};
+  g.approach_B = {0, 0, -1};
+  g.closing_B = {1, 0, 0};
+  const Eigen::Isometry3d X = g.X_BG();
   EXPECT_TRUE(X.linear().col(2).isApprox(Eigen::Vector3d(0, 0, -1)));
   EXPECT_TRUE(X.linear().col(0).isApprox(Eigen::Vector3d(1, 0, 0)));
   EXPECT_NEAR(X.linear().determinant(), 1.0, 1e-12);
@@ -78,19 +78,19 @@ TEST(Grasp, CubeGivesTwelveSynthesisedGraspsWithPadsOnOppositeFaces) {
     names.insert(g.name);
     EXPECT_TRUE(g.synthesised);
     EXPECT_NEAR(g.width, 0.04, 1e-9);
-    EXPECT_NEAR(g.approach_O.dot(g.closing_O), 0.0, 1e-9);
+    EXPECT_NEAR(g.approach_B.dot(g.closing_B), 0.0, 1e-9);
     // The pads p +- w/2 closing lie on the cube's faces: |x|, |y| = 0.02 or z in {0, 0.04}.
     for (double side : {-0.5, 0.5}) {
-      const Eigen::Vector3d pad = g.p_OG + side * g.width * g.closing_O;
+      const Eigen::Vector3d pad = g.p_BG + side * g.width * g.closing_B;
       const bool on_face = std::abs(std::abs(pad.x()) - 0.02) < 1e-9 ||
                            std::abs(std::abs(pad.y()) - 0.02) < 1e-9 || std::abs(pad.z()) < 1e-9 ||
                            std::abs(pad.z() - 0.04) < 1e-9;
       EXPECT_TRUE(on_face) << g.name;
     }
     // Inside the cube, a quarter finger (0.01 m) below the face approached.
-    EXPECT_LE(g.p_OG.cwiseAbs().head<2>().maxCoeff(), 0.02 + 1e-9);
+    EXPECT_LE(g.p_BG.cwiseAbs().head<2>().maxCoeff(), 0.02 + 1e-9);
     const Eigen::Vector3d centre(0, 0, 0.02);
-    EXPECT_NEAR((g.p_OG - centre).dot(-g.approach_O), 0.01, 1e-9) << g.name;
+    EXPECT_NEAR((g.p_BG - centre).dot(-g.approach_B), 0.01, 1e-9) << g.name;
   }
   EXPECT_EQ(names.size(), 12u);
 }
@@ -111,7 +111,7 @@ TEST(Grasp, CentreOfMassOfCubeAndStickWithinFloatPrecisionOfTheMeshFile) {
   EXPECT_LT((stick - Eigen::Vector3d(0, 0, 0.04)).norm(), 1e-7) << stick.transpose();
 }
 
-// Seeded random L shapes (voxel solids of tests/geometry/test_solids.hpp, two boxes of cells), built in
+// Seeded random L shapes (voxel solids of tests/support/test_solids.hpp, two boxes of cells), built in
 // double precision, each moved by a random rigid motion: the centre of mass equals the mean of the
 // voxel centres (an independent count), moved by the same motion.
 //

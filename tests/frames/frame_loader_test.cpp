@@ -9,7 +9,7 @@
 #include <regex>
 #include <string>
 
-#include "engine/frames/yaml_tree.hpp"
+#include "engine/frames/detail/yaml_tree.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace apo::frames {

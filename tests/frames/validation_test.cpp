@@ -179,6 +179,21 @@ slots:
                                       "the frame that introduces it"}));
 }
 
+// 10^5 slots that no frame declares, under a parent of 100 typed ones: each is reported once, and the
+// misspelt one still gets its suggestion. (Listing the frame's slots again for each message made this
+// quadratic; bench/frames/large_input_bench.cpp measures how it grows.)
+TEST(Validation, HundredThousandUndeclaredSlotsAreEachReportedWithTheirSuggestion) {
+  std::string yaml = "frame: p\nslots:\n";
+  for (int i = 0; i < 100; ++i) yaml += "  slot-" + std::to_string(i) + ": {type: number, doc: d}\n";
+  yaml += "---\nframe: f\nis-a: p\nslots:\n  slot_42: 1\n";
+  for (int i = 0; i < 100000; ++i) yaml += "  s" + std::to_string(i) + ": 1\n";
+  const auto found = check_text(yaml);
+  ASSERT_EQ(found.size(), 100001u);
+  EXPECT_EQ(found.front().substr(0, 46), "kb/x.yaml:107:3: slot 'slot_42' of frame 'f' is");
+  EXPECT_NE(found.front().find("; did you mean slot-42?"), std::string::npos) << found.front();
+  EXPECT_EQ(found.back().substr(0, 35), "kb/x.yaml:100107:3: slot 's99999' o");
+}
+
 TEST(Validation, ConcreteFrameMissingARequiredSlotIsAnErrorAtItsOwnFrameLine) {
   // S-to-E has a variant, and is still concrete: it is instantiated itself when the variant does not apply.
   EXPECT_EQ(check_text(R"(frame: task-model

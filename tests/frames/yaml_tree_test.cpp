@@ -1,4 +1,4 @@
-#include "engine/frames/yaml_tree.hpp"
+#include "engine/frames/detail/yaml_tree.hpp"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>

@@ -15,7 +15,7 @@
 
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/penetration.hpp"
-#include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/test_solids.hpp"
 
 namespace bg = boost::geometry;
 

@@ -11,7 +11,7 @@
 
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/relation.hpp"
-#include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/test_solids.hpp"
 
 namespace apo::geometry {
 namespace {
@@ -69,12 +69,12 @@ Built build(const Scene& scene) {
   return built;
 }
 
-ContactReport contacts(const Built& built, const Eigen::Isometry3d& X_WM,
+ContactReport contacts(const Built& built, const Eigen::Isometry3d& X_WB,
                        const std::vector<Eigen::Isometry3d>& X_WE) {
   std::vector<PlacedPolyhedron> environment;
   for (std::size_t k = 0; k < built.environment.size(); ++k)
     environment.push_back({built.environment[k].get(), X_WE[k]});
-  return find_contacts({built.manipulated.get(), X_WM}, environment, ContactTolerances{});
+  return find_contacts({built.manipulated.get(), X_WB}, environment, ContactTolerances{});
 }
 
 // The contact area by direction of the environment normal (as in the world when X is the identity).
@@ -132,10 +132,10 @@ TEST(Contact, RelationsUnchangedByRandomRigidMotionAndPoseNoise) {
       auto noise = [&] {
         return noisy ? testing::small_motion(rng, 0.0002, 0.001) : Eigen::Isometry3d::Identity();
       };
-      const Eigen::Isometry3d X_WM = X_WScene * noise();
+      const Eigen::Isometry3d X_WB = X_WScene * noise();
       std::vector<Eigen::Isometry3d> X_WE;
       for (std::size_t k = 0; k < built.environment.size(); ++k) X_WE.push_back(X_WScene * noise());
-      const ContactReport report = contacts(built, X_WM, X_WE);
+      const ContactReport report = contacts(built, X_WB, X_WE);
       ASSERT_EQ(report.status, ContactStatus::kOk) << "depth " << report.penetration.depth;
       EXPECT_EQ(relation_letter(classify(contact_normals(report.pairs)).relation), scene.relation)
           << (noisy ? "with noise" : "rigid motion");
@@ -158,15 +158,15 @@ TEST(Contact, RelationsUnchangedByRandomRigidMotionAndPoseNoise) {
 //  |##|####
 TEST(Contact, InterpenetrationBeyondToleranceIsReported) {
   const Built built = build({"sunk", cube(), {slab()}, 'A'});
-  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
-  X_WM.translation().z() = -0.003;
-  const ContactReport sunk = contacts(built, X_WM, {Eigen::Isometry3d::Identity()});
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation().z() = -0.003;
+  const ContactReport sunk = contacts(built, X_WB, {Eigen::Isometry3d::Identity()});
   EXPECT_EQ(sunk.status, ContactStatus::kInterpenetrating);
   EXPECT_EQ(sunk.penetrated, 0);
   EXPECT_NEAR(sunk.penetration.depth, 0.003, 1e-6);
   // Within the tolerance it is a contact.
-  X_WM.translation().z() = -0.0005;
-  const ContactReport pressed = contacts(built, X_WM, {Eigen::Isometry3d::Identity()});
+  X_WB.translation().z() = -0.0005;
+  const ContactReport pressed = contacts(built, X_WB, {Eigen::Isometry3d::Identity()});
   EXPECT_EQ(pressed.status, ContactStatus::kOk);
   EXPECT_EQ(relation_letter(classify(contact_normals(pressed.pairs)).relation), 'A');
 }
@@ -182,27 +182,27 @@ TEST(Contact, CrossingWithoutAVertexInsideIsReported) {
 
 TEST(Contact, GapBeyondToleranceIsNoContact) {
   const Built built = build({"gap", cube(), {slab()}, 'S'});
-  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
-  X_WM.translation().z() = 0.0015;
-  EXPECT_TRUE(contacts(built, X_WM, {Eigen::Isometry3d::Identity()}).pairs.empty());
-  X_WM.translation().z() = 0.0008;
-  EXPECT_EQ(contacts(built, X_WM, {Eigen::Isometry3d::Identity()}).pairs.size(), 1u);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation().z() = 0.0015;
+  EXPECT_TRUE(contacts(built, X_WB, {Eigen::Isometry3d::Identity()}).pairs.empty());
+  X_WB.translation().z() = 0.0008;
+  EXPECT_EQ(contacts(built, X_WB, {Eigen::Isometry3d::Identity()}).pairs.size(), 1u);
 }
 
 TEST(Contact, TiltBeyondAngleToleranceIsNoContact) {
   const Built built = build({"tilt", cube(), {slab()}, 'S'});
   // Tilted 3 degrees about the cube's bottom edge x = 0 (its far edge lifts 1 mm).
-  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
-  X_WM.linear() = Eigen::AngleAxisd(radians(-3.0), Eigen::Vector3d::UnitY()).toRotationMatrix();
-  EXPECT_TRUE(contacts(built, X_WM, {Eigen::Isometry3d::Identity()}).pairs.empty());
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = Eigen::AngleAxisd(radians(-3.0), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_TRUE(contacts(built, X_WB, {Eigen::Isometry3d::Identity()}).pairs.empty());
 }
 
 // Contacts need overlapping polygons: a cube on the slab beside its edge overlaps 1 cm x 2 cm only.
 TEST(Contact, OverlapAreaIsThePolygonIntersection) {
   const Built built = build({"edge", cube(), {slab()}, 'A'});
-  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();
-  X_WM.translation() = Eigen::Vector3d(0.05, 0.0, 0.0);  // cube x in [0.05, 0.07], slab to 0.06
-  const ContactReport report = contacts(built, X_WM, {Eigen::Isometry3d::Identity()});
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.05, 0.0, 0.0);  // cube x in [0.05, 0.07], slab to 0.06
+  const ContactReport report = contacts(built, X_WB, {Eigen::Isometry3d::Identity()});
   ASSERT_EQ(report.pairs.size(), 1u);
   EXPECT_NEAR(report.pairs[0].area, 0.01 * 0.02, 1e-10);
   EXPECT_NEAR(report.pairs[0].n_W.z(), 1.0, 1e-12);

@@ -17,7 +17,7 @@
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/polyhedron.hpp"
 #include "engine/geometry/relation.hpp"
-#include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/test_solids.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace apo::geometry {

@@ -12,7 +12,7 @@
 #include <random>
 
 #include "engine/geometry/angle.hpp"
-#include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/test_solids.hpp"
 
 namespace apo::geometry {
 namespace {

@@ -13,7 +13,7 @@
 #include "engine/core/input_error.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/detail/face_polygon.hpp"
-#include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/test_solids.hpp"
 
 namespace apo::geometry {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/contact.hpp"
-#include "tests/geometry/geometry_test_util.hpp"
+#include "tests/support/test_solids.hpp"
 
 namespace apo::geometry {
 namespace {
@@ -96,16 +96,16 @@ TEST(PoseCorrection, BoxOnTableKeepsObservedXYAndYaw) {
     EXPECT_EQ(c.constrained_dof(), 3);
 
     // The constrained DOF are back to truth: height and the direction of B's z axis.
-    EXPECT_NEAR(c.X_WM.translation().z(), X_WB_true.translation().z(), kExact);
-    EXPECT_LT((c.X_WM.linear().col(2) - Eigen::Vector3d::UnitZ()).norm(), kExact);
+    EXPECT_NEAR(c.X_WB.translation().z(), X_WB_true.translation().z(), kExact);
+    EXPECT_LT((c.X_WB.linear().col(2) - Eigen::Vector3d::UnitZ()).norm(), kExact);
     // The free DOF keep their observed values: x, y of B's origin, and the rotation about the table
     // normal (the correction is the minimal rotation taking the observed bottom normal onto -z).
-    EXPECT_NEAR(c.X_WM.translation().x(), X_WB_obs.translation().x(), kExact);
-    EXPECT_NEAR(c.X_WM.translation().y(), X_WB_obs.translation().y(), kExact);
+    EXPECT_NEAR(c.X_WB.translation().x(), X_WB_obs.translation().x(), kExact);
+    EXPECT_NEAR(c.X_WB.translation().y(), X_WB_obs.translation().y(), kExact);
     const Eigen::Matrix3d swing =
         Eigen::Quaterniond::FromTwoVectors(X_WB_obs.linear() * bottom.m_B, -Eigen::Vector3d::UnitZ())
             .toRotationMatrix();
-    EXPECT_LT((c.X_WM.linear() - swing * X_WB_obs.linear()).norm(), kExact);
+    EXPECT_LT((c.X_WB.linear() - swing * X_WB_obs.linear()).norm(), kExact);
   }
 }
 
@@ -134,10 +134,10 @@ TEST(PoseCorrection, StickInSquareHoleKeepsObservedDepth) {
     EXPECT_EQ(c.rotation_dof, 3);
     EXPECT_EQ(c.translation_dof, 2);
     // The rotation and the position across the axis are back to truth; the depth is as observed.
-    EXPECT_LT((c.X_WM.linear() - X_WB_true.linear()).norm(), kExact);
-    const Eigen::Vector3d moved = c.X_WM.translation() - X_WB_obs.translation();
+    EXPECT_LT((c.X_WB.linear() - X_WB_true.linear()).norm(), kExact);
+    const Eigen::Vector3d moved = c.X_WB.translation() - X_WB_obs.translation();
     EXPECT_NEAR(moved.dot(axis_W), 0.0, kExact);
-    const Eigen::Vector3d off_truth = c.X_WM.translation() - X_WB_true.translation();
+    const Eigen::Vector3d off_truth = c.X_WB.translation() - X_WB_true.translation();
     EXPECT_LT((off_truth - off_truth.dot(axis_W) * axis_W).norm(), kExact);
   }
 }
@@ -157,8 +157,8 @@ TEST(PoseCorrection, BoxInCornerReturnsToTruth) {
     const PoseCorrection c = correct_pose(observe(rng, X_WB_true), contacts);
     expect_exact(c, 3);
     EXPECT_EQ(c.constrained_dof(), 6);
-    EXPECT_LT((c.X_WM.linear() - X_WB_true.linear()).norm(), kExact);
-    EXPECT_LT((c.X_WM.translation() - X_WB_true.translation()).norm(), kExact);
+    EXPECT_LT((c.X_WB.linear() - X_WB_true.linear()).norm(), kExact);
+    EXPECT_LT((c.X_WB.translation() - X_WB_true.translation()).norm(), kExact);
   }
 }
 
@@ -187,7 +187,7 @@ TEST(PoseCorrection, InvariantUnderRigidMotionOfScene) {
     expect_exact(in_W, faces.size());
     expect_exact(in_V, faces.size());
     EXPECT_EQ(in_W.constrained_dof(), in_V.constrained_dof());
-    EXPECT_LT(((X_VW * in_W.X_WM).matrix() - in_V.X_WM.matrix()).norm(), kExact);
+    EXPECT_LT(((X_VW * in_W.X_WB).matrix() - in_V.X_WB.matrix()).norm(), kExact);
   }
 }
 
@@ -196,7 +196,7 @@ TEST(PoseCorrection, EmptyContactListLeavesPoseUnchanged) {
   const Eigen::Isometry3d X_WB = testing::random_pose(rng, 1.0);
   const PoseCorrection c = correct_pose(X_WB, std::span<const ContactPlanes>{});
   EXPECT_EQ(c.status, PoseCorrectionStatus::kExact);
-  EXPECT_TRUE(c.X_WM.matrix() == X_WB.matrix());
+  EXPECT_TRUE(c.X_WB.matrix() == X_WB.matrix());
   EXPECT_EQ(c.constrained_dof(), 0);
   EXPECT_TRUE(c.before.empty());
   EXPECT_TRUE(c.after.empty());
@@ -268,13 +268,13 @@ TEST(PoseCorrection, FromFindContactsBoxOnSlab) {
     const PoseCorrection c = correct_pose({box.get(), X_WB_obs}, environment, found.pairs);
     expect_exact(c, 1);
     EXPECT_EQ(c.constrained_dof(), 3);
-    EXPECT_NEAR(c.X_WM.translation().x(), X_WB_obs.translation().x(), kExact);
-    EXPECT_NEAR(c.X_WM.translation().y(), X_WB_obs.translation().y(), kExact);
+    EXPECT_NEAR(c.X_WB.translation().x(), X_WB_obs.translation().x(), kExact);
+    EXPECT_NEAR(c.X_WB.translation().y(), X_WB_obs.translation().y(), kExact);
 
     ContactTolerances tight;
     tight.distance = 1e-8;
     tight.angle = 1e-8;
-    const ContactReport after = find_contacts({box.get(), c.X_WM}, environment, tight);
+    const ContactReport after = find_contacts({box.get(), c.X_WB}, environment, tight);
     ASSERT_EQ(after.status, ContactStatus::kOk);
     ASSERT_EQ(after.pairs.size(), 1u);
     EXPECT_LT(after.pairs[0].gap, kExact);

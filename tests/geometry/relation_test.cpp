@@ -720,7 +720,7 @@ TEST(Relation, GroupingMatchesTheScanOfEveryGroup) {
   }
 }
 
-// Its time against the count of normals: BM_ClassifyNormalsOnALine in bench/geometry/relation_bench.cpp.
+// Its time against the count of normals: bench/geometry/relation_bench.cpp, BM_ClassifyNormals.
 TEST(Relation, HundredThousandDistinctNormalsOnALineAreC) {
   // Normals (1, t, 1 + t/2) for t on a grid: a line, so their directions lie on one plane through the
   // origin (C). Before, a zero tolerance sent them to the cubic spatial classification (1,000 took 0.9 s)

@@ -10,3 +10,4 @@ foreach(stem point_cloud range_difference silhouette plane_segmentation pose_fit
     apo_test(${stem}_test SOURCES ${stem}_test.cpp DEPS apo::observation)
   endif()
 endforeach()
+target_link_libraries(png_io_test PRIVATE PNG::PNG)  # writes malformed PNGs with libpng itself

@@ -13,7 +13,7 @@
 #include "engine/demons/task_environment.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/polyhedron.hpp"
-#include "engine/observation/model_symmetry.hpp"
+#include "engine/observation/detail/model_symmetry.hpp"
 #include "tests/observation/observation_scenes.hpp"
 
 namespace apo::observation {
@@ -152,7 +152,7 @@ TEST(CaptureObserver, ObservedPosesLeavePartTwoNothingToCorrectAfterwards) {
   const demons::ObservedPoseCorrection first = demons::correct_part_pose(
       {box.polyhedron.get(), result.tasks[0].X_WB_fit}, environment, report.pairs, 1e-6);
   EXPECT_TRUE(first.applied);
-  EXPECT_TRUE(first.X_WO.isApprox(box.X_WB, 1e-9));
+  EXPECT_TRUE(first.X_WB.isApprox(box.X_WB, 1e-9));
 }
 
 //   stick 20 x 20 mm, 2 mm proud      the camera sees its end face alone (about 60 points at

@@ -2,7 +2,7 @@
 // axis rotations under which an independent renderer (the Moller-Trumbore loop of observation_scenes.hpp)
 // sees the same depth images from two opposite cameras; they survive a seeded random rigid change of the
 // body frame; and the nearest symmetric pose is the one an explicit enumeration picks.
-#include "engine/observation/model_symmetry.hpp"
+#include "engine/observation/detail/model_symmetry.hpp"
 
 #include <gtest/gtest.h>
 

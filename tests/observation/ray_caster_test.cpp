@@ -21,8 +21,8 @@ struct SlabHit {
 
 // Ray against the box [-h, h] placed at X_WB by the slab method, in the box's frame.
 std::optional<SlabHit> slab(const Eigen::Vector3d& h, const Eigen::Isometry3d& X_WB,
-                            const Eigen::Vector3d& p_WO, const Eigen::Vector3d& d_W) {
-  const Eigen::Vector3d o = X_WB.inverse() * p_WO;
+                            const Eigen::Vector3d& p_WR, const Eigen::Vector3d& d_W) {
+  const Eigen::Vector3d o = X_WB.inverse() * p_WR;
   const Eigen::Vector3d d = X_WB.linear().transpose() * d_W;
   double t_in = -1e300, t_out = 1e300;
   int axis_in = -1;
@@ -65,14 +65,14 @@ TEST(RayCaster, HitsOfRandomRaysOnRandomBoxesMatchSlabMethod) {
     const RayCaster caster(device, {{&mesh, X_WB, 7}});
     for (int ray = 0; ray < 200; ++ray) {
       // Rays from outside, aimed near the box so that about half of them hit.
-      const Eigen::Vector3d p_WO =
+      const Eigen::Vector3d p_WR =
           X_WB.translation() + 2.0 * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
       const Eigen::Vector3d aim = X_WB.translation() + 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
-      const Eigen::Vector3d d_W = (aim - p_WO).normalized();
-      const auto expected = slab(h, X_WB, p_WO, d_W);
-      const auto got = caster.cast(p_WO, d_W);
+      const Eigen::Vector3d d_W = (aim - p_WR).normalized();
+      const auto expected = slab(h, X_WB, p_WR, d_W);
+      const auto got = caster.cast(p_WR, d_W);
       // Rays that graze an edge may go either way in float arithmetic: skip the near-ties.
-      const Eigen::Vector3d q_B = X_WB.inverse() * (p_WO + (expected ? expected->t : 0) * d_W);
+      const Eigen::Vector3d q_B = X_WB.inverse() * (p_WR + (expected ? expected->t : 0) * d_W);
       const bool near_edge = expected && ((h - q_B.cwiseAbs()).array() < 1e-5).count() >= 2;
       if (near_edge) continue;
       ASSERT_EQ(expected.has_value(), got.has_value()) << "trial " << trial << " ray " << ray;
@@ -93,16 +93,16 @@ TEST(RayCaster, PacketsOfSixteenAgreeWithSingleRays) {
   const RayCastDevice device;
   const TriangleMesh mesh = box({0.2, 0.1, 0.05});
   const RayCaster caster(device, {{&mesh, random_pose(rng), 1}});
-  const Eigen::Vector3d p_WO(0.1, -1.5, 0.8);
+  const Eigen::Vector3d p_WR(0.1, -1.5, 0.8);
   for (int trial = 0; trial < 30; ++trial) {
     Eigen::Vector3d d_W[16];
     for (auto& d : d_W)
-      d = (Eigen::Vector3d(0, 0, 0) - p_WO + 0.4 * Eigen::Vector3d(u(rng), u(rng), u(rng))).normalized();
+      d = (Eigen::Vector3d(0, 0, 0) - p_WR + 0.4 * Eigen::Vector3d(u(rng), u(rng), u(rng))).normalized();
     const int count = 1 + trial % 16;
     std::optional<RayHit> packet[16];
-    caster.cast16(p_WO, d_W, count, packet);
+    caster.cast16(p_WR, d_W, count, packet);
     for (int i = 0; i < count; ++i) {
-      const auto single = caster.cast(p_WO, d_W[i]);
+      const auto single = caster.cast(p_WR, d_W[i]);
       ASSERT_EQ(single.has_value(), packet[i].has_value());
       if (single) {
         EXPECT_FLOAT_EQ(single->distance, packet[i]->distance);

@@ -62,9 +62,9 @@ TEST(Command, EveryKindReadsIntoItsTypedFields) {
   const Command m = command_from_value(move(), "m", kWhere);
   EXPECT_STREQ(m.name(), "move");
   const auto& fields = std::get<MoveCommand>(m.motion);
-  EXPECT_DOUBLE_EQ(fields.X_WO_to.translation().x(), 0.1);
-  ASSERT_TRUE(fields.X_WO_via.has_value());
-  EXPECT_DOUBLE_EQ(fields.X_WO_via->at(0).translation().x(), 0.05);
+  EXPECT_DOUBLE_EQ(fields.X_WB_to.translation().x(), 0.1);
+  ASSERT_TRUE(fields.X_WB_via.has_value());
+  EXPECT_DOUBLE_EQ(fields.X_WB_via->at(0).translation().x(), 0.05);
   EXPECT_DOUBLE_EQ(m.parameter("speed"), 0.2);
   const Command g = command_from_value(guarded_move(), "g", kWhere);
   EXPECT_EQ(std::get<GuardedMoveCommand>(g.motion).direction_W, Eigen::Vector3d(0, 0, -1));

@@ -113,14 +113,14 @@ TEST(Planner, SteppedHolesHoldEachStickAboveTheTallestWall) {
     SCOPED_TRACE(t.instance);
     const demons::Grasp g = demons::grasp_from_value(t.slots["grasp"]);
     const world::World& post = p.demonstration.observations[static_cast<std::size_t>(t.observation)];
-    const Eigen::Isometry3d X_WO = demons::pose_from_value(t.slots["goal-configuration"]);
+    const Eigen::Isometry3d X_WB = demons::pose_from_value(t.slots["goal-configuration"]);
     const demons::FingerClearance c =
-        demons::check_fingers(g, fingers, X_WO, demons::obstacles_of(post, t.object));
+        demons::check_fingers(g, fingers, X_WB, demons::obstacles_of(post, t.object));
     EXPECT_FALSE(c.collides) << g.name << " touches " << c.obstacle;
     // Independently: a grasp from above has its fingertips lowest; their height against the tallest
     // wall (0.07 m).
-    ASSERT_TRUE((X_WO.linear() * g.approach_O).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9)) << g.name;
-    const Eigen::Vector3d tip_W = X_WO * (g.p_OG + 0.5 * fingers.depth * g.approach_O);
+    ASSERT_TRUE((X_WB.linear() * g.approach_B).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9)) << g.name;
+    const Eigen::Vector3d tip_W = X_WB * (g.p_BG + 0.5 * fingers.depth * g.approach_B);
     EXPECT_GT(tip_W.z(), 0.07 + 1e-3) << g.name;
   }
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <tuple>
 
 #include "engine/demons/pose_value.hpp"
 #include "tests/planning/plan_fixture.hpp"
@@ -71,7 +72,7 @@ TEST_F(ReplayTest, PlannedProgramReproducesThePapersAssembly) {
 TEST_F(ReplayTest, GoalMovedIntoTheTableFails) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "S-to-A", "align");
-  std::get<AlignCommand>(p.tasks[t].commands[c].motion).X_WO_to.translation().z() = -0.01;
+  std::get<AlignCommand>(p.tasks[t].commands[c].motion).X_WB_to.translation().z() = -0.01;
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("enters table"), std::string::npos) << r.reason;
@@ -92,19 +93,19 @@ TEST_F(ReplayTest, GuardedMoveAwayFromTheContactFindsNoContact) {
 //   block |##  ##|  instead of into its hole
 TEST_F(ReplayTest, InsertionBesideTheHoleRunsIntoTheBlock) {
   Program p = planned_.result.program;
-  auto shift = [](Eigen::Isometry3d& X_WO) { X_WO.translation().x() += 0.015; };
+  auto shift = [](Eigen::Isometry3d& X_WB) { X_WB.translation().x() += 0.015; };
   for (ProgramTask& task : p.tasks) {
     if (task.object != "stick1") continue;
     for (Command& command : task.commands) {
       auto* move = std::get_if<MoveCommand>(&command.motion);
       if (task.task_model == "S-to-S" && move != nullptr) {
-        shift(move->X_WO_via->at(1));
-        shift(move->X_WO_to);
+        shift(move->X_WB_via->at(1));
+        shift(move->X_WB_to);
       } else if (task.task_model == "S-to-E") {
-        if (move != nullptr) shift(move->X_WO_from), shift(move->X_WO_to);
-        if (auto* align = std::get_if<AlignCommand>(&command.motion)) shift(align->X_WO_to);
+        if (move != nullptr) shift(move->X_WB_from), shift(move->X_WB_to);
+        if (auto* align = std::get_if<AlignCommand>(&command.motion)) shift(align->X_WB_to);
         if (auto* insert = std::get_if<InsertCommand>(&command.motion))
-          shift(insert->X_WO_from), shift(insert->X_WO_to);
+          shift(insert->X_WB_from), shift(insert->X_WB_to);
       }
     }
   }
@@ -116,7 +117,7 @@ TEST_F(ReplayTest, InsertionBesideTheHoleRunsIntoTheBlock) {
 TEST_F(ReplayTest, MotionThatDoesNotStartWhereTheObjectIsFails) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "A-to-S", "move");
-  std::get<MoveCommand>(p.tasks[t].commands[c].motion).X_WO_from.translation().y() = 0.3;
+  std::get<MoveCommand>(p.tasks[t].commands[c].motion).X_WB_from.translation().y() = 0.3;
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
   EXPECT_NE(r.reason.find("away from where castle1 is"), std::string::npos) << r.reason;
@@ -167,7 +168,7 @@ TEST_F(ReplayTest, InsertTooSlowForItsTimeoutFails) {
 TEST_F(ReplayTest, AlignCorrectionPushingAboveTheForceLimitFails) {
   Program p = planned_.result.program;
   const auto [t, c] = find_command(p, "S-to-A", "align");
-  std::get<AlignCommand>(p.tasks[t].commands[c].motion).X_WO_to.translation().x() += 0.005;
+  std::get<AlignCommand>(p.tasks[t].commands[c].motion).X_WB_to.translation().x() += 0.005;
   set_parameter(p.tasks[t].commands[c], "compliance-gain", 5000);
   const ReplayResult r = run(p);
   EXPECT_FALSE(r.reproduced);
@@ -179,7 +180,8 @@ TEST_F(ReplayTest, AlignCorrectionPushingAboveTheForceLimitFails) {
 // command's place, before any replay.
 TEST_F(ReplayTest, MalformedCommandIsAnInputErrorAtTheCommandWhenTheProgramIsRead) {
   const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
-  const auto [t, c] = find_command(planned, "S-to-A", "guarded-move");
+  std::size_t t = 0, c = 0;  // Not a structured binding: lambdas below capture them.
+  std::tie(t, c) = find_command(planned, "S-to-A", "guarded-move");
   const auto expect_at_command = [&](const InputError& e, const std::string& want) {
     EXPECT_EQ(e.where().file, "program.json");
     EXPECT_EQ(e.where().line, planned.tasks[t].command_where[c].line);
@@ -243,11 +245,11 @@ TEST_F(ReplayTest, MovePositionOutsideTheWorkspaceIsAnInputErrorAtTheCommand) {
   for (const double bad : {1e6, 5e6, -10.5, 1e300, std::numeric_limits<double>::infinity()}) {
     Program p = planned;
     auto& move = std::get<MoveCommand>(p.tasks[t].commands[c].motion);
-    move.X_WO_to.translation().z() = bad;
+    move.X_WB_to.translation().z() = bad;
     expect_input_error_at([&] { return run(p); }, planned, t, c, "is outside the workspace (10 m");
-    if (move.X_WO_via && !move.X_WO_via->empty()) {
+    if (move.X_WB_via && !move.X_WB_via->empty()) {
       p = planned;
-      std::get<MoveCommand>(p.tasks[t].commands[c].motion).X_WO_via->front().translation().x() = bad;
+      std::get<MoveCommand>(p.tasks[t].commands[c].motion).X_WB_via->front().translation().x() = bad;
       expect_input_error_at([&] { return run(p); }, planned, t, c, "via pose 1: position");
     }
   }
@@ -257,7 +259,8 @@ TEST_F(ReplayTest, MovePositionOutsideTheWorkspaceIsAnInputErrorAtTheCommand) {
 // a positive finite number; the replay one beyond its workspace.
 TEST_F(ReplayTest, GuardedMoveMaxDistanceMustBeWithinTheWorkspace) {
   const Program planned = parse_program(program_to_json(planned_.result.program).dump(2), "program.json");
-  const auto [t, c] = find_command(planned, "S-to-A", "guarded-move");
+  std::size_t t = 0, c = 0;  // Not a structured binding: lambdas below capture them.
+  std::tie(t, c) = find_command(planned, "S-to-A", "guarded-move");
   for (const double bad : {1e6, 1e308, std::numeric_limits<double>::infinity(), std::nan(""), 10.001}) {
     Program p = planned;
     std::get<GuardedMoveCommand>(p.tasks[t].commands[c].motion).max_distance = Number{bad, std::nullopt};

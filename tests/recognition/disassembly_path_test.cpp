@@ -36,7 +36,7 @@ Eigen::Isometry3d at(double x, double y, double z) {
 // A scene: the manipulated object and its environment, each a model placed in W.
 struct Scene {
   std::string manipulated_model;
-  Eigen::Isometry3d X_WO;
+  Eigen::Isometry3d X_WB;
   std::vector<std::pair<std::string, Eigen::Isometry3d>> environment;
 };
 
@@ -47,7 +47,7 @@ DisassemblyPath run(const Scene& scene, const Eigen::Isometry3d& X_motion = Eige
     environment.push_back({model(name).get(), X_motion * X_WE});
     names.push_back(name);
   }
-  const geometry::PlacedPolyhedron manipulated{model(scene.manipulated_model).get(), X_motion * scene.X_WO};
+  const geometry::PlacedPolyhedron manipulated{model(scene.manipulated_model).get(), X_motion * scene.X_WB};
   return find_disassembly_path(manipulated, environment, names, graph());
 }
 
@@ -112,7 +112,7 @@ TEST_P(ExampleScenes, StagesAreFreeTranslationsAndHoldTheirRelations) {
   const DisassemblyPath path = run(scene);
   ASSERT_EQ(path.status, DisassemblyStatus::kFound) << notes(path);
   ASSERT_EQ(path.stages.size(), path.arcs.size() + 1);
-  EXPECT_TRUE(path.stages.front().X_WO.isApprox(scene.X_WO));
+  EXPECT_TRUE(path.stages.front().X_WB.isApprox(scene.X_WB));
   EXPECT_EQ(path.stages.back().relation, Relation::S);
   for (std::size_t i = 0; i + 1 < path.stages.size(); ++i) {
     const DisassemblyStage& stage = path.stages[i];
@@ -120,9 +120,9 @@ TEST_P(ExampleScenes, StagesAreFreeTranslationsAndHoldTheirRelations) {
     // The next configuration is this one moved by `distance` along the unit d_W, orientation kept.
     EXPECT_NEAR(stage.d_W.norm(), 1.0, 1e-12);
     EXPECT_GT(stage.distance, 0.0);
-    EXPECT_TRUE(next.X_WO.rotation().isApprox(stage.X_WO.rotation()));
+    EXPECT_TRUE(next.X_WB.rotation().isApprox(stage.X_WB.rotation()));
     EXPECT_TRUE(
-        next.X_WO.translation().isApprox(stage.X_WO.translation() + stage.d_W * stage.distance, 1e-12));
+        next.X_WB.translation().isApprox(stage.X_WB.translation() + stage.d_W * stage.distance, 1e-12));
     // The motion is admissible for the contacts it leaves: no contact normal points against it.
     for (const auto& pair : stage.contacts) EXPECT_GE(pair.n_W.dot(stage.d_W), -1e-6);
     // The arc joins the two relations, and the DOF triple of each sums to three.

@@ -1,4 +1,4 @@
-#include "engine/recognition/interpenetration.hpp"
+#include "engine/recognition/detail/interpenetration.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,14 +38,14 @@ struct PaperScene {
       names.push_back(o.name);
     }
   }
-  // The environment object the stick at X_WO reaches into ("" for none), the scene moved by X_M.
-  std::string reached(const Eigen::Isometry3d& X_WO,
+  // The environment object the stick at X_WB reaches into ("" for none), the scene moved by X_M.
+  std::string reached(const Eigen::Isometry3d& X_WB,
                       const Eigen::Isometry3d& X_M = Eigen::Isometry3d::Identity(),
                       std::vector<std::size_t> candidates = {}) const {
     std::vector<geometry::PlacedPolyhedron> moved = environment;
     for (auto& e : moved) e.X_WB = X_M * e.X_WB;
     const InterpenetrationChecker checker(*stick.polyhedron, moved, 0.001);
-    const int i = checker.penetrated(X_M * X_WO, candidates);
+    const int i = checker.penetrated(X_M * X_WB, candidates);
     return i < 0 ? "" : names.at(static_cast<std::size_t>(i));
   }
 };
@@ -55,8 +55,8 @@ const PaperScene& scene() {
   return s;
 }
 
-Eigen::Isometry3d shifted(const Eigen::Isometry3d& X_WO, double dx, double dy, double dz) {
-  return Eigen::Translation3d(dx, dy, dz) * X_WO;
+Eigen::Isometry3d shifted(const Eigen::Isometry3d& X_WB, double dx, double dy, double dz) {
+  return Eigen::Translation3d(dx, dy, dz) * X_WB;
 }
 
 TEST(Interpenetration, StickTouchingTheHoleWallsIsNotPenetrating) {

@@ -94,7 +94,7 @@ TEST_P(ExampleTasks, TheLastGoalIsThePostPoseAndTheTasksChain) {
   const Recognition r = fixture().run(example.pre, example.post);
   ASSERT_EQ(r.status, RecognitionStatus::kRecognized) << trace(r);
   ASSERT_FALSE(r.tasks.empty());
-  EXPECT_TRUE(r.tasks.back().X_WO_goal.isApprox(r.X_WO_post));
+  EXPECT_TRUE(r.tasks.back().X_WB_goal.isApprox(r.X_WB_post));
   EXPECT_EQ(r.tasks.front().start, Relation::S);
   EXPECT_EQ(r.tasks.back().end, r.after);
   for (std::size_t i = 0; i < r.tasks.size(); ++i) {
@@ -105,8 +105,8 @@ TEST_P(ExampleTasks, TheLastGoalIsThePostPoseAndTheTasksChain) {
     // Each goal is the next one moved back along the next task's approach direction (a translation).
     if (i + 1 < r.tasks.size()) {
       const RecognizedTask& next = r.tasks[i + 1];
-      EXPECT_TRUE(task.X_WO_goal.translation().isApprox(
-          next.X_WO_goal.translation() + next.d_W * next.distance, 1e-12));
+      EXPECT_TRUE(task.X_WB_goal.translation().isApprox(
+          next.X_WB_goal.translation() + next.d_W * next.distance, 1e-12));
     }
     EXPECT_NEAR(task.d_W.norm(), 1.0, 1e-12);
     EXPECT_FALSE(task.action.empty());

@@ -11,7 +11,7 @@
 
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/world/kb_models.hpp"
-#include "tests/geometry/test_solids.hpp"
+#include "tests/support/test_solids.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace apo::world {

@@ -18,10 +18,10 @@ class InterpenetrationChecker {
   InterpenetrationChecker(const geometry::Polyhedron& manipulated,
                           std::span<const geometry::PlacedPolyhedron> environment, double tolerance);
 
-  /// The index of an environment object that the manipulated object at X_WO reaches into (its overlap
+  /// The index of an environment object that the manipulated object at X_WB reaches into (its overlap
   /// holds a ball wider than the tolerance), or -1. Only the objects in `candidates` (indices) are
   /// tested, all when it is empty.
-  int penetrated(const Eigen::Isometry3d& X_WO, std::span<const std::size_t> candidates = {}) const;
+  int penetrated(const Eigen::Isometry3d& X_WB, std::span<const std::size_t> candidates = {}) const;
 
  private:
   const geometry::Polyhedron& manipulated_;
