@@ -189,9 +189,11 @@ TEST(Validation, HundredThousandUndeclaredSlotsAreEachReportedWithTheirSuggestio
   for (int i = 0; i < 100000; ++i) yaml += "  s" + std::to_string(i) + ": 1\n";
   const auto found = check_text(yaml);
   ASSERT_EQ(found.size(), 100001u);
-  EXPECT_EQ(found.front().substr(0, 46), "kb/x.yaml:107:3: slot 'slot_42' of frame 'f' is");
+  EXPECT_EQ(found.front().rfind("kb/x.yaml:107:3: slot 'slot_42' of frame 'f' is declared nowhere", 0), 0u)
+      << found.front();
   EXPECT_NE(found.front().find("; did you mean slot-42?"), std::string::npos) << found.front();
-  EXPECT_EQ(found.back().substr(0, 35), "kb/x.yaml:100107:3: slot 's99999' o");
+  EXPECT_EQ(found.back().rfind("kb/x.yaml:100107:3: slot 's99999' of frame 'f' is declared nowhere", 0), 0u)
+      << found.back();
 }
 
 TEST(Validation, ConcreteFrameMissingARequiredSlotIsAnErrorAtItsOwnFrameLine) {
