@@ -11,6 +11,7 @@
 
 #include "engine/frames/frame_loader.hpp"
 #include "engine/frames/limits.hpp"
+#include "tests/support/sanitizer.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace apo::frames {
@@ -345,6 +346,8 @@ std::size_t peak_memory() {
 }
 
 TEST(KnowledgeBase, KnowledgeBaseOfAHundredThousandFramesTakesMemoryInProportionToItsText) {
+  if (apo::testing::kAddressSanitizer)
+    GTEST_SKIP() << "resident memory is not the KB's under AddressSanitizer";
   std::string yaml;
   for (int i = 0; i < 100000; ++i) {
     yaml += "---\nframe: f" + std::to_string(i) + "\nis-a: " + (i == 0 ? "[]" : "f0") + "\n";

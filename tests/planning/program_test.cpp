@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/support/sanitizer.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace apo::planning {
@@ -270,13 +271,8 @@ long peak_memory_bytes() {
 // the JSON reader reads each task as it ends and takes about 3 times the text. (Not under
 // AddressSanitizer, whose shadow memory and quarantine are in the resident size.)
 TEST(Program, LargeJsonProgramReadsInMemoryProportionalToIt) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "resident memory is not the program's under AddressSanitizer";
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  GTEST_SKIP() << "resident memory is not the program's under AddressSanitizer";
-#endif
-#endif
+  if (apo::testing::kAddressSanitizer)
+    GTEST_SKIP() << "resident memory is not the program's under AddressSanitizer";
   std::string text = "{\"program\": \"big\", \"tasks\": [\n";
   const std::string task =
       "  {\"instance\": \"S-to-A#1\", \"task-model\": \"S-to-A\", \"kind\": \"assembly\", \"object\": \"c\", "
