@@ -7,6 +7,7 @@
 
 #include "engine/core/input_error.hpp"
 #include "engine/core/input_file.hpp"
+#include "engine/core/utf8.hpp"
 #include "engine/frames/suggest.hpp"
 #include "engine/frames/trace.hpp"
 #include "engine/frames/why.hpp"
@@ -134,48 +135,7 @@ pipeline::Model load_model(const CommonOptions& options) {
 
 namespace {
 
-// The offset of the first byte of `text` that is not part of valid UTF-8 (shortest forms, no surrogates,
-// at most U+10FFFF), or npos.
-std::size_t first_non_utf8_byte(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    int length = 0;
-    unsigned lowest = 0;
-    if (c < 0x80) {
-      ++i;
-      continue;
-    } else if (c >= 0xC2 && c <= 0xDF) {
-      length = 2, lowest = 0x80;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-      length = 3, lowest = 0x800;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      length = 4, lowest = 0x10000;
-    } else {
-      return i;
-    }
-    if (i + static_cast<std::size_t>(length) > text.size()) return i;
-    unsigned code = c & (0x7Fu >> length);
-    for (int k = 1; k < length; ++k) {
-      const auto next = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
-      if ((next & 0xC0) != 0x80) return i;
-      code = (code << 6) | (next & 0x3Fu);
-    }
-    if (code < lowest || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return i;
-    i += static_cast<std::size_t>(length);
-  }
-  return std::string_view::npos;
-}
-
-bool is_utf8(std::string_view text) { return first_non_utf8_byte(text) == std::string_view::npos; }
-
-// The 1-based line and column of byte `at` of `text`, in file `file`.
-SourceLocation location_of(const fs::path& file, const std::string& text, std::size_t at) {
-  const std::size_t line_start = text.rfind('\n', at);
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
-  const std::size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
-  return {file.string(), static_cast<int>(line), static_cast<int>(column)};
-}
+bool is_utf8(std::string_view text) { return core::first_non_utf8_byte(text) == std::string_view::npos; }
 
 // The text of input file `input`, or "" when it cannot be read (it was read before: the caller only
 // looks for where a string came from).
@@ -225,7 +185,7 @@ SourceLocation where_read(std::string_view bytes, const std::vector<fs::path>& i
   for (const fs::path& input : inputs) {
     const std::string text = input_text(input);
     const std::size_t at = text.find(bytes);
-    if (at != std::string::npos) return location_of(input, text, at);
+    if (at != std::string::npos) return core::location_in(input.string(), text, at);
   }
   return inputs.empty() ? SourceLocation{} : SourceLocation{inputs.front().string()};
 }
@@ -243,12 +203,7 @@ std::string json_text(const nlohmann::json& value, int indent, const std::vector
 }
 
 void refuse_non_utf8_inputs(const std::vector<fs::path>& inputs) {
-  for (const fs::path& input : inputs) {
-    const std::string text = input_text(input);
-    const std::size_t at = first_non_utf8_byte(text);
-    if (at == std::string::npos) continue;
-    throw InputError(location_of(input, text, at), "byte " + escaped(text.substr(at, 1)) + " " + kNotUtf8);
-  }
+  for (const fs::path& input : inputs) core::require_utf8(input_text(input), input.string());
 }
 
 namespace detail {

@@ -8,9 +8,10 @@
 #include <unordered_set>
 
 #include "engine/core/input_file.hpp"
+#include "engine/core/utf8.hpp"
+#include "engine/frames/detail/yaml_tree.hpp"
 #include "engine/frames/limits.hpp"
 #include "engine/frames/suggest.hpp"
-#include "engine/frames/detail/yaml_tree.hpp"
 
 namespace apo::frames {
 
@@ -335,6 +336,12 @@ std::vector<std::unique_ptr<Frame>> parse_frames(std::string_view text, const st
                            {file},
                            "the frame file is " + std::to_string(text.size()) +
                                " bytes, more than the limit of " + std::to_string(kMaxFrameFileBytes)});
+    return {};
+  }
+  try {
+    core::require_utf8(text, file);
+  } catch (const InputError& e) {
+    diagnostics.push_back({Diagnostic::Severity::kError, e.where(), e.message()});
     return {};
   }
   Parser parser(file, diagnostics);

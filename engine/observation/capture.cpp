@@ -9,6 +9,7 @@
 
 #include "engine/core/demand.hpp"
 #include "engine/core/input_file.hpp"
+#include "engine/core/utf8.hpp"
 #include "engine/geometry/pose.hpp"
 #include "engine/world/world_file.hpp"
 
@@ -121,12 +122,11 @@ void check_size(const Image<Pixel>& image, const Camera& camera, const fs::path&
 
 Capture load_capture(const fs::path& manifest) {
   // Parse the YAML.
-  std::error_code ec;
-  if (!fs::is_regular_file(manifest, ec))
-    throw InputError({manifest.string()}, "capture manifest does not exist");
+  const std::string text = core::read_input_file(manifest, "capture manifest");
+  core::require_utf8(text, manifest.string());
   YAML::Node root;
   try {
-    root = YAML::LoadFile(manifest.string());
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError({manifest.string(), e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "engine/core/input_file.hpp"
+#include "engine/core/utf8.hpp"
 #include "engine/geometry/pose.hpp"
 
 namespace apo::world {
@@ -126,6 +127,7 @@ World parse_world(const std::string& text_in, const std::filesystem::path& file_
   const std::string file = file_path.string();
   YAML::Node root;
   try {
+    core::require_utf8(text_in, file);
     root = YAML::Load(text_in);
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);

@@ -224,9 +224,9 @@ TEST(ContactsExamples, RelationsOfTheShippedExamples) {
 
 namespace {
 
-// Issue 14: a byte that is not UTF-8 in a name reaching the JSON output is the user's file at fault
-// (exit 2 at the file:line:column where the name is written), not an internal error; nothing printed.
-TEST_F(ContactsCommand, ANameThatIsNotUtf8IsBadInputWhereItIsWritten) {
+// Issue 14: a byte that is not UTF-8 in a name reached the JSON output and made it exit 3. A world file
+// is YAML, which is UTF-8 text: it is refused at the byte (exit 2, file:line:column), whatever the output.
+TEST_F(ContactsCommand, ANameThatIsNotUtf8IsBadInputAtTheByte) {
   const std::string w = scratch_
                             .write("bad-name.yaml",
                                    "world: w\xff\nobjects:\n"
@@ -235,10 +235,9 @@ TEST_F(ContactsCommand, ANameThatIsNotUtf8IsBadInputWhereItIsWritten) {
                             .string();
   const auto r = run_apo({"contacts", w, "--json"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(w + ":1:8: 'w\\xff' is not UTF-8"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(w + ":1:9: byte \\xff is not UTF-8"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
-  // Text output prints the name as it is.
-  EXPECT_EQ(run_apo({"contacts", w}).exit_code, 0);
+  EXPECT_EQ(run_apo({"contacts", w}).exit_code, 2);
 }
 
 }  // namespace

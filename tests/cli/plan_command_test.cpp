@@ -362,9 +362,9 @@ TEST(PlanCommand, MissingFileIsBadInput) {
   EXPECT_NE(r.err.find("/nonexistent/demonstration.yaml"), std::string::npos) << r.err;
 }
 
-// Issue 14: a demonstration name that is not UTF-8 reaches the JSON program; that is the file's fault
-// (exit 2 at the byte), not an internal error. The text program prints it as it is.
-TEST_F(PlanScratch, ANameThatIsNotUtf8IsBadInputAtItsByteForTheJsonProgram) {
+// Issue 14: a demonstration name that is not UTF-8 reached the JSON program and made it exit 3. A
+// demonstration is YAML, which is UTF-8 text: it is refused at the byte (exit 2), whatever the format.
+TEST_F(PlanScratch, ANameThatIsNotUtf8IsBadInputAtItsByte) {
   demonstration(std::string(kTable) +
                 "  - {name: cube1, model: cube, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
   const std::string demo = scratch_
@@ -377,7 +377,7 @@ TEST_F(PlanScratch, ANameThatIsNotUtf8IsBadInputAtItsByteForTheJsonProgram) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(demo + ":1:19: byte \\xff is not UTF-8"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(run_apo({"plan", demo, "--format", "text"}).exit_code, 0);
+  EXPECT_EQ(run_apo({"plan", demo, "--format", "text"}).exit_code, 2);
 }
 
 TEST_F(PlanScratch, UnknownObjectModelIsBadInputAtItsPlace) {

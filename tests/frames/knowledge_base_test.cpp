@@ -263,6 +263,13 @@ TEST(KnowledgeBase, DeepNestingInAFrameFileNamesThePlaceAndTheLimit) {
       << problem;
 }
 
+// Issue 14: a byte that is not UTF-8 passed through yaml-cpp into names and made `apo kb list --json`
+// exit 3; the file is refused at the byte.
+TEST(KnowledgeBase, ByteThatIsNotUtf8IsRefusedAtItsPlace) {
+  const std::string problem = first_problem("frame: f\nslots:\n  x: {doc: caf\xe9}\n");
+  EXPECT_EQ(problem.rfind("kb/x.yaml:3:15: byte \\xe9 is not UTF-8 text", 0), 0u) << problem;
+}
+
 TEST(KnowledgeBase, MapKeyThatIsNotAStringIsRefusedAnywhereInAFrameFile) {
   EXPECT_EQ(first_problem("frame: f\nslots:\n  x: {value: {[1, 2]: 3}}\n"),
             "kb/x.yaml:3:15: a map key must be a string, got a list");
