@@ -175,25 +175,8 @@ TEST(Polyhedron, FacesFollowARandomRigidMotion) {
 
 // A cylinder of 48 segments: its side is 48 faces (adjacent facets are 7.5 degrees apart), plus 2 caps.
 TEST(Polyhedron, TessellatedCylinderGivesOneFacePerFacet) {
-  TriangleMesh mesh;
   const int n = 48;
-  const double r = 0.02, height = 0.05;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * kPi * i / n;
-    mesh.vertices_B.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
-    mesh.vertices_B.emplace_back(r * std::cos(a), r * std::sin(a), height);
-  }
-  const int bottom = static_cast<int>(mesh.vertices_B.size());
-  mesh.vertices_B.emplace_back(0, 0, 0);
-  mesh.vertices_B.emplace_back(0, 0, height);
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    mesh.triangles.emplace_back(2 * i, 2 * j, 2 * j + 1);
-    mesh.triangles.emplace_back(2 * i, 2 * j + 1, 2 * i + 1);
-    mesh.triangles.emplace_back(bottom, 2 * j, 2 * i);
-    mesh.triangles.emplace_back(bottom + 1, 2 * i + 1, 2 * j + 1);
-  }
-  validate_solid(mesh, "cylinder");
+  const TriangleMesh mesh = apo::testing::cylinder_mesh(n, 0.02, 0.05, 0.0);
   const auto p = build_polyhedron(mesh);
   EXPECT_EQ(p->faces.size(), static_cast<std::size_t>(n + 2));
   EXPECT_NEAR(face_area_sum(*p), surface_area(p->mesh), 1e-12);
