@@ -30,6 +30,14 @@ FaceM box_face(const Eigen::Vector3d& centre_B, const Eigen::Vector3d& half, con
   return {m_B, m_B.dot(centre_B) + half.cwiseAbs().dot(m_B.cwiseAbs())};
 }
 
+// The four faces of such a box around z (+x, -x, +y, -y): a peg in a square hole.
+std::vector<FaceM> four_sides(const Eigen::Vector3d& centre_B, const Eigen::Vector3d& half) {
+  return {box_face(centre_B, half, Eigen::Vector3d::UnitX()),
+          box_face(centre_B, half, -Eigen::Vector3d::UnitX()),
+          box_face(centre_B, half, Eigen::Vector3d::UnitY()),
+          box_face(centre_B, half, -Eigen::Vector3d::UnitY())};
+}
+
 // Exact contacts: each face of B placed by the true pose, touched by an environment plane facing it.
 std::vector<ContactPlanes> exact_contacts(const Eigen::Isometry3d& X_WB_true,
                                           const std::vector<FaceM>& faces) {
@@ -120,10 +128,7 @@ TEST(PoseCorrection, StickInSquareHoleKeepsObservedDepth) {
     const double w = width(rng);
     const Eigen::Vector3d half(w, w, length(rng));
     const Eigen::Vector3d centre_B = random_point(rng, 0.01);
-    const std::vector<FaceM> sides = {box_face(centre_B, half, Eigen::Vector3d::UnitX()),
-                                      box_face(centre_B, half, -Eigen::Vector3d::UnitX()),
-                                      box_face(centre_B, half, Eigen::Vector3d::UnitY()),
-                                      box_face(centre_B, half, -Eigen::Vector3d::UnitY())};
+    const std::vector<FaceM> sides = four_sides(centre_B, half);
     const Eigen::Isometry3d X_WB_true = testing::random_pose(rng, 0.5);
     const auto contacts = exact_contacts(X_WB_true, sides);
     const Eigen::Vector3d axis_W = X_WB_true.linear().col(2);
@@ -210,10 +215,7 @@ TEST(PoseCorrection, TooWideStickIsInconsistentLeastSquares) {
     const double w = 0.01, excess = 0.1e-3;
     const Eigen::Vector3d half(w, w, 0.1);
     const Eigen::Vector3d centre_B = random_point(rng, 0.01);
-    const std::vector<FaceM> sides = {box_face(centre_B, half, Eigen::Vector3d::UnitX()),
-                                      box_face(centre_B, half, -Eigen::Vector3d::UnitX()),
-                                      box_face(centre_B, half, Eigen::Vector3d::UnitY()),
-                                      box_face(centre_B, half, -Eigen::Vector3d::UnitY())};
+    const std::vector<FaceM> sides = four_sides(centre_B, half);
     const Eigen::Isometry3d X_WB_true = testing::random_pose(rng, 0.5);
     std::vector<ContactPlanes> contacts = exact_contacts(X_WB_true, sides);
     // The +x wall moves inwards by 2 * excess (0.2 mm narrower hole).
