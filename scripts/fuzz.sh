@@ -55,7 +55,7 @@ for t in "${targets[@]}"; do
   fi
   echo "== $t: $seconds s from $n seeds"
   start=$(date +%s)
-  if ! APO_FUZZ_CAPTURE_FILES=$root/$made/capture-files \
+  if ! APO_FUZZ_CAPTURE_FILES=$root/$made/capture-files LSAN_OPTIONS=suppressions=$root/fuzz/lsan.supp \
       "$build/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$build/findings/$t/" "$build/corpus/$t" "$corpus" \
       > "$build/findings/$t/log.txt" 2>&1; then

@@ -292,15 +292,16 @@ Document yaml_document(const std::string& text, const std::string& file) {
   doc.root = to_value(root, file);  // Refuses a non-scalar key anywhere.
   doc.at = place_of(root);
   doc.fields = field_places(root);
+  // A key that is absent gives an invalid node, whose type yaml-cpp throws for: test it first.
   const YAML::Node tasks = root["tasks"];
-  if (!tasks.IsSequence()) return doc;
+  if (!tasks || !tasks.IsSequence()) return doc;
   for (const YAML::Node& t : tasks) {
     TaskPlaces& places = doc.tasks.emplace_back();
     places.at = place_of(t);
     if (!t.IsMap()) continue;
     places.fields = field_places(t);
     const YAML::Node commands = t["commands"];
-    if (!commands.IsSequence()) continue;
+    if (!commands || !commands.IsSequence()) continue;
     for (const YAML::Node& c : commands) {
       CommandPlaces& at = places.commands.emplace_back();
       at.at = place_of(c);

@@ -243,6 +243,16 @@ TEST(Program, YamlProgramReadsLikeItsJson) {
   EXPECT_EQ(q.tasks[0].where.line, 4);  // dump(2) puts the task's '{' on line 4.
 }
 
+// Found by program_fuzz: a YAML task without `commands` (or a program without `tasks`) asked yaml-cpp
+// for the type of an absent key's node, which throws YAML::InvalidNode (an exit 3), instead of naming
+// the missing field.
+TEST(Program, YamlProgramWithoutCommandsOrTasksNamesTheMissingField) {
+  const std::string task = "program: x\ntasks:\n  - {instance: t, task-model: m, kind: k, object: o, "
+                           "observation: 1, slots: {}}\n";
+  EXPECT_NE(error_of(task).message().find("commands"), std::string::npos) << error_of(task).what();
+  EXPECT_NE(error_of("program: x\n").message().find("tasks"), std::string::npos) << error_of("program: x\n").what();
+}
+
 // Line and column of a JSON error come from the byte offset of the error.
 TEST(Program, JsonErrorIsPlacedAtItsByte) {
   const InputError e = error_of("{\"program\": \"x\",\n  \"tasks\": [}\n");
