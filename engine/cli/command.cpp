@@ -203,7 +203,7 @@ std::string json_text(const nlohmann::json& value, int indent, const std::vector
 }
 
 void refuse_non_utf8_inputs(const std::vector<fs::path>& inputs) {
-  for (const fs::path& input : inputs) core::require_utf8(input_text(input), input.string());
+  for (const fs::path& input : inputs) core::require_text(input_text(input), input.string());
 }
 
 namespace detail {

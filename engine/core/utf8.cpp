@@ -45,14 +45,29 @@ SourceLocation location_in(const std::string& file, std::string_view text, std::
   return {file, static_cast<int>(line), static_cast<int>(column)};
 }
 
-void require_utf8(std::string_view text, const std::string& file) {
-  const std::size_t at = first_non_utf8_byte(text);
-  if (at == std::string_view::npos) return;
+std::size_t first_control_byte(std::string_view text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) return i;
+  }
+  return std::string_view::npos;
+}
+
+void require_text(std::string_view text, const std::string& file) {
   static const char* const kHex = "0123456789abcdef";
-  const auto byte = static_cast<unsigned char>(text[at]);
-  throw InputError(location_in(file, text, at), std::string("byte \\x") + kHex[byte >> 4] + kHex[byte & 15] +
-                                                    " is not UTF-8 text, which apo reads and writes: write "
-                                                    "names in UTF-8");
+  const auto name = [&](std::size_t at) {
+    const auto byte = static_cast<unsigned char>(text[at]);
+    return std::string("byte \\x") + kHex[byte >> 4] + kHex[byte & 15];
+  };
+  const std::size_t bad = first_non_utf8_byte(text), control = first_control_byte(text);
+  if (bad != std::string_view::npos && (control == std::string_view::npos || bad < control)) {
+    throw InputError(location_in(file, text, bad),
+                     name(bad) + " is not UTF-8 text, which apo reads and writes: write names in UTF-8");
+  }
+  if (control != std::string_view::npos) {
+    throw InputError(location_in(file, text, control),
+                     name(control) + " is a control character, which a YAML file may not hold");
+  }
 }
 
 }  // namespace apo::core

@@ -339,7 +339,7 @@ std::vector<std::unique_ptr<Frame>> parse_frames(std::string_view text, const st
     return {};
   }
   try {
-    core::require_utf8(text, file);
+    core::require_text(text, file);
   } catch (const InputError& e) {
     diagnostics.push_back({Diagnostic::Severity::kError, e.where(), e.message()});
     return {};

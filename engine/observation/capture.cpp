@@ -123,7 +123,7 @@ void check_size(const Image<Pixel>& image, const Camera& camera, const fs::path&
 Capture load_capture(const fs::path& manifest) {
   // Parse the YAML.
   const std::string text = core::read_input_file(manifest, "capture manifest");
-  core::require_utf8(text, manifest.string());
+  core::require_text(text, manifest.string());
   YAML::Node root;
   try {
     root = YAML::Load(text);

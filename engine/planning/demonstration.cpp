@@ -38,7 +38,7 @@ Demonstration load_demonstration(const std::filesystem::path& file, const frames
   const std::string text = core::read_input_file(file, "demonstration file", world::kMaxWorldFileBytes);
   YAML::Node root;
   try {
-    core::require_utf8(text, file.string());
+    core::require_text(text, file.string());
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError({file.string(), e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);

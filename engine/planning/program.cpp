@@ -270,7 +270,7 @@ std::map<std::string, Place> field_places(const YAML::Node& map) {
 Document yaml_document(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
-    core::require_utf8(text, file);
+    core::require_text(text, file);
     if (text.find('*') != std::string::npos) {
       std::istringstream in(text);
       YAML::Parser parser(in);

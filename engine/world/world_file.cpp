@@ -127,7 +127,7 @@ World parse_world(const std::string& text_in, const std::filesystem::path& file_
   const std::string file = file_path.string();
   YAML::Node root;
   try {
-    core::require_utf8(text_in, file);
+    core::require_text(text_in, file);
     root = YAML::Load(text_in);
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);

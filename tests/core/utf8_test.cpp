@@ -47,16 +47,32 @@ TEST(Utf8, FirstBadByteAgreesWithIconvOnRandomText) {
   EXPECT_LT(bad, 20000);
 }
 
-TEST(Utf8, RequireUtf8NamesTheByteAtItsLineAndColumn) {
-  EXPECT_NO_THROW(require_utf8("world: caf\xc3\xa9\n", "w.yaml"));
+TEST(Utf8, RequireTextNamesTheByteAtItsLineAndColumn) {
+  EXPECT_NO_THROW(require_text("world: caf\xc3\xa9\n", "w.yaml"));
   try {
-    require_utf8("world: w\nobjects: [x\xff]\n", "w.yaml");
+    require_text("world: w\nobjects: [x\xff]\n", "w.yaml");
     ADD_FAILURE() << "no throw";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().str(), "w.yaml:2:12");
     EXPECT_EQ(e.message().substr(0, 25), "byte \\xff is not UTF-8 te");
   }
   EXPECT_EQ(location_in("f", "\xff", 0).str(), "f:1:1");
+}
+
+// Tab, line feed and carriage return are text; every other control character is refused, the first
+// bad byte of either kind named.
+TEST(Utf8, RequireTextRefusesControlCharactersButTabAndNewlines) {
+  EXPECT_NO_THROW(require_text("a:\tb\r\nc: d\n", "w.yaml"));
+  EXPECT_EQ(first_control_byte(std::string("ab\0c", 4)), 2u);
+  EXPECT_EQ(first_control_byte("x\x7f"), 1u);
+  EXPECT_EQ(first_control_byte("\t\n\r caf\xc3\xa9"), std::string::npos);
+  try {
+    require_text(std::string("doc: >-\n  a\0b\xff\n", 15), "f.yaml");
+    ADD_FAILURE() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().str(), "f.yaml:2:4");
+    EXPECT_EQ(e.message(), "byte \\x00 is a control character, which a YAML file may not hold");
+  }
   EXPECT_EQ(location_in("f", "ab\n\ncd", 4).str(), "f:3:1");
 }
 

@@ -270,6 +270,14 @@ TEST(KnowledgeBase, ByteThatIsNotUtf8IsRefusedAtItsPlace) {
   EXPECT_EQ(problem.rfind("kb/x.yaml:3:15: byte \\xe9 is not UTF-8 text", 0), 0u) << problem;
 }
 
+// Found by frames_fuzz: yaml-cpp's parser never returned on this text (a folded scalar holding NUL
+// bytes); a control character is refused before any parse.
+TEST(KnowledgeBase, NulByteIsRefusedBeforeYamlCppCanLoopOnIt) {
+  const std::string text("frame: f\ndoc: >-\n  Translate al\0\0\0\0g-direct\n", 44);
+  const std::string problem = first_problem(text);
+  EXPECT_EQ(problem, "kb/x.yaml:3:15: byte \\x00 is a control character, which a YAML file may not hold");
+}
+
 TEST(KnowledgeBase, MapKeyThatIsNotAStringIsRefusedAnywhereInAFrameFile) {
   EXPECT_EQ(first_problem("frame: f\nslots:\n  x: {value: {[1, 2]: 3}}\n"),
             "kb/x.yaml:3:15: a map key must be a string, got a list");
