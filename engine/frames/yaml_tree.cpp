@@ -34,7 +34,10 @@ class YamlTreeBuilder : public YAML::EventHandler {
  public:
   explicit YamlTreeBuilder(YamlTree& tree) : tree_(tree) {}
 
-  void OnDocumentStart(const YAML::Mark&) override {
+  YAML::Mark document_start = YAML::Mark::null_mark();  ///< Where the last document began.
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    document_start = mark;
     root_ = nullptr;
     anchors_.clear();  // An alias names an anchor of its own document.
   }
@@ -171,7 +174,18 @@ void YamlTree::read_documents(std::string_view text, YamlTree& tree,
   std::istream in(&buffer);
   YAML::Parser parser(in);
   YamlTreeBuilder builder(tree);
+  // yaml-cpp 0.7 leaves a token it cannot place at the top of a document (a ',' outside a flow
+  // collection, found by frames_fuzz) unread and reports an empty document there, again and again: a
+  // document that starts where the one before it started is that token.
+  int previous_start = -1;
   while (parser.HandleNextDocument(builder)) {
+    const int start = builder.document_start.pos;
+    if (start == previous_start) {
+      const char c = start >= 0 && static_cast<std::size_t>(start) < text.size() ? text[start] : '?';
+      throw YAML::ParserException(builder.document_start,
+                                  std::string("unexpected '") + c + "' outside a flow collection");
+    }
+    previous_start = start;
     if (after_each) after_each();
   }
 }

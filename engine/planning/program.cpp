@@ -275,8 +275,9 @@ Document yaml_document(const std::string& text, const std::string& file) {
       std::istringstream in(text);
       YAML::Parser parser(in);
       AliasCheck check(file);
-      while (parser.HandleNextDocument(check)) {
-      }
+      // The first document only, as YAML::Load reads (yaml-cpp 0.7 may report empty documents at a
+      // stray ',' forever: found by program_fuzz).
+      parser.HandleNextDocument(check);
     }
     root = YAML::Load(text);
   } catch (const YAML::DeepRecursion& e) {

@@ -278,6 +278,17 @@ TEST(KnowledgeBase, NulByteIsRefusedBeforeYamlCppCanLoopOnIt) {
   EXPECT_EQ(problem, "kb/x.yaml:3:15: byte \\x00 is a control character, which a YAML file may not hold");
 }
 
+// Found by frames_fuzz: yaml-cpp 0.7 reports an empty document at a ',' outside a flow collection
+// without reading it, forever; the loader stops at the second document that starts in the same place.
+TEST(KnowledgeBase, StrayCommaOutsideAFlowCollectionIsASyntaxErrorNotAHang) {
+  EXPECT_EQ(first_problem(",frame: f\n"),
+            "kb/x.yaml:1:1: YAML syntax error: unexpected ',' outside a flow collection");
+  EXPECT_EQ(first_problem("frame: f\n---\n{frame: g}, \n"),
+            "kb/x.yaml:3:11: YAML syntax error: unexpected ',' outside a flow collection");
+  // Empty documents one after another are no such thing.
+  EXPECT_EQ(first_problem("---\n---\n# nothing\n---\nframe: f\n"), "");
+}
+
 TEST(KnowledgeBase, MapKeyThatIsNotAStringIsRefusedAnywhereInAFrameFile) {
   EXPECT_EQ(first_problem("frame: f\nslots:\n  x: {value: {[1, 2]: 3}}\n"),
             "kb/x.yaml:3:15: a map key must be a string, got a list");

@@ -247,10 +247,12 @@ TEST(Program, YamlProgramReadsLikeItsJson) {
 // for the type of an absent key's node, which throws YAML::InvalidNode (an exit 3), instead of naming
 // the missing field.
 TEST(Program, YamlProgramWithoutCommandsOrTasksNamesTheMissingField) {
-  const std::string task = "program: x\ntasks:\n  - {instance: t, task-model: m, kind: k, object: o, "
-                           "observation: 1, slots: {}}\n";
+  const std::string task =
+      "program: x\ntasks:\n  - {instance: t, task-model: m, kind: k, object: o, "
+      "observation: 1, slots: {}}\n";
   EXPECT_NE(error_of(task).message().find("commands"), std::string::npos) << error_of(task).what();
-  EXPECT_NE(error_of("program: x\n").message().find("tasks"), std::string::npos) << error_of("program: x\n").what();
+  EXPECT_NE(error_of("program: x\n").message().find("tasks"), std::string::npos)
+      << error_of("program: x\n").what();
 }
 
 // Line and column of a JSON error come from the byte offset of the error.
@@ -260,6 +262,15 @@ TEST(Program, JsonErrorIsPlacedAtItsByte) {
   EXPECT_EQ(e.where().column, 13);  // The '}'.
   EXPECT_NE(e.message().find("syntax error"), std::string::npos) << e.what();
   EXPECT_EQ(e.message().find("[json.exception"), std::string::npos) << e.what();
+}
+
+// Found by program_fuzz: a ',' after a program's closing brace is not JSON, and yaml-cpp 0.7's event
+// parser, run over every document to look for aliases (the text has a '*'), reported an empty document
+// at the ',' forever. Only the first document is read, as YAML::Load does; Load also ignores the ','
+// (as it did for such a text without a '*'), so the program reads as if it were not there.
+TEST(Program, StrayCommaAfterTheProgramIsNoHang) {
+  const Program p = parse_program("{\"program\": \"x*\", \"tasks\": []},\n", "p.json");
+  EXPECT_EQ(p.name, "x*");
 }
 
 // A program over 1 MB must be JSON: yaml-cpp would take 30 times its size.
