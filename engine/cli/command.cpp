@@ -165,21 +165,6 @@ const std::string* first_non_utf8(const nlohmann::json& value, std::string& key_
   return nullptr;
 }
 
-// `text` with every byte outside printable ASCII written \xNN.
-std::string escaped(std::string_view text) {
-  std::string out;
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c < 0x7F) {
-      out += ch;
-    } else {
-      static const char* const kHex = "0123456789abcdef";
-      out += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
-    }
-  }
-  return out;
-}
-
 // Where `bytes` first occur in one of `inputs`, or the first input when none holds them.
 SourceLocation where_read(std::string_view bytes, const std::vector<fs::path>& inputs) {
   for (const fs::path& input : inputs) {
@@ -197,7 +182,7 @@ constexpr const char* kNotUtf8 = "is not UTF-8 text, which JSON output must be: 
 std::string json_text(const nlohmann::json& value, int indent, const std::vector<fs::path>& inputs) {
   std::string key_holder;
   if (const std::string* bad = first_non_utf8(value, key_holder)) {
-    throw InputError(where_read(*bad, inputs), "'" + escaped(*bad) + "' " + kNotUtf8);
+    throw InputError(where_read(*bad, inputs), "'" + core::escaped(*bad) + "' " + kNotUtf8);
   }
   return value.dump(indent);
 }

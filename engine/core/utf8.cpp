@@ -37,6 +37,20 @@ std::size_t first_non_utf8_byte(std::string_view text) {
   return std::string_view::npos;
 }
 
+std::string escaped(std::string_view text) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7F) {
+      out += ch;
+    } else {
+      out += std::string("\\x") + kHex[c >> 4] + kHex[c & 15];
+    }
+  }
+  return out;
+}
+
 SourceLocation location_in(const std::string& file, std::string_view text, std::size_t at) {
   // The newline before byte `at`, if any, ends the line before.
   const std::size_t line_start = at == 0 ? std::string_view::npos : text.rfind('\n', at - 1);
@@ -54,13 +68,10 @@ std::size_t first_control_byte(std::string_view text) {
 }
 
 void require_text(std::string_view text, const std::string& file) {
-  static const char* const kHex = "0123456789abcdef";
-  const auto name = [&](std::size_t at) {
-    const auto byte = static_cast<unsigned char>(text[at]);
-    return std::string("byte \\x") + kHex[byte >> 4] + kHex[byte & 15];
-  };
-  const std::size_t bad = first_non_utf8_byte(text), control = first_control_byte(text);
-  if (bad != std::string_view::npos && (control == std::string_view::npos || bad < control)) {
+  const auto name = [&](std::size_t at) { return "byte " + escaped(text.substr(at, 1)); };
+  // A control character counts only before the first byte that is not UTF-8 (which is named first).
+  const std::size_t bad = first_non_utf8_byte(text), control = first_control_byte(text.substr(0, bad));
+  if (bad != std::string_view::npos && control == std::string_view::npos) {
     throw InputError(location_in(file, text, bad),
                      name(bad) + " is not UTF-8 text, which apo reads and writes: write names in UTF-8");
   }

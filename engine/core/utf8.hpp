@@ -16,6 +16,9 @@ namespace apo::core {
 /// surrogates, at most U+10FFFF), or std::string_view::npos.
 std::size_t first_non_utf8_byte(std::string_view text);
 
+/// `text` with every byte outside printable ASCII written \xNN, for a message.
+std::string escaped(std::string_view text);
+
 /// The 1-based line and column of byte `at` of `text`, read from `file`.
 SourceLocation location_in(const std::string& file, std::string_view text, std::size_t at);
 
