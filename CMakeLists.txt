@@ -5,6 +5,7 @@ project(apo VERSION 0.1 LANGUAGES CXX)
 option(APO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(APO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(APO_WERROR "Treat warnings as errors (on in CI)" OFF)
+set(APO_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test programs (the sanitizer build: -O0)")
 option(APO_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang++; a build folder of their own)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -33,6 +33,9 @@ function(apo_test name)
     APO_REALDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/realdata"
     APO_BINARY="$<TARGET_FILE:apo>")
   apo_warnings(${name})
+  # The sanitizer build compiles the test programs unoptimised (APO_TEST_COMPILE_OPTIONS=-O0): they are
+  # half of its compile time, and the code under test stays optimised in the libraries.
+  target_compile_options(${name} PRIVATE ${APO_TEST_COMPILE_OPTIONS})
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
