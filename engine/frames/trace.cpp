@@ -44,29 +44,6 @@ const char* to_string(EventKind kind) {
   return "?";
 }
 
-TraceEvents::~TraceEvents() {
-  for (std::size_t i = 0; i < size_; ++i) chunks_[i / kChunk][i % kChunk].~TraceEvent();
-  for (TraceEvent* chunk : chunks_) std::allocator<TraceEvent>().deallocate(chunk, kChunk);
-}
-
-TraceEvent* TraceEvents::next_slot() {
-  if (size_ == chunks_.size() * kChunk) chunks_.push_back(std::allocator<TraceEvent>().allocate(kChunk));
-  return &chunks_[size_ / kChunk][size_ % kChunk];
-}
-
-TraceEvent& TraceEvents::emplace_back() {
-  // Default-initialised (no "()"): the members' own initialisers, not a zeroing of the whole event first.
-  TraceEvent* at = ::new (next_slot()) TraceEvent;
-  ++size_;
-  return *at;
-}
-
-TraceEvent& TraceEvents::push_back(TraceEvent&& event) {
-  TraceEvent* at = ::new (next_slot()) TraceEvent(std::move(event));
-  ++size_;
-  return *at;
-}
-
 std::uint64_t Trace::add(TraceEvent event) {
   const std::uint64_t seq = next_seq_++;
   event.seq = seq;
@@ -76,18 +53,131 @@ std::uint64_t Trace::add(TraceEvent event) {
     if (listener_) listener_(event);
     return seq;
   }
-  const TraceEvent& added = events_.push_back(std::move(event));
-  if (listener_) listener_(added);
+  TraceRecord& r = records_.emplace_back();
+  r.seq = seq;
+  r.whole = true;
+  r.instance = static_cast<std::uint32_t>(whole_.size());
+  whole_.push_back(std::move(event));
+  if (listener_) listener_(events().back());
   return seq;
 }
 
 std::uint64_t Trace::commit(TraceEvent& event) {
+  // `event` is whole_.back(), from append().
   const std::uint64_t seq = next_seq_++;
   event.seq = seq;
   if (current_reason_ != 0 && event.depth == 0 && event.cause == 0)
     event.reason = reasons_[current_reason_ - 1];
-  if (listener_) listener_(event);
+  TraceRecord& r = records_.emplace_back();
+  r.seq = seq;
+  r.whole = true;
+  r.instance = static_cast<std::uint32_t>(whole_.size() - 1);
+  if (listener_) listener_(events().back());
   return seq;
+}
+
+std::uint64_t Trace::record_instance(std::uint32_t instance, std::uint64_t cause, std::uint32_t depth) {
+  const auto reason = static_cast<std::uint32_t>(depth == 0 && cause == 0 ? current_reason_ : std::size_t{0});
+  // The last record, if not built yet and for the instance before this one made just before, counts it.
+  if (!listener_ && built_ < records_.size()) {
+    TraceRecord& last = records_.back();
+    if (last.kind == EventKind::kInstance && !last.whole && last.cause == cause && last.depth == depth &&
+        last.reason == reason && last.seq + last.extra.count == next_seq_ &&
+        last.instance + last.extra.count == instance) {
+      ++last.extra.count;
+      return next_seq_++;
+    }
+  }
+  TraceRecord& r = records_.emplace_back();
+  r.kind = EventKind::kInstance;
+  r.instance = instance;
+  r.cause = cause;
+  r.depth = depth;
+  r.extra.count = 1;
+  return commit(r);
+}
+
+std::uint64_t Trace::record_set_after_leave(std::uint64_t cause, std::uint32_t depth, std::uint32_t instance,
+                                            SlotId slot, const Value* value) {
+  if (listener_ || built_ == records_.size()) return 0;
+  TraceRecord& last = records_.back();
+  if (last.kind != EventKind::kDemonLeave || last.whole || last.and_set || last.cause != cause ||
+      last.depth != depth || last.instance != instance || last.slot != slot || last.value != value ||
+      last.seq + 1 != next_seq_)
+    return 0;
+  last.and_set = true;
+  return next_seq_++;
+}
+
+void Trace::build() const {
+  for (; built_ < records_.size(); ++built_) {
+    const TraceRecord& r = records_[built_];
+    if (r.whole) {
+      events_.push_back(std::move(whole_[r.instance]));
+      continue;
+    }
+    if (r.kind == EventKind::kInstance) {
+      for (std::uint64_t k = 0; k < r.extra.count; ++k) {
+        TraceEvent& e = events_.emplace_back();
+        e.seq = r.seq + k;
+        e.cause = r.cause;
+        e.depth = static_cast<int>(r.depth);
+        e.kind = r.kind;
+        e.instance = names_->instance_name(r.instance + static_cast<std::uint32_t>(k));
+        e.frame = names_->frame_name(r.instance + static_cast<std::uint32_t>(k));
+        if (r.reason != 0) e.reason = reasons_[r.reason - 1];
+      }
+      continue;
+    }
+    TraceEvent& e = events_.emplace_back();
+    e.seq = r.seq;
+    e.cause = r.cause;
+    e.depth = static_cast<int>(r.depth);
+    e.kind = r.kind;
+    e.instance = names_->instance_name(r.instance);
+    e.frame = names_->frame_name(r.instance);
+    if (r.slot != kNoSlot) e.slot = names_->slot_name(r.slot);
+    if (r.demon != nullptr) e.demon = *r.demon;
+    // The value lives as long as the trace (its recorder keeps it): point at it, no ownership.
+    if (r.value != nullptr) e.value = std::shared_ptr<const Value>(std::shared_ptr<const Value>(), r.value);
+    e.source = r.source;
+    switch (r.kind) {
+      case EventKind::kRead:
+        if (r.source == ValueSource::kFrame) {
+          e.definition = r.extra.definition;
+        } else {
+          e.origin = r.extra.origin;
+        }
+        break;
+      case EventKind::kSet:
+        e.definition = r.extra.definition;
+        break;
+      case EventKind::kDemonEnter:
+        e.args = r.extra.args;
+        break;
+      case EventKind::kDemonLeave:
+      case EventKind::kDemonFail:
+        e.duration = r.extra.duration;
+        break;
+      case EventKind::kInstance:
+      case EventKind::kInput:
+        break;
+    }
+    if (r.reason != 0) e.reason = reasons_[r.reason - 1];
+    if (r.and_set) {
+      // The set that followed the leave: same cause (the demon's enter), place and value.
+      TraceEvent& set = events_.emplace_back();
+      set.seq = r.seq + 1;
+      set.cause = r.cause;
+      set.depth = e.depth;
+      set.kind = EventKind::kSet;
+      set.instance = e.instance;
+      set.frame = e.frame;
+      set.slot = e.slot;
+      set.value = e.value;
+      set.source = ValueSource::kDemon;
+    }
+  }
 }
 
 void Trace::set_reason(std::string reason) {
@@ -106,10 +196,11 @@ TraceReason::TraceReason(Trace& trace, std::string reason) : trace_(trace), prev
 TraceReason::~TraceReason() { trace_.current_reason_ = previous_; }
 
 const TraceEvent* Trace::event(std::uint64_t seq) const {
-  // Sequence numbers increase along events_ (with gaps where recording was off).
-  auto it = std::lower_bound(events_.begin(), events_.end(), seq,
+  // Sequence numbers increase along the events (with gaps where recording was off).
+  const TraceEvents& all = events();
+  auto it = std::lower_bound(all.begin(), all.end(), seq,
                              [](const TraceEvent& e, std::uint64_t s) { return e.seq < s; });
-  return (it != events_.end() && it->seq == seq) ? &*it : nullptr;
+  return (it != all.end() && it->seq == seq) ? &*it : nullptr;
 }
 
 namespace {

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/frames/chunked_vector.hpp"
 #include "engine/frames/frame.hpp"
 #include "engine/frames/value.hpp"
 
@@ -136,30 +137,67 @@ class TraceEvents {
   TraceEvents() = default;
   TraceEvents(const TraceEvents&) = delete;
   TraceEvents& operator=(const TraceEvents&) = delete;
-  ~TraceEvents();
 
-  std::size_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
-  const TraceEvent& operator[](std::size_t i) const { return chunks_[i / kChunk][i % kChunk]; }
-  const TraceEvent& front() const { return (*this)[0]; }
-  const TraceEvent& back() const { return (*this)[size_ - 1]; }
+  std::size_t size() const { return items_.size(); }
+  bool empty() const { return items_.empty(); }
+  const TraceEvent& operator[](std::size_t i) const { return items_[i]; }
+  const TraceEvent& front() const { return items_[0]; }
+  const TraceEvent& back() const { return items_.back(); }
   const_iterator begin() const { return {this, 0}; }
-  const_iterator end() const { return {this, size_}; }
+  const_iterator end() const { return {this, size()}; }
   /// Appends `event`; returns it in place.
-  TraceEvent& push_back(TraceEvent&& event);
+  TraceEvent& push_back(TraceEvent&& event) { return items_.push_back(std::move(event)); }
   /// Appends an empty event, built where it stays (no copy); returns it.
-  TraceEvent& emplace_back();
+  TraceEvent& emplace_back() { return items_.emplace_back(); }
 
  private:
-  // Raw storage: an event is constructed only when it is appended.
-  TraceEvent* next_slot();
-  std::vector<TraceEvent*> chunks_;
-  std::size_t size_ = 0;
+  ChunkedVector<TraceEvent, kChunk> items_;
+};
+
+/// What a working state records, compactly (64 bytes, no allocation, no reference count): the instance
+/// and slot by number, names resolved only when the events are read (TraceNames). Trace::events() builds
+/// the TraceEvent of each record on first reading. `value` points at a value that the recorder keeps
+/// alive as long as the trace (a slot's, a retired one, or the knowledge base's).
+struct TraceRecord {
+  std::uint64_t seq = 0;
+  std::uint64_t cause = 0;
+  std::uint32_t instance = 0;  ///< The InstanceId; for a whole event (`whole`), its index in Trace.
+  SlotId slot = kNoSlot;       ///< kNoSlot: no slot.
+  std::uint32_t depth = 0;
+  std::uint32_t reason = 0;  ///< 1 + index of the reason in Trace, 0 for none.
+  EventKind kind = EventKind::kSet;
+  ValueSource source = ValueSource::kUser;
+  bool whole = false;                  ///< The event was given whole (Trace::add): `instance` indexes it.
+  bool and_set = false;                ///< kDemonLeave: the next event is the kSet of its value to its slot.
+  const std::string* demon = nullptr;  ///< Its name (the registry's), or nullptr.
+  const Value* value = nullptr;        ///< kSet, kRead, kDemonLeave.
+  union {
+    std::uint64_t origin;              ///< kRead of a filled slot.
+    std::uint64_t count;               ///< kInstance: instances `instance`, +1, ... made in a row.
+    const SlotDefinition* definition;  ///< kRead of a frame value, kSet of a default.
+    const SlotDefinition* args;        ///< kDemonEnter.
+    double duration;                   ///< kDemonLeave.
+  } extra{0};
+};
+
+/// How a recorder names what its records number (the working state: instances, and slots by id).
+class TraceNames {
+ public:
+  virtual std::string_view instance_name(std::uint32_t instance) const = 0;
+  virtual std::string_view frame_name(std::uint32_t instance) const = 0;
+  virtual std::string_view slot_name(SlotId slot) const = 0;
+
+ protected:
+  ~TraceNames() = default;
 };
 
 /// The events of one working state, in order.
 class Trace {
  public:
+  Trace() = default;
+  Trace(const Trace&) = delete;
+  Trace& operator=(const Trace&) = delete;
+
   /// Recording is on by default; off, add() only counts.
   bool enabled() const { return enabled_; }
   void set_enabled(bool on) { enabled_ = on; }
@@ -168,11 +206,39 @@ class Trace {
   /// The same as add(), for recorders that build the event in place (no copy of the event): append()
   /// gives a new empty event at the end, commit() numbers it and hands it on like add(). Only while
   /// enabled, and nothing may be added in between.
-  TraceEvent& append() { return events_.emplace_back(); }
+  TraceEvent& append() { return whole_.emplace_back(); }
   std::uint64_t commit(TraceEvent& appended);
+  /// The compact form of append() and commit(), for a recorder that names its instances and slots
+  /// through `names` (set_names, before the first record): record() gives a new empty record at the end,
+  /// commit() numbers it and hands it on. Only while enabled, and nothing may be added in between.
+  TraceRecord& record() { return records_.emplace_back(); }
+  std::uint64_t commit(TraceRecord& recorded) {
+    const std::uint64_t seq = next_seq_++;
+    recorded.seq = seq;
+    if (current_reason_ != 0 && recorded.depth == 0 && recorded.cause == 0)
+      recorded.reason = static_cast<std::uint32_t>(current_reason_);
+    if (listener_) listener_(events().back());
+    return seq;
+  }
+  /// Records that instance `instance` was made (a kInstance record); instances made one after the other
+  /// at the same place share one record. Only while enabled.
+  std::uint64_t record_instance(std::uint32_t instance, std::uint64_t cause, std::uint32_t depth);
+  /// The kSet of a demon's result to the slot it filled, when the last record is that demon's leave
+  /// (caused by `cause`, about `instance` and `slot`, of `value`) not read yet: kept in the same record,
+  /// numbered next. Returns its number, or 0 when it has to be recorded by itself.
+  std::uint64_t record_set_after_leave(std::uint64_t cause, std::uint32_t depth, std::uint32_t instance,
+                                       SlotId slot, const Value* value);
+  void set_names(const TraceNames* names) { names_ = names; }
+  /// True once anything was recorded (records may point at values their recorder must keep).
+  bool recorded_any() const { return !records_.empty(); }
   /// Counts an event that is not recorded (recording off): the listener, if any, still sees it, empty.
   std::uint64_t add_unrecorded() { return listener_ ? add(TraceEvent{}) : next_seq_++; }
-  const TraceEvents& events() const { return events_; }
+  /// Every event recorded, in order. The events of records are built here on first reading, so the
+  /// first call after many records takes a while; events once built stay where they are.
+  const TraceEvents& events() const {
+    if (built_ < records_.size()) build();
+    return events_;
+  }
   /// The event numbered `seq`, or nullptr (unknown, or recorded while disabled).
   const TraceEvent* event(std::uint64_t seq) const;
   /// The next sequence number add() will hand out.
@@ -188,12 +254,21 @@ class Trace {
 
  private:
   friend class TraceReason;
+  // Builds the events of the records not built yet.
+  void build() const;
   Listener listener_;
   std::deque<std::string> reasons_;  // Every reason given, the current one last; kept for the views.
   std::size_t current_reason_ = 0;   // 1 + index in reasons_ of the current reason, 0 for none.
   bool enabled_ = true;
   std::uint64_t next_seq_ = 1;
-  TraceEvents events_;
+  const TraceNames* names_ = nullptr;
+  // What is recorded, in order: compact records, and events given whole (add, append) that a record
+  // points at. events_ holds the events built from them so far (built_ records); reading is const, as
+  // building only makes explicit what is recorded.
+  ChunkedVector<TraceRecord, 1024> records_;
+  mutable ChunkedVector<TraceEvent, 64> whole_;  // Moved into events_ when built.
+  mutable TraceEvents events_;
+  mutable std::size_t built_ = 0;
 };
 
 /// States, for as long as it lives, why the caller reads slots from outside a demon: the top-level

@@ -81,8 +81,18 @@ std::string type_of(const EffectiveSlot& s) {
 
 }  // namespace
 
+std::string_view WorkingState::Names::instance_name(std::uint32_t instance) const {
+  return state->name_of(state->at(instance));
+}
+std::string_view WorkingState::Names::frame_name(std::uint32_t instance) const {
+  return state->at(instance).frame->name();
+}
+std::string_view WorkingState::Names::slot_name(SlotId slot) const { return state->kb_->slot_name(slot); }
+
 WorkingState::WorkingState(const KnowledgeBase& kb, const DemonRegistry& demons, bool trace)
     : kb_(&kb), demons_(&demons), by_frame_(kb.size()), demon_of_call_(kb.demon_call_count(), nullptr) {
+  names_.state = this;
+  trace_.set_names(&names_);
   trace_.set_enabled(trace);
 }
 
@@ -95,12 +105,17 @@ decltype(auto) WorkingState::transaction(F&& body) {
   ++api_depth_;
   try {
     decltype(auto) result = body();
-    if (--api_depth_ == 0) undo_.clear();
+    if (--api_depth_ == 0) {
+      for (Undo& u : undo_) retire(std::move(u.previous.value));
+      undo_.clear();
+    }
     return result;
   } catch (...) {
     while (undo_.size() > mark) {
       Undo& u = undo_.back();
-      at(u.instance).slots[u.slot] = std::move(u.previous);
+      Filled& now = at(u.instance).slots[u.slot];
+      retire(std::move(now.value));
+      now = std::move(u.previous);
       undo_.pop_back();
     }
     --api_depth_;
@@ -108,16 +123,32 @@ decltype(auto) WorkingState::transaction(F&& body) {
   }
 }
 
-TraceEvent& WorkingState::begin_event(EventKind kind, std::uint64_t cause, const Instance& instance,
-                                      std::string_view slot) {
-  TraceEvent& e = trace_.append();
+TraceRecord& WorkingState::begin_record(EventKind kind, std::uint64_t cause, InstanceId instance,
+                                        SlotId slot) {
+  TraceRecord& r = trace_.record();
+  r.kind = kind;
+  r.cause = cause;
+  r.depth = static_cast<std::uint32_t>(demon_depth_);
+  r.instance = instance;
+  r.slot = slot;
+  return r;
+}
+
+TraceEvent WorkingState::whole_event(EventKind kind, std::uint64_t cause, InstanceId instance,
+                                     const EffectiveSlot& slot) const {
+  TraceEvent e;
   e.kind = kind;
   e.cause = cause;
   e.depth = demon_depth_;
-  e.instance = instance.name;
-  e.frame = instance.frame->name();
-  e.slot = slot;
+  e.instance = name_of(at(instance));
+  e.frame = at(instance).frame->name();
+  e.slot = slot.name;
   return e;
+}
+
+void WorkingState::retire(std::shared_ptr<const Value>&& value) {
+  // Records point at values without owning them: one that leaves its slot stays as long as the trace.
+  if (value && trace_.recorded_any()) retired_.push_back(std::move(value));
 }
 
 InstanceId WorkingState::make_instance(std::string_view frame_name) {
@@ -127,21 +158,16 @@ InstanceId WorkingState::make_instance(std::string_view frame_name) {
 }
 
 InstanceId WorkingState::make_instance(const Frame& f) {
-  const auto id = static_cast<InstanceId>(instance_count_);
+  const auto id = static_cast<InstanceId>(instances_.size());
   auto& of_frame = by_frame_[f.id()];
-  if (instance_count_ == instance_chunks_.size() * kInstanceChunk)
-    instance_chunks_.push_back(std::make_unique<Instance[]>(kInstanceChunk));
-  Instance& instance = at(id);
-  ++instance_count_;
+  Instance& instance = instances_.emplace_back();
   instance.frame = &f;
-  instance.name.reserve(f.name().size() + 8);
-  instance.name += f.name();
-  instance.name += '#';
-  instance.name += std::to_string(of_frame.size() + 1);
-  // The slot table is allocated on the first write: many instances are only ever read.
-  of_frame.push_back(id);
+  instance.ordinal = static_cast<std::uint32_t>(of_frame.size() + 1);
+  // The slot table is allocated on the first write (many instances are only ever read), the name
+  // when it is first asked for.
+  of_frame.emplace_back(id);
   if (trace_.enabled()) {
-    trace_.commit(begin_event(EventKind::kInstance, cause(), instance));
+    trace_.record_instance(id, cause(), static_cast<std::uint32_t>(demon_depth_));
   } else {
     trace_.add_unrecorded();
   }
@@ -170,18 +196,24 @@ InstanceId WorkingState::instance(std::string_view name) const {
 }
 
 const WorkingState::Instance& WorkingState::checked(InstanceId id) const {
-  if (id >= instance_count_) throw std::out_of_range("no instance " + std::to_string(id));
+  if (id >= instances_.size()) throw std::out_of_range("no instance " + std::to_string(id));
   return at(id);
 }
 
-const std::string& WorkingState::name(InstanceId instance) const { return checked(instance).name; }
+const std::string& WorkingState::name(InstanceId instance) const { return name_of(checked(instance)); }
+
+const std::string& WorkingState::name_of(const Instance& i) const {
+  auto [it, added] = names_of_.try_emplace(&i);
+  if (added) it->second = i.frame->name() + '#' + std::to_string(i.ordinal);
+  return it->second;
+}
 const Frame& WorkingState::frame(InstanceId instance) const { return *checked(instance).frame; }
 
 void WorkingState::unknown_slot(const Instance& i, std::string_view slot) const {
   std::vector<std::string> names;
   for (const EffectiveSlot& s : i.frame->slots()) names.push_back(s.name);
   throw InputError({}, "frame '" + i.frame->name() + "' has no slot '" + std::string(slot) + "' (instance " +
-                           i.name + ")" + did_you_mean(slot, names));
+                           name_of(i) + ")" + did_you_mean(slot, names));
 }
 
 std::uint32_t WorkingState::slot_index(InstanceId instance, std::string_view slot) const {
@@ -220,7 +252,7 @@ std::string WorkingState::chain_text() const {
   for (auto it = active_.rbegin(); it != active_.rend(); ++it) {
     if (!out.empty()) out += " <- ";
     out += it->slot->name;
-    if (it == active_.rbegin() || it->instance != previous) out += " of " + at(it->instance).name;
+    if (it == active_.rbegin() || it->instance != previous) out += " of " + name_of(at(it->instance));
     if (it->if_added) out += " (if-added)";
     previous = it->instance;
   }
@@ -240,7 +272,7 @@ const Value& WorkingState::get(InstanceId instance, SlotId slot) {
 const Value* WorkingState::peek(InstanceId instance, std::string_view slot) const {
   const std::uint32_t index = slot_index(instance, slot);
   const Instance& i = at(instance);
-  if (!i.slots.empty() && i.slots[index].value) return i.slots[index].value.get();
+  if (i.slots && i.slots[index].value) return i.slots[index].value.get();
   const EffectiveSlot& s = i.frame->slots()[index];
   return s.value != nullptr ? &s.value->value->value : nullptr;
 }
@@ -248,7 +280,7 @@ const Value* WorkingState::peek(InstanceId instance, std::string_view slot) cons
 std::optional<SlotOrigin> WorkingState::origin(InstanceId instance, std::string_view slot) const {
   const std::uint32_t index = slot_index(instance, slot);
   const Instance& i = at(instance);
-  if (!i.slots.empty() && i.slots[index].value) {
+  if (i.slots && i.slots[index].value) {
     const Filled& f = i.slots[index];
     return SlotOrigin{f.source, f.seq, f.definition};
   }
@@ -285,7 +317,7 @@ std::uint64_t WorkingState::record_input(std::string description) {
 const Value& WorkingState::read(InstanceId instance, std::uint32_t index, const Filled** filled) {
   // The instance's own value, then the frame's value, then the if-needed demon or default.
   const Instance& i = at(instance);
-  if (!i.slots.empty() && i.slots[index].value) {
+  if (i.slots && i.slots[index].value) {
     const Filled& f = i.slots[index];
     if (filled != nullptr) *filled = &f;
     return *f.value;
@@ -306,7 +338,7 @@ const Value& WorkingState::fill(InstanceId instance, std::uint32_t index) {
       Push<std::vector<Activation>, Activation> push(active_, {instance, &s, false, 0});
       const SourceLocation where = s.if_needed != nullptr ? s.if_needed->if_needed->where : SourceLocation{};
       throw detail::ChainedError(
-          InputError(where, "demon cycle: slot '" + s.name + "' of " + i.name + " needs its own value",
+          InputError(where, "demon cycle: slot '" + s.name + "' of " + name_of(i) + " needs its own value",
                      {"while filling " + chain_text()}));
     }
   }
@@ -323,6 +355,7 @@ const Value& WorkingState::fill(InstanceId instance, std::uint32_t index) {
               s.if_needed->if_needed->where, "");
         return *at(instance).slots[index].value;
       }
+      retire(std::move(v));  // The leave event shows the null the demon gave.
     }
     if (s.default_value != nullptr) {
       // The default lives in the knowledge base, which outlives the working state: point at it.
@@ -332,7 +365,7 @@ const Value& WorkingState::fill(InstanceId instance, std::uint32_t index) {
             ValueSource::kDefault, s.default_value, cause(), s.default_value->default_value->where, "");
       return *at(instance).slots[index].value;
     }
-    throw InputError(s.first->where, "slot '" + s.name + "' of " + i.name +
+    throw InputError(s.first->where, "slot '" + s.name + "' of " + name_of(i) +
                                          " has no value (no value, if-needed demon or default in frame '" +
                                          i.frame->name() + "' or its parents)");
   } catch (...) {
@@ -360,26 +393,38 @@ void WorkingState::store(InstanceId instance, std::uint32_t index, std::shared_p
   const EffectiveSlot& s = i.frame->slots()[index];
   // Validate against the slot's type.
   if (s.type != nullptr && !fits_type(*kb_, s.type->type->value, *value)) {
-    throw InputError(where, "value " + short_text(*value) + " of slot '" + s.name + "' of " + i.name +
+    InputError error(where, "value " + short_text(*value) + " of slot '" + s.name + "' of " + name_of(i) +
                                 " is not of type '" + type_of(s) + "' (type from frame '" +
                                 s.type->frame->name() + "' at " + s.type->type->where.str() + ")" +
                                 allowed_values(*kb_, s.type->type->value));
+    retire(std::move(value));  // A demon's leave event may show it.
+    throw error;
   }
   // Store, keeping the previous state for undo.
-  if (i.slots.empty()) i.slots.resize(i.frame->slots().size());
+  if (!i.slots) i.slots = std::make_unique<Filled[]>(i.frame->slots().size());
   undo_.push_back({instance, index, std::move(i.slots[index])});
   Filled& f = i.slots[index];
   f.value = std::move(value);
   f.source = source;
   f.definition = definition;
   f.seq = 0;
-  if (trace_.enabled()) {
-    TraceEvent& e = begin_event(EventKind::kSet, by, i, s.name);
+  if (trace_.enabled() && !note.empty()) {
+    TraceEvent e = whole_event(EventKind::kSet, by, instance, s);
     e.value = f.value;
     e.source = source;
     e.definition = source == ValueSource::kDefault ? definition : nullptr;
     e.note = std::move(note);
-    f.seq = trace_.commit(e);
+    f.seq = trace_.add(std::move(e));
+  } else if (trace_.enabled() && source == ValueSource::kDemon &&
+             (f.seq = trace_.record_set_after_leave(by, static_cast<std::uint32_t>(demon_depth_), instance,
+                                                    s.id, f.value.get())) != 0) {
+    // A demon's result, set right after the demon left: its leave record holds the set too.
+  } else if (trace_.enabled()) {
+    TraceRecord& r = begin_record(EventKind::kSet, by, instance, s.id);
+    r.value = f.value.get();
+    r.source = source;
+    r.extra.definition = source == ValueSource::kDefault ? definition : nullptr;
+    f.seq = trace_.commit(r);
   } else {
     trace_.add_unrecorded();
   }
@@ -393,10 +438,10 @@ void WorkingState::run_if_added(InstanceId instance, std::uint32_t index) {
   for (const auto& a : active_) {
     if (a.instance == instance && a.slot == &s && a.if_added) {
       Push<std::vector<Activation>, Activation> push(active_, {instance, &s, true, 0});
-      throw detail::ChainedError(InputError(
-          s.if_added->if_added->where,
-          "demon cycle: the if-added demon of slot '" + s.name + "' of " + i.name + " sets that slot again",
-          {"while filling " + chain_text()}));
+      throw detail::ChainedError(InputError(s.if_added->if_added->where,
+                                            "demon cycle: the if-added demon of slot '" + s.name + "' of " +
+                                                name_of(i) + " sets that slot again",
+                                            {"while filling " + chain_text()}));
     }
   }
   Push<std::vector<Activation>, Activation> push(active_, {instance, &s, true, 0});
@@ -404,7 +449,7 @@ void WorkingState::run_if_added(InstanceId instance, std::uint32_t index) {
     // The if-added demon is caused by the event that set the value.
     const std::shared_ptr<const Value> value = i.slots[index].value;
     const std::uint64_t by = i.slots[index].seq != 0 ? i.slots[index].seq : cause();
-    run_demon(instance, s, *s.if_added, *s.if_added->if_added, value.get(), by);
+    retire(run_demon(instance, s, *s.if_added, *s.if_added->if_added, value.get(), by));
   } catch (...) {
     rethrow_with_chain();
   }
@@ -444,12 +489,11 @@ std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const 
   context.new_value_ = new_value != nullptr ? new_value : &null_value;
   context.if_added_ = new_value != nullptr;
   // Enter: the event is caused by the enclosing demon.
-  const Instance& i = at(instance);
   std::uint64_t enter_seq = 0;
   if (trace_.enabled()) {
-    TraceEvent& enter = begin_event(EventKind::kDemonEnter, cause_seq, i, slot.name);
-    enter.demon = demon->name;
-    enter.args = &definition;
+    TraceRecord& enter = begin_record(EventKind::kDemonEnter, cause_seq, instance, slot.id);
+    enter.demon = &demon->name;
+    enter.extra.args = &definition;
     enter_seq = trace_.commit(enter);
   } else {
     enter_seq = trace_.add_unrecorded();
@@ -459,37 +503,48 @@ std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const 
   ++demon_depth_;
   // The clock is read only for the trace, the one place durations go.
   const auto start = trace_.enabled() ? ticks() : std::uint64_t{0};
-  auto leave = [&](EventKind kind, std::shared_ptr<const Value> value, std::string note) {
+  auto leave = [&](const Value* value) {
     --demon_depth_;
     if (!trace_.enabled()) {
       trace_.add_unrecorded();
       return;
     }
-    TraceEvent& e = begin_event(kind, enter_seq, i, slot.name);
+    TraceRecord& r = begin_record(EventKind::kDemonLeave, enter_seq, instance, slot.id);
+    r.demon = &demon->name;
+    r.value = value;
+    r.extra.duration = seconds_since(start);
+    trace_.commit(r);
+  };
+  auto fail = [&](std::string note) {
+    --demon_depth_;
+    if (!trace_.enabled()) {
+      trace_.add_unrecorded();
+      return;
+    }
+    TraceEvent e = whole_event(EventKind::kDemonFail, enter_seq, instance, slot);
     e.demon = demon->name;
-    e.value = std::move(value);
     e.duration = seconds_since(start);
     e.note = std::move(note);
-    trace_.commit(e);
+    trace_.add(std::move(e));
   };
   // Run it; a failure is recorded and passed on.
   try {
     // One shared copy of the result: the leave event and the slot hold the same value.
     auto v = std::make_shared<const Value>(demon->function(context));
-    leave(EventKind::kDemonLeave, v, "");
+    leave(v.get());
     return v;
   } catch (const detail::ChainedError& e) {
-    leave(EventKind::kDemonFail, nullptr, e.message());
+    fail(e.message());
     throw;
   } catch (const InputError& e) {
-    leave(EventKind::kDemonFail, nullptr, e.message());
+    fail(e.message());
     throw;
   } catch (const InternalError& e) {
-    leave(EventKind::kDemonFail, nullptr, e.what());
+    fail(e.what());
     throw;
   } catch (const std::exception& e) {
     // Not the user's fault: a demon that meets bad data throws InputError (DemonContext::fail).
-    leave(EventKind::kDemonFail, nullptr, e.what());
+    fail(e.what());
     throw InternalError("demon '" + demon->name + "' (called at " + call.where.str() +
                         ") failed: " + e.what());
   }
@@ -546,20 +601,18 @@ const Value& DemonContext::slot_value_at(InstanceId other, std::uint32_t index) 
   const Value& v = s.transaction([&]() -> const Value& { return s.read(other, index, &filled); });
   // Record the read, with the event that set the value (or the frame that gives it).
   if (s.trace_.enabled()) {
-    const auto& inst = s.at(other);
-    TraceEvent& e = s.begin_event(EventKind::kRead, enter_seq_, inst, inst.frame->slots()[index].name);
-    e.demon = demon_->name;
+    const EffectiveSlot& slot = s.at(other).frame->slots()[index];
+    TraceRecord& r = s.begin_record(EventKind::kRead, enter_seq_, other, slot.id);
+    r.demon = &demon_->name;
+    r.value = &v;  // The slot's (kept when it leaves the slot) or the knowledge base's.
     if (filled != nullptr) {
-      e.value = filled->value;
-      e.source = filled->source;
-      e.origin = filled->seq;
+      r.source = filled->source;
+      r.extra.origin = filled->seq;
     } else {
-      // A frame's value lives in the knowledge base, which outlives the trace: point at it, no copy.
-      e.value = std::shared_ptr<const Value>(std::shared_ptr<const Value>(), &v);
-      e.source = ValueSource::kFrame;
-      e.definition = inst.frame->slots()[index].value;
+      r.source = ValueSource::kFrame;
+      r.extra.definition = slot.value;
     }
-    s.trace_.commit(e);
+    s.trace_.commit(r);
   }
   return v;
 }

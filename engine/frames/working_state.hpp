@@ -24,6 +24,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/frames/demon_context.hpp"
@@ -73,7 +74,7 @@ class WorkingState {
   InstanceId instance(std::string_view name) const;
   const std::string& name(InstanceId instance) const;
   const Frame& frame(InstanceId instance) const;
-  std::size_t instance_count() const { return instance_count_; }
+  std::size_t instance_count() const { return instances_.size(); }
 
   /// The value of `slot` of `instance`, firing demons as needed. The reference stays valid until the
   /// slot is set again or the working state is destroyed. Throws apo::InputError for an unknown slot,
@@ -102,10 +103,10 @@ class WorkingState {
     std::uint64_t seq = 0;
     const SlotDefinition* definition = nullptr;
   };
-  struct Instance {
+  struct Instance {  // 24 bytes: the name is made when asked for (name_of), the slots on the first write.
     const Frame* frame = nullptr;
-    std::string name;
-    std::vector<Filled> slots;  // Indexed like frame->slots(); empty until the first write.
+    std::uint32_t ordinal = 0;        // N of "FRAME#N".
+    std::unique_ptr<Filled[]> slots;  // Indexed like frame->slots(); null until the first write.
   };
   struct Activation {  // A slot being filled, or an if-added demon running.
     InstanceId instance;
@@ -119,15 +120,18 @@ class WorkingState {
     Filled previous;
   };
 
-  Instance& at(InstanceId id) { return instance_chunks_[id / kInstanceChunk][id % kInstanceChunk]; }
-  const Instance& at(InstanceId id) const {
-    return instance_chunks_[id / kInstanceChunk][id % kInstanceChunk];
-  }
+  Instance& at(InstanceId id) { return instances_[id]; }
+  const Instance& at(InstanceId id) const { return instances_[id]; }
+  const std::string& name_of(const Instance& instance) const;
   const Instance& checked(InstanceId id) const;
-  // A new trace event of `kind` inside event `cause`, at the current demon depth, about `instance` (and
+  // A new trace record of `kind` inside event `cause`, at the current demon depth, about `instance` (and
   // its slot `slot`, when given); the caller fills in the rest and commits it.
-  TraceEvent& begin_event(EventKind kind, std::uint64_t cause, const Instance& instance,
-                          std::string_view slot = {});
+  TraceRecord& begin_record(EventKind kind, std::uint64_t cause, InstanceId instance, SlotId slot = kNoSlot);
+  // The same as a whole event, for the rare events with a note (a failure, a value from a file).
+  TraceEvent whole_event(EventKind kind, std::uint64_t cause, InstanceId instance,
+                         const EffectiveSlot& slot) const;
+  // Keeps `value`, which leaves its slot (or never reached one), for as long as records may show it.
+  void retire(std::shared_ptr<const Value>&& value);
   std::uint32_t slot_index(InstanceId instance, std::string_view slot) const;
   std::uint32_t slot_index(InstanceId instance, SlotId slot) const;
   [[noreturn]] void unknown_slot(const Instance& instance, std::string_view slot) const;
@@ -149,17 +153,27 @@ class WorkingState {
   template <typename F>
   decltype(auto) transaction(F&& body);
 
+  struct Names final : TraceNames {
+    std::string_view instance_name(std::uint32_t instance) const override;
+    std::string_view frame_name(std::uint32_t instance) const override;
+    std::string_view slot_name(SlotId slot) const override;
+    const WorkingState* state = nullptr;
+  };
+
   const KnowledgeBase* kb_;
   const DemonRegistry* demons_;
+  Names names_;
+  // Values that left their slots while records may point at them (only once something is recorded).
+  std::vector<std::shared_ptr<const Value>> retired_;
   Trace trace_;
   std::any environment_;
-  // Instances in chunks of kInstanceChunk: making one never moves the others, and the cost of making one
-  // does not grow with the number held (one allocation per chunk, no copying).
-  static constexpr std::size_t kInstanceChunk = 4096;
-  std::vector<std::unique_ptr<Instance[]>> instance_chunks_;
-  std::size_t instance_count_ = 0;
-  std::vector<std::vector<InstanceId>> by_frame_;  // Per FrameId, instance N at index N-1.
-  std::vector<const Demon*> demon_of_call_;        // Per DemonCall::id, looked up on first use.
+  // Instances in chunks: making one never moves the others, and the cost of making one does not grow
+  // with the number held (one allocation per chunk, no copying).
+  ChunkedVector<Instance, 4096> instances_;
+  std::vector<ChunkedVector<InstanceId, 1024>> by_frame_;  // Per FrameId, instance N at index N-1.
+  // The names asked for ("FRAME#N"), made once each; a node map, so the strings never move.
+  mutable std::unordered_map<const Instance*, std::string> names_of_;
+  std::vector<const Demon*> demon_of_call_;  // Per DemonCall::id, looked up on first use.
   std::vector<Activation> active_;
   std::vector<Undo> undo_;
   int api_depth_ = 0;

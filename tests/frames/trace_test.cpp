@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <random>
 #include <sstream>
 #include <tuple>
 
+#include "engine/core/demand.hpp"
 #include "engine/frames/working_state.hpp"
 #include "tests/frames/test_kb.hpp"
 
@@ -263,6 +268,141 @@ TEST_F(TraceTest, ReadOfAFrameValueCarriesThatValue) {
   EXPECT_EQ(*read->value, Value::array({1, 2, 3}));
   EXPECT_EQ(read->source, ValueSource::kFrame);
   EXPECT_EQ(read->origin, 0u);
+}
+
+}  // namespace
+}  // namespace apo::frames
+
+namespace apo::frames {
+namespace {
+
+// An event as JSON without its duration, the one field that differs between two runs of the same work.
+std::string without_duration(const TraceEvent& e) {
+  Value j = to_json(e);
+  j.erase("duration_us");
+  return j.dump();
+}
+
+// Every slot value of instances first..end-1, as peek() sees it (absent: no value yet).
+std::map<std::pair<InstanceId, std::string>, std::string> snapshot(const WorkingState& s, InstanceId first,
+                                                                   InstanceId end) {
+  std::map<std::pair<InstanceId, std::string>, std::string> out;
+  for (InstanceId i = first; i < end; ++i) {
+    for (const EffectiveSlot& slot : s.frame(i).slots()) {
+      const Value* v = s.peek(i, slot.name);
+      if (v != nullptr) out[{i, slot.name}] = v->dump();
+    }
+  }
+  return out;
+}
+
+TEST(TraceRecordsTest, SeededRandomRunsTraceAsTheEventByEventTraceDoes) {
+  // The same seeded work in two working states: one traced compactly and read only now and then (its
+  // events built from records on reading, instances made in a row and a demon's leave and set sharing a
+  // record), one whose listener takes every event as it happens (one record an event, built at once).
+  // Both must give the same events; failed operations must leave every slot as it was. Thousands of
+  // events: records cross many chunk ends.
+  const KnowledgeBase kb = KnowledgeBase::from_text(testing::kTaskYaml, "kb/task.yaml");
+  testing::DemonCalls calls_a, calls_b;
+  const DemonRegistry demons_a = testing::test_demons(&calls_a);
+  const DemonRegistry demons_b = testing::test_demons(&calls_b);
+  WorkingState a(kb, demons_a), b(kb, demons_b);
+  a.set_environment(4);
+  b.set_environment(4);
+  std::vector<std::string> streamed;
+  b.trace().set_listener([&](const TraceEvent& e) { streamed.push_back(without_duration(e)); });
+  const std::vector<std::string> slots = {"distance", "direction",  "goal",          "approach", "fixed",
+                                          "fallback", "empty",      "scaled",        "env",      "bad",
+                                          "outer",    "wrong-type", "chained-wrong", "doubled"};
+  std::mt19937 random(1994);
+  int failures = 0;
+  for (int step = 0; step < 3000; ++step) {
+    const int op = static_cast<int>(random() % 10);
+    const auto count = static_cast<InstanceId>(a.instance_count());
+    const InstanceId t = count == 0 ? 0 : static_cast<InstanceId>(random() % count);
+    const std::string& slot = slots[random() % slots.size()];
+    const double number = static_cast<double>(random() % 100);
+    const bool reason = random() % 4 == 0;
+    // Every tenth step all instances, else the one worked on (the demons of this knowledge base read
+    // their own instance only).
+    const InstanceId first = step % 10 == 0 ? 0 : t;
+    const InstanceId end = step % 10 == 0 ? count : std::min(count, t + 1);
+    const auto before = snapshot(a, first, end);
+    bool failed_a = false, failed_b = false;
+    auto run = [&](WorkingState& s, bool& failed) {
+      std::optional<TraceReason> why;
+      if (reason) why.emplace(s.trace(), "step " + std::to_string(step));
+      try {
+        if (count == 0 || (op < 3 && count < 60)) {
+          for (int k = 0; k < 1 + op; ++k) s.make_instance(k % 2 == 0 ? "task" : "special-task");
+        } else if (op < 5) {
+          s.get(t, slot);
+        } else if (op == 5) {
+          s.get(s.make_instance(slot.size() % 2 == 0 ? "task" : "special-task"), slot);  // Demons fire.
+        } else if (op == 6) {
+          if (number < 80) {
+            s.set(t, "doubled", number);
+          } else {
+            s.set(t, "doubled", "not a number");
+          }
+        } else if (op == 7) {
+          s.set(t, "watched", number);
+        } else if (op == 8) {
+          s.set(t, "bad-added", number);
+        } else {
+          s.set(t, "letter", number < 50 ? "S" : "Q", {ValueSource::kFile, SourceLocation{"w.yaml", 3, 4}});
+        }
+      } catch (const InputError&) {
+        failed = true;
+      } catch (const InternalError&) {
+        failed = true;
+      }
+    };
+    run(a, failed_a);
+    run(b, failed_b);
+    ASSERT_EQ(failed_a, failed_b) << "step " << step;
+    if (failed_a) {
+      ++failures;
+      ASSERT_EQ(snapshot(a, first, end), before) << "a failed operation changed a slot, step " << step;
+    }
+    if (step % 97 == 0) {
+      EXPECT_FALSE(a.trace().events().empty());  // Reading builds part of the trace.
+    }
+  }
+  EXPECT_GT(failures, 100) << "the sequence exercises failures and their rollback";
+  const auto& events = a.trace().events();
+  ASSERT_EQ(events.size(), streamed.size());
+  EXPECT_GT(events.size(), 5000u);
+  for (std::size_t i = 0; i < events.size(); ++i) ASSERT_EQ(without_duration(events[i]), streamed[i]) << i;
+  // The values recorded stay readable though later writes replaced or undid them.
+  EXPECT_EQ(a.trace().events()[0].kind, EventKind::kInstance);
+  const auto all = static_cast<InstanceId>(a.instance_count());
+  EXPECT_EQ(snapshot(a, 0, all), snapshot(b, 0, all));
+}
+
+TEST(TraceRecordsTest, EventsReadBetweenWritesStayInPlaceAndComplete) {
+  // Reading the trace while instances are made one after the other: each reading shows every event so
+  // far, and the events already read do not move.
+  const KnowledgeBase kb = KnowledgeBase::from_text(testing::kTaskYaml, "kb/task.yaml");
+  testing::DemonCalls calls;
+  const DemonRegistry demons = testing::test_demons(&calls);
+  WorkingState state(kb, demons);
+  std::vector<const TraceEvent*> seen;
+  for (int i = 0; i < 2500; ++i) {
+    state.make_instance("task");
+    if (i % 7 == 0) {
+      const auto& events = state.trace().events();
+      ASSERT_EQ(events.size(), static_cast<std::size_t>(i) + 1);
+      seen.push_back(&events.back());
+    }
+  }
+  const auto& events = state.trace().events();
+  ASSERT_EQ(events.size(), 2500u);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(events[i].seq, i + 1);
+    EXPECT_EQ(events[i].instance, "task#" + std::to_string(i + 1));
+  }
+  for (std::size_t k = 0; k < seen.size(); ++k) EXPECT_EQ(seen[k], &events[7 * k]);
 }
 
 }  // namespace
