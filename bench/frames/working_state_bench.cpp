@@ -87,10 +87,11 @@ BENCHMARK(BM_InstantiateAndFireTenDemons)->Arg(1)->Arg(0);
 
 // Creating 1000 instances of l5 in a working state already holding N: the time per instance should not
 // grow with N. The trace is on (the default), so each instance also records its event.
-// What was measured (issue 15): the cost is that of memory new to the process, not of N. An instance and
-// its event take about 256 bytes; touching fresh pages costs ~150 ns per 256 bytes on the 2-core machine
-// (a page fault per 4 KiB). In a full run the 1e3 case reuses the ~8 MB the benchmark before it freed,
-// the 1e6 case cannot; run alone (--benchmark_filter=AtSize/1000/) the 1e3 case takes what 1e6 takes.
+// What was measured (issue 15): the cost is that of memory new to the process, not of N. An instance
+// takes 28 bytes (24 in the working state, 4 in its frame's list; instances made in a row share one
+// trace record); touching fresh pages costs ~1.5 ns a byte on the 2-core machine (a page fault, ~6 us,
+// per 4 KiB), ~40 ns an instance, against 10-20 ns of work. In a full run the 1e3 case reuses memory the
+// benchmark before it freed, the 1e6 case cannot.
 void InstanceCreationAtSize(benchmark::State& st, bool trace) {
   const auto n = static_cast<std::size_t>(st.range(0));
   WorkingState state(kb(), demons(), trace);
