@@ -1,6 +1,6 @@
 # Constants of recognition and planning. Lengths in metres, angles in degrees, areas in square metres.
 frame: parameters
-doc: Tolerances, the paper's approach and start offsets, free-space height and the gripper's geometry.
+doc: 'Tolerances, the paper''s approach and start offsets and free-space height; the grippers are frames (kb/grippers.yaml).'
 slots:
   contact-distance-tolerance: {value: 0.001, type: length, units: m, doc: Two faces closer than this (m) along their normal are coplanar.}
   contact-angle-tolerance: {value: 2, type: number, units: deg, doc: Normals within this angle (deg) of opposite make a contact pair.}
@@ -33,11 +33,6 @@ slots:
       Part II: an observed pose whose contact face pairs are all coplanar within this (m, and rad for
       the normals) is used as observed; above it the goal configuration is the corrected pose. Mesh files
       are read in single precision, so smaller residuals are the files' rounding, not observation error.
-  finger-width: {value: 0.02, type: length, units: m, doc: 'Width (m) of one finger pad, across the closing direction.'}
-  finger-depth: {value: 0.01, type: length, units: m, doc: Thickness (m) of one finger along the closing direction.}
-  finger-length: {value: 0.04, type: length, units: m, doc: Length (m) of a finger along the approach direction.}
-  max-opening: {value: 0.12, type: length, units: m, doc: Widest opening (m) of the gripper.}
-  min-opening: {value: 0.005, type: length, units: m, doc: Narrowest grasp width (m) the gripper can hold.}
   # Motion parameters of the robot commands (engine/planning/macro_steps.hpp says which command reads
   # which); a task model or a macro step may set its own. The defaults are the speeds the URScript
   # exporter always used.

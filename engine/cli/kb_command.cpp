@@ -7,6 +7,7 @@
 #include "engine/demons/assembly_demons.hpp"
 #include "engine/frames/frames.hpp"
 #include "engine/planning/macro_steps.hpp"
+#include "engine/recognition/gripper.hpp"
 #include "engine/recognition/task_model_choice.hpp"
 
 namespace {
@@ -239,10 +240,14 @@ void run_check(const KbOptions& o, apo::cli::Context& context) {
   const auto dir = apo::cli::resolve_kb_dir(o.common);
   auto diagnostics = fr::check_directory(dir, standard_registry());
   // Task models that recognition could not choose between (engine/recognition/task_model_choice.hpp),
-  // and macro steps with keys no command takes (engine/planning/macro_steps.hpp).
+  // gripper frames with impossible values and object frames naming no gripper (gripper.hpp), and macro
+  // steps with keys no command takes (engine/planning/macro_steps.hpp).
   if (!fr::has_errors(diagnostics)) {
-    const auto choices = apo::recognition::check_task_model_choices(fr::KnowledgeBase::load(dir));
+    const auto loaded = fr::KnowledgeBase::load(dir);
+    const auto choices = apo::recognition::check_task_model_choices(loaded);
     diagnostics.insert(diagnostics.end(), choices.begin(), choices.end());
+    const auto grippers = apo::recognition::gripper_diagnostics(loaded);
+    diagnostics.insert(diagnostics.end(), grippers.begin(), grippers.end());
     apo::planning::append_macro_diagnostics(dir, diagnostics);
   }
   std::size_t errors = 0, warnings = 0;

@@ -81,6 +81,13 @@ constexpr const char* kMotionSlots[][2] = {{"move-speed", "m/s"},          {"mov
 
 Parameters Parameters::from_knowledge_base(const frames::KnowledgeBase& kb) {
   Parameters p;
+  // The grippers, whether or not frame `parameters` is there.
+  p.grippers = read_grippers(kb);
+  const Gripper* jaw = p.gripper(kDefaultGripper);
+  for (const Gripper& g : p.grippers) {
+    if (jaw == nullptr && g.kind == GripperKind::kParallelJaw) jaw = &g;
+  }
+  if (jaw != nullptr && jaw->kind == GripperKind::kParallelJaw) p.fingers = jaw->fingers;
   const frames::Frame* f = kb.find("parameters");
   if (f == nullptr) return p;
   // Contact extraction and the pose change of the manipulated object.
@@ -89,22 +96,11 @@ Parameters Parameters::from_knowledge_base(const frames::KnowledgeBase& kb) {
               kDegree);
   read_number(*f, "contact-min-area", "m^2", p.contact.min_area, {.zero_allowed = true});
   read_pose_change(*f, p.pose_change);
-  // Offsets, free space, Part II and the fingers.
+  // Offsets, free space and Part II.
   read_number(*f, "approach-distance", "m", p.approach_distance);
   read_number(*f, "start-distance", "m", p.start_distance);
   read_number(*f, "safe-height", "m", p.safe_height);
   read_number(*f, "pose-correction-threshold", "m, rad", p.correction_threshold);
-  read_number(*f, "finger-width", "m", p.fingers.width);
-  read_number(*f, "finger-depth", "m", p.fingers.depth);
-  read_number(*f, "finger-length", "m", p.fingers.length);
-  read_number(*f, "max-opening", "m", p.fingers.max_opening);
-  read_number(*f, "min-opening", "m", p.fingers.min_opening, {.zero_allowed = true});
-  if (p.fingers.min_opening > p.fingers.max_opening) {
-    std::ostringstream s;
-    s << "parameters: slot 'min-opening' must not exceed max-opening (" << p.fingers.max_opening
-      << " m), got " << p.fingers.min_opening;
-    throw InputError(where_of(*f, "min-opening"), s.str());
-  }
   for (const auto& [slot, units] : kMotionSlots) {
     double ignored = 0.0;
     read_number(*f, slot, units, ignored);

@@ -1,9 +1,10 @@
 // The one reader of frame `parameters` of the knowledge base (kb/parameters.yaml): contact tolerances, the
 // pose-change tolerance, the paper's approach and start offsets, the safe transport height, Part II's
-// correction threshold, the gripper's finger geometry, and a check of the robot motion parameters. Every
-// command that needs one of these (recognize, plan, contacts, classify, observe, replay) reads them here,
-// so one knowledge base is accepted or refused the same way by all. It lives in recognition, the lowest
-// module that uses the tolerances; demons and planning use the same struct. Metres and radians inside.
+// correction threshold, the grippers (read by gripper.hpp from their own frames), and a check of the robot
+// motion parameters. Every command that needs one of these (recognize, plan, contacts, classify, observe,
+// replay) reads them here, so one knowledge base is accepted or refused the same way by all. It lives in
+// recognition, the lowest module that uses the tolerances; demons and planning use the same struct. Metres
+// and radians inside.
 //
 // The rules, one per slot (a slot that is absent, or a frame `parameters` that is absent, keeps the
 // default below: the shipped file writes every slot, a test's small KB need not):
@@ -16,11 +17,6 @@
 //   start-distance              number (m)                  > 0                   0.01
 //   safe-height                 number (m)                  > 0                   0.30
 //   pose-correction-threshold   number (m, rad)             > 0                   1e-6
-//   finger-width                number (m)                  > 0                   0.02
-//   finger-depth                number (m)                  > 0                   0.01
-//   finger-length               number (m)                  > 0                   0.04
-//   max-opening                 number (m)                  > 0                   0.12
-//   min-opening                 number (m)                  >= 0, <= max-opening  0.005
 //   move-speed, move-acceleration, guard-speed, compliant-speed, fine-acceleration, contact-force,
 //   guard-timeout, force-limit, compliance-gain, compliant-timeout
 //                               number (m/s, N, s, ...)     > 0                   not stored (3)
@@ -37,18 +33,10 @@
 
 #include "engine/frames/knowledge_base.hpp"
 #include "engine/geometry/contact.hpp"
+#include "engine/recognition/gripper.hpp"
 #include "engine/recognition/manipulated_object.hpp"
 
 namespace apo::recognition {
-
-/// The gripper: two parallel fingers, each a box, closing along the grasp's closing direction.
-struct FingerGeometry {
-  double width = 0.02;   ///< Across the closing direction and the approach (m).
-  double depth = 0.01;   ///< Along the closing direction (m).
-  double length = 0.04;  ///< Along the approach direction (m).
-  double max_opening = 0.12;
-  double min_opening = 0.005;
-};
 
 /// Every constant of recognition and planning.
 struct Parameters {
@@ -60,7 +48,13 @@ struct Parameters {
   /// Part II: an observed pose whose contact residuals (m and rad) all lie below this is left as
   /// observed; it is the precision of the mesh files (read as floats), not an observation error.
   double correction_threshold = 1e-6;
+  /// The cell's grippers (gripper.hpp, sorted by name) and the fingers of the default one
+  /// (kDefaultGripper, or the first parallel jaw), which synthesised grasps and replay's default use.
+  std::vector<Gripper> grippers;
   FingerGeometry fingers;
+
+  /// The gripper named `name`, or nullptr.
+  const Gripper* gripper(std::string_view name) const { return find_gripper(grippers, name); }
 
   /// Reads frame `parameters` of `kb` by the rules above. Throws apo::InputError at the value.
   static Parameters from_knowledge_base(const frames::KnowledgeBase& kb);

@@ -7,6 +7,12 @@ doc: A rigid polyhedral object with a mesh and candidate grasps.
 slots:
   mesh: {type: path, doc: 'The closed triangle mesh of the object, relative to this frame file; metres.'}
   grasps: {default: [], type: list, doc: 'Candidate grasps: {name, position, approach, closing, width}.'}
+  grippers:
+    default: [standard-jaw]
+    type: list
+    doc: >-
+      The gripper frames (kb/grippers.yaml) that fit the object, in the order the planner prefers them: the
+      grasp demon takes the best grasp of the first gripper that has a feasible one.
   fixed: {default: false, type: boolean, doc: True for furniture and fixtures that are never manipulated.}
 ---
 frame: fixture

@@ -6,3 +6,4 @@ apo_test(interpenetration_test SOURCES interpenetration_test.cpp DEPS apo::recog
 apo_test(applicability_test SOURCES applicability_test.cpp DEPS apo::recognition)
 apo_test(task_model_choice_test SOURCES task_model_choice_test.cpp DEPS apo::recognition)
 apo_test(parameters_test SOURCES parameters_test.cpp DEPS apo::recognition)
+apo_test(gripper_test SOURCES gripper_test.cpp DEPS apo::recognition)

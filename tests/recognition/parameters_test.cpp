@@ -53,11 +53,6 @@ const std::vector<NumberRule>& number_rules() {
       {"safe-height", "0.5", 0.5, "0", 0.30, [](auto& p) { return p.safe_height; }},
       {"pose-correction-threshold", "1.0e-5", 1e-5, "0", 1e-6,
        [](auto& p) { return p.correction_threshold; }},
-      {"finger-width", "0.03", 0.03, "0", 0.02, [](auto& p) { return p.fingers.width; }},
-      {"finger-depth", "0.02", 0.02, "-1", 0.01, [](auto& p) { return p.fingers.depth; }},
-      {"finger-length", "0.05", 0.05, "0", 0.04, [](auto& p) { return p.fingers.length; }},
-      {"max-opening", "0.2", 0.2, "0", 0.12, [](auto& p) { return p.fingers.max_opening; }},
-      {"min-opening", "0", 0.0, "-0.001", 0.005, [](auto& p) { return p.fingers.min_opening; }},
   };
   return rules;
 }
@@ -75,7 +70,7 @@ TEST(Parameters, ShippedKnowledgeBaseGivesThePapersValues) {
   EXPECT_DOUBLE_EQ(p.contact.min_area, 1e-6);
   EXPECT_DOUBLE_EQ(p.pose_change.position, 0.001);
   EXPECT_NEAR(p.pose_change.angle, kDegree, 1e-12);
-  EXPECT_DOUBLE_EQ(p.fingers.length, 0.04);
+  EXPECT_DOUBLE_EQ(p.fingers.length, 0.04);  // standard-jaw's, from kb/grippers.yaml.
 }
 
 TEST(Parameters, EveryNumberSlotReadsAGoodValue) {
@@ -126,13 +121,6 @@ TEST(Parameters, ContactAngleToleranceMustStayBelowTheClassifiersFortyFiveDegree
 
 TEST(Parameters, InfinityIsRefused) {
   EXPECT_NE(std::string(error_of("  safe-height: .inf\n").what()).find("'safe-height'"), std::string::npos);
-}
-
-TEST(Parameters, MinOpeningAboveMaxOpeningIsRefused) {
-  const InputError e = error_of("  max-opening: 0.05\n  min-opening: 0.06\n");
-  EXPECT_EQ(e.where().line, 4);
-  EXPECT_NE(std::string(e.what()).find("'min-opening' must not exceed max-opening"), std::string::npos)
-      << e.what();
 }
 
 TEST(Parameters, PoseChangeToleranceReadsBothKeys) {
