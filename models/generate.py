@@ -133,6 +133,10 @@ MODELS = {
                "along x and y, origin at the outer bottom corner",
                [box(0.0, 0.2, 0.0, 0.2, 0.0, 0.02), box(0.0, 0.2, 0.0, 0.02, 0.02, 0.04),
                 box(0.0, 0.02, 0.02, 0.2, 0.02, 0.04)]),
+    "corner-tall": ("corner with tall walls: floor plate 0.2 x 0.2 x 0.02 m and two walls 0.02 m thick rising "
+                    "0.06 m above it along x and y, origin at the outer bottom corner",
+                    [box(0.0, 0.2, 0.0, 0.2, 0.0, 0.02), box(0.0, 0.2, 0.0, 0.02, 0.02, 0.08),
+                     box(0.0, 0.02, 0.02, 0.2, 0.02, 0.08)]),
     "channel": ("U channel along y, 0.04 m inner width, floor 0.02 m thick, side walls 0.02 m thick and "
                 "0.02 m high, closed at y = 0 by an end wall; origin at the bottom centre of the closed end",
                 [box(-0.04, 0.04, 0.0, 0.2, 0.0, 0.02), box(-0.04, -0.02, 0.0, 0.2, 0.02, 0.04),

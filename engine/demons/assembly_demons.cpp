@@ -212,12 +212,27 @@ Value select_grasp(DemonContext& c) {
   if (!env.grasp) {
     const Eigen::Vector3d approach_W = direction_arg(c, "approach");
     (void)pose_arg(c, "goal");
-    const std::vector<Grasp> candidates = candidate_grasps(t.object(), env.parameters->fingers);
-    const bool synthesised = !candidates.empty() && candidates.front().synthesised;
-    c.record_input(
-        std::to_string(candidates.size()) + " candidate grasp(s) of " + t.object().name +
-        (synthesised ? ", synthesised from pairs of opposite parallel faces" : ", from its model"));
-    GraspChoice choice = choose_grasp(t, candidates, approach_W, *env.parameters);
+    // Every gripper the object frame says fits it, in its order of preference.
+    const std::vector<std::string> grippers =
+        recognition::object_grippers(c.kb(), t.object().model, env.parameters->grippers);
+    const GripperCandidates all = gripper_candidates(t.object(), grippers, *env.parameters);
+    const std::vector<Grasp>& candidates = all.grasps;
+    for (const std::string& name : grippers) {
+      std::size_t count = 0;
+      bool synthesised = false, suction = false;
+      for (const Grasp& g : candidates) {
+        if (g.gripper != name) continue;
+        if (count++ == 0) synthesised = g.synthesised, suction = g.kind == recognition::GripperKind::kSuction;
+      }
+      c.record_input(
+          std::to_string(count) + " candidate grasp(s) of " + t.object().name +
+          (grippers.size() > 1 || name != recognition::kDefaultGripper ? " for gripper " + name : "") +
+          (suction       ? ", the cup centred on each planar face that holds it"
+           : synthesised ? ", synthesised from pairs of opposite parallel faces"
+                         : ", from its model"));
+    }
+    for (const GripperWithout& w : all.without) c.record_input("gripper " + w.gripper + ": " + w.why);
+    GraspChoice choice = choose_grasp(t, candidates, approach_W, *env.parameters, all.without);
     for (const GraspEvaluation& e : choice.evaluations) {
       c.record_input("grasp " + e.grasp.name + ": " + (e.feasible ? e.why : "infeasible, " + e.why));
     }

@@ -2,6 +2,7 @@
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
@@ -74,27 +75,26 @@ FingerBoxes finger_boxes(const Grasp& grasp, const FingerGeometry& fingers) {
   return boxes;
 }
 
-FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
-                              const Eigen::Isometry3d& X_WB, std::span<const Obstacle> obstacles,
-                              double cap) {
+namespace {
+
+// The clearance of one shape of `size` (its bounding box's) at each of the poses X_WS against `obstacles`.
+FingerClearance check_shapes(const std::shared_ptr<fcl::CollisionGeometryd>& shape,
+                             const Eigen::Vector3d& size, std::span<const Eigen::Isometry3d> X_WS,
+                             std::span<const Obstacle> obstacles, double cap) {
   FingerClearance result;
   result.distance = cap;
-  const FingerBoxes boxes = finger_boxes(grasp, fingers);
-  const Eigen::Isometry3d X_WG = X_WB * grasp.X_BG();
-  auto shape = std::make_shared<fcl::Boxd>(boxes.size.x(), boxes.size.y(), boxes.size.z());
-  for (const Eigen::Isometry3d& X_GF : boxes.X_GF) {
-    const Eigen::Isometry3d X_WF = X_WG * X_GF;
-    Eigen::AlignedBox3d near = box_of(X_WF, boxes.size);
+  for (const Eigen::Isometry3d& X : X_WS) {
+    Eigen::AlignedBox3d near = box_of(X, size);
     near.min().array() -= cap;
     near.max().array() += cap;
-    fcl::CollisionObjectd finger(shape, fcl::Transform3d(X_WF.matrix()));
+    fcl::CollisionObjectd part(shape, fcl::Transform3d(X.matrix()));
     for (const Obstacle& o : obstacles) {
       // Obstacles farther than the cap by bounding box are not measured.
       if (!near.intersects(box_of(o))) continue;
       fcl::CollisionObjectd object(bvh_of(o.polyhedron), fcl::Transform3d(o.X_WB.matrix()));
       fcl::CollisionRequestd request;
       fcl::CollisionResultd collision;
-      if (fcl::collide(&finger, &object, request, collision) > 0) {
+      if (fcl::collide(&part, &object, request, collision) > 0) {
         result.collides = true;
         result.distance = 0.0;
         result.obstacle = o.name;
@@ -102,7 +102,7 @@ FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
       }
       fcl::DistanceRequestd distance_request;
       fcl::DistanceResultd distance;
-      fcl::distance(&finger, &object, distance_request, distance);
+      fcl::distance(&part, &object, distance_request, distance);
       if (distance.min_distance < result.distance) {
         result.distance = std::max(0.0, distance.min_distance);
         result.obstacle = o.name;
@@ -110,6 +110,36 @@ FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
     }
   }
   return result;
+}
+
+}  // namespace
+
+FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
+                              const Eigen::Isometry3d& X_WB, std::span<const Obstacle> obstacles,
+                              double cap) {
+  const FingerBoxes boxes = finger_boxes(grasp, fingers);
+  const Eigen::Isometry3d X_WG = X_WB * grasp.X_BG();
+  auto shape = std::make_shared<fcl::Boxd>(boxes.size.x(), boxes.size.y(), boxes.size.z());
+  const std::array<Eigen::Isometry3d, 2> X_WF = {X_WG * boxes.X_GF[0], X_WG * boxes.X_GF[1]};
+  return check_shapes(shape, boxes.size, X_WF, obstacles, cap);
+}
+
+FingerClearance check_cup(const Grasp& grasp, const SuctionCup& cup, const Eigen::Isometry3d& X_WB,
+                          std::span<const Obstacle> obstacles, double cap) {
+  // G's z is the approach (into the face): the cylinder lies on the robot's side, at negative z.
+  const Eigen::Isometry3d X_GC(Eigen::Translation3d(0.0, 0.0, -(kCupLip + 0.5 * cup.stem_length)));
+  const std::array<Eigen::Isometry3d, 1> X_WC = {X_WB * grasp.X_BG() * X_GC};
+  auto shape = std::make_shared<fcl::Cylinderd>(cup.radius, cup.stem_length);
+  // The cylinder's bounding box in its own frame (for the near test).
+  const Eigen::Vector3d size(2.0 * cup.radius, 2.0 * cup.radius, cup.stem_length);
+  return check_shapes(shape, size, X_WC, obstacles, cap);
+}
+
+FingerClearance check_gripper(const Grasp& grasp, const Gripper& gripper, const Eigen::Isometry3d& X_WB,
+                              std::span<const Obstacle> obstacles, double cap) {
+  if (gripper.kind == recognition::GripperKind::kSuction)
+    return check_cup(grasp, gripper.cup, X_WB, obstacles, cap);
+  return check_fingers(grasp, gripper.fingers, X_WB, obstacles, cap);
 }
 
 }  // namespace apo::demons

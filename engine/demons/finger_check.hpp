@@ -2,7 +2,8 @@
 // (FingerGeometry: depth along the closing direction, width across, length along the approach) whose
 // inner face is the pad touching the object; its tip reaches half a finger depth beyond the grasp point
 // along the approach, the rest of its length lies back towards the gripper.
-// The environment objects are triangle meshes (FCL bounding-volume hierarchies, built once per polyhedron).
+// A suction grasp's cup and stem are one cylinder (check_cup). The environment objects are triangle meshes
+// (FCL bounding-volume hierarchies, built once per polyhedron).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -47,5 +48,19 @@ struct FingerClearance {
 FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
                               const Eigen::Isometry3d& X_WB, std::span<const Obstacle> obstacles,
                               double cap = 0.05);
+
+/// The suction cup's lip (m): the cylinder of check_cup() starts this far above the face, so that the cup
+/// sealing on a face flush with a neighbour's is no collision.
+inline constexpr double kCupLip = 0.001;
+
+/// Checks the cup and stem of suction grasp `grasp` (a cylinder of the cup's radius and the stem's length
+/// on the approach axis, from kCupLip above the face back towards the robot) with the object at X_WB
+/// against `obstacles`, as check_fingers() does.
+FingerClearance check_cup(const Grasp& grasp, const SuctionCup& cup, const Eigen::Isometry3d& X_WB,
+                          std::span<const Obstacle> obstacles, double cap = 0.05);
+
+/// check_fingers() or check_cup() by the kind of `gripper`.
+FingerClearance check_gripper(const Grasp& grasp, const Gripper& gripper, const Eigen::Isometry3d& X_WB,
+                              std::span<const Obstacle> obstacles, double cap = 0.05);
 
 }  // namespace apo::demons

@@ -68,11 +68,35 @@ Grasp grasp_from_value(const Value& value, const SourceLocation& where) {
     throw InputError(field_at(where, "closing"),
                      "grasp " + g.name + ": closing direction is not perpendicular to the approach");
   }
-  if (!value.contains("width") || !value["width"].is_number() || !(value["width"].get<double>() > 0)) {
-    throw InputError(value.contains("width") ? field_at(where, "width") : where,
-                     "grasp " + g.name + ": 'width' must be a positive number (m)");
+  // The gripper and its kind come together (a listed grasp has neither: the default parallel jaw).
+  if (value.contains("gripper") != value.contains("gripper-kind")) {
+    throw InputError(field_at(where, value.contains("gripper") ? "gripper" : "gripper-kind"),
+                     "grasp " + g.name + ": 'gripper' and 'gripper-kind' go together, got only one");
   }
-  g.width = value["width"].get<double>();
+  if (value.contains("gripper")) {
+    const Value& gripper = value["gripper"];
+    const Value& kind = value["gripper-kind"];
+    if (!gripper.is_string() || gripper.get<std::string>().empty()) {
+      throw InputError(field_at(where, "gripper"),
+                       "grasp " + g.name + ": 'gripper' must name a gripper frame, got " + gripper.dump());
+    }
+    if (!kind.is_string() ||
+        (kind.get<std::string>() != "parallel-jaw" && kind.get<std::string>() != "suction")) {
+      throw InputError(
+          field_at(where, "gripper-kind"),
+          "grasp " + g.name + ": 'gripper-kind' must be parallel-jaw or suction, got " + kind.dump());
+    }
+    g.gripper = gripper.get<std::string>();
+    g.kind = kind.get<std::string>() == "suction" ? recognition::GripperKind::kSuction
+                                                  : recognition::GripperKind::kParallelJaw;
+  }
+  if (g.kind == recognition::GripperKind::kParallelJaw) {
+    if (!value.contains("width") || !value["width"].is_number() || !(value["width"].get<double>() > 0)) {
+      throw InputError(value.contains("width") ? field_at(where, "width") : where,
+                       "grasp " + g.name + ": 'width' must be a positive number (m)");
+    }
+    g.width = value["width"].get<double>();
+  }
   g.synthesised = value.value("synthesised", false);
   return g;
 }
@@ -81,8 +105,12 @@ Value grasp_to_value(const Grasp& g) {
   Value v{{"name", g.name},
           {"position", vector_value(g.p_BG)},
           {"approach", vector_value(g.approach_B)},
-          {"closing", vector_value(g.closing_B)},
-          {"width", rounded(g.width)}};
+          {"closing", vector_value(g.closing_B)}};
+  if (g.kind == recognition::GripperKind::kParallelJaw) v["width"] = rounded(g.width);
+  if (g.gripper != recognition::kDefaultGripper) {
+    v["gripper"] = g.gripper;
+    v["gripper-kind"] = recognition::gripper_kind_name(g.kind);
+  }
   if (g.synthesised) v["synthesised"] = true;
   return v;
 }

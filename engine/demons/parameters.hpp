@@ -8,6 +8,8 @@
 namespace apo::demons {
 
 using FingerGeometry = recognition::FingerGeometry;
+using Gripper = recognition::Gripper;
+using SuctionCup = recognition::SuctionCup;
 using PlanningParameters = recognition::Parameters;
 
 }  // namespace apo::demons

@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "engine/core/demand.hpp"
 #include "engine/core/input_error.hpp"
+#include "engine/demons/suction.hpp"
 #include "engine/frames/frame_loader.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/recognition/task_recognition.hpp"
@@ -187,8 +189,33 @@ std::vector<Grasp> candidate_grasps(const world::WorldObject& object, const Fing
   return out;
 }
 
+GripperCandidates gripper_candidates(const world::WorldObject& object,
+                                     const std::vector<std::string>& grippers,
+                                     const PlanningParameters& parameters) {
+  GripperCandidates out;
+  for (const std::string& name : grippers) {
+    const Gripper* gripper = parameters.gripper(name);
+    APO_DEMAND(gripper != nullptr,
+               "object_grippers gave gripper " + name + ", which the parameters do not have");
+    std::vector<Grasp> grasps;
+    std::string why_none = "no candidate grasp";
+    if (gripper->kind == recognition::GripperKind::kSuction) {
+      SuctionCandidates suction = suction_grasps(*object.polyhedron, *gripper);
+      grasps = std::move(suction.grasps);
+      why_none = suction.why_none;
+    } else {
+      grasps = candidate_grasps(object, gripper->fingers);
+      for (Grasp& g : grasps) g.gripper = gripper->name;
+    }
+    if (grasps.empty()) out.without.push_back({gripper->name, why_none});
+    out.grasps.insert(out.grasps.end(), grasps.begin(), grasps.end());
+  }
+  return out;
+}
+
 GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& candidates,
-                         const Eigen::Vector3d& approach_W, const PlanningParameters& parameters) {
+                         const Eigen::Vector3d& approach_W, const PlanningParameters& parameters,
+                         const std::vector<GripperWithout>& without) {
   GraspChoice choice;
   const world::WorldObject& object = task.object();
   const std::vector<Obstacle> post_obstacles = obstacles_of(*task.post, object.name);
@@ -199,31 +226,36 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
   const Eigen::Vector3d c_B = centre_of_mass(*object.polyhedron);
   const double radius = std::max(1e-6, 0.5 * object.polyhedron->box_B.diagonal().norm());
   const Eigen::Vector3d motion_W = -approach_W.normalized();
-  const FingerGeometry& fingers = parameters.fingers;
   const GraspEvaluation* best = nullptr;
   for (const Grasp& g : candidates) {
     GraspEvaluation e;
     e.grasp = g;
+    const Gripper* gripper = parameters.gripper(g.gripper);
+    APO_DEMAND(gripper != nullptr && gripper->kind == g.kind,
+               "grasp " + g.name + " names gripper " + g.gripper + ", which the parameters do not have");
+    const bool suction = gripper->kind == recognition::GripperKind::kSuction;
+    const char* part = suction ? "the suction cup" : "a finger";
     // The gripper must open that wide.
-    if (g.width < fingers.min_opening || g.width > fingers.max_opening) {
+    const FingerGeometry& fingers = gripper->fingers;
+    if (!suction && (g.width < fingers.min_opening || g.width > fingers.max_opening)) {
       e.why = "width " + fixed(g.width) + " m outside the gripper's opening [" + fixed(fingers.min_opening) +
               ", " + fixed(fingers.max_opening) + "] m";
       choice.evaluations.push_back(std::move(e));
       continue;
     }
-    // The fingers at every goal of the path and at the pick-up pose.
+    // The fingers or the cup at every goal of the path and at the pick-up pose.
     double clearance = 0.05;
     std::string collision;
     for (std::size_t i = 0; i < task.task_count() && collision.empty(); ++i) {
-      const FingerClearance f = check_fingers(g, fingers, task.end_stage(i).X_WB, post_obstacles);
+      const FingerClearance f = check_gripper(g, *gripper, task.end_stage(i).X_WB, post_obstacles);
       if (f.collides)
-        collision =
-            "a finger collides with " + f.obstacle + " at the goal of " + task.path.arcs[i]->task_model;
+        collision = std::string(part) + " collides with " + f.obstacle + " at the goal of " +
+                    task.path.arcs[i]->task_model;
       clearance = std::min(clearance, f.distance);
     }
     if (collision.empty() && pickup) {
-      const FingerClearance f = check_fingers(g, fingers, X_WB_pickup, pickup_obstacles);
-      if (f.collides) collision = "a finger collides with " + f.obstacle + " at the pick-up pose";
+      const FingerClearance f = check_gripper(g, *gripper, X_WB_pickup, pickup_obstacles);
+      if (f.collides) collision = std::string(part) + " collides with " + f.obstacle + " at the pick-up pose";
       clearance = std::min(clearance, f.distance);
     }
     if (!collision.empty()) {
@@ -242,18 +274,50 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
             " mm) + 0.2*centring " + fixed(e.centring);
     choice.evaluations.push_back(std::move(e));
   }
+  // The grippers in the order of the candidates (the object frame's preference): the first with a
+  // feasible candidate holds the object; the best of its candidates is chosen.
+  std::vector<std::string> grippers;
+  for (const Grasp& g : candidates) {
+    if (std::find(grippers.begin(), grippers.end(), g.gripper) == grippers.end())
+      grippers.push_back(g.gripper);
+  }
+  std::string holder;
+  for (const std::string& name : grippers) {
+    for (const GraspEvaluation& e : choice.evaluations) {
+      if (holder.empty() && e.feasible && e.grasp.gripper == name) holder = name;
+    }
+  }
   std::vector<std::optional<double>> scores;
   for (const GraspEvaluation& e : choice.evaluations)
-    scores.push_back(e.feasible ? std::optional(e.score) : std::nullopt);
+    scores.push_back(e.feasible && e.grasp.gripper == holder ? std::optional(e.score) : std::nullopt);
   const BestGrasp chosen = best_grasp(scores);
   if (chosen.best >= 0) best = &choice.evaluations[static_cast<std::size_t>(chosen.best)];
   choice.tied = chosen.tied;
   if (best == nullptr) {
-    choice.explanation =
-        "no grasp of " + object.name + " is feasible (" + std::to_string(candidates.size()) + " candidate(s)";
-    for (const GraspEvaluation& e : choice.evaluations)
-      choice.explanation += "; " + e.grasp.name + ": " + e.why;
-    choice.explanation += ")";
+    choice.explanation = "no grasp of " + object.name + " is feasible";
+    // One gripper: its candidates as before grippers were frames; several: each gripper's reasons.
+    const bool one = grippers.size() + without.size() <= 1;
+    auto reasons = [&](const std::string& name) {
+      std::size_t count = 0;
+      std::string out;
+      for (const GraspEvaluation& e : choice.evaluations) {
+        if (e.grasp.gripper != name) continue;
+        ++count;
+        out += "; " + e.grasp.name + ": " + e.why;
+      }
+      return std::to_string(count) + " candidate(s)" + out;
+    };
+    if (one && without.empty()) {
+      choice.explanation +=
+          " (" + (grippers.empty() ? std::string("0 candidate(s)") : reasons(grippers.front())) + ")";
+    } else {
+      std::string groups;
+      for (const std::string& name : grippers)
+        groups += std::string(groups.empty() ? "" : "; ") + "with " + name + " (" + reasons(name) + ")";
+      for (const GripperWithout& w : without)
+        groups += std::string(groups.empty() ? "" : "; ") + "with " + w.gripper + " (" + w.why + ")";
+      choice.explanation += ": " + groups;
+    }
     return choice;
   }
   choice.found = true;

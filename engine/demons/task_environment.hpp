@@ -80,6 +80,12 @@ ObservedTask observed_task(recognition::Recognition recognition, const world::Wo
 /// The obstacles of a world: every object but `except`.
 std::vector<Obstacle> obstacles_of(const world::World& world, const std::string& except);
 
+/// A fitting gripper that has no candidate on an object at all, and why.
+struct GripperWithout {
+  std::string gripper;
+  std::string why;
+};
+
 /// A grasp candidate as evaluated by choose_grasp().
 struct GraspEvaluation {
   Grasp grasp;
@@ -100,16 +106,32 @@ struct GraspChoice {
   std::string explanation;
 };
 
-/// The grasp evaluation function. A candidate is infeasible when its width is outside the gripper's
-/// opening or a finger collides (FCL) with the environment at any of the goal configurations of the
-/// path (post world) or at the pick-up pose (warehouse; not checked when it is unknown, as for `apo
-/// recognize`, which has no warehouse). A feasible one scores
+/// The grasp evaluation function. Each candidate is checked with its own gripper (`grasp.gripper`, one of
+/// `parameters.grippers`). A candidate is infeasible when its width is outside a parallel jaw's opening or
+/// a finger, or the suction cup and its stem, collides (FCL) with the environment at any of the goal
+/// configurations of the path (post world) or at the pick-up pose (warehouse; not checked when it is unknown,
+/// as for `apo recognize`, which has no warehouse). A feasible one scores
 ///   0.5 * alignment + 0.3 * min(1, clearance / 0.02 m) + 0.2 * centring
 /// where alignment is the cosine between the gripper's approach at the final goal and the object's
 /// final motion (the opposite of the last task's approach direction `approach_W`), so that the gripper
-/// pushes from behind; ties (best_grasp) go to the first candidate in order.
+/// pushes from behind; ties (best_grasp) go to the first candidate in order. The candidates come grouped by
+/// gripper in the object frame's order of preference: only the first gripper with a feasible candidate
+/// competes. When none is feasible the sentence lists every candidate's reason; with more than one gripper
+/// (candidates' or `without`'s), grouped by gripper, with the reason of each gripper in `without`.
 GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& candidates,
-                         const Eigen::Vector3d& approach_W, const PlanningParameters& parameters);
+                         const Eigen::Vector3d& approach_W, const PlanningParameters& parameters,
+                         const std::vector<GripperWithout>& without = {});
+
+/// The candidates of every gripper of `grippers` (names of `parameters.grippers`, in preference order)
+/// on `object`: a parallel jaw's candidate_grasps(), a suction gripper's suction_grasps() (suction.hpp),
+/// each naming its gripper, grouped by gripper in that order; the grippers left without one in `without`.
+struct GripperCandidates {
+  std::vector<Grasp> grasps;
+  std::vector<GripperWithout> without;
+};
+GripperCandidates gripper_candidates(const world::WorldObject& object,
+                                     const std::vector<std::string>& grippers,
+                                     const PlanningParameters& parameters);
 
 /// The candidate grasps of the manipulated object: its model's `grasps`, or for an object given by
 /// `mesh:` without any, synthesise_grasps(). Throws std::invalid_argument for a malformed grasp.

@@ -4,7 +4,7 @@
 apo_module(geometry
   SOURCES relation.cpp sweep.cpp
     pose.cpp mesh.cpp broad_phase.cpp coarse_surface.cpp polyhedron.cpp penetration.cpp contact.cpp
-    pose_correction.cpp planar_face.cpp
+    pose_correction.cpp planar_face.cpp inscribed_circle.cpp
   DEPS apo::frames Eigen3::Eigen)
 target_link_libraries(apo_geometry PRIVATE assimp::assimp fcl Boost::boost)
 # Boost.Geometry's templates trip GCC 12's -Wmaybe-uninitialized (false positives inside boost/).

@@ -78,8 +78,14 @@ struct TextLine {
         << i.until.value_or("goal");
   }
   void operator()(const GraspCommand& g) const {
-    out << " " << g.object << " with " << g.grasp.value("name", std::string("?")) << ", width "
-        << num(g.grasp.value("width", 0.0), "%.3f") << " m";
+    out << " " << g.object << " with " << g.grasp.value("name", std::string("?"));
+    // A suction grasp has no width; a grasp of another gripper than the default names it.
+    if (g.grasp.value("gripper-kind", std::string()) == "suction") {
+      out << ", suction cup of " << g.grasp.value("gripper", std::string("?"));
+      return;
+    }
+    out << ", width " << num(g.grasp.value("width", 0.0), "%.3f") << " m";
+    if (g.grasp.contains("gripper")) out << ", gripper " << g.grasp.value("gripper", std::string("?"));
   }
   void operator()(const ReleaseCommand& r) const { out << " " << r.object; }
 };
@@ -158,12 +164,24 @@ std::pair<std::string, std::string> ur_compliance(const std::optional<Compliance
   return {"p[0, 0, 0, 0, 0, 0]", "[0, 0, 0, 0, 0, 0]"};
 }
 
-// The URScript lines of each command of task `t`, whose grasp is X_BG.
+// The tool output that holds a part: 0 closes the parallel jaw, 1 opens the suction valve
+// (docs/authoring.md).
+constexpr int kJawOutput = 0;
+constexpr int kSuctionOutput = 1;
+
+// The URScript lines of each command of task `t`, whose grasp is `grasp` (X_BG).
 struct UrLines {
   std::ostream& out;
   const Command& c;
   const ProgramTask& t;
+  const demons::Grasp& grasp;
   const Eigen::Isometry3d& X_BG;
+
+  bool suction() const { return grasp.kind == recognition::GripperKind::kSuction; }
+  // " (gripper NAME)" for a grasp of another gripper than the default one.
+  std::string which() const {
+    return grasp.gripper == recognition::kDefaultGripper ? "" : " (gripper " + grasp.gripper + ")";
+  }
 
   std::string tool(const Eigen::Isometry3d& X_WB) const { return ur_pose(X_WB * X_BG); }
 
@@ -184,14 +202,24 @@ struct UrLines {
   void operator()(const AlignCommand& a) const { compliant(a.X_WB_to, a.comply, nullptr); }
   void operator()(const InsertCommand& i) const { compliant(i.X_WB_to, i.comply, &i.direction_W); }
   void operator()(const GraspCommand& g) const {
-    out << "  set_tool_digital_out(0, False)  # open\n"
+    if (suction()) {
+      // The jaw output stays off: the suction gripper is mounted, the valve holds the part.
+      out << "  set_tool_digital_out(" << kSuctionOutput << ", False)  # suction off" << which() << "\n"
+          << "  movel(" << tool(slot_pose(t, "entry-configuration")) << ", " << ur_av(c) << ")\n"
+          << "  set_tool_digital_out(" << kSuctionOutput << ", True)  # suction on, the cup seals on "
+          << g.object << "\n"
+          << "  sleep(0.5)\n";
+      return;
+    }
+    out << "  set_tool_digital_out(" << kJawOutput << ", False)  # open" << which() << "\n"
         << "  movel(" << tool(slot_pose(t, "entry-configuration")) << ", " << ur_av(c) << ")\n"
-        << "  set_tool_digital_out(0, True)  # close on " << g.object << ", width "
+        << "  set_tool_digital_out(" << kJawOutput << ", True)  # close on " << g.object << ", width "
         << num(g.grasp.value("width", 0.0), "%.3f") << " m\n"
         << "  sleep(0.5)\n";
   }
   void operator()(const ReleaseCommand& r) const {
-    out << "  set_tool_digital_out(0, False)  # release " << r.object << "\n"
+    out << "  set_tool_digital_out(" << (suction() ? kSuctionOutput : kJawOutput) << ", False)  # "
+        << (suction() ? "suction off, " : "") << "release " << r.object << "\n"
         << "  sleep(0.5)\n";
   }
 
@@ -268,13 +296,14 @@ std::string export_urscript(const Program& program) {
     if (!t.slots.contains("grasp") || !t.slots["grasp"].is_object()) {
       throw InputError(t.where, "task " + t.instance + " has no grasp: URScript needs the tool pose");
     }
-    Eigen::Isometry3d X_BG;
+    demons::Grasp grasp;
     try {
-      X_BG = demons::grasp_from_value(t.slots["grasp"]).X_BG();
+      grasp = demons::grasp_from_value(t.slots["grasp"]);
     } catch (const InputError& e) {
       throw InputError(t.where, "task " + t.instance + ": " + e.message());
     }
-    for (const Command& c : t.commands) std::visit(UrLines{out, c, t, X_BG}, c.motion);
+    const Eigen::Isometry3d X_BG = grasp.X_BG();
+    for (const Command& c : t.commands) std::visit(UrLines{out, c, t, grasp, X_BG}, c.motion);
   }
   out << "end\n"
       << "apo_program()\n";

@@ -8,6 +8,7 @@
 #include <optional>
 #include <variant>
 
+#include "engine/core/demand.hpp"
 #include "engine/demons/finger_check.hpp"
 #include "engine/demons/grasp.hpp"
 #include "engine/demons/pose_value.hpp"
@@ -186,11 +187,39 @@ class Replayer {
       if (static_cast<int>(i) != held_)
         obstacles.push_back({scene_[i].name, scene_[i].polyhedron, scene_[i].X_WB});
     }
-    const demons::FingerClearance f = demons::check_fingers(
-        *grasp, params_.fingers, scene_[static_cast<std::size_t>(held_)].X_WB, obstacles, 0.01);
+    const demons::Gripper* gripper = params_.gripper(grasp->gripper);
+    APO_DEMAND(gripper != nullptr, "the replay's grasp names an unknown gripper " + grasp->gripper);
+    const demons::FingerClearance f = demons::check_gripper(
+        *grasp, *gripper, scene_[static_cast<std::size_t>(held_)].X_WB, obstacles, 0.01);
     if (!f.collides) return true;
-    *why = "a finger of grasp " + grasp->name + " collides with " + f.obstacle;
+    *why = std::string(gripper->kind == recognition::GripperKind::kSuction ? "the suction cup" : "a finger") +
+           " of grasp " + grasp->name + " collides with " + f.obstacle;
     return false;
+  }
+
+  // The grasp value `value` of a program, read at `where`: its gripper must be one of the knowledge
+  // base's, of the kind the program says.
+  demons::Grasp program_grasp(const frames::Value& value, const SourceLocation& where,
+                              const std::string& owner) const {
+    demons::Grasp g;
+    try {
+      g = demons::grasp_from_value(value);
+    } catch (const InputError& e) {
+      throw InputError(where, owner + ": " + e.message());
+    }
+    const demons::Gripper* gripper = params_.gripper(g.gripper);
+    if (gripper == nullptr) {
+      std::string known;
+      for (const demons::Gripper& k : params_.grippers) known += (known.empty() ? "" : ", ") + k.name;
+      throw InputError(where, owner + ": grasp " + g.name + " names gripper '" + g.gripper +
+                                  "', which the knowledge base does not have (its grippers: " + known + ")");
+    }
+    if (gripper->kind != g.kind) {
+      throw InputError(where, owner + ": grasp " + g.name + " says gripper " + g.gripper + " is " +
+                                  recognition::gripper_kind_name(g.kind) + ", but the knowledge base's is " +
+                                  recognition::gripper_kind_name(gripper->kind));
+    }
+    return g;
   }
 
   // The relation of `self` with its environment.
@@ -319,7 +348,11 @@ bool Replayer::perform(ReplayResult& r, const Step& step) {
 bool Replayer::perform(ReplayResult& r, const Step& step, const GraspCommand& g) {
   const int index = find(g.object);
   if (index < 0) return fail(r, step.label, "no object " + g.object + " in the scene");
+  const std::optional<demons::Grasp> grasp = program_grasp(g.grasp, step.where, step.label);
   held_ = index;
+  // The gripper closes (or the cup seals) where the object is: it must be clear of everything else there.
+  std::string why;
+  if (!fingers_clear(grasp, &why)) return fail(r, step.label, why + " where it takes hold");
   r.log.push_back(step.label + ": holding " + scene_[static_cast<std::size_t>(index)].name);
   return true;
 }
@@ -464,11 +497,7 @@ ReplayResult Replayer::run(const Program& program) {
     current_task_ = &t;
     grasp_.reset();
     if (t.slots.contains("grasp") && t.slots["grasp"].is_object()) {
-      try {
-        grasp_ = demons::grasp_from_value(t.slots["grasp"]);
-      } catch (const InputError& e) {
-        throw InputError(t.where, "task " + t.instance + ": " + e.message());
-      }
+      grasp_ = program_grasp(t.slots["grasp"], t.where, "task " + t.instance);
     }
     for (std::size_t ci = 0; ci < t.commands.size(); ++ci) {
       const Command& c = t.commands[ci];

@@ -16,8 +16,9 @@
 // without them is malformed. A move's speed and acceleration, a guarded move's contact-force and an
 // align's or insert's force-limit beyond the push of its correction are checked but not otherwise used:
 // replay is kinematic, contact is geometric.
-// Every motion must start where the object is (within the pose-change tolerance), and the fingers of the
-// task's grasp must be clear of the environment where each motion ends. After the tasks of each
+// Every motion must start where the object is (within the pose-change tolerance), and the gripper of the
+// task's grasp (its fingers, or its suction cup and stem: demons/finger_check.hpp) must be clear of the
+// environment where each motion ends and where a grasp command takes hold. After the tasks of each
 // observation, the object they moved must be within tolerance of its observed pose and in the observed
 // relation; at the end every object must be where the last observation has it.
 #pragma once
@@ -51,7 +52,8 @@ struct ReplayResult {
 
 /// Replays `program` on `demonstration`. Throws apo::InputError (at the command) for a command that is
 /// malformed: an unknown command, a field of the wrong type, a pose or direction that does not parse, a
-/// position outside the workspace, a max-distance that is not a positive number within the workspace,
+/// position outside the workspace, a max-distance that is not a positive number within the workspace, a
+/// grasp naming a gripper the parameters do not have (or of another kind than theirs),
 /// or a motion parameter that is missing, not positive or not finite.
 ReplayResult replay(const Program& program, const Demonstration& demonstration,
                     const demons::PlanningParameters& parameters);

@@ -27,7 +27,7 @@ std::string read(const std::string& path) {
 }
 
 const char* const kExamples[] = {"paper",      "corner",        "channel", "plates",
-                                 "blind-hole", "stepped-holes", "fragile"};
+                                 "blind-hole", "stepped-holes", "fragile", "corner-suction"};
 
 // Every example plans, its program equals the golden file exactly, and it replays. Set
 // APO_UPDATE_GOLDEN=1 to rewrite the golden files after a reviewed change.
@@ -50,6 +50,7 @@ TEST(Planner, ExamplesFollowTheDocumentedPaths) {
   const std::map<std::string, std::vector<std::vector<std::string>>> expected{
       {"paper", {{"S-to-A"}, {"S-to-A"}, {"S-to-E"}}},
       {"corner", {{"S-to-A", "A-to-C", "C-to-F"}}},
+      {"corner-suction", {{"S-to-A", "A-to-C", "C-to-F"}}},
       {"channel", {{"S-to-B", "B-to-D"}, {"S-to-B", "B-to-D", "D-to-G"}}},
       {"plates", {{"S-to-A", "A-to-B"}}},
       {"blind-hole", {{"S-to-E", "E-to-H"}}},
