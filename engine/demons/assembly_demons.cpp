@@ -407,14 +407,19 @@ void add_grasp_demons(frames::DemonRegistry& registry) {
       {"select-grasp",
        {{"goal", true, "the goal configuration (read so that it is filled first)", "pose"},
         {"approach", true, "the approach direction of the task, in the world", "direction"}},
-       "the object's candidate grasps (or, for an object given by `mesh:` with none, grasps "
-       "synthesised from pairs of opposite parallel faces), placed at the goal and at the pick-up "
-       "pose in the warehouse, fingers collision-checked with FCL against the environment; the best "
-       "by the documented evaluation function, chosen once per object; scores within 1e-9 of the best "
-       "tie, and the first tied candidate in order (the frame's list, synthesised ones by name) is "
-       "taken, the tie recorded in the trace",
+       "the candidates of every gripper the object frame's `grippers` lists (default standard-jaw), "
+       "in that order: a parallel jaw's are the object's grasps (or, for an object given by `mesh:` "
+       "with none, grasps synthesised from pairs of opposite parallel faces), a suction gripper's one "
+       "per planar face whose area and inscribed circle take the cup, centred there; each placed at "
+       "the goal and at the pick-up pose in the warehouse, fingers or cup and stem collision-checked "
+       "with FCL against the environment; the best of the first gripper with a feasible one by the "
+       "documented evaluation function, chosen once per object; scores within 1e-9 of the best tie, "
+       "and the first tied candidate in order (the frame's list, synthesised ones by name) is taken, "
+       "the tie recorded in the trace; no feasible grasp gives each gripper's reasons",
        select_grasp,
-       {"grasp", "the chosen grasp: {name, position, approach, closing, width} in the object"}});
+       {"grasp",
+        "the chosen grasp: {name, position, approach, closing, width} in the object, with "
+        "{gripper, gripper-kind} unless it is standard-jaw's (a suction grasp has no width)"}});
   registry.add({"same-grasp",
                 {},
                 "the grasp chosen by the assembly tasks of the same object, so that the object is held once "

@@ -573,4 +573,47 @@ TEST(KbCommand, CheckWarnsOfAnUnconditionalSiblingOfAConditionalVariant) {
       << r.err;
 }
 
+// A gripper frame with an impossible size, and one whose opening range is empty: `kb check` refuses each
+// at its value's file:line:col and exits 2; `apo plan` refuses the same knowledge base.
+TEST(KbCommand, CheckRefusesAGripperWithANegativeSizeOrMinOpeningAboveMaxAtFileLineColumn) {
+  const apo::testing::ShippedKbCopy copy("gripper-sizes");
+  const auto [line, column] = copy.edit("grippers.yaml", "cup-radius: 0.015", "cup-radius: -0.015");
+  ASSERT_GT(line, 0);
+  const auto [min_line, min_column] = copy.edit("grippers.yaml", "min-opening: 0.005", "min-opening: 0.5");
+  ASSERT_GT(min_line, 0);
+  const std::string file = copy.kb() + "/grippers.yaml";
+  const auto r = run_apo({"kb", "check", "--kb", copy.kb()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(
+      r.err.find(file + ":" + std::to_string(line) + ":" + std::to_string(column + 12) +
+                 ": gripper standard-suction: slot 'cup-radius' must be a finite number above 0 (m), got "
+                 "-0.015"),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(
+      r.err.find(file + ":" + std::to_string(min_line) + ":" + std::to_string(min_column + 13) +
+                 ": gripper standard-jaw: slot 'min-opening' must not exceed max-opening (0.12 m), got 0.5"),
+      std::string::npos)
+      << r.err;
+  const auto plan = run_apo(
+      {"plan", std::string(APO_SOURCE_DIR) + "/examples/corner/demonstration.yaml", "--kb", copy.kb()});
+  EXPECT_EQ(plan.exit_code, 2) << plan.err;
+  EXPECT_NE(plan.err.find(file + ":"), std::string::npos) << plan.err;
+}
+
+TEST(KbCommand, CheckRefusesAnObjectListingAGripperThatDoesNotExist) {
+  const apo::testing::ShippedKbCopy copy("gripper-names");
+  const auto [line, column] =
+      copy.edit("objects/cube.yaml", "[standard-jaw, standard-suction]", "[standard-jaw, vacuum]");
+  ASSERT_GT(line, 0);
+  const auto r = run_apo({"kb", "check", "--kb", copy.kb()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(
+      r.err.find(copy.kb() + "/objects/cube.yaml:" + std::to_string(line) + ":" + std::to_string(column) +
+                 ": object cube: slot 'grippers' names \"vacuum\", which is no gripper"),
+      std::string::npos)
+      << r.err;
+}
+
 }  // namespace

@@ -96,4 +96,38 @@ TEST(ReplayCommand, ProgramThatIsNotARegularFileIsBadInput) {
   EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
 }
 
+// The suction example's program with its gripper renamed: a gripper the knowledge base lacks is bad input
+// at the task that names it (its map, line 4 column 5 of the golden file's layout), and nothing is
+// replayed; a gripper said to be of the wrong kind likewise.
+TEST(ReplayCommand, GraspNamingAnUnknownGripperIsBadInputAtFileLineColumn) {
+  const apo::testing::ScratchFolder scratch("replay-gripper");
+  std::string text = apo::testing::read_text(kExamples + "corner-suction/expected/program.json");
+  ASSERT_EQ(text.find("    {\n      \"commands\""), text.find("\n    {") + 1);  // The first task at 4:5.
+  for (std::size_t at = text.find("\"standard-suction\""); at != std::string::npos;
+       at = text.find("\"standard-suction\"", at))
+    text.replace(at, std::string("\"standard-suction\"").size(), "\"standard-vacuum\"");
+  const fs::path file = scratch.write("program.json", text);
+  const auto r = run_apo({"replay", file.string(), kExamples + "corner-suction/demonstration.yaml"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find(file.string() + ":4:5: task A-to-S#1: grasp suction-face-1 names gripper "
+                                       "'standard-vacuum', which the knowledge base does not have (its "
+                                       "grippers: standard-jaw, standard-suction)"),
+            std::string::npos)
+      << r.err;
+  std::string jaw = apo::testing::read_text(kExamples + "corner-suction/expected/program.json");
+  for (std::size_t at = jaw.find("\"gripper-kind\": \"suction\""); at != std::string::npos;
+       at = jaw.find("\"gripper-kind\": \"suction\"", at))
+    jaw.replace(at, std::string("\"gripper-kind\": \"suction\"").size(),
+                "\"gripper-kind\": \"parallel-jaw\", \"width\": 0.04");
+  const fs::path kind = scratch.write("kind.json", jaw);
+  const auto k = run_apo({"replay", kind.string(), kExamples + "corner-suction/demonstration.yaml"});
+  EXPECT_EQ(k.exit_code, 2) << k.err;
+  EXPECT_NE(
+      k.err.find(kind.string() + ":4:5: task A-to-S#1: grasp suction-face-1 says gripper standard-suction "
+                                 "is parallel-jaw, but the knowledge base's is suction"),
+      std::string::npos)
+      << k.err;
+}
+
 }  // namespace

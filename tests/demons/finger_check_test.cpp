@@ -94,5 +94,50 @@ TEST(FingerCheck, FingerBoxesSitOutsideThePads) {
   EXPECT_TRUE(boxes.size.isApprox(Eigen::Vector3d(0.01, 0.02, 0.04)));
 }
 
+// A suction grasp on the cube's top face: the cup (r = 15 mm) and stem (60 mm) are the cylinder
+// x^2 + y^2 <= 0.015^2, z in [0.041, 0.101] (1 mm of lip above the face at z = 0.04).
+Grasp top_suction() {
+  Grasp g;
+  g.name = "suction-face-top";
+  g.gripper = "cup";
+  g.kind = recognition::GripperKind::kSuction;
+  g.p_BG = {0, 0, 0.04};
+  g.approach_B = {0, 0, -1};
+  g.closing_B = {1, 0, 0};
+  return g;
+}
+
+TEST(FingerCheck, TheCupAndStemAreACylinderOnTheApproachAxisAboveTheLip) {
+  const auto cube = geometry::load_polyhedron(std::string(APO_SOURCE_DIR) + "/models/cube.obj");
+  const SuctionCup cup;  // 15 mm radius, 60 mm stem.
+  auto at = [&](double x, double z) {
+    const std::vector<Obstacle> obstacles{{"cube2", cube, Eigen::Isometry3d(Eigen::Translation3d(x, 0, z))}};
+    return check_cup(top_suction(), cup, Eigen::Isometry3d::Identity(), obstacles);
+  };
+  // Above the stem's end (0.101) by 19 mm; then its bottom at 0.09, inside the stem.
+  EXPECT_FALSE(at(0.0, 0.12).collides);
+  EXPECT_NEAR(at(0.0, 0.12).distance, 0.019, 1e-6);
+  EXPECT_TRUE(at(0.0, 0.09).collides);
+  EXPECT_EQ(at(0.0, 0.09).obstacle, "cube2");
+  // Beside the stem: the obstacle's -x face 5 mm beyond the cup's rim, then 5 mm inside it.
+  EXPECT_NEAR(at(0.04, 0.05).distance, 0.005, 1e-6);
+  EXPECT_TRUE(at(0.03, 0.05).collides);
+  // A neighbour flush with the face the cup seals on, right under the rim: the lip keeps 1 mm.
+  const FingerClearance beside = at(0.03, 0.0);  // Top at z = 0.04, reaching 5 mm under the rim.
+  EXPECT_FALSE(beside.collides);
+  EXPECT_NEAR(beside.distance, 0.001, 1e-6);
+}
+
+TEST(FingerCheck, CheckGripperChecksTheCupOfASuctionGripperAndTheFingersOfAJaw) {
+  const auto cube = geometry::load_polyhedron(std::string(APO_SOURCE_DIR) + "/models/cube.obj");
+  // An obstacle 0.06 m above the cube's top: in the stem (to 0.101), clear of the fingers (to 0.065).
+  const std::vector<Obstacle> obstacles{{"cube2", cube, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.07))}};
+  Gripper suction;
+  suction.kind = recognition::GripperKind::kSuction;
+  EXPECT_TRUE(check_gripper(top_suction(), suction, Eigen::Isometry3d::Identity(), obstacles).collides);
+  const Gripper jaw;  // The default parallel jaw.
+  EXPECT_FALSE(check_gripper(top_grasp(), jaw, Eigen::Isometry3d::Identity(), obstacles).collides);
+}
+
 }  // namespace
 }  // namespace apo::demons

@@ -14,3 +14,5 @@ apo_test(contact_test SOURCES contact_test.cpp DEPS apo::geometry)
 apo_test(pose_correction_test SOURCES pose_correction_test.cpp DEPS apo::geometry)
 apo_test(angle_test SOURCES angle_test.cpp DEPS apo::geometry)
 apo_test(planar_face_test SOURCES planar_face_test.cpp DEPS apo::geometry)
+apo_test(inscribed_circle_test SOURCES inscribed_circle_test.cpp DEPS apo::geometry Boost::boost)
+target_compile_options(inscribed_circle_test PRIVATE -Wno-maybe-uninitialized)  # Boost.Geometry false positives

@@ -98,5 +98,65 @@ TEST(Exporters, UrscriptNeedsAGrasp) {
   EXPECT_THROW(export_urscript(p), InputError);
 }
 
+// one_move() held by the suction cup on the cube's top face, with a grasp and a release command.
+Program one_suction_move() {
+  Program p = one_move();
+  ProgramTask& t = p.tasks[0];
+  t.slots["grasp"] = frames::Value::parse(
+      R"({"name": "suction-face-5", "gripper": "standard-suction", "gripper-kind": "suction", "position": [0, 0, 0.04],)"
+      R"( "approach": [0, 0, -1], "closing": [1, 0, 0]})");
+  t.commands.insert(t.commands.begin(), command_from_value(frames::Value{{"command", "grasp"},
+                                                                         {"object", "cube1"},
+                                                                         {"grasp", t.slots["grasp"]},
+                                                                         {"speed", 0.2},
+                                                                         {"acceleration", 0.5}},
+                                                           "grasp", {}));
+  t.commands.push_back(Command{ReleaseCommand{"cube1"}, {}});
+  return p;
+}
+
+TEST(Exporters, UrscriptSwitchesTheSuctionValveNotTheJawForASuctionGrasp) {
+  const std::string script = export_urscript(one_suction_move());
+  EXPECT_NE(script.find("  set_tool_digital_out(1, False)  # suction off (gripper standard-suction)\n"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("  set_tool_digital_out(1, True)  # suction on, the cup seals on cube1\n"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("  set_tool_digital_out(1, False)  # suction off, release cube1\n"),
+            std::string::npos)
+      << script;
+  EXPECT_EQ(script.find("set_tool_digital_out(0"), std::string::npos) << script;
+  // The tool sits on the face (z = 0.04 above the cube's origin), pointing down.
+  EXPECT_NE(script.find("movel(p[0.000000, 0.000000, 0.040000, 3.141593, 0.000000, 0.000000]"),
+            std::string::npos)
+      << script;
+}
+
+TEST(Exporters, UrscriptClosesTheJawOnOutputZeroForAParallelJawGrasp) {
+  Program p = one_suction_move();
+  p.tasks[0].slots["grasp"] = one_move().tasks[0].slots["grasp"];
+  p.tasks[0].commands[0] = command_from_value(frames::Value{{"command", "grasp"},
+                                                            {"object", "cube1"},
+                                                            {"grasp", p.tasks[0].slots["grasp"]},
+                                                            {"speed", 0.2},
+                                                            {"acceleration", 0.5}},
+                                              "grasp", {});
+  const std::string script = export_urscript(p);
+  EXPECT_NE(script.find("  set_tool_digital_out(0, False)  # open\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("  set_tool_digital_out(0, True)  # close on cube1, width 0.040 m\n"),
+            std::string::npos)
+      << script;
+  EXPECT_NE(script.find("  set_tool_digital_out(0, False)  # release cube1\n"), std::string::npos) << script;
+  EXPECT_EQ(script.find("set_tool_digital_out(1"), std::string::npos) << script;
+}
+
+TEST(Exporters, TextNamesTheSuctionCupOfASuctionGrasp) {
+  const std::string text = export_text(one_suction_move());
+  EXPECT_NE(text.find("  grasp cube1 with suction-face-5, suction cup of standard-suction\n"),
+            std::string::npos)
+      << text;
+}
+
 }  // namespace
 }  // namespace apo::planning

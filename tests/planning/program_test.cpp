@@ -221,6 +221,40 @@ TEST(Program, UnknownCommandIsAnInputErrorAtTheCommand) {
       << far.what();
 }
 
+// A grasp command holding by suction: the gripper and its kind come back as written, and a grasp with
+// a gripper but no kind, or a kind no gripper has, is refused at the command.
+const char* const kSuctionGrasp =
+    R"({"command": "grasp", "object": "c", "grasp": {"name": "suction-face-1", "gripper": "standard-suction",)"
+    R"( "gripper-kind": "suction", "position": [0.02, 0.0, 0.02], "approach": [-1.0, 0.0, 0.0],)"
+    R"( "closing": [0.0, 0.0, -1.0], "synthesised": true}, "speed": 0.2, "acceleration": 0.5})";
+
+TEST(Program, SuctionGraspRoundTripsWithItsGripper) {
+  const Program p = parse_program(one_task(kSuctionGrasp), "p.json");
+  ASSERT_EQ(p.tasks.size(), 1u);
+  const frames::Value json = program_to_json(p);
+  EXPECT_EQ(program_to_json(parse_program(json.dump(2), "q.json")), json);
+  const frames::Value& grasp = json["tasks"][0]["commands"][0]["grasp"];
+  EXPECT_EQ(grasp["gripper"], "standard-suction");
+  EXPECT_EQ(grasp["gripper-kind"], "suction");
+  EXPECT_FALSE(grasp.contains("width"));
+}
+
+TEST(Program, GraspWithAGripperButNoKindOrAnUnknownKindIsRefusedAtTheCommand) {
+  std::string no_kind = kSuctionGrasp;
+  no_kind.replace(no_kind.find(R"( "gripper-kind": "suction",)"),
+                  std::string(R"( "gripper-kind": "suction",)").size(), "");
+  const InputError e = error_of(one_task(no_kind));
+  EXPECT_EQ(e.where().line, 4);
+  EXPECT_NE(e.message().find("'gripper' and 'gripper-kind' go together"), std::string::npos) << e.message();
+  std::string magnet = kSuctionGrasp;
+  magnet.replace(magnet.find("\"suction\","), std::string("\"suction\",").size(), "\"magnet\",");
+  const InputError m = error_of(one_task(magnet));
+  EXPECT_EQ(m.where().line, 4);
+  EXPECT_NE(m.message().find("'gripper-kind' must be parallel-jaw or suction, got \"magnet\""),
+            std::string::npos)
+      << m.message();
+}
+
 // The same program written in block YAML reads as its JSON does (a program in YAML stays supported).
 TEST(Program, YamlProgramReadsLikeItsJson) {
   const std::string yaml =
