@@ -1,6 +1,7 @@
-# The abstract object model. Every object frame names its mesh (relative to the frame file) and its
-# candidate grasps in the object's own frame, metres: `position` is the point midway between the finger
-# pads, `approach` the unit direction in which the gripper moves onto the object, `closing` the unit
+# The abstract object model. Every object frame names its mesh (relative to the frame file), the grippers
+# that fit it (kb/grippers.yaml) and its candidate parallel-jaw grasps in the object's own frame, metres (a
+# suction gripper's are found on the mesh's planar faces): `position` is the point midway between the
+# finger pads, `approach` the unit direction in which the gripper moves onto the object, `closing` the unit
 # direction along which the fingers close, `width` the opening across the object at the pads.
 frame: polyhedral-object
 doc: A rigid polyhedral object with a mesh and candidate grasps.
