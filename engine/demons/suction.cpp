@@ -25,10 +25,10 @@ SuctionCandidates suction_grasps(const geometry::Polyhedron& poly, const Gripper
   for (std::size_t k = 0; k < poly.faces.size(); ++k) {
     const geometry::PlanarFace& face = poly.faces[k];
     largest = std::max(largest, face.area);
-    if (face.area < gripper.cup.min_area) continue;
-    const geometry::InscribedCircle circle = geometry::inscribed_circle(face);
-    widest = std::max(widest, circle.radius);
-    if (circle.radius < gripper.cup.radius) continue;
+    geometry::InscribedCircle circle;
+    const bool holds = recognition::holds_cup(face, gripper.cup, &circle);
+    if (face.area >= gripper.cup.min_area) widest = std::max(widest, circle.radius);
+    if (!holds) continue;
     Grasp g;
     g.name = "suction-face-" + std::to_string(k);
     g.gripper = gripper.name;

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+
+#include "engine/geometry/polyhedron.hpp"
+#include "engine/world/kb_models.hpp"
 
 namespace apo::recognition {
 
@@ -135,6 +139,13 @@ std::vector<std::string> object_grippers(const frames::KnowledgeBase& kb, const 
   return out;
 }
 
+bool holds_cup(const geometry::PlanarFace& face, const SuctionCup& cup, geometry::InscribedCircle* circle) {
+  if (face.area < cup.min_area) return false;
+  const geometry::InscribedCircle c = geometry::inscribed_circle(face);
+  if (circle != nullptr) *circle = c;
+  return c.radius >= cup.radius;
+}
+
 std::vector<frames::Diagnostic> gripper_diagnostics(const frames::KnowledgeBase& kb) {
   std::vector<frames::Diagnostic> out;
   auto error = [&out](const InputError& e) {
@@ -164,6 +175,47 @@ std::vector<frames::Diagnostic> gripper_diagnostics(const frames::KnowledgeBase&
       (void)object_grippers(kb, f->name(), grippers);
     } catch (const InputError& e) {
       error(e);
+    }
+  }
+  // A suction gripper an object lists must fit some face of the object's mesh.
+  const world::ModelResolver resolve = world::kb_model_resolver(kb);
+  for (const frames::Frame* f : kb.frames()) {
+    if (f->is_abstract() || f->static_value("mesh") == nullptr) continue;
+    std::vector<std::string> names;
+    std::shared_ptr<const geometry::Polyhedron> mesh;
+    try {
+      names = object_grippers(kb, f->name(), grippers);
+    } catch (const InputError&) {
+      continue;  // Reported above.
+    }
+    for (const std::string& name : names) {
+      const Gripper* g = find_gripper(grippers, name);
+      if (g == nullptr || g->kind != GripperKind::kSuction) continue;
+      try {
+        if (mesh == nullptr) {
+          const world::ObjectModel model = resolve(f->name(), f->where());
+          mesh = geometry::load_polyhedron(model.mesh, model.scale);
+        }
+      } catch (const InputError&) {
+        break;  // The mesh check reports it.
+      }
+      double widest = 0.0;
+      bool fits = false;
+      for (const geometry::PlanarFace& face : mesh->faces) {
+        geometry::InscribedCircle circle;
+        fits = fits || holds_cup(face, g->cup, &circle);
+        if (face.area >= g->cup.min_area) widest = std::max(widest, circle.radius);
+      }
+      if (fits) continue;
+      char text[1024];
+      std::snprintf(
+          text, sizeof text,
+          "no face of its mesh holds the cup (radius %.1f mm, a face of at least %g m^2; the widest "
+          "inscribed circle of a large enough face has a radius of %.1f mm)",
+          g->cup.radius * 1000.0, g->cup.min_area, widest * 1000.0);
+      out.push_back({frames::Diagnostic::Severity::kError, where_of(*f, "grippers"),
+                     "object " + f->name() + ": slot 'grippers' lists suction gripper " + name +
+                         ", which can never hold it: " + text});
     }
   }
   return out;

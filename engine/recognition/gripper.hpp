@@ -21,6 +21,7 @@
 #include "engine/core/input_error.hpp"
 #include "engine/frames/diagnostic.hpp"
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/inscribed_circle.hpp"
 
 namespace apo::recognition {
 
@@ -76,8 +77,15 @@ const Gripper* find_gripper(std::span<const Gripper> grippers, std::string_view 
 std::vector<std::string> object_grippers(const frames::KnowledgeBase& kb, const std::string& model,
                                          std::span<const Gripper> grippers);
 
-/// For `apo kb check`: every gripper frame's refused value and every object frame's `grippers` entry that
-/// names no gripper, one error each (an empty list for a sound knowledge base).
+/// True when planar face `face` takes the cup: its area is at least the cup's min_area and its largest
+/// inscribed circle (returned in `circle` when given) has at least the cup's radius.
+bool holds_cup(const geometry::PlanarFace& face, const SuctionCup& cup,
+               geometry::InscribedCircle* circle = nullptr);
+
+/// For `apo kb check`: every gripper frame's refused value, every object frame's `grippers` entry that
+/// names no gripper, and every suction gripper an object frame lists that no face of its mesh can hold
+/// (holds_cup), one error each at the value (an empty list for a sound knowledge base). A mesh that does
+/// not load is left to the frame check, which reports it.
 std::vector<frames::Diagnostic> gripper_diagnostics(const frames::KnowledgeBase& kb);
 
 }  // namespace apo::recognition

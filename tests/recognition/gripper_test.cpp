@@ -190,5 +190,24 @@ TEST(Gripper, DiagnosticsReportEveryBadGripperAndObjectList) {
   EXPECT_TRUE(gripper_diagnostics(frames::KnowledgeBase::load(APO_SOURCE_DIR "/kb")).empty());
 }
 
+// The cube's faces are 0.04 m squares: a 25 mm cup can never hold it, a 15 mm one can.
+TEST(Gripper, DiagnosticsRefuseASuctionGripperNoFaceOfTheObjectHolds) {
+  const std::string object = "---\nframe: part\nslots:\n  mesh: " + std::string(APO_SOURCE_DIR) +
+                             "/models/cube.obj\n  grippers: [cup]\n";
+  const auto wide = frames::KnowledgeBase::from_text(suction_with("cup-radius", "0.025") + object, "g.yaml");
+  const std::vector<frames::Diagnostic> d = gripper_diagnostics(wide);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].where.line, 29);  // The grippers list of frame part.
+  EXPECT_NE(
+      d[0].message.find("object part: slot 'grippers' lists suction gripper cup, which can never hold it: "
+                        "no face of its mesh holds the cup (radius 25.0 mm"),
+      std::string::npos)
+      << d[0].message;
+  EXPECT_NE(d[0].message.find("a radius of 20.0 mm"), std::string::npos) << d[0].message;
+  EXPECT_TRUE(gripper_diagnostics(
+                  frames::KnowledgeBase::from_text(suction_with("cup-radius", "0.015") + object, "g.yaml"))
+                  .empty());
+}
+
 }  // namespace
 }  // namespace apo::recognition
