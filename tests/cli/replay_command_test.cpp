@@ -130,4 +130,26 @@ TEST(ReplayCommand, GraspNamingAnUnknownGripperIsBadInputAtFileLineColumn) {
       << k.err;
 }
 
+// The suction example with a second cube waiting 1 cm beyond cube1's +x face in the warehouse: the cup
+// and stem on that face would be in it when the grasp takes hold, so the golden program does not replay.
+TEST(ReplayCommand, TheCupIsCheckedWhereTheGraspTakesHold) {
+  const apo::testing::ScratchFolder scratch("replay-pickup");
+  for (const char* file : {"demonstration.yaml", "before.yaml", "after.yaml"})
+    scratch.write(file, apo::testing::read_text(kExamples + "corner-suction/" + file));
+  scratch.write("warehouse.yaml",
+                apo::testing::read_text(kExamples + "corner-suction/warehouse.yaml") +
+                    "  - {name: cube2, model: cube, pose: {position: [0.95, 0.1, 0], rpy: [0, 0, 0]}}\n");
+  const auto r = run_apo({"replay", kExamples + "corner-suction/expected/program.json",
+                          (scratch.path() / "demonstration.yaml").string(), "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out["reproduced"], false);
+  EXPECT_NE(
+      out["reason"].get<std::string>().find(
+          "A-to-S#1 command 1 (grasp): the suction cup of grasp suction-face-1 collides with cube2 where it "
+          "takes hold"),
+      std::string::npos)
+      << out["reason"];
+}
+
 }  // namespace
