@@ -212,12 +212,27 @@ Value select_grasp(DemonContext& c) {
   if (!env.grasp) {
     const Eigen::Vector3d approach_W = direction_arg(c, "approach");
     (void)pose_arg(c, "goal");
-    const std::vector<Grasp> candidates = candidate_grasps(t.object(), env.parameters->fingers);
-    const bool synthesised = !candidates.empty() && candidates.front().synthesised;
-    c.record_input(
-        std::to_string(candidates.size()) + " candidate grasp(s) of " + t.object().name +
-        (synthesised ? ", synthesised from pairs of opposite parallel faces" : ", from its model"));
-    GraspChoice choice = choose_grasp(t, candidates, approach_W, *env.parameters);
+    // Every gripper the object frame says fits it, in its order of preference.
+    const std::vector<std::string> grippers =
+        recognition::object_grippers(c.kb(), t.object().model, env.parameters->grippers);
+    const GripperCandidates all = gripper_candidates(t.object(), grippers, *env.parameters);
+    const std::vector<Grasp>& candidates = all.grasps;
+    for (const std::string& name : grippers) {
+      std::size_t count = 0;
+      bool synthesised = false, suction = false;
+      for (const Grasp& g : candidates) {
+        if (g.gripper != name) continue;
+        if (count++ == 0) synthesised = g.synthesised, suction = g.kind == recognition::GripperKind::kSuction;
+      }
+      c.record_input(
+          std::to_string(count) + " candidate grasp(s) of " + t.object().name +
+          (grippers.size() > 1 || name != recognition::kDefaultGripper ? " for gripper " + name : "") +
+          (suction       ? ", the cup centred on each planar face that holds it"
+           : synthesised ? ", synthesised from pairs of opposite parallel faces"
+                         : ", from its model"));
+    }
+    for (const GripperWithout& w : all.without) c.record_input("gripper " + w.gripper + ": " + w.why);
+    GraspChoice choice = choose_grasp(t, candidates, approach_W, *env.parameters, all.without);
     for (const GraspEvaluation& e : choice.evaluations) {
       c.record_input("grasp " + e.grasp.name + ": " + (e.feasible ? e.why : "infeasible, " + e.why));
     }
@@ -392,14 +407,19 @@ void add_grasp_demons(frames::DemonRegistry& registry) {
       {"select-grasp",
        {{"goal", true, "the goal configuration (read so that it is filled first)", "pose"},
         {"approach", true, "the approach direction of the task, in the world", "direction"}},
-       "the object's candidate grasps (or, for an object given by `mesh:` with none, grasps "
-       "synthesised from pairs of opposite parallel faces), placed at the goal and at the pick-up "
-       "pose in the warehouse, fingers collision-checked with FCL against the environment; the best "
-       "by the documented evaluation function, chosen once per object; scores within 1e-9 of the best "
-       "tie, and the first tied candidate in order (the frame's list, synthesised ones by name) is "
-       "taken, the tie recorded in the trace",
+       "the candidates of every gripper the object frame's `grippers` lists (default standard-jaw), "
+       "in that order: a parallel jaw's are the object's grasps (or, for an object given by `mesh:` "
+       "with none, grasps synthesised from pairs of opposite parallel faces), a suction gripper's one "
+       "per planar face whose area and inscribed circle take the cup, centred there; each placed at "
+       "the goal and at the pick-up pose in the warehouse, fingers or cup and stem collision-checked "
+       "with FCL against the environment; the best of the first gripper with a feasible one by the "
+       "documented evaluation function, chosen once per object; scores within 1e-9 of the best tie, "
+       "and the first tied candidate in order (the frame's list, synthesised ones by name) is taken, "
+       "the tie recorded in the trace; no feasible grasp gives each gripper's reasons",
        select_grasp,
-       {"grasp", "the chosen grasp: {name, position, approach, closing, width} in the object"}});
+       {"grasp",
+        "the chosen grasp: {name, position, approach, closing, width} in the object, with "
+        "{gripper, gripper-kind} unless it is standard-jaw's (a suction grasp has no width)"}});
   registry.add({"same-grasp",
                 {},
                 "the grasp chosen by the assembly tasks of the same object, so that the object is held once "
