@@ -1,7 +1,7 @@
-# The robot's grippers (issue 12: grippers are frames). An object frame lists in `grippers` those that
-# fit it, in the order the planner prefers them; engine/recognition/gripper.hpp is the one reader of these
-# frames and refuses impossible values (a size that is not positive, min-opening above max-opening) at
-# their file:line. Lengths in metres, areas in square metres, forces in newtons, masses in kilograms.
+# The robot's grippers. An object frame lists in `grippers` those that fit it, in the order the planner
+# prefers them; engine/recognition/gripper.hpp is the one reader of these frames and refuses impossible
+# values (a size that is not positive, min-opening above max-opening) at their file:line. Lengths in metres,
+# areas in square metres, forces in newtons, masses in kilograms.
 frame: gripper-kind
 is-a: enumeration
 doc: How a gripper holds a part.
