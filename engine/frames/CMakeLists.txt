@@ -10,6 +10,7 @@ apo_module(frames
     knowledge_base.cpp
     demon_registry.cpp
     generic_demons.cpp
+    big_block.cpp
     working_state.cpp
     trace.cpp
     why.cpp

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -65,6 +67,69 @@ TEST(ChunkedVectorTest, AppendingNeverMovesAnElementAlreadyStored) {
   // Popping back over a chunk end and appending again reuses the same places.
   for (int i = 0; i < 10; ++i) chunked.pop_back();
   for (int i = 90; i < 100; ++i) EXPECT_EQ(&chunked.emplace_back(-i), where[static_cast<std::size_t>(i)]);
+}
+
+TEST(ChunkedVectorTest, PastTwoMebibytesChunksComeFromBigBlocksAndStillMatchAStdVector) {
+  // 8 KiB chunks: the first 2 MiB (256 chunks) are allocated one by one, the next ones cut from 2 MiB
+  // blocks, 256 a block. Seeded random appends and pops (mostly appends) to 5.5 MiB against a model.
+  constexpr std::size_t kChunk = 1024;
+  constexpr std::size_t kPerBlock = (std::size_t{2} << 20) / (kChunk * sizeof(std::uint64_t));
+  auto blocks_for = [&](std::size_t elements) {
+    // The chunks beyond the first kPerBlock ones, kPerBlock to a block.
+    const std::size_t chunks = (elements + kChunk - 1) / kChunk;
+    return chunks <= kPerBlock ? std::size_t{0} : (chunks - kPerBlock + kPerBlock - 1) / kPerBlock;
+  };
+  std::mt19937 random(2);
+  ChunkedVector<std::uint64_t, kChunk> chunked;
+  std::vector<std::uint64_t> model;
+  std::vector<const std::uint64_t*> where;
+  std::size_t most = 0;
+  while (model.size() < 720 * 1024) {
+    if (random() % 16 != 0 || model.empty()) {
+      const std::uint64_t v = (static_cast<std::uint64_t>(random()) << 32) | random();
+      const std::uint64_t* at = &chunked.emplace_back(v);
+      if (model.size() < where.size()) {
+        EXPECT_EQ(at, where[model.size()]) << "a place popped is reused";
+      } else {
+        where.push_back(at);
+      }
+      model.push_back(v);
+    } else {
+      chunked.pop_back();
+      model.pop_back();
+    }
+    most = std::max(most, model.size());
+    if (model.size() % 4096 == 0) {
+      ASSERT_EQ(chunked.size(), model.size());
+      // Memory stays proportional to what is held: blocks only past 2 MiB, one block at a time.
+      ASSERT_EQ(chunked.big_block_count(), blocks_for(most)) << model.size();
+    }
+  }
+  EXPECT_EQ(chunked.big_block_count(), 2u);
+  ASSERT_EQ(chunked.size(), model.size());
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    ASSERT_EQ(chunked[i], model[i]) << i;
+    ASSERT_EQ(&chunked[i], where[i]) << "element " << i << " moved";
+  }
+  // Chunks end to end within a block; the first cut chunk starts a block.
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&chunked[kPerBlock * kChunk]) % (std::size_t{2} << 20), 0u);
+  EXPECT_EQ(&chunked[(kPerBlock + 1) * kChunk], &chunked[kPerBlock * kChunk] + kChunk);
+  chunked.clear();
+  EXPECT_EQ(chunked.big_block_count(), 2u) << "clear keeps the chunks";
+  for (std::size_t i = 0; i < model.size(); ++i) chunked.emplace_back(i);
+  EXPECT_EQ(chunked.big_block_count(), 2u);
+  for (std::size_t i = 0; i < model.size(); ++i) ASSERT_EQ(chunked[i], i);
+}
+
+TEST(ChunkedVectorTest, ASmallSequenceTakesNoBigBlock) {
+  ChunkedVector<int, 1024> chunked;
+  for (int i = 0; i < 100000; ++i) chunked.emplace_back(i);  // 400 KB.
+  EXPECT_EQ(chunked.big_block_count(), 0u);
+  // Chunks bigger than a block are allocated one by one however many there are.
+  ChunkedVector<std::uint64_t, (std::size_t{1} << 19)> huge_chunks;  // 4 MiB chunks.
+  for (std::size_t i = 0; i < (std::size_t{1} << 20); ++i) huge_chunks.emplace_back(i);
+  EXPECT_EQ(huge_chunks.big_block_count(), 0u);
+  EXPECT_EQ(huge_chunks[(std::size_t{1} << 20) - 1], (std::size_t{1} << 20) - 1);
 }
 
 }  // namespace
