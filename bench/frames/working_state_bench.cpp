@@ -91,7 +91,8 @@ BENCHMARK(BM_InstantiateAndFireTenDemons)->Arg(1)->Arg(0);
 // takes 28 bytes (24 in the working state, 4 in its frame's list; instances made in a row share one
 // trace record); touching fresh pages costs ~1.5 ns a byte on the 2-core machine (a page fault, ~6 us,
 // per 4 KiB), ~40 ns an instance, against 10-20 ns of work. In a full run the 1e3 case reuses memory the
-// benchmark before it freed, the 1e6 case cannot.
+// benchmark before it freed, the 1e6 case cannot. Since chunks past 512 KiB are cut from 2 MiB blocks on
+// huge pages (engine/frames/big_block.hpp) the 1e6 case faults once per 2 MiB (~0.2 ns a byte).
 void InstanceCreationAtSize(benchmark::State& st, bool trace) {
   const auto n = static_cast<std::size_t>(st.range(0));
   WorkingState state(kb(), demons(), trace);

@@ -3,10 +3,10 @@
 // the elements held. The cost of an append does not depend on how many are held; the trace's records and
 // the working state's instances are kept this way.
 //
-// The first chunks are allocated one by one; once the chunks hold kBigBlockBytes (2 MiB) or more, the
-// next ones are cut from 2 MiB blocks on huge pages (big_block.hpp), one block at a time: filling fresh
-// memory then costs a page fault per 2 MiB rather than per 4 KiB (most of what an instance cost at a
-// million held), and memory stays within a block of what is held.
+// The first chunks are allocated one by one; once the chunks hold 512 KiB (kBigBlocksAfterBytes) or more,
+// the next ones are cut from 2 MiB blocks on huge pages (big_block.hpp), one block at a time: filling
+// fresh memory then costs a page fault per 2 MiB rather than per 4 KiB (most of what an instance cost at
+// a million held), and memory stays within a block of what is held.
 //
 //   ChunkedVector<Record, 1024> records;
 //   Record& r = records.emplace_back();   // stays where it is while more are appended
@@ -43,7 +43,7 @@ class ChunkedVector {
   const T& operator[](std::size_t i) const { return chunks_[i / kChunk][i % kChunk]; }
   T& back() { return (*this)[size_ - 1]; }
   const T& back() const { return (*this)[size_ - 1]; }
-  /// How many 2 MiB blocks the chunks were cut from (none while the chunks hold under 2 MiB).
+  /// How many 2 MiB blocks the chunks were cut from (none while the chunks hold under 512 KiB).
   std::size_t big_block_count() const { return blocks_.size(); }
 
   /// Appends a T built from `args` (default-initialised when there are none), in place; returns it.
@@ -77,7 +77,7 @@ class ChunkedVector {
 
   void add_chunk() {
     chunks_.reserve(chunks_.size() + 1);  // So that push_back below cannot throw and leak the chunk.
-    if (!kBlocks || chunks_.size() * kChunkBytes < kBigBlockBytes) {
+    if (!kBlocks || chunks_.size() * kChunkBytes < kBigBlocksAfterBytes) {
       chunks_.push_back(std::allocator<T>().allocate(kChunk));
       ++small_chunks_;
       return;

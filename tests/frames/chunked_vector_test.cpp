@@ -70,14 +70,15 @@ TEST(ChunkedVectorTest, AppendingNeverMovesAnElementAlreadyStored) {
 }
 
 TEST(ChunkedVectorTest, PastTwoMebibytesChunksComeFromBigBlocksAndStillMatchAStdVector) {
-  // 8 KiB chunks: the first 2 MiB (256 chunks) are allocated one by one, the next ones cut from 2 MiB
+  // 8 KiB chunks: the first 512 KiB (64 chunks) are allocated one by one, the next ones cut from 2 MiB
   // blocks, 256 a block. Seeded random appends and pops (mostly appends) to 5.5 MiB against a model.
   constexpr std::size_t kChunk = 1024;
+  constexpr std::size_t kSmall = (std::size_t{512} << 10) / (kChunk * sizeof(std::uint64_t));
   constexpr std::size_t kPerBlock = (std::size_t{2} << 20) / (kChunk * sizeof(std::uint64_t));
   auto blocks_for = [&](std::size_t elements) {
-    // The chunks beyond the first kPerBlock ones, kPerBlock to a block.
+    // The chunks beyond the first kSmall ones, kPerBlock to a block.
     const std::size_t chunks = (elements + kChunk - 1) / kChunk;
-    return chunks <= kPerBlock ? std::size_t{0} : (chunks - kPerBlock + kPerBlock - 1) / kPerBlock;
+    return chunks <= kSmall ? std::size_t{0} : (chunks - kSmall + kPerBlock - 1) / kPerBlock;
   };
   std::mt19937 random(2);
   ChunkedVector<std::uint64_t, kChunk> chunked;
@@ -101,24 +102,40 @@ TEST(ChunkedVectorTest, PastTwoMebibytesChunksComeFromBigBlocksAndStillMatchAStd
     most = std::max(most, model.size());
     if (model.size() % 4096 == 0) {
       ASSERT_EQ(chunked.size(), model.size());
-      // Memory stays proportional to what is held: blocks only past 2 MiB, one block at a time.
+      // Memory stays proportional to what is held: blocks only past 512 KiB, one block at a time.
       ASSERT_EQ(chunked.big_block_count(), blocks_for(most)) << model.size();
     }
   }
-  EXPECT_EQ(chunked.big_block_count(), 2u);
+  EXPECT_EQ(chunked.big_block_count(), 3u);
   ASSERT_EQ(chunked.size(), model.size());
   for (std::size_t i = 0; i < model.size(); ++i) {
     ASSERT_EQ(chunked[i], model[i]) << i;
     ASSERT_EQ(&chunked[i], where[i]) << "element " << i << " moved";
   }
   // Chunks end to end within a block; the first cut chunk starts a block.
-  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&chunked[kPerBlock * kChunk]) % (std::size_t{2} << 20), 0u);
-  EXPECT_EQ(&chunked[(kPerBlock + 1) * kChunk], &chunked[kPerBlock * kChunk] + kChunk);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&chunked[kSmall * kChunk]) % (std::size_t{2} << 20), 0u);
+  EXPECT_EQ(&chunked[(kSmall + 1) * kChunk], &chunked[kSmall * kChunk] + kChunk);
   chunked.clear();
-  EXPECT_EQ(chunked.big_block_count(), 2u) << "clear keeps the chunks";
+  EXPECT_EQ(chunked.big_block_count(), 3u) << "clear keeps the chunks";
   for (std::size_t i = 0; i < model.size(); ++i) chunked.emplace_back(i);
-  EXPECT_EQ(chunked.big_block_count(), 2u);
+  EXPECT_EQ(chunked.big_block_count(), 3u);
   for (std::size_t i = 0; i < model.size(); ++i) ASSERT_EQ(chunked[i], i);
+}
+
+TEST(ChunkedVectorTest, AVectorMadeAfterAnotherEndedReusesItsBigBlock) {
+  // The block given back when the first vector ends is the one the next vector's first cut chunk is in.
+  constexpr std::size_t kPast = (std::size_t{512} << 10) / sizeof(std::uint64_t);
+  const std::uint64_t* first = nullptr;
+  {
+    ChunkedVector<std::uint64_t, 1024> a;
+    for (std::size_t i = 0; i <= kPast; ++i) a.emplace_back(i);
+    ASSERT_EQ(a.big_block_count(), 1u);
+    first = &a[kPast];
+  }
+  ChunkedVector<std::uint64_t, 1024> b;
+  for (std::size_t i = 0; i <= kPast; ++i) b.emplace_back(7 * i);
+  EXPECT_EQ(&b[kPast], first);
+  for (std::size_t i = 0; i <= kPast; ++i) ASSERT_EQ(b[i], 7 * i);
 }
 
 TEST(ChunkedVectorTest, ASmallSequenceTakesNoBigBlock) {
