@@ -8,6 +8,8 @@
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -77,6 +79,26 @@ FingerBoxes finger_boxes(const Grasp& grasp, const FingerGeometry& fingers) {
 
 namespace {
 
+// The most contacts (one per triangle the shape enters) asked of FCL for a collision's depth.
+constexpr std::size_t kMaxContacts = 64;
+
+// How deep the shape `part` enters `object` (colliding): the largest of FCL's per-triangle contact
+// depths, each the shortest translation separating the shape from one triangle of the object, so a lower
+// bound of the translation separating it from the whole object (exact for a shape sunk into a face). The
+// depths come from FCL's own GJK/EPA (GST_INDEP): libccd's, the default, returned 17.7 mm for a finger
+// 3 mm into a cube's face (finger_check_test).
+double penetration_depth(const fcl::CollisionObjectd& part, const fcl::CollisionObjectd& object) {
+  fcl::CollisionRequestd request(kMaxContacts, true);
+  request.gjk_solver_type = fcl::GST_INDEP;
+  fcl::CollisionResultd collision;
+  fcl::collide(&part, &object, request, collision);
+  double depth = 0.0;
+  // This solver's depths are negative (its sign convention).
+  for (std::size_t c = 0; c < collision.numContacts(); ++c)
+    depth = std::max(depth, std::abs(collision.getContact(c).penetration_depth));
+  return depth;
+}
+
 // The clearance of one shape of `size` (its bounding box's) at each of the poses X_WS against `obstacles`.
 FingerClearance check_shapes(const std::shared_ptr<fcl::CollisionGeometryd>& shape,
                              const Eigen::Vector3d& size, std::span<const Eigen::Isometry3d> X_WS,
@@ -98,8 +120,10 @@ FingerClearance check_shapes(const std::shared_ptr<fcl::CollisionGeometryd>& sha
         result.collides = true;
         result.distance = 0.0;
         result.obstacle = o.name;
+        result.depth = penetration_depth(part, object);
         return result;
       }
+      if (cap <= 0.0) continue;
       fcl::DistanceRequestd distance_request;
       fcl::DistanceResultd distance;
       fcl::distance(&part, &object, distance_request, distance);

@@ -41,10 +41,14 @@ struct FingerClearance {
   /// bounding box are not measured); 0 when colliding.
   double distance = std::numeric_limits<double>::infinity();
   std::string obstacle;  ///< The nearest (or colliding) obstacle, "" when none is near.
+  /// When colliding, how deep (m) the shape enters `obstacle`: the largest penetration depth of FCL's
+  /// contacts (each against one of the obstacle's triangles); 0 otherwise.
+  double depth = 0.0;
 };
 
 /// Checks the fingers of `grasp` with the object (body B) at X_WB against `obstacles`. Distances above `cap`
-/// metres are reported as `cap`.
+/// metres are reported as `cap`; a cap of 0 checks collision only (no distance is measured), the cheap
+/// check of a replay's every motion step.
 FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
                               const Eigen::Isometry3d& X_WB, std::span<const Obstacle> obstacles,
                               double cap = 0.05);

@@ -139,5 +139,27 @@ TEST(FingerCheck, CheckGripperChecksTheCupOfASuctionGripperAndTheFingersOfAJaw) 
   EXPECT_FALSE(check_gripper(top_grasp(), jaw, Eigen::Isometry3d::Identity(), obstacles).collides);
 }
 
+//   [F]  object  [F]##     the cube obstacle's -x face at x = 0.027, 3 mm inside the right finger
+//   [F]          [F]##     (x in [0.02, 0.03]); then 3 mm clear of it
+TEST(FingerCheck, CollisionSaysHowDeepTheFingerEnters) {
+  const auto cube = geometry::load_polyhedron(std::string(APO_SOURCE_DIR) + "/models/cube.obj");
+  const auto at = [&](double x, double cap) {
+    const std::vector<Obstacle> obstacles{
+        {"wall", cube, Eigen::Isometry3d(Eigen::Translation3d(x, 0, 0.03))}};
+    return check_fingers(top_grasp(), FingerGeometry{}, Eigen::Isometry3d::Identity(), obstacles, cap);
+  };
+  for (const double cap : {0.05, 0.0}) {
+    const FingerClearance f = at(0.047, cap);
+    EXPECT_TRUE(f.collides);
+    EXPECT_EQ(f.obstacle, "wall");
+    EXPECT_NEAR(f.depth, 0.003, 1e-4);
+  }
+  EXPECT_FALSE(at(0.053, 0.05).collides);
+  EXPECT_EQ(at(0.053, 0.05).depth, 0.0);
+  EXPECT_NEAR(at(0.053, 0.05).distance, 0.003, 1e-6);
+  // A cap of 0 checks collision only: nothing is measured.
+  EXPECT_EQ(at(0.053, 0.0).obstacle, "");
+}
+
 }  // namespace
 }  // namespace apo::demons
