@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <variant>
 
 #include "engine/core/demand.hpp"
@@ -131,12 +132,15 @@ class Replayer {
                                   std::to_string(kMaxMotionSteps) + " collision-check steps");
     }
     const int steps = std::max(1, static_cast<int>(wanted));
+    // The gripper sweeps along with the held object: it may touch nothing else on the way either.
+    const std::vector<demons::Obstacle> obstacles = gripper_obstacles();
     for (int s = 0; s <= steps; ++s) {
       const Eigen::Isometry3d X = between(a, b, static_cast<double>(s) / steps);
       if (enters(X, params_.contact.distance, what)) {
         *what += " after " + mm(length * s / steps) + " of the motion";
         return false;
       }
+      if (!gripper_clear_at(X, length * s / steps, obstacles, what)) return false;
     }
     return true;
   }
@@ -180,20 +184,47 @@ class Replayer {
     return false;
   }
 
-  bool fingers_clear(const std::optional<demons::Grasp>& grasp, std::string* why) const {
-    if (!grasp) return true;
+  // The objects other than the held one, for the gripper checks.
+  std::vector<demons::Obstacle> gripper_obstacles() const {
     std::vector<demons::Obstacle> obstacles;
     for (std::size_t i = 0; i < scene_.size(); ++i) {
       if (static_cast<int>(i) != held_)
         obstacles.push_back({scene_[i].name, scene_[i].polyhedron, scene_[i].X_WB});
     }
-    const demons::Gripper* gripper = params_.gripper(grasp->gripper);
-    APO_DEMAND(gripper != nullptr, "the replay's grasp names an unknown gripper " + grasp->gripper);
-    const demons::FingerClearance f = demons::check_gripper(
-        *grasp, *gripper, scene_[static_cast<std::size_t>(held_)].X_WB, obstacles, 0.01);
+    return obstacles;
+  }
+
+  // Whether the gripper of `grasp` holding the object at X_WB is clear of `obstacles`; `why` says which
+  // part of it collides with what, and `depth` how deep. A cap of 0 checks collision only.
+  bool gripper_clear(const demons::Grasp& grasp, const Eigen::Isometry3d& X_WB,
+                     std::span<const demons::Obstacle> obstacles, double cap, std::string* why,
+                     double* depth = nullptr) const {
+    const demons::Gripper* gripper = params_.gripper(grasp.gripper);
+    APO_DEMAND(gripper != nullptr, "the replay's grasp names an unknown gripper " + grasp.gripper);
+    const demons::FingerClearance f = demons::check_gripper(grasp, *gripper, X_WB, obstacles, cap);
     if (!f.collides) return true;
     *why = std::string(gripper->kind == recognition::GripperKind::kSuction ? "the suction cup" : "a finger") +
-           " of grasp " + grasp->name + " collides with " + f.obstacle;
+           " of grasp " + grasp.name + " collides with " + f.obstacle;
+    if (depth != nullptr) *depth = f.depth;
+    return false;
+  }
+
+  bool fingers_clear(const std::optional<demons::Grasp>& grasp, std::string* why) const {
+    if (!grasp) return true;
+    return gripper_clear(*grasp, scene_[static_cast<std::size_t>(held_)].X_WB, gripper_obstacles(), 0.01,
+                         why);
+  }
+
+  // Whether the task's gripper is clear at step pose X of a motion, `travelled` metres into it; `why`
+  // says which part of it collides with what, how deep and where. The same rule as at a motion's end
+  // (fingers_clear: no contact with any object but the held one), checked for collision only: FCL's
+  // per-obstacle bounding-box test skips the narrow phase wherever the gripper is not near an object.
+  bool gripper_clear_at(const Eigen::Isometry3d& X, double travelled,
+                        std::span<const demons::Obstacle> obstacles, std::string* why) const {
+    if (!grasp_) return true;
+    double depth = 0.0;
+    if (gripper_clear(*grasp_, X, obstacles, 0.0, why, &depth)) return true;
+    *why += " by " + mm(depth) + " after " + mm(travelled) + " of the motion";
     return false;
   }
 
@@ -387,11 +418,14 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const GuardedMoveComma
   };
   const double touch = 1e-5;
   double free = 0.0, hit = -1.0;
+  const std::vector<demons::Obstacle> obstacles = gripper_obstacles();
   for (double s = 0.001; s <= max_distance + 1e-12; s += 0.001) {
     if (enters(X_at(s), touch, nullptr)) {
       hit = s;
       break;
     }
+    // The gripper on the way to the contact, as in any other motion.
+    if (!gripper_clear_at(X_at(s), s, obstacles, &why)) return fail(r, step.label, why);
     free = s;
   }
   if (hit < 0)

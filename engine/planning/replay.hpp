@@ -18,7 +18,12 @@
 // replay is kinematic, contact is geometric.
 // Every motion must start where the object is (within the pose-change tolerance), and the gripper of the
 // task's grasp (its fingers, or its suction cup and stem: demons/finger_check.hpp) must be clear of the
-// environment where each motion ends and where a grasp command takes hold. After the tasks of each
+// environment (touch no object but the held one) where a grasp command takes hold and at every step of
+// every motion, its end included: the gripper is swept with the held object (the steps of move, align
+// and insert, every 1 mm of a guarded move up to its contact), and the first collision fails the replay
+// with the command, the object hit, its depth and how far into the motion's straight stretch it is
+// (e.g. "a finger of grasp top-x collides with wall by 1.3 mm after 120.0 mm of the motion"). Only
+// obstacles whose bounding box meets a gripper shape's are checked exactly. After the tasks of each
 // observation, the object they moved must be within tolerance of its observed pose and in the observed
 // relation; at the end every object must be where the last observation has it.
 #pragma once

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <tuple>
@@ -293,6 +294,81 @@ TEST_F(ReplayTest, GuardedMoveMaxDistanceMustBeWithinTheWorkspace) {
   // The limit itself: a long search, but allowed.
   std::get<GuardedMoveCommand>(p.tasks[t].commands[c].motion).max_distance = Number{10.0, std::nullopt};
   EXPECT_TRUE(run(p).reproduced) << run(p).reason;
+}
+
+// The castle (grasp top-x: fingers 10 mm thick beside its +-x faces, from 5 mm under the grasp point at
+// z = 45 mm to 20 mm above its 60 mm top) carried along the move's straight stretch at 0.3 m, past a
+// 10 mm cube hung over the middle of that stretch. Seen along the motion:
+//
+//          [o]           the obstacle: 5 mm above the castle, in the top 15 mm of the +x finger
+//     |F|  [F]           (and 8 mm off its centre across), then 20 mm higher, 5 mm above the finger
+//     |F|_______|F|
+//     |F|castle |F|
+//     |F|       |F|
+//       |_______|
+//
+// The held part never comes near the obstacle: only sweeping the gripper along the motion finds it.
+class GripperSweepTest : public ReplayTest {
+ protected:
+  // The program replayed with a 10 mm cube (z from 0 to 10 mm in its frame) at X_W, in the scene from
+  // the start (it waits in the warehouse).
+  ReplayResult run_with_obstacle(const Eigen::Isometry3d& X_W) {
+    Demonstration d = planned_.demonstration;
+    world::WorldObject obstacle;
+    obstacle.name = "lamp";
+    obstacle.polyhedron = geometry::load_polyhedron(std::string(APO_SOURCE_DIR) + "/models/cube.obj", 0.25);
+    obstacle.X_WB = X_W;
+    d.warehouse.objects.push_back(obstacle);
+    return replay(planned_.result.program, d, Shipped::get().parameters);
+  }
+  // The same with the cube at p_B in the castle's frame halfway along the stretch.
+  ReplayResult run_with_obstacle(const Eigen::Vector3d& p_B) {
+    const auto [t, c] = find_command(planned_.result.program, "S-to-S", "move");
+    const auto& via = *std::get<MoveCommand>(planned_.result.program.tasks[t].commands[c].motion).X_WB_via;
+    Eigen::Isometry3d X_WB_mid = via[0];
+    X_WB_mid.translation() = 0.5 * (via[0].translation() + via[1].translation());
+    stretch_ = (via[1].translation() - via[0].translation()).norm();
+    return run_with_obstacle(X_WB_mid * Eigen::Translation3d(p_B));
+  }
+  double stretch_ = 0.0;  // The stretch's length (m).
+};
+
+TEST_F(GripperSweepTest, ObstacleThatMissesThePartButHitsAFingerRefusesTheMove) {
+  // The finger's centre is at x = 55 mm; the cube's lower face 65 mm up.
+  const ReplayResult r = run_with_obstacle({0.055, -0.008, 0.065});
+  ASSERT_FALSE(r.reproduced);
+  const std::string head = "S-to-S#1 command 1 (move): a finger of grasp top-x collides with lamp by ";
+  ASSERT_EQ(r.reason.substr(0, head.size()), head) << r.reason;
+  double depth = 0, travelled = 0;
+  ASSERT_EQ(
+      std::sscanf(r.reason.c_str() + head.size(), "%lf mm after %lf mm of the motion", &depth, &travelled), 2)
+      << r.reason;
+  // Found at the first 2 mm step inside, before the stretch's middle where the two are centred.
+  EXPECT_GT(depth, 0.0) << r.reason;
+  EXPECT_LE(depth, 2.1) << r.reason;
+  EXPECT_LT(travelled, 500 * stretch_) << r.reason;
+  EXPECT_GT(travelled, 500 * stretch_ - 25) << r.reason;
+}
+
+TEST_F(GripperSweepTest, ObstacleClearOfTheFingersLetsTheProgramReplay) {
+  const ReplayResult r = run_with_obstacle({0.055, -0.008, 0.085});
+  EXPECT_TRUE(r.reproduced) << r.reason;
+}
+
+//      |F|_______|F|          the castle's guarded move comes down 30 mm onto the table; a cube beside its
+//      |F|castle |F|          +x finger (3 mm into its outer face, 7 mm off the castle's side), 15 to 25 mm
+//      |F|       |F|[o]       under the finger's tip: the finger meets it after 15 mm, before the castle
+//  ======|_______|==========  touches the table
+TEST_F(GripperSweepTest, GuardedMoveChecksTheFingersOnTheWayToItsContact) {
+  const auto [t, c] = find_command(planned_.result.program, "S-to-A", "guarded-move");
+  const auto& guarded = std::get<GuardedMoveCommand>(planned_.result.program.tasks[t].commands[c].motion);
+  const ReplayResult r = run_with_obstacle(guarded.X_WB_from * Eigen::Translation3d(0.062, 0.0, 0.015));
+  ASSERT_FALSE(r.reproduced);
+  EXPECT_NE(
+      r.reason.find("S-to-A#1 command 2 (guarded-move): a finger of grasp top-x collides with lamp by "),
+      std::string::npos)
+      << r.reason;
+  EXPECT_NE(r.reason.find(" after 16.0 mm of the motion"), std::string::npos) << r.reason;
 }
 
 }  // namespace
