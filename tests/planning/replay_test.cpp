@@ -371,5 +371,40 @@ TEST_F(GripperSweepTest, GuardedMoveChecksTheFingersOnTheWayToItsContact) {
   EXPECT_NE(r.reason.find(" after 16.0 mm of the motion"), std::string::npos) << r.reason;
 }
 
+// The same sweep with the suction cup: corner-suction's cube (x, y in +-20 mm, z in [0, 40 mm]) held by
+// its +x face (the cup's cylinder, r = 15 mm, on the axis y = 0, z = 20 mm, from x = 21 to 81 mm), lifted
+// 0.29 m to the transport height into a 10 mm cube hung in the stem (x from 45 to 55 mm), then one 4 mm
+// beyond the stem's end (x from 85 to 95 mm). Seen from the side, at the top of the lift:
+//
+//    ______
+//   |      |=====[o]===|     [o]      the stem runs into the first obstacle near the top of the lift;
+//   |cube1 |  stem     |              the transport then heads off along -x, away from both
+//   |______|
+class SuctionSweepTest : public GripperSweepTest {
+ protected:
+  void SetUp() override {
+    planned_ = plan_example("corner-suction");
+    ASSERT_TRUE(planned_.result.found);
+  }
+  // The replay with the obstacle at p_B in the cube's frame at the top of the lift.
+  ReplayResult run_with_obstacle_at_the_top(const Eigen::Vector3d& p_B) {
+    const auto [t, c] = find_command(planned_.result.program, "S-to-S", "move");
+    const auto& via = *std::get<MoveCommand>(planned_.result.program.tasks[t].commands[c].motion).X_WB_via;
+    return run_with_obstacle(via[0] * Eigen::Translation3d(p_B));
+  }
+};
+
+TEST_F(SuctionSweepTest, ObstacleThatMissesThePartButHitsTheSuctionStemRefusesTheMove) {
+  const ReplayResult r = run_with_obstacle_at_the_top({0.05, 0.0, 0.015});
+  ASSERT_FALSE(r.reproduced);
+  EXPECT_NE(r.reason.find("S-to-S#1 command 1 (move): the suction cup of grasp suction-face-1 collides with "
+                          "lamp by "),
+            std::string::npos)
+      << r.reason;
+  EXPECT_NE(r.reason.find(" mm of the motion"), std::string::npos) << r.reason;
+  const ReplayResult clear = run_with_obstacle_at_the_top({0.09, 0.0, 0.015});
+  EXPECT_TRUE(clear.reproduced) << clear.reason;
+}
+
 }  // namespace
 }  // namespace apo::planning
