@@ -67,4 +67,10 @@ FingerClearance check_cup(const Grasp& grasp, const SuctionCup& cup, const Eigen
 FingerClearance check_gripper(const Grasp& grasp, const Gripper& gripper, const Eigen::Isometry3d& X_WB,
                               std::span<const Obstacle> obstacles, double cap = 0.05);
 
+/// What of a gripper of `kind` check_gripper() finds colliding, as messages name it: "a finger" or "the
+/// suction cup".
+inline const char* colliding_part(recognition::GripperKind kind) {
+  return kind == recognition::GripperKind::kSuction ? "the suction cup" : "a finger";
+}
+
 }  // namespace apo::demons

@@ -234,7 +234,7 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
     APO_DEMAND(gripper != nullptr && gripper->kind == g.kind,
                "grasp " + g.name + " names gripper " + g.gripper + ", which the parameters do not have");
     const bool suction = gripper->kind == recognition::GripperKind::kSuction;
-    const char* part = suction ? "the suction cup" : "a finger";
+    const char* part = colliding_part(gripper->kind);
     // The gripper must open that wide.
     const FingerGeometry& fingers = gripper->fingers;
     if (!suction && (g.width < fingers.min_opening || g.width > fingers.max_opening)) {
@@ -283,8 +283,12 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
   }
   std::string holder;
   for (const std::string& name : grippers) {
-    for (const GraspEvaluation& e : choice.evaluations) {
-      if (holder.empty() && e.feasible && e.grasp.gripper == name) holder = name;
+    const bool holds =
+        std::any_of(choice.evaluations.begin(), choice.evaluations.end(),
+                    [&](const GraspEvaluation& e) { return e.feasible && e.grasp.gripper == name; });
+    if (holds) {
+      holder = name;
+      break;
     }
   }
   std::vector<std::optional<double>> scores;

@@ -203,8 +203,8 @@ class Replayer {
     APO_DEMAND(gripper != nullptr, "the replay's grasp names an unknown gripper " + grasp.gripper);
     const demons::FingerClearance f = demons::check_gripper(grasp, *gripper, X_WB, obstacles, cap);
     if (!f.collides) return true;
-    *why = std::string(gripper->kind == recognition::GripperKind::kSuction ? "the suction cup" : "a finger") +
-           " of grasp " + grasp.name + " collides with " + f.obstacle;
+    *why = std::string(demons::colliding_part(gripper->kind)) + " of grasp " + grasp.name +
+           " collides with " + f.obstacle;
     if (depth != nullptr) *depth = f.depth;
     return false;
   }
