@@ -114,6 +114,14 @@ Value goal_pose(DemonContext& c) {
 Value entry_pose(DemonContext& c) {
   TaskEnvironment& env = env_of(c);
   const std::size_t i = assembly_index(c, env);
+  const ObservedTask& t = *env.task;
+  // A part picked up in place starts where it is, in contact: its first move slides it from there.
+  if (i == 0 && t.in_place) {
+    c.record_input(world_name(env.pre_file, *t.pre) + ", object " + t.pickup_object().name +
+                   " (picked up in place: the path starts in relation " + letter(t.start_stage(0).relation) +
+                   ", where it is)");
+    return pose_to_value(t.pickup_object().X_WB);
+  }
   if (i == 0) return c.arg("otherwise");
   return c.slot_value(env.assembly[i - 1], "goal-configuration");
 }
@@ -351,8 +359,9 @@ void add_configuration_demons(frames::DemonRegistry& registry) {
                   "the pose the first task of the path starts from (a slot, usually "
                   "approach-configuration, where transport delivers the object)",
                   "pose"}},
-                "the goal-configuration of the previous task of the path; for the first task (from S) the "
-                "value of `otherwise`",
+                "the goal-configuration of the previous task of the path; for the first task the object's "
+                "pose in the pre world when it is picked up in place (already on the work table, its path "
+                "starting in contact, not in S), else (from S) the value of `otherwise`",
                 entry_pose,
                 {"pose", "the object's pose in the world where the task starts"}});
   registry.add({"offset-along",

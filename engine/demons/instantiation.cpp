@@ -56,6 +56,11 @@ InstantiationResult instantiate_task(frames::WorkingState& state, TaskEnvironmen
   if (env.task == nullptr || env.task->status != ObservedStatus::kFound) {
     throw std::logic_error("instantiate_task: the observed task has no path to instantiate");
   }
+  // Picked up in place: the path's tasks only, as for recognition.
+  if (env.task->in_place) {
+    env.detach = env.transport = 0;
+    return instantiate_assembly(state, env);
+  }
   InstantiationResult result;
   state.set_environment(std::any(&env));
   // The instances: detach, transport, then the path's tasks in assembly order.

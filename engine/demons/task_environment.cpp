@@ -104,14 +104,22 @@ ObservedTask observed_task(recognition::Recognition r, const world::World& pre, 
                                        " but the warehouse world " + warehouse->file.filename().string() +
                                        " has no object of that name (where it waits before it is used)");
   }
-  // The planner lifts every part: a path must start in free space.
-  if (r.tasks.front().start != Relation::S) {
-    task.status = ObservedStatus::kNoPath;
-    task.explanation = r.explanation + "; the path starts in relation " +
-                       std::string(1, geometry::relation_letter(r.tasks.front().start)) + " (" + object.name +
-                       " slid while in contact), but the planner detaches and transports every part "
-                       "through free space, so it plans paths from S only";
-    return task;
+  // A part already on the work table whose path starts in contact is grasped where it is; one that
+  // appeared comes from the warehouse through free space, so its path must start in S.
+  const Relation start = r.tasks.front().start;
+  if (start != Relation::S) {
+    if (task.manipulated.appeared) {
+      task.status = ObservedStatus::kNoPath;
+      task.explanation = r.explanation + "; the path starts in relation " +
+                         std::string(1, geometry::relation_letter(start)) + ", but " + object.name +
+                         " appeared: a part from the warehouse arrives through free space (S)";
+      return task;
+    }
+    task.in_place = true;
+    task.notes.push_back(object.name + " starts in relation " +
+                         std::string(1, geometry::relation_letter(start)) + " in " +
+                         pre.file.filename().string() +
+                         " and the path starts there: picked up in place, no detach and no transport");
   }
   task.path = std::move(r.path);
   return task;
@@ -255,7 +263,9 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
     }
     if (collision.empty() && pickup) {
       const FingerClearance f = check_gripper(g, *gripper, X_WB_pickup, pickup_obstacles);
-      if (f.collides) collision = std::string(part) + " collides with " + f.obstacle + " at the pick-up pose";
+      if (f.collides)
+        collision = std::string(part) + " collides with " + f.obstacle + " at the pick-up pose" +
+                    (task.in_place ? " in place (pre world)" : "");
       clearance = std::min(clearance, f.distance);
     }
     if (!collision.empty()) {

@@ -31,7 +31,7 @@ namespace apo::demons {
 enum class ObservedStatus {
   kFound,             ///< One manipulated object and a path of task models into its relation.
   kNoManipulated,     ///< No object, several, or one that disappeared (an expected non-answer).
-  kNoPath,            ///< No chain of task models achieves the observed transition (or not from S).
+  kNoPath,            ///< No chain of task models achieves the observed transition.
   kInterpenetrating,  ///< The manipulated object interpenetrates the environment (before or after).
 };
 
@@ -47,6 +47,10 @@ struct ObservedTask {
   geometry::Relation after = geometry::Relation::S;   ///< Observed relation in the post world.
   recognition::DisassemblyPath path;                  ///< stages[0] is the post configuration.
   std::vector<std::string> notes;                     ///< Recognition's reasoning, line by line.
+  /// True when the object was already in the pre world and the path starts in its relation there, not
+  /// in S (it slid while in contact): it is grasped where it is, without detach and transport, and the
+  /// first task starts at its pre-world pose.
+  bool in_place = false;
   /// True when the pickup pose is known: the object moved, or it appeared and the warehouse holds it.
   bool has_pickup() const;
 
@@ -65,10 +69,9 @@ struct ObservedTask {
 /// Recognises the task between `pre` and `post` by recognition::recognize() (the same recognition as
 /// `apo recognize`, tolerances from `parameters`): the manipulated object, its relations before and
 /// after, and the path. A non-answer is a status with a sentence, never an exception: nothing or several
-/// objects changed, interpenetrating objects, no task model, and a path that does not start in free
-/// space (an object slid while in contact: the planner detaches and transports every part). Throws
-/// apo::InputError (at the object in the post world file) when an object that appeared is missing from
-/// a given warehouse world.
+/// objects changed, interpenetrating objects, no task model. A path that starts in contact (not in S) of
+/// an object of the pre world is picked up in place (`in_place`). Throws apo::InputError (at the object
+/// in the post world file) when an object that appeared is missing from a given warehouse world.
 ObservedTask observe_task(const world::World& pre, const world::World& post, const world::World* warehouse,
                           const recognition::ProcedureGraph& graph, const PlanningParameters& parameters);
 
@@ -109,8 +112,9 @@ struct GraspChoice {
 /// The grasp evaluation function. Each candidate is checked with its own gripper (`grasp.gripper`, one of
 /// `parameters.grippers`). A candidate is infeasible when its width is outside a parallel jaw's opening or
 /// a finger, or the suction cup and its stem, collides (FCL) with the environment at any of the goal
-/// configurations of the path (post world) or at the pick-up pose (warehouse; not checked when it is unknown,
-/// as for `apo recognize`, which has no warehouse). A feasible one scores
+/// configurations of the path (post world) or at the pick-up pose (the warehouse, or the pre world for a
+/// part already there, such as one picked up in place; not checked when it is unknown, as for
+/// `apo recognize`, which has no warehouse). A feasible one scores
 ///   0.5 * alignment + 0.3 * min(1, clearance / 0.02 m) + 0.2 * centring
 /// where alignment is the cosine between the gripper's approach at the final goal and the object's
 /// final motion (the opposite of the last task's approach direction `approach_W`), so that the gripper
@@ -171,7 +175,8 @@ struct TaskEnvironment {
   const ObservedTask* task = nullptr;
   const PlanningParameters* parameters = nullptr;
   std::string pre_file, post_file, warehouse_file;  ///< Names of the world files, for the trace.
-  /// The instances made for the task (instantiation.hpp fills them).
+  /// The instances made for the task (instantiation.hpp fills them); no detach and no transport (0) for
+  /// a task picked up in place.
   frames::InstanceId detach = 0, transport = 0;
   std::vector<frames::InstanceId> assembly;  ///< In assembly order.
   /// The grasp held from pick-up to goal, once select-grasp has chosen it.

@@ -25,9 +25,12 @@ struct Kind {
 
 const std::vector<Kind>& kinds() {
   static const std::vector<Kind> table{
-      {"move", {"from", "via", "to"}},     {"guarded-move", {"from", "direction", "until", "max-distance"}},
-      {"align", {"to", "comply", "mode"}}, {"insert", {"from", "direction", "to", "comply", "until"}},
-      {"grasp", {"object", "grasp"}},      {"release", {"object"}},
+      {"move", {"from", "via", "to"}},
+      {"guarded-move", {"from", "direction", "until", "max-distance"}},
+      {"align", {"to", "comply", "mode"}},
+      {"insert", {"from", "direction", "to", "comply", "until"}},
+      {"grasp", {"object", "grasp", "pickup"}},
+      {"release", {"object"}},
   };
   return table;
 }
@@ -154,6 +157,12 @@ class Reader {
       demons::grasp_from_value(g.grasp);
     } catch (const InputError& e) {
       fail("field 'grasp': " + e.message());
+    }
+    if (const std::optional<std::string> pickup = optional_text("pickup")) {
+      if (*pickup != kInPlacePickup)
+        fail("field 'pickup' must be \"" + std::string(kInPlacePickup) + "\" or absent, got \"" + *pickup +
+             "\"");
+      g.in_place = true;
     }
     return g;
   }
@@ -282,6 +291,7 @@ struct Writer {
   void operator()(const GraspCommand& g) const {
     out["object"] = g.object;
     out["grasp"] = g.grasp;
+    if (g.in_place) out["pickup"] = kInPlacePickup;
   }
   void operator()(const ReleaseCommand& r) const { out["object"] = r.object; }
 };

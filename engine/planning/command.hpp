@@ -5,7 +5,9 @@
 //   guarded-move  from, direction, until (optional), max-distance (m)
 //   align         to, comply (optional), mode (optional)
 //   insert        from, direction, to, comply (optional), until (optional)
-//   grasp         object, grasp (the task's grasp slot value, demons/grasp.hpp)
+//   grasp         object, grasp (the task's grasp slot value, demons/grasp.hpp), pickup (optional: "in-place"
+//                 when the object is taken where it rests on the work table, in contact, without detach
+//                 and transport)
 //   release       object
 // and each command's motion parameters (macro_steps.hpp), every one present, positive and finite.
 #pragma once
@@ -63,9 +65,15 @@ struct InsertCommand {
   std::optional<std::string> until;
 };
 
+/// The value of a grasp command's `pickup` for an object grasped where it rests in contact.
+inline constexpr const char* kInPlacePickup = "in-place";
+
 struct GraspCommand {
   std::string object;
   frames::Value grasp;  ///< A grasp slot value (demons::grasp_from_value reads it), kept as written.
+  /// Written `"pickup": "in-place"`: the object is grasped where it rests in contact on the work table
+  /// (no detach, no transport); absent when it is picked up to be lifted (warehouse or work table).
+  bool in_place = false;
 };
 
 struct ReleaseCommand {

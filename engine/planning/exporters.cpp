@@ -78,7 +78,8 @@ struct TextLine {
         << i.until.value_or("goal");
   }
   void operator()(const GraspCommand& g) const {
-    out << " " << g.object << " with " << g.grasp.value("name", std::string("?"));
+    out << " " << g.object << (g.in_place ? " in place" : "") << " with "
+        << g.grasp.value("name", std::string("?"));
     // A suction grasp has no width; a grasp of another gripper than the default names it.
     if (g.grasp.value("gripper-kind", std::string()) == "suction") {
       out << ", suction cup of " << g.grasp.value("gripper", std::string("?"));
@@ -202,6 +203,8 @@ struct UrLines {
   void operator()(const AlignCommand& a) const { compliant(a.X_WB_to, a.comply, nullptr); }
   void operator()(const InsertCommand& i) const { compliant(i.X_WB_to, i.comply, &i.direction_W); }
   void operator()(const GraspCommand& g) const {
+    if (g.in_place)
+      out << "  # " << g.object << " is grasped in place, where it rests (no detach, no transport)\n";
     if (suction()) {
       // The jaw output stays off: the suction gripper is mounted, the valve holds the part.
       out << "  set_tool_digital_out(" << kSuctionOutput << ", False)  # suction off" << which() << "\n"

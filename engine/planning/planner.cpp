@@ -71,20 +71,29 @@ PlanResult plan_demonstration(const Demonstration& d, frames::WorkingState& stat
     for (frames::InstanceId id : instances.tasks)
       result.program.tasks.push_back(program_task(state, id, observation));
     state.set_environment({});
-    ProgramTask& detach = result.program.tasks[first];
-    Value grasp{{"command", "grasp"}, {"object", detach.object}, {"grasp", detach.slots["grasp"]}};
+    // The grasp opens the observation's first task: the detach, or the first assembly task of a part
+    // picked up in place (which says so).
+    ProgramTask& pickup = result.program.tasks[first];
+    Value grasp{{"command", "grasp"}, {"object", pickup.object}, {"grasp", pickup.slots["grasp"]}};
+    if (task.in_place) {
+      grasp["pickup"] = kInPlacePickup;
+      state.record_input("observation " + std::to_string(k) + ": " + pickup.object +
+                         " is grasped in place at " + pickup.instance +
+                         "'s entry-configuration (its pose in " + env.pre_file +
+                         "), no detach and no transport");
+    }
     for (const MotionParameter& p : command_schema("grasp")->parameters) {
-      const Value& v = detach.slots.contains(p.slot) ? detach.slots[p.slot] : Value();
+      const Value& v = pickup.slots.contains(p.slot) ? pickup.slots[p.slot] : Value();
       if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() <= 0.0) {
         throw InputError(state.frame(instances.tasks.front()).where(),
-                         "the grasp of task " + detach.instance + " needs its " + p.key + " (" + p.unit +
+                         "the grasp of task " + pickup.instance + " needs its " + p.key + " (" + p.unit +
                              ") from slot '" + p.slot + "', a positive number, got " + v.dump());
       }
       grasp[p.key] = v;
     }
-    detach.commands.insert(
-        detach.commands.begin(),
-        command_from_value(grasp, detach.instance + " grasp", state.frame(instances.tasks.front()).where()));
+    pickup.commands.insert(
+        pickup.commands.begin(),
+        command_from_value(grasp, pickup.instance + " grasp", state.frame(instances.tasks.front()).where()));
     ProgramTask& last = result.program.tasks.back();
     last.commands.push_back(Command{ReleaseCommand{last.object}, {}});
   }

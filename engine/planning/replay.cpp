@@ -49,6 +49,7 @@ struct Body {
   std::string name;
   std::shared_ptr<const geometry::Polyhedron> polyhedron;
   Eigen::Isometry3d X_WB;
+  bool in_warehouse = false;  ///< Still where it waits in the warehouse: not yet moved by the program.
 };
 
 Eigen::AlignedBox3d world_box(const geometry::Polyhedron& p, const Eigen::Isometry3d& X_WB) {
@@ -87,7 +88,7 @@ class Replayer {
     for (const world::WorldObject& o : d.observations.front().objects)
       scene_.push_back({o.name, o.polyhedron, o.X_WB});
     for (const world::WorldObject& o : d.warehouse.objects) {
-      if (find(o.name) < 0) scene_.push_back({o.name, o.polyhedron, o.X_WB});
+      if (find(o.name) < 0) scene_.push_back({o.name, o.polyhedron, o.X_WB, true});
     }
   }
 
@@ -380,11 +381,21 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const GraspCommand& g)
   const int index = find(g.object);
   if (index < 0) return fail(r, step.label, "no object " + g.object + " in the scene");
   const std::optional<demons::Grasp> grasp = program_grasp(g.grasp, step.where, step.label);
+  const Body& body = scene_[static_cast<std::size_t>(index)];
+  // In place means where it rests on the work table, not in the warehouse.
+  if (g.in_place && body.in_warehouse) {
+    return fail(r, step.label,
+                body.name +
+                    " is to be grasped in place, but it still waits in the warehouse (the program "
+                    "never brought it to the work table)");
+  }
   held_ = index;
-  // The gripper closes (or the cup seals) where the object is: it must be clear of everything else there.
+  // The gripper closes (or the cup seals) where the object is: it must be clear of everything else there
+  // (for a pick-up in place, every object of the work table as the program has left it).
   std::string why;
-  if (!fingers_clear(grasp, &why)) return fail(r, step.label, why + " where it takes hold");
-  r.log.push_back(step.label + ": holding " + scene_[static_cast<std::size_t>(index)].name);
+  if (!fingers_clear(grasp, &why))
+    return fail(r, step.label, why + (g.in_place ? " where it takes hold in place" : " where it takes hold"));
+  r.log.push_back(step.label + ": holding " + body.name + (g.in_place ? " (picked up in place)" : ""));
   return true;
 }
 
@@ -485,6 +496,7 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const InsertCommand& i
 bool Replayer::arrive(ReplayResult& r, const Step& step, const Eigen::Isometry3d& X_WB) {
   Body& held = scene_[static_cast<std::size_t>(held_)];
   held.X_WB = X_WB;
+  held.in_warehouse = false;
   std::string why;
   if (!fingers_clear(grasp_, &why)) return fail(r, step.label, why + " where the motion ends");
   r.log.push_back(step.label + ": " + held.name + " at " +

@@ -22,7 +22,10 @@
 // every motion, its end included: the gripper is swept with the held object (the steps of move, align
 // and insert, every 1 mm of a guarded move up to its contact), and the first collision fails the replay
 // with the command, the object hit, its depth and how far into the motion's straight stretch it is
-// (e.g. "a finger of grasp top-x collides with wall by 1.3 mm after 120.0 mm of the motion"). Only
+// (e.g. "a finger of grasp top-x collides with wall by 1.3 mm after 120.0 mm of the motion"). A grasp
+// marked `"pickup": "in-place"` takes the object where it rests on the work table: the gripper is
+// checked there against every object of the scene as the program has left it, and an object that still
+// waits in the warehouse fails the replay. Only
 // obstacles whose bounding box meets a gripper shape's are checked exactly. After the tasks of each
 // observation, the object they moved must be within tolerance of its observed pose and in the observed
 // relation; at the end every object must be where the last observation has it.
