@@ -54,6 +54,10 @@ TEST_P(Golden, RecognitionMatchesTheExpectedResult) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, Golden, ::testing::ValuesIn(kTasks));
+// A part slid on the work table into a wall (in contact from the start), then a part from the warehouse.
+const ExampleTask kSlideTasks[] = {{"slide-to-wall", "before", "after-slide"},
+                                   {"slide-to-wall", "after-slide", "after-cube"}};
+INSTANTIATE_TEST_SUITE_P(SlideToWall, Golden, ::testing::ValuesIn(kSlideTasks));
 
 TEST(RecognizeCommand, JsonHasTheContractKeys) {
   const auto result = run_apo(
