@@ -109,6 +109,30 @@ TEST(Command, EveryGoldenCommandWritesBackUnchanged) {
   EXPECT_GT(commands, 50);
 }
 
+// A grasp of a part where it rests in contact says so with "pickup": "in-place"; without it, none.
+TEST(Command, GraspInPlaceReadsAndWritesBackItsPickup) {
+  EXPECT_FALSE(std::get<GraspCommand>(command_from_value(grasp(), "g", kWhere).motion).in_place);
+  Value c = grasp();
+  c["pickup"] = "in-place";
+  const Command g = command_from_value(c, "g", kWhere);
+  EXPECT_TRUE(std::get<GraspCommand>(g.motion).in_place);
+  EXPECT_EQ(command_to_value(g).dump(), c.dump());
+}
+
+TEST(Command, GraspPickupOtherThanInPlaceIsAnInputErrorNamingTheValue) {
+  Value c = grasp();
+  c["pickup"] = "warehouse";
+  const InputError e = error_of(c);
+  EXPECT_EQ(e.where().line, 7);
+  EXPECT_NE(e.message().find("T#1 command 2 (grasp): field 'pickup' must be \"in-place\" or absent, got "
+                             "\"warehouse\""),
+            std::string::npos)
+      << e.what();
+  c["pickup"] = 1;
+  EXPECT_NE(error_of(c).message().find("field 'pickup' must be a string, got 1"), std::string::npos)
+      << error_of(c).what();
+}
+
 TEST(Command, UnknownCommandIsAnInputErrorNamingTheKnownOnes) {
   const InputError e = error_of(Value{{"command", "teleport"}});
   EXPECT_EQ(e.where().line, 7);

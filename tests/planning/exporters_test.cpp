@@ -158,5 +158,33 @@ TEST(Exporters, TextNamesTheSuctionCupOfASuctionGrasp) {
       << text;
 }
 
+// one_suction_move() with the jaw's grasp, taken where the cube rests in contact ("pickup": "in-place").
+Program one_jaw_move_in_place() {
+  Program p = one_suction_move();
+  p.tasks[0].slots["grasp"] = one_move().tasks[0].slots["grasp"];
+  p.tasks[0].commands[0] = command_from_value(frames::Value{{"command", "grasp"},
+                                                            {"object", "cube1"},
+                                                            {"grasp", p.tasks[0].slots["grasp"]},
+                                                            {"pickup", "in-place"},
+                                                            {"speed", 0.2},
+                                                            {"acceleration", 0.5}},
+                                              "grasp", {});
+  return p;
+}
+
+TEST(Exporters, TextSaysAGraspInPlaceIsInPlace) {
+  const std::string text = export_text(one_jaw_move_in_place());
+  EXPECT_NE(text.find("  grasp cube1 in place with top-x, width 0.040 m\n"), std::string::npos) << text;
+  EXPECT_EQ(export_text(one_move()).find("in place"), std::string::npos);
+}
+
+TEST(Exporters, UrscriptSaysAGraspInPlaceIsInPlace) {
+  const std::string script = export_urscript(one_jaw_move_in_place());
+  EXPECT_NE(script.find("  # cube1 is grasped in place, where it rests (no detach, no transport)\n"
+                        "  set_tool_digital_out(0, False)  # open\n"),
+            std::string::npos)
+      << script;
+}
+
 }  // namespace
 }  // namespace apo::planning

@@ -99,6 +99,47 @@ TEST(Planner, TasksComeInExecutionOrderWithOneGraspPerObject) {
   }
 }
 
+// examples/slide-to-wall mixes both kinds: box1, on the table from the start, slid into the wall (A-to-C)
+// is grasped in place at its pre-world pose, without detach or transport; cube2 then comes from the
+// warehouse through them. The trace says which is which.
+TEST(Planner, MixedDemonstrationPicksUpInPlaceAndFromTheWarehouse) {
+  testing::Planned p = plan_example("slide-to-wall");
+  ASSERT_TRUE(p.result.found) << p.result.no_answer;
+  const auto& tasks = p.result.program.tasks;
+  std::vector<std::string> models;
+  for (const ProgramTask& t : tasks) models.push_back(t.task_model);
+  EXPECT_EQ(models, (std::vector<std::string>{"A-to-C", "A-to-S", "S-to-S", "S-to-A"}));
+  // box1: the grasp, in place, opens its only task, which enters where box1 rests.
+  const ProgramTask& slide = tasks[0];
+  EXPECT_EQ(slide.object, "box1");
+  const auto* grasp = std::get_if<GraspCommand>(&slide.commands.front().motion);
+  ASSERT_NE(grasp, nullptr);
+  EXPECT_TRUE(grasp->in_place);
+  EXPECT_EQ(grasp->grasp, slide.slots["grasp"]);
+  const Eigen::Isometry3d X_WB_pre = p.demonstration.observations[0].find("box1")->X_WB;
+  EXPECT_TRUE(demons::pose_from_value(slide.slots["entry-configuration"]).isApprox(X_WB_pre, 1e-9));
+  const auto* first_move = std::get_if<MoveCommand>(&slide.commands[1].motion);
+  ASSERT_NE(first_move, nullptr);
+  EXPECT_TRUE(first_move->X_WB_from.isApprox(X_WB_pre, 1e-9));
+  // The slide stays on the table: the move to the approach keeps the height.
+  EXPECT_NEAR(first_move->X_WB_to.translation().z(), X_WB_pre.translation().z(), 1e-9);
+  EXPECT_STREQ(slide.commands.back().name(), "release");
+  // cube2: from the warehouse, as before.
+  const auto* detach_grasp = std::get_if<GraspCommand>(&tasks[1].commands.front().motion);
+  ASSERT_NE(detach_grasp, nullptr);
+  EXPECT_FALSE(detach_grasp->in_place);
+  EXPECT_EQ(detach_grasp->object, "cube2");
+  bool said = false;
+  for (const frames::TraceEvent& e : p.state->trace().events()) {
+    said = said || e.note.find(
+                       "box1 is grasped in place at A-to-C#1's entry-configuration (its pose in "
+                       "before.yaml), no detach and no transport") != std::string::npos;
+  }
+  EXPECT_TRUE(said);
+  const ReplayResult r = replay(p.result.program, p.demonstration, Shipped::get().parameters);
+  EXPECT_TRUE(r.reproduced) << r.reason;
+}
+
 // The walls of the stepped holes rise 0.06 m above the stick's bottom at the goal: the grasps at 0.065 m
 // put the fingertips (0.005 m below the grasp point) on the wall tops, which is a collision, so the
 // stick is held by an end grasp (0.07 m), and every finger keeps clear of every wall at every goal.

@@ -406,5 +406,57 @@ TEST_F(SuctionSweepTest, ObstacleThatMissesThePartButHitsTheSuctionStemRefusesTh
   EXPECT_TRUE(clear.reproduced) << clear.reason;
 }
 
+// examples/slide-to-wall: box1 (the 0.08 m block) grasped in place by top-y (fingers 10 mm thick beside
+// its +-y faces, from 5 mm under the grasp point at z = 30 mm upwards) where it rests on the table, then
+// slid into the wall. A 10 mm cube standing in the pre world 2 mm off its +y face, 30 to 40 mm up, in
+// the +y finger but not touching box1: the pick-up in place must find it. Seen along x:
+//
+//     |F|[o]     the obstacle in the finger, beside box1's top edge
+//    ___|F|
+//   box1 |
+class InPlaceReplayTest : public ReplayTest {
+ protected:
+  void SetUp() override {
+    planned_ = plan_example("slide-to-wall");
+    ASSERT_TRUE(planned_.result.found) << planned_.result.no_answer;
+  }
+  // The program replayed with a 10 mm cube at p_B in box1's pre-world frame, standing there in every
+  // observation.
+  ReplayResult run_with_obstacle_beside_box1(const Eigen::Vector3d& p_B) {
+    Demonstration d = planned_.demonstration;
+    world::WorldObject obstacle;
+    obstacle.name = "lamp";
+    obstacle.polyhedron = geometry::load_polyhedron(std::string(APO_SOURCE_DIR) + "/models/cube.obj", 0.25);
+    obstacle.X_WB = d.observations[0].find("box1")->X_WB * Eigen::Translation3d(p_B);
+    for (world::World& w : d.observations) w.objects.push_back(obstacle);
+    return replay(planned_.result.program, d, Shipped::get().parameters);
+  }
+};
+
+TEST_F(InPlaceReplayTest, GripperIsCheckedAgainstThePreWorldWhereItTakesHoldInPlace) {
+  const ReplayResult r = run_with_obstacle_beside_box1({0.0, 0.047, 0.03});
+  ASSERT_FALSE(r.reproduced);
+  EXPECT_NE(r.reason.find("A-to-C#1 command 1 (grasp): a finger of grasp top-y collides with lamp where it "
+                          "takes hold in place"),
+            std::string::npos)
+      << r.reason;
+  // 20 mm further out along y it is clear of the finger, and the slide along -x leaves it behind.
+  const ReplayResult clear = run_with_obstacle_beside_box1({0.0, 0.067, 0.03});
+  EXPECT_TRUE(clear.reproduced) << clear.reason;
+}
+
+// cube2 waits in the warehouse: a grasp "in place" of it is not what the robot would do there.
+TEST_F(InPlaceReplayTest, GraspInPlaceOfAPartStillInTheWarehouseFails) {
+  Program p = planned_.result.program;
+  const auto [t, c] = find_command(p, "A-to-S", "grasp");
+  std::get<GraspCommand>(p.tasks[t].commands[c].motion).in_place = true;
+  const ReplayResult r = run(p);
+  ASSERT_FALSE(r.reproduced);
+  EXPECT_NE(r.reason.find("A-to-S#1 command 1 (grasp): cube2 is to be grasped in place, but it still waits "
+                          "in the warehouse"),
+            std::string::npos)
+      << r.reason;
+}
+
 }  // namespace
 }  // namespace apo::planning
