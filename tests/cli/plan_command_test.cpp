@@ -423,6 +423,31 @@ TEST_F(PlanScratch, ObjectLeftInFreeSpaceIsAnUnachievableTransition) {
   EXPECT_NE(r.out.find("no assembly task model"), std::string::npos) << r.out;
 }
 
+// box1 (the 0.08 m block) on the table, to be slid into wall1 (A to C), but boxed in where it rests by
+// four cubes 5 mm off its sides: every finger lands in one at the pick-up in place, so there is no
+// program, and the sentence gives each grasp's reason.
+TEST_F(PlanScratch, PartBoxedInWhereItRestsHasNoGraspInPlace) {
+  const std::string fixed =
+      std::string(kTable) +
+      "  - {name: wall1, model: plate-tall, pose: {position: [-0.11, 0, 0], rpy: [0, 0, 0]}}\n"
+      "  - {name: post1, model: cube, pose: {position: [0.145, 0.03, 0], rpy: [0, 0, 0]}}\n"
+      "  - {name: post2, model: cube, pose: {position: [0.015, 0.03, 0], rpy: [0, 0, 0]}}\n"
+      "  - {name: post3, model: cube, pose: {position: [0.08, 0.095, 0], rpy: [0, 0, 0]}}\n"
+      "  - {name: post4, model: cube, pose: {position: [0.08, -0.035, 0], rpy: [0, 0, 0]}}\n";
+  world("before.yaml",
+        fixed + "  - {name: box1, model: block, pose: {position: [0.08, 0.03, 0], rpy: [0, 0, 0]}}\n");
+  const auto r = run_apo({"plan", demonstration(fixed + "  - {name: box1, model: block, pose: {position: "
+                                                        "[-0.06, 0, 0], rpy: [0, 0, 0]}}\n")});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(
+      r.out.find("no program: observation 1 (after.yaml): no grasp of box1 is feasible (3 candidate(s); "
+                 "top-x: a finger collides with wall1 at the goal of A-to-C; top-y: a finger collides "
+                 "with post3 at the pick-up pose in place (pre world); side-x: a finger collides with "
+                 "post3 at the pick-up pose in place (pre world))"),
+      std::string::npos)
+      << r.out;
+}
+
 TEST_F(PlanScratch, PartMissingFromTheWarehouseIsBadInput) {
   const auto r = run_apo(
       {"plan",

@@ -46,6 +46,25 @@ TEST(AssemblyDemons, PaperTasksTakeTheirDirectionsFromTheContacts) {
   EXPECT_TRUE(dir(castle.slots["grasp"]["approach"]).isApprox(-Eigen::Vector3d::UnitZ(), 1e-9));
 }
 
+// A part picked up in place (examples/slide-to-wall's box1, slid on the table into a wall) enters its
+// first task where it rests in the pre world, and the trace says where that pose came from.
+TEST(AssemblyDemons, FirstTaskOfAPartPickedUpInPlaceEntersAtItsPreWorldPose) {
+  auto p = plan_example("slide-to-wall");
+  ASSERT_TRUE(p.result.found) << p.result.no_answer;
+  const auto& slide = task(p.result.program, "A-to-C#1");
+  EXPECT_TRUE(pose_from_value(slide.slots["entry-configuration"])
+                  .isApprox(p.demonstration.observations[0].find("box1")->X_WB, 1e-9));
+  EXPECT_NE(slide.slots["entry-configuration"], slide.slots["approach-configuration"]);
+  bool said = false;
+  for (const frames::TraceEvent& e : p.state->trace().events()) {
+    if (e.kind != frames::EventKind::kInput || e.demon != "entry-pose") continue;
+    said = said || e.note ==
+                       "world model before.yaml, object box1 (picked up in place: the path starts in "
+                       "relation A, where it is)";
+  }
+  EXPECT_TRUE(said);
+}
+
 // A path of several tasks: each task enters at the previous one's goal.
 TEST(AssemblyDemons, EntryOfEachTaskIsThePreviousGoal) {
   auto p = plan_example("corner");
