@@ -1,5 +1,7 @@
 #include "engine/demons/assembly_demons.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "engine/demons/pose_value.hpp"
@@ -117,10 +119,39 @@ Value entry_pose(DemonContext& c) {
   const ObservedTask& t = *env.task;
   // A part picked up in place starts where it is, in contact: its first move slides it from there.
   if (i == 0 && t.in_place) {
-    c.record_input(world_name(env.pre_file, *t.pre) + ", object " + t.pickup_object().name +
+    const world::WorldObject& o = t.pickup_object();
+    c.record_input(world_name(env.pre_file, *t.pre) + ", object " + o.name +
                    " (picked up in place: the path starts in relation " + letter(t.start_stage(0).relation) +
                    ", where it is)");
-    return pose_to_value(t.pickup_object().X_WB);
+    // Recognition's sweep may find the start relation on other faces than those the part rests on (a
+    // cube against a wall: two contacts of equal area); then the first move leaves the pre-world
+    // contacts instead of sliding along them, which the trace says.
+    const auto [placed, names] = world::placed_environment(*t.pre, o.name);
+    const geometry::ContactReport report =
+        geometry::find_contacts({o.polyhedron.get(), o.X_WB}, placed, env.parameters->contact);
+    const std::vector<Eigen::Vector3d> resting =
+        geometry::classify(geometry::contact_normals(report.pairs), env.parameters->contact.angle)
+            .directions_W;
+    const std::vector<Eigen::Vector3d>& start = t.start_stage(0).classification.directions_W;
+    const double cos_tol = std::cos(env.parameters->contact.angle);
+    auto within = [&](const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+      return std::all_of(a.begin(), a.end(), [&](const Eigen::Vector3d& n) {
+        return std::any_of(b.begin(), b.end(), [&](const Eigen::Vector3d& m) {
+          return n.normalized().dot(m.normalized()) >= cos_tol;
+        });
+      });
+    };
+    if (!within(resting, start) || !within(start, resting)) {
+      auto list = [](const std::vector<Eigen::Vector3d>& d) {
+        std::string out;
+        for (const Eigen::Vector3d& n : d) out += (out.empty() ? "" : ", ") + text(n.normalized());
+        return out;
+      };
+      c.record_input("the contact normals of " + o.name + " where it rests (" + list(resting) +
+                     ") are not those the path starts with (" + list(start) +
+                     "): its first move leaves them for the path's start instead of sliding along them");
+    }
+    return pose_to_value(o.X_WB);
   }
   if (i == 0) return c.arg("otherwise");
   return c.slot_value(env.assembly[i - 1], "goal-configuration");

@@ -8,6 +8,7 @@
 #include "engine/demons/pose_value.hpp"
 #include "engine/demons/task_environment.hpp"
 #include "engine/frames/validation.hpp"
+#include "engine/planning/replay.hpp"
 #include "tests/planning/plan_fixture.hpp"
 
 namespace apo::demons {
@@ -63,6 +64,35 @@ TEST(AssemblyDemons, FirstTaskOfAPartPickedUpInPlaceEntersAtItsPreWorldPose) {
                        "relation A, where it is)";
   }
   EXPECT_TRUE(said);
+}
+
+// slide-to-wall with a 0.04 m cube for box1: its table and wall contacts have equal areas, and the sweep
+// finds the path's start A on the wall, not on the table where the cube rests; the trace says that the
+// first move leaves the table instead of sliding on it (and the program still replays).
+TEST(AssemblyDemons, PartInPlaceWhoseRestingContactsAreNotThePathStartsSaysSo) {
+  auto& s = planning::testing::Shipped::get();
+  planning::Demonstration d = s.example("slide-to-wall");
+  world::WorldObject cube = *d.observations[2].find("cube2");
+  cube.name = "box1";
+  cube.X_WB = Eigen::Translation3d(0.08, 0.03, 0) * Eigen::Isometry3d::Identity();
+  d.observations[0].objects[static_cast<std::size_t>(d.observations[0].index_of("box1"))] = cube;
+  cube.X_WB = Eigen::Translation3d(-0.08, 0, 0) * Eigen::Isometry3d::Identity();
+  d.observations[1].objects[static_cast<std::size_t>(d.observations[1].index_of("box1"))] = cube;
+  d.observations.resize(2);
+  d.observation_files.resize(2);
+  frames::WorkingState state(s.kb, s.model.demons(), true);
+  const planning::PlanResult r = planning::plan_demonstration(d, state, s.parameters, s.graph);
+  ASSERT_TRUE(r.found) << r.no_answer;
+  bool said = false;
+  for (const frames::TraceEvent& e : state.trace().events()) {
+    if (e.kind != frames::EventKind::kInput || e.demon != "entry-pose") continue;
+    said = said || e.note ==
+                       "the contact normals of box1 where it rests ((0.0000, 0.0000, 1.0000)) are not "
+                       "those the path starts with ((1.0000, 0.0000, 0.0000)): its first move leaves "
+                       "them for the path's start instead of sliding along them";
+  }
+  EXPECT_TRUE(said);
+  EXPECT_TRUE(planning::replay(r.program, d, s.parameters).reproduced);
 }
 
 // A path of several tasks: each task enters at the previous one's goal.
