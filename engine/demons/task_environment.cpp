@@ -104,17 +104,13 @@ ObservedTask observed_task(recognition::Recognition r, const world::World& pre, 
                                        " but the warehouse world " + warehouse->file.filename().string() +
                                        " has no object of that name (where it waits before it is used)");
   }
-  // A part already on the work table whose path starts in contact is grasped where it is; one that
-  // appeared comes from the warehouse through free space, so its path must start in S.
+  // A part already on the work table whose path starts in contact is grasped where it is.
   const Relation start = r.tasks.front().start;
   if (start != Relation::S) {
-    if (task.manipulated.appeared) {
-      task.status = ObservedStatus::kNoPath;
-      task.explanation = r.explanation + "; the path starts in relation " +
-                         std::string(1, geometry::relation_letter(start)) + ", but " + object.name +
-                         " appeared: a part from the warehouse arrives through free space (S)";
-      return task;
-    }
+    // A part that appeared has relation S before, and recognition starts its path there.
+    APO_DEMAND(!task.manipulated.appeared, "recognition gave a path from relation " +
+                                               std::string(1, geometry::relation_letter(start)) + " for " +
+                                               object.name + ", which appeared (its relation before is S)");
     task.in_place = true;
     task.notes.push_back(object.name + " starts in relation " +
                          std::string(1, geometry::relation_letter(start)) + " in " +
