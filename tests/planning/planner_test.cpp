@@ -140,6 +140,36 @@ TEST(Planner, MixedDemonstrationPicksUpInPlaceAndFromTheWarehouse) {
   EXPECT_TRUE(r.reproduced) << r.reason;
 }
 
+// examples/corner with cube1 already on the corner's floor plate, 6 cm out along x and 7 cm along y, and
+// pushed from there into the corner: the path A-to-C, C-to-F from where it rests, one grasp in place
+// opening the first task and one release closing the last, the second task entering at the first's goal.
+TEST(Planner, PartPushedIntoACornerFromWhereItRestsIsGraspedOnceInPlace) {
+  Shipped& s = Shipped::get();
+  Demonstration d = s.example("corner");
+  world::World pre = d.observations[1];
+  pre.objects[static_cast<std::size_t>(pre.index_of("cube1"))].X_WB =
+      Eigen::Translation3d(0.0, 0.01, 0.02) * Eigen::Isometry3d::Identity();
+  d.observations[0] = pre;
+  frames::WorkingState state(s.kb, s.model.demons(), true);
+  const PlanResult r = plan_demonstration(d, state, s.parameters, s.graph);
+  ASSERT_TRUE(r.found) << r.no_answer;
+  ASSERT_EQ(r.program.tasks.size(), 2u);
+  const ProgramTask& c = r.program.tasks[0];
+  const ProgramTask& f = r.program.tasks[1];
+  EXPECT_EQ(c.task_model, "A-to-C");
+  EXPECT_EQ(f.task_model, "C-to-F");
+  const auto* grasp = std::get_if<GraspCommand>(&c.commands.front().motion);
+  ASSERT_NE(grasp, nullptr);
+  EXPECT_TRUE(grasp->in_place);
+  EXPECT_STREQ(f.commands.front().name(), "move");
+  EXPECT_STREQ(c.commands.back().name(), "align");
+  EXPECT_STREQ(f.commands.back().name(), "release");
+  EXPECT_EQ(f.slots["entry-configuration"], c.slots["goal-configuration"]);
+  EXPECT_EQ(f.slots["grasp"], c.slots["grasp"]);
+  const ReplayResult replayed = replay(r.program, d, s.parameters);
+  EXPECT_TRUE(replayed.reproduced) << replayed.reason;
+}
+
 // The walls of the stepped holes rise 0.06 m above the stick's bottom at the goal: the grasps at 0.065 m
 // put the fingertips (0.005 m below the grasp point) on the wall tops, which is a collision, so the
 // stick is held by an end grasp (0.07 m), and every finger keeps clear of every wall at every goal.
