@@ -1,6 +1,7 @@
 #include "engine/demons/task_environment.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -263,6 +264,22 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
         collision = std::string(part) + " collides with " + f.obstacle + " at the pick-up pose" +
                     (task.in_place ? " in place (pre world)" : "");
       clearance = std::min(clearance, f.distance);
+    }
+    // Picked up among the work table's objects, the gripper must also come in: its last
+    // approach-distance along its approach to the grasp, in 2 mm steps, collision only.
+    if (collision.empty() && task.in_place) {
+      const Eigen::Vector3d a_W = (X_WB_pickup.linear() * g.approach_B).normalized();
+      const double length = parameters.approach_distance;
+      const int steps = std::max(1, static_cast<int>(std::ceil(length / 0.002)));
+      for (int s = 1; s <= steps && collision.empty(); ++s) {
+        const double back = length * s / steps;
+        const FingerClearance f = check_gripper(g, *gripper, Eigen::Translation3d(-a_W * back) * X_WB_pickup,
+                                                pickup_obstacles, 0.0);
+        if (f.collides)
+          collision = std::string(part) + " collides with " + f.obstacle +
+                      " on its approach to the pick-up in place, " + fixed(back * 1000, "%.0f") +
+                      " mm before the grasp";
+      }
     }
     if (!collision.empty()) {
       e.why = collision;

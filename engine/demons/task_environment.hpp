@@ -114,7 +114,8 @@ struct GraspChoice {
 /// a finger, or the suction cup and its stem, collides (FCL) with the environment at any of the goal
 /// configurations of the path (post world) or at the pick-up pose (the warehouse, or the pre world for a
 /// part already there, such as one picked up in place; not checked when it is unknown, as for
-/// `apo recognize`, which has no warehouse). A feasible one scores
+/// `apo recognize`, which has no warehouse), or, for a part picked up in place, anywhere along the last
+/// `parameters.approach_distance` of its approach to the grasp there (2 mm steps). A feasible one scores
 ///   0.5 * alignment + 0.3 * min(1, clearance / 0.02 m) + 0.2 * centring
 /// where alignment is the cosine between the gripper's approach at the final goal and the object's
 /// final motion (the opposite of the last task's approach direction `approach_W`), so that the gripper

@@ -6,6 +6,7 @@
 #include "engine/demons/grasp.hpp"
 #include "engine/demons/pose_value.hpp"
 #include "engine/demons/task_environment.hpp"
+#include "engine/geometry/polyhedron.hpp"
 #include "tests/planning/plan_fixture.hpp"
 
 namespace apo::demons {
@@ -40,6 +41,18 @@ struct SlideToWall {
     // box1 square to the posts.
     pre.objects[static_cast<std::size_t>(pre.index_of("box1"))].X_WB =
         Eigen::Translation3d(x, y, 0) * Eigen::Isometry3d::Identity();
+  }
+
+  // A 0.1 m cube hung over box1 where it rests, its bottom 30 mm above box1's top (z = 0.07), in both
+  // worlds: 5 mm above the fingers of a top grasp where they close (their tops at z = 0.065), so only
+  // their way in from above runs into it.
+  void cover() {
+    world::WorldObject lid;
+    lid.name = "lid";
+    lid.polyhedron = geometry::load_polyhedron(std::string(APO_SOURCE_DIR) + "/models/cube.obj", 2.5);
+    lid.X_WB = Eigen::Translation3d(0.08, 0.03, 0.07) * Eigen::Isometry3d::Identity();
+    pre.objects.push_back(lid);
+    post.objects.push_back(lid);
   }
 
   ObservedTask observe() const {
@@ -103,6 +116,34 @@ TEST(Instantiation, PartBoxedInWhereItRestsHasNoGraspAndSaysWhy) {
   EXPECT_NE(made.no_answer.find("top-y: a finger collides with post"), std::string::npos) << made.no_answer;
   EXPECT_NE(made.no_answer.find("at the pick-up pose in place (pre world)"), std::string::npos)
       << made.no_answer;
+}
+
+// Covered from above, box1 is not taken from the top: the fingers fit where they close, but not on
+// their way down; the side grasp, coming in along x under the cover, holds it.
+TEST(Instantiation, GraspInPlaceMustBeFreeAlongItsApproach) {
+  SlideToWall slide;
+  slide.cover();
+  const ObservedTask observed = slide.observe();
+  ASSERT_EQ(observed.status, ObservedStatus::kFound) << observed.explanation;
+  ASSERT_TRUE(observed.in_place);
+  Shipped& s = Shipped::get();
+  frames::WorkingState state(s.kb, s.model.demons(), true);
+  TaskEnvironment env;
+  env.task = &observed;
+  env.parameters = &s.parameters;
+  const InstantiationResult made = instantiate_task(state, env);
+  state.set_environment({});
+  ASSERT_TRUE(made.found) << made.no_answer;
+  ASSERT_TRUE(env.grasp.has_value());
+  EXPECT_EQ(env.grasp->grasp.name, "side-x");
+  bool top_y_refused = false;
+  for (const GraspEvaluation& e : env.grasp->evaluations) {
+    if (e.grasp.name != "top-y") continue;
+    EXPECT_FALSE(e.feasible);
+    top_y_refused = e.why.find("a finger collides with lid on its approach to the pick-up in place, ") == 0;
+    EXPECT_TRUE(top_y_refused) << e.why;
+  }
+  EXPECT_TRUE(top_y_refused);
 }
 
 // A part from the warehouse keeps the detach and transport.
