@@ -3,7 +3,10 @@
 // path's assembly tasks), and expand their motion macros into commands; the robot program is the tasks
 // in execution order. A gripper `grasp` command opens each detach task and a `release` closes the last
 // assembly task of each observation; the grasp carries the detach task's move-speed and
-// move-acceleration, for the approach to the object with open fingers.
+// move-acceleration, for the approach to the object with open fingers. A part already on the work table
+// whose path starts in contact (demons::ObservedTask::in_place) has no detach and no transport: the
+// grasp, marked `"pickup": "in-place"`, opens its first assembly task, which starts at its pre-world
+// pose, with that task's move-speed and move-acceleration.
 #pragma once
 
 #include <deque>
