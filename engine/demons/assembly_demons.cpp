@@ -1,5 +1,7 @@
 #include "engine/demons/assembly_demons.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "engine/demons/pose_value.hpp"
@@ -114,6 +116,43 @@ Value goal_pose(DemonContext& c) {
 Value entry_pose(DemonContext& c) {
   TaskEnvironment& env = env_of(c);
   const std::size_t i = assembly_index(c, env);
+  const ObservedTask& t = *env.task;
+  // A part picked up in place starts where it is, in contact: its first move slides it from there.
+  if (i == 0 && t.in_place) {
+    const world::WorldObject& o = t.pickup_object();
+    c.record_input(world_name(env.pre_file, *t.pre) + ", object " + o.name +
+                   " (picked up in place: the path starts in relation " + letter(t.start_stage(0).relation) +
+                   ", where it is)");
+    // Recognition's sweep may find the start relation on other faces than those the part rests on (a
+    // cube against a wall: two contacts of equal area); then the first move leaves the pre-world
+    // contacts instead of sliding along them, which the trace says.
+    const auto [placed, names] = world::placed_environment(*t.pre, o.name);
+    const geometry::ContactReport report =
+        geometry::find_contacts({o.polyhedron.get(), o.X_WB}, placed, env.parameters->contact);
+    const std::vector<Eigen::Vector3d> resting =
+        geometry::classify(geometry::contact_normals(report.pairs), env.parameters->contact.angle)
+            .directions_W;
+    const std::vector<Eigen::Vector3d>& start = t.start_stage(0).classification.directions_W;
+    const double cos_tol = std::cos(env.parameters->contact.angle);
+    auto within = [&](const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+      return std::all_of(a.begin(), a.end(), [&](const Eigen::Vector3d& n) {
+        return std::any_of(b.begin(), b.end(), [&](const Eigen::Vector3d& m) {
+          return n.normalized().dot(m.normalized()) >= cos_tol;
+        });
+      });
+    };
+    if (!within(resting, start) || !within(start, resting)) {
+      auto list = [](const std::vector<Eigen::Vector3d>& d) {
+        std::string out;
+        for (const Eigen::Vector3d& n : d) out += (out.empty() ? "" : ", ") + text(n.normalized());
+        return out;
+      };
+      c.record_input("the contact normals of " + o.name + " where it rests (" + list(resting) +
+                     ") are not those the path starts with (" + list(start) +
+                     "): its first move leaves them for the path's start instead of sliding along them");
+    }
+    return pose_to_value(o.X_WB);
+  }
   if (i == 0) return c.arg("otherwise");
   return c.slot_value(env.assembly[i - 1], "goal-configuration");
 }
@@ -351,8 +390,9 @@ void add_configuration_demons(frames::DemonRegistry& registry) {
                   "the pose the first task of the path starts from (a slot, usually "
                   "approach-configuration, where transport delivers the object)",
                   "pose"}},
-                "the goal-configuration of the previous task of the path; for the first task (from S) the "
-                "value of `otherwise`",
+                "the goal-configuration of the previous task of the path; for the first task the object's "
+                "pose in the pre world when it is picked up in place (already on the work table, its path "
+                "starting in contact, not in S), else (from S) the value of `otherwise`",
                 entry_pose,
                 {"pose", "the object's pose in the world where the task starts"}});
   registry.add({"offset-along",
@@ -411,7 +451,9 @@ void add_grasp_demons(frames::DemonRegistry& registry) {
        "in that order: a parallel jaw's are the object's grasps (or, for an object given by `mesh:` "
        "with none, grasps synthesised from pairs of opposite parallel faces), a suction gripper's one "
        "per planar face whose area and inscribed circle take the cup, centred there; each placed at "
-       "the goal and at the pick-up pose in the warehouse, fingers or cup and stem collision-checked "
+       "the goal and at the pick-up pose (in the warehouse, or where it rests in the pre world for a "
+       "part already on the work table, such as one picked up in place, there and along the last "
+       "approach-distance of the gripper's way in), fingers or cup and stem collision-checked "
        "with FCL against the environment; the best of the first gripper with a feasible one by the "
        "documented evaluation function, chosen once per object; scores within 1e-9 of the best tie, "
        "and the first tied candidate in order (the frame's list, synthesised ones by name) is taken, "

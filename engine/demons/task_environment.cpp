@@ -1,6 +1,7 @@
 #include "engine/demons/task_environment.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -104,14 +105,18 @@ ObservedTask observed_task(recognition::Recognition r, const world::World& pre, 
                                        " but the warehouse world " + warehouse->file.filename().string() +
                                        " has no object of that name (where it waits before it is used)");
   }
-  // The planner lifts every part: a path must start in free space.
-  if (r.tasks.front().start != Relation::S) {
-    task.status = ObservedStatus::kNoPath;
-    task.explanation = r.explanation + "; the path starts in relation " +
-                       std::string(1, geometry::relation_letter(r.tasks.front().start)) + " (" + object.name +
-                       " slid while in contact), but the planner detaches and transports every part "
-                       "through free space, so it plans paths from S only";
-    return task;
+  // A part already on the work table whose path starts in contact is grasped where it is.
+  const Relation start = r.tasks.front().start;
+  if (start != Relation::S) {
+    // A part that appeared has relation S before, and recognition starts its path there.
+    APO_DEMAND(!task.manipulated.appeared, "recognition gave a path from relation " +
+                                               std::string(1, geometry::relation_letter(start)) + " for " +
+                                               object.name + ", which appeared (its relation before is S)");
+    task.in_place = true;
+    task.notes.push_back(object.name + " starts in relation " +
+                         std::string(1, geometry::relation_letter(start)) + " in " +
+                         pre.file.filename().string() +
+                         " and the path starts there: picked up in place, no detach and no transport");
   }
   task.path = std::move(r.path);
   return task;
@@ -255,8 +260,26 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
     }
     if (collision.empty() && pickup) {
       const FingerClearance f = check_gripper(g, *gripper, X_WB_pickup, pickup_obstacles);
-      if (f.collides) collision = std::string(part) + " collides with " + f.obstacle + " at the pick-up pose";
+      if (f.collides)
+        collision = std::string(part) + " collides with " + f.obstacle + " at the pick-up pose" +
+                    (task.in_place ? " in place (pre world)" : "");
       clearance = std::min(clearance, f.distance);
+    }
+    // Picked up among the work table's objects, the gripper must also come in: its last
+    // approach-distance along its approach to the grasp, in 2 mm steps, collision only.
+    if (collision.empty() && task.in_place) {
+      const Eigen::Vector3d a_W = (X_WB_pickup.linear() * g.approach_B).normalized();
+      const double length = parameters.approach_distance;
+      const int steps = std::max(1, static_cast<int>(std::ceil(length / 0.002)));
+      for (int s = 1; s <= steps && collision.empty(); ++s) {
+        const double back = length * s / steps;
+        const FingerClearance f = check_gripper(g, *gripper, Eigen::Translation3d(-a_W * back) * X_WB_pickup,
+                                                pickup_obstacles, 0.0);
+        if (f.collides)
+          collision = std::string(part) + " collides with " + f.obstacle +
+                      " on its approach to the pick-up in place, " + fixed(back * 1000, "%.0f") +
+                      " mm before the grasp";
+      }
     }
     if (!collision.empty()) {
       e.why = collision;

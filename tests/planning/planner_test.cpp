@@ -26,8 +26,8 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-const char* const kExamples[] = {"paper",      "corner",        "channel", "plates",
-                                 "blind-hole", "stepped-holes", "fragile", "corner-suction"};
+const char* const kExamples[] = {"paper",         "corner",  "channel",        "plates",       "blind-hole",
+                                 "stepped-holes", "fragile", "corner-suction", "slide-to-wall"};
 
 // Every example plans, its program equals the golden file exactly, and it replays. Set
 // APO_UPDATE_GOLDEN=1 to rewrite the golden files after a reviewed change.
@@ -51,6 +51,7 @@ TEST(Planner, ExamplesFollowTheDocumentedPaths) {
       {"paper", {{"S-to-A"}, {"S-to-A"}, {"S-to-E"}}},
       {"corner", {{"S-to-A", "A-to-C", "C-to-F"}}},
       {"corner-suction", {{"S-to-A", "A-to-C", "C-to-F"}}},
+      {"slide-to-wall", {{"A-to-C"}, {"S-to-A"}}},
       {"channel", {{"S-to-B", "B-to-D"}, {"S-to-B", "B-to-D", "D-to-G"}}},
       {"plates", {{"S-to-A", "A-to-B"}}},
       {"blind-hole", {{"S-to-E", "E-to-H"}}},
@@ -96,6 +97,77 @@ TEST(Planner, TasksComeInExecutionOrderWithOneGraspPerObject) {
     EXPECT_EQ(last_of_observation, std::string(tasks[i].commands.back().name()) == "release")
         << tasks[i].instance;
   }
+}
+
+// examples/slide-to-wall mixes both kinds: box1, on the table from the start, slid into the wall (A-to-C)
+// is grasped in place at its pre-world pose, without detach or transport; cube2 then comes from the
+// warehouse through them. The trace says which is which.
+TEST(Planner, MixedDemonstrationPicksUpInPlaceAndFromTheWarehouse) {
+  testing::Planned p = plan_example("slide-to-wall");
+  ASSERT_TRUE(p.result.found) << p.result.no_answer;
+  const auto& tasks = p.result.program.tasks;
+  std::vector<std::string> models;
+  for (const ProgramTask& t : tasks) models.push_back(t.task_model);
+  EXPECT_EQ(models, (std::vector<std::string>{"A-to-C", "A-to-S", "S-to-S", "S-to-A"}));
+  // box1: the grasp, in place, opens its only task, which enters where box1 rests.
+  const ProgramTask& slide = tasks[0];
+  EXPECT_EQ(slide.object, "box1");
+  const auto* grasp = std::get_if<GraspCommand>(&slide.commands.front().motion);
+  ASSERT_NE(grasp, nullptr);
+  EXPECT_TRUE(grasp->in_place);
+  EXPECT_EQ(grasp->grasp, slide.slots["grasp"]);
+  const Eigen::Isometry3d X_WB_pre = p.demonstration.observations[0].find("box1")->X_WB;
+  EXPECT_TRUE(demons::pose_from_value(slide.slots["entry-configuration"]).isApprox(X_WB_pre, 1e-9));
+  const auto* first_move = std::get_if<MoveCommand>(&slide.commands[1].motion);
+  ASSERT_NE(first_move, nullptr);
+  EXPECT_TRUE(first_move->X_WB_from.isApprox(X_WB_pre, 1e-9));
+  // The slide stays on the table: the move to the approach keeps the height.
+  EXPECT_NEAR(first_move->X_WB_to.translation().z(), X_WB_pre.translation().z(), 1e-9);
+  EXPECT_STREQ(slide.commands.back().name(), "release");
+  // cube2: from the warehouse, as before.
+  const auto* detach_grasp = std::get_if<GraspCommand>(&tasks[1].commands.front().motion);
+  ASSERT_NE(detach_grasp, nullptr);
+  EXPECT_FALSE(detach_grasp->in_place);
+  EXPECT_EQ(detach_grasp->object, "cube2");
+  bool said = false;
+  for (const frames::TraceEvent& e : p.state->trace().events()) {
+    said = said || e.note.find(
+                       "box1 is grasped in place at A-to-C#1's entry-configuration (its pose in "
+                       "before.yaml), no detach and no transport") != std::string::npos;
+  }
+  EXPECT_TRUE(said);
+  const ReplayResult r = replay(p.result.program, p.demonstration, Shipped::get().parameters);
+  EXPECT_TRUE(r.reproduced) << r.reason;
+}
+
+// examples/corner with cube1 already on the corner's floor plate, 6 cm out along x and 7 cm along y, and
+// pushed from there into the corner: the path A-to-C, C-to-F from where it rests, one grasp in place
+// opening the first task and one release closing the last, the second task entering at the first's goal.
+TEST(Planner, PartPushedIntoACornerFromWhereItRestsIsGraspedOnceInPlace) {
+  Shipped& s = Shipped::get();
+  Demonstration d = s.example("corner");
+  world::World pre = d.observations[1];
+  pre.objects[static_cast<std::size_t>(pre.index_of("cube1"))].X_WB =
+      Eigen::Translation3d(0.0, 0.01, 0.02) * Eigen::Isometry3d::Identity();
+  d.observations[0] = pre;
+  frames::WorkingState state(s.kb, s.model.demons(), true);
+  const PlanResult r = plan_demonstration(d, state, s.parameters, s.graph);
+  ASSERT_TRUE(r.found) << r.no_answer;
+  ASSERT_EQ(r.program.tasks.size(), 2u);
+  const ProgramTask& c = r.program.tasks[0];
+  const ProgramTask& f = r.program.tasks[1];
+  EXPECT_EQ(c.task_model, "A-to-C");
+  EXPECT_EQ(f.task_model, "C-to-F");
+  const auto* grasp = std::get_if<GraspCommand>(&c.commands.front().motion);
+  ASSERT_NE(grasp, nullptr);
+  EXPECT_TRUE(grasp->in_place);
+  EXPECT_STREQ(f.commands.front().name(), "move");
+  EXPECT_STREQ(c.commands.back().name(), "align");
+  EXPECT_STREQ(f.commands.back().name(), "release");
+  EXPECT_EQ(f.slots["entry-configuration"], c.slots["goal-configuration"]);
+  EXPECT_EQ(f.slots["grasp"], c.slots["grasp"]);
+  const ReplayResult replayed = replay(r.program, d, s.parameters);
+  EXPECT_TRUE(replayed.reproduced) << replayed.reason;
 }
 
 // The walls of the stepped holes rise 0.06 m above the stick's bottom at the goal: the grasps at 0.065 m
