@@ -50,7 +50,7 @@ endif()
 
 # The modules, in dependency order (docs/design.md): each depends only on those before it. core holds
 # the failure kinds and the reading of user files, which every module uses.
-set(APO_MODULES core frames geometry world recognition demons planning observation pipeline)
+set(APO_MODULES core frames geometry world recognition demons planning observation pipeline view)
 foreach(module IN LISTS APO_MODULES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/engine/${module}/CMakeLists.txt")
     add_subdirectory(engine/${module})

@@ -17,7 +17,9 @@
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/relation.hpp"
 #include "engine/pipeline/model.hpp"
+#include "engine/pipeline/output_files.hpp"
 #include "engine/recognition/parameters.hpp"
+#include "engine/view/gaussian_sphere.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/model_cache.hpp"
 #include "engine/world/placed_environment.hpp"
@@ -32,9 +34,10 @@ struct ContactsOptions {
   apo::cli::CommonOptions common;
   std::string world;
   std::string object;
-  std::optional<double> distance_tolerance;                       // metres
-  std::optional<double> angle_tolerance;                          // degrees
-  std::optional<double> min_area;                                 // square metres
+  std::string svg;                           // --svg FILE: the Gaussian sphere of each object's relation
+  std::optional<double> distance_tolerance;  // metres
+  std::optional<double> angle_tolerance;     // degrees
+  std::optional<double> min_area;            // square metres
   double distance_flag = 0.0, angle_flag = 0.0, area_flag = 0.0;  // as parsed, before the callback
 };
 
@@ -84,8 +87,9 @@ std::string format_vector(const Eigen::Vector3d& v) {
 }
 
 // The contacts of one object: the result as JSON (for both outputs) and whether it has an answer.
+// The relation's classification goes to `classification` when there is one.
 json contacts_of(const apo::world::World& world, int index, const ContactTolerances& tolerances,
-                 bool& interpenetrating) {
+                 bool& interpenetrating, apo::geometry::Classification& classification) {
   const auto& object = world.objects[index];
   const apo::world::PlacedEnvironment environment = apo::world::placed_environment(world, object.name);
   const auto report =
@@ -121,7 +125,7 @@ json contacts_of(const apo::world::World& world, int index, const ContactToleran
     return out;
   }
   const auto normals = apo::geometry::contact_normals(report.pairs);
-  const auto classification = apo::geometry::classify(normals, tolerances.angle);
+  classification = apo::geometry::classify(normals, tolerances.angle);
   out["status"] = "ok";
   out["relation"] = std::string(1, apo::geometry::relation_letter(classification.relation));
   out["dof"] = {{"maintaining", classification.dof.maintaining},
@@ -211,7 +215,23 @@ void run_contacts(const ContactsOptions& options, apo::cli::Context& context) {
   }
   bool interpenetrating = false;
   json results = json::array();
-  for (int index : indices) results.push_back(contacts_of(world, index, tolerances, interpenetrating));
+  std::vector<apo::geometry::Classification> classifications(indices.size());
+  for (std::size_t i = 0; i < indices.size(); ++i)
+    results.push_back(contacts_of(world, indices[i], tolerances, interpenetrating, classifications[i]));
+  // The picture, written before anything is printed so that a path that cannot be written exits 2 alone.
+  // An interpenetrating object has no relation to draw: then no picture at all.
+  if (!options.svg.empty() && !interpenetrating) {
+    std::string body;
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+      const std::string title = world.objects[indices[i]].name + " in " + world.name;
+      body += apo::view::gaussian_sphere_group(classifications[i], title,
+                                               {apo::view::kSphereWidth * static_cast<double>(i), 0.0});
+    }
+    apo::pipeline::write_files_atomically(
+        {{options.svg, apo::view::svg_document(apo::view::kSphereWidth * static_cast<double>(indices.size()),
+                                               apo::view::kSphereHeight, body)}},
+        {options.world});
+  }
   if (options.common.json) {
     std::cout << apo::cli::json_text(options.object.empty() ? results : results.front(), 2, {options.world})
               << "\n";
@@ -219,6 +239,7 @@ void run_contacts(const ContactsOptions& options, apo::cli::Context& context) {
     for (const auto& r : results) print_text(r);
   }
   if (interpenetrating) {
+    if (!options.svg.empty()) std::cerr << "no picture written: an object without a relation has no sphere\n";
     if (options.common.json) {
       for (const auto& r : results)
         if (r["status"] == "interpenetrating") std::cerr << r["message"].get<std::string>() << "\n";
@@ -234,6 +255,9 @@ void setup_contacts(CLI::App& apo, apo::cli::Context& context) {
       "contact face pairs of an object with the other objects of a world model, and their relation");
   sub->add_option("world", options->world, "the world-model file (YAML)")->required();
   sub->add_option("--object", options->object, "the manipulated object (default: every object in turn)");
+  sub->add_option("--svg", options->svg,
+                  "also write the Gaussian sphere of each object's relation (contact directions, admissible "
+                  "region, maintaining and detaching directions) as SVG to this file");
   auto* distance = sub->add_option("--distance-tolerance", options->distance_flag,
                                    "metres: faces whose planes are closer than this are coplanar "
                                    "(default: contact-distance-tolerance of kb/parameters.yaml, 0.001)")

@@ -6,9 +6,11 @@
 #include "engine/cli/command.hpp"
 #include "engine/demons/assembly_demons.hpp"
 #include "engine/frames/frames.hpp"
+#include "engine/pipeline/output_files.hpp"
 #include "engine/planning/macro_steps.hpp"
 #include "engine/recognition/gripper.hpp"
 #include "engine/recognition/task_model_choice.hpp"
+#include "engine/view/procedure_graph_svg.hpp"
 
 namespace {
 
@@ -20,6 +22,7 @@ using fr::Value;
 struct KbOptions {
   CommonOptions common;
   std::string is_a;
+  std::string svg;  // kb graph --svg FILE
   std::string frame;
   std::vector<std::string> where;
   std::vector<std::string> select;
@@ -300,6 +303,13 @@ void run_graph(const KbOptions& o) {
     nodes.insert(e.end);
     edges.push_back(std::move(e));
   }
+  if (!o.svg.empty()) {
+    // The same edges, laid out by Graphviz's library and written atomically; nothing on standard output.
+    std::vector<apo::view::GraphArc> arcs;
+    for (const auto& e : edges) arcs.push_back({e.task->name(), e.start, e.end, e.action, false});
+    apo::pipeline::write_files_atomically({{o.svg, apo::view::procedure_graph_svg(arcs)}});
+    return;
+  }
   if (o.common.json) {
     Value out = {{"nodes", Value::array()}, {"edges", Value::array()}};
     for (const auto& n : nodes) out["nodes"].push_back(n);
@@ -510,6 +520,9 @@ void setup_kb(CLI::App& apo, apo::cli::Context& context) {
       "end, action, kind}]}); the assembly arcs only, unless --all");
   apo::cli::add_common_options(*graph, o.common);
   graph->add_option("--is-a", o.is_a, "the root of the task models (default task-model)");
+  graph->add_option("--svg", o.svg,
+                    "write the graph as SVG (Graphviz's dot layout; one edge per task model, id "
+                    "arc-TASK-MODEL) to this file instead of DOT on standard output");
   graph->add_flag("--all", o.all,
                   "also the transport and disassembly task models (kind other than assembly)");
   graph->callback([] { run_graph(o); });

@@ -9,6 +9,7 @@
 // transition, it says which was chosen and why each other was not (`choices` in the JSON, one entry per
 // task: chosen, why, rejected [{task-model, reason}]). --trace streams the reasoning and every demon
 // firing to standard error as it happens.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -19,9 +20,13 @@
 #include "engine/cli/command.hpp"
 #include "engine/demons/pose_value.hpp"
 #include "engine/geometry/pose.hpp"
+#include "engine/pipeline/model.hpp"
+#include "engine/pipeline/output_files.hpp"
 #include "engine/pipeline/recognize_pair.hpp"
 #include "engine/pipeline/run.hpp"
 #include "engine/recognition/task_recognition.hpp"
+#include "engine/view/gaussian_sphere.hpp"
+#include "engine/view/procedure_graph_svg.hpp"
 
 namespace {
 
@@ -32,6 +37,7 @@ struct RecognizeOptions {
   apo::cli::CommonOptions common;
   std::string pre;
   std::string post;
+  std::string svg;  // --svg FILE
 };
 
 // Numbers rounded to 1e-9 (no -0) as programs are, so that outputs compare exactly across machines.
@@ -157,6 +163,30 @@ void print_text(const rec::Recognition& r, const Instances& instances) {
   }
 }
 
+// The picture of a recognition: the Gaussian spheres of the manipulated object's relation before (when it
+// is not S) and after, side by side, and below them the procedure graph with the recognised path
+// highlighted. What is unknown (no manipulated object, interpenetration) is left out of it.
+std::string recognition_svg(const rec::Recognition& r, const apo::recognition::ProcedureGraph& graph) {
+  namespace view = apo::view;
+  std::string body;
+  double x = 0.0;
+  const bool found = r.manipulated.status == rec::ManipulatedStatus::kFound;
+  if (found && r.before != apo::geometry::Relation::S) {
+    body += view::gaussian_sphere_group(r.before_classification, r.manipulated.name + " before", {x, 0.0});
+    x += view::kSphereWidth;
+  }
+  if (found && r.status != rec::RecognitionStatus::kInterpenetrating) {
+    body += view::gaussian_sphere_group(r.after_classification, r.manipulated.name + " after", {x, 0.0});
+    x += view::kSphereWidth;
+  }
+  std::vector<std::string> path;
+  for (const auto& task : r.tasks) path.push_back(task.task_model);
+  const double top = x > 0.0 ? view::kSphereHeight : 0.0;
+  double width = 0.0, height = 0.0;
+  body += view::procedure_graph_element(view::graph_arcs(graph, path), 0.0, top, width, height);
+  return view::svg_document(std::max(x, width), top + height, body);
+}
+
 void run_recognize(const RecognizeOptions& options, apo::cli::Context& context) {
   const apo::pipeline::Model model = apo::cli::load_model(options.common);
   // The run's working state, its trace streamed to standard error as it happens.
@@ -166,6 +196,11 @@ void run_recognize(const RecognizeOptions& options, apo::cli::Context& context) 
   const apo::pipeline::RecognizedPair pair = apo::pipeline::recognize_pair(run, options.pre, options.post);
   const rec::Recognition& result = *pair.recognition;
   apo::cli::answer_why(options.common, run.state(), pair.why_no_frames());
+  // The picture, before anything is printed: a path that cannot be written exits 2 with nothing else.
+  if (!options.svg.empty()) {
+    apo::pipeline::write_files_atomically({{options.svg, recognition_svg(result, model.graph())}},
+                                          {options.pre, options.post});
+  }
 
   // Printed.
   if (options.common.json) {
@@ -187,6 +222,9 @@ void setup_recognize(CLI::App& apo, apo::cli::Context& context) {
                                  "and after, path of task models");
   sub->add_option("pre", options->pre, "the world model before the task (YAML)")->required();
   sub->add_option("post", options->post, "the world model after the task (YAML)")->required();
+  sub->add_option("--svg", options->svg,
+                  "also write the picture as SVG to this file: the Gaussian spheres of the relation before "
+                  "(unless S) and after, and the procedure graph with the recognised path highlighted");
   apo::cli::add_common_options(*sub, options->common);
   sub->callback([options, &context] { run_recognize(*options, context); });
 }

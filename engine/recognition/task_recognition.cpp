@@ -95,6 +95,7 @@ bool find_relation_before(Recognition& result, const world::World& pre, const Pr
                 name + " in the pre world: " + at_rest.explanation);
   }
   result.before = at_rest.stages.empty() ? Relation::S : at_rest.stages.front().relation;
+  if (!at_rest.stages.empty()) result.before_classification = at_rest.stages.front().classification;
   return true;
 }
 

@@ -87,6 +87,8 @@ struct Recognition {
   geometry::Relation before = geometry::Relation::S;
   geometry::Relation after = geometry::Relation::S;
   geometry::Classification after_classification;
+  /// The relation before as classified (S with no directions for a new object): what a picture shows.
+  geometry::Classification before_classification;
   std::vector<geometry::ContactPair> contacts_after;  ///< `environment` indexes `contact_with`.
   std::vector<std::string> contact_with;              ///< The environment objects' names.
   std::vector<RecognizedTask> tasks;                  ///< Assembly order.
