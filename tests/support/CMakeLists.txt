@@ -1,2 +1,4 @@
-# What the tests of every module share (header-only), and its own test.
+# What the tests of every module share (header-only), and their own tests.
 apo_test(support_scratch_folder_test SOURCES scratch_folder_test.cpp DEPS apo::core)
+apo_test(support_svg_reader_test SOURCES svg_reader_test.cpp DEPS LibXml2::LibXml2 Eigen3::Eigen)
+apo_test(support_chromium_test SOURCES chromium_test.cpp DEPS PNG::PNG)

@@ -1,0 +1,5 @@
+# One test program per file of engine/view. They parse the SVGs with libxml2 and read the browser's
+# screenshots with libpng (tests/support/svg_reader.hpp, chromium.hpp).
+foreach(stem sphere_projection gaussian_sphere procedure_graph_svg svg_text)
+  apo_test(view_${stem}_test SOURCES ${stem}_test.cpp DEPS apo::view LibXml2::LibXml2 PNG::PNG)
+endforeach()
