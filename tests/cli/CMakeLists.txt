@@ -2,7 +2,7 @@
 file(GLOB APO_CLI_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(source IN LISTS APO_CLI_TESTS)
   get_filename_component(stem ${source} NAME_WE)
-  apo_test(cli_${stem} SOURCES ${source} DEPS nlohmann_json::nlohmann_json Eigen3::Eigen)
+  apo_test(cli_${stem} SOURCES ${source} DEPS nlohmann_json::nlohmann_json Eigen3::Eigen LibXml2::LibXml2)
   target_include_directories(cli_${stem} PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(cli_${stem} apo)
 endforeach()

@@ -9,8 +9,10 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_apo.hpp"
-#include "tests/support/test_solids.hpp"
 #include "tests/support/scratch_folder.hpp"
+#include "tests/support/stated_sphere_view.hpp"
+#include "tests/support/svg_reader.hpp"
+#include "tests/support/test_solids.hpp"
 
 namespace {
 
@@ -238,6 +240,76 @@ TEST_F(ContactsCommand, ANameThatIsNotUtf8IsBadInputAtTheByte) {
   EXPECT_NE(r.err.find(w + ":1:9: byte \\xff is not UTF-8"), std::string::npos) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(run_apo({"contacts", w}).exit_code, 2);
+}
+
+// --svg: the Gaussian sphere of each object, its contact-normal points the JSON's directions (one per
+// contact group) at their projections under the view the SVG states.
+TEST_F(ContactsCommand, SvgDrawsOnePointPerContactDirectionAtItsProjection) {
+  const std::string w =
+      world("stick-in-block.yaml",
+            "  - {name: slab, mesh: slab.obj, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n"
+            "  - {name: block, mesh: block.obj, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n"
+            "  - {name: stick, mesh: stick.obj, pose: {position: [0.01, 0.01, 0], rpy: [0, 0, 0]}}\n");
+  const std::string svg = file("stick.svg");
+  const auto r = run_apo({"contacts", w, "--object", "stick", "--json", "--svg", svg});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  const auto root = apo::testing::parse_xml(apo::testing::read_text(svg));
+  const auto spheres = root.with_class("gaussian-sphere");
+  ASSERT_EQ(spheres.size(), 1u);
+  EXPECT_EQ(spheres.front()->attribute("data-relation"), j["relation"].get<std::string>());
+  const apo::testing::StatedSphereView view(*spheres.front());
+  const auto points = spheres.front()->with_class("contact-normal");
+  ASSERT_EQ(points.size(), j["directions"].size());
+  ASSERT_GE(points.size(), 4u);  // four walls of the hole and the slab below
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const json& d = j["directions"][i];
+    const Eigen::Vector2d p = view.project(Eigen::Vector3d(d[0], d[1], d[2]));
+    EXPECT_NEAR(points[i]->number("cx"), p.x(), 0.006) << i;
+    EXPECT_NEAR(points[i]->number("cy"), p.y(), 0.006) << i;
+  }
+  EXPECT_EQ(root.with_class("admissible").size(), 1u);
+}
+
+TEST_F(ContactsCommand, SvgOfEveryObjectHasOneSphereEach) {
+  const std::string svg = file("all.svg");
+  const auto r = run_apo({"contacts", cube_on_slab(0.0), "--svg", svg});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto root = apo::testing::parse_xml(apo::testing::read_text(svg));
+  const auto spheres = root.with_class("gaussian-sphere");
+  ASSERT_EQ(spheres.size(), 2u);
+  for (const auto* s : spheres) {
+    EXPECT_EQ(s->attribute("data-relation"), "A");
+    EXPECT_EQ(s->with_class("contact-normal").size(), 1u);
+  }
+}
+
+TEST_F(ContactsCommand, SvgToAFolderThatDoesNotExistExitsTwoPrintingAndWritingNothing) {
+  const std::string svg = file("no-such-folder/s.svg");
+  const auto r = run_apo({"contacts", cube_on_slab(0.0), "--object", "cube", "--svg", svg});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no-such-folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(file("no-such-folder")));
+}
+
+TEST_F(ContactsCommand, SvgOverTheWorldFileExitsTwoAndLeavesItAlone) {
+  const std::string w = cube_on_slab(0.0);
+  const std::string before = apo::testing::read_text(w);
+  const auto entries = [&] { return std::distance(fs::directory_iterator(dir_), fs::directory_iterator()); };
+  const auto files_before = entries();
+  const auto r = run_apo({"contacts", w, "--object", "cube", "--svg", w});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(apo::testing::read_text(w), before);
+  EXPECT_EQ(entries(), files_before);  // no temporary left beside it
+}
+
+TEST_F(ContactsCommand, SvgOfAnInterpenetratingObjectIsNotWritten) {
+  const std::string svg = file("deep.svg");
+  const auto r = run_apo({"contacts", cube_on_slab(-0.004), "--object", "cube", "--svg", svg});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(fs::exists(svg));
+  EXPECT_NE(r.err.find("no picture"), std::string::npos) << r.err;
 }
 
 }  // namespace

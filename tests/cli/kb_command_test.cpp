@@ -11,6 +11,7 @@
 #include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
 #include "tests/support/scratch_folder.hpp"
+#include "tests/support/svg_reader.hpp"
 
 using apo::testing::run_apo;
 using nlohmann::json;
@@ -614,6 +615,35 @@ TEST(KbCommand, CheckRefusesAnObjectListingAGripperThatDoesNotExist) {
                  ": object cube: slot 'grippers' names \"vacuum\", which is no gripper"),
       std::string::npos)
       << r.err;
+}
+
+// kb graph --svg: Graphviz's drawing of the same edges as the JSON, one per task model, by id.
+TEST(KbCommand, GraphSvgHasOneEdgePerTaskModelOfTheJson) {
+  const apo::testing::ScratchFolder scratch("kb-graph-svg");
+  for (const bool all : {false, true}) {
+    const std::string svg = (scratch / (all ? "all.svg" : "graph.svg")).string();
+    std::vector<std::string> args = {"kb", "graph", "--kb", kShipped, "--svg", svg};
+    if (all) args.push_back("--all");
+    const auto r = run_apo(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "");
+    args.erase(args.begin() + 4, args.begin() + 6);
+    args.push_back("--json");
+    const json g = json::parse(run_apo(args).out);
+    std::multiset<std::string> expected, drawn;
+    for (const json& e : g["edges"]) expected.insert("arc-" + e["task-model"].get<std::string>());
+    const auto root = apo::testing::parse_xml(apo::testing::read_text(svg));
+    for (const auto* e : root.with_class("task-model-arc")) drawn.insert(e->attribute("id"));
+    EXPECT_EQ(drawn, expected) << (all ? "--all" : "assembly arcs");
+    EXPECT_EQ(drawn.size(), all ? 16u : 14u);
+  }
+}
+
+TEST(KbCommand, GraphSvgToAFolderThatDoesNotExistExitsTwo) {
+  const apo::testing::ScratchFolder scratch("kb-graph-svg");
+  const auto r = run_apo({"kb", "graph", "--kb", kShipped, "--svg", (scratch / "no" / "g.svg").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(scratch / "no"));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
 #include "tests/support/scratch_folder.hpp"
+#include "tests/support/stated_sphere_view.hpp"
+#include "tests/support/svg_reader.hpp"
 
 namespace {
 
@@ -355,5 +358,69 @@ INSTANTIATE_TEST_SUITE_P(
                        "contact-distance-tolerance: {value: -0.001", 2,
                        "slot 'contact-distance-tolerance' must be a finite number above 0 (m), got -0.001"}),
     [](const ::testing::TestParamInfo<ParametersEdit>& param) { return std::string(param.param.name); });
+
+// --svg: the spheres of the relation before (unless S) and after, and the procedure graph with exactly
+// the recognised path's arcs highlighted.
+TEST(RecognizeCommand, SvgHasTheSphereAfterAndTheGraphWithThePathHighlighted) {
+  const apo::testing::ScratchFolder scratch("recognize-svg");
+  const std::string svg = (scratch / "channel.svg").string();
+  const auto r = run_apo({"recognize", kExamples + "channel/after-middle.yaml",
+                          kExamples + "channel/after-end.yaml", "--json", "--svg", svg});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["before"], "S");
+  const auto root = apo::testing::parse_xml(apo::testing::read_text(svg));
+  const auto spheres = root.with_class("gaussian-sphere");
+  ASSERT_EQ(spheres.size(), 1u);  // S before: no sphere of it
+  EXPECT_EQ(spheres.front()->attribute("data-relation"), j["after"].get<std::string>());
+  // One point per contact group of the relation after, at the projections of the path's last
+  // contact directions (one per group).
+  const json& last = j["path"].back()["contact-directions"];
+  const auto points = spheres.front()->with_class("contact-normal");
+  ASSERT_EQ(points.size(), last.size());
+  const apo::testing::StatedSphereView view(*spheres.front());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d p = view.project(Eigen::Vector3d(last[i][0], last[i][1], last[i][2]));
+    EXPECT_NEAR(points[i]->number("cx"), p.x(), 0.01) << i;
+    EXPECT_NEAR(points[i]->number("cy"), p.y(), 0.01) << i;
+  }
+  const auto graphs = root.with_class("procedure-graph");
+  ASSERT_EQ(graphs.size(), 1u);
+  EXPECT_EQ(graphs.front()->with_class("task-model-arc").size(), 14u);  // the shipped assembly arcs
+  std::set<std::string> highlighted, path;
+  for (const auto* e : graphs.front()->with_class("highlighted")) highlighted.insert(e->attribute("id"));
+  for (const json& t : j["tasks"]) path.insert("arc-" + t.get<std::string>());
+  EXPECT_EQ(highlighted, path);
+  EXPECT_EQ(path.size(), 3u);
+}
+
+TEST_F(Files, SvgOfAMovedObjectShowsItsRelationBeforeToo) {
+  const std::string pre =
+      write("pre.yaml",
+            kTableWorld + "  - {name: c, model: castle, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
+  const std::string post =
+      write("post.yaml",
+            kTableWorld + "  - {name: c, model: castle, pose: {position: [0.1, 0, 0], rpy: [0, 0, 0]}}\n");
+  const std::string svg = (dir_ / "moved.svg").string();
+  const auto r = run_apo({"recognize", pre, post, "--json", "--svg", svg});
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["before"], "A") << r.out << r.err;
+  const auto root = apo::testing::parse_xml(apo::testing::read_text(svg));
+  const auto spheres = root.with_class("gaussian-sphere");
+  ASSERT_EQ(spheres.size(), 2u);
+  EXPECT_EQ(spheres[0]->attribute("data-relation"), "A");
+  EXPECT_EQ(spheres[1]->attribute("data-relation"), j["after"].get<std::string>());
+  EXPECT_EQ(spheres[0]->with_class("contact-normal").size(), 1u);
+}
+
+TEST_F(Files, SvgToAnUnwritablePathExitsTwoWithNothingPrinted) {
+  const auto r =
+      run_apo({"recognize", kExamples + "blind-hole/before.yaml", kExamples + "blind-hole/after.yaml",
+               "--svg", (dir_ / "missing" / "x.svg").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "missing"));
+}
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "engine/geometry/relation.hpp"
 #include "tests/support/chromium.hpp"
 #include "tests/support/scratch_folder.hpp"
+#include "tests/support/stated_sphere_view.hpp"
 #include "tests/support/svg_reader.hpp"
 
 namespace {
@@ -23,24 +24,7 @@ using apo::testing::XmlElement;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-// The page position of unit direction d under the view a sphere group states: right = normalise(z x eye),
-// up = eye x right, x = cx + r d.right, y = cy - r d.up.
-struct StatedView {
-  explicit StatedView(const XmlElement& sphere) {
-    eye = sphere.vector3("data-eye");
-    const auto c = sphere.numbers("data-centre");
-    centre = Vector2d(c.at(0), c.at(1));
-    radius = sphere.number("data-radius");
-    right = Vector3d::UnitZ().cross(eye).normalized();
-    up = eye.cross(right);
-  }
-  Vector2d project(const Vector3d& d) const {
-    return {centre.x() + radius * d.dot(right), centre.y() - radius * d.dot(up)};
-  }
-  Vector3d eye, right, up;
-  Vector2d centre;
-  double radius = 0;
-};
+using StatedView = apo::testing::StatedSphereView;
 
 apo::geometry::Classification classified(const std::vector<Vector3d>& normals) {
   return apo::geometry::classify(normals);
