@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Makes the pictures that README.md shows (docs/pictures/*.png) with the commands it names: each SVG is
+# written by `apo` and photographed by headless Chromium at its own size. Needs the built `apo`
+# (scripts/run-example.sh or a build in build/) and Debian's chromium (scripts/setup.sh).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+apo=${APO:-build/engine/cli/apo}
+out=docs/pictures
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# The SVG's own width and height in CSS pixels (its first width= and height=; Graphviz writes points,
+# 4/3 of a pixel each), rounded up.
+size() {
+  sed -n 's/.*<svg[^>]* width="\([0-9.]*\)\([a-z]*\)" height="\([0-9.]*\)[a-z]*".*/\1 \3 \2/p' "$1" | head -1 |
+    awk '{ k = ($3 == "pt") ? 4 / 3 : 1; printf "%d,%d", $1 * k + 0.999, $2 * k + 0.999 }'
+}
+shoot() {
+  chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
+    --disable-component-update --disable-sync --hide-scrollbars --force-device-scale-factor=1 \
+    --user-data-dir="$work/profile" --window-size="$(size "$1")" --screenshot="$2" "file://$(realpath "$1")" \
+    > /dev/null 2>&1
+}
+
+"$apo" contacts examples/corner/after.yaml --object cube1 --svg "$work/sphere.svg" > /dev/null
+shoot "$work/sphere.svg" "$out/gaussian-sphere-corner.png"
+"$apo" recognize examples/channel/after-middle.yaml examples/channel/after-end.yaml --svg "$work/recognize.svg" \
+  > /dev/null
+shoot "$work/recognize.svg" "$out/recognize-channel.png"
+"$apo" kb graph --svg "$work/graph.svg"
+shoot "$work/graph.svg" "$out/procedure-graph.png"
