@@ -74,7 +74,7 @@ inline Screenshot read_rgb_png(const std::filesystem::path& path) {
 /// Opens `page` in headless Chromium at device scale 1 and returns the top left `width` x `height` CSS
 /// pixels of the page as the browser shows it. Throws std::runtime_error when the browser fails or writes
 /// no picture. The browser runs with a fresh profile, no network services and no sandbox (the tests may
-/// run as root). Its window is at least 400 x 400: Chromium 156's headless window paints only part of the
+/// run as root), WebGL on its software renderer (SwiftShader: there is no GPU; the pages are our own). Its window is at least 400 x 400: Chromium 156's headless window paints only part of the
 /// page in a smaller one (a 200 x 100 window showed 13 rows), so the screenshot is cropped instead.
 inline Screenshot screenshot(const std::filesystem::path& page, int width, int height) {
   const int window_width = std::max(width, 400), window_height = std::max(height, 400);
@@ -84,7 +84,7 @@ inline Screenshot screenshot(const std::filesystem::path& page, int width, int h
       "'" + chromium_binary() +
       "' --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
       "--disable-background-networking --disable-component-update --disable-sync "
-      "--hide-scrollbars --force-device-scale-factor=1 --user-data-dir='" +
+      "--hide-scrollbars --force-device-scale-factor=1 --enable-unsafe-swiftshader --user-data-dir='" +
       (scratch / "profile").string() + "' --window-size=" + std::to_string(window_width) + "," +
       std::to_string(window_height) + " --screenshot='" + png.string() + "' 'file://" +
       std::filesystem::absolute(page).string() + "' > '" + log.string() + "' 2>&1";

@@ -1,0 +1,60 @@
+// `apo view WORLD --out FILE.html [--object NAME]`: one world model in 3-D as a self-contained HTML page
+// (three.js inlined: it opens with no network access), orbit, pan and zoom; with --object, that object
+// highlighted, its contact face pairs coloured by contact group with the contact directions as arrows,
+// and its Gaussian sphere beside the scene (engine/view/scene_html.hpp). The page is written to a
+// temporary beside FILE and renamed, so that a path that cannot be written exits 2 leaving nothing.
+// Demonstrations and robot programs are not drawn yet (issue 13).
+#include <iostream>
+#include <memory>
+
+#include "engine/cli/command.hpp"
+#include "engine/pipeline/model.hpp"
+#include "engine/pipeline/output_files.hpp"
+#include "engine/recognition/parameters.hpp"
+#include "engine/view/scene_html.hpp"
+#include "engine/world/kb_models.hpp"
+#include "engine/world/world_file.hpp"
+
+namespace {
+
+struct ViewOptions {
+  apo::cli::CommonOptions common;
+  std::string world;
+  std::string out;
+  std::string object;
+};
+
+void run_view(const ViewOptions& options) {
+  const apo::pipeline::Model model = apo::cli::load_model(options.common);
+  const apo::world::World world =
+      apo::world::load_world(options.world, apo::world::kb_model_resolver(model.kb()), model.cache());
+  if (!options.object.empty() && world.index_of(options.object) < 0) {
+    std::string names;
+    for (const auto& o : world.objects) names += (names.empty() ? "" : ", ") + o.name;
+    throw apo::InputError({options.world}, "no object '" + options.object + "' in world " + world.name +
+                                               " (it has " + (names.empty() ? "none" : names) + ")");
+  }
+  if (world.objects.empty())
+    throw apo::InputError({options.world}, "world " + world.name + " has no object to view");
+  apo::view::SceneOptions scene;
+  scene.highlighted = options.object;
+  scene.tolerances = model.parameters().contact;
+  scene.title = options.world;
+  apo::pipeline::write_files_atomically({{options.out, apo::view::world_html(world, scene)}},
+                                        {options.world});
+}
+
+void setup_view(CLI::App& apo, apo::cli::Context&) {
+  auto options = std::make_shared<ViewOptions>();
+  auto* sub = apo.add_subcommand("view", "a world model in 3-D as one self-contained HTML page");
+  sub->add_option("world", options->world, "the world-model file (YAML)")->required();
+  sub->add_option("--out", options->out, "the HTML file to write")->required();
+  sub->add_option(
+      "--object", options->object,
+      "highlight this object with its contact face pairs, contact directions and Gaussian sphere");
+  apo::cli::add_common_options(*sub, options->common);
+  sub->callback([options] { run_view(*options); });
+}
+
+}  // namespace
+APO_REGISTER_COMMAND(setup_view);
