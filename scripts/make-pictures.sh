@@ -29,3 +29,8 @@ shoot "$work/sphere.svg" "$out/gaussian-sphere-corner.png"
 shoot "$work/recognize.svg" "$out/recognize-channel.png"
 "$apo" kb graph --svg "$work/graph.svg"
 shoot "$work/graph.svg" "$out/procedure-graph.png"
+"$apo" view examples/corner/after.yaml --object cube1 --out "$work/view.html"
+chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
+  --disable-component-update --disable-sync --hide-scrollbars --force-device-scale-factor=1 \
+  --enable-unsafe-swiftshader --user-data-dir="$work/profile" --window-size=1100,640 \
+  --screenshot="$out/view-corner.png" "file://$work/view.html" > /dev/null 2>&1

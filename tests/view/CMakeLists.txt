@@ -1,5 +1,6 @@
 # One test program per file of engine/view. They parse the SVGs with libxml2 and read the browser's
 # screenshots with libpng (tests/support/svg_reader.hpp, chromium.hpp).
-foreach(stem sphere_projection gaussian_sphere procedure_graph_svg svg_text)
+foreach(stem sphere_projection gaussian_sphere procedure_graph_svg svg_text scene_html)
   apo_test(view_${stem}_test SOURCES ${stem}_test.cpp DEPS apo::view LibXml2::LibXml2 PNG::PNG)
 endforeach()
+target_link_libraries(view_scene_html_test PRIVATE nlohmann_json::nlohmann_json)  # reads the page's scene
