@@ -117,6 +117,13 @@ window.addEventListener('error', function () { document.body.classList.add('scri
 })();
 )js";
 
+// The object's bounding box in the world frame.
+Eigen::AlignedBox3d box_in_world(const world::WorldObject& object) {
+  Eigen::AlignedBox3d box_W;
+  for (const Eigen::Vector3d& v : object.polyhedron->mesh.vertices_B) box_W.extend(object.X_WB * v);
+  return box_W;
+}
+
 }  // namespace
 
 std::string world_html(const world::World& world, const SceneOptions& options) {
@@ -161,6 +168,8 @@ std::string world_html(const world::World& world, const SceneOptions& options) {
            << ": no contacts, no relation.";
       panel = "<p class=\"relation\">" + text.str() + "</p>\n";
     } else {
+      // Arrows as long as the object is big, so that they show beside it.
+      const double arrow_length = std::max(box_in_world(object).diagonal().norm(), 1e-3);
       const auto normals = geometry::contact_normals(report.pairs);
       const geometry::Classification c = geometry::classify(normals, options.tolerances.angle);
       json& faces = objects[static_cast<std::size_t>(index)]["contact_faces"];
@@ -180,7 +189,7 @@ std::string world_html(const world::World& world, const SceneOptions& options) {
         if (!pair.overlap_W.empty()) middle /= static_cast<double>(pair.overlap_W.size());
         arrows.push_back({{"from", vec(middle)},
                           {"direction", vec(pair.n_W)},
-                          {"length", 0.15 * size},
+                          {"length", arrow_length},
                           {"colour", colour}});
         contacts.push_back({{"with", environment.names[static_cast<std::size_t>(pair.environment)]},
                             {"object_face", pair.face_manipulated},
@@ -198,8 +207,16 @@ std::string world_html(const world::World& world, const SceneOptions& options) {
       panel = "<p class=\"relation\">" + text.str() + "</p>\n" + svg;
     }
   }
-  const Eigen::Vector3d target = box_W.center();
-  const double distance = 0.5 * size / std::sin(0.5 * geometry::radians(kFieldOfView)) * 1.1;
+  // The camera frames the whole world, or the highlighted object with room around it (three times its
+  // size, so that its neighbours near it show), along the Gaussian sphere's view direction.
+  Eigen::Vector3d target = box_W.center();
+  double framed = size;
+  if (index >= 0) {
+    const Eigen::AlignedBox3d object_W = box_in_world(world.objects[static_cast<std::size_t>(index)]);
+    target = object_W.center();
+    framed = std::min(size, 3.0 * std::max(object_W.diagonal().norm(), 1e-3));
+  }
+  const double distance = 0.5 * framed / std::sin(0.5 * geometry::radians(kFieldOfView)) * 1.1;
   const json camera = {{"fov", kFieldOfView},
                        {"target", vec(target)},
                        {"position", vec(target + distance * default_eye_W())},
