@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/html_scene.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace {
@@ -18,12 +19,7 @@ using nlohmann::json;
 
 const std::string kCorner = APO_SOURCE_DIR "/examples/corner/after.yaml";
 
-json scene_json(const std::string& html) {
-  const std::string open = "<script id=\"apo-scene\" type=\"application/json\">";
-  const std::size_t from = html.find(open);
-  if (from == std::string::npos) return nullptr;
-  return json::parse(html.substr(from + open.size(), html.find("</script>", from) - from - open.size()));
-}
+json scene_json(const std::string& html) { return apo::testing::html_scene(html); }
 
 TEST(ViewCommand, WritesThePageOfAWorldWithTheObjectsContacts) {
   const apo::testing::ScratchFolder scratch("view-command");
@@ -33,7 +29,6 @@ TEST(ViewCommand, WritesThePageOfAWorldWithTheObjectsContacts) {
   EXPECT_EQ(r.out, "");
   const std::string html = read_text(out);
   const json scene = scene_json(html);
-  ASSERT_TRUE(scene.is_object());
   ASSERT_EQ(scene["objects"].size(), 3u);  // table, corner1, cube1
   EXPECT_TRUE(scene["objects"][2]["highlighted"]);
   // As `apo contacts` finds them: cube1 sits in the corner on three faces, three contact groups.

@@ -14,6 +14,7 @@
 
 #include "engine/geometry/angle.hpp"
 #include "tests/support/chromium.hpp"
+#include "tests/support/html_scene.hpp"
 #include "tests/support/scratch_folder.hpp"
 #include "tests/support/test_solids.hpp"
 
@@ -40,13 +41,7 @@ apo::world::World cube_on_slab() {
   return w;
 }
 
-json scene_json(const std::string& html) {
-  const std::string open = "<script id=\"apo-scene\" type=\"application/json\">";
-  const std::size_t from = html.find(open);
-  if (from == std::string::npos) throw std::runtime_error("no scene JSON in the page");
-  const std::size_t to = html.find("</script>", from);
-  return json::parse(html.substr(from + open.size(), to - from - open.size()));
-}
+json scene_json(const std::string& html) { return apo::testing::html_scene(html); }
 
 std::string page(const std::string& highlighted) {
   apo::view::SceneOptions options;
