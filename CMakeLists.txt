@@ -29,6 +29,8 @@ find_package(Boost REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(PNG REQUIRED)
+# libompl-dev ships omplConfig.cmake (/usr/share/ompl/cmake): variables, no imported target.
+find_package(ompl REQUIRED)
 
 # Where the shipped knowledge base is found when --kb is not given.
 set(APO_SOURCE_KB_DIR "${CMAKE_CURRENT_SOURCE_DIR}/kb")

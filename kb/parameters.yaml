@@ -25,6 +25,26 @@ slots:
       The paper's 1 cm: the departure of a detach task (A-to-S) moves the object this far along the detach
       direction before transport; a guarded move may overrun its expected contact by this much.
   safe-height: {value: 0.30, type: length, units: m, doc: Height (m) above the world's z = 0 above which space is free for transport.}
+  planner-seed:
+    value: 1
+    type: number
+    doc: >-
+      Seed (a whole number from 1) of the sampling planner of a collision-free transport: the same seed
+      gives the same path; the program records it in its transport tasks.
+  planner-time-budget:
+    value: 1.0
+    type: number
+    units: s
+    doc: >-
+      Longest time (s) the sampling planner searches for a collision-free transport when the safe-height
+      path collides; none found in it, the motion is reported boxed in (no program, exit 1).
+  planner-clearance:
+    value: 0.003
+    type: length
+    units: m
+    doc: >-
+      Least distance (m) the planned poses of a collision-free transport keep, part and gripper, from every
+      other object; the legs out of the departure and into the entry need only not enter anything.
   pose-correction-threshold:
     value: 1.0e-6
     type: number

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libeigen3-dev libnlopt-cxx-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libfcl-dev libboost-dev libembree-dev libnanoflann-dev libpng-dev
+  libfcl-dev libompl-dev libboost-dev libembree-dev libnanoflann-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 # CLIPS is only for the comparison benchmark; it is installed when asked for.

@@ -1,6 +1,8 @@
 apo_module(demons
-  SOURCES pose_value.cpp grasp.cpp finger_check.cpp suction.cpp task_environment.cpp assembly_demons.cpp
-    instantiation.cpp
+  SOURCES pose_value.cpp grasp.cpp finger_check.cpp suction.cpp task_environment.cpp free_path.cpp
+    assembly_demons.cpp instantiation.cpp
   DEPS apo::recognition apo::world apo::geometry apo::frames Eigen3::Eigen)
-# The finger check's FCL and the trace details' JSON stay behind the headers.
-target_link_libraries(apo_demons PRIVATE fcl nlohmann_json::nlohmann_json)
+# The finger check's FCL, the free path's OMPL and the trace details' JSON stay behind the headers. OMPL's
+# headers are system ones: their warnings are not ours.
+target_link_libraries(apo_demons PRIVATE fcl nlohmann_json::nlohmann_json ${OMPL_LIBRARIES})
+target_include_directories(apo_demons SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -1,7 +1,9 @@
 #include "engine/demons/assembly_demons.hpp"
 
+#include <cmath>
 #include <cstdio>
 
+#include "engine/demons/free_path.hpp"
 #include "engine/demons/pose_value.hpp"
 #include "engine/demons/task_environment.hpp"
 #include "engine/frames/demon_context.hpp"
@@ -318,16 +320,89 @@ Value arrival_pose(DemonContext& c) {
   return c.slot_value(env.assembly.front(), "entry-configuration");
 }
 
+// The objects the transport of `t`'s part passes: the pre world's and those still waiting in the
+// warehouse (the replay's scene), the part excepted.
+std::vector<Obstacle> transport_obstacles(const ObservedTask& t) {
+  const std::string& part = t.object().name;
+  std::vector<Obstacle> out = obstacles_of(*t.pre, part);
+  if (t.warehouse == nullptr) return out;
+  for (const world::WorldObject& o : t.warehouse->objects) {
+    if (o.name == part || t.pre->find(o.name) != nullptr) continue;
+    out.push_back({o.name, o.polyhedron, o.X_WB});
+  }
+  return out;
+}
+
 Value transport_path(DemonContext& c) {
   const Eigen::Isometry3d from = pose_arg(c, "from");
   const Eigen::Isometry3d to = pose_arg(c, "to");
   const double height = number_arg(c, "height");
-  // Each end raised to the safe height (never lowered), orientation kept.
-  auto raised = [&](Eigen::Isometry3d X) {
-    X.translation().z() = std::max(X.translation().z(), height);
-    return X;
+  auto as_value = [](const std::vector<Eigen::Isometry3d>& via) {
+    std::vector<Value> out;
+    for (const Eigen::Isometry3d& X : via) out.push_back(pose_to_value(X));
+    Value v = Value::array();
+    for (Value& x : out) v.push_back(std::move(x));
+    return v;
   };
-  return Value::array({pose_to_value(raised(from)), pose_to_value(raised(to))});
+  // Without an observed task there is no world to check: the paper's path.
+  if (!c.environment().has_value() || c.environment().type() != typeid(TaskEnvironment*))
+    return as_value(safe_height_via(from, to, height));
+  TaskEnvironment& env = env_of(c);
+  const ObservedTask& t = *env.task;
+  const PlanningParameters& p = *env.parameters;
+  FreePathRequest request;
+  request.part = t.object().polyhedron;
+  request.part_name = t.object().name;
+  request.obstacles = transport_obstacles(t);
+  request.X_W_from = from;
+  request.X_W_to = to;
+  request.safe_height = height;
+  request.contact_tolerance = p.contact.distance;
+  request.clearance = p.planner_clearance;
+  request.time_budget = p.planner_time_budget;
+  request.seed = p.planner_seed;
+  if (c.frame().slot("planner-seed") != nullptr) {
+    const Value& seed = c.slot_value("planner-seed");
+    if (!seed.is_number() || seed.get<double>() < 1.0 || seed.get<double>() != std::floor(seed.get<double>()) ||
+        seed.get<double>() >= 2147483648.0) {
+      c.fail("slot 'planner-seed' must be a whole number from 1 to 2147483647, got " + seed.dump());
+    }
+    request.seed = static_cast<unsigned>(seed.get<double>());
+  }
+  if (env.grasp && env.grasp->found) {
+    request.grasp = env.grasp->grasp;
+    request.gripper = p.gripper(request.grasp.gripper);
+  }
+  // The part arrives along the first assembly task's own approach direction.
+  std::string task = "its first assembly task";
+  if (!env.assembly.empty()) {
+    task = "task " + c.state().name(env.assembly.front());
+    request.arrive_W = direction_from_value(c.slot_value(env.assembly.front(), "approach-direction"),
+                                            "slot 'approach-direction' of " + task, c.where());
+  }
+  const FreePath path = free_path(request);
+  const std::string motion = "the transport of " + t.object().name + " from " +
+                             (t.manipulated.appeared ? "the warehouse" : "where it was before") +
+                             " to the entry of " + task;
+  if (!path.found) {
+    env.no_answer = "no collision-free path for " + motion + ": " + path.why +
+                    (path.blocked_by.empty() ? "" : " (blocked by " + path.blocked_by + ")");
+    c.fail(env.no_answer);
+  }
+  const std::string checked = std::to_string(request.obstacles.size()) + " object(s) of " +
+                              world_name(env.pre_file, *t.pre) +
+                              (t.warehouse != nullptr ? " and the warehouse" : "");
+  if (!path.planned) {
+    c.record_input("the safe-height path of " + motion + " is clear of the " + checked +
+                   " (part and gripper, checked every 2 mm)");
+  } else {
+    char planned[160];
+    std::snprintf(planned, sizeof planned, "planned by RRTConnect (seed %u) in %.1f ms: %zu via pose(s)",
+                  request.seed, path.planning_seconds * 1000.0, path.via.size());
+    c.record_input("the safe-height path of " + motion + " collides (" + path.safe_height_collision + "); " +
+                   planned + ", clear of the " + checked);
+  }
+  return as_value(path.via);
 }
 
 // The object and its configurations: which object, where each task starts and ends.
@@ -456,10 +531,16 @@ void add_transport_demons(frames::DemonRegistry& registry) {
                 {{"from", true, "where transport begins", "pose"},
                  {"to", true, "where transport ends", "pose"},
                  {"height", true, "the safe height, metres above the world's z = 0", "length"}},
-                "`from` raised to `height`, then `to` raised to `height` (never lowered, orientation kept): "
-                "the paper's path through free space above a certain height",
+                "the paper's path through free space above a certain height (`from` raised to `height`, "
+                "then `to` raised to `height`, never lowered, orientation kept) when the held part and "
+                "its gripper pass it clear of every object of the pre world and the warehouse (checked "
+                "every 2 mm); otherwise a path planned by OMPL's RRTConnect (seed `planner-seed`, within "
+                "`planner-time-budget`, keeping `planner-clearance`), shortcut and smoothed, that leaves "
+                "`from` upwards and reaches `to` along the first assembly task's approach direction "
+                "(engine/demons/free_path.hpp); none found is a non-answer naming the motion and the "
+                "object that blocks it",
                 transport_path,
-                {"list", "two poses in the world: the via configurations of the move"}});
+                {"list", "poses in the world: the via configurations of the move"}});
 }
 
 }  // namespace

@@ -43,16 +43,15 @@ std::shared_ptr<Bvh> bvh_of(const std::shared_ptr<const geometry::Polyhedron>& p
   return cache.emplace(poly.get(), std::make_pair(poly, bvh)).first->second.second;
 }
 
-// The world-frame bounding box of a box of `size` at X_WF.
-Eigen::AlignedBox3d box_of(const Eigen::Isometry3d& X_WF, const Eigen::Vector3d& size) {
+// The world-frame bounding box of the box `box_F` (in frame F) at X_WF.
+Eigen::AlignedBox3d box_of(const Eigen::Isometry3d& X_WF, const Eigen::AlignedBox3d& box_F) {
   Eigen::AlignedBox3d box;
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d corner((c & 1 ? 0.5 : -0.5) * size.x(), (c & 2 ? 0.5 : -0.5) * size.y(),
-                                 (c & 4 ? 0.5 : -0.5) * size.z());
-    box.extend(X_WF * corner);
-  }
+  for (int c = 0; c < 8; ++c) box.extend(X_WF * box_F.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   return box;
 }
+
+// A box of `size` centred on its frame's origin.
+Eigen::AlignedBox3d centred(const Eigen::Vector3d& size) { return Eigen::AlignedBox3d(-0.5 * size, 0.5 * size); }
 
 Eigen::AlignedBox3d box_of(const Obstacle& o) {
   Eigen::AlignedBox3d box;
@@ -99,14 +98,15 @@ double penetration_depth(const fcl::CollisionObjectd& part, const fcl::Collision
   return depth;
 }
 
-// The clearance of one shape of `size` (its bounding box's) at each of the poses X_WS against `obstacles`.
+// The clearance of one shape (bounding box `box_S` in its frame) at each of the poses X_WS against
+// `obstacles`.
 FingerClearance check_shapes(const std::shared_ptr<fcl::CollisionGeometryd>& shape,
-                             const Eigen::Vector3d& size, std::span<const Eigen::Isometry3d> X_WS,
+                             const Eigen::AlignedBox3d& box_S, std::span<const Eigen::Isometry3d> X_WS,
                              std::span<const Obstacle> obstacles, double cap) {
   FingerClearance result;
   result.distance = cap;
   for (const Eigen::Isometry3d& X : X_WS) {
-    Eigen::AlignedBox3d near = box_of(X, size);
+    Eigen::AlignedBox3d near = box_of(X, box_S);
     near.min().array() -= cap;
     near.max().array() += cap;
     fcl::CollisionObjectd part(shape, fcl::Transform3d(X.matrix()));
@@ -145,7 +145,7 @@ FingerClearance check_fingers(const Grasp& grasp, const FingerGeometry& fingers,
   const Eigen::Isometry3d X_WG = X_WB * grasp.X_BG();
   auto shape = std::make_shared<fcl::Boxd>(boxes.size.x(), boxes.size.y(), boxes.size.z());
   const std::array<Eigen::Isometry3d, 2> X_WF = {X_WG * boxes.X_GF[0], X_WG * boxes.X_GF[1]};
-  return check_shapes(shape, boxes.size, X_WF, obstacles, cap);
+  return check_shapes(shape, centred(boxes.size), X_WF, obstacles, cap);
 }
 
 FingerClearance check_cup(const Grasp& grasp, const SuctionCup& cup, const Eigen::Isometry3d& X_WB,
@@ -156,7 +156,13 @@ FingerClearance check_cup(const Grasp& grasp, const SuctionCup& cup, const Eigen
   auto shape = std::make_shared<fcl::Cylinderd>(cup.radius, cup.stem_length);
   // The cylinder's bounding box in its own frame (for the near test).
   const Eigen::Vector3d size(2.0 * cup.radius, 2.0 * cup.radius, cup.stem_length);
-  return check_shapes(shape, size, X_WC, obstacles, cap);
+  return check_shapes(shape, centred(size), X_WC, obstacles, cap);
+}
+
+FingerClearance check_body(const std::shared_ptr<const geometry::Polyhedron>& body, const Eigen::Isometry3d& X_WB,
+                           std::span<const Obstacle> obstacles, double cap) {
+  const std::array<Eigen::Isometry3d, 1> X = {X_WB};
+  return check_shapes(bvh_of(body), body->box_B, X, obstacles, cap);
 }
 
 FingerClearance check_gripper(const Grasp& grasp, const Gripper& gripper, const Eigen::Isometry3d& X_WB,

@@ -101,6 +101,17 @@ Parameters Parameters::from_knowledge_base(const frames::KnowledgeBase& kb) {
   read_number(*f, "start-distance", "m", p.start_distance);
   read_number(*f, "safe-height", "m", p.safe_height);
   read_number(*f, "pose-correction-threshold", "m, rad", p.correction_threshold);
+  // The free-path planner: a whole seed, its time budget and clearance.
+  double seed = p.planner_seed;
+  read_number(*f, "planner-seed", "a whole number", seed, {.below = 2147483648.0});
+  if (seed != std::floor(seed) || seed < 1.0) {
+    throw InputError(where_of(*f, "planner-seed"),
+                     "parameters: slot 'planner-seed' must be a whole number from 1 to 2147483647, got " +
+                         f->static_value("planner-seed")->dump());
+  }
+  p.planner_seed = static_cast<unsigned>(seed);
+  read_number(*f, "planner-time-budget", "s", p.planner_time_budget, {.below = 3600.0});
+  read_number(*f, "planner-clearance", "m", p.planner_clearance, {.zero_allowed = true, .below = 0.1});
   for (const auto& [slot, units] : kMotionSlots) {
     double ignored = 0.0;
     read_number(*f, slot, units, ignored);

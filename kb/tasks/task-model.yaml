@@ -154,6 +154,13 @@ slots:
     args: {name: safe-height}
     type: length
   grasp: {if-needed: same-grasp}
+  planner-seed:
+    if-needed: kb-parameter
+    args: {name: planner-seed}
+    type: number
+    doc: >-
+      The seed of the sampling planner that the transport-path demon runs when the safe-height path
+      collides, recorded so that the program's path can be made again.
 ---
 frame: disassembly-task-model
 abstract: true
