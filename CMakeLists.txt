@@ -29,8 +29,11 @@ find_package(Boost REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(PNG REQUIRED)
-# libompl-dev ships omplConfig.cmake (/usr/share/ompl/cmake): variables, no imported target.
+# libompl-dev ships omplConfig.cmake (/usr/share/ompl/cmake): variables, no imported target. Its
+# OMPL_LIBRARIES also lists the Boost -dev .so files that libompl.so links by itself (and that libompl-dev
+# does not install): only the library itself, the list's first entry, is linked.
 find_package(ompl REQUIRED)
+list(GET OMPL_LIBRARIES 0 APO_OMPL_LIBRARY)
 
 # Where the shipped knowledge base is found when --kb is not given.
 set(APO_SOURCE_KB_DIR "${CMAKE_CURRENT_SOURCE_DIR}/kb")

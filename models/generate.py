@@ -156,6 +156,14 @@ MODELS = {
                             "-x and -y sides rise to 0.07 m", stepped_hole(["-x", "-y"])),
     "hole-walls-3": ("through hole 0.02 m square in a 0.08 x 0.08 x 0.04 m base; the walls on the -x, +x "
                      "and -y sides rise to 0.07 m", stepped_hole(["-x", "+x", "-y"])),
+    "jig": ("jig: a 0.08 x 0.08 x 0.04 m base with a 0.02 x 0.02 m blind hole on its z axis, bottom at "
+            "0.02 m, continued by a collar 0.04 m square rising to 0.06 m (a hole 0.04 m deep); origin at the "
+            "centre of its bottom face (examples/tilted-jig tilts it)",
+            ring(0.08, 0.02, 0.0, 0.04) + [centred_box(0.02, 0.02, 0.0, 0.02)] + ring(0.04, 0.02, 0.04, 0.06)),
+    "shelf": ("shelf: a plate 0.30 x 0.30 x 0.02 m at 0.12 m to 0.14 m on four posts 0.02 m square at its "
+              "corners, origin at the centre of its footprint on the floor",
+              [box(-0.15, 0.15, -0.15, 0.15, 0.12, 0.14)] +
+              [box(x, x + 0.02, y, y + 0.02, 0.0, 0.12) for x in (-0.15, 0.13) for y in (-0.15, 0.13)]),
 }
 
 

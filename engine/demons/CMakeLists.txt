@@ -4,5 +4,5 @@ apo_module(demons
   DEPS apo::recognition apo::world apo::geometry apo::frames Eigen3::Eigen)
 # The finger check's FCL, the free path's OMPL and the trace details' JSON stay behind the headers. OMPL's
 # headers are system ones: their warnings are not ours.
-target_link_libraries(apo_demons PRIVATE fcl nlohmann_json::nlohmann_json ${OMPL_LIBRARIES})
+target_link_libraries(apo_demons PRIVATE fcl nlohmann_json::nlohmann_json ${APO_OMPL_LIBRARY})
 target_include_directories(apo_demons SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -363,8 +363,8 @@ Value transport_path(DemonContext& c) {
   request.seed = p.planner_seed;
   if (c.frame().slot("planner-seed") != nullptr) {
     const Value& seed = c.slot_value("planner-seed");
-    if (!seed.is_number() || seed.get<double>() < 1.0 || seed.get<double>() != std::floor(seed.get<double>()) ||
-        seed.get<double>() >= 2147483648.0) {
+    if (!seed.is_number() || seed.get<double>() < 1.0 ||
+        seed.get<double>() != std::floor(seed.get<double>()) || seed.get<double>() >= 2147483648.0) {
       c.fail("slot 'planner-seed' must be a whole number from 1 to 2147483647, got " + seed.dump());
     }
     request.seed = static_cast<unsigned>(seed.get<double>());

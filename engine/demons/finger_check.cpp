@@ -46,12 +46,15 @@ std::shared_ptr<Bvh> bvh_of(const std::shared_ptr<const geometry::Polyhedron>& p
 // The world-frame bounding box of the box `box_F` (in frame F) at X_WF.
 Eigen::AlignedBox3d box_of(const Eigen::Isometry3d& X_WF, const Eigen::AlignedBox3d& box_F) {
   Eigen::AlignedBox3d box;
-  for (int c = 0; c < 8; ++c) box.extend(X_WF * box_F.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  for (int c = 0; c < 8; ++c)
+    box.extend(X_WF * box_F.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   return box;
 }
 
 // A box of `size` centred on its frame's origin.
-Eigen::AlignedBox3d centred(const Eigen::Vector3d& size) { return Eigen::AlignedBox3d(-0.5 * size, 0.5 * size); }
+Eigen::AlignedBox3d centred(const Eigen::Vector3d& size) {
+  return Eigen::AlignedBox3d(-0.5 * size, 0.5 * size);
+}
 
 Eigen::AlignedBox3d box_of(const Obstacle& o) {
   Eigen::AlignedBox3d box;
@@ -159,8 +162,8 @@ FingerClearance check_cup(const Grasp& grasp, const SuctionCup& cup, const Eigen
   return check_shapes(shape, centred(size), X_WC, obstacles, cap);
 }
 
-FingerClearance check_body(const std::shared_ptr<const geometry::Polyhedron>& body, const Eigen::Isometry3d& X_WB,
-                           std::span<const Obstacle> obstacles, double cap) {
+FingerClearance check_body(const std::shared_ptr<const geometry::Polyhedron>& body,
+                           const Eigen::Isometry3d& X_WB, std::span<const Obstacle> obstacles, double cap) {
   const std::array<Eigen::Isometry3d, 1> X = {X_WB};
   return check_shapes(bvh_of(body), body->box_B, X, obstacles, cap);
 }

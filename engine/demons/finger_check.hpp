@@ -66,8 +66,9 @@ FingerClearance check_cup(const Grasp& grasp, const SuctionCup& cup, const Eigen
 /// Checks the polyhedron `body` itself (a held part) at X_WB against `obstacles`, as check_fingers() does,
 /// through the same cached FCL hierarchy as the obstacles'. Touching faces count as collision: the
 /// tolerant check of a part that may touch is geometry::penetrates().
-FingerClearance check_body(const std::shared_ptr<const geometry::Polyhedron>& body, const Eigen::Isometry3d& X_WB,
-                           std::span<const Obstacle> obstacles, double cap = 0.05);
+FingerClearance check_body(const std::shared_ptr<const geometry::Polyhedron>& body,
+                           const Eigen::Isometry3d& X_WB, std::span<const Obstacle> obstacles,
+                           double cap = 0.05);
 
 /// check_fingers() or check_cup() by the kind of `gripper`.
 FingerClearance check_gripper(const Grasp& grasp, const Gripper& gripper, const Eigen::Isometry3d& X_WB,

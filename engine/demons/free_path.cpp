@@ -45,7 +45,8 @@ std::string mm(double metres) {
 
 Eigen::AlignedBox3d world_box(const geometry::Polyhedron& p, const Eigen::Isometry3d& X_WB) {
   Eigen::AlignedBox3d box;
-  for (int c = 0; c < 8; ++c) box.extend(X_WB * p.box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  for (int c = 0; c < 8; ++c)
+    box.extend(X_WB * p.box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   return box;
 }
 
@@ -61,7 +62,8 @@ Eigen::Isometry3d between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b
 
 // The tolerant check of one pose: the part enters nothing beyond the contact tolerance, the gripper
 // touches nothing. `what` and `object` say what collides.
-bool pose_clear(const FreePathRequest& r, const Eigen::Isometry3d& X, std::string* what, std::string* object) {
+bool pose_clear(const FreePathRequest& r, const Eigen::Isometry3d& X, std::string* what,
+                std::string* object) {
   Eigen::AlignedBox3d box = world_box(*r.part, X);
   box.min().array() -= 2 * r.contact_tolerance;
   box.max().array() += 2 * r.contact_tolerance;
@@ -104,7 +106,8 @@ bool pose_has_clearance(const FreePathRequest& r, const Eigen::Isometry3d& X, st
 
 // The first pose with clearance on the straight leg from X along d (X itself first); -1 when none within
 // the escape length, `object` then naming what the last pose tried hits.
-int escape(const FreePathRequest& r, const Eigen::Isometry3d& X, const Eigen::Vector3d& d, std::string* object) {
+int escape(const FreePathRequest& r, const Eigen::Isometry3d& X, const Eigen::Vector3d& d,
+           std::string* object) {
   for (int k = 0; k <= kEscapeSteps; ++k) {
     if (pose_has_clearance(r, Eigen::Translation3d(d * (k * kEscapeStep)) * X, object)) return k;
   }
@@ -162,7 +165,8 @@ bool polyline_clear(const FreePathRequest& r, const std::vector<Eigen::Isometry3
     const Eigen::Isometry3d& b = points[i + 1];
     const double length = (b.translation() - a.translation()).norm();
     const double angle = Eigen::AngleAxisd(a.rotation().transpose() * b.rotation()).angle();
-    const int steps = std::max(1, static_cast<int>(std::ceil(std::max(length / kStepLength, angle / kStepAngle))));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(std::max(length / kStepLength, angle / kStepAngle))));
     for (int s = (i == 0 ? 0 : 1); s <= steps; ++s) {
       if (!pose_clear(r, between(a, b, static_cast<double>(s) / steps), what, object)) {
         if (what != nullptr) *what += " after " + mm(travelled + length * s / steps) + " of the motion";
@@ -199,7 +203,18 @@ FreePath free_path(const FreePathRequest& r) {
                  "direction keeps " + mm(r.clearance) + " from " + result.blocked_by;
     return result;
   }
-  const Eigen::Isometry3d X_start = Eigen::Translation3d(r.leave_W * (leave * kEscapeStep)) * r.X_W_from;
+  Eigen::Isometry3d X_start = Eigen::Translation3d(r.leave_W * (leave * kEscapeStep)) * r.X_W_from;
+  // As the paper's path does, up to the safe height first where that leg is free: the planned part then
+  // starts in free space, instead of skimming the tables at the least clearance.
+  {
+    const Eigen::Isometry3d X_up = safe_height_via(r.X_W_from, r.X_W_to, r.safe_height).front();
+    FreePathRequest up = r;
+    up.X_W_to = X_up;
+    if (X_up.translation().z() > X_start.translation().z() && polyline_clear(up, {}) &&
+        pose_has_clearance(r, X_up, nullptr)) {
+      X_start = X_up;
+    }
+  }
   const Eigen::Isometry3d X_goal = Eigen::Translation3d(r.arrive_W * (arrive * kEscapeStep)) * r.X_W_to;
 
   // The planning space: the bounds of the world and the ends, and the turn from -> to.

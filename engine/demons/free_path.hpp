@@ -13,9 +13,11 @@
 // object, part and gripper, measured by FCL distance on the same cached hierarchies as the finger check.
 // The ends of a transport lie in near-contact by design (1 cm over the warehouse table, 3 cm out of a
 // hole), so the planner starts and ends at the nearest clear poses on two straight legs: up from the
-// departure (`leave_W`, the detach's straight up) and out of the entry along the first assembly task's
+// departure (`leave_W`, straight up; up to the safe height when that leg is free, as the paper's path
+// rises, so that the planned part starts in free space) and out of the entry along the first assembly task's
 // approach direction (`arrive_W`, which its demon computed: the insertion axis of a tilted jig), checked
-// with the tolerance only. The part thus arrives along that task's own direction.
+// with the tolerance only. Where the entry lacks the clearance (a peg still in a jig's collar), the part
+// thus arrives along that task's own direction.
 //
 // The planning space is R^3 x [0, 1]: the part's position, and how far its orientation has turned along
 // the one rotation (slerp) from the departure's orientation to the entry's. Why not all of SE(3): the part
@@ -56,9 +58,9 @@ struct FreePathRequest {
   std::vector<Obstacle> obstacles;
   Eigen::Isometry3d X_W_from = Eigen::Isometry3d::Identity();  ///< The departure.
   Eigen::Isometry3d X_W_to = Eigen::Isometry3d::Identity();    ///< The entry of the first assembly task.
-  Eigen::Vector3d leave_W = Eigen::Vector3d::UnitZ();  ///< Unit direction out of the departure.
-  Eigen::Vector3d arrive_W = Eigen::Vector3d::UnitZ();  ///< Unit direction from the entry back out.
-  double safe_height = 0.30;  ///< The paper's free-space height (m above z = 0).
+  Eigen::Vector3d leave_W = Eigen::Vector3d::UnitZ();          ///< Unit direction out of the departure.
+  Eigen::Vector3d arrive_W = Eigen::Vector3d::UnitZ();         ///< Unit direction from the entry back out.
+  double safe_height = 0.30;         ///< The paper's free-space height (m above z = 0).
   double contact_tolerance = 0.001;  ///< The part may touch an object within this (m).
   double clearance = 0.003;          ///< The planned poses keep this (m) from every object.
   double time_budget = 1.0;          ///< Seconds the planner may search.

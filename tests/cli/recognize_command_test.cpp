@@ -29,15 +29,25 @@ struct ExampleTask {
   const char* post;
 };
 const ExampleTask kTasks[] = {
-    {"paper", "before", "after-castle"},         {"paper", "after-castle", "after-block"},
-    {"paper", "after-block", "after-stick"},     {"corner", "before", "after"},
-    {"corner-suction", "before", "after"},       {"channel", "before", "after-middle"},
-    {"channel", "after-middle", "after-end"},    {"plates", "before", "after"},
-    {"blind-hole", "before", "after"},           {"stepped-holes", "before", "after-1"},
-    {"stepped-holes", "after-1", "after-2"},     {"stepped-holes", "after-2", "after-3"},
-    {"stepped-holes", "after-3", "after-4"},     {"fragile", "before", "after-block1"},
-    {"fragile", "after-block1", "after-glass"},  {"fragile", "after-glass", "after-stick1"},
+    {"paper", "before", "after-castle"},
+    {"paper", "after-castle", "after-block"},
+    {"paper", "after-block", "after-stick"},
+    {"corner", "before", "after"},
+    {"corner-suction", "before", "after"},
+    {"channel", "before", "after-middle"},
+    {"channel", "after-middle", "after-end"},
+    {"plates", "before", "after"},
+    {"blind-hole", "before", "after"},
+    {"stepped-holes", "before", "after-1"},
+    {"stepped-holes", "after-1", "after-2"},
+    {"stepped-holes", "after-2", "after-3"},
+    {"stepped-holes", "after-3", "after-4"},
+    {"fragile", "before", "after-block1"},
+    {"fragile", "after-block1", "after-glass"},
+    {"fragile", "after-glass", "after-stick1"},
     {"fragile", "after-stick1", "after-stick2"},
+    {"tilted-jig", "before", "after"},
+    {"shelf", "before", "after"},
 };
 
 class Golden : public ::testing::TestWithParam<ExampleTask> {};

@@ -16,8 +16,8 @@ using apo::testing::run_apo;
 const std::string kExamples = std::string(APO_SOURCE_DIR) + "/examples/";
 
 TEST(ReplayCommand, EveryGoldenProgramReproducesItsDemonstration) {
-  for (const char* name :
-       {"paper", "corner", "channel", "plates", "blind-hole", "stepped-holes", "fragile", "corner-suction"}) {
+  for (const char* name : {"paper", "corner", "channel", "plates", "blind-hole", "stepped-holes", "fragile",
+                           "corner-suction", "tilted-jig", "shelf"}) {
     const auto r = run_apo({"replay", kExamples + name + "/expected/program.json",
                             kExamples + name + "/demonstration.yaml", "--json"});
     EXPECT_EQ(r.exit_code, 0) << name << ": " << r.out << r.err;

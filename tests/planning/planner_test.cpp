@@ -26,8 +26,8 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-const char* const kExamples[] = {"paper",      "corner",        "channel", "plates",
-                                 "blind-hole", "stepped-holes", "fragile", "corner-suction"};
+const char* const kExamples[] = {"paper",         "corner",  "channel",        "plates",     "blind-hole",
+                                 "stepped-holes", "fragile", "corner-suction", "tilted-jig", "shelf"};
 
 // Every example plans, its program equals the golden file exactly, and it replays. Set
 // APO_UPDATE_GOLDEN=1 to rewrite the golden files after a reviewed change.
@@ -51,6 +51,8 @@ TEST(Planner, ExamplesFollowTheDocumentedPaths) {
       {"paper", {{"S-to-A"}, {"S-to-A"}, {"S-to-E"}}},
       {"corner", {{"S-to-A", "A-to-C", "C-to-F"}}},
       {"corner-suction", {{"S-to-A", "A-to-C", "C-to-F"}}},
+      {"tilted-jig", {{"S-to-E", "E-to-H"}}},
+      {"shelf", {{"S-to-A"}}},
       {"channel", {{"S-to-B", "B-to-D"}, {"S-to-B", "B-to-D", "D-to-G"}}},
       {"plates", {{"S-to-A", "A-to-B"}}},
       {"blind-hole", {{"S-to-E", "E-to-H"}}},

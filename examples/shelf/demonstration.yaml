@@ -1,0 +1,3 @@
+demonstration: cube-under-shelf
+warehouse: warehouse.yaml
+observations: [before.yaml, after.yaml]

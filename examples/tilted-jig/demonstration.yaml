@@ -1,0 +1,3 @@
+demonstration: stick-into-tilted-jig
+warehouse: warehouse.yaml
+observations: [before.yaml, after.yaml]
