@@ -385,8 +385,7 @@ Value transport_path(DemonContext& c) {
                              (t.manipulated.appeared ? "the warehouse" : "where it was before") +
                              " to the entry of " + task;
   if (!path.found) {
-    env.no_answer = "no collision-free path for " + motion + ": " + path.why +
-                    (path.blocked_by.empty() ? "" : " (blocked by " + path.blocked_by + ")");
+    env.no_answer = "no collision-free path for " + motion + ": " + path.why;
     c.fail(env.no_answer);
   }
   const std::string checked = std::to_string(request.obstacles.size()) + " object(s) of " +

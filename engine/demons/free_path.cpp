@@ -193,14 +193,14 @@ FreePath free_path(const FreePathRequest& r) {
   // The straight legs out of the departure and the entry to the nearest poses with clearance.
   const int leave = escape(r, r.X_W_from, r.leave_W, &result.blocked_by);
   if (leave < 0) {
-    result.why = "no pose within " + mm(kEscapeSteps * kEscapeStep) + " of the departure along " +
-                 "its way out keeps " + mm(r.clearance) + " from " + result.blocked_by;
+    result.why = "blocked by " + result.blocked_by + " (no pose within " + mm(kEscapeSteps * kEscapeStep) +
+                 " straight out of the departure keeps " + mm(r.clearance) + " from it)";
     return result;
   }
   const int arrive = escape(r, r.X_W_to, r.arrive_W, &result.blocked_by);
   if (arrive < 0) {
-    result.why = "no pose within " + mm(kEscapeSteps * kEscapeStep) + " of the entry along its approach " +
-                 "direction keeps " + mm(r.clearance) + " from " + result.blocked_by;
+    result.why = "blocked by " + result.blocked_by + " (no pose within " + mm(kEscapeSteps * kEscapeStep) +
+                 " of the entry along its approach direction keeps " + mm(r.clearance) + " from it)";
     return result;
   }
   Eigen::Isometry3d X_start = Eigen::Translation3d(r.leave_W * (leave * kEscapeStep)) * r.X_W_from;
@@ -272,8 +272,10 @@ FreePath free_path(const FreePathRequest& r) {
     result.blocked_by = last_blocked;
     char budget[32];
     std::snprintf(budget, sizeof budget, "%.3g s", r.time_budget);
-    result.why = std::string("no collision-free path found within the planner's ") + budget +
-                 (last_blocked.empty() ? "" : "; the last pose tried collides with " + last_blocked);
+    result.why = (last_blocked.empty()
+                      ? std::string("none found")
+                      : "blocked by " + last_blocked + " (the last pose tried collides with it; none found") +
+                 " within the planner's time budget of " + budget + (last_blocked.empty() ? "" : ")");
     return result;
   }
   og::PathGeometric path = *problem->getSolutionPath()->as<og::PathGeometric>();

@@ -76,7 +76,8 @@ struct FreePath {
   std::vector<Eigen::Isometry3d> via;
   /// When the safe-height path collided: what it hit ("bar enters jig by 1.1 mm after 298.6 mm").
   std::string safe_height_collision;
-  /// Not found: the object that blocks (the last colliding pose's), and a clause saying how it blocks.
+  /// Not found: the object that blocks (the last colliding pose's), and a clause saying how it blocks
+  /// ("blocked by wall3 (the last pose tried collides with it; none found within ...)").
   std::string blocked_by;
   std::string why;
   double planning_seconds = 0.0;  ///< Time in the sampling planner (0 when it did not run).

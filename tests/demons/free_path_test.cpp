@@ -4,10 +4,13 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <random>
 
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/box_mesh.hpp"
+#include "tests/planning/plan_fixture.hpp"
+#include "tests/support/scratch_folder.hpp"
 
 namespace apo::demons {
 namespace {
@@ -241,6 +244,37 @@ TEST(FreePath, RigidMotionOfTheWholeWorldStillGivesACollisionFreePath) {
   ASSERT_TRUE(p.found) << p.why;
   EXPECT_TRUE(p.planned);
   expect_clear(boxes, r, p.via, true);
+}
+
+// examples/shelf with four upright plates between its posts: 3 cm gaps beside them and 2 cm above them,
+// too narrow for the 4 cm cube. The transport is an expected non-answer naming the motion and what blocks.
+TEST(FreePath, BoxedInDemonstrationIsANoAnswerSayingWhichMotionAndWhatBlocks) {
+  const testing::ScratchFolder folder("free-path");
+  const std::string shelf = std::string(APO_SOURCE_DIR) + "/examples/shelf/";
+  const std::string walls =
+      "  - {name: wall1, model: plate-tall, pose: {position: [0.12, 0, 0], rpy: [0, 0, 0]}}\n"
+      "  - {name: wall2, model: plate-tall, pose: {position: [-0.12, 0, 0], rpy: [0, 0, 0]}}\n"
+      "  - {name: wall3, model: plate-tall, pose: {position: [0, 0.12, 0], rpy: [0, 0, 90]}}\n"
+      "  - {name: wall4, model: plate-tall, pose: {position: [0, -0.12, 0], rpy: [0, 0, 90]}}\n";
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  folder.write("demonstration.yaml", read(shelf + "demonstration.yaml"));
+  folder.write("warehouse.yaml", read(shelf + "warehouse.yaml"));
+  folder.write("before.yaml", read(shelf + "before.yaml") + walls);
+  folder.write("after.yaml", read(shelf + "after.yaml") + walls);
+  planning::testing::Shipped& s = planning::testing::Shipped::get();
+  const planning::Demonstration d =
+      planning::load_demonstration((folder / "demonstration.yaml").string(), s.kb, s.cache);
+  frames::WorkingState state(s.kb, s.model.demons());
+  const planning::PlanResult r = planning::plan_demonstration(d, state, s.parameters, s.graph);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.no_answer.find("no collision-free path for the transport of cube1 from the warehouse to the "
+                             "entry of task S-to-A#1"),
+            std::string::npos)
+      << r.no_answer;
+  EXPECT_NE(r.no_answer.find("blocked by "), std::string::npos) << r.no_answer;
 }
 
 }  // namespace
