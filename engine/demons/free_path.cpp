@@ -43,11 +43,15 @@ std::string mm(double metres) {
   return buffer;
 }
 
-Eigen::AlignedBox3d world_box(const geometry::Polyhedron& p, const Eigen::Isometry3d& X_WB) {
+Eigen::AlignedBox3d world_box_of(const Eigen::AlignedBox3d& box_B, const Eigen::Isometry3d& X_WB) {
   Eigen::AlignedBox3d box;
   for (int c = 0; c < 8; ++c)
-    box.extend(X_WB * p.box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    box.extend(X_WB * box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   return box;
+}
+
+Eigen::AlignedBox3d world_box(const geometry::Polyhedron& p, const Eigen::Isometry3d& X_WB) {
+  return world_box_of(p.box_B, X_WB);
 }
 
 // The pose a fraction `s` of the way from `a` to `b` (linear position, spherical rotation), as replay
@@ -86,6 +90,49 @@ bool pose_clear(const FreePathRequest& r, const Eigen::Isometry3d& X, std::strin
   }
   if (object != nullptr) *object = f.obstacle;
   return false;
+}
+
+// The part's and its gripper's bounding box in the part's frame B: a motion whose every pose keeps this
+// box away from an object's box cannot touch that object.
+Eigen::AlignedBox3d envelope_B(const FreePathRequest& r) {
+  Eigen::AlignedBox3d box = r.part->box_B;
+  auto add = [&](const Eigen::Isometry3d& X_BS, const Eigen::Vector3d& size) {
+    const Eigen::AlignedBox3d shape(-0.5 * size, 0.5 * size);
+    for (int c = 0; c < 8; ++c)
+      box.extend(X_BS * shape.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  };
+  if (r.gripper == nullptr) return box;
+  const Eigen::Isometry3d X_BG = r.grasp.X_BG();
+  if (r.gripper->kind == recognition::GripperKind::kSuction) {
+    const SuctionCup& cup = r.gripper->cup;
+    add(X_BG * Eigen::Translation3d(0.0, 0.0, -(kCupLip + 0.5 * cup.stem_length)),
+        Eigen::Vector3d(2 * cup.radius, 2 * cup.radius, cup.stem_length));
+  } else {
+    const FingerBoxes fingers = finger_boxes(r.grasp, r.gripper->fingers);
+    for (const Eigen::Isometry3d& X_GF : fingers.X_GF) add(X_BG * X_GF, fingers.size);
+  }
+  return box;
+}
+
+// A world box that holds every pose of the straight motion a -> b of a body whose box is `box_B`: the
+// union of its boxes at both ends when it does not turn, else the ball around the path that holds the
+// box in every orientation.
+Eigen::AlignedBox3d swept_box(const Eigen::AlignedBox3d& box_B, const Eigen::Isometry3d& a,
+                              const Eigen::Isometry3d& b) {
+  Eigen::AlignedBox3d box;
+  if (a.linear().isApprox(b.linear(), 1e-12)) {
+    box.extend(world_box_of(box_B, a));
+    box.extend(world_box_of(box_B, b));
+    return box;
+  }
+  double reach = 0.0;
+  for (int c = 0; c < 8; ++c)
+    reach = std::max(reach, box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).norm());
+  box.extend(a.translation());
+  box.extend(b.translation());
+  box.min().array() -= reach;
+  box.max().array() += reach;
+  return box;
 }
 
 // The planner's check of one pose: part and gripper at least the clearance from every object.
@@ -159,11 +206,22 @@ bool polyline_clear(const FreePathRequest& r, const std::vector<Eigen::Isometry3
   std::vector<Eigen::Isometry3d> points{r.X_W_from};
   points.insert(points.end(), via.begin(), via.end());
   points.push_back(r.X_W_to);
+  const Eigen::AlignedBox3d envelope = envelope_B(r);
   double travelled = 0.0;
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const Eigen::Isometry3d& a = points[i];
     const Eigen::Isometry3d& b = points[i + 1];
     const double length = (b.translation() - a.translation()).norm();
+    // A segment that passes no object's box needs no steps (the paper's path at the safe height).
+    Eigen::AlignedBox3d swept = swept_box(envelope, a, b);
+    swept.min().array() -= 2 * r.contact_tolerance;
+    swept.max().array() += 2 * r.contact_tolerance;
+    bool near = false;
+    for (const Obstacle& o : r.obstacles) near = near || swept.intersects(world_box(*o.polyhedron, o.X_WB));
+    if (!near) {
+      travelled += length;
+      continue;
+    }
     const double angle = Eigen::AngleAxisd(a.rotation().transpose() * b.rotation()).angle();
     const int steps =
         std::max(1, static_cast<int>(std::ceil(std::max(length / kStepLength, angle / kStepAngle))));
