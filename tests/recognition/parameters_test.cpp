@@ -53,6 +53,9 @@ const std::vector<NumberRule>& number_rules() {
       {"safe-height", "0.5", 0.5, "0", 0.30, [](auto& p) { return p.safe_height; }},
       {"pose-correction-threshold", "1.0e-5", 1e-5, "0", 1e-6,
        [](auto& p) { return p.correction_threshold; }},
+      {"planner-seed", "42", 42, "0", 1, [](auto& p) { return static_cast<double>(p.planner_seed); }},
+      {"planner-time-budget", "0.5", 0.5, "0", 1.0, [](auto& p) { return p.planner_time_budget; }},
+      {"planner-clearance", "0", 0.0, "-0.001", 0.003, [](auto& p) { return p.planner_clearance; }},
   };
   return rules;
 }
@@ -116,6 +119,14 @@ TEST(Parameters, MissingFrameKeepsEveryDefault) {
 TEST(Parameters, ContactAngleToleranceMustStayBelowTheClassifiersFortyFiveDegrees) {
   EXPECT_NEAR(read("  contact-angle-tolerance: 44\n").contact.angle, 44 * kDegree, 1e-15);
   EXPECT_NE(std::string(error_of("  contact-angle-tolerance: 45\n").what()).find("below 45 (deg)"),
+            std::string::npos);
+}
+
+TEST(Parameters, PlannerSeedMustBeAWholeNumber) {
+  EXPECT_NE(
+      std::string(error_of("  planner-seed: 1.5\n").what()).find("'planner-seed' must be a whole number"),
+      std::string::npos);
+  EXPECT_NE(std::string(error_of("  planner-seed: 2147483648\n").what()).find("'planner-seed'"),
             std::string::npos);
 }
 
