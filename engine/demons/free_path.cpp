@@ -73,10 +73,13 @@ bool pose_clear(const FreePathRequest& r, const Eigen::Isometry3d& X, std::strin
   box.max().array() += 2 * r.contact_tolerance;
   for (const Obstacle& o : r.obstacles) {
     if (!box.intersects(world_box(*o.polyhedron, o.X_WB))) continue;
-    const geometry::Penetration p =
-        geometry::find_penetration(*r.part, X, *o.polyhedron, o.X_WB, r.contact_tolerance);
-    if (p.penetrating) {
-      if (what != nullptr) *what = r.part_name + " enters " + o.name + " by " + mm(p.depth);
+    // The cheaper yes-or-no first; the depth only for the message.
+    if (geometry::penetrates(*r.part, X, *o.polyhedron, o.X_WB, r.contact_tolerance)) {
+      if (what != nullptr) {
+        const geometry::Penetration p =
+            geometry::find_penetration(*r.part, X, *o.polyhedron, o.X_WB, r.contact_tolerance);
+        *what = r.part_name + " enters " + o.name + " by " + mm(p.depth);
+      }
       if (object != nullptr) *object = o.name;
       return false;
     }
