@@ -13,6 +13,8 @@
 #include <map>
 #include <mutex>
 
+#include "engine/geometry/pose.hpp"
+
 namespace apo::demons {
 
 namespace {
@@ -43,25 +45,9 @@ std::shared_ptr<Bvh> bvh_of(const std::shared_ptr<const geometry::Polyhedron>& p
   return cache.emplace(poly.get(), std::make_pair(poly, bvh)).first->second.second;
 }
 
-// The world-frame bounding box of the box `box_F` (in frame F) at X_WF.
-Eigen::AlignedBox3d box_of(const Eigen::Isometry3d& X_WF, const Eigen::AlignedBox3d& box_F) {
-  Eigen::AlignedBox3d box;
-  for (int c = 0; c < 8; ++c)
-    box.extend(X_WF * box_F.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  return box;
-}
-
 // A box of `size` centred on its frame's origin.
 Eigen::AlignedBox3d centred(const Eigen::Vector3d& size) {
   return Eigen::AlignedBox3d(-0.5 * size, 0.5 * size);
-}
-
-Eigen::AlignedBox3d box_of(const Obstacle& o) {
-  Eigen::AlignedBox3d box;
-  for (int c = 0; c < 8; ++c) {
-    box.extend(o.X_WB * o.polyhedron->box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  }
-  return box;
 }
 
 }  // namespace
@@ -109,13 +95,13 @@ FingerClearance check_shapes(const std::shared_ptr<fcl::CollisionGeometryd>& sha
   FingerClearance result;
   result.distance = cap;
   for (const Eigen::Isometry3d& X : X_WS) {
-    Eigen::AlignedBox3d near = box_of(X, box_S);
+    Eigen::AlignedBox3d near = geometry::transformed_box(box_S, X);
     near.min().array() -= cap;
     near.max().array() += cap;
     fcl::CollisionObjectd part(shape, fcl::Transform3d(X.matrix()));
     for (const Obstacle& o : obstacles) {
       // Obstacles farther than the cap by bounding box are not measured.
-      if (!near.intersects(box_of(o))) continue;
+      if (!near.intersects(geometry::transformed_box(o.polyhedron->box_B, o.X_WB))) continue;
       fcl::CollisionObjectd object(bvh_of(o.polyhedron), fcl::Transform3d(o.X_WB.matrix()));
       fcl::CollisionRequestd request;
       fcl::CollisionResultd collision;

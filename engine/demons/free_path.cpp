@@ -17,6 +17,7 @@
 #include <cstdio>
 
 #include "engine/geometry/penetration.hpp"
+#include "engine/geometry/pose.hpp"
 
 namespace apo::demons {
 
@@ -43,36 +44,15 @@ std::string mm(double metres) {
   return buffer;
 }
 
-Eigen::AlignedBox3d world_box_of(const Eigen::AlignedBox3d& box_B, const Eigen::Isometry3d& X_WB) {
-  Eigen::AlignedBox3d box;
-  for (int c = 0; c < 8; ++c)
-    box.extend(X_WB * box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  return box;
-}
-
-Eigen::AlignedBox3d world_box(const geometry::Polyhedron& p, const Eigen::Isometry3d& X_WB) {
-  return world_box_of(p.box_B, X_WB);
-}
-
-// The pose a fraction `s` of the way from `a` to `b` (linear position, spherical rotation), as replay
-// interpolates a move.
-Eigen::Isometry3d between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
-  const Eigen::Quaterniond qa(a.rotation()), qb(b.rotation());
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = qa.slerp(s, qb).toRotationMatrix();
-  X.translation() = (1.0 - s) * a.translation() + s * b.translation();
-  return X;
-}
-
 // The tolerant check of one pose: the part enters nothing beyond the contact tolerance, the gripper
 // touches nothing. `what` and `object` say what collides.
 bool pose_clear(const FreePathRequest& r, const Eigen::Isometry3d& X, std::string* what,
                 std::string* object) {
-  Eigen::AlignedBox3d box = world_box(*r.part, X);
+  Eigen::AlignedBox3d box = geometry::transformed_box(r.part->box_B, X);
   box.min().array() -= 2 * r.contact_tolerance;
   box.max().array() += 2 * r.contact_tolerance;
   for (const Obstacle& o : r.obstacles) {
-    if (!box.intersects(world_box(*o.polyhedron, o.X_WB))) continue;
+    if (!box.intersects(geometry::transformed_box(o.polyhedron->box_B, o.X_WB))) continue;
     // The cheaper yes-or-no first; the depth only for the message.
     if (geometry::penetrates(*r.part, X, *o.polyhedron, o.X_WB, r.contact_tolerance)) {
       if (what != nullptr) {
@@ -124,8 +104,8 @@ Eigen::AlignedBox3d swept_box(const Eigen::AlignedBox3d& box_B, const Eigen::Iso
                               const Eigen::Isometry3d& b) {
   Eigen::AlignedBox3d box;
   if (a.linear().isApprox(b.linear(), 1e-12)) {
-    box.extend(world_box_of(box_B, a));
-    box.extend(world_box_of(box_B, b));
+    box.extend(geometry::transformed_box(box_B, a));
+    box.extend(geometry::transformed_box(box_B, b));
     return box;
   }
   double reach = 0.0;
@@ -220,7 +200,8 @@ bool polyline_clear(const FreePathRequest& r, const std::vector<Eigen::Isometry3
     swept.min().array() -= 2 * r.contact_tolerance;
     swept.max().array() += 2 * r.contact_tolerance;
     bool near = false;
-    for (const Obstacle& o : r.obstacles) near = near || swept.intersects(world_box(*o.polyhedron, o.X_WB));
+    for (const Obstacle& o : r.obstacles)
+      near = near || swept.intersects(geometry::transformed_box(o.polyhedron->box_B, o.X_WB));
     if (!near) {
       travelled += length;
       continue;
@@ -229,7 +210,7 @@ bool polyline_clear(const FreePathRequest& r, const std::vector<Eigen::Isometry3
     const int steps =
         std::max(1, static_cast<int>(std::ceil(std::max(length / kStepLength, angle / kStepAngle))));
     for (int s = (i == 0 ? 0 : 1); s <= steps; ++s) {
-      if (!pose_clear(r, between(a, b, static_cast<double>(s) / steps), what, object)) {
+      if (!pose_clear(r, geometry::interpolated_pose(a, b, static_cast<double>(s) / steps), what, object)) {
         if (what != nullptr) *what += " after " + mm(travelled + length * s / steps) + " of the motion";
         return false;
       }
@@ -285,8 +266,10 @@ FreePath free_path(const FreePathRequest& r) {
   const double radius = 0.5 * r.part->box_B.diagonal().norm();
   turn.scale = std::max(turn.q_from.angularDistance(turn.q_to) * radius, 1e-3);
   Eigen::AlignedBox3d bounds_W;
-  for (const Obstacle& o : r.obstacles) bounds_W.extend(world_box(*o.polyhedron, o.X_WB));
-  for (const Eigen::Isometry3d& X : {X_start, X_goal}) bounds_W.extend(world_box(*r.part, X));
+  for (const Obstacle& o : r.obstacles)
+    bounds_W.extend(geometry::transformed_box(o.polyhedron->box_B, o.X_WB));
+  for (const Eigen::Isometry3d& X : {X_start, X_goal})
+    bounds_W.extend(geometry::transformed_box(r.part->box_B, X));
   bounds_W.max().z() = std::max(bounds_W.max().z(), r.safe_height);
   bounds_W.min().array() -= kBoundsMargin;
   bounds_W.max().array() += kBoundsMargin;

@@ -6,20 +6,13 @@
 #include <optional>
 
 #include "engine/geometry/detail/face_polygon.hpp"
+#include "engine/geometry/pose.hpp"
 
 namespace bg = boost::geometry;
 
 namespace apo::geometry {
 
 namespace {
-
-Eigen::AlignedBox3d transformed_box(const Eigen::AlignedBox3d& box_B, const Eigen::Isometry3d& X_AB) {
-  Eigen::AlignedBox3d box_A;
-  if (box_B.isEmpty()) return box_A;
-  for (int k = 0; k < 8; ++k)
-    box_A.extend(X_AB * box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
-  return box_A;
-}
 
 Eigen::AlignedBox3d inflated(Eigen::AlignedBox3d box, double margin) {
   box.min().array() -= margin;

@@ -120,4 +120,21 @@ Eigen::Vector3d rpy_degrees_of(const Eigen::Matrix3d& R_AB) {
   return Eigen::Vector3d(roll, pitch, yaw) / kDegree;
 }
 
+Eigen::Isometry3d interpolated_pose(const Eigen::Isometry3d& X_A_from, const Eigen::Isometry3d& X_A_to,
+                                    double s) {
+  const Eigen::Quaterniond q_from(X_A_from.rotation()), q_to(X_A_to.rotation());
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = q_from.slerp(s, q_to).toRotationMatrix();
+  X.translation() = (1.0 - s) * X_A_from.translation() + s * X_A_to.translation();
+  return X;
+}
+
+Eigen::AlignedBox3d transformed_box(const Eigen::AlignedBox3d& box_B, const Eigen::Isometry3d& X_AB) {
+  Eigen::AlignedBox3d box_A;
+  if (box_B.isEmpty()) return box_A;
+  for (int k = 0; k < 8; ++k)
+    box_A.extend(X_AB * box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+  return box_A;
+}
+
 }  // namespace apo::geometry

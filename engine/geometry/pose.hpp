@@ -59,4 +59,13 @@ Eigen::Isometry3d read_pose(const std::vector<PoseEntry>& entries);
 /// [-90, 90], and roll = 0 at the gimbal lock).
 Eigen::Vector3d rpy_degrees_of(const Eigen::Matrix3d& R_AB);
 
+/// The pose a fraction `s` (0 at X_A_from, 1 at X_A_to) of the way between two poses: the position
+/// linearly, the rotation by spherical interpolation (the shorter way), as a move interpolates them.
+Eigen::Isometry3d interpolated_pose(const Eigen::Isometry3d& X_A_from, const Eigen::Isometry3d& X_A_to,
+                                    double s);
+
+/// The axis-aligned box, in frame A, of the box `box_B` (in frame B) placed at X_AB: the bounds of its
+/// eight corners. Empty for an empty box.
+Eigen::AlignedBox3d transformed_box(const Eigen::AlignedBox3d& box_B, const Eigen::Isometry3d& X_AB);
+
 }  // namespace apo::geometry

@@ -16,6 +16,7 @@
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/penetration.hpp"
+#include "engine/geometry/pose.hpp"
 #include "engine/geometry/relation.hpp"
 #include "engine/planning/macro_steps.hpp"
 #include "engine/recognition/manipulated_object.hpp"
@@ -51,22 +52,6 @@ struct Body {
   Eigen::Isometry3d X_WB;
   bool in_warehouse = false;  ///< Still where it waits in the warehouse: not yet moved by the program.
 };
-
-Eigen::AlignedBox3d world_box(const geometry::Polyhedron& p, const Eigen::Isometry3d& X_WB) {
-  Eigen::AlignedBox3d box;
-  for (int c = 0; c < 8; ++c)
-    box.extend(X_WB * p.box_B.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  return box;
-}
-
-// The pose a fraction `s` of the way from `a` to `b` (linear position, spherical rotation).
-Eigen::Isometry3d between(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
-  const Eigen::Quaterniond qa(a.rotation()), qb(b.rotation());
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = qa.slerp(s, qb).toRotationMatrix();
-  X.translation() = (1.0 - s) * a.translation() + s * b.translation();
-  return X;
-}
 
 std::string seconds(double s) {
   char buffer[48];
@@ -105,12 +90,12 @@ class Replayer {
   // Whether the held object at X enters another object deeper than `tolerance`; names it in `what`.
   bool enters(const Eigen::Isometry3d& X, double tolerance, std::string* what) const {
     const Body& held = scene_[static_cast<std::size_t>(held_)];
-    Eigen::AlignedBox3d box = world_box(*held.polyhedron, X);
+    Eigen::AlignedBox3d box = geometry::transformed_box(held.polyhedron->box_B, X);
     box.min().array() -= 2 * tolerance;
     box.max().array() += 2 * tolerance;
     for (std::size_t i = 0; i < scene_.size(); ++i) {
       if (static_cast<int>(i) == held_) continue;
-      if (!box.intersects(world_box(*scene_[i].polyhedron, scene_[i].X_WB))) continue;
+      if (!box.intersects(geometry::transformed_box(scene_[i].polyhedron->box_B, scene_[i].X_WB))) continue;
       const geometry::Penetration p =
           geometry::find_penetration(*held.polyhedron, X, *scene_[i].polyhedron, scene_[i].X_WB, tolerance);
       if (p.penetrating) {
@@ -136,7 +121,7 @@ class Replayer {
     // The gripper sweeps along with the held object: it may touch nothing else on the way either.
     const std::vector<demons::Obstacle> obstacles = gripper_obstacles();
     for (int s = 0; s <= steps; ++s) {
-      const Eigen::Isometry3d X = between(a, b, static_cast<double>(s) / steps);
+      const Eigen::Isometry3d X = geometry::interpolated_pose(a, b, static_cast<double>(s) / steps);
       if (enters(X, params_.contact.distance, what)) {
         *what += " after " + mm(length * s / steps) + " of the motion";
         return false;

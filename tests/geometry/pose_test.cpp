@@ -135,5 +135,61 @@ TEST(Pose, ReadPoseNamesTheKeyAndTheValueSeen) {
   }
 }
 
+// Random boxes at random poses: the transformed box is the bounds of the eight corners, computed here
+// by enumerating the corners' signs (no CornerType), and it holds every point of the box.
+TEST(Pose, TransformedBoxBoundsTheCornersAndEveryPointOfTheBox) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Vector3d lo(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d size(0.1 + std::abs(u(rng)), 0.1 + std::abs(u(rng)), 0.1 + std::abs(u(rng)));
+    const Eigen::AlignedBox3d box_B(lo, lo + size);
+    const double roll = u(rng), pitch = u(rng), yaw = u(rng);
+    const Eigen::Isometry3d X_AB = pose_from_rpy_degrees(Eigen::Vector3d(u(rng), u(rng), u(rng)),
+                                                         Eigen::Vector3d(roll, pitch, yaw) * 180.0);
+    Eigen::Vector3d min_A = Eigen::Vector3d::Constant(1e9), max_A = Eigen::Vector3d::Constant(-1e9);
+    for (int sx = 0; sx < 2; ++sx)
+      for (int sy = 0; sy < 2; ++sy)
+        for (int sz = 0; sz < 2; ++sz) {
+          const Eigen::Vector3d p_B = lo + Eigen::Vector3d(sx * size.x(), sy * size.y(), sz * size.z());
+          min_A = min_A.cwiseMin(X_AB * p_B);
+          max_A = max_A.cwiseMax(X_AB * p_B);
+        }
+    const Eigen::AlignedBox3d box_A = transformed_box(box_B, X_AB);
+    EXPECT_TRUE(box_A.min().isApprox(min_A, 1e-12)) << trial;
+    EXPECT_TRUE(box_A.max().isApprox(max_A, 1e-12)) << trial;
+    const Eigen::Vector3d inside_B =
+        lo + size.cwiseProduct(Eigen::Vector3d(0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng), 0.5 + 0.5 * u(rng)));
+    EXPECT_TRUE(box_A.contains(X_AB * inside_B)) << trial;
+  }
+  EXPECT_TRUE(transformed_box(Eigen::AlignedBox3d(), Eigen::Isometry3d::Identity()).isEmpty());
+}
+
+// Between two random poses: the ends are the poses, the position moves linearly, and the rotation
+// turns about one axis, a fraction s of the whole angle from the start.
+TEST(Pose, InterpolatedPoseMovesLinearlyAndTurnsAboutOneAxis) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const Eigen::Isometry3d X_a = pose_from_rpy_degrees(Eigen::Vector3d(u(rng), u(rng), u(rng)),
+                                                        Eigen::Vector3d(u(rng), u(rng), u(rng)) * 80.0);
+    const Eigen::Isometry3d X_b = pose_from_rpy_degrees(Eigen::Vector3d(u(rng), u(rng), u(rng)),
+                                                        Eigen::Vector3d(u(rng), u(rng), u(rng)) * 80.0);
+    EXPECT_TRUE(interpolated_pose(X_a, X_b, 0.0).isApprox(X_a, 1e-9));
+    EXPECT_TRUE(interpolated_pose(X_a, X_b, 1.0).isApprox(X_b, 1e-9));
+    const Eigen::AngleAxisd whole(X_a.linear().transpose() * X_b.linear());
+    for (const double s : {0.25, 0.5, 0.8}) {
+      const Eigen::Isometry3d X = interpolated_pose(X_a, X_b, s);
+      EXPECT_TRUE(
+          X.translation().isApprox(X_a.translation() + s * (X_b.translation() - X_a.translation()), 1e-12));
+      const Eigen::AngleAxisd part(X_a.linear().transpose() * X.linear());
+      EXPECT_NEAR(part.angle(), s * whole.angle(), 1e-9) << trial;
+      if (whole.angle() > 1e-3) {
+        EXPECT_GT(part.axis().dot(whole.axis()), 1.0 - 1e-9) << trial;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace apo::geometry
