@@ -112,7 +112,18 @@ const Gripper* find_gripper(std::span<const Gripper> grippers, std::string_view 
 
 std::vector<std::string> object_grippers(const frames::KnowledgeBase& kb, const std::string& model,
                                          std::span<const Gripper> grippers) {
-  const frames::Frame* f = model.empty() ? nullptr : kb.find(model);
+  // An object given by its mesh alone has no frame to say which grippers fit it: every gripper of the
+  // cell may try, the default first, so that a part no jaw can hold where it goes is still planned.
+  if (model.empty()) {
+    std::vector<std::string> out;
+    if (find_gripper(grippers, kDefaultGripper) != nullptr || grippers.empty())
+      out.emplace_back(kDefaultGripper);
+    for (const Gripper& g : grippers) {
+      if (g.name != kDefaultGripper) out.push_back(g.name);
+    }
+    return out;
+  }
+  const frames::Frame* f = kb.find(model);
   const frames::Value* list = f == nullptr ? nullptr : f->static_value("grippers");
   if (list == nullptr || list->is_null() || (list->is_array() && list->empty())) {
     // The default, or the first gripper of a knowledge base that has another one.

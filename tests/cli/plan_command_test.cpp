@@ -448,6 +448,39 @@ TEST_F(PlanScratch, PartBoxedInWhereItRestsHasNoGraspInPlace) {
       << r.out;
 }
 
+// The cube of examples/corner-suction given by its mesh alone, no object frame to name its grippers:
+// in the tall corner no jaw fits beside it, so the suction gripper of the knowledge base holds it, as
+// the cube's frame (which lists both) does in the example.
+TEST_F(PlanScratch, PartGivenByItsMeshAloneMayBeHeldByEveryGripperOfTheCell) {
+  const std::string cube = std::string(APO_SOURCE_DIR) + "/models/cube.obj";
+  world("warehouse.yaml",
+        "  - {name: warehouse-table, model: warehouse-table, pose: {position: [1.0, 0, 0], rpy: [0, 0, 0]}}\n"
+        "  - {name: cube1, mesh: " +
+            cube + ", pose: {position: [0.9, 0.1, 0], rpy: [0, 0, 0]}}\n");
+  const std::string corner =
+      std::string(kTable) +
+      "  - {name: corner1, model: corner-tall, pose: {position: [-0.1, -0.1, 0], rpy: [0, 0, 0]}}\n";
+  world("before.yaml", corner);
+  const auto r = run_apo({"plan",
+                          demonstration(corner + "  - {name: cube1, mesh: " + cube +
+                                        ", pose: {position: [-0.06, -0.06, 0.02], rpy: [0, 0, 0]}}\n"),
+                          "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json program = nlohmann::json::parse(r.out);
+  bool suction = false;
+  for (const nlohmann::json& task : program["tasks"]) {
+    for (const nlohmann::json& c : task["commands"]) {
+      if (c["command"] == "grasp") suction = c["grasp"].value("gripper", std::string()) == "standard-suction";
+    }
+  }
+  EXPECT_TRUE(suction) << r.out;
+  // And the same program replays with the gripper swept along it.
+  const fs::path written = dir_ / "program.json";
+  std::ofstream(written) << r.out;
+  const auto replay = run_apo({"replay", written.string(), (dir_ / "demo.yaml").string()});
+  EXPECT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+}
+
 TEST_F(PlanScratch, PartMissingFromTheWarehouseIsBadInput) {
   const auto r = run_apo(
       {"plan",

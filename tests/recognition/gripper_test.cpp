@@ -145,7 +145,7 @@ TEST(Gripper, AnUnknownKindIsRefused) {
       << e.message();
 }
 
-TEST(Gripper, AnObjectListsItsGrippersInOrderAndDefaultsToTheJaw) {
+TEST(Gripper, AnObjectListsItsGrippersInOrderAFrameDefaultsToTheJawAMeshToAll) {
   const auto kb = frames::KnowledgeBase::from_text(
       jaw_with("", "") + "---\n" + "frame: standard-jaw\nis-a: jaw\n---\n" +
           "frame: cup\nis-a: suction-gripper\nslots:\n  cup-radius: 0.01\n  min-flat-area: 0.001\n  payload: "
@@ -156,7 +156,7 @@ TEST(Gripper, AnObjectListsItsGrippersInOrderAndDefaultsToTheJaw) {
   const std::vector<Gripper> grippers = read_grippers(kb);
   EXPECT_EQ(object_grippers(kb, "part", grippers), (std::vector<std::string>{"cup", "standard-jaw"}));
   EXPECT_EQ(object_grippers(kb, "plain", grippers), (std::vector<std::string>{"standard-jaw"}));
-  EXPECT_EQ(object_grippers(kb, "", grippers), (std::vector<std::string>{"standard-jaw"}));
+  EXPECT_EQ(object_grippers(kb, "", grippers), (std::vector<std::string>{"standard-jaw", "cup", "jaw"}));
 }
 
 TEST(Gripper, AnObjectNamingNoGripperIsRefusedAtItsList) {
