@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libfcl-dev libboost-dev libembree-dev libnanoflann-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libgraphviz-dev libxml2-dev chromium libjs-three
+  libgraphviz-dev libxml2-dev chromium libjs-three libtinygltf-dev
 )
 # CLIPS is only for the comparison benchmark; it is installed when asked for.
 if [[ "${APO_WITH_CLIPS:-0}" == 1 ]]; then packages+=(clips); fi

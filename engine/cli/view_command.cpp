@@ -3,7 +3,10 @@
 // highlighted, its contact face pairs coloured by contact group with the contact directions as arrows,
 // and its Gaussian sphere beside the scene (engine/view/scene_html.hpp). The page is written to a
 // temporary beside FILE and renamed, so that a path that cannot be written exits 2 leaving nothing.
-// Demonstrations and robot programs are not drawn yet (issue 13).
+// `apo view WORLD --out FILE.glb`: the extension chooses binary glTF 2.0 instead, one node per object at
+// its pose (engine/view/gltf_export.hpp). Demonstrations and robot programs are not drawn yet (issue 13).
+#include <cctype>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -11,6 +14,7 @@
 #include "engine/pipeline/model.hpp"
 #include "engine/pipeline/output_files.hpp"
 #include "engine/recognition/parameters.hpp"
+#include "engine/view/gltf_export.hpp"
 #include "engine/view/scene_html.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
@@ -24,6 +28,13 @@ struct ViewOptions {
   std::string object;
 };
 
+// Whether `out` asks for binary glTF: its extension is .glb, in any case.
+bool wants_glb(const std::string& out) {
+  std::string extension = std::filesystem::path(out).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".glb";
+}
+
 void run_view(const ViewOptions& options) {
   const apo::pipeline::Model model = apo::cli::load_model(options.common);
   const apo::world::World world =
@@ -36,6 +47,13 @@ void run_view(const ViewOptions& options) {
   }
   if (world.objects.empty())
     throw apo::InputError({options.world}, "world " + world.name + " has no object to view");
+  if (wants_glb(options.out)) {
+    if (!options.object.empty())
+      throw apo::InputError(
+          {}, "--object " + options.object + " highlights an object in the HTML page only, not in glTF");
+    apo::pipeline::write_files_atomically({{options.out, apo::view::world_glb(world)}}, {options.world});
+    return;
+  }
   apo::view::SceneOptions scene;
   scene.highlighted = options.object;
   scene.tolerances = model.parameters().contact;
@@ -48,7 +66,8 @@ void setup_view(CLI::App& apo, apo::cli::Context&) {
   auto options = std::make_shared<ViewOptions>();
   auto* sub = apo.add_subcommand("view", "a world model in 3-D as one self-contained HTML page");
   sub->add_option("world", options->world, "the world-model file (YAML)")->required();
-  sub->add_option("--out", options->out, "the HTML file to write")->required();
+  sub->add_option("--out", options->out, "the file to write: FILE.html a page, FILE.glb binary glTF 2.0")
+      ->required();
   sub->add_option(
       "--object", options->object,
       "highlight this object with its contact face pairs, contact directions and Gaussian sphere");

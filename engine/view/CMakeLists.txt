@@ -4,6 +4,8 @@
 # through engine/pipeline/output_files.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+# glTF out: Debian builds tinygltf as a shared library (README.Debian), so no TINYGLTF_IMPLEMENTATION here.
+find_package(TinyGLTF REQUIRED)
 
 # three.js and its orbit controls from Debian's libjs-three, inlined at build time into a generated source
 # with the package's copyright file (its licence) beside them, so that a page needs no network.
@@ -33,6 +35,7 @@ configure_file("${generated}.new" "${generated}" COPYONLY)  # touched only when 
 
 apo_module(view
   SOURCES sphere_projection.cpp gaussian_sphere.cpp procedure_graph_svg.cpp svg_text.cpp scene_html.cpp
+          gltf_export.cpp
           "${generated}"
   DEPS apo::world apo::recognition apo::geometry apo::core Eigen3::Eigen)
-target_link_libraries(apo_view PRIVATE PkgConfig::GVC nlohmann_json::nlohmann_json)  # Graphviz stays behind procedure_graph_svg.hpp
+target_link_libraries(apo_view PRIVATE PkgConfig::GVC nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)  # Graphviz and tinygltf stay behind their headers

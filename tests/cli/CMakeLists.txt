@@ -6,3 +6,5 @@ foreach(source IN LISTS APO_CLI_TESTS)
   target_include_directories(cli_${stem} PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(cli_${stem} apo)
 endforeach()
+# `apo view --out FILE.glb` is read back by assimp and compared with the mesh file as the project reads it.
+target_link_libraries(cli_view_command_test PRIVATE apo::geometry assimp::assimp)

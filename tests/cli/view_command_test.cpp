@@ -1,12 +1,17 @@
-// `apo view` end to end: the page of an example world with one object highlighted, and the exit status 2
-// with nothing written for an unknown object, a path that cannot be written and the world file itself.
+// `apo view` end to end: the page of an example world with one object highlighted, its binary glTF read
+// back by assimp, and the exit status 2 with nothing written for an unknown object, a path that cannot be
+// written and the world file itself.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/geometry/angle.hpp"
+#include "engine/geometry/mesh.hpp"
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/glb_reader.hpp"
 #include "tests/support/html_scene.hpp"
 #include "tests/support/scratch_folder.hpp"
 
@@ -37,6 +42,57 @@ TEST(ViewCommand, WritesThePageOfAWorldWithTheObjectsContacts) {
   for (std::size_t i = 0; i < contacts["contacts"].size(); ++i)
     EXPECT_EQ(scene["contacts"][i]["with"], contacts["contacts"][i]["with"]) << i;
   EXPECT_LT(html.size(), 3u << 20);  // under 3 MB
+}
+
+// The pose a world file writes as position and rpy (degrees about fixed x, y, z: R = Rz Ry Rx).
+Eigen::Isometry3d pose_of(const Eigen::Vector3d& p, double roll, double pitch, double yaw) {
+  using apo::geometry::radians;
+  return Eigen::Translation3d(p) * Eigen::AngleAxisd(radians(yaw), Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(radians(pitch), Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(radians(roll), Eigen::Vector3d::UnitX());
+}
+
+TEST(ViewCommand, WritesBinaryGltfWithANodePerObjectAtItsPoseForAGlbPath) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const fs::path world = scratch / "tilted.yaml";
+  const std::string models = APO_SOURCE_DIR "/models/";
+  {
+    std::ofstream(world) << "world: tilted\nobjects:\n"
+                         << "  - {name: table, mesh: " << models << "table.obj, pose: {position: [0, 0, 0], "
+                         << "rpy: [0, 0, 0]}}\n"
+                         << "  - {name: cube1, mesh: " << models << "cube.obj, pose: {position: [0.1, -0.05, "
+                         << "0.2], rpy: [10, -20, 35]}}\n";
+  }
+  const fs::path out = scratch / "tilted.glb";
+  const auto r = run_apo({"view", world.string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const apo::testing::GlbScene scene = apo::testing::read_glb(read_text(out));
+  ASSERT_EQ(scene.order, (std::vector<std::string>{"table", "cube1"}));
+  const Eigen::Isometry3d X_WC = pose_of({0.1, -0.05, 0.2}, 10, -20, 35);
+  const apo::testing::GlbNode& cube = scene.nodes.at("cube1");
+  EXPECT_LT((cube.X_WB.matrix() - X_WC.matrix()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT((scene.nodes.at("table").X_WB.matrix() - Eigen::Matrix4d::Identity()).cwiseAbs().maxCoeff(),
+            1e-6);
+  // The mesh as the project's loader reads the model file: as many vertices, the same box (metres).
+  for (const char* name : {"table", "cube1"}) {
+    const apo::geometry::TriangleMesh mesh =
+        apo::geometry::load_mesh(models + (std::string(name) == "table" ? "table.obj" : "cube.obj"));
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& p : mesh.vertices_B) box.extend(p);
+    const apo::testing::GlbNode& node = scene.nodes.at(name);
+    EXPECT_EQ(node.vertex_count, mesh.vertices_B.size()) << name;
+    EXPECT_LT((node.box_B.min() - box.min()).norm(), 1e-6) << name;
+    EXPECT_LT((node.box_B.max() - box.max()).norm(), 1e-6) << name;
+  }
+}
+
+TEST(ViewCommand, AGlbPathThatCannotBeWrittenExitsTwoAndLeavesNothing) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const auto r = run_apo({"view", kCorner, "--out", (scratch / "missing" / "x.glb").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(scratch.path()));
 }
 
 TEST(ViewCommand, AnUnknownObjectExitsTwoNamingItAndWritesNothing) {

@@ -4,3 +4,5 @@ foreach(stem sphere_projection gaussian_sphere procedure_graph_svg svg_text scen
   apo_test(view_${stem}_test SOURCES ${stem}_test.cpp DEPS apo::view LibXml2::LibXml2 PNG::PNG)
 endforeach()
 target_link_libraries(view_scene_html_test PRIVATE nlohmann_json::nlohmann_json)  # reads the page's scene
+# The .glb is read back by assimp, independent of the tinygltf that writes it (tests/support/glb_reader.hpp).
+apo_test(view_gltf_export_test SOURCES gltf_export_test.cpp DEPS apo::view assimp::assimp)

@@ -1,0 +1,220 @@
+#include "engine/view/gltf_export.hpp"
+
+#include <tiny_gltf.h>
+
+#include <Eigen/Geometry>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <type_traits>
+
+#include "engine/core/demand.hpp"
+
+namespace apo::view {
+namespace {
+
+// glTF's numbers for what the accessors hold.
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// The one buffer of the .glb (its BIN chunk), filled view by view.
+class BufferWriter {
+ public:
+  explicit BufferWriter(tinygltf::Model& model) : model_(model) { model_.buffers.emplace_back(); }
+
+  // Appends `count` elements of `type` (TINYGLTF_TYPE_*) made of `components` (float or uint32) as a
+  // new buffer view and accessor; returns the accessor's index. Views start on 4-byte boundaries.
+  template <typename T>
+  int add(const std::vector<T>& components, int type, int per_element, int target,
+          std::vector<double> min = {}, std::vector<double> max = {}) {
+    std::vector<unsigned char>& data = model_.buffers[0].data;
+    while (data.size() % 4 != 0) data.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data.size();
+    view.byteLength = components.size() * sizeof(T);
+    if (target != 0) view.target = target;
+    data.resize(data.size() + view.byteLength);
+    std::memcpy(data.data() + view.byteOffset, components.data(), view.byteLength);
+    model_.bufferViews.push_back(view);
+
+    tinygltf::Accessor accessor;
+    accessor.bufferView = static_cast<int>(model_.bufferViews.size()) - 1;
+    accessor.componentType =
+        std::is_same_v<T, float> ? TINYGLTF_COMPONENT_TYPE_FLOAT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    accessor.count = components.size() / static_cast<std::size_t>(per_element);
+    accessor.type = type;
+    accessor.minValues = std::move(min);
+    accessor.maxValues = std::move(max);
+    model_.accessors.push_back(accessor);
+    return static_cast<int>(model_.accessors.size()) - 1;
+  }
+
+ private:
+  tinygltf::Model& model_;
+};
+
+// The mesh of a polyhedron: its vertices (float, as glTF requires) and triangles, one primitive.
+int add_mesh(tinygltf::Model& model, BufferWriter& buffer, const geometry::Polyhedron& polyhedron,
+             const std::string& name) {
+  std::vector<float> positions;
+  std::vector<double> min(3, 0.0), max(3, 0.0);
+  for (std::size_t i = 0; i < polyhedron.mesh.vertices_B.size(); ++i) {
+    const Eigen::Vector3f p_B = polyhedron.mesh.vertices_B[i].cast<float>();
+    for (int a = 0; a < 3; ++a) {
+      positions.push_back(p_B[a]);
+      // The bounds of the floats actually stored, as the specification asks.
+      min[a] = i == 0 ? p_B[a] : std::min<double>(min[a], p_B[a]);
+      max[a] = i == 0 ? p_B[a] : std::max<double>(max[a], p_B[a]);
+    }
+  }
+  std::vector<std::uint32_t> indices;
+  for (const Eigen::Vector3i& t : polyhedron.mesh.triangles)
+    for (int a = 0; a < 3; ++a) indices.push_back(static_cast<std::uint32_t>(t[a]));
+
+  tinygltf::Primitive primitive;
+  primitive.attributes["POSITION"] =
+      buffer.add(positions, TINYGLTF_TYPE_VEC3, 3, kArrayBuffer, std::move(min), std::move(max));
+  primitive.indices = buffer.add(indices, TINYGLTF_TYPE_SCALAR, 1, kElementArrayBuffer);
+  primitive.material = 0;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Mesh mesh;
+  mesh.name = name;
+  mesh.primitives.push_back(primitive);
+  model.meshes.push_back(mesh);
+  return static_cast<int>(model.meshes.size()) - 1;
+}
+
+// glTF's rotation is a unit quaternion (x, y, z, w).
+std::vector<double> rotation_of(const Eigen::Isometry3d& X_WB) {
+  const Eigen::Quaterniond q(X_WB.linear());
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+
+std::vector<double> translation_of(const Eigen::Isometry3d& X_WB) {
+  const Eigen::Vector3d p = X_WB.translation();
+  return {p.x(), p.y(), p.z()};
+}
+
+// Where an object is in world k: there, else waiting in the warehouse, else where it first appears.
+const Eigen::Isometry3d& pose_at(const std::vector<world::World>& worlds, const world::World* waiting,
+                                 std::size_t k, const std::string& name) {
+  if (const world::WorldObject* object = worlds[k].find(name)) return object->X_WB;
+  if (waiting != nullptr)
+    if (const world::WorldObject* object = waiting->find(name)) return object->X_WB;
+  const world::WorldObject* first = nullptr;
+  for (auto it = worlds.rbegin(); it != worlds.rend(); ++it)
+    if (const world::WorldObject* object = it->find(name)) first = object;
+  APO_DEMAND(first != nullptr, "object " + name + " is in none of the worlds");
+  return first->X_WB;
+}
+
+// One animation channel pair (translation, rotation) for node `node` from its poses at times `times`.
+void add_motion(BufferWriter& buffer, tinygltf::Animation& animation, int node, int times,
+                const std::vector<Eigen::Isometry3d>& poses) {
+  std::vector<float> translations, rotations;
+  Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    for (double v : translation_of(poses[k])) translations.push_back(static_cast<float>(v));
+    // q and -q are one rotation; the one nearer the previous key keeps the interpolation the short way.
+    Eigen::Quaterniond q(poses[k].linear());
+    if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();
+    previous = q;
+    for (double v : {q.x(), q.y(), q.z(), q.w()}) rotations.push_back(static_cast<float>(v));
+  }
+  const auto channel = [&](const std::vector<float>& values, int type, int per_element, const char* path) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = times;
+    sampler.output = buffer.add(values, type, per_element, 0);
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel c;
+    c.sampler = static_cast<int>(animation.samplers.size()) - 1;
+    c.target_node = node;
+    c.target_path = path;
+    animation.channels.push_back(c);
+  };
+  channel(translations, TINYGLTF_TYPE_VEC3, 3, "translation");
+  channel(rotations, TINYGLTF_TYPE_VEC4, 4, "rotation");
+}
+
+std::string glb_bytes(const tinygltf::Model& model) {
+  tinygltf::TinyGLTF writer;
+  std::ostringstream out;
+  const bool written = writer.WriteGltfSceneToStream(&model, out, false, true);
+  APO_DEMAND(written, "tinygltf could not write the model");
+  return out.str();
+}
+
+}  // namespace
+
+std::string world_glb(const world::World& world) { return worlds_glb({world}, nullptr); }
+
+std::string worlds_glb(const std::vector<world::World>& worlds, const world::World* waiting) {
+  APO_DEMAND(!worlds.empty(), "no world to export");
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "apo";
+  BufferWriter buffer(model);
+
+  // One grey, rough material for every part.
+  tinygltf::Material material;
+  material.name = "apo-part";
+  material.pbrMetallicRoughness.baseColorFactor = {0.73, 0.75, 0.78, 1.0};
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.8;
+  model.materials.push_back(material);
+
+  // The objects of all worlds in order of first appearance, a mesh per polyhedron.
+  std::vector<const world::WorldObject*> objects;
+  std::map<std::string, int> node_of;
+  for (const world::World& world : worlds)
+    for (const world::WorldObject& object : world.objects)
+      if (node_of.emplace(object.name, static_cast<int>(objects.size())).second) objects.push_back(&object);
+  std::map<const geometry::Polyhedron*, int> mesh_of;
+  tinygltf::Scene scene;
+  scene.name = worlds.back().name;
+  for (const world::WorldObject* object : objects) {
+    APO_DEMAND(object->polyhedron != nullptr, "object " + object->name + " has no polyhedron");
+    auto [it, added] = mesh_of.emplace(object->polyhedron.get(), -1);
+    if (added)
+      it->second = add_mesh(model, buffer, *object->polyhedron,
+                            object->model.empty() ? object->mesh_path.stem().string() : object->model);
+    // The node's own transform: the pose in the last world that holds the object.
+    const world::WorldObject* last = object;
+    for (const world::World& world : worlds)
+      if (const world::WorldObject* o = world.find(object->name)) last = o;
+    tinygltf::Node node;
+    node.name = object->name;
+    node.mesh = it->second;
+    node.translation = translation_of(last->X_WB);
+    node.rotation = rotation_of(last->X_WB);
+    model.nodes.push_back(node);
+    scene.nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
+  }
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+
+  // The animation: key frame k at k seconds, a channel pair for each object that moves.
+  if (worlds.size() > 1) {
+    tinygltf::Animation animation;
+    animation.name = "observations";
+    std::vector<float> seconds;
+    for (std::size_t k = 0; k < worlds.size(); ++k) seconds.push_back(static_cast<float>(k));
+    const int times =
+        buffer.add(seconds, TINYGLTF_TYPE_SCALAR, 1, 0, {0.0}, {static_cast<double>(worlds.size() - 1)});
+    for (const world::WorldObject* object : objects) {
+      std::vector<Eigen::Isometry3d> poses;
+      for (std::size_t k = 0; k < worlds.size(); ++k)
+        poses.push_back(pose_at(worlds, waiting, k, object->name));
+      bool moves = false;
+      for (const Eigen::Isometry3d& X_WB : poses)
+        moves = moves || (X_WB.matrix() - poses.front().matrix()).cwiseAbs().maxCoeff() > 1e-12;
+      if (moves) add_motion(buffer, animation, node_of.at(object->name), times, poses);
+    }
+    if (!animation.channels.empty()) model.animations.push_back(animation);
+  }
+  model.buffers[0].name = "apo";
+  return glb_bytes(model);
+}
+
+}  // namespace apo::view

@@ -1,0 +1,26 @@
+// World models as binary glTF 2.0 (.glb) through tinygltf, for Blender and any glTF viewer: one node per
+// object named as in the world, its translation and rotation the object's pose X_WB, its mesh the
+// polyhedron's triangles in the object's body frame B (metres; objects of one model share one mesh).
+// A sequence of worlds (a demonstration's observations) adds one animation with a key frame per world,
+// so that the last key frame holds the last world's poses (docs/pictures.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/world/world.hpp"
+
+namespace apo::view {
+
+/// The world as the bytes of a .glb file: the nodes hold the objects' poses, no animation.
+std::string world_glb(const world::World& world);
+
+/// The worlds (at least one) as the bytes of a .glb file with one node per object of any of them, in
+/// order of first appearance, its own transform its pose in the last world where it appears, and one
+/// animation "observations" whose key frame k, at k seconds, holds the pose of every object that moves
+/// in worlds[k]. An object absent from worlds[k] is at its pose in `waiting` (the warehouse; may be
+/// null) when it is there, else at its pose in the first world that holds it. Objects of one name are
+/// expected to have one model in every world (the first world's mesh is drawn).
+std::string worlds_glb(const std::vector<world::World>& worlds, const world::World* waiting);
+
+}  // namespace apo::view
