@@ -1,6 +1,6 @@
 # The command's plumbing (engine/cli/command.cpp: registration, shared options, where the knowledge base
 # is found), a library of its own so that the classify fuzz target links the same object as `apo`.
-add_library(apo_command STATIC command.cpp)
+add_library(apo_command STATIC command.cpp terminal_progress.cpp)
 target_compile_definitions(apo_command PRIVATE
   APO_SOURCE_KB_DIR="${APO_SOURCE_KB_DIR}" APO_INSTALL_KB_DIR="${APO_INSTALL_KB_DIR}")
 target_include_directories(apo_command PUBLIC ${PROJECT_SOURCE_DIR})

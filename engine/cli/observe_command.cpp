@@ -10,11 +10,13 @@
 // demonstration in memory (as `apo plan` would plan DIR/demonstration.yaml) and explains a slot of its task
 // frames; a capture whose tasks are not all observed answers no --why. Exit 0 done, 1 a task with no
 // change or an unidentified part (nothing written), 2 bad input (an unknown --why name among them).
+// When standard error is a terminal it shows the frames read and the tasks found and observed.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "engine/cli/command.hpp"
+#include "engine/cli/terminal_progress.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/pose.hpp"
 #include "engine/observation/capture_observer.hpp"
@@ -139,8 +141,11 @@ void print_report(const ObserveOptions& o, const apo::pipeline::ObservedCapture&
 void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
   const apo::pipeline::Model model = apo::cli::load_model(o.common);
   const fs::path out = o.out;
-  const apo::pipeline::ObservedCapture observed =
-      apo::pipeline::observe(model, o.capture, out, {o.noise_mm / 1000.0, !o.no_correction});
+  // Frames read, tasks found and observed, on standard error when it is a terminal.
+  apo::cli::TerminalProgress shown("apo observe");
+  const apo::pipeline::ObservedCapture observed = apo::pipeline::observe(
+      model, o.capture, out, {o.noise_mm / 1000.0, !o.no_correction}, shown.progress());
+  shown.finish();
   if (!observed.complete()) {
     print_not_observed(o, observed);
     context.exit_code = apo::cli::kNoAnswer;

@@ -3,7 +3,8 @@
 // frames in which a hand carries each part to its observed pose, and a range image in each still period.
 // The capture is written to a temporary folder beside DIR and renamed to DIR at the end, so that either
 // all of it is there or nothing; DIR must not exist or be empty, and may not lie in the demonstration's
-// folder. Exit 0 done, 2 bad input.
+// folder. Exit 0 done, 2 bad input. When standard error is a terminal it shows the frames rendered and
+// the files written.
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/cli/command.hpp"
+#include "engine/cli/terminal_progress.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/sensor_simulator.hpp"
@@ -192,20 +194,23 @@ nlohmann::json truth_of(const SenseOptions& o, const apo::planning::Demonstratio
 
 // Writes everything into a temporary folder beside `out`, then renames it to `out`.
 void write_capture(const fs::path& out, const ob::SimulatedCapture& simulated, const ob::Capture& capture,
-                   const nlohmann::json& truth) {
+                   const nlohmann::json& truth, const apo::core::Progress& progress) {
   fs::path parent = fs::absolute(out).parent_path();
   fs::create_directories(parent);
   const fs::path staging = parent / (out.filename().string() + ".partial-" + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(staging, ec);
+  const std::size_t images = simulated.brightness.size() + simulated.depth.size();
   try {
     fs::create_directories(staging / "brightness");
     fs::create_directories(staging / "depth");
     for (std::size_t i = 0; i < simulated.brightness.size(); ++i) {
       write_file(staging / "brightness" / numbered("frame", i), ob::encode_png(simulated.brightness[i]));
+      apo::core::report(progress, {"images written", i + 1, images, -1});
     }
     for (std::size_t i = 0; i < simulated.depth.size(); ++i) {
       write_file(staging / "depth" / numbered("depth", i), ob::encode_png(simulated.depth[i].image));
+      apo::core::report(progress, {"images written", simulated.brightness.size() + i + 1, images, -1});
     }
     write_file(staging / "capture.yaml", ob::capture_to_yaml(capture, out));
     write_file(staging / "truth.yaml", truth.dump(2) + "\n");  // JSON is YAML.
@@ -243,12 +248,15 @@ void run_sense(const SenseOptions& o, apo::cli::Context&) {
   // Render: which part each task carries, the camera, the scenes and the parts' motions.
   const std::vector<std::string> carried = carried_objects(demonstration);
   const ob::SensorOptions options = sensor_options(o, demonstration.observations.back(), carried);
-  const ob::SimulatedCapture simulated = ob::simulate_capture(
-      scenes_of(demonstration.observations), task_motions(demonstration, carried, options.camera), options);
+  apo::cli::TerminalProgress shown("apo sense");  // on standard error when it is a terminal
+  const ob::SimulatedCapture simulated =
+      ob::simulate_capture(scenes_of(demonstration.observations),
+                           task_motions(demonstration, carried, options.camera), options, shown.progress());
   // Write the capture all at once, and report.
   const ob::Capture capture = manifest_of(demonstration, options, simulated, out);
   const nlohmann::json truth = truth_of(o, demonstration, simulated, out);
-  write_capture(out, simulated, capture, truth);
+  write_capture(out, simulated, capture, truth, shown.progress());
+  shown.finish();
   print_report(o, capture, simulated, truth, out);
 }
 

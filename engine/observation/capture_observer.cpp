@@ -193,7 +193,8 @@ world::World world_after(const world::World& before, const world::WorldObject& w
 
 CaptureObservation observe_capture(const Camera& camera, const std::vector<RangeImage>& range_images,
                                    const world::World& warehouse, const world::World& initial,
-                                   const std::string& name, const CaptureObserverOptions& options) {
+                                   const std::string& name, const CaptureObserverOptions& options,
+                                   const core::Progress& progress) {
   check_range_images(camera, range_images);
   std::vector<Part> parts = prepare_parts(warehouse, initial);
 
@@ -232,6 +233,8 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
 
     result.worlds.push_back(world_after(result.worlds.back(), waiting, task.X_WB, name));
     result.tasks.push_back(std::move(task));
+    core::report(progress, {"tasks observed", k + 1, range_images.size() - 1,
+                            static_cast<int>(range_images.size() - 1)});
   }
   return result;
 }

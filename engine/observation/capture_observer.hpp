@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/progress.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/observation/observer.hpp"
@@ -78,9 +79,10 @@ std::vector<int> candidate_parts(const world::World& warehouse, const world::Wor
 /// before the first task. World models are named "<name>/after-<part>". Throws InputError (message
 /// starting with "range image K", no file named) when an image has not the camera's size or no return
 /// at all, and when fewer than two images are given; a task with no change or an unidentified part is a
-/// status.
+/// status. `progress` hears of each task observed ("tasks observed").
 CaptureObservation observe_capture(const Camera& camera, const std::vector<RangeImage>& range_images,
                                    const world::World& warehouse, const world::World& initial,
-                                   const std::string& name, const CaptureObserverOptions& options = {});
+                                   const std::string& name, const CaptureObserverOptions& options = {},
+                                   const core::Progress& progress = {});
 
 }  // namespace apo::observation

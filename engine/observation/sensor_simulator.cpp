@@ -327,7 +327,7 @@ struct TaskPath {
 }  // namespace
 
 SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::vector<TaskMotion>& tasks,
-                                  const SensorOptions& options) {
+                                  const SensorOptions& options, const core::Progress& progress) {
   check_demonstration(worlds, tasks, options.camera);
   const RayCastDevice device;
   std::mt19937_64 rng(options.seed);
@@ -335,6 +335,9 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
   SimulatedCapture capture;
   std::vector<std::uint8_t> previous;  // Noise-free grey levels of the previous frame.
   std::vector<bool> changed;           // changed[f]: frame f looks unlike frame f - 1, noise-free.
+  const int task_frames = options.enter_frames + options.carry_frames + options.leave_frames;
+  const std::size_t total_frames = worlds.size() * static_cast<std::size_t>(options.still_frames) +
+                                   tasks.size() * static_cast<std::size_t>(task_frames);
 
   // Adds one frame of `view`, recording whether it differs from the previous one.
   auto add_frame = [&](const View& view) {
@@ -342,6 +345,7 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
     changed.push_back(!previous.empty() && levels != previous);
     previous = std::move(levels);
     capture.brightness.push_back(sense_brightness(view, 1.0 + flicker(rng), options, rng));
+    core::report(progress, {"frames rendered", capture.brightness.size(), total_frames, -1});
   };
   const Hand hand(options.camera);
 
@@ -368,7 +372,6 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
     scene.push_back({"hand", &hand.arm, Eigen::Isometry3d::Identity(), 0.9});
     const TaskPath path(hand, part, task.X_WB_start, options);
     SimulatedTask truth{task.object, -1, -1, frame, 0};
-    const int task_frames = options.enter_frames + options.carry_frames + options.leave_frames;
     for (int i = 0; i < task_frames; ++i, ++frame) {
       Eigen::Vector3d p_WH;
       path.at_frame(i, options, task.X_WB_start, part.X_WB, scene[part_index].X_WB, p_WH);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/core/input_error.hpp"
+#include "engine/core/progress.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/png_io.hpp"
 #include "engine/observation/ray_caster.hpp"
@@ -108,8 +109,9 @@ struct SimulatedCapture {
 /// object placed in a world or at a task's start, or the camera, is not finite or farther than
 /// kMaxSceneCoordinate from the origin.
 /// During task k the scene is worlds[k + 1] without the carried object, plus the object and the hand.
+/// `progress` hears of every frame rendered ("frames rendered").
 SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::vector<TaskMotion>& tasks,
-                                  const SensorOptions& options);
+                                  const SensorOptions& options, const core::Progress& progress = {});
 
 /// Whether any vertex of `mesh` placed at X_WB projects inside the camera's image (with a margin of 4
 /// pixels) or lies beside or behind the camera.

@@ -27,12 +27,21 @@ namespace {
 
 // The tasks the brightness frames show, bursts of motion with no range image between them joined into
 // one (a hand that slows mid-task).
-std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture) {
+std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture, const core::Progress& progress) {
   ob::TemporalSegmenter segmenter;
-  for (std::size_t i = 0; i < capture.brightness.size(); ++i)
-    segmenter.push(ob::load_brightness_frame(capture, i));
   std::vector<int> still_frames;
   for (const ob::DepthFrame& depth : capture.depth) still_frames.push_back(depth.frame);
+  const std::size_t frames = capture.brightness.size();
+  int found = 0;
+  for (std::size_t i = 0; i < frames; ++i) {
+    segmenter.push(ob::load_brightness_frame(capture, i));
+    if (!progress) continue;
+    // The tasks so far, as they will be counted; segmenting again is a pass over the activity, so
+    // every 16 frames only.
+    if (i % 16 == 15 || i + 1 == frames)
+      found = static_cast<int>(ob::join_unseparated(segmenter.tasks(), still_frames).size());
+    progress({"frames read", i + 1, frames, found});
+  }
   return ob::join_unseparated(segmenter.tasks(), still_frames);
 }
 
@@ -83,15 +92,16 @@ std::string no_answer_sentence(const ob::CaptureObservation& observed,
 
 }  // namespace
 
-std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture) {
-  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture);
+std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture, const core::Progress& progress) {
+  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture, progress);
   check_image_count(capture, tasks.size());
   for (std::size_t k = 0; k < capture.depth.size(); ++k) check_still(capture, tasks, k);
   return tasks;
 }
 
 ObservedCapture observe(const Model& model, const std::filesystem::path& capture_file,
-                        const std::filesystem::path& out, const ObserveSettings& settings) {
+                        const std::filesystem::path& out, const ObserveSettings& settings,
+                        const core::Progress& progress) {
   // The capture, the output folder checked, and the world models known a priori.
   ObservedCapture result;
   result.capture = ob::load_capture(capture_file);
@@ -105,10 +115,12 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
 
   // The tasks from the brightness frames, checked against the range images; every range image read and
   // checked before any work is done.
-  result.segments = check_segmentation(capture);
+  result.segments = check_segmentation(capture, progress);
   std::vector<ob::RangeImage> range_images;
   for (std::size_t k = 0; k < capture.depth.size(); ++k) {
     range_images.push_back(ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale));
+    core::report(progress, {"range images read", k + 1, capture.depth.size(),
+                            static_cast<int>(result.segments.size())});
   }
 
   // Each task: the pair of range images around it, with the parts not yet placed.
@@ -117,7 +129,7 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
   options.correct = settings.correct;
   options.contact = model.parameters().contact;
   result.observed = std::make_unique<const ob::CaptureObservation>(ob::observe_capture(
-      capture.camera, range_images, *result.warehouse, *result.initial, capture.name, options));
+      capture.camera, range_images, *result.warehouse, *result.initial, capture.name, options, progress));
   if (!result.complete()) result.no_answer = no_answer_sentence(*result.observed, result.segments);
   return result;
 }

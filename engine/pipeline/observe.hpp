@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/progress.hpp"
 #include "engine/observation/capture.hpp"
 #include "engine/observation/temporal_segmentation.hpp"
 
@@ -47,12 +48,16 @@ struct ObservedCapture {
 /// Checks that the brightness frames show one task between each pair of consecutive range images, and
 /// that every range image is taken while the scene is still; returns the tasks. Throws InputError at
 /// the manifest (or at the range image's entry) otherwise.
-std::vector<observation::TaskSegment> check_segmentation(const observation::Capture& capture);
+std::vector<observation::TaskSegment> check_segmentation(const observation::Capture& capture,
+                                                         const core::Progress& progress = {});
 
 /// Observes the capture of manifest `capture_file`, whose world models and demonstration will be written
 /// into folder `out` (checked first: new or empty, outside the capture's folder). Throws
 /// apo::InputError for bad input; a task with no change or an unidentified part is `no_answer`.
+/// `progress` hears of each brightness frame read ("frames read", with the tasks found so far), each
+/// range image read and each task observed.
 ObservedCapture observe(const Model& model, const std::filesystem::path& capture_file,
-                        const std::filesystem::path& out, const ObserveSettings& settings);
+                        const std::filesystem::path& out, const ObserveSettings& settings,
+                        const core::Progress& progress = {});
 
 }  // namespace apo::pipeline

@@ -8,3 +8,6 @@ foreach(source IN LISTS APO_CLI_TESTS)
 endforeach()
 # `apo view --out FILE.glb` is read back by assimp and compared with the mesh file as the project reads it.
 target_link_libraries(cli_view_command_test PRIVATE apo::geometry assimp::assimp)
+# Progress shows on a pseudo-terminal only (tests/cli/run_apo_stderr.hpp: openpty).
+target_link_libraries(cli_sense_command_test PRIVATE util)
+target_link_libraries(cli_observe_command_test PRIVATE util)

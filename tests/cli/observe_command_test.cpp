@@ -12,6 +12,7 @@
 #include <regex>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/cli/run_apo_stderr.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace {
@@ -153,6 +154,27 @@ TEST_F(ObserveCommand, RecoversThePartsInOrderAtTheirPoses) {
 
 // Part II's correction is the trace of what the contacts changed: each task's line says which pairs
 // fixed how many degrees of freedom and how far the pose moved; --no-correction leaves the fits alone.
+// Progress on a terminal only: frames read and tasks found, on a line rewritten with carriage returns;
+// with standard error a pipe, standard error holds nothing, and standard output is the same report.
+TEST_F(ObserveCommand, ShowsFramesReadAndTasksFoundOnlyWhenStandardErrorIsATerminal) {
+  const std::string manifest = (root_ / "capture/capture.yaml").string();
+  const auto terminal = apo::testing::run_apo_with_stderr(
+      {"observe", manifest, "--out", (dir_ / "t").string(), "--json"}, true);
+  ASSERT_EQ(terminal.exit_code, 0) << terminal.err;
+  EXPECT_NE(terminal.err.find("\rapo observe: frames read 1/"), std::string::npos) << terminal.err;
+  // The capture shows two tasks (the castle, the block): the last count of frames read says so.
+  const std::size_t last_frames = terminal.err.rfind("frames read");
+  ASSERT_NE(last_frames, std::string::npos);
+  EXPECT_NE(terminal.err.find(", 2 tasks found", last_frames), std::string::npos) << terminal.err;
+  EXPECT_NE(terminal.err.find("tasks observed 2/2"), std::string::npos) << terminal.err;
+  const auto pipe = apo::testing::run_apo_with_stderr(
+      {"observe", manifest, "--out", (dir_ / "p").string(), "--json"}, false);
+  ASSERT_EQ(pipe.exit_code, 0) << pipe.err;
+  EXPECT_EQ(pipe.err, "");
+  const auto json_of = [](const std::string& text) { return nlohmann::json::parse(text)["tasks"]; };
+  EXPECT_EQ(json_of(pipe.out), json_of(terminal.out));
+}
+
 TEST_F(ObserveCommand, EachTasksCorrectionIsReported) {
   const auto text =
       run_apo({"observe", (root_ / "capture/capture.yaml").string(), "--out", (dir_ / "t").string()});

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_apo.hpp"
+#include "tests/cli/run_apo_stderr.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace {
@@ -132,6 +133,30 @@ TEST_F(SenseCommand, BadInputExitsTwoWithAMessage) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("no object appears or moves"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "y"));
+}
+
+// Progress on a terminal only: the frames rendered on a line rewritten with carriage returns and erased at
+// the end; with standard error a pipe, nothing on it at all.
+TEST_F(SenseCommand, ShowsProgressOnStandardErrorOnlyWhenItIsATerminal) {
+  const std::vector<std::string> args{"sense", kPaper, "--width", "32", "--height", "24", "--out"};
+  auto with_out = [&](const char* name) {
+    std::vector<std::string> a = args;
+    a.push_back((dir_ / name).string());
+    return a;
+  };
+  const auto terminal = apo::testing::run_apo_with_stderr(with_out("on-terminal"), true);
+  ASSERT_EQ(terminal.exit_code, 0) << terminal.err;
+  EXPECT_NE(terminal.err.find("\rapo sense: frames rendered 1/"), std::string::npos) << terminal.err;
+  EXPECT_NE(terminal.err.find("images written"), std::string::npos) << terminal.err;
+  EXPECT_EQ(terminal.err.substr(terminal.err.size() - 4), "\r\x1b[K");  // the line erased at the end
+  const auto pipe = apo::testing::run_apo_with_stderr(with_out("on-pipe"), false);
+  ASSERT_EQ(pipe.exit_code, 0) << pipe.err;
+  EXPECT_EQ(pipe.err, "");
+  // Standard output is the same report (of its own folder).
+  std::string expected = terminal.out;
+  const std::size_t at = expected.find("on-terminal");
+  ASSERT_NE(at, std::string::npos) << expected;
+  EXPECT_EQ(pipe.out, expected.replace(at, 11, "on-pipe"));
 }
 
 }  // namespace
