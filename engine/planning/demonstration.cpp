@@ -89,4 +89,14 @@ Demonstration load_demonstration(const std::filesystem::path& file, const frames
   return d;
 }
 
+bool is_demonstration_file(const std::filesystem::path& file) {
+  try {
+    const YAML::Node root =
+        YAML::Load(core::read_input_file(file, "demonstration file", world::kMaxWorldFileBytes));
+    return root.IsMap() && root["demonstration"].IsDefined();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace apo::planning

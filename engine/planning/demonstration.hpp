@@ -32,4 +32,8 @@ struct Demonstration {
 Demonstration load_demonstration(const std::filesystem::path& file, const frames::KnowledgeBase& kb,
                                  world::ModelCache& cache);
 
+/// Whether `file` reads as a YAML map with the key `demonstration` (a demonstration rather than a world
+/// model); false for anything else, an unreadable file included (the reader called next reports it).
+bool is_demonstration_file(const std::filesystem::path& file);
+
 }  // namespace apo::planning

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -85,6 +86,45 @@ TEST(ViewCommand, WritesBinaryGltfWithANodePerObjectAtItsPoseForAGlbPath) {
     EXPECT_LT((node.box_B.min() - box.min()).norm(), 1e-6) << name;
     EXPECT_LT((node.box_B.max() - box.max()).norm(), 1e-6) << name;
   }
+}
+
+// The paper's demonstration: the castle, the block and the stick come from the warehouse one by one.
+TEST(ViewCommand, ADemonstrationsGlbAnimatesThePartsFromTheWarehouseToThePostWorldsPoses) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const fs::path out = scratch / "paper.glb";
+  const auto r =
+      run_apo({"view", APO_SOURCE_DIR "/examples/paper/demonstration.yaml", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const apo::testing::GlbScene scene = apo::testing::read_glb(read_text(out));
+  ASSERT_EQ(scene.order, (std::vector<std::string>{"table", "castle1", "block1", "stick1"}));
+  ASSERT_EQ(scene.animation_count, 1u);
+  EXPECT_FALSE(scene.nodes.at("table").X_WB_last_key.has_value());  // it never moves
+  // As examples/paper/warehouse.yaml and after-stick.yaml write them (no rotation).
+  const std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> waiting_and_post{
+      {"castle1", {{0.85, -0.15, 0}, {0.1, 0.05, 0}}},
+      {"block1", {{1.0, 0.15, 0}, {0.1, 0.05, 0.06}}},
+      {"stick1", {{1.15, -0.15, 0}, {0.1, 0.05, 0.07}}}};
+  for (const auto& [name, poses] : waiting_and_post) {
+    const apo::testing::GlbNode& node = scene.nodes.at(name);
+    ASSERT_TRUE(node.X_WB_last_key.has_value()) << name;
+    EXPECT_EQ(node.key_count, 4u) << name;  // one key frame per observation
+    const auto expect_at = [&](const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_W, const char* which) {
+      EXPECT_LT((X_WB.translation() - p_W).norm(), 1e-6) << name << " " << which;
+      EXPECT_LT((X_WB.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-6) << name << " " << which;
+    };
+    expect_at(*node.X_WB_first_key, poses.first, "first key");
+    expect_at(*node.X_WB_last_key, poses.second, "last key");
+    expect_at(node.X_WB, poses.second, "node");
+  }
+}
+
+TEST(ViewCommand, ADemonstrationAsHtmlExitsTwoAndWritesNothing) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const auto r = run_apo(
+      {"view", APO_SOURCE_DIR "/examples/paper/demonstration.yaml", "--out", (scratch / "x.html").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(".glb"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(scratch.path()));
 }
 
 TEST(ViewCommand, AGlbPathThatCannotBeWrittenExitsTwoAndLeavesNothing) {

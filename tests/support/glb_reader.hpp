@@ -21,6 +21,7 @@ struct GlbNode {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< The node's transform (its own, unanimated).
   std::size_t vertex_count = 0;                            ///< Of its meshes, all together.
   Eigen::AlignedBox3d box_B;                               ///< Of its meshes' vertices, node frame.
+  std::optional<Eigen::Isometry3d> X_WB_first_key;         ///< Its pose at the animation's first key.
   std::optional<Eigen::Isometry3d> X_WB_last_key;          ///< Its pose at the animation's last key.
   std::size_t key_count = 0;                               ///< Position keys of its channel (0: none).
 };
@@ -76,12 +77,16 @@ inline GlbScene read_glb(const std::string& bytes) {
       const aiNodeAnim* channel = animation->mChannels[c];
       auto it = out.nodes.find(channel->mNodeName.C_Str());
       if (it == out.nodes.end() || channel->mNumPositionKeys == 0 || channel->mNumRotationKeys == 0) continue;
-      const aiVector3D& p = channel->mPositionKeys[channel->mNumPositionKeys - 1].mValue;
-      const aiQuaternion& q = channel->mRotationKeys[channel->mNumRotationKeys - 1].mValue;
-      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-      X.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
-      X.translation() = Eigen::Vector3d(p.x, p.y, p.z);
-      it->second.X_WB_last_key = X;
+      const auto key = [&](unsigned position, unsigned rotation) {
+        const aiVector3D& p = channel->mPositionKeys[position].mValue;
+        const aiQuaternion& q = channel->mRotationKeys[rotation].mValue;
+        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+        X.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
+        X.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+        return X;
+      };
+      it->second.X_WB_first_key = key(0, 0);
+      it->second.X_WB_last_key = key(channel->mNumPositionKeys - 1, channel->mNumRotationKeys - 1);
       it->second.key_count = channel->mNumPositionKeys;
     }
   }
