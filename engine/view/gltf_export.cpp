@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <sstream>
@@ -166,13 +167,21 @@ std::string worlds_glb(const std::vector<world::World>& worlds, const world::Wor
 
   // The objects of all worlds in order of first appearance, a mesh per polyhedron.
   std::vector<const world::WorldObject*> objects;
-  std::map<std::string, int> node_of;
+  std::map<std::string, int> node_of;  // the index of each object's node: the root is node 0
   for (const world::World& world : worlds)
     for (const world::WorldObject& object : world.objects)
-      if (node_of.emplace(object.name, static_cast<int>(objects.size())).second) objects.push_back(&object);
+      if (node_of.emplace(object.name, static_cast<int>(objects.size()) + 1).second)
+        objects.push_back(&object);
   std::map<const geometry::Polyhedron*, int> mesh_of;
   tinygltf::Scene scene;
   scene.name = worlds.back().name;
+  // glTF's up is +y, apo's +z: one root node turns the world a quarter turn about x (z to y), so that
+  // viewers show it upright and the objects' nodes keep apo's poses.
+  tinygltf::Node root;
+  root.name = kRootNodeName;
+  root.rotation = {-std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)};
+  model.nodes.push_back(root);
+  scene.nodes.push_back(0);
   for (const world::WorldObject* object : objects) {
     APO_DEMAND(object->polyhedron != nullptr, "object " + object->name + " has no polyhedron");
     auto [it, added] = mesh_of.emplace(object->polyhedron.get(), -1);
@@ -189,7 +198,7 @@ std::string worlds_glb(const std::vector<world::World>& worlds, const world::Wor
     node.translation = translation_of(last->X_WB);
     node.rotation = rotation_of(last->X_WB);
     model.nodes.push_back(node);
-    scene.nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
+    model.nodes[0].children.push_back(static_cast<int>(model.nodes.size()) - 1);
   }
   model.scenes.push_back(scene);
   model.defaultScene = 0;

@@ -1,8 +1,9 @@
-// World models as binary glTF 2.0 (.glb) through tinygltf, for Blender and any glTF viewer: one node per
-// object named as in the world, its translation and rotation the object's pose X_WB, its mesh the
-// polyhedron's triangles in the object's body frame B (metres; objects of one model share one mesh).
-// A sequence of worlds (a demonstration's observations) adds one animation with a key frame per world,
-// so that the last key frame holds the last world's poses (docs/pictures.md).
+// World models as binary glTF 2.0 (.glb) through tinygltf, for Blender and any glTF viewer: under one
+// root node that turns apo's z-up into glTF's y-up, one node per object named as in the world, its
+// translation and rotation the object's pose X_WB, its mesh the polyhedron's triangles in the object's body
+// frame B (metres; objects of one model share one mesh). A sequence of worlds (a demonstration's
+// observations) adds one animation with a key frame per world, so that the last key frame holds the last
+// world's poses (docs/pictures.md).
 #pragma once
 
 #include <string>
@@ -11,6 +12,10 @@
 #include "engine/world/world.hpp"
 
 namespace apo::view {
+
+/// The name of the one node of the scene, parent of the objects' nodes: a quarter turn about x that
+/// stands apo's z-up world upright in glTF's y-up frame (its rotation maps apo's +z to glTF's +y).
+inline constexpr const char* kRootNodeName = "apo-world-z-up";
 
 /// The world as the bytes of a .glb file: the nodes hold the objects' poses, no animation.
 std::string world_glb(const world::World& world);

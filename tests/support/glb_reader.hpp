@@ -32,6 +32,8 @@ struct GlbScene {
   std::map<std::string, GlbNode> nodes;
   std::vector<std::string> order;
   std::size_t animation_count = 0;
+  /// The transform of the parent of the first named node (the identity when it is the root).
+  Eigen::Isometry3d X_parent = Eigen::Isometry3d::Identity();
 };
 
 inline Eigen::Isometry3d isometry_of(const aiMatrix4x4& m) {
@@ -57,6 +59,8 @@ inline GlbScene read_glb(const std::string& bytes) {
     if (node->mNumMeshes > 0) named.push_back(node);
     for (unsigned c = 0; c < node->mNumChildren; ++c) stack.push_back(node->mChildren[c]);
   }
+  if (!named.empty() && named.front()->mParent != nullptr)
+    out.X_parent = isometry_of(named.front()->mParent->mTransformation);
   for (const aiNode* node : named) {
     GlbNode n;
     n.X_WB = isometry_of(node->mTransformation);

@@ -81,6 +81,9 @@ TEST(GltfExport, EveryObjectIsANodeAtItsPoseWithItsPolyhedronsMesh) {
     const apo::testing::GlbScene scene = apo::testing::read_glb(apo::view::world_glb(world));
     ASSERT_EQ(scene.order, (std::vector<std::string>{"slab", "ell", "cube"}));
     EXPECT_EQ(scene.animation_count, 0u);
+    // Above them, apo's z-up stood upright in glTF's y-up: +z to +y, +y to -z (assimp reads floats).
+    EXPECT_LT((scene.X_parent * Vector3d::UnitZ() - Vector3d::UnitY()).norm(), 1e-6);
+    EXPECT_LT((scene.X_parent * Vector3d::UnitY() + Vector3d::UnitZ()).norm(), 1e-6);
     const VoxelSolid* solids[] = {&kSlab, &kL, &kCube};
     for (std::size_t i = 0; i < world.objects.size(); ++i) {
       const apo::world::WorldObject& object = world.objects[i];
