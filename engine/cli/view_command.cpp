@@ -85,7 +85,9 @@ void run_view(const ViewOptions& options) {
 
 void setup_view(CLI::App& apo, apo::cli::Context&) {
   auto options = std::make_shared<ViewOptions>();
-  auto* sub = apo.add_subcommand("view", "a world model in 3-D as one self-contained HTML page");
+  auto* sub = apo.add_subcommand(
+      "view",
+      "a world model in 3-D as one self-contained HTML page, or as binary glTF (a demonstration too)");
   sub->add_option("world", options->world,
                   "the world-model file (YAML), or a demonstration file (with --out FILE.glb)")
       ->required();

@@ -127,6 +127,14 @@ TEST(ViewCommand, ADemonstrationAsHtmlExitsTwoAndWritesNothing) {
   EXPECT_TRUE(fs::is_empty(scratch.path()));
 }
 
+TEST(ViewCommand, HighlightingAnObjectInGltfExitsTwoAndWritesNothing) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const auto r = run_apo({"view", kCorner, "--object", "cube1", "--out", (scratch / "x.glb").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--object cube1"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(scratch.path()));
+}
+
 TEST(ViewCommand, AGlbPathThatCannotBeWrittenExitsTwoAndLeavesNothing) {
   const apo::testing::ScratchFolder scratch("view-command");
   const auto r = run_apo({"view", kCorner, "--out", (scratch / "missing" / "x.glb").string()});
