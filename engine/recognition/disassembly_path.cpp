@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -115,6 +116,8 @@ class Search {
                                     DisassemblyPath& path) const;
   // Sweeps the stage's contacts along d; false when a contact forbids d or nothing changes.
   bool sweep(const DisassemblyStage& stage, Candidate& candidate) const;
+  // How many of the pre-world contact directions the stage's relation keeps.
+  int kept_pre_contacts(const DisassemblyStage& stage) const;
   // Whether moving the object from X_WB by up to `distance` along d runs into an environment object.
   bool collides(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& d_W, double distance,
                 std::string* what) const;
@@ -316,10 +319,37 @@ DisassemblyPath& stop(DisassemblyPath& path, DisassemblyStatus status, std::stri
   return path;
 }
 
+int Search::kept_pre_contacts(const DisassemblyStage& stage) const {
+  const double cos_tol = std::cos(options_.contact.angle);
+  int kept = 0;
+  for (const Eigen::Vector3d& n_pre : options_.pre_contact_directions_W) {
+    for (const Eigen::Vector3d& n : stage.classification.directions_W) {
+      if (n.normalized().dot(n_pre.normalized()) > cos_tol) {
+        ++kept;
+        break;
+      }
+    }
+  }
+  return kept;
+}
+
 bool Search::step_back(DisassemblyStage& current, const std::set<Relation>& sources,
                        DisassemblyPath& path) const {
-  // Try the candidate motions in order of preference; the first that is free and ends in a source wins.
+  // Try the candidate motions in order of preference (criteria 1 to 3); the first that is free and ends
+  // in a source wins, unless the object has contacts in the pre world: then the free motion whose
+  // relation keeps the most of them wins (the first such in criterion order), and the search stops at
+  // one that keeps them all.
   const std::vector<Group> groups = groups_of(current);
+  const std::vector<Eigen::Vector3d>& pre = options_.pre_contact_directions_W;
+  struct Choice {
+    Eigen::Vector3d d_W;
+    double distance = 0.0;
+    std::string reason;
+    DisassemblyStage previous;
+    int kept = -1;
+  };
+  std::optional<Choice> first;  // What criterion 3 alone takes.
+  std::optional<Choice> best;
   for (Candidate& candidate : candidates(current, groups, path)) {
     const double clearance =
         std::min(options_.clearance, 0.5 * (candidate.next_change - candidate.first_change));
@@ -341,16 +371,37 @@ bool Search::step_back(DisassemblyStage& current, const std::set<Relation>& sour
                            " mm, from which no task model leads to " + letter(current.relation));
       continue;
     }
-    current.d_W = candidate.d_W;
-    current.distance = distance;
-    current.reason = candidate.description + ": reaches " + letter(previous.relation) + " after " +
-                     number_text(distance * 1000.0, "%.1f") + " mm";
-    path.notes.push_back("  chosen: " + current.reason);
-    path.stages.push_back(std::move(current));
-    current = std::move(previous);
-    return true;
+    Choice choice;
+    choice.d_W = candidate.d_W;
+    choice.distance = distance;
+    choice.reason = candidate.description + ": reaches " + letter(previous.relation) + " after " +
+                    number_text(distance * 1000.0, "%.1f") + " mm";
+    choice.kept = kept_pre_contacts(previous);
+    choice.previous = std::move(previous);
+    const bool keeps_all = choice.kept == static_cast<int>(pre.size());
+    if (!keeps_all) {
+      path.notes.push_back("  " + choice.reason + ": keeps " + std::to_string(choice.kept) + " of the " +
+                           std::to_string(pre.size()) +
+                           " contact direction(s) the object has in the pre world; trying the others");
+    }
+    if (!first) first = choice;
+    if (!best || choice.kept > best->kept) best = std::move(choice);
+    if (keeps_all) break;  // Nothing can keep more.
   }
-  return false;
+  if (!best) return false;
+  current.d_W = best->d_W;
+  current.distance = best->distance;
+  current.reason = best->reason;
+  if (best->reason != first->reason) {
+    std::string directions;
+    for (const Eigen::Vector3d& n : pre) directions += (directions.empty() ? "" : ", ") + vector_text(n);
+    current.reason += " (it keeps the contacts the object has in the pre world, normal(s) " + directions +
+                      ", where criterion 3 alone would " + first->reason + ")";
+  }
+  path.notes.push_back("  chosen: " + current.reason);
+  path.stages.push_back(std::move(current));
+  current = std::move(best->previous);
+  return true;
 }
 
 DisassemblyPath Search::run(Relation start) {

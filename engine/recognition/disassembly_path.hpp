@@ -37,6 +37,12 @@ struct DisassemblyOptions {
   double clearance = 0.002;
   /// Most relations passed through (a guard; the graph is acyclic so this is never reached on a sound KB).
   int max_stages = 12;
+  /// The contact directions (one per group, as classified with `contact`) the object has where it rests
+  /// in the pre world; empty for an object new to the world. At every stage the motion whose resulting
+  /// relation keeps the most of them is taken, before criterion 3 (which only guesses a history the pre
+  /// world shows): a cube on the table pushed into a wall is slid along the table, not set down from
+  /// above against the wall, whatever the areas. Among motions that keep as many, criterion 3 decides.
+  std::vector<Eigen::Vector3d> pre_contact_directions_W;
 };
 
 /// The manipulated object at one relation of the path.

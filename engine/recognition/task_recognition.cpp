@@ -106,8 +106,14 @@ bool find_path_after(Recognition& result, DisassemblyPath& path, const world::Wo
                      const DisassemblyOptions& sweep) {
   const std::string& name = result.manipulated.name;
   result.contact_with = environment.names;
+  // A part that was in the pre world: the path keeps the contacts it had there where the sweep may
+  // choose (a slide along the table, not a set-down against the wall, for a cube).
+  DisassemblyOptions keeping = sweep;
+  if (!result.manipulated.appeared) {
+    keeping.pre_contact_directions_W = result.before_classification.directions_W;
+  }
   path = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed, environment.names,
-                               graph, result.before, sweep);
+                               graph, result.before, keeping);
   for (const std::string& note : path.notes) result.notes.push_back(note);
   // No path from the relation before, but the object may have been lifted out of it first.
   if (path.status == DisassemblyStatus::kMissedStart && result.before != Relation::S) {

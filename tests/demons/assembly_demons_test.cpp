@@ -67,9 +67,9 @@ TEST(AssemblyDemons, FirstTaskOfAPartPickedUpInPlaceEntersAtItsPreWorldPose) {
 }
 
 // slide-to-wall with a 0.04 m cube for box1: its table and wall contacts have equal areas, and the sweep
-// finds the path's start A on the wall, not on the table where the cube rests; the trace says that the
-// first move leaves the table instead of sliding on it (and the program still replays).
-TEST(AssemblyDemons, PartInPlaceWhoseRestingContactsAreNotThePathStartsSaysSo) {
+// keeps the table, where the cube rests in the pre world (engine/recognition/disassembly_path.hpp), so
+// the path starts there: no note that the first move leaves the resting contacts, and it replays.
+TEST(AssemblyDemons, CubeInPlaceWithEqualContactAreasStartsOnTheTableWhereItRests) {
   auto& s = planning::testing::Shipped::get();
   planning::Demonstration d = s.example("slide-to-wall");
   world::WorldObject cube = *d.observations[2].find("cube2");
@@ -83,15 +83,16 @@ TEST(AssemblyDemons, PartInPlaceWhoseRestingContactsAreNotThePathStartsSaysSo) {
   frames::WorkingState state(s.kb, s.model.demons(), true);
   const planning::PlanResult r = planning::plan_demonstration(d, state, s.parameters, s.graph);
   ASSERT_TRUE(r.found) << r.no_answer;
-  bool said = false;
+  bool in_place = false, leaves = false;
   for (const frames::TraceEvent& e : state.trace().events()) {
     if (e.kind != frames::EventKind::kInput || e.demon != "entry-pose") continue;
-    said = said || e.note ==
-                       "the contact normals of box1 where it rests ((0.0000, 0.0000, 1.0000)) are not "
-                       "those the path starts with ((1.0000, 0.0000, 0.0000)): its first move leaves "
-                       "them for the path's start instead of sliding along them";
+    in_place = in_place || e.note ==
+                               "world model before.yaml, object box1 (picked up in place: the path starts "
+                               "in relation A, where it is)";
+    leaves = leaves || e.note.find("are not those the path starts with") != std::string::npos;
   }
-  EXPECT_TRUE(said);
+  EXPECT_TRUE(in_place);
+  EXPECT_FALSE(leaves);
   EXPECT_TRUE(planning::replay(r.program, d, s.parameters).reproduced);
 }
 

@@ -2,13 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "engine/frames/knowledge_base.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
 #include "tests/support/scratch_folder.hpp"
@@ -230,6 +233,83 @@ TEST_F(WorldFiles, ACubeSlidOnTheTableIntoTheCornerOfTwoPlatesIsAToC) {
   EXPECT_EQ(spelled(r), "A-to-C");
 }
 
+// A cube (all faces of one area) resting on the table and pushed against a wall, the wall yawed and
+// shifted at random (seeded): the table and wall contacts tie by criterion 3, and the pre world shows
+// the cube on the table, so the sweep keeps the table and the task slides along it: A(table) to C.
+//
+//   pre:  |wall|      [c]          post:  |wall|[c]
+//   ==========================     ==========================
+struct CubeAgainstWall {
+  std::string wall;  // The wall's world line.
+  std::string pre;   // The cube where it rests before.
+  std::string post;  // The cube against the wall.
+};
+
+std::string pose_line(const std::string& name, const std::string& model, const Eigen::Vector2d& p_W,
+                      double yaw_deg) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer,
+                "  - {name: %s, model: %s, pose: {position: [%.6f, %.6f, 0], rpy: [0, 0, %.6f]}}\n",
+                name.c_str(), model.c_str(), p_W.x(), p_W.y(), yaw_deg);
+  return buffer;
+}
+
+// The wall (plate-tall, its face 0.01 m from its centre) at a random yaw and shift; the cube (0.04 m)
+// flush against that face after, and 0.12 m out from it, yawed a little, before.
+CubeAgainstWall cube_against_wall(std::mt19937& random) {
+  std::uniform_real_distribution<double> yaw(-180.0, 180.0), shift(-0.05, 0.05), along(-0.07, 0.07),
+      twist(-20.0, 20.0);
+  const double yaw_deg = yaw(random);
+  const Eigen::Vector2d p_W_wall(shift(random), shift(random));
+  const Eigen::Rotation2Dd R(geometry::radians(yaw_deg));
+  const double y_post = along(random);
+  const double y_pre = along(random);
+  return {pose_line("wall1", "plate-tall", p_W_wall, yaw_deg),
+          pose_line("cube1", "cube", p_W_wall + R * Eigen::Vector2d(0.15, y_pre), yaw_deg + twist(random)),
+          pose_line("cube1", "cube", p_W_wall + R * Eigen::Vector2d(0.03, y_post), yaw_deg)};
+}
+
+TEST_F(WorldFiles, ACubeOnTheTablePushedIntoAWallSlidesAlongTheTable) {
+  std::mt19937 random(12);
+  for (int trial = 0; trial < 6; ++trial) {
+    const CubeAgainstWall scene = cube_against_wall(random);
+    const auto pre = write("pre.yaml", kTable + scene.wall + scene.pre);
+    const auto post = write("post.yaml", kTable + scene.wall + scene.post);
+    const Recognition r = run(pre, post);
+    ASSERT_EQ(r.status, RecognitionStatus::kRecognized) << trial << "\n" << trace(r);
+    EXPECT_EQ(r.before, Relation::A) << trial;
+    EXPECT_EQ(r.after, Relation::C) << trial;
+    EXPECT_EQ(spelled(r), "A-to-C") << trial << "\n" << trace(r);
+    EXPECT_FALSE(r.lifted) << trial;
+    // The start stage (the last) touches the table only: its one contact direction is +z.
+    const DisassemblyStage& start = r.path.stages.back();
+    ASSERT_EQ(start.classification.directions_W.size(), 1u) << trial << "\n" << trace(r);
+    EXPECT_GT(start.classification.directions_W[0].normalized().z(), 0.999) << trial << "\n" << trace(r);
+    // The task's motion out of C left the wall: horizontal.
+    ASSERT_EQ(r.tasks.size(), 1u);
+    EXPECT_NEAR(r.tasks[0].d_W.z(), 0.0, 1e-9) << trial << "\n" << trace(r);
+    EXPECT_NE(trace(r).find(
+                  "it keeps the contacts the object has in the pre world, normal(s) (0.000, 0.000, 1.000)"),
+              std::string::npos)
+        << trace(r);
+  }
+}
+
+// The same cube in the same final poses arriving from the warehouse (not in the pre world) has no
+// contacts before to keep: criterion 3 alone chooses, as before the preference existed.
+TEST_F(WorldFiles, ACubeFromTheWarehousePutAgainstAWallKeepsItsPathOfCriterionThree) {
+  std::mt19937 random(12);
+  for (int trial = 0; trial < 6; ++trial) {
+    const CubeAgainstWall scene = cube_against_wall(random);
+    const auto pre = write("pre.yaml", kTable + scene.wall);
+    const auto post = write("post.yaml", kTable + scene.wall + scene.post);
+    const Recognition r = run(pre, post);
+    ASSERT_EQ(r.status, RecognitionStatus::kRecognized) << trial << "\n" << trace(r);
+    EXPECT_EQ(spelled(r), "S-to-A A-to-C") << trial << "\n" << trace(r);
+    EXPECT_EQ(trace(r).find("pre world"), std::string::npos) << trace(r);
+  }
+}
+
 // A stick standing on the table (A) is put into a block's through hole, hanging on nothing (E): no path
 // of task models starts at A (the sweep leaves E straight into free space), so the stick was lifted
 // first, and the path is S-to-E from free space.
@@ -270,8 +350,9 @@ TEST(TaskRecognition, EachTaskSaysWhichTaskModelWasChosenAndWhyNotTheOthers) {
   ASSERT_EQ(glass.status, RecognitionStatus::kRecognized) << trace(glass);
   ASSERT_EQ(glass.choices.size(), 1u);
   EXPECT_EQ(glass.choices[0].chosen->task_model, "S-to-A-fragile");
-  EXPECT_EQ(glass.choices[0].why,
-            "object glass1 (glass-block) has max-contact-force 5 below 10; the most specific applicable model");
+  EXPECT_EQ(
+      glass.choices[0].why,
+      "object glass1 (glass-block) has max-contact-force 5 below 10; the most specific applicable model");
   ASSERT_EQ(glass.choices[0].rejected.size(), 1u);
   EXPECT_EQ(glass.choices[0].rejected[0].reason, "less specific than S-to-A-fragile");
   // The path the demons instantiate is the chosen one, and the reasoning says why.
