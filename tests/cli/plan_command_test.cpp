@@ -1,11 +1,15 @@
 // End-to-end tests of `apo plan`.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 
+#include "engine/geometry/angle.hpp"
 #include "tests/cli/kb_copy.hpp"
 #include "tests/cli/run_apo.hpp"
 #include "tests/support/scratch_folder.hpp"
@@ -488,6 +492,49 @@ TEST_F(PlanScratch, PartMissingFromTheWarehouseIsBadInput) {
                      "  - {name: cube9, model: cube, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("warehouse"), std::string::npos) << r.err;
+}
+
+// A cube (all faces of one area) resting on the table, pushed into a wall at a random yaw and shift
+// (seeded): the program grasps it where it rests and slides it along the table into the wall (its
+// first move keeps z), and replay reproduces the demonstration.
+TEST_F(PlanScratch, ACubePushedIntoAWallIsSlidAlongTheTableAndReplays) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> yaw(-180.0, 180.0), shift(-0.05, 0.05), along(-0.06, 0.06);
+  auto line = [](const char* name, const char* model, const Eigen::Vector2d& p_W, double yaw_deg) {
+    char buffer[160];
+    std::snprintf(buffer, sizeof buffer,
+                  "  - {name: %s, model: %s, pose: {position: [%.6f, %.6f, 0], rpy: [0, 0, %.6f]}}\n", name,
+                  model, p_W.x(), p_W.y(), yaw_deg);
+    return std::string(buffer);
+  };
+  for (int trial = 0; trial < 3; ++trial) {
+    const double yaw_deg = yaw(random);
+    const Eigen::Vector2d p_W_wall(shift(random), shift(random));
+    const Eigen::Rotation2Dd R(apo::geometry::radians(yaw_deg));
+    const std::string fixed = std::string(kTable) + line("wall1", "plate-tall", p_W_wall, yaw_deg);
+    // The wall's face is 0.01 m from its centre, the cube 0.04 m: flush after, 0.15 m out before.
+    world("before.yaml",
+          fixed + line("cube5", "cube", p_W_wall + R * Eigen::Vector2d(0.15, along(random)), yaw_deg));
+    const auto r =
+        run_apo({"plan",
+                 demonstration(fixed + line("cube5", "cube",
+                                            p_W_wall + R * Eigen::Vector2d(0.03, along(random)), yaw_deg)),
+                 "--format", "json"});
+    ASSERT_EQ(r.exit_code, 0) << trial << "\n" << r.out << r.err;
+    const nlohmann::json program = nlohmann::json::parse(r.out);
+    ASSERT_EQ(program["tasks"].size(), 1u) << r.out;
+    const nlohmann::json& task = program["tasks"][0];
+    EXPECT_EQ(task["task-model"], "A-to-C") << r.out;
+    const auto move = std::find_if(task["commands"].begin(), task["commands"].end(),
+                                   [](const nlohmann::json& c) { return c["command"] == "move"; });
+    ASSERT_NE(move, task["commands"].end()) << r.out;
+    EXPECT_NEAR((*move)["from"]["position"][2].get<double>(), 0.0, 1e-9) << (*move).dump();
+    EXPECT_NEAR((*move)["to"]["position"][2].get<double>(), 0.0, 1e-9) << (*move).dump();
+    const fs::path written = dir_ / "program.json";
+    std::ofstream(written) << r.out;
+    const auto replay = run_apo({"replay", written.string(), (dir_ / "demo.yaml").string()});
+    EXPECT_EQ(replay.exit_code, 0) << trial << "\n" << replay.out << replay.err;
+  }
 }
 
 }  // namespace
