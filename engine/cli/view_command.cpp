@@ -5,18 +5,29 @@
 // temporary beside FILE and renamed, so that a path that cannot be written exits 2 leaving nothing.
 // `apo view WORLD --out FILE.glb`: the extension chooses binary glTF 2.0 instead, one node per object at
 // its pose (engine/view/gltf_export.hpp); `apo view DEMONSTRATION --out FILE.glb` adds the observed
-// motion as an animation, one key frame per observation. The HTML page of a demonstration and robot
-// programs are not drawn yet (issue 13).
+// motion as an animation, one key frame per observation. `apo view DEMONSTRATION --out FILE.html
+// [--program PROGRAM]`: the robot program (planned first when not given; exit 1 when there is none)
+// animated on a timeline over the demonstration's start scene (engine/view/demonstration_html.hpp); a
+// given program that names an object the demonstration lacks or does not replay exits 2.
 #include <cctype>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <optional>
+#include <variant>
 
 #include "engine/cli/command.hpp"
 #include "engine/pipeline/model.hpp"
 #include "engine/pipeline/output_files.hpp"
+#include "engine/pipeline/plan.hpp"
+#include "engine/pipeline/run.hpp"
 #include "engine/planning/demonstration.hpp"
+#include "engine/planning/planner.hpp"
+#include "engine/planning/program.hpp"
+#include "engine/planning/replay.hpp"
 #include "engine/recognition/parameters.hpp"
+#include "engine/view/demonstration_html.hpp"
 #include "engine/view/gltf_export.hpp"
 #include "engine/view/scene_html.hpp"
 #include "engine/world/kb_models.hpp"
@@ -29,6 +40,7 @@ struct ViewOptions {
   std::string world;
   std::string out;
   std::string object;
+  std::string program;
 };
 
 // Whether `out` asks for binary glTF: its extension is .glb, in any case.
@@ -38,26 +50,146 @@ bool wants_glb(const std::string& out) {
   return extension == ".glb";
 }
 
-// A demonstration as binary glTF: its observations as the key frames of one animation.
-void view_demonstration(const ViewOptions& options, const apo::pipeline::Model& model) {
-  const apo::planning::Demonstration demonstration =
-      apo::planning::load_demonstration(options.world, model.kb(), model.cache());
-  if (!wants_glb(options.out))
-    throw apo::InputError({},
-                          "a demonstration is exported as binary glTF only (--out FILE.glb); its HTML "
-                          "page is not written yet: view one of its world models instead");
+// The files a demonstration was read from: the demonstration, the warehouse and the observations.
+std::vector<std::filesystem::path> input_files(const apo::planning::Demonstration& demonstration) {
+  std::vector<std::filesystem::path> inputs{demonstration.file, demonstration.warehouse_file};
+  inputs.insert(inputs.end(), demonstration.observation_files.begin(), demonstration.observation_files.end());
+  return inputs;
+}
+
+// The scene a program starts from, as replay has it: the first observation plus the parts waiting in the
+// warehouse.
+apo::world::World start_world(const apo::planning::Demonstration& demonstration) {
+  apo::world::World start = demonstration.observations.front();
+  for (const apo::world::WorldObject& object : demonstration.warehouse.objects)
+    if (start.index_of(object.name) < 0) start.objects.push_back(object);
+  return start;
+}
+
+// A slot of a task that names a relation ("S"), or "?" when the program does not say.
+std::string relation_slot(const apo::planning::ProgramTask& task, const char* slot) {
+  return task.slots.contains(slot) && task.slots[slot].is_string() ? task.slots[slot].get<std::string>()
+                                                                   : "?";
+}
+
+// The program as the timeline's key frames: each command's end pose of the held part, read from the
+// command itself (a move's via and to poses, an align's or insert's to). A guarded move stops at a
+// contact its command does not hold: it ends where the next motion of its task starts (an insert's
+// from) or aims (an align's to). The replay that checked the program (before this) proved these poses
+// are reached.
+std::vector<apo::view::TimelineTask> timeline_of(const apo::planning::Program& program,
+                                                 const apo::world::World& start) {
+  using apo::view::KeyPose;
+  std::map<std::string, Eigen::Isometry3d> X_W;  // every object's current pose
+  for (const apo::world::WorldObject& object : start.objects) X_W[object.name] = object.X_WB;
+  std::vector<apo::view::TimelineTask> tasks;
+  for (const apo::planning::ProgramTask& t : program.tasks) {
+    apo::view::TimelineTask task;
+    task.instance = t.instance;
+    task.task_model = t.task_model;
+    task.transition = relation_slot(t, "start-relation") + " -> " + relation_slot(t, "end-relation");
+    task.object = t.object;
+    Eigen::Isometry3d X = X_W.at(t.object);
+    task.keys.push_back({"start", X});
+    for (std::size_t i = 0; i < t.commands.size(); ++i) {
+      const auto& motion = t.commands[i].motion;
+      const std::string name = t.commands[i].name();
+      if (const auto* move = std::get_if<apo::planning::MoveCommand>(&motion)) {
+        if (move->X_WB_via)
+          for (const Eigen::Isometry3d& via : *move->X_WB_via) task.keys.push_back({"move via", via});
+        X = move->X_WB_to;
+      } else if (std::get_if<apo::planning::GuardedMoveCommand>(&motion)) {
+        for (std::size_t j = i + 1; j < t.commands.size(); ++j) {
+          const auto& next = t.commands[j].motion;
+          if (const auto* insert = std::get_if<apo::planning::InsertCommand>(&next)) {
+            X = insert->X_WB_from;
+            break;
+          }
+          if (const auto* align = std::get_if<apo::planning::AlignCommand>(&next)) {
+            X = align->X_WB_to;
+            break;
+          }
+        }
+      } else if (const auto* align = std::get_if<apo::planning::AlignCommand>(&motion)) {
+        X = align->X_WB_to;
+      } else if (const auto* insert = std::get_if<apo::planning::InsertCommand>(&motion)) {
+        task.keys.push_back({"insert from", insert->X_WB_from});
+        X = insert->X_WB_to;
+      }
+      task.keys.push_back({name, X});
+    }
+    X_W[t.object] = X;
+    tasks.push_back(std::move(task));
+  }
+  return tasks;
+}
+
+// A demonstration's HTML page: its program (given, or planned here) on a timeline over its start scene.
+// Exit 1 when planning finds no program, 2 when the given one does not belong to the demonstration.
+void view_demonstration_html(const ViewOptions& options, const apo::pipeline::Model& model,
+                             apo::cli::Context& context) {
+  apo::pipeline::Run run(model);
+  std::optional<apo::pipeline::PlannedDemonstration> planned;
+  std::optional<apo::planning::Program> given;
+  std::unique_ptr<apo::planning::Demonstration> loaded;
+  const apo::planning::Demonstration* demonstration = nullptr;
+  if (options.program.empty()) {
+    planned.emplace(apo::pipeline::plan(run, options.world));
+    if (!planned->result->found) {
+      std::cout << "no program: " << planned->result->no_answer << "\n";
+      context.exit_code = apo::cli::kNoAnswer;
+      return;
+    }
+    demonstration = planned->demonstration.get();
+  } else {
+    loaded = std::make_unique<apo::planning::Demonstration>(
+        apo::planning::load_demonstration(options.world, model.kb(), model.cache()));
+    demonstration = loaded.get();
+    given = apo::planning::load_program(options.program);
+  }
+  const apo::planning::Program& program = given ? *given : planned->result->program;
+  const apo::world::World start = start_world(*demonstration);
+  for (const apo::planning::ProgramTask& task : program.tasks)
+    if (start.index_of(task.object) < 0)
+      throw apo::InputError(task.where, "program " + options.program + " task " + task.instance + " moves '" +
+                                            task.object + "', which demonstration " + demonstration->name +
+                                            " does not have");
+  if (given) {
+    const apo::planning::ReplayResult replayed =
+        apo::planning::replay(program, *demonstration, model.parameters());
+    if (!replayed.reproduced)
+      throw apo::InputError({options.program}, "program " + options.program +
+                                                   " does not reproduce demonstration " +
+                                                   demonstration->name + ": " + replayed.reason);
+  }
+  std::vector<std::filesystem::path> inputs = input_files(*demonstration);
+  if (given) inputs.push_back(options.program);
+  apo::pipeline::write_files_atomically(
+      {{options.out, apo::view::demonstration_html(start, timeline_of(program, start), options.world)}},
+      inputs);
+}
+
+// A demonstration as binary glTF (its observations as the key frames of one animation) or as an HTML
+// page with its program on a timeline.
+void view_demonstration(const ViewOptions& options, const apo::pipeline::Model& model,
+                        apo::cli::Context& context) {
   if (!options.object.empty())
     throw apo::InputError({},
                           "--object " + options.object + " highlights an object in a world's HTML page only");
-  std::vector<std::filesystem::path> inputs{demonstration.file, demonstration.warehouse_file};
-  inputs.insert(inputs.end(), demonstration.observation_files.begin(), demonstration.observation_files.end());
+  if (!wants_glb(options.out)) return view_demonstration_html(options, model, context);
+  if (!options.program.empty())
+    throw apo::InputError({},
+                          "--program " + options.program + " is drawn in the HTML page only, not in glTF");
+  const apo::planning::Demonstration demonstration =
+      apo::planning::load_demonstration(options.world, model.kb(), model.cache());
   apo::pipeline::write_files_atomically(
-      {{options.out, apo::view::worlds_glb(demonstration.observations, &demonstration.warehouse)}}, inputs);
+      {{options.out, apo::view::worlds_glb(demonstration.observations, &demonstration.warehouse)}},
+      input_files(demonstration));
 }
 
-void run_view(const ViewOptions& options) {
+void run_view(const ViewOptions& options, apo::cli::Context& context) {
   const apo::pipeline::Model model = apo::cli::load_model(options.common);
-  if (apo::planning::is_demonstration_file(options.world)) return view_demonstration(options, model);
+  if (apo::planning::is_demonstration_file(options.world)) return view_demonstration(options, model, context);
   const apo::world::World world =
       apo::world::load_world(options.world, apo::world::kb_model_resolver(model.kb()), model.cache());
   if (!options.object.empty() && world.index_of(options.object) < 0) {
@@ -66,6 +198,8 @@ void run_view(const ViewOptions& options) {
     throw apo::InputError({options.world}, "no object '" + options.object + "' in world " + world.name +
                                                " (it has " + (names.empty() ? "none" : names) + ")");
   }
+  if (!options.program.empty())
+    throw apo::InputError({}, "--program " + options.program + " needs a demonstration, not a world");
   if (world.objects.empty())
     throw apo::InputError({options.world}, "world " + world.name + " has no object to view");
   if (wants_glb(options.out)) {
@@ -83,21 +217,22 @@ void run_view(const ViewOptions& options) {
                                         {options.world});
 }
 
-void setup_view(CLI::App& apo, apo::cli::Context&) {
+void setup_view(CLI::App& apo, apo::cli::Context& context) {
   auto options = std::make_shared<ViewOptions>();
   auto* sub = apo.add_subcommand(
       "view",
       "a world model in 3-D as one self-contained HTML page, or as binary glTF (a demonstration too)");
-  sub->add_option("world", options->world,
-                  "the world-model file (YAML), or a demonstration file (with --out FILE.glb)")
+  sub->add_option("world", options->world, "the world-model file (YAML), or a demonstration file")
       ->required();
   sub->add_option("--out", options->out, "the file to write: FILE.html a page, FILE.glb binary glTF 2.0")
       ->required();
   sub->add_option(
       "--object", options->object,
       "highlight this object with its contact face pairs, contact directions and Gaussian sphere");
+  sub->add_option("--program", options->program,
+                  "with a demonstration: the robot program (JSON) to animate; planned when not given");
   apo::cli::add_common_options(*sub, options->common);
-  sub->callback([options] { run_view(*options); });
+  sub->callback([options, &context] { run_view(*options, context); });
 }
 
 }  // namespace

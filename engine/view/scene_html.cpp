@@ -8,6 +8,7 @@
 #include "engine/core/demand.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/relation.hpp"
+#include "engine/view/detail/scene_page.hpp"
 #include "engine/view/detail/three_js.hpp"
 #include "engine/view/gaussian_sphere.hpp"
 #include "engine/view/sphere_projection.hpp"
@@ -22,7 +23,6 @@ using nlohmann::json;
 // Contact groups are told apart by these (none of them the highlight's orange or the sphere's red).
 constexpr const char* kGroupColours[] = {"#1f77b4", "#2ca02c", "#9467bd", "#17becf",
                                          "#e377c2", "#8c564b", "#bcbd22", "#7f7f7f"};
-constexpr const char* kObjectColour = "#b9c0c8";
 // The camera's vertical field of view, degrees.
 constexpr double kFieldOfView = 40.0;
 
@@ -81,13 +81,16 @@ window.addEventListener('error', function () { document.body.classList.add('scri
     geometry.computeVertexNormals();
     return geometry;
   }
+  window.apoObjects = {};
   for (const object of data.objects) {
     const group = new THREE.Group();
     group.matrixAutoUpdate = false;
     group.matrix.fromArray(object.X_WB);
     const geometry = triangles(object.vertices, object.triangles);
-    group.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({
-      color: object.colour, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1})));
+    const material = new THREE.MeshLambertMaterial({
+      color: object.colour, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1});
+    group.add(new THREE.Mesh(geometry, material));
+    window.apoObjects[object.name] = {group: group, material: material};
     group.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry, 20),
                                      new THREE.LineBasicMaterial({color: 0x444444})));
     for (const face of object.contact_faces || []) {
@@ -127,6 +130,15 @@ Eigen::AlignedBox3d box_in_world(const world::WorldObject& object) {
 }  // namespace
 
 std::string world_html(const world::World& world, const SceneOptions& options) {
+  return detail::scene_page(world, options, nlohmann::json::object(), "", "");
+}
+
+namespace detail {
+
+json column_major(const Eigen::Isometry3d& X) { return matrix(X); }
+
+std::string scene_page(const world::World& world, const SceneOptions& options, const nlohmann::json& extra,
+                       const std::string& extra_panel, const std::string& extra_script) {
   json objects = json::array(), arrows = json::array();
   Eigen::AlignedBox3d box_W;
   for (const world::WorldObject& object : world.objects) {
@@ -223,9 +235,10 @@ std::string world_html(const world::World& world, const SceneOptions& options) {
                        {"up", vec(Eigen::Vector3d::UnitZ())},
                        {"near", distance / 100.0},
                        {"far", distance * 10.0}};
-  const json data = {{"world", world.name},  {"highlighted", options.highlighted},
-                     {"camera", camera},     {"objects", objects},
-                     {"contacts", contacts}, {"arrows", arrows}};
+  json data = {{"world", world.name},  {"highlighted", options.highlighted},
+               {"camera", camera},     {"objects", objects},
+               {"contacts", contacts}, {"arrows", arrows}};
+  for (const auto& [key, value] : extra.items()) data[key] = value;
   const std::string title = xml_escaped(options.title.empty() ? world.name : options.title);
 
   std::ostringstream page;
@@ -241,7 +254,7 @@ std::string world_html(const world::World& world, const SceneOptions& options) {
        << "</style>\n</head>\n<body>\n<div id=\"scene\"></div>\n<div id=\"panel\">\n<h1>" << title
        << "</h1>\n"
        << "<p>drag: orbit, right drag: pan, wheel: zoom</p>\n"
-       << panel << "</div>\n"
+       << panel << extra_panel << "</div>\n"
        << "<script id=\"apo-scene\" type=\"application/json\">" << script_safe(data.dump()) << "</script>\n"
        << "<!--\nthree.js r111 and its OrbitControls, from Debian's libjs-three, inlined by apo.\n"
        << detail::three_licence() << "\n-->\n"
@@ -249,8 +262,12 @@ std::string world_html(const world::World& world, const SceneOptions& options) {
        << detail::three_js() << "\n</script>\n"
        << "<script>\n"
        << detail::orbit_controls_js() << "\n</script>\n"
-       << "<script>" << kPageScript << "</script>\n</body>\n</html>\n";
+       << "<script>" << kPageScript << "</script>\n";
+  if (!extra_script.empty()) page << "<script>" << extra_script << "</script>\n";
+  page << "</body>\n</html>\n";
   return page.str();
 }
+
+}  // namespace detail
 
 }  // namespace apo::view
