@@ -7,7 +7,7 @@ foreach(source IN LISTS APO_CLI_TESTS)
   add_dependencies(cli_${stem} apo)
 endforeach()
 # `apo view --out FILE.glb` is read back by assimp and compared with the mesh file as the project reads it.
-target_link_libraries(cli_view_command_test PRIVATE apo::geometry assimp::assimp)
+target_link_libraries(cli_view_command_test PRIVATE apo::geometry assimp::assimp PNG::PNG)
 # Progress shows on a pseudo-terminal only (tests/cli/run_apo_stderr.hpp: openpty).
 target_link_libraries(cli_sense_command_test PRIVATE util)
 target_link_libraries(cli_observe_command_test PRIVATE util)

@@ -1,17 +1,21 @@
 // `apo view` end to end: the page of an example world with one object highlighted, its binary glTF read
-// back by assimp, and the exit status 2 with nothing written for an unknown object, a path that cannot be
-// written and the world file itself.
+// back by assimp, the paper demonstration's page with its program on a timeline (in headless Chromium at
+// the timeline's start and end), and the exit status 2 with nothing written for an unknown object, a
+// program that does not belong to the demonstration, a path that cannot be written and the world file
+// itself.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/mesh.hpp"
 #include "tests/cli/run_apo.hpp"
+#include "tests/support/chromium.hpp"
 #include "tests/support/glb_reader.hpp"
 #include "tests/support/html_scene.hpp"
 #include "tests/support/scratch_folder.hpp"
@@ -118,13 +122,143 @@ TEST(ViewCommand, ADemonstrationsGlbAnimatesThePartsFromTheWarehouseToThePostWor
   }
 }
 
-TEST(ViewCommand, ADemonstrationAsHtmlExitsTwoAndWritesNothing) {
+const std::string kPaper = APO_SOURCE_DIR "/examples/paper/demonstration.yaml";
+const std::string kPaperProgram = APO_SOURCE_DIR "/examples/paper/expected/program.json";
+
+// The paper's parts in the warehouse and after the last observation, as the example's files write them.
+const std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> kPaperWaitingAndPost{
+    {"castle1", {{0.85, -0.15, 0}, {0.1, 0.05, 0}}},
+    {"block1", {{1.0, 0.15, 0}, {0.1, 0.05, 0.06}}},
+    {"stick1", {{1.15, -0.15, 0}, {0.1, 0.05, 0.07}}}};
+
+TEST(ViewCommand, ADemonstrationsPageTakesEachPartFromTheWarehouseToItsPostWorldPoseTaskByTask) {
   const apo::testing::ScratchFolder scratch("view-command");
-  const auto r = run_apo(
-      {"view", APO_SOURCE_DIR "/examples/paper/demonstration.yaml", "--out", (scratch / "x.html").string()});
+  const fs::path out = scratch / "paper.html";
+  const auto r = run_apo({"view", kPaper, "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const std::string html = read_text(out);
+  EXPECT_LT(html.size(), 3u << 20);  // under 3 MB
+  EXPECT_NE(html.find("type=\"range\""), std::string::npos);
+  const json scene = scene_json(html);
+  // The start scene: the first observation and the warehouse, the parts among them.
+  std::set<std::string> names;
+  for (const json& o : scene["objects"]) names.insert(o["name"]);
+  for (const char* name : {"table", "castle1", "block1", "stick1"}) EXPECT_EQ(names.count(name), 1u) << name;
+  const json& tasks = scene["timeline"]["tasks"];
+  const json program = json::parse(read_text(kPaperProgram));
+  ASSERT_EQ(tasks.size(), program["tasks"].size());  // lift, transport, place for each part
+  std::map<std::string, Eigen::Vector3d> at;         // where each part is so far
+  for (const auto& [name, poses] : kPaperWaitingAndPost) at[name] = poses.first;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const json& task = tasks[i];
+    const json& written = program["tasks"][i];
+    EXPECT_EQ(task["instance"], written["instance"]);
+    EXPECT_EQ(task["task_model"], written["task-model"]);
+    EXPECT_EQ(task["object"], written["object"]);
+    EXPECT_EQ(task["transition"], written["slots"]["start-relation"].get<std::string>() + " -> " +
+                                      written["slots"]["end-relation"].get<std::string>());
+    // A key frame per command after the start (more for the via poses and an insert's from), the first
+    // where the previous task left the part.
+    ASSERT_GT(task["keys"].size(), written["commands"].size());
+    const std::string name = task["object"];
+    const Eigen::Isometry3d first = apo::testing::pose_of_matrix(task["keys"].front()["X_WB"]);
+    EXPECT_LT((first.translation() - at.at(name)).norm(), 1e-6) << task["instance"];
+    at[name] = apo::testing::pose_of_matrix(task["keys"].back()["X_WB"]).translation();
+    EXPECT_EQ(task["keys"].back()["command"], written["commands"].back()["command"]);
+  }
+  // At the end every part is where the last observation has it.
+  for (const auto& [name, poses] : kPaperWaitingAndPost)
+    EXPECT_LT((at.at(name) - poses.second).norm(), 1e-6) << name;
+}
+
+TEST(ViewCommand, ADemonstrationsPageFromItsOwnProgramIsThePlannedOne) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const auto planned = run_apo({"view", kPaper, "--out", (scratch / "planned.html").string()});
+  const auto given =
+      run_apo({"view", kPaper, "--program", kPaperProgram, "--out", (scratch / "given.html").string()});
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  ASSERT_EQ(given.exit_code, 0) << given.err;
+  EXPECT_EQ(scene_json(read_text(scratch / "planned.html"))["timeline"],
+            scene_json(read_text(scratch / "given.html"))["timeline"]);
+}
+
+TEST(ViewCommand, AProgramNamingAnObjectTheDemonstrationLacksExitsTwoAndWritesNothing) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  std::string text = read_text(kPaperProgram);
+  for (std::size_t at = text.find("stick1"); at != std::string::npos; at = text.find("stick1", at))
+    text.replace(at, 6, "stick9");
+  const fs::path program = scratch.write("program.json", text);
+  const fs::path out = scratch / "x.html";
+  const auto r = run_apo({"view", kPaper, "--program", program.string(), "--out", out.string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(".glb"), std::string::npos) << r.err;
-  EXPECT_TRUE(fs::is_empty(scratch.path()));
+  EXPECT_NE(r.err.find("stick9"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ViewCommand, AProgramThatDoesNotReproduceTheDemonstrationExitsTwoAndWritesNothing) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  json text = json::parse(read_text(kPaperProgram));
+  text["tasks"].erase(2);  // the stick is never inserted
+  const fs::path program = scratch.write("program.json", text.dump(2));
+  const fs::path out = scratch / "x.html";
+  const auto r = run_apo({"view", kPaper, "--program", program.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("does not reproduce"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+bool orange(const apo::testing::Rgb& c) { return c.r > 120 && c.r > c.g + 30 && c.g > c.b + 30; }
+
+// The middle of an object's box in its body frame, from the page's own vertices.
+Eigen::Vector3d body_centre(const json& object) {
+  Eigen::AlignedBox3d box;
+  const json& v = object["vertices"];
+  for (std::size_t i = 0; i + 2 < v.size(); i += 3) box.extend(Eigen::Vector3d(v[i], v[i + 1], v[i + 2]));
+  return box.center();
+}
+
+TEST(ViewCommand, InTheBrowserTheHeldPartIsOrangeWhereItsEntryAndGoalPosesProject) {
+  if (apo::testing::chromium_binary().empty()) GTEST_SKIP() << "no chromium installed (scripts/setup.sh)";
+  const apo::testing::ScratchFolder scratch("view-command");
+  const fs::path out = scratch / "paper.html";
+  ASSERT_EQ(run_apo({"view", kPaper, "--out", out.string()}).exit_code, 0);
+  const json scene = scene_json(read_text(out));
+  const json& tasks = scene["timeline"]["tasks"];
+  const int width = 1000, height = 700;
+  // #t=0: the first task's part where it waits; #t=1: the last task's part at its goal.
+  for (const bool end : {false, true}) {
+    const json& task = end ? tasks.back() : tasks.front();
+    const json& key = end ? task["keys"].back() : task["keys"].front();
+    json object;
+    for (const json& o : scene["objects"])
+      if (o["name"] == task["object"]) object = o;
+    ASSERT_FALSE(object.is_null());
+    const Eigen::Vector3d centre_W = apo::testing::pose_of_matrix(key["X_WB"]) * body_centre(object);
+    // The fragment rides on the file URL the browser is given (file:///.../paper.html#t=1).
+    const fs::path page = out.string() + (end ? "#t=1" : "#t=0");
+    const auto shot = apo::testing::screenshot(page, width, height);
+    const auto magenta = apo::testing::rgb_of("#ff00ff"), white = apo::testing::rgb_of("#ffffff");
+    int drawn = 0, errors = 0, lit = 0;
+    for (int v = 0; v < height; ++v) {
+      for (int u = 0; u < width - 360; ++u) {  // left of the panel
+        drawn += !shot.at(u, v).near(white, 3);
+        errors += shot.at(u, v).near(magenta, 10);
+        lit += orange(shot.at(u, v));
+      }
+    }
+    EXPECT_EQ(errors, 0) << "the page had a script error";
+    EXPECT_GT(drawn, 5000) << "the canvas is blank";
+    EXPECT_GT(lit, 10) << "nothing is highlighted";
+    const Eigen::Vector2d p = apo::testing::pixel_of(scene["camera"], centre_W, width, height);
+    ASSERT_LT(p.x(), width - 360);
+    // Most of the 5 x 5 pixels around it (a drawn edge may cross the centre).
+    int around = 0;
+    for (int dv = -2; dv <= 2; ++dv)
+      for (int du = -2; du <= 2; ++du)
+        around += orange(shot.at(static_cast<int>(p.x()) + du, static_cast<int>(p.y()) + dv));
+    EXPECT_GE(around, 13) << task["object"] << " at " << p.transpose();
+  }
 }
 
 TEST(ViewCommand, HighlightingAnObjectInGltfExitsTwoAndWritesNothing) {

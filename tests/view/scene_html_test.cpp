@@ -97,21 +97,6 @@ TEST(SceneHtml, ScriptTextInANameCannotCloseTheSceneElement) {
   EXPECT_EQ(scene_json(html)["objects"][1]["name"], "</script><b>");
 }
 
-// Where the page's camera (a three.js PerspectiveCamera looking at `target` with z up) draws `p_W`, in a
-// window of `width` x `height` pixels.
-Eigen::Vector2d pixel_of(const json& camera, const Vector3d& p_W, int width, int height) {
-  auto v3 = [](const json& a) { return Vector3d(a[0], a[1], a[2]); };
-  const Vector3d eye = v3(camera["position"]), target = v3(camera["target"]), up = v3(camera["up"]);
-  const Vector3d forward = (target - eye).normalized();
-  const Vector3d right = forward.cross(up).normalized();
-  const Vector3d true_up = right.cross(forward);
-  const Vector3d v = p_W - eye;
-  const double t = std::tan(0.5 * apo::geometry::radians(camera["fov"].get<double>()));
-  const double aspect = static_cast<double>(width) / height;
-  const double x = v.dot(right) / v.dot(forward) / (t * aspect), y = v.dot(true_up) / v.dot(forward) / t;
-  return {(x + 1) / 2 * width, (1 - y) / 2 * height};
-}
-
 bool orange(const apo::testing::Rgb& c) { return c.r > 120 && c.r > c.g + 30 && c.g > c.b + 30; }
 
 TEST(SceneHtml, InTheBrowserTheHighlightedObjectIsOrangeWhereItsCentreProjects) {
@@ -135,7 +120,7 @@ TEST(SceneHtml, InTheBrowserTheHighlightedObjectIsOrangeWhereItsCentreProjects) 
     }
     EXPECT_EQ(errors, 0) << "the page had a script error";
     EXPECT_GT(drawn, 5000) << "the canvas is blank";
-    const Eigen::Vector2d p = pixel_of(scene_json(html)["camera"], centre_W, width, height);
+    const Eigen::Vector2d p = apo::testing::pixel_of(scene_json(html)["camera"], centre_W, width, height);
     ASSERT_LT(p.x(), width - 360);
     const auto colour = shot.at(static_cast<int>(p.x()), static_cast<int>(p.y()));
     EXPECT_EQ(orange(colour), lit) << "at " << p.transpose() << ": " << colour.r << " " << colour.g << " "
