@@ -208,6 +208,39 @@ TEST(ViewCommand, AProgramThatDoesNotReproduceTheDemonstrationExitsTwoAndWritesN
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A demonstration that nothing moves in has no program: exit 1 with the planner's sentence, no page.
+TEST(ViewCommand, ADemonstrationWithoutAProgramExitsOneSayingWhyAndWritesNothing) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const std::string table = "  - {name: table, model: table, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n";
+  scratch.write("warehouse.yaml",
+                "world: warehouse\nobjects:\n  - {name: warehouse-table, model: "
+                "warehouse-table, pose: {position: [1.0, 0, 0], rpy: [0, 0, 0]}}\n");
+  scratch.write("before.yaml", "world: before\nobjects:\n" + table);
+  scratch.write("after.yaml", "world: after\nobjects:\n" + table);
+  const fs::path demo = scratch.write(
+      "demo.yaml",
+      "demonstration: still\nwarehouse: warehouse.yaml\nobservations: [before.yaml, after.yaml]\n");
+  const fs::path out = scratch / "x.html";
+  const auto r = run_apo({"view", demo.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("no program: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("observation 1"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ViewCommand, AProgramForAWorldOrForGltfExitsTwoAndWritesNothing) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const auto world =
+      run_apo({"view", kCorner, "--program", kPaperProgram, "--out", (scratch / "x.html").string()});
+  EXPECT_EQ(world.exit_code, 2);
+  EXPECT_NE(world.err.find("needs a demonstration"), std::string::npos) << world.err;
+  const auto glb =
+      run_apo({"view", kPaper, "--program", kPaperProgram, "--out", (scratch / "x.glb").string()});
+  EXPECT_EQ(glb.exit_code, 2);
+  EXPECT_NE(glb.err.find("HTML page only"), std::string::npos) << glb.err;
+  EXPECT_TRUE(fs::is_empty(scratch.path()));
+}
+
 bool orange(const apo::testing::Rgb& c) { return c.r > 120 && c.r > c.g + 30 && c.g > c.b + 30; }
 
 // The middle of an object's box in its body frame, from the page's own vertices.
