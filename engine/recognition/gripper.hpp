@@ -73,8 +73,8 @@ const Gripper* find_gripper(std::span<const Gripper> grippers, std::string_view 
 
 /// The names in the `grippers` slot of object frame `model` (the default gripper for a frame that lists
 /// none). An object given by its mesh alone (`model` "") may be held by every gripper of `grippers`, the
-/// default first, then the others in their order. Throws apo::InputError at the slot's value for a list that is not of strings,
-/// or a name that is no gripper of `grippers` (naming the grippers there are).
+/// default first, then the others in their order. Throws apo::InputError at the slot's value for a list that
+/// is not of strings, or a name that is no gripper of `grippers` (naming the grippers there are).
 std::vector<std::string> object_grippers(const frames::KnowledgeBase& kb, const std::string& model,
                                          std::span<const Gripper> grippers);
 

@@ -74,8 +74,9 @@ inline Screenshot read_rgb_png(const std::filesystem::path& path) {
 /// Opens `page` in headless Chromium at device scale 1 and returns the top left `width` x `height` CSS
 /// pixels of the page as the browser shows it. Throws std::runtime_error when the browser fails or writes
 /// no picture. The browser runs with a fresh profile, no network services and no sandbox (the tests may
-/// run as root), WebGL on its software renderer (SwiftShader: there is no GPU; the pages are our own). Its window is at least 400 x 400: Chromium 156's headless window paints only part of the
-/// page in a smaller one (a 200 x 100 window showed 13 rows), so the screenshot is cropped instead.
+/// run as root), WebGL on its software renderer (SwiftShader: there is no GPU; the pages are our own). Its
+/// window is at least 400 x 400: Chromium 156's headless window paints only part of the page in a smaller one
+/// (a 200 x 100 window showed 13 rows), so the screenshot is cropped instead.
 inline Screenshot screenshot(const std::filesystem::path& page, int width, int height) {
   const int window_width = std::max(width, 400), window_height = std::max(height, 400);
   const ScratchFolder scratch("chromium");
