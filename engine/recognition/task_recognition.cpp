@@ -115,10 +115,18 @@ bool find_path_after(Recognition& result, DisassemblyPath& path, const world::Wo
   path = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed, environment.names,
                                graph, result.before, keeping);
   for (const std::string& note : path.notes) result.notes.push_back(note);
-  // No path from the relation before, but the object may have been lifted out of it first.
-  if (path.status == DisassemblyStatus::kMissedStart && result.before != Relation::S) {
-    result.notes.push_back("no path starts at " + letter(result.before) +
-                           ": trying the object lifted (detached) into free space first");
+  // No path from the relation before, but the object may have been lifted out of it first. So too for
+  // an object that rested on one face and rests on one again elsewhere (A kept: put down somewhere else
+  // on the table), which no task model of Table I moves: it is detached, carried and set down (S-to-A).
+  const bool moved_on_one_face = path.status == DisassemblyStatus::kFound && path.arcs.empty() &&
+                                 result.before == Relation::A && path.stages.front().relation == Relation::A;
+  if ((path.status == DisassemblyStatus::kMissedStart && result.before != Relation::S) || moved_on_one_face) {
+    result.notes.push_back(moved_on_one_face
+                               ? name +
+                                     " rests on one face before and after (A) but was moved elsewhere: "
+                                     "trying it lifted (detached) into free space first"
+                               : "no path starts at " + letter(result.before) +
+                                     ": trying the object lifted (detached) into free space first");
     DisassemblyPath lifted = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed,
                                                    environment.names, graph, Relation::S, sweep);
     for (const std::string& note : lifted.notes) result.notes.push_back(note);

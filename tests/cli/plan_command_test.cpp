@@ -485,6 +485,35 @@ TEST_F(PlanScratch, PartGivenByItsMeshAloneMayBeHeldByEveryGripperOfTheCell) {
   EXPECT_EQ(replay.exit_code, 0) << replay.out << replay.err;
 }
 
+// box1 rests on the table, and is put down elsewhere on it, turned: it keeps relation A, which no task
+// model of Table I moves, so it is detached where it rests, carried and set down (S-to-A), and the
+// program replays.
+TEST_F(PlanScratch, PartPutDownElsewhereOnTheTableIsDetachedCarriedAndSetDown) {
+  world("before.yaml",
+        std::string(kTable) +
+            "  - {name: box1, model: block, pose: {position: [0.1, 0.1, 0], rpy: [0, 0, 0]}}\n");
+  const std::string demo =
+      demonstration(std::string(kTable) +
+                    "  - {name: box1, model: block, pose: {position: [-0.1, 0.05, 0], rpy: [0, 0, 30]}}\n");
+  const auto recognized =
+      run_apo({"recognize", (dir_ / "before.yaml").string(), (dir_ / "after.yaml").string(), "--json"});
+  ASSERT_EQ(recognized.exit_code, 0) << recognized.out << recognized.err;
+  const nlohmann::json r = nlohmann::json::parse(recognized.out);
+  EXPECT_EQ(r["before"], "A");
+  EXPECT_EQ(r["after"], "A");
+  EXPECT_EQ(r["tasks"], nlohmann::json::array({"S-to-A"}));
+  const auto planned = run_apo({"plan", demo, "--format", "json"});
+  ASSERT_EQ(planned.exit_code, 0) << planned.out << planned.err;
+  const nlohmann::json program = nlohmann::json::parse(planned.out);
+  std::vector<std::string> models;
+  for (const nlohmann::json& task : program["tasks"]) models.push_back(task["task-model"]);
+  EXPECT_EQ(models, (std::vector<std::string>{"A-to-S", "S-to-S", "S-to-A"}));
+  const fs::path written = dir_ / "program.json";
+  std::ofstream(written) << planned.out;
+  const auto replay = run_apo({"replay", written.string(), demo});
+  EXPECT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+}
+
 TEST_F(PlanScratch, PartMissingFromTheWarehouseIsBadInput) {
   const auto r = run_apo(
       {"plan",

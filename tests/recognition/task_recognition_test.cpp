@@ -202,7 +202,9 @@ TEST_F(WorldFiles, AnObjectLeftInTheAirHasNoTaskModel) {
   EXPECT_EQ(r.after, Relation::S);
 }
 
-TEST_F(WorldFiles, ACubeSlidAlongTheTableKeepsAAndIsNoAssemblyTask) {
+// A cube on the table moved elsewhere on it keeps relation A, which no task model of Table I moves: it is
+// recognised as lifted into free space first, then set down (S-to-A), as a robot would repeat it.
+TEST_F(WorldFiles, ACubeMovedElsewhereOnTheTableKeepsAAndIsLiftedAndSetDown) {
   const auto pre =
       write("pre.yaml", std::string(kTable) +
                             "  - {name: cube1, model: cube, pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n");
@@ -210,10 +212,12 @@ TEST_F(WorldFiles, ACubeSlidAlongTheTableKeepsAAndIsNoAssemblyTask) {
                                            "  - {name: cube1, model: cube, pose: {position: [0.1, 0, 0], "
                                            "rpy: [0, 0, 0]}}\n");
   const Recognition r = run(pre, post);
-  EXPECT_EQ(r.status, RecognitionStatus::kNoTaskModel);
+  ASSERT_EQ(r.status, RecognitionStatus::kRecognized) << trace(r);
   EXPECT_FALSE(r.manipulated.appeared);
   EXPECT_EQ(r.before, Relation::A);
   EXPECT_EQ(r.after, Relation::A);
+  EXPECT_TRUE(r.lifted);
+  EXPECT_EQ(spelled(r), "S-to-A");
 }
 
 TEST_F(WorldFiles, ACubeSlidOnTheTableIntoTheCornerOfTwoPlatesIsAToC) {
