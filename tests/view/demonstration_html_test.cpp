@@ -14,6 +14,7 @@
 #include "tests/support/html_scene.hpp"
 #include "tests/support/scratch_folder.hpp"
 #include "tests/support/test_solids.hpp"
+#include "tests/support/test_world.hpp"
 
 namespace {
 
@@ -22,11 +23,7 @@ using Eigen::Vector3d;
 using nlohmann::json;
 
 apo::world::WorldObject object_of(const std::string& name, const VoxelSolid& solid, const Vector3d& at) {
-  apo::world::WorldObject o;
-  o.name = name;
-  o.polyhedron = apo::testing::polyhedron_of(solid);
-  o.X_WB = Eigen::Isometry3d(Eigen::Translation3d(at));
-  return o;
+  return apo::testing::world_object_of(name, solid, Eigen::Isometry3d(Eigen::Translation3d(at)));
 }
 
 // A 12 x 4 cm slab (top at z = 0) and a 2 cm cube on its left end.

@@ -13,6 +13,7 @@
 #include "engine/geometry/angle.hpp"
 #include "tests/support/glb_reader.hpp"
 #include "tests/support/test_solids.hpp"
+#include "tests/support/test_world.hpp"
 
 namespace {
 
@@ -40,11 +41,8 @@ Isometry3d random_pose(std::mt19937& random) {
 }
 
 apo::world::WorldObject object_of(const std::string& name, const VoxelSolid& solid, const Isometry3d& X_WB) {
-  apo::world::WorldObject o;
-  o.name = name;
+  apo::world::WorldObject o = apo::testing::world_object_of(name, solid, X_WB);
   o.model = name;
-  o.polyhedron = apo::testing::polyhedron_of(solid);
-  o.X_WB = X_WB;
   return o;
 }
 

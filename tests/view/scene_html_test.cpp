@@ -17,6 +17,7 @@
 #include "tests/support/html_scene.hpp"
 #include "tests/support/scratch_folder.hpp"
 #include "tests/support/test_solids.hpp"
+#include "tests/support/test_world.hpp"
 
 namespace {
 
@@ -25,11 +26,9 @@ using Eigen::Vector3d;
 using nlohmann::json;
 
 apo::world::WorldObject object_of(const std::string& name, const VoxelSolid& solid, const Vector3d& at) {
-  apo::world::WorldObject o;
-  o.name = name;
-  o.polyhedron = apo::testing::polyhedron_of(solid);
-  o.X_WB = Eigen::Translation3d(at) * Eigen::AngleAxisd(apo::geometry::radians(20.0), Vector3d::UnitZ());
-  return o;
+  return apo::testing::world_object_of(
+      name, solid,
+      Eigen::Translation3d(at) * Eigen::AngleAxisd(apo::geometry::radians(20.0), Vector3d::UnitZ()));
 }
 
 // A 2 cm cube on a 6 x 6 x 1 cm slab (top at z = 0), off the slab's middle.
