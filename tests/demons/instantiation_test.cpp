@@ -61,6 +61,20 @@ struct SlideToWall {
   }
 };
 
+// `observed` instantiated as `apo plan` does, in a working state of its own whose run environment is
+// still `env` (a test reads slots, then clears it).
+struct Instantiated {
+  explicit Instantiated(const ObservedTask& observed)
+      : state(Shipped::get().kb, Shipped::get().model.demons(), true) {
+    env.task = &observed;
+    env.parameters = &Shipped::get().parameters;
+    made = instantiate_task(state, env);
+  }
+  frames::WorkingState state;
+  TaskEnvironment env;
+  InstantiationResult made;
+};
+
 TEST(Instantiation, PartThatStartsInContactIsPickedUpInPlace) {
   SlideToWall slide;
   const ObservedTask observed = slide.observe();
@@ -77,11 +91,8 @@ TEST(Instantiation, InPlaceTaskHasNoDetachNorTransportAndStartsAtThePrePose) {
   const ObservedTask observed = slide.observe();
   ASSERT_EQ(observed.status, ObservedStatus::kFound) << observed.explanation;
   Shipped& s = Shipped::get();
-  frames::WorkingState state(s.kb, s.model.demons(), true);
-  TaskEnvironment env;
-  env.task = &observed;
-  env.parameters = &s.parameters;
-  const InstantiationResult made = instantiate_task(state, env);
+  Instantiated in(observed);
+  auto& [state, env, made] = in;
   ASSERT_TRUE(made.found) << made.no_answer;
   ASSERT_EQ(made.tasks.size(), 1u);
   EXPECT_EQ(state.frame(made.tasks[0]).name(), "A-to-C");
@@ -104,12 +115,8 @@ TEST(Instantiation, PartBoxedInWhereItRestsHasNoGraspAndSaysWhy) {
   const ObservedTask observed = slide.observe();
   ASSERT_EQ(observed.status, ObservedStatus::kFound) << observed.explanation;
   ASSERT_TRUE(observed.in_place);
-  Shipped& s = Shipped::get();
-  frames::WorkingState state(s.kb, s.model.demons(), true);
-  TaskEnvironment env;
-  env.task = &observed;
-  env.parameters = &s.parameters;
-  const InstantiationResult made = instantiate_task(state, env);
+  Instantiated in(observed);
+  auto& [state, env, made] = in;
   state.set_environment({});
   EXPECT_FALSE(made.found);
   EXPECT_NE(made.no_answer.find("no grasp of box1 is feasible"), std::string::npos) << made.no_answer;
@@ -126,12 +133,8 @@ TEST(Instantiation, GraspInPlaceMustBeFreeAlongItsApproach) {
   const ObservedTask observed = slide.observe();
   ASSERT_EQ(observed.status, ObservedStatus::kFound) << observed.explanation;
   ASSERT_TRUE(observed.in_place);
-  Shipped& s = Shipped::get();
-  frames::WorkingState state(s.kb, s.model.demons(), true);
-  TaskEnvironment env;
-  env.task = &observed;
-  env.parameters = &s.parameters;
-  const InstantiationResult made = instantiate_task(state, env);
+  Instantiated in(observed);
+  auto& [state, env, made] = in;
   state.set_environment({});
   ASSERT_TRUE(made.found) << made.no_answer;
   ASSERT_TRUE(env.grasp.has_value());
@@ -155,11 +158,8 @@ TEST(Instantiation, PartFromTheWarehouseIsDetachedAndTransported) {
                    &slide.demonstration.warehouse, s.graph, s.parameters);
   ASSERT_EQ(observed.status, ObservedStatus::kFound) << observed.explanation;
   EXPECT_FALSE(observed.in_place);
-  frames::WorkingState state(s.kb, s.model.demons(), true);
-  TaskEnvironment env;
-  env.task = &observed;
-  env.parameters = &s.parameters;
-  const InstantiationResult made = instantiate_task(state, env);
+  Instantiated in(observed);
+  auto& [state, env, made] = in;
   state.set_environment({});
   ASSERT_TRUE(made.found) << made.no_answer;
   std::vector<std::string> models;
