@@ -31,13 +31,20 @@ slots:
     doc: >-
       Seed (a whole number from 1) of the sampling planner of a collision-free transport: the same seed
       gives the same path; the program records it in its transport tasks.
+  planner-sample-budget:
+    value: 1000
+    type: number
+    doc: >-
+      Most iterations (a whole number from 1; each draws one sample) the sampling planner takes to find a
+      collision-free transport when the safe-height path collides; none found in them, the motion is
+      reported boxed in (no program, exit 1). The answer does not depend on the machine's speed.
   planner-time-budget:
-    value: 1.0
+    value: 5.0
     type: number
     units: s
     doc: >-
-      Longest time (s) the sampling planner searches for a collision-free transport when the safe-height
-      path collides; none found in it, the motion is reported boxed in (no program, exit 1).
+      Longest time (s) the sampling planner searches, a cap on the wait that ends the search first only on
+      a slow machine; none found in it, the motion is reported boxed in (no program, exit 1).
   planner-clearance:
     value: 0.003
     type: length

@@ -398,6 +398,7 @@ Value transport_path(DemonContext& c) {
   request.contact_tolerance = p.contact.distance;
   request.clearance = p.planner_clearance;
   request.time_budget = p.planner_time_budget;
+  request.sample_budget = p.planner_sample_budget;
   request.seed = p.planner_seed;
   if (c.frame().slot("planner-seed") != nullptr) {
     const Value& seed = c.slot_value("planner-seed");

@@ -310,16 +310,24 @@ FreePath free_path(const FreePathRequest& r) {
   planner->setProblemDefinition(problem);
   planner->setup();
   const auto began = std::chrono::steady_clock::now();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(r.time_budget));
+  // The planner asks the condition once per iteration: counting the calls bounds the iterations.
+  unsigned iterations = 0;
+  const ob::PlannerTerminationCondition out_of_samples(
+      [&iterations, &r] { return ++iterations > r.sample_budget; });
+  const ob::PlannerStatus status = planner->solve(
+      ob::plannerOrTerminationCondition(out_of_samples, ob::timedPlannerTerminationCondition(r.time_budget)));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     result.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     result.blocked_by = last_blocked;
-    char budget[32];
-    std::snprintf(budget, sizeof budget, "%.3g s", r.time_budget);
+    char budget[64];
+    if (iterations > r.sample_budget)
+      std::snprintf(budget, sizeof budget, "sample budget of %u", r.sample_budget);
+    else
+      std::snprintf(budget, sizeof budget, "time budget of %.3g s", r.time_budget);
     result.why = (last_blocked.empty()
                       ? std::string("none found")
                       : "blocked by " + last_blocked + " (the last pose tried collides with it; none found") +
-                 " within the planner's time budget of " + budget + (last_blocked.empty() ? "" : ")");
+                 " within the planner's " + budget + (last_blocked.empty() ? "" : ")");
     return result;
   }
   og::PathGeometric path = *problem->getSolutionPath()->as<og::PathGeometric>();

@@ -32,8 +32,11 @@
 // default structure has a random source of its own), and the planner runs on one thread. OMPL's
 // process-wide ompl::RNG::setSeed is not used: it takes effect only before the first random generator of
 // the process, so a second plan in one process (a test, a demonstration of several parts) would not
-// repeat. A search that ends by the time budget can stop at a different iteration from run to run; a
-// search that succeeds does not depend on time.
+// repeat. The search ends after `sample_budget` iterations of the planner (each one sample and the
+// extension of both trees towards it) or after `time_budget` seconds, whichever comes first. The sample
+// budget is what normally ends a search that finds nothing, so that the answer is the same on a fast
+// machine, a loaded one or under a sanitizer; the time budget is the user's cap on the wait, and a search
+// it ends can stop at a different iteration from run to run.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -63,7 +66,8 @@ struct FreePathRequest {
   double safe_height = 0.30;         ///< The paper's free-space height (m above z = 0).
   double contact_tolerance = 0.001;  ///< The part may touch an object within this (m).
   double clearance = 0.003;          ///< The planned poses keep this (m) from every object.
-  double time_budget = 1.0;          ///< Seconds the planner may search.
+  unsigned sample_budget = 1000;     ///< Planner iterations it may take at most.
+  double time_budget = 5.0;          ///< Seconds the planner may search at most.
   unsigned seed = 1;
 };
 

@@ -57,6 +57,18 @@ void read_number(const frames::Frame& f, const char* slot, const char* units, do
   out = checked(f, slot, slot, *v, units, range) * scale;
 }
 
+// Reads whole-number slot `slot` (from 1 to 2^31 - 1) when present; else returns `fallback`.
+unsigned read_whole(const frames::Frame& f, const char* slot, unsigned fallback) {
+  double value = fallback;
+  read_number(f, slot, "a whole number", value, {.below = 2147483648.0});
+  if (value != std::floor(value) || value < 1.0) {
+    throw InputError(where_of(f, slot), std::string("parameters: slot '") + slot +
+                                            "' must be a whole number from 1 to 2147483647, got " +
+                                            f.static_value(slot)->dump());
+  }
+  return static_cast<unsigned>(value);
+}
+
 // pose-change-tolerance: {position: m, angle: deg}, both keys, nothing else.
 void read_pose_change(const frames::Frame& f, PoseChangeTolerance& out) {
   const char* slot = "pose-change-tolerance";
@@ -101,15 +113,9 @@ Parameters Parameters::from_knowledge_base(const frames::KnowledgeBase& kb) {
   read_number(*f, "start-distance", "m", p.start_distance);
   read_number(*f, "safe-height", "m", p.safe_height);
   read_number(*f, "pose-correction-threshold", "m, rad", p.correction_threshold);
-  // The free-path planner: a whole seed, its time budget and clearance.
-  double seed = p.planner_seed;
-  read_number(*f, "planner-seed", "a whole number", seed, {.below = 2147483648.0});
-  if (seed != std::floor(seed) || seed < 1.0) {
-    throw InputError(where_of(*f, "planner-seed"),
-                     "parameters: slot 'planner-seed' must be a whole number from 1 to 2147483647, got " +
-                         f->static_value("planner-seed")->dump());
-  }
-  p.planner_seed = static_cast<unsigned>(seed);
+  // The free-path planner: a whole seed and sample budget, its time budget and clearance.
+  p.planner_seed = read_whole(*f, "planner-seed", p.planner_seed);
+  p.planner_sample_budget = read_whole(*f, "planner-sample-budget", p.planner_sample_budget);
   read_number(*f, "planner-time-budget", "s", p.planner_time_budget, {.below = 3600.0});
   read_number(*f, "planner-clearance", "m", p.planner_clearance, {.zero_allowed = true, .below = 0.1});
   for (const auto& [slot, units] : kMotionSlots) {

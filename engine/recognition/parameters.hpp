@@ -18,7 +18,8 @@
 //   safe-height                 number (m)                  > 0                   0.30
 //   pose-correction-threshold   number (m, rad)             > 0                   1e-6
 //   planner-seed                integer                     >= 1 and < 2^31       1
-//   planner-time-budget         number (s)                  > 0 and < 3600        1
+//   planner-sample-budget       integer                     >= 1 and < 2^31       1000
+//   planner-time-budget         number (s)                  > 0 and < 3600        5
 //   planner-clearance           number (m)                  >= 0 and < 0.1        0.003
 //   move-speed, move-acceleration, guard-speed, compliant-speed, fine-acceleration, contact-force,
 //   guard-timeout, force-limit, compliance-gain, compliant-timeout
@@ -52,10 +53,12 @@ struct Parameters {
   /// observed; it is the precision of the mesh files (read as floats), not an observation error.
   double correction_threshold = 1e-6;
   /// The collision-free transport (demons/free_path.hpp): the seed of its sampling planner (recorded in
-  /// the program by the transport's `planner-seed` slot), the longest it may search (s) before the
-  /// motion is reported boxed in, and the least distance (m) its planned poses keep from every object.
+  /// the program by the transport's `planner-seed` slot), the most iterations and the longest time (s)
+  /// it may search before the motion is reported boxed in, and the least distance (m) its planned poses
+  /// keep from every object.
   unsigned planner_seed = 1;
-  double planner_time_budget = 1.0;
+  unsigned planner_sample_budget = 1000;
+  double planner_time_budget = 5.0;
   double planner_clearance = 0.003;
   /// The cell's grippers (gripper.hpp, sorted by name) and the fingers of the default one
   /// (kDefaultGripper, or the first parallel jaw), which synthesised grasps and replay's default use.

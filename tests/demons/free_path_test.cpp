@@ -60,7 +60,7 @@ FreePathRequest request(const std::vector<BoxObstacle>& boxes, const Gripper* gr
   for (const BoxObstacle& b : boxes) r.obstacles.push_back(obstacle_of(b));
   r.X_W_from = at(0.9, 0.0, 0.01);
   r.X_W_to = at(0.0, 0.0, 0.03);
-  r.time_budget = 2.0;
+  r.time_budget = 600.0;  // a cap only: the sample budget ends a search, the same under the sanitizers
   return r;
 }
 
@@ -205,7 +205,7 @@ TEST(FreePath, SameSeedGivesTheSamePath) {
   for (std::size_t k = 0; k < a.via.size(); ++k) EXPECT_TRUE(a.via[k].isApprox(b.via[k], 1e-15)) << k;
 }
 
-TEST(FreePath, BoxedInEntryIsNoPathNamingWhatBlocks) {
+TEST(FreePath, BoxedInEntryIsNoPathNamingWhatBlocksAndWhichBudgetEndedIt) {
   // A cage around the entry: four walls on the table and a lid, 1 cm from the cube everywhere.
   std::vector<BoxObstacle> boxes = tables();
   const double o = 0.04, i = 0.03;  // outer and inner half sides of the cage
@@ -216,12 +216,19 @@ TEST(FreePath, BoxedInEntryIsNoPathNamingWhatBlocks) {
   boxes.push_back({"wall-y+", Eigen::AlignedBox3d(Eigen::Vector3d(-i, i, 0), Eigen::Vector3d(i, o, 0.08))});
   FreePathRequest r = request(boxes, nullptr);
   r.X_W_to = at(0.0, 0.0, 0.02);
-  r.time_budget = 0.2;
+  r.sample_budget = 200;
   const FreePath p = free_path(r);
   EXPECT_FALSE(p.found);
   EXPECT_TRUE(p.planned);
   EXPECT_NE(p.blocked_by, "");
   EXPECT_NE(p.why.find(p.blocked_by), std::string::npos) << p.why;
+  EXPECT_NE(p.why.find("none found within the planner's sample budget of 200"), std::string::npos) << p.why;
+  // The sample budget, not the clock, ended it: a second search stops at the same pose.
+  EXPECT_EQ(free_path(r).why, p.why);
+  // A time budget shorter than one iteration ends the search first, and the sentence says so.
+  r.time_budget = 1e-9;
+  EXPECT_NE(free_path(r).why.find("none found within the planner's time budget of 1e-09 s"),
+            std::string::npos);
 }
 
 TEST(FreePath, RigidMotionOfTheWholeWorldStillGivesACollisionFreePath) {

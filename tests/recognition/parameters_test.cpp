@@ -54,7 +54,9 @@ const std::vector<NumberRule>& number_rules() {
       {"pose-correction-threshold", "1.0e-5", 1e-5, "0", 1e-6,
        [](auto& p) { return p.correction_threshold; }},
       {"planner-seed", "42", 42, "0", 1, [](auto& p) { return static_cast<double>(p.planner_seed); }},
-      {"planner-time-budget", "0.5", 0.5, "0", 1.0, [](auto& p) { return p.planner_time_budget; }},
+      {"planner-time-budget", "0.5", 0.5, "0", 5.0, [](auto& p) { return p.planner_time_budget; }},
+      {"planner-sample-budget", "250", 250, "0", 1000,
+       [](auto& p) { return static_cast<double>(p.planner_sample_budget); }},
       {"planner-clearance", "0", 0.0, "-0.001", 0.003, [](auto& p) { return p.planner_clearance; }},
   };
   return rules;
@@ -119,6 +121,14 @@ TEST(Parameters, MissingFrameKeepsEveryDefault) {
 TEST(Parameters, ContactAngleToleranceMustStayBelowTheClassifiersFortyFiveDegrees) {
   EXPECT_NEAR(read("  contact-angle-tolerance: 44\n").contact.angle, 44 * kDegree, 1e-15);
   EXPECT_NE(std::string(error_of("  contact-angle-tolerance: 45\n").what()).find("below 45 (deg)"),
+            std::string::npos);
+}
+
+TEST(Parameters, PlannerSampleBudgetMustBeAWholeNumber) {
+  EXPECT_NE(std::string(error_of("  planner-sample-budget: 10.5\n").what())
+                .find("'planner-sample-budget' must be a whole number"),
+            std::string::npos);
+  EXPECT_NE(std::string(error_of("  planner-sample-budget: 3e9\n").what()).find("'planner-sample-budget'"),
             std::string::npos);
 }
 
