@@ -1,4 +1,5 @@
-// `apo observe CAPTURE --out DIR [--noise MM] [--json]`: sensor data to world models and a demonstration
+// `apo observe CAPTURE --out DIR [--noise MM] [--debug-images] [--json]`: sensor data to world models and a
+// demonstration
 // file (paper section IV). The brightness frames are segmented in time and the segmentation must agree
 // with the range images (one range image in the still period before the first task and after each task);
 // each consecutive pair of range images is observed (capture_observer.hpp) with the warehouse's parts not
@@ -11,6 +12,8 @@
 // frames; a capture whose tasks are not all observed answers no --why. Exit 0 done, 1 a task with no
 // change or an unidentified part (nothing written), 2 bad input (an unknown --why name among them).
 // When standard error is a terminal it shows the frames read and the tasks found and observed.
+// --debug-images writes, with the rest and as part of the same all-or-nothing batch, each task's
+// pictures of what observation saw (pipeline::debug_image_files) under DIR/debug/.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -38,6 +41,7 @@ struct ObserveOptions {
   std::string out;
   double noise_mm = 1.0;
   bool no_correction = false;
+  bool debug_images = false;
 };
 
 // --why INSTANCE.SLOT of `apo observe`: the observed demonstration (the world models about to be written
@@ -153,7 +157,10 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
   }
   // --why, before anything is written.
   if (!o.common.why.empty()) answer_why_observed(o, model, observed, out);
-  const fs::path demonstration = apo::pipeline::write_demonstration(observed, out);
+  const fs::path demonstration =
+      apo::pipeline::write_demonstration(observed, out,
+                                         o.debug_images ? apo::pipeline::debug_image_files(observed, out)
+                                                        : std::vector<std::pair<fs::path, std::string>>{});
   print_report(o, observed, demonstration);
 }
 
@@ -168,6 +175,9 @@ void setup_observe(CLI::App& apo, apo::cli::Context& context) {
       ->check(CLI::Range(0.0, 100.0));
   sub->add_flag("--no-correction", options->no_correction,
                 "write the fitted poses as they are, without Part II's correction from the contacts");
+  sub->add_flag("--debug-images", options->debug_images,
+                "also write each task's changed-pixel mask, planar regions and fitted silhouette as PNGs "
+                "under DIR/debug/");
   apo::cli::add_common_options(*sub, options->common);
   sub->callback([options, &context] { run_observe(*options, context); });
 }

@@ -39,6 +39,7 @@ struct TaskObservation {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< Its pose in the world.
   PointCloud points;                                       ///< The newly appeared points.
   std::vector<Eigen::Vector3d> fit_points;  ///< The even subsample of them used for planes and fits.
+  std::vector<int> fit_pixels;              ///< The pixel of each fit point (v * width + u).
   std::vector<PlanarRegion> regions;        ///< Planar regions of fit_points (members index it).
   Identification identification;            ///< Every candidate's fit and score.
   RangeDifference difference;

@@ -132,9 +132,10 @@ void write_to_memory(png_structp png, png_bytep data, png_size_t length) {
 
 void flush_memory(png_structp) {}
 
-// Encodes grey rows of `bit_depth` into `out`. No object with a destructor lives in this frame.
-bool encode_grey(int width, int height, int bit_depth, std::vector<png_bytep>* rows, std::string* out,
-                 PngErrorState* error) {
+// Encodes rows of `bit_depth` and `colour_type` into `out`. No object with a destructor lives in this
+// frame.
+bool encode_rows(int width, int height, int bit_depth, int colour_type, std::vector<png_bytep>* rows,
+                 std::string* out, PngErrorState* error) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, on_png_error, on_png_warning);
   if (png == nullptr) return false;
   png_infop info = png_create_info_struct(png);
@@ -145,8 +146,7 @@ bool encode_grey(int width, int height, int bit_depth, std::vector<png_bytep>* r
   }
   png_set_write_fn(png, &writer, write_to_memory, flush_memory);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth,
-               PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+               colour_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   // Fast compression: captures hold hundreds of frames.
   png_set_compression_level(png, 1);
   png_write_info(png, info);
@@ -174,7 +174,7 @@ Image<Pixel> read_grey(const fs::path& path, int bit_depth) {
 }
 
 template <class Pixel>
-std::string encode(const Image<Pixel>& image, int bit_depth) {
+std::string encode(const Image<Pixel>& image, int bit_depth, int colour_type = PNG_COLOR_TYPE_GRAY) {
   APO_DEMAND(image.width > 0 && image.height > 0);
   APO_DEMAND(image.pixels.size() == static_cast<std::size_t>(image.width) * image.height);
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
@@ -185,7 +185,7 @@ std::string encode(const Image<Pixel>& image, int bit_depth) {
   }
   std::string out;
   PngErrorState error;
-  if (!encode_grey(image.width, image.height, bit_depth, &rows, &out, &error)) {
+  if (!encode_rows(image.width, image.height, bit_depth, colour_type, &rows, &out, &error)) {
     throw std::runtime_error(std::string("cannot encode PNG: ") + error.message);
   }
   return out;
@@ -200,5 +200,7 @@ DepthImage read_depth_png(const fs::path& path) { return read_grey<std::uint16_t
 std::string encode_png(const GreyImage& image) { return encode(image, 8); }
 
 std::string encode_png(const DepthImage& image) { return encode(image, 16); }
+
+std::string encode_png(const RgbImage& image) { return encode(image, 8, PNG_COLOR_TYPE_RGB); }
 
 }  // namespace apo::observation

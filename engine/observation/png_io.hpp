@@ -1,6 +1,7 @@
 // PNG images of the capture format: 8-bit grey brightness frames and 16-bit grey range (depth) images,
-// read and written through libpng. Every failure to read (missing file, not a PNG, wrong bit depth or
-// colour type, truncated data) is an apo::InputError naming the file.
+// read and written through libpng; and 8-bit RGB pictures, written only (observe's debug images). Every
+// failure to read (missing file, not a PNG, wrong bit depth or colour type, truncated data) is an
+// apo::InputError naming the file.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +33,15 @@ using GreyImage = Image<std::uint8_t>;
 /// A 16-bit grey range image; a pixel is the depth in units of the capture's depth_scale, 0 = no return.
 using DepthImage = Image<std::uint16_t>;
 
+/// An 8-bit RGB colour (three bytes, as a PNG row stores it).
+struct Rgb {
+  std::uint8_t r = 0, g = 0, b = 0;
+  bool operator==(const Rgb&) const = default;
+};
+static_assert(sizeof(Rgb) == 3);
+/// An 8-bit RGB picture.
+using RgbImage = Image<Rgb>;
+
 /// The most pixels an image read may have (a 8192 x 8192 image; a capture frame has 640 x 480): a header
 /// that claims more is refused before the pixels are allocated.
 inline constexpr std::uint64_t kMaxImagePixels = std::uint64_t{1} << 26;
@@ -52,5 +62,8 @@ std::string encode_png(const GreyImage& image);
 
 /// Encodes an image as PNG file content (16-bit grey).
 std::string encode_png(const DepthImage& image);
+
+/// Encodes an image as PNG file content (8-bit RGB).
+std::string encode_png(const RgbImage& image);
 
 }  // namespace apo::observation

@@ -1,10 +1,13 @@
 #include "engine/pipeline/observe.hpp"
 
+#include <cstdio>
 #include <sstream>
 #include <utility>
 
+#include "engine/core/demand.hpp"
 #include "engine/core/input_error.hpp"
 #include "engine/observation/capture_observer.hpp"
+#include "engine/observation/debug_images.hpp"
 #include "engine/observation/point_cloud.hpp"
 #include "engine/pipeline/model.hpp"
 #include "engine/recognition/parameters.hpp"
@@ -131,7 +134,36 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
   result.observed = std::make_unique<const ob::CaptureObservation>(ob::observe_capture(
       capture.camera, range_images, *result.warehouse, *result.initial, capture.name, options, progress));
   if (!result.complete()) result.no_answer = no_answer_sentence(*result.observed, result.segments);
+  result.range_images = std::move(range_images);
   return result;
+}
+
+std::filesystem::path debug_image_name(std::size_t task, const std::string& kind) {
+  char name[64];
+  std::snprintf(name, sizeof name, "task-%04zu-%s.png", task, kind.c_str());
+  return std::filesystem::path("debug") / name;
+}
+
+std::vector<std::pair<std::filesystem::path, std::string>> debug_image_files(
+    const ObservedCapture& observed, const std::filesystem::path& out) {
+  std::vector<std::pair<std::filesystem::path, std::string>> files;
+  const std::vector<ob::ObservedTask>& tasks = observed.observed->tasks;
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    const ob::TaskObservation& observation = tasks[k].observation;
+    files.emplace_back(out / debug_image_name(k + 1, "mask"),
+                       ob::encode_png(ob::mask_picture(observation.difference)));
+    files.emplace_back(out / debug_image_name(k + 1, "regions"),
+                       ob::encode_png(ob::regions_picture(observation)));
+    // The part placed, at its pose in the world model, over the range image after the task.
+    if (tasks[k].object.empty()) continue;
+    const world::WorldObject* part = observed.warehouse->find(tasks[k].object);
+    APO_DEMAND(part != nullptr && k + 1 < observed.range_images.size());
+    files.emplace_back(
+        out / debug_image_name(k + 1, "silhouette"),
+        ob::encode_png(ob::silhouette_picture(observed.capture.camera, observed.range_images[k + 1],
+                                              part->polyhedron->mesh, tasks[k].X_WB)));
+  }
+  return files;
 }
 
 }  // namespace apo::pipeline

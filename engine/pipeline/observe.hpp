@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/progress.hpp"
 #include "engine/observation/capture.hpp"
+#include "engine/observation/point_cloud.hpp"
 #include "engine/observation/temporal_segmentation.hpp"
 
 namespace apo::observation {
@@ -40,6 +42,8 @@ struct ObservedCapture {
   std::vector<observation::TaskSegment> segments;  ///< One per task, from the brightness frames.
   std::unique_ptr<const world::World> warehouse, initial;
   std::unique_ptr<const observation::CaptureObservation> observed;
+  /// The range images observed (metres), one before the first task and one after each task.
+  std::vector<observation::RangeImage> range_images;
   /// Whether every task was observed (else `no_answer` says which was not and why).
   bool complete() const;
   std::string no_answer;
@@ -59,5 +63,16 @@ std::vector<observation::TaskSegment> check_segmentation(const observation::Capt
 ObservedCapture observe(const Model& model, const std::filesystem::path& capture_file,
                         const std::filesystem::path& out, const ObserveSettings& settings,
                         const core::Progress& progress = {});
+
+/// "debug/task-0003-mask.png": the path, relative to the output folder, of picture `kind` ("mask",
+/// "regions" or "silhouette") of task `task` (1-based, as the report counts them).
+std::filesystem::path debug_image_name(std::size_t task, const std::string& kind);
+
+/// The debug pictures of every task of `observed` (observation/debug_images.hpp) as (path, PNG content)
+/// pairs in folder `out`: per task its changed-pixel mask and planar regions, and, when a part was
+/// identified, its model's silhouette at the pose written into the world model (after Part II's
+/// correction), over the range image after the task.
+std::vector<std::pair<std::filesystem::path, std::string>> debug_image_files(
+    const ObservedCapture& observed, const std::filesystem::path& out);
 
 }  // namespace apo::pipeline
