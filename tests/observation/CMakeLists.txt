@@ -11,3 +11,5 @@ foreach(stem point_cloud range_difference silhouette plane_segmentation pose_fit
   endif()
 endforeach()
 target_link_libraries(png_io_test PRIVATE PNG::PNG)  # writes malformed PNGs with libpng itself
+# The debug pictures, and one of them as headless Chromium shows it (tests/support/chromium.hpp).
+apo_test(debug_images_test SOURCES debug_images_test.cpp DEPS apo::observation PNG::PNG)
