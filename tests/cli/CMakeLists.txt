@@ -10,4 +10,4 @@ endforeach()
 target_link_libraries(cli_view_command_test PRIVATE apo::geometry assimp::assimp PNG::PNG)
 # Progress shows on a pseudo-terminal only (tests/cli/run_apo_stderr.hpp: openpty).
 target_link_libraries(cli_sense_command_test PRIVATE util)
-target_link_libraries(cli_observe_command_test PRIVATE util)
+target_link_libraries(cli_observe_command_test PRIVATE util PNG::PNG)  # reads --debug-images

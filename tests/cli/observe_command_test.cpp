@@ -5,14 +5,17 @@
 #include <unistd.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <vector>
 
 #include "tests/cli/run_apo.hpp"
 #include "tests/cli/run_apo_stderr.hpp"
+#include "tests/support/chromium.hpp"
 #include "tests/support/scratch_folder.hpp"
 
 namespace {
@@ -334,6 +337,97 @@ TEST_F(ObserveCommand, TaskWithNoChangeExitsOneAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
   EXPECT_NE(r.out.find("no change"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir_ / "observed"));
+}
+
+// The files under a folder, relative to it, sorted.
+std::vector<std::string> listing(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (entry.is_regular_file()) names.push_back(fs::relative(entry.path(), folder).generic_string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The pixel box of the pixels of a picture that `keep` selects; u1 < u0 when none.
+struct PixelBox {
+  int u0 = 1 << 20, v0 = 1 << 20, u1 = -1, v1 = -1, count = 0;
+};
+template <class Keep>
+PixelBox pixel_box(const apo::testing::Screenshot& picture, Keep keep) {
+  PixelBox box;
+  for (int v = 0; v < picture.height; ++v) {
+    for (int u = 0; u < picture.width; ++u) {
+      if (!keep(picture.at(u, v))) continue;
+      box.u0 = std::min(box.u0, u), box.v0 = std::min(box.v0, v);
+      box.u1 = std::max(box.u1, u), box.v1 = std::max(box.v1, v);
+      ++box.count;
+    }
+  }
+  return box;
+}
+
+// --debug-images adds, under DIR/debug/, three pictures per task (docs/capture.md's names) and changes
+// nothing else; each part's silhouette (magenta, docs/pictures.md) covers the pixels that changed in its
+// task (the castle and the block are seen whole).
+TEST_F(ObserveCommand, DebugImagesAddThreePicturesPerTaskAndNothingElse) {
+  const std::string manifest = (root_ / "capture/capture.yaml").string();
+  const auto plain = run_apo({"observe", manifest, "--out", (dir_ / "plain").string()});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err << plain.out;
+  const auto r = run_apo({"observe", manifest, "--out", (dir_ / "debug").string(), "--debug-images"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  std::vector<std::string> expected = listing(dir_ / "plain");
+  EXPECT_EQ(std::count_if(expected.begin(), expected.end(),
+                          [](const std::string& name) { return name.find("debug") != std::string::npos; }),
+            0);
+  for (const std::string task : {"0001", "0002"})
+    for (const std::string kind : {"mask", "regions", "silhouette"})
+      expected.push_back("debug/task-" + task + "-" + kind + ".png");
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(listing(dir_ / "debug"), expected);
+  for (const std::string file : {"world-0001.yaml", "world-0002.yaml", "demonstration.yaml"})
+    EXPECT_EQ(read_text(dir_ / "debug" / file), read_text(dir_ / "plain" / file)) << file;
+
+  for (const std::string task : {"0001", "0002"}) {
+    SCOPED_TRACE("task " + task);
+    const fs::path debug = dir_ / "debug/debug";
+    const auto mask = apo::testing::read_rgb_png(debug / ("task-" + task + "-mask.png"));
+    const auto silhouette = apo::testing::read_rgb_png(debug / ("task-" + task + "-silhouette.png"));
+    ASSERT_EQ(mask.width, 160);
+    ASSERT_EQ(mask.height, 120);
+    const PixelBox changed = pixel_box(mask, [](apo::testing::Rgb c) { return c.r == 255; });
+    const PixelBox outline =
+        pixel_box(silhouette, [](apo::testing::Rgb c) { return c.r == 255 && c.g == 0 && c.b == 255; });
+    ASSERT_GT(changed.count, 50);
+    ASSERT_GT(outline.count, 20);
+    EXPECT_NEAR(outline.u0, changed.u0, 2);
+    EXPECT_NEAR(outline.u1, changed.u1, 2);
+    EXPECT_NEAR(outline.v0, changed.v0, 2);
+    EXPECT_NEAR(outline.v1, changed.v1, 2);
+  }
+}
+
+// An --out that cannot be made (its parent is a file), and one whose debug pictures cannot be written
+// after the demonstration's files could (their paths reach PATH_MAX, 4096 bytes, where the shorter
+// names of the demonstration do not): exit 2, and nothing is left behind.
+TEST_F(ObserveCommand, DebugImagesThatCannotBeWrittenExitTwoAndLeaveNothing) {
+  const std::string manifest = (root_ / "capture/capture.yaml").string();
+  { std::ofstream(dir_ / "file") << "mine"; }
+  const auto r = run_apo({"observe", manifest, "--out", (dir_ / "file/observed").string(), "--debug-images"});
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_EQ(read_text(dir_ / "file"), "mine");
+
+  // A folder whose path is 4060 bytes long: "/demonstration.yaml.tmp.<pid>" fits under it, but
+  // "/debug/task-0001-regions.png.tmp.<pid>" does not.
+  fs::path parent = fs::absolute(dir_ / "deep");
+  while (parent.string().size() < 4060 - 250) parent /= std::string(200, 'd');
+  fs::create_directories(parent);
+  const fs::path out = parent / std::string(4060 - parent.string().size() - 1, 'o');
+  ASSERT_EQ(out.string().size(), 4060u);
+  const auto deep = run_apo({"observe", manifest, "--out", out.string(), "--debug-images"});
+  EXPECT_EQ(deep.exit_code, 2) << deep.err << deep.out;
+  EXPECT_NE(deep.err.find("task-0001-"), std::string::npos) << deep.err;
+  EXPECT_TRUE(fs::is_empty(parent));
+  EXPECT_EQ(listing(dir_), std::vector<std::string>{"file"});
 }
 
 TEST_F(ObserveCommand, NonEmptyOutputFolderIsRefusedAndKept) {
