@@ -34,3 +34,8 @@ chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --d
   --disable-component-update --disable-sync --hide-scrollbars --force-device-scale-factor=1 \
   --enable-unsafe-swiftshader --user-data-dir="$work/profile" --window-size=1100,640 \
   --screenshot="$out/view-corner.png" "file://$work/view.html" > /dev/null 2>&1
+
+# What `apo observe --debug-images` saw of the paper's block (task 2): its fitted silhouette over the depth.
+"$apo" sense examples/paper/demonstration.yaml --out "$work/capture" > /dev/null
+"$apo" observe "$work/capture/capture.yaml" --out "$work/observed" --debug-images > /dev/null
+cp "$work/observed/debug/task-0002-silhouette.png" "$out/observe-silhouette-block.png"

@@ -41,16 +41,15 @@ TaskObservation observe_task(const Camera& camera, const RangeImage& before, con
 
   // An even subsample of the new points (in pixel order, so spread over the image) for the fit.
   std::vector<Eigen::Vector3d>& used = observation.fit_points;
-  used = observation.points.points_W;
-  observation.fit_pixels = observation.points.pixels;
-  if (static_cast<int>(used.size()) > options.max_points) {
-    used.clear();
-    observation.fit_pixels.clear();
+  if (static_cast<int>(observation.points.points_W.size()) > options.max_points) {
     const std::size_t n = observation.points.points_W.size();
     for (int i = 0; i < options.max_points; ++i) {
       used.push_back(observation.points.points_W[i * n / options.max_points]);
       observation.fit_pixels.push_back(observation.points.pixels[i * n / options.max_points]);
     }
+  } else {
+    used = observation.points.points_W;
+    observation.fit_pixels = observation.points.pixels;
   }
 
   // Planar regions of the new points, normals towards the camera.
