@@ -10,10 +10,12 @@
 // not at all; DIR may not be or lie in the capture's folder. --why INSTANCE.SLOT plans the observed
 // demonstration in memory (as `apo plan` would plan DIR/demonstration.yaml) and explains a slot of its task
 // frames; a capture whose tasks are not all observed answers no --why. Exit 0 done, 1 a task with no
-// change or an unidentified part (nothing written), 2 bad input (an unknown --why name among them).
+// change or an unidentified part (nothing written but, with --debug-images, the pictures of the tasks
+// up to that one), 2 bad input (an unknown --why name among them).
 // When standard error is a terminal it shows the frames read and the tasks found and observed.
 // --debug-images writes, with the rest and as part of the same all-or-nothing batch, each task's
-// pictures of what observation saw (pipeline::debug_image_files) under DIR/debug/.
+// pictures of what observation saw (pipeline::debug_image_files) under DIR/debug/; alone when a task
+// was not observed.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -59,7 +61,8 @@ void answer_why_observed(const ObserveOptions& o, const apo::pipeline::Model& mo
 }
 
 // A capture whose task was not observed: the sentence, and the observation's summary.
-void print_not_observed(const ObserveOptions& o, const apo::pipeline::ObservedCapture& observed) {
+void print_not_observed(const ObserveOptions& o, const apo::pipeline::ObservedCapture& observed,
+                        const fs::path& out) {
   const ob::CaptureObservation& c = *observed.observed;
   const ob::TaskObservation& observation = c.tasks.back().observation;
   if (o.common.json) {
@@ -71,7 +74,10 @@ void print_not_observed(const ObserveOptions& o, const apo::pipeline::ObservedCa
                      .dump(2)
               << "\n";
   } else {
-    std::cout << observed.no_answer << "; nothing written.\n  " << observation.summary << "\n";
+    const std::string written = o.debug_images ? "no demonstration written, the debug images are in " +
+                                                     (out / "debug").generic_string()
+                                               : "nothing written";
+    std::cout << observed.no_answer << "; " << written << ".\n  " << observation.summary << "\n";
   }
 }
 
@@ -151,7 +157,9 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
       model, o.capture, out, {o.noise_mm / 1000.0, !o.no_correction}, shown.progress());
   shown.finish();
   if (!observed.complete()) {
-    print_not_observed(o, observed);
+    // What observation saw is most wanted when it fails: the pictures, without a demonstration.
+    if (o.debug_images) apo::pipeline::write_debug_images(observed, out);
+    print_not_observed(o, observed, out);
     context.exit_code = apo::cli::kNoAnswer;
     return;
   }

@@ -3,9 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
-#include <system_error>
 
-#include "engine/core/input_error.hpp"
 #include "engine/observation/capture_observer.hpp"
 #include "engine/pipeline/observe.hpp"
 #include "engine/pipeline/output_files.hpp"
@@ -80,34 +78,8 @@ fs::path write_demonstration(const ObservedCapture& observed, const fs::path& ou
                              const std::vector<std::pair<fs::path, std::string>>& extra) {
   auto files = demonstration_files(observed, out);
   files.insert(files.end(), extra.begin(), extra.end());
-  std::error_code ec;
-  const bool made = !fs::exists(out, ec);
-  // The folders made here (out, and those of the extra files beneath it), removed again on failure.
-  std::vector<fs::path> made_folders;
-  const auto remove_made = [&] {
-    if (made) fs::remove_all(out, ec);
-    for (auto it = made_folders.rbegin(); it != made_folders.rend(); ++it) fs::remove(*it, ec);
-  };
-  fs::create_directories(out, ec);
-  if (ec) throw InputError({out.string()}, "cannot create the output folder: " + ec.message());
-  for (const auto& [path, content] : extra) {
-    const fs::path folder = path.parent_path();
-    if (fs::exists(folder, ec)) continue;
-    fs::create_directories(folder, ec);
-    if (ec) {
-      const std::string reason = ec.message();
-      remove_made();
-      throw InputError({folder.string()}, "cannot create the output folder: " + reason);
-    }
-    made_folders.push_back(folder);
-  }
-  try {
-    write_files_atomically(files,
-                           {observed.capture.manifest, observed.capture.warehouse, observed.capture.initial});
-  } catch (...) {
-    remove_made();
-    throw;
-  }
+  write_files_into_folder(out, files,
+                          {observed.capture.manifest, observed.capture.warehouse, observed.capture.initial});
   return out / "demonstration.yaml";
 }
 

@@ -34,9 +34,9 @@ planning::Demonstration observed_demonstration(const ObservedCapture& observed,
 
 /// Writes the demonstration of `observed` into folder `out` (created if needed), with the `extra`
 /// (path, content) pairs (paths in or under `out`; their folders are created too), all at once or not
-/// at all (output_files.hpp); the folders made here are removed again when writing fails. Returns the
-/// path of the demonstration file. Throws apo::InputError when it cannot write, or would write over an
-/// input.
+/// at all (output_files.hpp's write_files_into_folder: the folders made are removed again when writing
+/// fails). Returns the path of the demonstration file. Throws apo::InputError when it cannot write, or
+/// would write over an input.
 std::filesystem::path write_demonstration(
     const ObservedCapture& observed, const std::filesystem::path& out,
     const std::vector<std::pair<std::filesystem::path, std::string>>& extra = {});

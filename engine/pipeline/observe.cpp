@@ -10,6 +10,7 @@
 #include "engine/observation/debug_images.hpp"
 #include "engine/observation/point_cloud.hpp"
 #include "engine/pipeline/model.hpp"
+#include "engine/pipeline/output_files.hpp"
 #include "engine/recognition/parameters.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
@@ -164,6 +165,11 @@ std::vector<std::pair<std::filesystem::path, std::string>> debug_image_files(
                                               part->polyhedron->mesh, tasks[k].X_WB)));
   }
   return files;
+}
+
+void write_debug_images(const ObservedCapture& observed, const std::filesystem::path& out) {
+  write_files_into_folder(out, debug_image_files(observed, out),
+                          {observed.capture.manifest, observed.capture.warehouse, observed.capture.initial});
 }
 
 }  // namespace apo::pipeline

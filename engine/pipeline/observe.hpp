@@ -75,4 +75,9 @@ std::filesystem::path debug_image_name(std::size_t task, const std::string& kind
 std::vector<std::pair<std::filesystem::path, std::string>> debug_image_files(
     const ObservedCapture& observed, const std::filesystem::path& out);
 
+/// Writes debug_image_files() alone into folder `out` (made if needed), all at once or not at all
+/// (output_files.hpp), for a capture whose tasks were not all observed: the pictures of the tasks up to
+/// and including the one that failed, and no demonstration. Throws InputError when it cannot write.
+void write_debug_images(const ObservedCapture& observed, const std::filesystem::path& out);
+
 }  // namespace apo::pipeline

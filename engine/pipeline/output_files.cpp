@@ -104,4 +104,36 @@ void write_files_atomically(const std::vector<std::pair<fs::path, std::string>>&
   }
 }
 
+void write_files_into_folder(const fs::path& folder,
+                             const std::vector<std::pair<fs::path, std::string>>& files,
+                             const std::vector<fs::path>& inputs) {
+  std::error_code ec;
+  const bool made = !fs::exists(folder, ec);
+  // The folders made here (`folder`, and those of the files beneath it), removed again on failure.
+  std::vector<fs::path> made_folders;
+  const auto remove_made = [&] {
+    if (made) fs::remove_all(folder, ec);
+    for (auto it = made_folders.rbegin(); it != made_folders.rend(); ++it) fs::remove(*it, ec);
+  };
+  fs::create_directories(folder, ec);
+  if (ec) throw InputError({folder.string()}, "cannot create the output folder: " + ec.message());
+  for (const auto& [path, content] : files) {
+    const fs::path parent = path.parent_path();
+    if (fs::exists(parent, ec)) continue;
+    fs::create_directories(parent, ec);
+    if (ec) {
+      const std::string reason = ec.message();
+      remove_made();
+      throw InputError({parent.string()}, "cannot create the output folder: " + reason);
+    }
+    made_folders.push_back(parent);
+  }
+  try {
+    write_files_atomically(files, inputs);
+  } catch (...) {
+    remove_made();
+    throw;
+  }
+}
+
 }  // namespace apo::pipeline

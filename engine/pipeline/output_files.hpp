@@ -16,4 +16,11 @@ namespace apo::pipeline {
 void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files,
                             const std::vector<std::filesystem::path>& inputs = {});
 
+/// Writes the files, all in or under folder `folder`, as write_files_atomically does, first creating
+/// `folder` and the files' folders beneath it where missing; the folders made here are removed again
+/// when writing fails. Throws InputError when a folder cannot be made, and as write_files_atomically.
+void write_files_into_folder(const std::filesystem::path& folder,
+                             const std::vector<std::pair<std::filesystem::path, std::string>>& files,
+                             const std::vector<std::filesystem::path>& inputs = {});
+
 }  // namespace apo::pipeline

@@ -427,7 +427,33 @@ TEST_F(ObserveCommand, DebugImagesThatCannotBeWrittenExitTwoAndLeaveNothing) {
   EXPECT_EQ(deep.exit_code, 2) << deep.err << deep.out;
   EXPECT_NE(deep.err.find("task-0001-"), std::string::npos) << deep.err;
   EXPECT_TRUE(fs::is_empty(parent));
+  // An empty --out folder given stays, empty: the debug folder made in it is removed again.
+  fs::create_directory(out);
+  const auto given = run_apo({"observe", manifest, "--out", out.string(), "--debug-images"});
+  EXPECT_EQ(given.exit_code, 2) << given.err << given.out;
+  EXPECT_TRUE(fs::is_directory(out));
+  EXPECT_TRUE(fs::is_empty(out));
   EXPECT_EQ(listing(dir_), std::vector<std::string>{"file"});
+}
+
+// When a task is not observed, --debug-images still writes what observation saw, up to that task, and
+// no demonstration: the second task's mask of a capture whose images around it are one image is empty.
+TEST_F(ObserveCommand, TaskWithNoChangeWritesItsPicturesButNoDemonstration) {
+  const fs::path manifest = copy_capture();
+  fs::copy_file(manifest.parent_path() / "depth/depth-0001.png",
+                manifest.parent_path() / "depth/depth-0002.png", fs::copy_options::overwrite_existing);
+  const fs::path out = dir_ / "observed";
+  const auto r = run_apo({"observe", manifest.string(), "--out", out.string(), "--debug-images"});
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_NE(r.out.find("no demonstration written, the debug images are in"), std::string::npos) << r.out;
+  const std::vector<std::string> expected = {"debug/task-0001-mask.png", "debug/task-0001-regions.png",
+                                             "debug/task-0001-silhouette.png", "debug/task-0002-mask.png",
+                                             "debug/task-0002-regions.png"};
+  EXPECT_EQ(listing(out), expected);
+  const auto unchanged = apo::testing::read_rgb_png(out / "debug/task-0002-mask.png");
+  EXPECT_EQ(pixel_box(unchanged, [](apo::testing::Rgb c) { return c.r != 0; }).count, 0);
+  const auto castle = apo::testing::read_rgb_png(out / "debug/task-0001-mask.png");
+  EXPECT_GT(pixel_box(castle, [](apo::testing::Rgb c) { return c.r == 255; }).count, 50);
 }
 
 TEST_F(ObserveCommand, NonEmptyOutputFolderIsRefusedAndKept) {
