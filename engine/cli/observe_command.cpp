@@ -1,4 +1,5 @@
-// `apo observe CAPTURE --out DIR [--noise MM] [--json]`: sensor data to world models and a demonstration
+// `apo observe CAPTURE --out DIR [--noise MM] [--debug-images] [--json]`: sensor data to world models and a
+// demonstration
 // file (paper section IV). The brightness frames are segmented in time and the segmentation must agree
 // with the range images (one range image in the still period before the first task and after each task);
 // each consecutive pair of range images is observed (capture_observer.hpp) with the warehouse's parts not
@@ -9,8 +10,12 @@
 // not at all; DIR may not be or lie in the capture's folder. --why INSTANCE.SLOT plans the observed
 // demonstration in memory (as `apo plan` would plan DIR/demonstration.yaml) and explains a slot of its task
 // frames; a capture whose tasks are not all observed answers no --why. Exit 0 done, 1 a task with no
-// change or an unidentified part (nothing written), 2 bad input (an unknown --why name among them).
+// change or an unidentified part (nothing written but, with --debug-images, the pictures of the tasks
+// up to that one), 2 bad input (an unknown --why name among them).
 // When standard error is a terminal it shows the frames read and the tasks found and observed.
+// --debug-images writes, with the rest and as part of the same all-or-nothing batch, each task's
+// pictures of what observation saw (pipeline::debug_image_files) under DIR/debug/; alone when a task
+// was not observed.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -38,6 +43,7 @@ struct ObserveOptions {
   std::string out;
   double noise_mm = 1.0;
   bool no_correction = false;
+  bool debug_images = false;
 };
 
 // --why INSTANCE.SLOT of `apo observe`: the observed demonstration (the world models about to be written
@@ -55,7 +61,8 @@ void answer_why_observed(const ObserveOptions& o, const apo::pipeline::Model& mo
 }
 
 // A capture whose task was not observed: the sentence, and the observation's summary.
-void print_not_observed(const ObserveOptions& o, const apo::pipeline::ObservedCapture& observed) {
+void print_not_observed(const ObserveOptions& o, const apo::pipeline::ObservedCapture& observed,
+                        const fs::path& out) {
   const ob::CaptureObservation& c = *observed.observed;
   const ob::TaskObservation& observation = c.tasks.back().observation;
   if (o.common.json) {
@@ -67,7 +74,10 @@ void print_not_observed(const ObserveOptions& o, const apo::pipeline::ObservedCa
                      .dump(2)
               << "\n";
   } else {
-    std::cout << observed.no_answer << "; nothing written.\n  " << observation.summary << "\n";
+    const std::string written = o.debug_images ? "no demonstration written, the debug images are in " +
+                                                     (out / "debug").generic_string()
+                                               : "nothing written";
+    std::cout << observed.no_answer << "; " << written << ".\n  " << observation.summary << "\n";
   }
 }
 
@@ -147,13 +157,18 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
       model, o.capture, out, {o.noise_mm / 1000.0, !o.no_correction}, shown.progress());
   shown.finish();
   if (!observed.complete()) {
-    print_not_observed(o, observed);
+    // What observation saw is most wanted when it fails: the pictures, without a demonstration.
+    if (o.debug_images) apo::pipeline::write_debug_images(observed, out);
+    print_not_observed(o, observed, out);
     context.exit_code = apo::cli::kNoAnswer;
     return;
   }
   // --why, before anything is written.
   if (!o.common.why.empty()) answer_why_observed(o, model, observed, out);
-  const fs::path demonstration = apo::pipeline::write_demonstration(observed, out);
+  const fs::path demonstration =
+      apo::pipeline::write_demonstration(observed, out,
+                                         o.debug_images ? apo::pipeline::debug_image_files(observed, out)
+                                                        : std::vector<std::pair<fs::path, std::string>>{});
   print_report(o, observed, demonstration);
 }
 
@@ -168,6 +183,9 @@ void setup_observe(CLI::App& apo, apo::cli::Context& context) {
       ->check(CLI::Range(0.0, 100.0));
   sub->add_flag("--no-correction", options->no_correction,
                 "write the fitted poses as they are, without Part II's correction from the contacts");
+  sub->add_flag("--debug-images", options->debug_images,
+                "also write each task's changed-pixel mask, planar regions and fitted silhouette as PNGs "
+                "under DIR/debug/");
   apo::cli::add_common_options(*sub, options->common);
   sub->callback([options, &context] { run_observe(*options, context); });
 }

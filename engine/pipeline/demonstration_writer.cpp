@@ -3,9 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
-#include <system_error>
 
-#include "engine/core/input_error.hpp"
 #include "engine/observation/capture_observer.hpp"
 #include "engine/pipeline/observe.hpp"
 #include "engine/pipeline/output_files.hpp"
@@ -76,19 +74,12 @@ planning::Demonstration observed_demonstration(const ObservedCapture& observed, 
   return demonstration;
 }
 
-fs::path write_demonstration(const ObservedCapture& observed, const fs::path& out) {
-  const auto files = demonstration_files(observed, out);
-  std::error_code ec;
-  const bool made = !fs::exists(out, ec);
-  fs::create_directories(out, ec);
-  if (ec) throw InputError({out.string()}, "cannot create the output folder: " + ec.message());
-  try {
-    write_files_atomically(files,
-                           {observed.capture.manifest, observed.capture.warehouse, observed.capture.initial});
-  } catch (...) {
-    if (made) fs::remove_all(out, ec);
-    throw;
-  }
+fs::path write_demonstration(const ObservedCapture& observed, const fs::path& out,
+                             const std::vector<std::pair<fs::path, std::string>>& extra) {
+  auto files = demonstration_files(observed, out);
+  files.insert(files.end(), extra.begin(), extra.end());
+  write_files_into_folder(out, files,
+                          {observed.capture.manifest, observed.capture.warehouse, observed.capture.initial});
   return out / "demonstration.yaml";
 }
 
