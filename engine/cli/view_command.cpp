@@ -12,10 +12,8 @@
 #include <cctype>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <optional>
-#include <variant>
 
 #include "engine/cli/command.hpp"
 #include "engine/pipeline/model.hpp"
@@ -29,6 +27,7 @@
 #include "engine/recognition/parameters.hpp"
 #include "engine/view/demonstration_html.hpp"
 #include "engine/view/gltf_export.hpp"
+#include "engine/view/program_motion.hpp"
 #include "engine/view/scene_html.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
@@ -64,64 +63,6 @@ apo::world::World start_world(const apo::planning::Demonstration& demonstration)
   for (const apo::world::WorldObject& object : demonstration.warehouse.objects)
     if (start.index_of(object.name) < 0) start.objects.push_back(object);
   return start;
-}
-
-// A slot of a task that names a relation ("S"), or "?" when the program does not say.
-std::string relation_slot(const apo::planning::ProgramTask& task, const char* slot) {
-  return task.slots.contains(slot) && task.slots[slot].is_string() ? task.slots[slot].get<std::string>()
-                                                                   : "?";
-}
-
-// The program as the timeline's key frames: each command's end pose of the held part, read from the
-// command itself (a move's via and to poses, an align's or insert's to). A guarded move stops at a
-// contact its command does not hold: it ends where the next motion of its task starts (an insert's
-// from) or aims (an align's to). The replay that checked the program (before this) proved these poses
-// are reached.
-std::vector<apo::view::TimelineTask> timeline_of(const apo::planning::Program& program,
-                                                 const apo::world::World& start) {
-  using apo::view::KeyPose;
-  std::map<std::string, Eigen::Isometry3d> X_W;  // every object's current pose
-  for (const apo::world::WorldObject& object : start.objects) X_W[object.name] = object.X_WB;
-  std::vector<apo::view::TimelineTask> tasks;
-  for (const apo::planning::ProgramTask& t : program.tasks) {
-    apo::view::TimelineTask task;
-    task.instance = t.instance;
-    task.task_model = t.task_model;
-    task.transition = relation_slot(t, "start-relation") + " -> " + relation_slot(t, "end-relation");
-    task.object = t.object;
-    Eigen::Isometry3d X = X_W.at(t.object);
-    task.keys.push_back({"start", X});
-    for (std::size_t i = 0; i < t.commands.size(); ++i) {
-      const auto& motion = t.commands[i].motion;
-      const std::string name = t.commands[i].name();
-      if (const auto* move = std::get_if<apo::planning::MoveCommand>(&motion)) {
-        if (move->X_WB_via)
-          for (const Eigen::Isometry3d& via : *move->X_WB_via) task.keys.push_back({"move via", via});
-        X = move->X_WB_to;
-      } else if (std::get_if<apo::planning::GuardedMoveCommand>(&motion)) {
-        for (std::size_t j = i + 1; j < t.commands.size(); ++j) {
-          const auto& next = t.commands[j].motion;
-          if (const auto* insert = std::get_if<apo::planning::InsertCommand>(&next)) {
-            X = insert->X_WB_from;
-            break;
-          }
-          if (const auto* align = std::get_if<apo::planning::AlignCommand>(&next)) {
-            X = align->X_WB_to;
-            break;
-          }
-        }
-      } else if (const auto* align = std::get_if<apo::planning::AlignCommand>(&motion)) {
-        X = align->X_WB_to;
-      } else if (const auto* insert = std::get_if<apo::planning::InsertCommand>(&motion)) {
-        task.keys.push_back({"insert from", insert->X_WB_from});
-        X = insert->X_WB_to;
-      }
-      task.keys.push_back({name, X});
-    }
-    X_W[t.object] = X;
-    tasks.push_back(std::move(task));
-  }
-  return tasks;
 }
 
 // A demonstration's HTML page: its program (given, or planned here) on a timeline over its start scene.
@@ -165,7 +106,9 @@ void view_demonstration_html(const ViewOptions& options, const apo::pipeline::Mo
   std::vector<std::filesystem::path> inputs = input_files(*demonstration);
   if (given) inputs.push_back(options.program);
   apo::pipeline::write_files_atomically(
-      {{options.out, apo::view::demonstration_html(start, timeline_of(program, start), options.world)}},
+      {{options.out, apo::view::demonstration_html(
+                         start, apo::view::program_motion(program, start, model.parameters()),
+                         demonstration->observations, model.parameters().contact, options.world)}},
       inputs);
 }
 

@@ -35,7 +35,7 @@ configure_file("${generated}.new" "${generated}" COPYONLY)  # touched only when 
 
 apo_module(view
   SOURCES sphere_projection.cpp gaussian_sphere.cpp procedure_graph_svg.cpp svg_text.cpp scene_html.cpp
-          gltf_export.cpp demonstration_html.cpp
+          gltf_export.cpp demonstration_html.cpp program_motion.cpp
           "${generated}"
-  DEPS apo::world apo::recognition apo::geometry apo::core Eigen3::Eigen)
+  DEPS apo::planning apo::demons apo::world apo::recognition apo::geometry apo::core Eigen3::Eigen)
 target_link_libraries(apo_view PRIVATE PkgConfig::GVC nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)  # Graphviz and tinygltf stay behind their headers

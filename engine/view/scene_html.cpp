@@ -115,6 +115,7 @@ window.addEventListener('error', function () { document.body.classList.add('scri
   }
   window.addEventListener('resize', resize);
   resize();
+  window.apoScene = scene;
   (function loop() { requestAnimationFrame(loop); controls.update(); draw(); })();
   document.body.dataset.ready = 'yes';
 })();
@@ -136,6 +137,65 @@ std::string world_html(const world::World& world, const SceneOptions& options) {
 namespace detail {
 
 json column_major(const Eigen::Isometry3d& X) { return matrix(X); }
+
+ObjectContacts object_contacts(const world::World& world, const std::string& name,
+                               const geometry::ContactTolerances& tolerances) {
+  ObjectContacts out;
+  const world::WorldObject& object = *world.find(name);
+  const world::PlacedEnvironment environment = world::placed_environment(world, object.name);
+  const geometry::ContactReport report =
+      geometry::find_contacts({object.polyhedron.get(), object.X_WB}, environment.placed, tolerances);
+  std::ostringstream text;
+  if (report.status == geometry::ContactStatus::kInterpenetrating) {
+    text << xml_escaped(object.name) << " interpenetrates "
+         << xml_escaped(environment.names[static_cast<std::size_t>(report.penetrated)])
+         << ": no contacts, no relation.";
+    out.panel = "<p class=\"relation\">" + text.str() + "</p>\n";
+    return out;
+  }
+  // Arrows as long as the object is big, so that they show beside it.
+  const double arrow_length = std::max(box_in_world(object).diagonal().norm(), 1e-3);
+  const auto normals = geometry::contact_normals(report.pairs);
+  const geometry::Classification c = geometry::classify(normals, tolerances.angle);
+  out.groups = static_cast<int>(c.directions_W.size());
+  for (std::size_t i = 0; i < report.pairs.size(); ++i) {
+    const geometry::ContactPair& pair = report.pairs[i];
+    const int group = c.group_of_input[i];
+    const char* colour = group_colour(group);
+    json face_triangles = json::array();
+    for (int t : object.polyhedron->faces[static_cast<std::size_t>(pair.face_manipulated)].triangles)
+      for (int k = 0; k < 3; ++k) face_triangles.push_back(object.polyhedron->mesh.triangles[t][k]);
+    out.faces.push_back({{"face", pair.face_manipulated},
+                         {"group", group},
+                         {"colour", colour},
+                         {"triangles", face_triangles}});
+    Eigen::Vector3d middle = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : pair.overlap_W) middle += p;
+    if (!pair.overlap_W.empty()) middle /= static_cast<double>(pair.overlap_W.size());
+    out.arrows.push_back(
+        {{"from", vec(middle)}, {"direction", vec(pair.n_W)}, {"length", arrow_length}, {"colour", colour}});
+    out.contacts.push_back({{"with", environment.names[static_cast<std::size_t>(pair.environment)]},
+                            {"object_face", pair.face_manipulated},
+                            {"with_face", pair.face_environment},
+                            {"normal", vec(pair.n_W)},
+                            {"centre", vec(middle)},
+                            {"group", group}});
+  }
+  const geometry::Dof& dof = c.dof;
+  text << xml_escaped(object.name) << ": relation " << geometry::relation_letter(c.relation) << " (DOF "
+       << dof.maintaining << " maintaining, " << dof.detaching << " detaching, " << dof.constraining
+       << " constraining), " << report.pairs.size() << " contact face pairs in " << c.directions_W.size()
+       << " groups";
+  out.relation = std::string(1, geometry::relation_letter(c.relation));
+  out.svg = gaussian_sphere_svg(c, object.name);
+  out.svg.erase(0, out.svg.find("<svg"));  // inline: no XML declaration
+  out.panel = "<p class=\"relation\">" + text.str() + "</p>\n" + out.svg;
+  return out;
+}
+
+const char* group_colour(int group) {
+  return kGroupColours[static_cast<std::size_t>(group) % std::size(kGroupColours)];
+}
 
 std::string scene_page(const world::World& world, const SceneOptions& options, const nlohmann::json& extra,
                        const std::string& extra_panel, const std::string& extra_script) {
@@ -169,55 +229,12 @@ std::string scene_page(const world::World& world, const SceneOptions& options, c
   json contacts = json::array();
   const int index = options.highlighted.empty() ? -1 : world.index_of(options.highlighted);
   if (index >= 0) {
-    const world::WorldObject& object = world.objects[static_cast<std::size_t>(index)];
-    const world::PlacedEnvironment environment = world::placed_environment(world, object.name);
-    const geometry::ContactReport report = geometry::find_contacts({object.polyhedron.get(), object.X_WB},
-                                                                   environment.placed, options.tolerances);
-    std::ostringstream text;
-    if (report.status == geometry::ContactStatus::kInterpenetrating) {
-      text << xml_escaped(object.name) << " interpenetrates "
-           << xml_escaped(environment.names[static_cast<std::size_t>(report.penetrated)])
-           << ": no contacts, no relation.";
-      panel = "<p class=\"relation\">" + text.str() + "</p>\n";
-    } else {
-      // Arrows as long as the object is big, so that they show beside it.
-      const double arrow_length = std::max(box_in_world(object).diagonal().norm(), 1e-3);
-      const auto normals = geometry::contact_normals(report.pairs);
-      const geometry::Classification c = geometry::classify(normals, options.tolerances.angle);
-      json& faces = objects[static_cast<std::size_t>(index)]["contact_faces"];
-      for (std::size_t i = 0; i < report.pairs.size(); ++i) {
-        const geometry::ContactPair& pair = report.pairs[i];
-        const int group = c.group_of_input[i];
-        const char* colour = kGroupColours[static_cast<std::size_t>(group) % std::size(kGroupColours)];
-        json face_triangles = json::array();
-        for (int t : object.polyhedron->faces[static_cast<std::size_t>(pair.face_manipulated)].triangles)
-          for (int k = 0; k < 3; ++k) face_triangles.push_back(object.polyhedron->mesh.triangles[t][k]);
-        faces.push_back({{"face", pair.face_manipulated},
-                         {"group", group},
-                         {"colour", colour},
-                         {"triangles", face_triangles}});
-        Eigen::Vector3d middle = Eigen::Vector3d::Zero();
-        for (const Eigen::Vector3d& p : pair.overlap_W) middle += p;
-        if (!pair.overlap_W.empty()) middle /= static_cast<double>(pair.overlap_W.size());
-        arrows.push_back({{"from", vec(middle)},
-                          {"direction", vec(pair.n_W)},
-                          {"length", arrow_length},
-                          {"colour", colour}});
-        contacts.push_back({{"with", environment.names[static_cast<std::size_t>(pair.environment)]},
-                            {"object_face", pair.face_manipulated},
-                            {"with_face", pair.face_environment},
-                            {"normal", vec(pair.n_W)},
-                            {"group", group}});
-      }
-      const geometry::Dof& dof = c.dof;
-      text << xml_escaped(object.name) << ": relation " << geometry::relation_letter(c.relation) << " (DOF "
-           << dof.maintaining << " maintaining, " << dof.detaching << " detaching, " << dof.constraining
-           << " constraining), " << report.pairs.size() << " contact face pairs in " << c.directions_W.size()
-           << " groups";
-      std::string svg = gaussian_sphere_svg(c, object.name);
-      svg.erase(0, svg.find("<svg"));  // inline: no XML declaration
-      panel = "<p class=\"relation\">" + text.str() + "</p>\n" + svg;
-    }
+    ObjectContacts found =
+        object_contacts(world, world.objects[static_cast<std::size_t>(index)].name, options.tolerances);
+    objects[static_cast<std::size_t>(index)]["contact_faces"] = std::move(found.faces);
+    arrows = std::move(found.arrows);
+    contacts = std::move(found.contacts);
+    panel = found.panel;
   }
   // The camera frames the whole world, or the highlighted object with room around it (three times its
   // size, so that its neighbours near it show), along the Gaussian sphere's view direction.

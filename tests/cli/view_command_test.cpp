@@ -172,6 +172,39 @@ TEST(ViewCommand, ADemonstrationsPageTakesEachPartFromTheWarehouseToItsPostWorld
     EXPECT_LT((at.at(name) - poses.second).norm(), 1e-6) << name;
 }
 
+// Per task the page shows the Gaussian sphere `apo contacts --svg` writes for its part in the task's post
+// world, and the gripper of the grasp the part is held by.
+TEST(ViewCommand, ADemonstrationsPageShowsEachTasksSphereAsApoContactsWritesItAndItsGripper) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const fs::path out = scratch / "paper.html";
+  ASSERT_EQ(run_apo({"view", kPaper, "--out", out.string()}).exit_code, 0);
+  const std::string html = read_text(out);
+  const json& tasks = scene_json(html)["timeline"]["tasks"];
+  const std::vector<std::string> observations{"before.yaml", "after-castle.yaml", "after-block.yaml",
+                                              "after-stick.yaml"};  // as the demonstration lists them
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const json& task = tasks[i];
+    const std::string object = task["object"];
+    const fs::path svg = scratch / ("task" + std::to_string(i) + ".svg");
+    const auto contacts =
+        run_apo({"contacts", APO_SOURCE_DIR "/examples/paper/" + observations.at(task["observation"]),
+                 "--object", object, "--svg", svg.string()});
+    ASSERT_EQ(contacts.exit_code, 0) << contacts.err;
+    std::string written = read_text(svg);
+    written.erase(0, written.find("<svg"));
+    const std::size_t div = html.find("<div class=\"task-contacts\" data-task=\"" + std::to_string(i) + "\"");
+    ASSERT_NE(div, std::string::npos) << task["instance"];
+    const std::size_t from = html.find("<svg", div);
+    EXPECT_EQ(html.substr(from, written.size()), written) << task["instance"];
+    // Each part is held by a parallel jaw closing across its width: the castle 10 cm, the block 8 cm,
+    // the stick 2 cm (examples/paper/expected/program.json).
+    ASSERT_FALSE(task["gripper"].is_null()) << task["instance"];
+    EXPECT_EQ(task["gripper"]["kind"], "parallel-jaw");
+    const std::map<std::string, double> width{{"castle1", 0.1}, {"block1", 0.08}, {"stick1", 0.02}};
+    EXPECT_DOUBLE_EQ(task["gripper"]["width"].get<double>(), width.at(object)) << task["instance"];
+  }
+}
+
 TEST(ViewCommand, ADemonstrationsPageFromItsOwnProgramIsThePlannedOne) {
   const apo::testing::ScratchFolder scratch("view-command");
   const auto planned = run_apo({"view", kPaper, "--out", (scratch / "planned.html").string()});
@@ -269,6 +302,18 @@ TEST(ViewCommand, InTheBrowserTheHeldPartIsOrangeWhereItsEntryAndGoalPosesProjec
     ASSERT_FALSE(object.is_null());
     const Eigen::Vector3d centre_W = apo::testing::pose_of_matrix(key["X_WB"]) * body_centre(object);
     // The fragment rides on the file URL the browser is given (file:///.../paper.html#t=1).
+    // The part is orange, but where its faces touch another in the task's post world they have their
+    // contact group's colour (the stick's four sides in the block's hole at the goal).
+    std::vector<apo::testing::Rgb> contact_colours;
+    if (!task["contacts"].is_null())
+      for (const json& face : task["contacts"]["faces"])
+        contact_colours.push_back(apo::testing::rgb_of(face["colour"]));
+    const auto part = [&](const apo::testing::Rgb& c) {
+      if (orange(c)) return true;
+      for (const apo::testing::Rgb& contact : contact_colours)
+        if (c.near(contact, 20)) return true;
+      return false;
+    };
     const fs::path page = out.string() + (end ? "#t=1" : "#t=0");
     const auto shot = apo::testing::screenshot(page, width, height);
     const auto magenta = apo::testing::rgb_of("#ff00ff"), white = apo::testing::rgb_of("#ffffff");
@@ -277,7 +322,7 @@ TEST(ViewCommand, InTheBrowserTheHeldPartIsOrangeWhereItsEntryAndGoalPosesProjec
       for (int u = 0; u < width - 360; ++u) {  // left of the panel
         drawn += !shot.at(u, v).near(white, 3);
         errors += shot.at(u, v).near(magenta, 10);
-        lit += orange(shot.at(u, v));
+        lit += part(shot.at(u, v));
       }
     }
     EXPECT_EQ(errors, 0) << "the page had a script error";
@@ -289,7 +334,7 @@ TEST(ViewCommand, InTheBrowserTheHeldPartIsOrangeWhereItsEntryAndGoalPosesProjec
     int around = 0;
     for (int dv = -2; dv <= 2; ++dv)
       for (int du = -2; du <= 2; ++du)
-        around += orange(shot.at(static_cast<int>(p.x()) + du, static_cast<int>(p.y()) + dv));
+        around += part(shot.at(static_cast<int>(p.x()) + du, static_cast<int>(p.y()) + dv));
     EXPECT_GE(around, 13) << task["object"] << " at " << p.transpose();
   }
 }
