@@ -4,11 +4,12 @@
 // and its Gaussian sphere beside the scene (engine/view/scene_html.hpp). The page is written to a
 // temporary beside FILE and renamed, so that a path that cannot be written exits 2 leaving nothing.
 // `apo view WORLD --out FILE.glb`: the extension chooses binary glTF 2.0 instead, one node per object at
-// its pose (engine/view/gltf_export.hpp); `apo view DEMONSTRATION --out FILE.glb` adds the observed
-// motion as an animation, one key frame per observation. `apo view DEMONSTRATION --out FILE.html
-// [--program PROGRAM]`: the robot program (planned first when not given; exit 1 when there is none)
-// animated on a timeline over the demonstration's start scene (engine/view/demonstration_html.hpp); a
-// given program that names an object the demonstration lacks or does not replay exits 2.
+// its pose (engine/view/gltf_export.hpp). `apo view DEMONSTRATION --out FILE.html|FILE.glb [--program
+// PROGRAM]`: the robot program (planned first when not given; exit 1 when there is none) animated on a
+// timeline over the demonstration's start scene (engine/view/demonstration_html.hpp), or in glTF the
+// observed motion as one animation (a key frame per observation) and the program's as another (a key
+// frame per program key frame); a given program that names an object the demonstration lacks or does
+// not replay exits 2.
 #include <cctype>
 #include <filesystem>
 #include <iostream>
@@ -65,69 +66,78 @@ apo::world::World start_world(const apo::planning::Demonstration& demonstration)
   return start;
 }
 
-// A demonstration's HTML page: its program (given, or planned here) on a timeline over its start scene.
-// Exit 1 when planning finds no program, 2 when the given one does not belong to the demonstration.
-void view_demonstration_html(const ViewOptions& options, const apo::pipeline::Model& model,
-                             apo::cli::Context& context) {
-  apo::pipeline::Run run(model);
+// A demonstration with its program: given (which must belong to the demonstration and replay it: exit
+// 2 otherwise) or planned here (exit 1 when planning finds none).
+struct DemonstrationProgram {
   std::optional<apo::pipeline::PlannedDemonstration> planned;
   std::optional<apo::planning::Program> given;
   std::unique_ptr<apo::planning::Demonstration> loaded;
   const apo::planning::Demonstration* demonstration = nullptr;
+  const apo::planning::Program* program = nullptr;  ///< Null when planning found none.
+};
+
+void find_program(const ViewOptions& options, const apo::pipeline::Model& model, DemonstrationProgram& out) {
+  apo::pipeline::Run run(model);
   if (options.program.empty()) {
-    planned.emplace(apo::pipeline::plan(run, options.world));
-    if (!planned->result->found) {
-      std::cout << "no program: " << planned->result->no_answer << "\n";
-      context.exit_code = apo::cli::kNoAnswer;
+    out.planned.emplace(apo::pipeline::plan(run, options.world));
+    out.demonstration = out.planned->demonstration.get();
+    if (!out.planned->result->found) {
+      std::cout << "no program: " << out.planned->result->no_answer << "\n";
       return;
     }
-    demonstration = planned->demonstration.get();
-  } else {
-    loaded = std::make_unique<apo::planning::Demonstration>(
-        apo::planning::load_demonstration(options.world, model.kb(), model.cache()));
-    demonstration = loaded.get();
-    given = apo::planning::load_program(options.program);
+    out.program = &out.planned->result->program;
+    return;
   }
-  const apo::planning::Program& program = given ? *given : planned->result->program;
-  const apo::world::World start = start_world(*demonstration);
-  for (const apo::planning::ProgramTask& task : program.tasks)
+  out.loaded = std::make_unique<apo::planning::Demonstration>(
+      apo::planning::load_demonstration(options.world, model.kb(), model.cache()));
+  out.demonstration = out.loaded.get();
+  out.given = apo::planning::load_program(options.program);
+  out.program = &*out.given;
+  const apo::world::World start = start_world(*out.demonstration);
+  for (const apo::planning::ProgramTask& task : out.program->tasks)
     if (start.index_of(task.object) < 0)
       throw apo::InputError(task.where, "program " + options.program + " task " + task.instance + " moves '" +
-                                            task.object + "', which demonstration " + demonstration->name +
-                                            " does not have");
-  if (given) {
-    const apo::planning::ReplayResult replayed =
-        apo::planning::replay(program, *demonstration, model.parameters());
-    if (!replayed.reproduced)
-      throw apo::InputError({options.program}, "program " + options.program +
-                                                   " does not reproduce demonstration " +
-                                                   demonstration->name + ": " + replayed.reason);
-  }
-  std::vector<std::filesystem::path> inputs = input_files(*demonstration);
-  if (given) inputs.push_back(options.program);
-  apo::pipeline::write_files_atomically(
-      {{options.out, apo::view::demonstration_html(
-                         start, apo::view::program_motion(program, start, model.parameters()),
-                         demonstration->observations, model.parameters().contact, options.world)}},
-      inputs);
+                                            task.object + "', which demonstration " +
+                                            out.demonstration->name + " does not have");
+  const apo::planning::ReplayResult replayed =
+      apo::planning::replay(*out.program, *out.demonstration, model.parameters());
+  if (!replayed.reproduced)
+    throw apo::InputError({options.program}, "program " + options.program +
+                                                 " does not reproduce demonstration " +
+                                                 out.demonstration->name + ": " + replayed.reason);
 }
 
-// A demonstration as binary glTF (its observations as the key frames of one animation) or as an HTML
-// page with its program on a timeline.
+// A demonstration's HTML page (its program on a timeline over its start scene) or binary glTF (its
+// observations as one animation, its program as another). Exit 1 when planning finds no program, 2 when
+// the given one does not belong to the demonstration.
 void view_demonstration(const ViewOptions& options, const apo::pipeline::Model& model,
                         apo::cli::Context& context) {
   if (!options.object.empty())
     throw apo::InputError({},
                           "--object " + options.object + " highlights an object in a world's HTML page only");
-  if (!wants_glb(options.out)) return view_demonstration_html(options, model, context);
-  if (!options.program.empty())
-    throw apo::InputError({},
-                          "--program " + options.program + " is drawn in the HTML page only, not in glTF");
-  const apo::planning::Demonstration demonstration =
-      apo::planning::load_demonstration(options.world, model.kb(), model.cache());
+  DemonstrationProgram found;
+  find_program(options, model, found);
+  if (found.program == nullptr) {
+    context.exit_code = apo::cli::kNoAnswer;
+    return;
+  }
+  const apo::planning::Demonstration& demonstration = *found.demonstration;
+  const apo::world::World start = start_world(demonstration);
+  const std::vector<apo::view::TimelineTask> motion =
+      apo::view::program_motion(*found.program, start, model.parameters());
+  std::vector<std::filesystem::path> inputs = input_files(demonstration);
+  if (found.given) inputs.push_back(options.program);
+  if (wants_glb(options.out)) {
+    apo::pipeline::write_files_atomically(
+        {{options.out,
+          apo::view::worlds_glb(demonstration.observations, &demonstration.warehouse, start, motion)}},
+        inputs);
+    return;
+  }
   apo::pipeline::write_files_atomically(
-      {{options.out, apo::view::worlds_glb(demonstration.observations, &demonstration.warehouse)}},
-      input_files(demonstration));
+      {{options.out, apo::view::demonstration_html(start, motion, demonstration.observations,
+                                                   model.parameters().contact, options.world)}},
+      inputs);
 }
 
 void run_view(const ViewOptions& options, apo::cli::Context& context) {

@@ -146,11 +146,42 @@ std::string glb_bytes(const tinygltf::Model& model) {
   return out.str();
 }
 
+// The program's poses of every object of `start` at each of its key frames, in order.
+std::vector<std::map<std::string, Eigen::Isometry3d>> program_poses(
+    const world::World& start, const std::vector<TimelineTask>& program) {
+  std::map<std::string, Eigen::Isometry3d> X_W;
+  for (const world::WorldObject& object : start.objects) X_W[object.name] = object.X_WB;
+  std::vector<std::map<std::string, Eigen::Isometry3d>> out;
+  for (const TimelineTask& task : program) {
+    APO_DEMAND(X_W.contains(task.object), "task " + task.instance + "'s object is not in the start scene");
+    for (const KeyPose& key : task.keys) {
+      X_W[task.object] = key.X_WB;
+      out.push_back(X_W);
+    }
+  }
+  return out;
+}
+
+std::string glb_of(const std::vector<world::World>& worlds, const world::World* waiting,
+                   const world::World* start, const std::vector<TimelineTask>* program);
+
 }  // namespace
 
 std::string world_glb(const world::World& world) { return worlds_glb({world}, nullptr); }
 
 std::string worlds_glb(const std::vector<world::World>& worlds, const world::World* waiting) {
+  return glb_of(worlds, waiting, nullptr, nullptr);
+}
+
+std::string worlds_glb(const std::vector<world::World>& worlds, const world::World* waiting,
+                       const world::World& start, const std::vector<TimelineTask>& program) {
+  return glb_of(worlds, waiting, &start, &program);
+}
+
+namespace {
+
+std::string glb_of(const std::vector<world::World>& worlds, const world::World* waiting,
+                   const world::World* start, const std::vector<TimelineTask>* program) {
   APO_DEMAND(!worlds.empty(), "no world to export");
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -206,7 +237,7 @@ std::string worlds_glb(const std::vector<world::World>& worlds, const world::Wor
   // The animation: key frame k at k seconds, a channel pair for each object that moves.
   if (worlds.size() > 1) {
     tinygltf::Animation animation;
-    animation.name = "observations";
+    animation.name = kObservationsAnimation;
     std::vector<float> seconds;
     for (std::size_t k = 0; k < worlds.size(); ++k) seconds.push_back(static_cast<float>(k));
     const int times =
@@ -222,8 +253,32 @@ std::string worlds_glb(const std::vector<world::World>& worlds, const world::Wor
     }
     if (!animation.channels.empty()) model.animations.push_back(animation);
   }
+  // The program's animation: key frame g at g seconds, a channel pair for each object it moves.
+  if (program != nullptr) {
+    const auto poses_at = program_poses(*start, *program);
+    tinygltf::Animation animation;
+    animation.name = kProgramAnimation;
+    std::vector<float> seconds;
+    for (std::size_t g = 0; g < poses_at.size(); ++g) seconds.push_back(static_cast<float>(g));
+    if (poses_at.size() > 1) {
+      const int times =
+          buffer.add(seconds, TINYGLTF_TYPE_SCALAR, 1, 0, {0.0}, {static_cast<double>(poses_at.size() - 1)});
+      for (const world::WorldObject* object : objects) {
+        if (!poses_at.front().contains(object->name)) continue;
+        std::vector<Eigen::Isometry3d> poses;
+        for (const auto& at : poses_at) poses.push_back(at.at(object->name));
+        bool moves = false;
+        for (const Eigen::Isometry3d& X_WB : poses)
+          moves = moves || (X_WB.matrix() - poses.front().matrix()).cwiseAbs().maxCoeff() > 1e-12;
+        if (moves) add_motion(buffer, animation, node_of.at(object->name), times, poses);
+      }
+    }
+    if (!animation.channels.empty()) model.animations.push_back(animation);
+  }
   model.buffers[0].name = "apo";
   return glb_bytes(model);
 }
+
+}  // namespace
 
 }  // namespace apo::view

@@ -3,12 +3,14 @@
 // translation and rotation the object's pose X_WB, its mesh the polyhedron's triangles in the object's body
 // frame B (metres; objects of one model share one mesh). A sequence of worlds (a demonstration's
 // observations) adds one animation with a key frame per world, so that the last key frame holds the last
-// world's poses (docs/pictures.md).
+// world's poses; a robot program's motion (program_motion.hpp) adds a second, one key frame per program
+// key frame (docs/pictures.md).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "engine/view/program_motion.hpp"
 #include "engine/world/world.hpp"
 
 namespace apo::view {
@@ -27,5 +29,17 @@ std::string world_glb(const world::World& world);
 /// null) when it is there, else at its pose in the first world that holds it. Objects of one name are
 /// expected to have one model in every world (the first world's mesh is drawn).
 std::string worlds_glb(const std::vector<world::World>& worlds, const world::World* waiting);
+
+/// The names of the two animations of a demonstration's .glb.
+inline constexpr const char* kObservationsAnimation = "observations";
+inline constexpr const char* kProgramAnimation = "program";
+
+/// worlds_glb() with a second animation, "program": the program's motion from the scene `start` (which
+/// holds every object of the worlds and every task's object), key frame g at g seconds the g-th key
+/// frame of the program counting every task's keys in order, holding every moving object's pose then
+/// (the current task's part at its key, the others where the tasks before left them). The objects of
+/// `start` that are in none of the worlds get no node.
+std::string worlds_glb(const std::vector<world::World>& worlds, const world::World* waiting,
+                       const world::World& start, const std::vector<TimelineTask>& program);
 
 }  // namespace apo::view

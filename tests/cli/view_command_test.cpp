@@ -101,7 +101,7 @@ TEST(ViewCommand, ADemonstrationsGlbAnimatesThePartsFromTheWarehouseToThePostWor
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const apo::testing::GlbScene scene = apo::testing::read_glb(read_text(out));
   ASSERT_EQ(scene.order, (std::vector<std::string>{"table", "castle1", "block1", "stick1"}));
-  ASSERT_EQ(scene.animation_count, 1u);
+  ASSERT_EQ(scene.animation_names, (std::vector<std::string>{"observations", "program"}));
   EXPECT_FALSE(scene.nodes.at("table").X_WB_last_key.has_value());  // it never moves
   // As examples/paper/warehouse.yaml and after-stick.yaml write them (no rotation).
   const std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> waiting_and_post{
@@ -124,6 +124,37 @@ TEST(ViewCommand, ADemonstrationsGlbAnimatesThePartsFromTheWarehouseToThePostWor
 
 const std::string kPaper = APO_SOURCE_DIR "/examples/paper/demonstration.yaml";
 const std::string kPaperProgram = APO_SOURCE_DIR "/examples/paper/expected/program.json";
+
+// The program's animation in the .glb: a key frame per key frame of the program (the page's timeline),
+// the last at the post world's poses; planned or given, the same.
+TEST(ViewCommand, ADemonstrationsGlbAnimatesItsProgramToThePostWorldsPoses) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const fs::path planned = scratch / "planned.glb", given = scratch / "given.glb",
+                 page = scratch / "paper.html";
+  ASSERT_EQ(run_apo({"view", kPaper, "--out", planned.string()}).exit_code, 0);
+  ASSERT_EQ(run_apo({"view", kPaper, "--program", kPaperProgram, "--out", given.string()}).exit_code, 0);
+  ASSERT_EQ(run_apo({"view", kPaper, "--out", page.string()}).exit_code, 0);
+  std::size_t keys = 0;
+  const json timeline = apo::testing::html_scene(read_text(page))["timeline"];
+  for (const json& task : timeline["tasks"])
+    keys += task["keys"].size();
+  EXPECT_EQ(read_text(planned), read_text(given));
+  const apo::testing::GlbScene scene = apo::testing::read_glb(read_text(given));
+  ASSERT_EQ(scene.animation_names.size(), 2u);
+  EXPECT_EQ(scene.animation_names[1], "program");
+  EXPECT_FALSE(scene.nodes.at("table").animations.contains("program"));
+  for (const auto& [name, poses] : std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>>{
+           {"castle1", {{0.85, -0.15, 0}, {0.1, 0.05, 0}}},
+           {"block1", {{1.0, 0.15, 0}, {0.1, 0.05, 0.06}}},
+           {"stick1", {{1.15, -0.15, 0}, {0.1, 0.05, 0.07}}}}) {
+    ASSERT_TRUE(scene.nodes.at(name).animations.contains("program")) << name;
+    const apo::testing::GlbKeys& program = scene.nodes.at(name).animations.at("program");
+    EXPECT_EQ(program.count, keys) << name;
+    EXPECT_LT((program.X_WB_first.translation() - poses.first).norm(), 1e-6) << name;
+    EXPECT_LT((program.X_WB_last.translation() - poses.second).norm(), 1e-6) << name;
+    EXPECT_LT((program.X_WB_last.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-6) << name;
+  }
+}
 
 // The paper's parts in the warehouse and after the last observation, as the example's files write them.
 const std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> kPaperWaitingAndPost{
@@ -261,16 +292,12 @@ TEST(ViewCommand, ADemonstrationWithoutAProgramExitsOneSayingWhyAndWritesNothing
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(ViewCommand, AProgramForAWorldOrForGltfExitsTwoAndWritesNothing) {
+TEST(ViewCommand, AProgramForAWorldExitsTwoAndWritesNothing) {
   const apo::testing::ScratchFolder scratch("view-command");
   const auto world =
       run_apo({"view", kCorner, "--program", kPaperProgram, "--out", (scratch / "x.html").string()});
   EXPECT_EQ(world.exit_code, 2);
   EXPECT_NE(world.err.find("needs a demonstration"), std::string::npos) << world.err;
-  const auto glb =
-      run_apo({"view", kPaper, "--program", kPaperProgram, "--out", (scratch / "x.glb").string()});
-  EXPECT_EQ(glb.exit_code, 2);
-  EXPECT_NE(glb.err.find("HTML page only"), std::string::npos) << glb.err;
   EXPECT_TRUE(fs::is_empty(scratch.path()));
 }
 

@@ -1,6 +1,6 @@
 // The tests' reading of a .glb file through assimp, a glTF 2.0 reader independent of the tinygltf that
 // writes it: each named node's transform, its mesh's vertex count and bounding box (in the node's own
-// frame), and the last key frame of its animation channel when it has one. Header-only (assimp).
+// frame), and the first and last key frames of its channel in each animation. Header-only (assimp).
 #pragma once
 
 #include <assimp/postprocess.h>
@@ -16,6 +16,13 @@
 
 namespace apo::testing {
 
+/// A node's channel in one animation.
+struct GlbKeys {
+  Eigen::Isometry3d X_WB_first = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WB_last = Eigen::Isometry3d::Identity();
+  std::size_t count = 0;  ///< Position keys.
+};
+
 /// One node of a glTF scene as assimp reads it.
 struct GlbNode {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< The node's transform (its own, unanimated).
@@ -24,6 +31,9 @@ struct GlbNode {
   std::optional<Eigen::Isometry3d> X_WB_first_key;         ///< Its pose at the animation's first key.
   std::optional<Eigen::Isometry3d> X_WB_last_key;          ///< Its pose at the animation's last key.
   std::size_t key_count = 0;                               ///< Position keys of its channel (0: none).
+  /// The keys of its channel in each animation that moves it, by the animation's name. The fields
+  /// above are those of the first animation.
+  std::map<std::string, GlbKeys> animations;
 };
 
 /// The nodes of a .glb file by name, in file order (`order`). Throws std::runtime_error with assimp's
@@ -32,6 +42,7 @@ struct GlbScene {
   std::map<std::string, GlbNode> nodes;
   std::vector<std::string> order;
   std::size_t animation_count = 0;
+  std::vector<std::string> animation_names;  ///< In file order.
   /// The transform of the parent of the first named node (the identity when it is the root).
   Eigen::Isometry3d X_parent = Eigen::Isometry3d::Identity();
 };
@@ -77,6 +88,7 @@ inline GlbScene read_glb(const std::string& bytes) {
   out.animation_count = scene->mNumAnimations;
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
     const aiAnimation* animation = scene->mAnimations[a];
+    out.animation_names.push_back(animation->mName.C_Str());
     for (unsigned c = 0; c < animation->mNumChannels; ++c) {
       const aiNodeAnim* channel = animation->mChannels[c];
       auto it = out.nodes.find(channel->mNodeName.C_Str());
@@ -89,9 +101,13 @@ inline GlbScene read_glb(const std::string& bytes) {
         X.translation() = Eigen::Vector3d(p.x, p.y, p.z);
         return X;
       };
-      it->second.X_WB_first_key = key(0, 0);
-      it->second.X_WB_last_key = key(channel->mNumPositionKeys - 1, channel->mNumRotationKeys - 1);
-      it->second.key_count = channel->mNumPositionKeys;
+      const GlbKeys keys{key(0, 0), key(channel->mNumPositionKeys - 1, channel->mNumRotationKeys - 1),
+                         channel->mNumPositionKeys};
+      it->second.animations[animation->mName.C_Str()] = keys;
+      if (a != 0) continue;
+      it->second.X_WB_first_key = keys.X_WB_first;
+      it->second.X_WB_last_key = keys.X_WB_last;
+      it->second.key_count = keys.count;
     }
   }
   return out;

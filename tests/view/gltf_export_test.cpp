@@ -138,4 +138,39 @@ TEST(GltfExport, TheLastKeyFrameHoldsTheLastWorldsPosesAndOnlyMovingPartsAreAnim
   }
 }
 
+// A program of two tasks over the start scene (the first world and the warehouse): the cube carried in
+// three key frames, then the ell in two. The "program" animation has five key frames, the last at the
+// tasks' last poses; the slab, which no task moves, has no channel in it.
+TEST(GltfExport, AProgramsAnimationHasAKeyFramePerProgramKeyFrameEndingAtItsLastPoses) {
+  std::mt19937 random(5);
+  const apo::world::World full = random_world(random);
+  apo::world::World first;
+  first.objects = {full.objects[0]};
+  apo::world::World start = first;
+  start.objects.push_back(object_of("ell", kL, random_pose(random)));
+  start.objects.push_back(object_of("cube", kCube, random_pose(random)));
+  const auto task = [&](const char* object, std::vector<Isometry3d> poses) {
+    apo::view::TimelineTask t;
+    t.instance = std::string(object) + "#1";
+    t.object = object;
+    for (const Isometry3d& X : poses) t.keys.push_back({"move", X, true, std::nullopt});
+    return t;
+  };
+  const Isometry3d cube_end = full.find("cube")->X_WB, ell_end = full.find("ell")->X_WB;
+  const std::vector<apo::view::TimelineTask> program{
+      task("cube", {start.find("cube")->X_WB, random_pose(random), cube_end}),
+      task("ell", {start.find("ell")->X_WB, ell_end})};
+  const apo::testing::GlbScene scene =
+      apo::testing::read_glb(apo::view::worlds_glb({first, full}, &start, start, program));
+  ASSERT_EQ(scene.animation_names, (std::vector<std::string>{"observations", "program"}));
+  EXPECT_FALSE(scene.nodes.at("slab").animations.contains("program"));
+  for (const auto& [name, end] : {std::pair<std::string, Isometry3d>{"cube", cube_end}, {"ell", ell_end}}) {
+    ASSERT_TRUE(scene.nodes.at(name).animations.contains("program")) << name;
+    const apo::testing::GlbKeys& keys = scene.nodes.at(name).animations.at("program");
+    EXPECT_EQ(keys.count, 5u) << name;
+    EXPECT_LT(pose_distance(keys.X_WB_first, start.find(name)->X_WB), kMetre) << name;
+    EXPECT_LT(pose_distance(keys.X_WB_last, end), kMetre) << name;
+  }
+}
+
 }  // namespace
