@@ -69,7 +69,7 @@ constexpr const char* kTimelineScript = R"js(
         fingers.push({mesh: box, side: side});
       }
     }
-    window.apoScene.add(group);
+    window.apoView.scene.add(group);
     return {group: group, fingers: fingers, data: g};
   });
   function open_to(gripper, opening) {
@@ -95,7 +95,7 @@ constexpr const char* kTimelineScript = R"js(
     }
     faces.visible = arrows.visible = false;
     window.apoObjects[task.object].group.add(faces);
-    window.apoScene.add(arrows);
+    window.apoView.scene.add(arrows);
     return {faces: faces, arrows: arrows};
   });
   const spheres = document.querySelectorAll('.task-contacts');

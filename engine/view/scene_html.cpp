@@ -115,7 +115,8 @@ window.addEventListener('error', function () { document.body.classList.add('scri
   }
   window.addEventListener('resize', resize);
   resize();
-  window.apoScene = scene;
+  // For the scripts after this one (the timeline's, a benchmark's): what draws the page.
+  window.apoView = {renderer: renderer, scene: scene, camera: camera, controls: controls};
   (function loop() { requestAnimationFrame(loop); controls.update(); draw(); })();
   document.body.dataset.ready = 'yes';
 })();

@@ -136,8 +136,7 @@ TEST(ViewCommand, ADemonstrationsGlbAnimatesItsProgramToThePostWorldsPoses) {
   ASSERT_EQ(run_apo({"view", kPaper, "--out", page.string()}).exit_code, 0);
   std::size_t keys = 0;
   const json timeline = apo::testing::html_scene(read_text(page))["timeline"];
-  for (const json& task : timeline["tasks"])
-    keys += task["keys"].size();
+  for (const json& task : timeline["tasks"]) keys += task["keys"].size();
   EXPECT_EQ(read_text(planned), read_text(given));
   const apo::testing::GlbScene scene = apo::testing::read_glb(read_text(given));
   ASSERT_EQ(scene.animation_names.size(), 2u);
@@ -364,6 +363,39 @@ TEST(ViewCommand, InTheBrowserTheHeldPartIsOrangeWhereItsEntryAndGoalPosesProjec
         around += part(shot.at(static_cast<int>(p.x()) + du, static_cast<int>(p.y()) + dv));
     EXPECT_GE(around, 13) << task["object"] << " at " << p.transpose();
   }
+}
+
+// The 38-block wall of shared/realdata (compas_assembly's, the meshes read where they are): its page
+// loads without a script error and draws the wall. How fast it draws is bench/view/frame_time.sh's.
+TEST(ViewCommand, TheCompasWallsPageLoadsWithoutAScriptErrorAndIsNotBlank) {
+  const fs::path wall = fs::path(APO_REALDATA_DIR) / "compas-wall";
+  if (!fs::is_directory(wall)) GTEST_SKIP() << "no " << wall.string();
+  if (apo::testing::chromium_binary().empty()) GTEST_SKIP() << "no chromium installed (scripts/setup.sh)";
+  const apo::testing::ScratchFolder scratch("view-command");
+  std::string world = "world: compas-wall\nobjects:\n";
+  std::set<fs::path> meshes;
+  for (const auto& entry : fs::directory_iterator(wall))
+    if (entry.path().extension() == ".obj") meshes.insert(entry.path());
+  ASSERT_EQ(meshes.size(), 38u);
+  for (const fs::path& mesh : meshes)
+    world += "  - {name: " + mesh.stem().string() + ", mesh: " + fs::absolute(mesh).string() +
+             ", pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n";
+  const fs::path file = scratch.write("wall.yaml", world), out = scratch / "wall.html";
+  const auto r = run_apo({"view", file.string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(scene_json(read_text(out))["objects"].size(), 38u);
+  const int width = 1000, height = 700;
+  const auto shot = apo::testing::screenshot(out, width, height);
+  const auto magenta = apo::testing::rgb_of("#ff00ff"), white = apo::testing::rgb_of("#ffffff");
+  int drawn = 0, errors = 0;
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width - 360; ++u) {  // left of the panel
+      drawn += !shot.at(u, v).near(white, 3);
+      errors += shot.at(u, v).near(magenta, 10);
+    }
+  }
+  EXPECT_EQ(errors, 0) << "the page had a script error";
+  EXPECT_GT(drawn, 20000) << "the wall is not drawn";
 }
 
 TEST(ViewCommand, HighlightingAnObjectInGltfExitsTwoAndWritesNothing) {
