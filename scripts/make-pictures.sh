@@ -34,3 +34,10 @@ chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --d
   --disable-component-update --disable-sync --hide-scrollbars --force-device-scale-factor=1 \
   --enable-unsafe-swiftshader --user-data-dir="$work/profile" --window-size=1100,640 \
   --screenshot="$out/view-corner.png" "file://$work/view.html" > /dev/null 2>&1
+# The paper demonstration's program on its timeline, as the block comes down onto the castle (#t=0.56):
+# the block held by the gripper (yellow), its contact with the castle and its sphere as it will sit.
+"$apo" view examples/paper/demonstration.yaml --out "$work/paper.html"
+chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
+  --disable-component-update --disable-sync --hide-scrollbars --force-device-scale-factor=1 \
+  --enable-unsafe-swiftshader --user-data-dir="$work/profile" --window-size=1100,640 \
+  --screenshot="$out/view-paper-timeline.png" "file://$work/paper.html#t=0.56" > /dev/null 2>&1
