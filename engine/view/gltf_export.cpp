@@ -10,6 +10,8 @@
 #include <type_traits>
 
 #include "engine/core/demand.hpp"
+#include "engine/demons/finger_check.hpp"
+#include "engine/geometry/angle.hpp"
 
 namespace apo::view {
 namespace {
@@ -54,13 +56,13 @@ class BufferWriter {
   tinygltf::Model& model_;
 };
 
-// The mesh of a polyhedron: its vertices (float, as glTF requires) and triangles, one primitive.
-int add_mesh(tinygltf::Model& model, BufferWriter& buffer, const geometry::Polyhedron& polyhedron,
-             const std::string& name) {
+// A mesh of one primitive: `vertices` (float, as glTF requires) and `triangles`, in `material`.
+int add_triangles(tinygltf::Model& model, BufferWriter& buffer, const std::vector<Eigen::Vector3d>& vertices,
+                  const std::vector<Eigen::Vector3i>& triangles, const std::string& name, int material) {
   std::vector<float> positions;
   std::vector<double> min(3, 0.0), max(3, 0.0);
-  for (std::size_t i = 0; i < polyhedron.mesh.vertices_B.size(); ++i) {
-    const Eigen::Vector3f p_B = polyhedron.mesh.vertices_B[i].cast<float>();
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const Eigen::Vector3f p_B = vertices[i].cast<float>();
     for (int a = 0; a < 3; ++a) {
       positions.push_back(p_B[a]);
       // The bounds of the floats actually stored, as the specification asks.
@@ -69,20 +71,74 @@ int add_mesh(tinygltf::Model& model, BufferWriter& buffer, const geometry::Polyh
     }
   }
   std::vector<std::uint32_t> indices;
-  for (const Eigen::Vector3i& t : polyhedron.mesh.triangles)
+  for (const Eigen::Vector3i& t : triangles)
     for (int a = 0; a < 3; ++a) indices.push_back(static_cast<std::uint32_t>(t[a]));
 
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] =
       buffer.add(positions, TINYGLTF_TYPE_VEC3, 3, kArrayBuffer, std::move(min), std::move(max));
   primitive.indices = buffer.add(indices, TINYGLTF_TYPE_SCALAR, 1, kElementArrayBuffer);
-  primitive.material = 0;
+  primitive.material = material;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh mesh;
   mesh.name = name;
   mesh.primitives.push_back(primitive);
   model.meshes.push_back(mesh);
   return static_cast<int>(model.meshes.size()) - 1;
+}
+
+// The mesh of a polyhedron: its triangles in its body frame, in the parts' material (0).
+int add_mesh(tinygltf::Model& model, BufferWriter& buffer, const geometry::Polyhedron& polyhedron,
+             const std::string& name) {
+  return add_triangles(model, buffer, polyhedron.mesh.vertices_B, polyhedron.mesh.triangles, name, 0);
+}
+
+// A box of `size` centred at `centre` (axes those of the frame), appended to a mesh.
+void add_box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size,
+             std::vector<Eigen::Vector3d>& vertices, std::vector<Eigen::Vector3i>& triangles) {
+  const int first = static_cast<int>(vertices.size());
+  for (int i = 0; i < 8; ++i)
+    vertices.push_back(centre + 0.5 * Eigen::Vector3d((i & 1) ? size.x() : -size.x(),
+                                                      (i & 2) ? size.y() : -size.y(),
+                                                      (i & 4) ? size.z() : -size.z()));
+  // Two triangles per side, corners by their bits (x 1, y 2, z 4).
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    triangles.emplace_back(first + q[0], first + q[1], first + q[2]);
+    triangles.emplace_back(first + q[0], first + q[2], first + q[3]);
+  }
+}
+
+// The gripper's shape in its grasp frame G as replay checks it for collision (demons/finger_check.hpp):
+// a parallel jaw's two finger boxes closed on the part at the grasp's width, or a suction cup and stem
+// as one cylinder (32 sides) on the approach axis from the cup's lip above the face back to the robot.
+void gripper_shape(const TimelineGripper& g, std::vector<Eigen::Vector3d>& vertices,
+                   std::vector<Eigen::Vector3i>& triangles) {
+  if (g.kind == recognition::GripperKind::kSuction) {
+    constexpr int kSides = 32;
+    const double near = -demons::kCupLip, far = -(demons::kCupLip + g.cup.stem_length);
+    for (int i = 0; i < kSides; ++i) {
+      const double a = 2.0 * geometry::kPi * i / kSides;
+      vertices.emplace_back(g.cup.radius * std::cos(a), g.cup.radius * std::sin(a), near);
+      vertices.emplace_back(g.cup.radius * std::cos(a), g.cup.radius * std::sin(a), far);
+    }
+    vertices.emplace_back(0, 0, near);
+    vertices.emplace_back(0, 0, far);
+    const int centre_near = 2 * kSides, centre_far = 2 * kSides + 1;
+    for (int i = 0; i < kSides; ++i) {
+      const int j = (i + 1) % kSides;
+      triangles.emplace_back(2 * i, 2 * j, 2 * j + 1);
+      triangles.emplace_back(2 * i, 2 * j + 1, 2 * i + 1);
+      triangles.emplace_back(centre_near, 2 * j, 2 * i);
+      triangles.emplace_back(centre_far, 2 * i + 1, 2 * j + 1);
+    }
+    return;
+  }
+  const recognition::FingerGeometry& f = g.fingers;
+  for (const double side : {1.0, -1.0})
+    add_box({side * (0.5 * g.width + 0.5 * f.depth), 0.0, 0.5 * f.depth - 0.5 * f.length},
+            {f.depth, f.width, f.length}, vertices, triangles);
 }
 
 // glTF's rotation is a unit quaternion (x, y, z, w).
@@ -138,6 +194,24 @@ void add_motion(BufferWriter& buffer, tinygltf::Animation& animation, int node, 
   channel(rotations, TINYGLTF_TYPE_VEC4, 4, "rotation");
 }
 
+// A step channel of node `node`'s scale: 1 at the times `shown` holds, 0 at the others.
+void add_visibility(BufferWriter& buffer, tinygltf::Animation& animation, int node, int times,
+                    const std::vector<bool>& shown) {
+  std::vector<float> scales;
+  for (const bool on : shown)
+    for (int a = 0; a < 3; ++a) scales.push_back(on ? 1.0f : 0.0f);
+  tinygltf::AnimationSampler sampler;
+  sampler.input = times;
+  sampler.output = buffer.add(scales, TINYGLTF_TYPE_VEC3, 3, 0);
+  sampler.interpolation = "STEP";
+  animation.samplers.push_back(sampler);
+  tinygltf::AnimationChannel c;
+  c.sampler = static_cast<int>(animation.samplers.size()) - 1;
+  c.target_node = node;
+  c.target_path = "scale";
+  animation.channels.push_back(c);
+}
+
 std::string glb_bytes(const tinygltf::Model& model) {
   tinygltf::TinyGLTF writer;
   std::ostringstream out;
@@ -179,6 +253,83 @@ std::string worlds_glb(const std::vector<world::World>& worlds, const world::Wor
 }
 
 namespace {
+
+// The program's grippers: one node per grasp held (a task's part and its grasp: the castle's top-x, held
+// from its grasp to its release through three tasks, is one node), named "gripper PART GRASP", a child of
+// the root, yellow, its mesh gripper_shape() in G. In the program's animation it follows X_WG at every key
+// frame of its tasks and holds still elsewhere, shown (scale 1) at its tasks' key frames only (scale 0,
+// stepped, elsewhere and in the unanimated scene).
+void add_grippers(tinygltf::Model& model, BufferWriter& buffer, tinygltf::Animation& animation, int times,
+                  const std::vector<TimelineTask>& program) {
+  std::size_t count = 0;
+  for (const TimelineTask& task : program) count += task.keys.size();
+  std::map<std::string, int> node_of;  // by node name
+  std::map<int, std::vector<std::optional<Eigen::Isometry3d>>> poses;
+  std::size_t g = 0;
+  for (const TimelineTask& task : program) {
+    if (!task.gripper) {
+      g += task.keys.size();
+      continue;
+    }
+    const std::string name = "gripper " + task.object + " " + task.gripper->grasp;
+    auto [it, added] = node_of.emplace(name, -1);
+    if (added) {
+      if (model.materials.size() < 2) {
+        tinygltf::Material yellow;
+        yellow.name = "apo-gripper";
+        yellow.pbrMetallicRoughness.baseColorFactor = {0.85, 0.85, 0.0, 1.0};
+        yellow.pbrMetallicRoughness.metallicFactor = 0.0;
+        yellow.pbrMetallicRoughness.roughnessFactor = 0.6;
+        yellow.doubleSided = true;
+        model.materials.push_back(yellow);
+      }
+      std::vector<Eigen::Vector3d> vertices;
+      std::vector<Eigen::Vector3i> triangles;
+      gripper_shape(*task.gripper, vertices, triangles);
+      tinygltf::Node node;
+      node.name = name;
+      node.mesh = add_triangles(model, buffer, vertices, triangles, name, 1);
+      node.scale = {0.0, 0.0, 0.0};
+      model.nodes.push_back(node);
+      it->second = static_cast<int>(model.nodes.size()) - 1;
+      model.nodes[0].children.push_back(it->second);
+      poses[it->second].assign(count, std::nullopt);
+    }
+    for (const KeyPose& key : task.keys) {
+      APO_DEMAND(key.X_WG.has_value(), "a key of a task with a gripper has no gripper pose");
+      poses[it->second][g++] = key.X_WG;
+    }
+  }
+  for (auto& [node, at] : poses) {
+    // Still where it was before its first key frame and after its last.
+    std::optional<Eigen::Isometry3d> previous;
+    for (auto& X : at) {
+      if (X)
+        previous = X;
+      else
+        X = previous;
+    }
+    for (auto it = at.rbegin(); it != at.rend(); ++it) {
+      if (*it)
+        previous = *it;
+      else
+        *it = previous;
+    }
+    std::vector<Eigen::Isometry3d> filled;
+    std::vector<bool> shown;
+    std::size_t k = 0;
+    for (const TimelineTask& task : program) {
+      const bool mine =
+          task.gripper && node_of.at("gripper " + task.object + " " + task.gripper->grasp) == node;
+      for (std::size_t i = 0; i < task.keys.size(); ++i, ++k) {
+        filled.push_back(*at[k]);
+        shown.push_back(mine);
+      }
+    }
+    add_motion(buffer, animation, node, times, filled);
+    add_visibility(buffer, animation, node, times, shown);
+  }
+}
 
 std::string glb_of(const std::vector<world::World>& worlds, const world::World* waiting,
                    const world::World* start, const std::vector<TimelineTask>* program) {
@@ -272,6 +423,7 @@ std::string glb_of(const std::vector<world::World>& worlds, const world::World* 
           moves = moves || (X_WB.matrix() - poses.front().matrix()).cwiseAbs().maxCoeff() > 1e-12;
         if (moves) add_motion(buffer, animation, node_of.at(object->name), times, poses);
       }
+      add_grippers(model, buffer, animation, times, *program);
     }
     if (!animation.channels.empty()) model.animations.push_back(animation);
   }

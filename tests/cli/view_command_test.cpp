@@ -100,7 +100,10 @@ TEST(ViewCommand, ADemonstrationsGlbAnimatesThePartsFromTheWarehouseToThePostWor
       run_apo({"view", APO_SOURCE_DIR "/examples/paper/demonstration.yaml", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const apo::testing::GlbScene scene = apo::testing::read_glb(read_text(out));
-  ASSERT_EQ(scene.order, (std::vector<std::string>{"table", "castle1", "block1", "stick1"}));
+  // The parts, then a gripper node per grasp the program holds (docs/pictures.md).
+  ASSERT_EQ(scene.order,
+            (std::vector<std::string>{"table", "castle1", "block1", "stick1", "gripper castle1 top-x",
+                                      "gripper block1 top-x", "gripper stick1 top-x"}));
   ASSERT_EQ(scene.animation_names, (std::vector<std::string>{"observations", "program"}));
   EXPECT_FALSE(scene.nodes.at("table").X_WB_last_key.has_value());  // it never moves
   // As examples/paper/warehouse.yaml and after-stick.yaml write them (no rotation).

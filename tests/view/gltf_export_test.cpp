@@ -139,8 +139,8 @@ TEST(GltfExport, TheLastKeyFrameHoldsTheLastWorldsPosesAndOnlyMovingPartsAreAnim
 }
 
 // A program of two tasks over the start scene (the first world and the warehouse): the cube carried in
-// three key frames, then the ell in two. The "program" animation has five key frames, the last at the
-// tasks' last poses; the slab, which no task moves, has no channel in it.
+// three key frames by a gripper, then the ell in two. The "program" animation has five key frames, the
+// last at the tasks' last poses; the slab, which no task moves, has no channel in it.
 TEST(GltfExport, AProgramsAnimationHasAKeyFramePerProgramKeyFrameEndingAtItsLastPoses) {
   std::mt19937 random(5);
   const apo::world::World full = random_world(random);
@@ -157,9 +157,16 @@ TEST(GltfExport, AProgramsAnimationHasAKeyFramePerProgramKeyFrameEndingAtItsLast
     return t;
   };
   const Isometry3d cube_end = full.find("cube")->X_WB, ell_end = full.find("ell")->X_WB;
-  const std::vector<apo::view::TimelineTask> program{
+  std::vector<apo::view::TimelineTask> program{
       task("cube", {start.find("cube")->X_WB, random_pose(random), cube_end}),
       task("ell", {start.find("ell")->X_WB, ell_end})};
+  // The cube is held by a parallel jaw 2 cm wide: the gripper follows it.
+  apo::view::TimelineGripper jaw;
+  jaw.grasp = "top";
+  jaw.X_BG = random_pose(random);
+  jaw.width = 0.02;
+  program[0].gripper = jaw;
+  for (apo::view::KeyPose& key : program[0].keys) key.X_WG = key.X_WB * jaw.X_BG;
   const apo::testing::GlbScene scene =
       apo::testing::read_glb(apo::view::worlds_glb({first, full}, &start, start, program));
   ASSERT_EQ(scene.animation_names, (std::vector<std::string>{"observations", "program"}));
@@ -171,6 +178,21 @@ TEST(GltfExport, AProgramsAnimationHasAKeyFramePerProgramKeyFrameEndingAtItsLast
     EXPECT_LT(pose_distance(keys.X_WB_first, start.find(name)->X_WB), kMetre) << name;
     EXPECT_LT(pose_distance(keys.X_WB_last, end), kMetre) << name;
   }
+  // The gripper node: at X_WG through the cube's three keys, then still while the ell moves; its mesh
+  // the two finger boxes of demons/finger_check.hpp at the grasp's width (depth along x, width along y,
+  // length back along the approach from half a depth beyond the grasp point).
+  ASSERT_TRUE(scene.nodes.contains("gripper cube top"));
+  const apo::testing::GlbNode& gripper = scene.nodes.at("gripper cube top");
+  ASSERT_TRUE(gripper.animations.contains("program"));
+  const apo::testing::GlbKeys& keys = gripper.animations.at("program");
+  EXPECT_EQ(keys.count, 5u);
+  EXPECT_LT(pose_distance(keys.X_WB_first, start.find("cube")->X_WB * jaw.X_BG), kMetre);
+  EXPECT_LT(pose_distance(keys.X_WB_last, cube_end * jaw.X_BG), kMetre);
+  const apo::recognition::FingerGeometry f;
+  EXPECT_LT(
+      (gripper.box_B.min() - Vector3d(-(0.01 + f.depth), -0.5 * f.width, 0.5 * f.depth - f.length)).norm(),
+      1e-6);
+  EXPECT_LT((gripper.box_B.max() - Vector3d(0.01 + f.depth, 0.5 * f.width, 0.5 * f.depth)).norm(), 1e-6);
 }
 
 }  // namespace
