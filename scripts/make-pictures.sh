@@ -21,6 +21,13 @@ shoot() {
     --user-data-dir="$work/profile" --window-size="$(size "$1")" --screenshot="$2" "file://$(realpath "$1")" \
     > /dev/null 2>&1
 }
+# A 3-D page (WebGL on SwiftShader) at 1100 x 640.
+shoot_page() {
+  chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
+    --disable-component-update --disable-sync --hide-scrollbars --force-device-scale-factor=1 \
+    --enable-unsafe-swiftshader --user-data-dir="$work/profile" --window-size=1100,640 --screenshot="$2" "$1" \
+    > /dev/null 2>&1
+}
 
 "$apo" contacts examples/corner/after.yaml --object cube1 --svg "$work/sphere.svg" > /dev/null
 shoot "$work/sphere.svg" "$out/gaussian-sphere-corner.png"
@@ -30,12 +37,14 @@ shoot "$work/recognize.svg" "$out/recognize-channel.png"
 "$apo" kb graph --svg "$work/graph.svg"
 shoot "$work/graph.svg" "$out/procedure-graph.png"
 "$apo" view examples/corner/after.yaml --object cube1 --out "$work/view.html"
-chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
-  --disable-component-update --disable-sync --hide-scrollbars --force-device-scale-factor=1 \
-  --enable-unsafe-swiftshader --user-data-dir="$work/profile" --window-size=1100,640 \
-  --screenshot="$out/view-corner.png" "file://$work/view.html" > /dev/null 2>&1
+shoot_page "file://$work/view.html" "$out/view-corner.png"
 
 # What `apo observe --debug-images` saw of the paper's block (task 2): its fitted silhouette over the depth.
 "$apo" sense examples/paper/demonstration.yaml --out "$work/capture" > /dev/null
 "$apo" observe "$work/capture/capture.yaml" --out "$work/observed" --debug-images > /dev/null
 cp "$work/observed/debug/task-0002-silhouette.png" "$out/observe-silhouette-block.png"
+
+# The paper demonstration's program on its timeline, as the block comes down onto the castle (#t=0.56):
+# the block held by the gripper (yellow), its contact with the castle and its sphere as it will sit.
+"$apo" view examples/paper/demonstration.yaml --out "$work/paper.html"
+shoot_page "file://$work/paper.html#t=0.56" "$out/view-paper-timeline.png"

@@ -4,18 +4,17 @@
 // and its Gaussian sphere beside the scene (engine/view/scene_html.hpp). The page is written to a
 // temporary beside FILE and renamed, so that a path that cannot be written exits 2 leaving nothing.
 // `apo view WORLD --out FILE.glb`: the extension chooses binary glTF 2.0 instead, one node per object at
-// its pose (engine/view/gltf_export.hpp); `apo view DEMONSTRATION --out FILE.glb` adds the observed
-// motion as an animation, one key frame per observation. `apo view DEMONSTRATION --out FILE.html
-// [--program PROGRAM]`: the robot program (planned first when not given; exit 1 when there is none)
-// animated on a timeline over the demonstration's start scene (engine/view/demonstration_html.hpp); a
-// given program that names an object the demonstration lacks or does not replay exits 2.
+// its pose (engine/view/gltf_export.hpp). `apo view DEMONSTRATION --out FILE.html|FILE.glb [--program
+// PROGRAM]`: the robot program (planned first when not given; exit 1 when there is none) animated on a
+// timeline over the demonstration's start scene (engine/view/demonstration_html.hpp), or in glTF the
+// observed motion as one animation (a key frame per observation) and the program's as another (a key
+// frame per program key frame); a given program that names an object the demonstration lacks or does
+// not replay exits 2.
 #include <cctype>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <optional>
-#include <variant>
 
 #include "engine/cli/command.hpp"
 #include "engine/pipeline/model.hpp"
@@ -29,6 +28,7 @@
 #include "engine/recognition/parameters.hpp"
 #include "engine/view/demonstration_html.hpp"
 #include "engine/view/gltf_export.hpp"
+#include "engine/view/program_motion.hpp"
 #include "engine/view/scene_html.hpp"
 #include "engine/world/kb_models.hpp"
 #include "engine/world/world_file.hpp"
@@ -66,125 +66,78 @@ apo::world::World start_world(const apo::planning::Demonstration& demonstration)
   return start;
 }
 
-// A slot of a task that names a relation ("S"), or "?" when the program does not say.
-std::string relation_slot(const apo::planning::ProgramTask& task, const char* slot) {
-  return task.slots.contains(slot) && task.slots[slot].is_string() ? task.slots[slot].get<std::string>()
-                                                                   : "?";
-}
-
-// The program as the timeline's key frames: each command's end pose of the held part, read from the
-// command itself (a move's via and to poses, an align's or insert's to). A guarded move stops at a
-// contact its command does not hold: it ends where the next motion of its task starts (an insert's
-// from) or aims (an align's to). The replay that checked the program (before this) proved these poses
-// are reached.
-std::vector<apo::view::TimelineTask> timeline_of(const apo::planning::Program& program,
-                                                 const apo::world::World& start) {
-  using apo::view::KeyPose;
-  std::map<std::string, Eigen::Isometry3d> X_W;  // every object's current pose
-  for (const apo::world::WorldObject& object : start.objects) X_W[object.name] = object.X_WB;
-  std::vector<apo::view::TimelineTask> tasks;
-  for (const apo::planning::ProgramTask& t : program.tasks) {
-    apo::view::TimelineTask task;
-    task.instance = t.instance;
-    task.task_model = t.task_model;
-    task.transition = relation_slot(t, "start-relation") + " -> " + relation_slot(t, "end-relation");
-    task.object = t.object;
-    Eigen::Isometry3d X = X_W.at(t.object);
-    task.keys.push_back({"start", X});
-    for (std::size_t i = 0; i < t.commands.size(); ++i) {
-      const auto& motion = t.commands[i].motion;
-      const std::string name = t.commands[i].name();
-      if (const auto* move = std::get_if<apo::planning::MoveCommand>(&motion)) {
-        if (move->X_WB_via)
-          for (const Eigen::Isometry3d& via : *move->X_WB_via) task.keys.push_back({"move via", via});
-        X = move->X_WB_to;
-      } else if (std::get_if<apo::planning::GuardedMoveCommand>(&motion)) {
-        for (std::size_t j = i + 1; j < t.commands.size(); ++j) {
-          const auto& next = t.commands[j].motion;
-          if (const auto* insert = std::get_if<apo::planning::InsertCommand>(&next)) {
-            X = insert->X_WB_from;
-            break;
-          }
-          if (const auto* align = std::get_if<apo::planning::AlignCommand>(&next)) {
-            X = align->X_WB_to;
-            break;
-          }
-        }
-      } else if (const auto* align = std::get_if<apo::planning::AlignCommand>(&motion)) {
-        X = align->X_WB_to;
-      } else if (const auto* insert = std::get_if<apo::planning::InsertCommand>(&motion)) {
-        task.keys.push_back({"insert from", insert->X_WB_from});
-        X = insert->X_WB_to;
-      }
-      task.keys.push_back({name, X});
-    }
-    X_W[t.object] = X;
-    tasks.push_back(std::move(task));
-  }
-  return tasks;
-}
-
-// A demonstration's HTML page: its program (given, or planned here) on a timeline over its start scene.
-// Exit 1 when planning finds no program, 2 when the given one does not belong to the demonstration.
-void view_demonstration_html(const ViewOptions& options, const apo::pipeline::Model& model,
-                             apo::cli::Context& context) {
-  apo::pipeline::Run run(model);
+// A demonstration with its program: given (which must belong to the demonstration and replay it: exit
+// 2 otherwise) or planned here (exit 1 when planning finds none).
+struct DemonstrationProgram {
   std::optional<apo::pipeline::PlannedDemonstration> planned;
   std::optional<apo::planning::Program> given;
   std::unique_ptr<apo::planning::Demonstration> loaded;
   const apo::planning::Demonstration* demonstration = nullptr;
+  const apo::planning::Program* program = nullptr;  ///< Null when planning found none.
+};
+
+void find_program(const ViewOptions& options, const apo::pipeline::Model& model, DemonstrationProgram& out) {
+  apo::pipeline::Run run(model);
   if (options.program.empty()) {
-    planned.emplace(apo::pipeline::plan(run, options.world));
-    if (!planned->result->found) {
-      std::cout << "no program: " << planned->result->no_answer << "\n";
-      context.exit_code = apo::cli::kNoAnswer;
+    out.planned.emplace(apo::pipeline::plan(run, options.world));
+    out.demonstration = out.planned->demonstration.get();
+    if (!out.planned->result->found) {
+      std::cout << "no program: " << out.planned->result->no_answer << "\n";
       return;
     }
-    demonstration = planned->demonstration.get();
-  } else {
-    loaded = std::make_unique<apo::planning::Demonstration>(
-        apo::planning::load_demonstration(options.world, model.kb(), model.cache()));
-    demonstration = loaded.get();
-    given = apo::planning::load_program(options.program);
+    out.program = &out.planned->result->program;
+    return;
   }
-  const apo::planning::Program& program = given ? *given : planned->result->program;
-  const apo::world::World start = start_world(*demonstration);
-  for (const apo::planning::ProgramTask& task : program.tasks)
+  out.loaded = std::make_unique<apo::planning::Demonstration>(
+      apo::planning::load_demonstration(options.world, model.kb(), model.cache()));
+  out.demonstration = out.loaded.get();
+  out.given = apo::planning::load_program(options.program);
+  out.program = &*out.given;
+  const apo::world::World start = start_world(*out.demonstration);
+  for (const apo::planning::ProgramTask& task : out.program->tasks)
     if (start.index_of(task.object) < 0)
       throw apo::InputError(task.where, "program " + options.program + " task " + task.instance + " moves '" +
-                                            task.object + "', which demonstration " + demonstration->name +
-                                            " does not have");
-  if (given) {
-    const apo::planning::ReplayResult replayed =
-        apo::planning::replay(program, *demonstration, model.parameters());
-    if (!replayed.reproduced)
-      throw apo::InputError({options.program}, "program " + options.program +
-                                                   " does not reproduce demonstration " +
-                                                   demonstration->name + ": " + replayed.reason);
-  }
-  std::vector<std::filesystem::path> inputs = input_files(*demonstration);
-  if (given) inputs.push_back(options.program);
-  apo::pipeline::write_files_atomically(
-      {{options.out, apo::view::demonstration_html(start, timeline_of(program, start), options.world)}},
-      inputs);
+                                            task.object + "', which demonstration " +
+                                            out.demonstration->name + " does not have");
+  const apo::planning::ReplayResult replayed =
+      apo::planning::replay(*out.program, *out.demonstration, model.parameters());
+  if (!replayed.reproduced)
+    throw apo::InputError({options.program}, "program " + options.program +
+                                                 " does not reproduce demonstration " +
+                                                 out.demonstration->name + ": " + replayed.reason);
 }
 
-// A demonstration as binary glTF (its observations as the key frames of one animation) or as an HTML
-// page with its program on a timeline.
+// A demonstration's HTML page (its program on a timeline over its start scene) or binary glTF (its
+// observations as one animation, its program as another). Exit 1 when planning finds no program, 2 when
+// the given one does not belong to the demonstration.
 void view_demonstration(const ViewOptions& options, const apo::pipeline::Model& model,
                         apo::cli::Context& context) {
   if (!options.object.empty())
     throw apo::InputError({},
                           "--object " + options.object + " highlights an object in a world's HTML page only");
-  if (!wants_glb(options.out)) return view_demonstration_html(options, model, context);
-  if (!options.program.empty())
-    throw apo::InputError({},
-                          "--program " + options.program + " is drawn in the HTML page only, not in glTF");
-  const apo::planning::Demonstration demonstration =
-      apo::planning::load_demonstration(options.world, model.kb(), model.cache());
+  DemonstrationProgram found;
+  find_program(options, model, found);
+  if (found.program == nullptr) {
+    context.exit_code = apo::cli::kNoAnswer;
+    return;
+  }
+  const apo::planning::Demonstration& demonstration = *found.demonstration;
+  const apo::world::World start = start_world(demonstration);
+  const std::vector<apo::view::TimelineTask> motion =
+      apo::view::program_motion(*found.program, start, model.parameters());
+  std::vector<std::filesystem::path> inputs = input_files(demonstration);
+  if (found.given) inputs.push_back(options.program);
+  if (wants_glb(options.out)) {
+    apo::pipeline::write_files_atomically(
+        {{options.out,
+          apo::view::worlds_glb(demonstration.observations, &demonstration.warehouse, start, motion)}},
+        inputs);
+    return;
+  }
   apo::pipeline::write_files_atomically(
-      {{options.out, apo::view::worlds_glb(demonstration.observations, &demonstration.warehouse)}},
-      input_files(demonstration));
+      {{options.out, apo::view::demonstration_html(start, motion, demonstration.observations,
+                                                   model.parameters().contact, options.world)}},
+      inputs);
 }
 
 void run_view(const ViewOptions& options, apo::cli::Context& context) {

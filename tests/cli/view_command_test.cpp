@@ -100,8 +100,11 @@ TEST(ViewCommand, ADemonstrationsGlbAnimatesThePartsFromTheWarehouseToThePostWor
       run_apo({"view", APO_SOURCE_DIR "/examples/paper/demonstration.yaml", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const apo::testing::GlbScene scene = apo::testing::read_glb(read_text(out));
-  ASSERT_EQ(scene.order, (std::vector<std::string>{"table", "castle1", "block1", "stick1"}));
-  ASSERT_EQ(scene.animation_count, 1u);
+  // The parts, then a gripper node per grasp the program holds (docs/pictures.md).
+  ASSERT_EQ(scene.order,
+            (std::vector<std::string>{"table", "castle1", "block1", "stick1", "gripper castle1 top-x",
+                                      "gripper block1 top-x", "gripper stick1 top-x"}));
+  ASSERT_EQ(scene.animation_names, (std::vector<std::string>{"observations", "program"}));
   EXPECT_FALSE(scene.nodes.at("table").X_WB_last_key.has_value());  // it never moves
   // As examples/paper/warehouse.yaml and after-stick.yaml write them (no rotation).
   const std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> waiting_and_post{
@@ -124,6 +127,36 @@ TEST(ViewCommand, ADemonstrationsGlbAnimatesThePartsFromTheWarehouseToThePostWor
 
 const std::string kPaper = APO_SOURCE_DIR "/examples/paper/demonstration.yaml";
 const std::string kPaperProgram = APO_SOURCE_DIR "/examples/paper/expected/program.json";
+
+// The program's animation in the .glb: a key frame per key frame of the program (the page's timeline),
+// the last at the post world's poses; planned or given, the same.
+TEST(ViewCommand, ADemonstrationsGlbAnimatesItsProgramToThePostWorldsPoses) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const fs::path planned = scratch / "planned.glb", given = scratch / "given.glb",
+                 page = scratch / "paper.html";
+  ASSERT_EQ(run_apo({"view", kPaper, "--out", planned.string()}).exit_code, 0);
+  ASSERT_EQ(run_apo({"view", kPaper, "--program", kPaperProgram, "--out", given.string()}).exit_code, 0);
+  ASSERT_EQ(run_apo({"view", kPaper, "--out", page.string()}).exit_code, 0);
+  std::size_t keys = 0;
+  const json timeline = apo::testing::html_scene(read_text(page))["timeline"];
+  for (const json& task : timeline["tasks"]) keys += task["keys"].size();
+  EXPECT_EQ(read_text(planned), read_text(given));
+  const apo::testing::GlbScene scene = apo::testing::read_glb(read_text(given));
+  ASSERT_EQ(scene.animation_names.size(), 2u);
+  EXPECT_EQ(scene.animation_names[1], "program");
+  EXPECT_FALSE(scene.nodes.at("table").animations.contains("program"));
+  for (const auto& [name, poses] : std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>>{
+           {"castle1", {{0.85, -0.15, 0}, {0.1, 0.05, 0}}},
+           {"block1", {{1.0, 0.15, 0}, {0.1, 0.05, 0.06}}},
+           {"stick1", {{1.15, -0.15, 0}, {0.1, 0.05, 0.07}}}}) {
+    ASSERT_TRUE(scene.nodes.at(name).animations.contains("program")) << name;
+    const apo::testing::GlbKeys& program = scene.nodes.at(name).animations.at("program");
+    EXPECT_EQ(program.count, keys) << name;
+    EXPECT_LT((program.X_WB_first.translation() - poses.first).norm(), 1e-6) << name;
+    EXPECT_LT((program.X_WB_last.translation() - poses.second).norm(), 1e-6) << name;
+    EXPECT_LT((program.X_WB_last.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-6) << name;
+  }
+}
 
 // The paper's parts in the warehouse and after the last observation, as the example's files write them.
 const std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> kPaperWaitingAndPost{
@@ -170,6 +203,39 @@ TEST(ViewCommand, ADemonstrationsPageTakesEachPartFromTheWarehouseToItsPostWorld
   // At the end every part is where the last observation has it.
   for (const auto& [name, poses] : kPaperWaitingAndPost)
     EXPECT_LT((at.at(name) - poses.second).norm(), 1e-6) << name;
+}
+
+// Per task the page shows the Gaussian sphere `apo contacts --svg` writes for its part in the task's post
+// world, and the gripper of the grasp the part is held by.
+TEST(ViewCommand, ADemonstrationsPageShowsEachTasksSphereAsApoContactsWritesItAndItsGripper) {
+  const apo::testing::ScratchFolder scratch("view-command");
+  const fs::path out = scratch / "paper.html";
+  ASSERT_EQ(run_apo({"view", kPaper, "--out", out.string()}).exit_code, 0);
+  const std::string html = read_text(out);
+  const json& tasks = scene_json(html)["timeline"]["tasks"];
+  const std::vector<std::string> observations{"before.yaml", "after-castle.yaml", "after-block.yaml",
+                                              "after-stick.yaml"};  // as the demonstration lists them
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const json& task = tasks[i];
+    const std::string object = task["object"];
+    const fs::path svg = scratch / ("task" + std::to_string(i) + ".svg");
+    const auto contacts =
+        run_apo({"contacts", APO_SOURCE_DIR "/examples/paper/" + observations.at(task["observation"]),
+                 "--object", object, "--svg", svg.string()});
+    ASSERT_EQ(contacts.exit_code, 0) << contacts.err;
+    std::string written = read_text(svg);
+    written.erase(0, written.find("<svg"));
+    const std::size_t div = html.find("<div class=\"task-contacts\" data-task=\"" + std::to_string(i) + "\"");
+    ASSERT_NE(div, std::string::npos) << task["instance"];
+    const std::size_t from = html.find("<svg", div);
+    EXPECT_EQ(html.substr(from, written.size()), written) << task["instance"];
+    // Each part is held by a parallel jaw closing across its width: the castle 10 cm, the block 8 cm,
+    // the stick 2 cm (examples/paper/expected/program.json).
+    ASSERT_FALSE(task["gripper"].is_null()) << task["instance"];
+    EXPECT_EQ(task["gripper"]["kind"], "parallel-jaw");
+    const std::map<std::string, double> width{{"castle1", 0.1}, {"block1", 0.08}, {"stick1", 0.02}};
+    EXPECT_DOUBLE_EQ(task["gripper"]["width"].get<double>(), width.at(object)) << task["instance"];
+  }
 }
 
 TEST(ViewCommand, ADemonstrationsPageFromItsOwnProgramIsThePlannedOne) {
@@ -228,16 +294,12 @@ TEST(ViewCommand, ADemonstrationWithoutAProgramExitsOneSayingWhyAndWritesNothing
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(ViewCommand, AProgramForAWorldOrForGltfExitsTwoAndWritesNothing) {
+TEST(ViewCommand, AProgramForAWorldExitsTwoAndWritesNothing) {
   const apo::testing::ScratchFolder scratch("view-command");
   const auto world =
       run_apo({"view", kCorner, "--program", kPaperProgram, "--out", (scratch / "x.html").string()});
   EXPECT_EQ(world.exit_code, 2);
   EXPECT_NE(world.err.find("needs a demonstration"), std::string::npos) << world.err;
-  const auto glb =
-      run_apo({"view", kPaper, "--program", kPaperProgram, "--out", (scratch / "x.glb").string()});
-  EXPECT_EQ(glb.exit_code, 2);
-  EXPECT_NE(glb.err.find("HTML page only"), std::string::npos) << glb.err;
   EXPECT_TRUE(fs::is_empty(scratch.path()));
 }
 
@@ -269,6 +331,18 @@ TEST(ViewCommand, InTheBrowserTheHeldPartIsOrangeWhereItsEntryAndGoalPosesProjec
     ASSERT_FALSE(object.is_null());
     const Eigen::Vector3d centre_W = apo::testing::pose_of_matrix(key["X_WB"]) * body_centre(object);
     // The fragment rides on the file URL the browser is given (file:///.../paper.html#t=1).
+    // The part is orange, but where its faces touch another in the task's post world they have their
+    // contact group's colour (the stick's four sides in the block's hole at the goal).
+    std::vector<apo::testing::Rgb> contact_colours;
+    if (!task["contacts"].is_null())
+      for (const json& face : task["contacts"]["faces"])
+        contact_colours.push_back(apo::testing::rgb_of(face["colour"]));
+    const auto part = [&](const apo::testing::Rgb& c) {
+      if (orange(c)) return true;
+      for (const apo::testing::Rgb& contact : contact_colours)
+        if (c.near(contact, 20)) return true;
+      return false;
+    };
     const fs::path page = out.string() + (end ? "#t=1" : "#t=0");
     const auto shot = apo::testing::screenshot(page, width, height);
     const auto magenta = apo::testing::rgb_of("#ff00ff"), white = apo::testing::rgb_of("#ffffff");
@@ -277,7 +351,7 @@ TEST(ViewCommand, InTheBrowserTheHeldPartIsOrangeWhereItsEntryAndGoalPosesProjec
       for (int u = 0; u < width - 360; ++u) {  // left of the panel
         drawn += !shot.at(u, v).near(white, 3);
         errors += shot.at(u, v).near(magenta, 10);
-        lit += orange(shot.at(u, v));
+        lit += part(shot.at(u, v));
       }
     }
     EXPECT_EQ(errors, 0) << "the page had a script error";
@@ -289,9 +363,42 @@ TEST(ViewCommand, InTheBrowserTheHeldPartIsOrangeWhereItsEntryAndGoalPosesProjec
     int around = 0;
     for (int dv = -2; dv <= 2; ++dv)
       for (int du = -2; du <= 2; ++du)
-        around += orange(shot.at(static_cast<int>(p.x()) + du, static_cast<int>(p.y()) + dv));
+        around += part(shot.at(static_cast<int>(p.x()) + du, static_cast<int>(p.y()) + dv));
     EXPECT_GE(around, 13) << task["object"] << " at " << p.transpose();
   }
+}
+
+// The 38-block wall of shared/realdata (compas_assembly's, the meshes read where they are): its page
+// loads without a script error and draws the wall. How fast it draws is bench/view/frame_time.sh's.
+TEST(ViewCommand, TheCompasWallsPageLoadsWithoutAScriptErrorAndIsNotBlank) {
+  const fs::path wall = fs::path(APO_REALDATA_DIR) / "compas-wall";
+  if (!fs::is_directory(wall)) GTEST_SKIP() << "no " << wall.string();
+  if (apo::testing::chromium_binary().empty()) GTEST_SKIP() << "no chromium installed (scripts/setup.sh)";
+  const apo::testing::ScratchFolder scratch("view-command");
+  std::string world = "world: compas-wall\nobjects:\n";
+  std::set<fs::path> meshes;
+  for (const auto& entry : fs::directory_iterator(wall))
+    if (entry.path().extension() == ".obj") meshes.insert(entry.path());
+  ASSERT_EQ(meshes.size(), 38u);
+  for (const fs::path& mesh : meshes)
+    world += "  - {name: " + mesh.stem().string() + ", mesh: " + fs::absolute(mesh).string() +
+             ", pose: {position: [0, 0, 0], rpy: [0, 0, 0]}}\n";
+  const fs::path file = scratch.write("wall.yaml", world), out = scratch / "wall.html";
+  const auto r = run_apo({"view", file.string(), "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(scene_json(read_text(out))["objects"].size(), 38u);
+  const int width = 1000, height = 700;
+  const auto shot = apo::testing::screenshot(out, width, height);
+  const auto magenta = apo::testing::rgb_of("#ff00ff"), white = apo::testing::rgb_of("#ffffff");
+  int drawn = 0, errors = 0;
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width - 360; ++u) {  // left of the panel
+      drawn += !shot.at(u, v).near(white, 3);
+      errors += shot.at(u, v).near(magenta, 10);
+    }
+  }
+  EXPECT_EQ(errors, 0) << "the page had a script error";
+  EXPECT_GT(drawn, 20000) << "the wall is not drawn";
 }
 
 TEST(ViewCommand, HighlightingAnObjectInGltfExitsTwoAndWritesNothing) {
