@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <queue>
 #include <sstream>
 #include <unordered_map>
@@ -102,6 +103,7 @@ std::vector<DirectedEdge> split_at_t_junctions(const std::vector<DirectedEdge>& 
                                                const std::vector<Eigen::Vector3d>& vertices_B,
                                                double tolerance, std::vector<int>& origin) {
   std::vector<int> ends;
+  ends.reserve(2 * edges.size());
   for (const auto& e : edges) {
     ends.push_back(e.a);
     ends.push_back(e.b);
@@ -110,17 +112,70 @@ std::vector<DirectedEdge> split_at_t_junctions(const std::vector<DirectedEdge>& 
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
   std::vector<DirectedEdge> pieces;
   origin.clear();
+  if (edges.empty()) return pieces;
+  // The end points in a uniform grid (cells about an edge long), so that an edge tests the end points of
+  // the cells its box (grown by `tolerance`) covers rather than all of them: near-linear where the edges
+  // are of similar length instead of quadratic (a planar face of a 100k-triangle mesh has thousands).
+  // An edge whose box covers more cells than there are end points tests them all. The end points found
+  // are the same either way, and sorted by (parameter, vertex) they come out in the same order.
+  Eigen::AlignedBox3d box;
+  for (int v : ends) box.extend(vertices_B[v]);
+  double length_sum = 0.0;
+  for (const auto& e : edges) length_sum += (vertices_B[e.b] - vertices_B[e.a]).norm();
+  constexpr double kMaxCells = 1 << 20;  // Per axis: cell coordinates fit 21 bits.
+  const double extent = box.sizes().maxCoeff();
+  const double cell = std::max({length_sum / static_cast<double>(edges.size()), tolerance, extent / kMaxCells,
+                                std::numeric_limits<double>::min()});
+  const Eigen::Vector3d low = box.min();
+  auto cell_of = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d c = ((p - low) / cell).array().floor().max(0.0).min(kMaxCells);
+    return Eigen::Vector3<std::int64_t>(c.cast<std::int64_t>());
+  };
+  auto key_of = [](const Eigen::Vector3<std::int64_t>& c) {
+    return static_cast<std::uint64_t>(c.x()) << 42 | static_cast<std::uint64_t>(c.y()) << 21 |
+           static_cast<std::uint64_t>(c.z());
+  };
+  std::vector<std::pair<std::uint64_t, int>> by_cell;
+  by_cell.reserve(ends.size());
+  for (int v : ends) by_cell.push_back({key_of(cell_of(vertices_B[v])), v});
+  std::sort(by_cell.begin(), by_cell.end());
+  std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t>> cells;  // key -> [begin, end)
+  cells.reserve(by_cell.size());
+  for (std::size_t i = 0; i < by_cell.size();) {
+    std::size_t j = i;
+    while (j < by_cell.size() && by_cell[j].first == by_cell[i].first) ++j;
+    cells.emplace(by_cell[i].first, std::make_pair(i, j));
+    i = j;
+  }
+  std::vector<std::pair<double, int>> inside;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     const DirectedEdge& e = edges[i];
     const Eigen::Vector3d p = vertices_B[e.a], pq = vertices_B[e.b] - p;
     const double length2 = pq.squaredNorm();
     // The end points strictly inside the segment, by their parameter along it.
-    std::vector<std::pair<double, int>> inside;
-    for (int v : ends) {
-      if (v == e.a || v == e.b) continue;
+    inside.clear();
+    auto test = [&](int v) {
+      if (v == e.a || v == e.b) return;
       const double t = (vertices_B[v] - p).dot(pq) / length2;
-      if (t <= 1e-9 || t >= 1.0 - 1e-9) continue;
+      if (t <= 1e-9 || t >= 1.0 - 1e-9) return;
       if ((p + t * pq - vertices_B[v]).norm() <= tolerance) inside.push_back({t, v});
+    };
+    // Twice the tolerance: an end point within it of the segment is within the grown box despite rounding.
+    const Eigen::Vector3d margin = Eigen::Vector3d::Constant(2.0 * tolerance);
+    const Eigen::Vector3<std::int64_t> c0 = cell_of(p.cwiseMin(vertices_B[e.b]) - margin),
+                                       c1 = cell_of(p.cwiseMax(vertices_B[e.b]) + margin);
+    const Eigen::Vector3<std::int64_t> span = c1 - c0 + Eigen::Vector3<std::int64_t>::Ones();
+    if (static_cast<double>(span.x()) * static_cast<double>(span.y()) * static_cast<double>(span.z()) >
+        static_cast<double>(ends.size())) {
+      for (int v : ends) test(v);
+    } else {
+      for (std::int64_t x = c0.x(); x <= c1.x(); ++x)
+        for (std::int64_t y = c0.y(); y <= c1.y(); ++y)
+          for (std::int64_t z = c0.z(); z <= c1.z(); ++z) {
+            const auto it = cells.find(key_of({x, y, z}));
+            if (it == cells.end()) continue;
+            for (std::size_t k = it->second.first; k < it->second.second; ++k) test(by_cell[k].second);
+          }
     }
     std::sort(inside.begin(), inside.end());
     int from = e.a;
@@ -142,13 +197,30 @@ int weld_vertices(TriangleMesh& mesh, double tolerance) {
   std::vector<int> representative(n, -1);
   std::vector<Eigen::Vector3d> kept;
   if (tolerance > 0.0) {
-    // Hash grid of cell `tolerance`: a vertex joins the first kept vertex within tolerance in the 27 cells.
-    struct CellHash {
-      std::size_t operator()(const Eigen::Vector3<std::int64_t>& c) const {
-        return static_cast<std::size_t>(c.x() * 73856093LL ^ c.y() * 19349663LL ^ c.z() * 83492791LL);
+    // Hash grid of cell `tolerance`: a vertex joins the first kept vertex within tolerance in the 27 cells
+    // (cells in x, y, z order, a cell's vertices in the order kept). The grid is one open-addressing table
+    // of cells, each the head and tail of a list of kept vertices (next_in_cell): no allocation per cell.
+    struct Cell {
+      Eigen::Vector3<std::int64_t> at;
+      int head = -1, tail = -1;  // head < 0: an empty slot of the table.
+    };
+    std::size_t capacity = 16;
+    while (capacity < 2 * static_cast<std::size_t>(n)) capacity *= 2;
+    std::vector<Cell> table(capacity);
+    std::vector<int> next_in_cell;
+    next_in_cell.reserve(static_cast<std::size_t>(n));
+    kept.reserve(static_cast<std::size_t>(n));
+    auto slot_of = [&](const Eigen::Vector3<std::int64_t>& c) -> Cell& {
+      const auto u = c.cast<std::uint64_t>();  // Unsigned: wrapping, not overflowing.
+      std::uint64_t h = u.x() * 73856093ULL ^ u.y() * 19349663ULL ^ u.z() * 83492791ULL;
+      h ^= h >> 29;
+      h *= 0xbf58476d1ce4e5b9ULL;
+      h ^= h >> 32;
+      for (std::size_t i = static_cast<std::size_t>(h) & (capacity - 1);; i = (i + 1) & (capacity - 1)) {
+        Cell& slot = table[i];
+        if (slot.head < 0 || slot.at == c) return slot;
       }
     };
-    std::unordered_map<Eigen::Vector3<std::int64_t>, std::vector<int>, CellHash> grid;
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector3d& p = mesh.vertices_B[i];
       const Eigen::Vector3<std::int64_t> cell = (p / tolerance).array().floor().cast<std::int64_t>();
@@ -156,9 +228,8 @@ int weld_vertices(TriangleMesh& mesh, double tolerance) {
       for (int dx = -1; dx <= 1 && found < 0; ++dx)
         for (int dy = -1; dy <= 1 && found < 0; ++dy)
           for (int dz = -1; dz <= 1 && found < 0; ++dz) {
-            auto it = grid.find(cell + Eigen::Vector3<std::int64_t>(dx, dy, dz));
-            if (it == grid.end()) continue;
-            for (int k : it->second)
+            const Cell& c = slot_of(cell + Eigen::Vector3<std::int64_t>(dx, dy, dz));
+            for (int k = c.head; k >= 0; k = next_in_cell[k])
               if ((kept[k] - p).norm() <= tolerance) {
                 found = k;
                 break;
@@ -167,7 +238,15 @@ int weld_vertices(TriangleMesh& mesh, double tolerance) {
       if (found < 0) {
         found = static_cast<int>(kept.size());
         kept.push_back(p);
-        grid[cell].push_back(found);
+        next_in_cell.push_back(-1);
+        Cell& c = slot_of(cell);  // At most n cells are filled, half the table: the probe ends.
+        if (c.head < 0) {
+          c.at = cell;
+          c.head = found;
+        } else {
+          next_in_cell[c.tail] = found;
+        }
+        c.tail = found;
       }
       representative[i] = found;
     }

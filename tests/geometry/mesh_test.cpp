@@ -7,18 +7,20 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <array>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "engine/core/input_error.hpp"
 #include "engine/geometry/contact.hpp"
 #include "engine/geometry/polyhedron.hpp"
 #include "engine/geometry/relation.hpp"
-#include "tests/support/test_solids.hpp"
 #include "tests/support/scratch_folder.hpp"
+#include "tests/support/test_solids.hpp"
 
 namespace apo::geometry {
 namespace {
@@ -398,6 +400,111 @@ TEST(Mesh, WeldJoinsNearVerticesOnly) {
   EXPECT_EQ(weld_vertices(mesh, 1e-9), 1);
   EXPECT_EQ(mesh.vertices_B.size(), 4u);
   EXPECT_EQ(mesh.triangles[0][0], mesh.triangles[1][0]);
+}
+
+// The T-junction split tests the end points near each edge (a grid); it must find what testing every end
+// point finds, in the same order: long edges (more cells than end points), short ones, points off the
+// edges by less and by more than the tolerance.
+TEST(Mesh, SplitAtTJunctionsFindsWhatTestingEveryEndPointFinds) {
+  std::mt19937 random(15);
+  std::uniform_int_distribution<int> coordinate(0, 40);
+  std::vector<Eigen::Vector3d> vertices;
+  for (int i = 0; i < 600; ++i) {
+    const double off = (i % 7 == 0) ? 4e-10 : (i % 11 == 0 ? 3e-9 : 0.0);
+    vertices.push_back(Eigen::Vector3d(coordinate(random), coordinate(random) % 3, 0.0) * 1e-3 +
+                       Eigen::Vector3d(0, off, off));
+  }
+  std::vector<detail::DirectedEdge> edges;
+  std::uniform_int_distribution<int> vertex(0, static_cast<int>(vertices.size()) - 1);
+  for (int k = 0; k < 800; ++k) {
+    const int a = vertex(random), b = vertex(random);
+    if (a != b) edges.push_back({a, b});
+  }
+  const double tolerance = 1e-9;
+  // What every end point tested against every edge gives.
+  std::vector<int> ends;
+  for (const auto& e : edges) ends.insert(ends.end(), {e.a, e.b});
+  std::sort(ends.begin(), ends.end());
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  std::vector<std::pair<int, int>> expected;
+  std::vector<int> expected_origin;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const Eigen::Vector3d p = vertices[edges[i].a], pq = vertices[edges[i].b] - p;
+    std::vector<std::pair<double, int>> inside;
+    for (int v : ends) {
+      if (v == edges[i].a || v == edges[i].b) continue;
+      const double t = (vertices[v] - p).dot(pq) / pq.squaredNorm();
+      if (t > 1e-9 && t < 1.0 - 1e-9 && (p + t * pq - vertices[v]).norm() <= tolerance)
+        inside.push_back({t, v});
+    }
+    std::sort(inside.begin(), inside.end());
+    int from = edges[i].a;
+    for (const auto& [t, v] : inside) {
+      expected.push_back({from, v});
+      expected_origin.push_back(static_cast<int>(i));
+      from = v;
+    }
+    expected.push_back({from, edges[i].b});
+    expected_origin.push_back(static_cast<int>(i));
+  }
+  ASSERT_GT(expected.size(), edges.size() + 100);  // Many T-junctions, so the test means something.
+  std::vector<int> origin;
+  const auto split = detail::split_at_t_junctions(edges, vertices, tolerance, origin);
+  std::vector<std::pair<int, int>> got;
+  for (const auto& e : split) got.push_back({e.a, e.b});
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(origin, expected_origin);
+}
+
+// Welding looks a vertex up in a hash grid of its own; it must join each vertex to the first kept vertex
+// within tolerance in the 27 cells around it (cells in x, y, z order, a cell's vertices in the order kept).
+TEST(Mesh, WeldJoinsEachVertexToTheFirstKeptWithinToleranceInCellOrder) {
+  std::mt19937 random(15);
+  std::uniform_int_distribution<int> site(0, 7);
+  std::uniform_real_distribution<double> jitter(-1.2e-9, 1.2e-9);
+  TriangleMesh mesh;
+  for (int i = 0; i < 3000; ++i)
+    mesh.vertices_B.push_back(Eigen::Vector3d(site(random), site(random), site(random)) * 1e-8 +
+                              Eigen::Vector3d(jitter(random), jitter(random), jitter(random)));
+  for (int i = 0; i + 2 < 3000; i += 3) mesh.triangles.push_back({i, i + 1, i + 2});
+  const double tolerance = 1e-9;
+  // The same rule, searched through every kept vertex.
+  std::vector<Eigen::Vector3d> kept;
+  std::vector<int> representative;
+  for (const Eigen::Vector3d& p : mesh.vertices_B) {
+    const Eigen::Vector3<std::int64_t> cell = (p / tolerance).array().floor().cast<std::int64_t>();
+    int found = -1;
+    for (int dx = -1; dx <= 1 && found < 0; ++dx)
+      for (int dy = -1; dy <= 1 && found < 0; ++dy)
+        for (int dz = -1; dz <= 1 && found < 0; ++dz)
+          for (int k = 0; k < static_cast<int>(kept.size()) && found < 0; ++k) {
+            const Eigen::Vector3<std::int64_t> c = (kept[k] / tolerance).array().floor().cast<std::int64_t>();
+            if (c == cell + Eigen::Vector3<std::int64_t>(dx, dy, dz) && (kept[k] - p).norm() <= tolerance)
+              found = k;
+          }
+    if (found < 0) {
+      found = static_cast<int>(kept.size());
+      kept.push_back(p);
+    }
+    representative.push_back(found);
+  }
+  TriangleMesh expected = mesh;
+  for (auto& t : expected.triangles)
+    for (int c = 0; c < 3; ++c) t[c] = representative[t[c]];
+  ASSERT_LT(kept.size(), 2500u);  // Many vertices joined, so the test means something.
+  weld_vertices(mesh, tolerance);
+  // Compare triangles by the positions of their corners (welding drops and renumbers vertices).
+  std::vector<std::array<double, 9>> want, got;
+  for (const auto& t : expected.triangles)
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+      want.push_back({kept[t[0]].x(), kept[t[0]].y(), kept[t[0]].z(), kept[t[1]].x(), kept[t[1]].y(),
+                      kept[t[1]].z(), kept[t[2]].x(), kept[t[2]].y(), kept[t[2]].z()});
+  for (const auto& t : mesh.triangles) {
+    const auto& v = mesh.vertices_B;
+    got.push_back({v[t[0]].x(), v[t[0]].y(), v[t[0]].z(), v[t[1]].x(), v[t[1]].y(), v[t[1]].z(), v[t[2]].x(),
+                   v[t[2]].y(), v[t[2]].z()});
+  }
+  EXPECT_EQ(got, want);
 }
 
 // Real CAD exports, when the shared data is there: the AGH pegs and boxes (ASCII STL in millimetres).
