@@ -44,8 +44,6 @@ std::string text(const Eigen::Vector3d& v) {
   return buffer;
 }
 
-std::string letter(Relation r) { return std::string(1, geometry::relation_letter(r)); }
-
 // The contact groups of `end` that `start` does not have, averaged (zero when none).
 Eigen::Vector3d added_normal(const recognition::DisassemblyStage& start,
                              const recognition::DisassemblyStage& end, double angle) {
@@ -107,9 +105,9 @@ Value goal_pose(DemonContext& c) {
   }
   // A sweep configuration is the observed pose moved; it moves the corrected pose the same way.
   const recognition::DisassemblyStage& end = t.end_stage(i);
-  c.record_input("disassembly sweep of " + t.object().name + ": relation " + letter(end.relation) +
-                 " holds at " + text(end.X_WB.translation()) + " (" + end.reason + ")" +
-                 (corrected.applied ? ", moved with the corrected pose" : ""));
+  c.record_input("disassembly sweep of " + t.object().name + ": relation " +
+                 geometry::relation_name(end.relation) + " holds at " + text(end.X_WB.translation()) + " (" +
+                 end.reason + ")" + (corrected.applied ? ", moved with the corrected pose" : ""));
   if (!corrected.applied) return pose_to_value(end.X_WB);
   return pose_to_value(end.X_WB * corrected.X_WB_observed.inverse() * corrected.X_WB);
 }
@@ -122,8 +120,8 @@ Value entry_pose(DemonContext& c) {
   if (i == 0 && t.in_place) {
     const world::WorldObject& o = t.pickup_object();
     c.record_input(world_name(env.pre_file, *t.pre) + ", object " + o.name +
-                   " (picked up in place: the path starts in relation " + letter(t.start_stage(0).relation) +
-                   ", where it is)");
+                   " (picked up in place: the path starts in relation " +
+                   geometry::relation_name(t.start_stage(0).relation) + ", where it is)");
     // Recognition's sweep may find the start relation on other faces than those the part rests on (a
     // cube against a wall: two contacts of equal area); then the first move leaves the pre-world
     // contacts instead of sliding along them, which the trace says.
@@ -171,9 +169,10 @@ Value contact_normal(DemonContext& c) {
   const ObservedTask& t = *env.task;
   const Eigen::Vector3d n = added_normal(t.start_stage(i), t.end_stage(i), env.parameters->contact.angle);
   if (n.norm() < 1e-9)
-    c.fail("the task adds no contact direction to relation " + letter(t.start_stage(i).relation));
-  c.record_input("contacts added from " + letter(t.start_stage(i).relation) + " to " +
-                 letter(t.end_stage(i).relation) + ": mean normal " + text(n.normalized()));
+    c.fail("the task adds no contact direction to relation " +
+           geometry::relation_name(t.start_stage(i).relation));
+  c.record_input("contacts added from " + geometry::relation_name(t.start_stage(i).relation) + " to " +
+                 geometry::relation_name(t.end_stage(i).relation) + ": mean normal " + text(n.normalized()));
   return direction_to_value(n);
 }
 
@@ -182,9 +181,10 @@ Value lateral_direction(DemonContext& c) {
   const std::size_t i = assembly_index(c, env);
   const recognition::DisassemblyStage& end = env.task->end_stage(i);
   if (end.d_W.norm() < 1e-9)
-    c.fail("the disassembly sweep gives no direction out of relation " + letter(end.relation));
-  c.record_input("disassembly sweep leaves " + letter(end.relation) + " along " + text(end.d_W) + " (" +
-                 end.reason + ")");
+    c.fail("the disassembly sweep gives no direction out of relation " +
+           geometry::relation_name(end.relation));
+  c.record_input("disassembly sweep leaves " + geometry::relation_name(end.relation) + " along " +
+                 text(end.d_W) + " (" + end.reason + ")");
   return direction_to_value(end.d_W);
 }
 
@@ -195,9 +195,10 @@ Value insertion_axis(DemonContext& c) {
   Eigen::Vector3d axis = end.classification.region.axis_W;
   // The axis of E, pointing the way the sweep left the hole.
   if (axis.norm() < 1e-9) axis = end.d_W;
-  if (axis.norm() < 1e-9) c.fail("relation " + letter(end.relation) + " has no insertion axis");
+  if (axis.norm() < 1e-9)
+    c.fail("relation " + geometry::relation_name(end.relation) + " has no insertion axis");
   if (end.d_W.norm() > 1e-9 && axis.dot(end.d_W) < 0) axis = -axis;
-  c.record_input("insertion axis of " + letter(end.relation) + " out of the hole: " +
+  c.record_input("insertion axis of " + geometry::relation_name(end.relation) + " out of the hole: " +
                  text(axis.normalized()) + (end.reason.empty() ? "" : " (" + end.reason + ")"));
   return direction_to_value(axis);
 }
@@ -214,8 +215,9 @@ Value maintaining_direction(DemonContext& c) {
     const Eigen::Vector3d toward = added.norm() > 1e-9 ? added : end.d_W;
     if (d.dot(toward) < 0) d = -d;
   }
-  if (d.norm() < 1e-9) c.fail("relation " + letter(start.relation) + " has no maintaining direction");
-  c.record_input("maintaining line of " + letter(start.relation) +
+  if (d.norm() < 1e-9)
+    c.fail("relation " + geometry::relation_name(start.relation) + " has no maintaining direction");
+  c.record_input("maintaining line of " + geometry::relation_name(start.relation) +
                  " oriented away from the added contact: " + text(d.normalized()));
   return direction_to_value(d);
 }
@@ -229,9 +231,10 @@ Value constraint_axis(DemonContext& c) {
   const geometry::AdmissibleRegion& region = stage.classification.region;
   if (stage.relation != Relation::A && stage.relation != Relation::B) {
     c.fail("constraint-axis needs relation A or B, but the " + std::string(of_start ? "start" : "end") +
-           " relation is " + letter(stage.relation));
+           " relation is " + geometry::relation_name(stage.relation));
   }
-  if (region.normal_W.norm() < 1e-9) c.fail("relation " + letter(stage.relation) + " has no constraint axis");
+  if (region.normal_W.norm() < 1e-9)
+    c.fail("relation " + geometry::relation_name(stage.relation) + " has no constraint axis");
   Eigen::Vector3d axis = region.normal_W.normalized();
   // B's axis has no sign of its own (two opposite faces): its largest component is made positive, so that
   // the program does not depend on the order in which the geometry lists the faces.
@@ -240,7 +243,7 @@ Value constraint_axis(DemonContext& c) {
     axis.cwiseAbs().maxCoeff(&largest);
     if (axis[largest] < 0) axis = -axis;
   }
-  c.record_input("constrained direction of " + letter(stage.relation) + ": " + text(axis));
+  c.record_input("constrained direction of " + geometry::relation_name(stage.relation) + ": " + text(axis));
   return direction_to_value(axis);
 }
 
@@ -337,7 +340,7 @@ Value detach_direction(DemonContext& c) {
     return direction_to_value(Eigen::Vector3d::UnitZ());
   }
   if (cl.relation != Relation::A) {
-    c.fail("object " + o.name + " is in relation " + letter(cl.relation) +
+    c.fail("object " + o.name + " is in relation " + geometry::relation_name(cl.relation) +
            " where it is picked up; A-to-S detaches from one face only (relation A)");
   }
   std::string with;

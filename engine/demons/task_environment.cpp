@@ -110,11 +110,10 @@ ObservedTask observed_task(recognition::Recognition r, const world::World& pre, 
   if (start != Relation::S) {
     // A part that appeared has relation S before, and recognition starts its path there.
     APO_DEMAND(!task.manipulated.appeared, "recognition gave a path from relation " +
-                                               std::string(1, geometry::relation_letter(start)) + " for " +
-                                               object.name + ", which appeared (its relation before is S)");
+                                               geometry::relation_name(start) + " for " + object.name +
+                                               ", which appeared (its relation before is S)");
     task.in_place = true;
-    task.notes.push_back(object.name + " starts in relation " +
-                         std::string(1, geometry::relation_letter(start)) + " in " +
+    task.notes.push_back(object.name + " starts in relation " + geometry::relation_name(start) + " in " +
                          pre.file.filename().string() +
                          " and the path starts there: picked up in place, no detach and no transport");
   }

@@ -16,6 +16,8 @@ namespace apo::geometry {
 
 char relation_letter(Relation relation) { return "SABCDEFGHI"[static_cast<int>(relation)]; }
 
+std::string relation_name(Relation relation) { return std::string(1, relation_letter(relation)); }
+
 std::optional<Relation> relation_from_letter(char letter) {
   if (letter == 'S') return Relation::S;
   if (letter >= 'A' && letter <= 'I') return static_cast<Relation>(1 + (letter - 'A'));

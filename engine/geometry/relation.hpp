@@ -23,6 +23,8 @@ enum class Relation { S, A, B, C, D, E, F, G, H, I };
 
 /// The letter of a relation ('S', 'A', ... 'I').
 char relation_letter(Relation relation);
+/// The same letter as a string ("S", "A", ... "I"), as messages and files write it.
+std::string relation_name(Relation relation);
 /// The relation of a letter, or nullopt for any other character.
 std::optional<Relation> relation_from_letter(char letter);
 

@@ -305,11 +305,10 @@ bool Replayer::check_observation(ReplayResult& r, int k) {
   const geometry::Relation got = relation_of({self.polyhedron.get(), self.X_WB}, replayed);
   if (want != got) {
     return fail(r, label,
-                m.name + " ends in relation " + std::string(1, geometry::relation_letter(got)) +
-                    ", observed " + std::string(1, geometry::relation_letter(want)));
+                m.name + " ends in relation " + geometry::relation_name(got) + ", observed " +
+                    geometry::relation_name(want));
   }
-  r.log.push_back(label + ": " + m.name + " at its observed pose, relation " +
-                  std::string(1, geometry::relation_letter(got)));
+  r.log.push_back(label + ": " + m.name + " at its observed pose, relation " + geometry::relation_name(got));
   return true;
 }
 

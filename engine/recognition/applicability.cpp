@@ -59,8 +59,7 @@ bool compare(const frames::Value& value, const std::string& op, const frames::Va
 
 std::string relation_list(const std::vector<Relation>& relations) {
   std::string out;
-  for (Relation r : relations)
-    out += (out.empty() ? "" : ", ") + std::string(1, geometry::relation_letter(r));
+  for (Relation r : relations) out += (out.empty() ? "" : ", ") + geometry::relation_name(r);
   return out;
 }
 

@@ -22,8 +22,6 @@ using geometry::Relation;
 
 namespace {
 
-std::string letter(Relation relation) { return std::string(1, geometry::relation_letter(relation)); }
-
 std::string vector_text(const Eigen::Vector3d& v) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f, %.3f)", v.x() + 0.0, v.y() + 0.0, v.z() + 0.0);
@@ -366,16 +364,17 @@ bool Search::step_back(DisassemblyStage& current, const std::set<Relation>& sour
       continue;
     }
     if (sources.count(previous.relation) == 0) {
-      path.notes.push_back("  " + candidate.description + ": reaches " + letter(previous.relation) +
-                           " after " + number_text(distance * 1000.0, "%.1f") +
-                           " mm, from which no task model leads to " + letter(current.relation));
+      path.notes.push_back(
+          "  " + candidate.description + ": reaches " + geometry::relation_name(previous.relation) +
+          " after " + number_text(distance * 1000.0, "%.1f") + " mm, from which no task model leads to " +
+          geometry::relation_name(current.relation));
       continue;
     }
     Choice choice;
     choice.d_W = candidate.d_W;
     choice.distance = distance;
-    choice.reason = candidate.description + ": reaches " + letter(previous.relation) + " after " +
-                    number_text(distance * 1000.0, "%.1f") + " mm";
+    choice.reason = candidate.description + ": reaches " + geometry::relation_name(previous.relation) +
+                    " after " + number_text(distance * 1000.0, "%.1f") + " mm";
     choice.kept = kept_pre_contacts(previous);
     choice.previous = std::move(previous);
     const bool keeps_all = choice.kept == static_cast<int>(pre.size());
@@ -413,14 +412,14 @@ DisassemblyPath Search::run(Relation start) {
     path.explanation = "the manipulated object interpenetrates the environment in the post world: " + why;
     return path;
   }
-  path.notes.push_back("observed relation " + letter(current.relation) + " with " +
+  path.notes.push_back("observed relation " + geometry::relation_name(current.relation) + " with " +
                        std::to_string(current.contacts.size()) + " contact pair(s)");
 
   // Step back from the observed relation, one relation at a time, until the start relation.
   while (current.relation != start) {
     if (static_cast<int>(path.stages.size()) >= options_.max_stages) {
       return stop(path, DisassemblyStatus::kNoMotion,
-                  "the disassembly did not reach " + letter(start) + " within " +
+                  "the disassembly did not reach " + geometry::relation_name(start) + " within " +
                       std::to_string(options_.max_stages) + " relations",
                   current);
     }
@@ -428,7 +427,7 @@ DisassemblyPath Search::run(Relation start) {
       return stop(path, DisassemblyStatus::kMissedStart,
                   "moved back out of its relation, the object reaches free space (S) without passing "
                   "through relation " +
-                      letter(start),
+                      geometry::relation_name(start),
                   current);
     }
     // The relations from which an arc of the graph leads into the current one.
@@ -440,13 +439,16 @@ DisassemblyPath Search::run(Relation start) {
     }
     if (sources.empty()) {
       return stop(path, DisassemblyStatus::kNoTaskModel,
-                  "no task model of the knowledge base achieves relation " + letter(current.relation),
+                  "no task model of the knowledge base achieves relation " +
+                      geometry::relation_name(current.relation),
                   current);
     }
-    path.notes.push_back("from " + letter(current.relation) + " (task models into it: " + source_text + "):");
+    path.notes.push_back("from " + geometry::relation_name(current.relation) +
+                         " (task models into it: " + source_text + "):");
     if (!step_back(current, sources, path)) {
       return stop(path, DisassemblyStatus::kNoMotion,
-                  "no disassembly motion leads the object out of relation " + letter(current.relation) +
+                  "no disassembly motion leads the object out of relation " +
+                      geometry::relation_name(current.relation) +
                       " into a relation from which a task model achieves it, without collision",
                   current);
     }

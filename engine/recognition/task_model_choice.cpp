@@ -11,8 +11,6 @@ using geometry::Relation;
 
 namespace {
 
-std::string letter(Relation r) { return std::string(1, geometry::relation_letter(r)); }
-
 // "NAME (file:line)".
 std::string named_at(const TaskArc& arc) {
   if (arc.frame == nullptr) return arc.task_model;
@@ -34,7 +32,7 @@ bool subset(const std::vector<std::string>& small, const std::vector<std::string
 }  // namespace
 
 std::string TaskModelChoice::sentence() const {
-  std::string out = letter(start) + " to " + letter(end) + ": ";
+  std::string out = geometry::relation_name(start) + " to " + geometry::relation_name(end) + ": ";
   out += chosen != nullptr ? chosen->task_model + " (" + why + ")" : std::string("no task model applies");
   for (const RejectedTaskModel& r : rejected) out += "; not " + r.task_model + ": " + r.reason;
   return out;
@@ -72,17 +70,18 @@ TaskModelChoice choose_task_model(const ProcedureGraph& graph, Relation start, R
     for (std::size_t i = 0; i < best.size(); ++i)
       names += (i == 0 ? "" : i + 1 == best.size() ? " and " : ", ") + named_at(*best[i]);
     const SourceLocation where = best.front()->frame ? best.front()->frame->where() : SourceLocation{};
-    throw InputError(
-        where, "task models " + names + " all apply to " + context.object + "'s task from " + letter(start) +
-                   " to " + letter(end) +
-                   " and neither is-a the other, so none is the most specific: make one "
-                   "is-a the other, or give them applies-when conditions that exclude each other");
+    throw InputError(where,
+                     "task models " + names + " all apply to " + context.object + "'s task from " +
+                         geometry::relation_name(start) + " to " + geometry::relation_name(end) +
+                         " and neither is-a the other, so none is the most specific: make one "
+                         "is-a the other, or give them applies-when conditions that exclude each other");
   }
   if (!best.empty()) {
     choice.chosen = best.front();
     choice.why = reasons[choice.chosen];
     if (candidates.size() == 1)
-      choice.why = "the only task model from " + letter(start) + " to " + letter(end) +
+      choice.why = "the only task model from " + geometry::relation_name(start) + " to " +
+                   geometry::relation_name(end) +
                    (choice.chosen->applies_when.always() ? "" : "; " + choice.why);
     else if (applicable.size() > 1)
       choice.why += "; the most specific applicable model";
@@ -134,7 +133,7 @@ std::vector<frames::Diagnostic> check_task_model_choices(const frames::Knowledge
       const auto& atoms_b = b.applies_when.atoms();
       if (!subset(atoms_a, atoms_b) && !subset(atoms_b, atoms_a)) continue;
       const std::string both = "task models " + named_at(a) + " and " + named_at(b) + " both achieve " +
-                               letter(a.start) + " to " + letter(a.end);
+                               geometry::relation_name(a.start) + " to " + geometry::relation_name(a.end);
       const std::string fix =
           "make one is-a the other, or give them applies-when conditions that exclude each other";
       if (atoms_a == atoms_b) {

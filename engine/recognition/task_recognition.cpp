@@ -10,8 +10,6 @@ using geometry::Relation;
 
 namespace {
 
-std::string letter(Relation relation) { return std::string(1, geometry::relation_letter(relation)); }
-
 // The objects of a world as recognition compares them.
 std::vector<ObjectState> states_of(const world::World& world) {
   std::vector<ObjectState> states;
@@ -125,7 +123,7 @@ bool find_path_after(Recognition& result, DisassemblyPath& path, const world::Wo
                                ? name +
                                      " rests on one face before and after (A) but was moved elsewhere: "
                                      "trying it lifted (detached) into free space first"
-                               : "no path starts at " + letter(result.before) +
+                               : "no path starts at " + geometry::relation_name(result.before) +
                                      ": trying the object lifted (detached) into free space first");
     DisassemblyPath lifted = find_disassembly_path({object.polyhedron.get(), object.X_WB}, environment.placed,
                                                    environment.names, graph, Relation::S, sweep);
@@ -142,7 +140,8 @@ bool find_path_after(Recognition& result, DisassemblyPath& path, const world::Wo
   result.after = observed.relation;
   result.after_classification = observed.classification;
   result.contacts_after = observed.contacts;
-  const std::string transition = letter(result.before) + " to " + letter(result.after);
+  const std::string transition =
+      geometry::relation_name(result.before) + " to " + geometry::relation_name(result.after);
   if (path.status != DisassemblyStatus::kFound) {
     return fail(result, RecognitionStatus::kNoTaskModel,
                 name + " went from " + transition + ": " + path.explanation);
@@ -152,7 +151,7 @@ bool find_path_after(Recognition& result, DisassemblyPath& path, const world::Wo
         result, RecognitionStatus::kNoTaskModel,
         result.after == Relation::S
             ? name + " ends in free space (relation S): no assembly task model ends there"
-            : name + " keeps relation " + letter(result.after) +
+            : name + " keeps relation " + geometry::relation_name(result.after) +
                   ": it was moved elsewhere, which is a detach and a transport, not an assembly task model");
   }
   return true;
@@ -196,8 +195,9 @@ bool choose_task_models(Recognition& result, DisassemblyPath& path, const world:
                            choice.sentence());
     if (choice.chosen == nullptr) {
       return fail(result, RecognitionStatus::kNoTaskModel,
-                  name + " went from " + letter(result.before) + " to " + letter(result.after) +
-                      ": no task model for its task from " + choice.sentence());
+                  name + " went from " + geometry::relation_name(result.before) + " to " +
+                      geometry::relation_name(result.after) + ": no task model for its task from " +
+                      choice.sentence());
     }
     path.arcs[i] = choice.chosen;
     names += (names.empty() ? "" : ", ") + choice.chosen->task_model;
@@ -225,9 +225,9 @@ void list_tasks(Recognition& result, DisassemblyPath path) {
     task.reason = goal.reason;
     result.tasks.push_back(std::move(task));
   }
-  result.explanation = result.manipulated.name + " went from " + letter(result.before) + " to " +
-                       letter(result.after) + (result.lifted ? " (lifted first)" : "") + " through " +
-                       path.explanation;
+  result.explanation = result.manipulated.name + " went from " + geometry::relation_name(result.before) +
+                       " to " + geometry::relation_name(result.after) +
+                       (result.lifted ? " (lifted first)" : "") + " through " + path.explanation;
   result.path = std::move(path);
 }
 

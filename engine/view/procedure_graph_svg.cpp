@@ -41,8 +41,8 @@ std::vector<GraphArc> graph_arcs(const recognition::ProcedureGraph& graph,
   std::vector<GraphArc> out;
   for (const recognition::TaskArc& arc : graph.arcs()) {
     const bool on_path = std::find(path.begin(), path.end(), arc.task_model) != path.end();
-    out.push_back({arc.task_model, std::string(1, geometry::relation_letter(arc.start)),
-                   std::string(1, geometry::relation_letter(arc.end)), arc.action, on_path});
+    out.push_back({arc.task_model, geometry::relation_name(arc.start), geometry::relation_name(arc.end),
+                   arc.action, on_path});
   }
   return out;
 }

@@ -187,7 +187,7 @@ ObjectContacts object_contacts(const world::World& world, const std::string& nam
        << dof.maintaining << " maintaining, " << dof.detaching << " detaching, " << dof.constraining
        << " constraining), " << report.pairs.size() << " contact face pairs in " << c.directions_W.size()
        << " groups";
-  out.relation = std::string(1, geometry::relation_letter(c.relation));
+  out.relation = geometry::relation_name(c.relation);
   out.svg = gaussian_sphere_svg(c, object.name);
   out.svg.erase(0, out.svg.find("<svg"));  // inline: no XML declaration
   out.panel = "<p class=\"relation\">" + text.str() + "</p>\n" + out.svg;
