@@ -4,4 +4,5 @@ apo_module(core
     input_error.cpp
     input_file.cpp
     utf8.cpp
-    demand.cpp)
+    demand.cpp
+    number_text.cpp)

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/core/number_text.hpp"
 #include "engine/geometry/penetration.hpp"
 #include "engine/geometry/pose.hpp"
 
@@ -38,12 +39,6 @@ constexpr double kBoundsMargin = 0.1;
 // The planner's motion check samples every this many metres of the space's metric.
 constexpr double kMotionResolution = 0.004;
 
-std::string mm(double metres) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.1f mm", metres * 1000.0);
-  return buffer;
-}
-
 // The tolerant check of one pose: the part enters nothing beyond the contact tolerance, the gripper
 // touches nothing. `what` and `object` say what collides.
 bool pose_clear(const FreePathRequest& r, const Eigen::Isometry3d& X, std::string* what,
@@ -58,7 +53,7 @@ bool pose_clear(const FreePathRequest& r, const Eigen::Isometry3d& X, std::strin
       if (what != nullptr) {
         const geometry::Penetration p =
             geometry::find_penetration(*r.part, X, *o.polyhedron, o.X_WB, r.contact_tolerance);
-        *what = r.part_name + " enters " + o.name + " by " + mm(p.depth);
+        *what = r.part_name + " enters " + o.name + " by " + core::millimetres(p.depth);
       }
       if (object != nullptr) *object = o.name;
       return false;
@@ -69,7 +64,7 @@ bool pose_clear(const FreePathRequest& r, const Eigen::Isometry3d& X, std::strin
   if (!f.collides) return true;
   if (what != nullptr) {
     *what = std::string(colliding_part(r.gripper->kind)) + " of grasp " + r.grasp.name + " collides with " +
-            f.obstacle + " by " + mm(f.depth);
+            f.obstacle + " by " + core::millimetres(f.depth);
   }
   if (object != nullptr) *object = f.obstacle;
   return false;
@@ -211,7 +206,8 @@ bool polyline_clear(const FreePathRequest& r, const std::vector<Eigen::Isometry3
         std::max(1, static_cast<int>(std::ceil(std::max(length / kStepLength, angle / kStepAngle))));
     for (int s = (i == 0 ? 0 : 1); s <= steps; ++s) {
       if (!pose_clear(r, geometry::interpolated_pose(a, b, static_cast<double>(s) / steps), what, object)) {
-        if (what != nullptr) *what += " after " + mm(travelled + length * s / steps) + " of the motion";
+        if (what != nullptr)
+          *what += " after " + core::millimetres(travelled + length * s / steps) + " of the motion";
         return false;
       }
     }
@@ -235,14 +231,17 @@ FreePath free_path(const FreePathRequest& r) {
   // The straight legs out of the departure and the entry to the nearest poses with clearance.
   const int leave = escape(r, r.X_W_from, r.leave_W, &result.blocked_by);
   if (leave < 0) {
-    result.why = "blocked by " + result.blocked_by + " (no pose within " + mm(kEscapeSteps * kEscapeStep) +
-                 " straight out of the departure keeps " + mm(r.clearance) + " from it)";
+    result.why = "blocked by " + result.blocked_by + " (no pose within " +
+                 core::millimetres(kEscapeSteps * kEscapeStep) + " straight out of the departure keeps " +
+                 core::millimetres(r.clearance) + " from it)";
     return result;
   }
   const int arrive = escape(r, r.X_W_to, r.arrive_W, &result.blocked_by);
   if (arrive < 0) {
-    result.why = "blocked by " + result.blocked_by + " (no pose within " + mm(kEscapeSteps * kEscapeStep) +
-                 " of the entry along its approach direction keeps " + mm(r.clearance) + " from it)";
+    result.why = "blocked by " + result.blocked_by + " (no pose within " +
+                 core::millimetres(kEscapeSteps * kEscapeStep) +
+                 " of the entry along its approach direction keeps " + core::millimetres(r.clearance) +
+                 " from it)";
     return result;
   }
   Eigen::Isometry3d X_start = Eigen::Translation3d(r.leave_W * (leave * kEscapeStep)) * r.X_W_from;

@@ -3,19 +3,12 @@
 #include <cstdio>
 
 #include "engine/core/demand.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/geometry/inscribed_circle.hpp"
 
 namespace apo::demons {
 
-namespace {
-
-std::string millimetres(double metres) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.1f mm", metres * 1000.0);
-  return buffer;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 SuctionCandidates suction_grasps(const geometry::Polyhedron& poly, const Gripper& gripper) {
   APO_DEMAND(gripper.kind == recognition::GripperKind::kSuction, "suction_grasps of a parallel-jaw gripper");
@@ -45,9 +38,9 @@ SuctionCandidates suction_grasps(const geometry::Polyhedron& poly, const Gripper
     std::snprintf(areas, sizeof areas, "a face of at least %g m^2; the largest face has %g m^2",
                   gripper.cup.min_area, largest);
     out.why_none = "no face holds the cup of " + gripper.name + " (radius " +
-                   millimetres(gripper.cup.radius) + ", " + areas +
-                   ", the widest inscribed circle of a large enough face a radius of " + millimetres(widest) +
-                   ")";
+                   core::millimetres(gripper.cup.radius) + ", " + areas +
+                   ", the widest inscribed circle of a large enough face a radius of " +
+                   core::millimetres(widest) + ")";
   }
   return out;
 }

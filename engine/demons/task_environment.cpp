@@ -7,6 +7,7 @@
 
 #include "engine/core/demand.hpp"
 #include "engine/core/input_error.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/demons/suction.hpp"
 #include "engine/frames/frame_loader.hpp"
 #include "engine/geometry/angle.hpp"
@@ -17,15 +18,7 @@ namespace apo::demons {
 
 using geometry::Relation;
 
-namespace {
-
-std::string fixed(double x, const char* format = "%.3f") {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, format, x);
-  return buffer;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 const world::WorldObject& ObservedTask::object() const {
   const world::WorldObject* o = post->find(manipulated.name);
@@ -147,18 +140,18 @@ ObservedPoseCorrection correct_observed_pose(const ObservedTask& task, const Pla
 }
 
 std::string ObservedPoseCorrection::sentence(const std::string& object) const {
-  const std::string residuals = "largest residual " + fixed(correction.max_residual_before * 1000, "%.4f") +
-                                " before, " + fixed(correction.max_residual_after * 1000, "%.6f") +
-                                " after (mm or mrad)";
+  const std::string residuals =
+      "largest residual " + core::formatted(correction.max_residual_before * 1000, "%.4f") + " before, " +
+      core::formatted(correction.max_residual_after * 1000, "%.6f") + " after (mm or mrad)";
   if (!applied) {
     return "Part II correction of " + object + ": none, its " + std::to_string(pairs) +
            " contact pair(s) are coplanar within the threshold (" + residuals + ")";
   }
   const Eigen::Vector3d dp = X_WB.translation() - X_WB_observed.translation();
   return "Part II correction of " + object + " from " + std::to_string(pairs) + " contact pair(s): moved " +
-         fixed(moved * 1000, "%.3f") + " mm (" + fixed(dp.x() * 1000, "%.3f") + ", " +
-         fixed(dp.y() * 1000, "%.3f") + ", " + fixed(dp.z() * 1000, "%.3f") + "), turned " +
-         fixed(geometry::degrees(turned), "%.3f") + " deg; constrained DOF " +
+         core::formatted(moved * 1000, "%.3f") + " mm (" + core::formatted(dp.x() * 1000, "%.3f") + ", " +
+         core::formatted(dp.y() * 1000, "%.3f") + ", " + core::formatted(dp.z() * 1000, "%.3f") +
+         "), turned " + core::formatted(geometry::degrees(turned), "%.3f") + " deg; constrained DOF " +
          std::to_string(correction.rotation_dof) + " rotation + " +
          std::to_string(correction.translation_dof) + " translation; " + residuals +
          (correction.status == geometry::PoseCorrectionStatus::kInconsistent
@@ -242,8 +235,9 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
     // The gripper must open that wide.
     const FingerGeometry& fingers = gripper->fingers;
     if (!suction && (g.width < fingers.min_opening || g.width > fingers.max_opening)) {
-      e.why = "width " + fixed(g.width) + " m outside the gripper's opening [" + fixed(fingers.min_opening) +
-              ", " + fixed(fingers.max_opening) + "] m";
+      e.why = "width " + core::formatted(g.width, "%.3f") + " m outside the gripper's opening [" +
+              core::formatted(fingers.min_opening, "%.3f") + ", " +
+              core::formatted(fingers.max_opening, "%.3f") + "] m";
       choice.evaluations.push_back(std::move(e));
       continue;
     }
@@ -276,7 +270,7 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
                                                 pickup_obstacles, 0.0);
         if (f.collides)
           collision = std::string(part) + " collides with " + f.obstacle +
-                      " on its approach to the pick-up in place, " + fixed(back * 1000, "%.0f") +
+                      " on its approach to the pick-up in place, " + core::formatted(back * 1000, "%.0f") +
                       " mm before the grasp";
       }
     }
@@ -291,9 +285,11 @@ GraspChoice choose_grasp(const ObservedTask& task, const std::vector<Grasp>& can
     e.alignment = (object.X_WB.linear() * g.approach_B).dot(motion_W);
     e.centring = 1.0 - std::min(1.0, (g.p_BG - c_B).norm() / radius);
     e.score = 0.5 * e.alignment + 0.3 * std::min(1.0, clearance / 0.02) + 0.2 * e.centring;
-    e.why = "score " + fixed(e.score) + " = 0.5*alignment " + fixed(e.alignment) + " + 0.3*clearance " +
-            fixed(std::min(1.0, clearance / 0.02)) + " (" + fixed(clearance * 1000, "%.1f") +
-            " mm) + 0.2*centring " + fixed(e.centring);
+    e.why = "score " + core::formatted(e.score, "%.3f") + " = 0.5*alignment " +
+            core::formatted(e.alignment, "%.3f") + " + 0.3*clearance " +
+            core::formatted(std::min(1.0, clearance / 0.02), "%.3f") + " (" +
+            core::formatted(clearance * 1000, "%.1f") + " mm) + 0.2*centring " +
+            core::formatted(e.centring, "%.3f");
     choice.evaluations.push_back(std::move(e));
   }
   // The grippers in the order of the candidates (the object frame's preference): the first with a

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "engine/core/demand.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/demons/finger_check.hpp"
 #include "engine/demons/grasp.hpp"
 #include "engine/demons/pose_value.hpp"
@@ -27,18 +28,6 @@ namespace apo::planning {
 using frames::Value;
 
 namespace {
-
-std::string mm(double metres) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.1f mm", metres * 1000.0);
-  return buffer;
-}
-
-std::string num(double x) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return buffer;
-}
 
 std::string deg(double radians) {
   char buffer[48];
@@ -99,7 +88,8 @@ class Replayer {
       const geometry::Penetration p =
           geometry::find_penetration(*held.polyhedron, X, *scene_[i].polyhedron, scene_[i].X_WB, tolerance);
       if (p.penetrating) {
-        if (what != nullptr) *what = held.name + " enters " + scene_[i].name + " by " + mm(p.depth);
+        if (what != nullptr)
+          *what = held.name + " enters " + scene_[i].name + " by " + core::millimetres(p.depth);
         return true;
       }
     }
@@ -114,8 +104,9 @@ class Replayer {
     const double angle = Eigen::AngleAxisd(a.rotation().transpose() * b.rotation()).angle();
     const double wanted = std::ceil(std::max(length / 0.002, angle / 0.035));
     if (!(wanted <= static_cast<double>(kMaxMotionSteps))) {
-      throw InputError(where, label + ": a motion of " + num(length) + " m needs more than " +
-                                  std::to_string(kMaxMotionSteps) + " collision-check steps");
+      throw InputError(where, label + ": a motion of " + core::formatted(length, "%g") +
+                                  " m needs more than " + std::to_string(kMaxMotionSteps) +
+                                  " collision-check steps");
     }
     const int steps = std::max(1, static_cast<int>(wanted));
     // The gripper sweeps along with the held object: it may touch nothing else on the way either.
@@ -123,7 +114,7 @@ class Replayer {
     for (int s = 0; s <= steps; ++s) {
       const Eigen::Isometry3d X = geometry::interpolated_pose(a, b, static_cast<double>(s) / steps);
       if (enters(X, params_.contact.distance, what)) {
-        *what += " after " + mm(length * s / steps) + " of the motion";
+        *what += " after " + core::millimetres(length * s / steps) + " of the motion";
         return false;
       }
       if (!gripper_clear_at(X, length * s / steps, obstacles, what)) return false;
@@ -165,8 +156,8 @@ class Replayer {
     const auto change = recognition::pose_change(scene_[static_cast<std::size_t>(held_)].X_WB, X);
     if (change.position <= params_.pose_change.position && change.angle <= params_.pose_change.angle)
       return true;
-    *why = "starts " + mm(change.position) + " and " + deg(change.angle) + " away from where " +
-           scene_[static_cast<std::size_t>(held_)].name + " is";
+    *why = "starts " + core::millimetres(change.position) + " and " + deg(change.angle) +
+           " away from where " + scene_[static_cast<std::size_t>(held_)].name + " is";
     return false;
   }
 
@@ -210,7 +201,7 @@ class Replayer {
     if (!grasp_) return true;
     double depth = 0.0;
     if (gripper_clear(*grasp_, X, obstacles, 0.0, why, &depth)) return true;
-    *why += " by " + mm(depth) + " after " + mm(travelled) + " of the motion";
+    *why += " by " + core::millimetres(depth) + " after " + core::millimetres(travelled) + " of the motion";
     return false;
   }
 
@@ -254,8 +245,9 @@ class Replayer {
     const double time = travel_time(s, c.parameter("speed"), c.parameter("acceleration"), true);
     if (time <= c.parameter("timeout")) return true;
     return fail(r, step.label,
-                "needs " + seconds(time) + " for its " + mm(s) + " at " + num(c.parameter("speed")) +
-                    " m/s, past its timeout of " + seconds(c.parameter("timeout")));
+                "needs " + seconds(time) + " for its " + core::millimetres(s) + " at " +
+                    core::formatted(c.parameter("speed"), "%g") + " m/s, past its timeout of " +
+                    seconds(c.parameter("timeout")));
   }
 
   // Moves the held object to X_WB at the end of a motion; its grasp's fingers must be clear there.
@@ -288,7 +280,7 @@ bool Replayer::check_observation(ReplayResult& r, int k) {
   const auto change = recognition::pose_change(scene_[static_cast<std::size_t>(index)].X_WB, observed.X_WB);
   if (change.position > params_.pose_change.position || change.angle > params_.pose_change.angle) {
     return fail(r, label,
-                m.name + " ends " + mm(change.position) + " and " + deg(change.angle) +
+                m.name + " ends " + core::millimetres(change.position) + " and " + deg(change.angle) +
                     " away from its observed pose");
   }
   // The relation in the replayed scene (work table objects) against the observed one.
@@ -315,14 +307,16 @@ bool Replayer::check_observation(ReplayResult& r, int k) {
 // The position of a pose for a message, "(x, y, z)".
 std::string position_text(const Eigen::Isometry3d& X) {
   const Eigen::Vector3d p = X.translation();
-  return "(" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) + ")";
+  return "(" + core::formatted(p.x(), "%g") + ", " + core::formatted(p.y(), "%g") + ", " +
+         core::formatted(p.z(), "%g") + ")";
 }
 
 void Replayer::check_workspace(const Step& step) {
   const auto check = [&](const Eigen::Isometry3d& X, const std::string& what) {
     if (X.translation().cwiseAbs().maxCoeff() > kWorkspaceExtent) {
       throw InputError(step.where, step.label + ": " + what + ": position " + position_text(X) +
-                                       " is outside the workspace (" + num(kWorkspaceExtent) +
+                                       " is outside the workspace (" +
+                                       core::formatted(kWorkspaceExtent, "%g") +
                                        " m from the origin along each axis)");
     }
   };
@@ -336,9 +330,10 @@ void Replayer::check_workspace(const Step& step) {
     check(g->X_WB_from, "field 'from'");
     // Bounded (1 mm steps), so that a huge one is refused instead of run.
     if (!(g->max_distance.value <= kWorkspaceExtent)) {
-      throw InputError(step.where,
-                       step.label + ": 'max-distance' must be a positive number of metres up to " +
-                           num(kWorkspaceExtent) + " (the workspace), got " + num(g->max_distance.value));
+      throw InputError(step.where, step.label +
+                                       ": 'max-distance' must be a positive number of metres up to " +
+                                       core::formatted(kWorkspaceExtent, "%g") + " (the workspace), got " +
+                                       core::formatted(g->max_distance.value, "%g"));
     }
   } else if (const auto* a = std::get_if<AlignCommand>(&c.motion)) {
     check(a->X_WB_to, "field 'to'");
@@ -424,7 +419,8 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const GuardedMoveComma
     free = s;
   }
   if (hit < 0)
-    return fail(r, step.label, "met no contact within " + mm(max_distance) + " along the guarded direction");
+    return fail(r, step.label,
+                "met no contact within " + core::millimetres(max_distance) + " along the guarded direction");
   for (int it = 0; it < 30; ++it) {
     const double mid = 0.5 * (free + hit);
     (enters(X_at(mid), touch, nullptr) ? hit : free) = mid;
@@ -434,10 +430,10 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const GuardedMoveComma
   const double time = travel_time(free, c.parameter("speed"), c.parameter("acceleration"), false);
   if (time > c.parameter("timeout")) {
     return fail(r, step.label,
-                "meets its contact after " + mm(free) + " in " + seconds(time) + ", past its timeout of " +
-                    seconds(c.parameter("timeout")));
+                "meets its contact after " + core::millimetres(free) + " in " + seconds(time) +
+                    ", past its timeout of " + seconds(c.parameter("timeout")));
   }
-  r.log.push_back(step.label + ": contact after " + mm(free) + " in " + seconds(time));
+  r.log.push_back(step.label + ": contact after " + core::millimetres(free) + " in " + seconds(time));
   return arrive(r, step, X_at(free));
 }
 
@@ -448,16 +444,18 @@ bool Replayer::perform(ReplayResult& r, const Step& step, const AlignCommand& a)
   const auto change = recognition::pose_change(held.X_WB, a.X_WB_to);
   if (change.position > params_.start_distance + 1e-9 || change.angle > params_.pose_change.angle) {
     return fail(r, step.label,
-                "the target is " + mm(change.position) + " and " + deg(change.angle) +
-                    " away, more than compliance corrects (" + mm(params_.start_distance) + ")");
+                "the target is " + core::millimetres(change.position) + " and " + deg(change.angle) +
+                    " away, more than compliance corrects (" + core::millimetres(params_.start_distance) +
+                    ")");
   }
   const Command& c = step.command;
   const double push = c.parameter("compliance-gain") * change.position;
   if (push > c.parameter("force-limit")) {
     return fail(r, step.label,
-                "correcting " + mm(change.position) + " through " + num(c.parameter("compliance-gain")) +
-                    " N/m pushes " + num(push) + " N, above its force limit of " +
-                    num(c.parameter("force-limit")) + " N");
+                "correcting " + core::millimetres(change.position) + " through " +
+                    core::formatted(c.parameter("compliance-gain"), "%g") + " N/m pushes " +
+                    core::formatted(push, "%g") + " N, above its force limit of " +
+                    core::formatted(c.parameter("force-limit"), "%g") + " N");
   }
   if (!in_time(r, step, change.position)) return false;
   std::string why;
@@ -511,7 +509,7 @@ bool Replayer::check_final_world(ReplayResult& r) {
     const auto change = recognition::pose_change(scene_[static_cast<std::size_t>(index)].X_WB, o.X_WB);
     if (change.position > params_.pose_change.position || change.angle > params_.pose_change.angle) {
       return fail(r, "final world",
-                  o.name + " is " + mm(change.position) + " and " + deg(change.angle) +
+                  o.name + " is " + core::millimetres(change.position) + " and " + deg(change.angle) +
                       " away from its observed pose");
     }
   }
