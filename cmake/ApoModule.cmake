@@ -8,6 +8,14 @@ function(apo_warnings target)
   endif()
 endfunction()
 
+# A library's sources compiled in batches of 8 when APO_UNITY_BUILD is on: most of a module's compile time
+# is the same headers (Eigen, nlohmann/json, yaml-cpp, CLI11) parsed once per source. Names in a source's
+# anonymous namespace must then be unique within its module (a clash is a compile error, not a silent
+# change: two helpers of one name and signature are redefinitions).
+function(apo_unity target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${APO_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+endfunction()
+
 # apo_module(NAME SOURCES ... DEPS ...): the library apo_NAME with alias apo::NAME. Headers are
 # included as "engine/NAME/file.hpp" from the source root.
 function(apo_module name)
@@ -18,6 +26,7 @@ function(apo_module name)
   target_link_libraries(apo_${name} PUBLIC ${ARG_DEPS})
   set_target_properties(apo_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   apo_warnings(apo_${name})
+  apo_unity(apo_${name})
 endfunction()
 
 # apo_test(NAME SOURCES ... DEPS ...): a GoogleTest program registered with ctest, run from the

@@ -11,10 +11,12 @@ foreach(module IN LISTS APO_MODULES)
   endif()
 endforeach()
 apo_warnings(apo_command)
+apo_unity(apo_command)
 
 # The `apo` executable: main.cpp and one *_command.cpp file per subcommand.
 file(GLOB APO_COMMAND_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp")
 add_executable(apo main.cpp ${APO_COMMAND_SOURCES})
 target_link_libraries(apo PRIVATE apo_command)
 apo_warnings(apo)
+apo_unity(apo)
 install(TARGETS apo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

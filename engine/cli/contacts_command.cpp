@@ -41,14 +41,14 @@ struct ContactsOptions {
   double distance_flag = 0.0, angle_flag = 0.0, area_flag = 0.0;  // as parsed, before the callback
 };
 
-json vector_json(const Eigen::Vector3d& v) {
+json direction_json(const Eigen::Vector3d& v) {
   auto tidy = [](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; };
   return json::array({tidy(v.x()), tidy(v.y()), tidy(v.z())});
 }
 
 json basis_json(const Eigen::Matrix3Xd& basis) {
   json columns = json::array();
-  for (int c = 0; c < basis.cols(); ++c) columns.push_back(vector_json(basis.col(c)));
+  for (int c = 0; c < basis.cols(); ++c) columns.push_back(direction_json(basis.col(c)));
   return columns;
 }
 
@@ -102,7 +102,7 @@ json contacts_of(const apo::world::World& world, int index, const ContactToleran
     contacts.push_back({{"with", environment.names[pair.environment]},
                         {"object_face", pair.face_manipulated},
                         {"with_face", pair.face_environment},
-                        {"normal", vector_json(pair.n_W)},
+                        {"normal", direction_json(pair.n_W)},
                         {"area", pair.area},
                         {"gap", pair.gap}});
   }
@@ -117,7 +117,7 @@ json contacts_of(const apo::world::World& world, int index, const ContactToleran
     out["status"] = "interpenetrating";
     out["message"] = sentence.str();
     out["penetration"] = {
-        {"with", other}, {"depth", report.penetration.depth}, {"point", vector_json(report.penetration.p_W)}};
+        {"with", other}, {"depth", report.penetration.depth}, {"point", direction_json(report.penetration.p_W)}};
     out["relation"] = nullptr;
     out["dof"] = nullptr;
     out["contacts"] = contacts;
@@ -131,13 +131,13 @@ json contacts_of(const apo::world::World& world, int index, const ContactToleran
                 {"detaching", classification.dof.detaching},
                 {"constraining", classification.dof.constraining}};
   json directions = json::array();
-  for (const auto& d : classification.directions_W) directions.push_back(vector_json(d));
+  for (const auto& d : classification.directions_W) directions.push_back(direction_json(d));
   out["directions"] = directions;
   json region = {{"kind", region_name(classification.region.kind)},
-                 {"normal", vector_json(classification.region.normal_W)},
-                 {"axis", vector_json(classification.region.axis_W)}};
+                 {"normal", direction_json(classification.region.normal_W)},
+                 {"axis", direction_json(classification.region.axis_W)}};
   json arc = json::array();
-  for (const auto& d : classification.region.arc) arc.push_back(vector_json(d));
+  for (const auto& d : classification.region.arc) arc.push_back(direction_json(d));
   region["arc"] = arc;
   out["region"] = region;
   out["maintaining_basis"] = basis_json(classification.maintaining_basis_W);

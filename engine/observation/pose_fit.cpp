@@ -83,14 +83,14 @@ double point_distance(const ModelSurface& model, const Eigen::Vector3d& p_B, con
 
 // What the fit knows of the view: the camera's position and, when given, the silhouette with the model
 // samples probed against it (an even subsample of the model's).
-struct View {
+struct CameraView {
   Eigen::Vector3d p_WC;
   const Silhouette* silhouette = nullptr;
   std::vector<int> probe;
 };
 
-View make_view(const ModelSurface& model, const Eigen::Vector3d& p_WC, const Silhouette* silhouette) {
-  View view{p_WC, silhouette, {}};
+CameraView make_view(const ModelSurface& model, const Eigen::Vector3d& p_WC, const Silhouette* silhouette) {
+  CameraView view{p_WC, silhouette, {}};
   if (silhouette != nullptr) view.probe = subsample(model.samples_B().size(), kSilhouetteProbes);
   return view;
 }
@@ -99,7 +99,7 @@ View make_view(const ModelSurface& model, const Eigen::Vector3d& p_WC, const Sil
 // camera saw through (the silhouette draws it towards target_W); returns how many probed samples face
 // the camera.
 template <typename Pull>
-int for_each_silhouette_pull(const ModelSurface& model, const Eigen::Isometry3d& X_WB, const View& view,
+int for_each_silhouette_pull(const ModelSurface& model, const Eigen::Isometry3d& X_WB, const CameraView& view,
                              Pull&& pull) {
   int facing = 0;
   Eigen::Vector3d target_W;
@@ -115,7 +115,7 @@ int for_each_silhouette_pull(const ModelSurface& model, const Eigen::Isometry3d&
 // The silhouette's share of the cost at pose X_BW: the mean robust cost of the pulls of the probed
 // samples that face the camera (a sample the camera did not see through costs nothing), so that an
 // overhang costs what the same area of points off the model would.
-double silhouette_cost(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const View& view,
+double silhouette_cost(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const CameraView& view,
                        double scale) {
   if (view.silhouette == nullptr) return 0.0;
   double total = 0.0;
@@ -130,8 +130,8 @@ double silhouette_cost(const ModelSurface& model, const Eigen::Isometry3d& X_BW,
 // Mean robust (Cauchy) cost of the points at pose X_BW, plus the silhouette's. Stops early, returning
 // a value above `bound`, once the cost is sure to exceed it.
 double mean_cost(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
-                 const std::vector<int>& used, const Eigen::Isometry3d& X_BW, const View& view, double scale,
-                 double bound = std::numeric_limits<double>::infinity()) {
+                 const std::vector<int>& used, const Eigen::Isometry3d& X_BW, const CameraView& view,
+                 double scale, double bound = std::numeric_limits<double>::infinity()) {
   if (used.empty()) return std::numeric_limits<double>::infinity();
   const double n = static_cast<double>(used.size());
   const double base = silhouette_cost(model, X_BW, view, scale);
@@ -149,7 +149,7 @@ double mean_cost(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
 // The silhouette's pulls, added to the ICP's normal equations (H, g): each sample the camera saw through
 // is drawn towards its target as a point would be, weighted so that the facing samples count as much as
 // the `pairs` points.
-void add_silhouette_pulls(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const View& view,
+void add_silhouette_pulls(const ModelSurface& model, const Eigen::Isometry3d& X_BW, const CameraView& view,
                           double huber, int pairs, Eigen::Matrix<double, 6, 6>& H,
                           Eigen::Matrix<double, 6, 1>& g) {
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> pulls;  // (sample in B, target in B)
@@ -172,8 +172,8 @@ void add_silhouette_pulls(const ModelSurface& model, const Eigen::Isometry3d& X_
 
 // Point-to-plane ICP on the `used` points, from X_BW; returns the refined X_BW.
 Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
-                      const std::vector<int>& used, Eigen::Isometry3d X_BW, const View& view, double noise,
-                      int iterations) {
+                      const std::vector<int>& used, Eigen::Isometry3d X_BW, const CameraView& view,
+                      double noise, int iterations) {
   const Eigen::Vector3d& p_WC = view.p_WC;
   const double huber = robust_scale(noise);
   const double far = std::max(0.5 * model.radius(), 0.01);
@@ -230,7 +230,7 @@ struct Objective {
   const std::vector<Eigen::Vector3d>* points_W;
   const std::vector<int>* used;
   Eigen::Isometry3d X_BW0;
-  const View* view;
+  const CameraView* view;
   double scale;
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
@@ -693,7 +693,7 @@ Eigen::Matrix<double, 6, 6> pose_information(const ModelSurface& model,
 PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                     const Eigen::Isometry3d& initial, const Eigen::Vector3d& p_WC,
                     const PoseFitOptions& options, const Silhouette* silhouette) {
-  const View view = make_view(model, p_WC, silhouette);
+  const CameraView view = make_view(model, p_WC, silhouette);
   const std::vector<int> used = subsample(points_W.size(), options.max_points);
   Eigen::Isometry3d X_BW =
       icp(model, points_W, used, initial.inverse(), view, options.depth_noise_m, options.icp_iterations);
@@ -736,7 +736,7 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
   const std::vector<Eigen::Isometry3d> initial = initial_poses(model, regions, points_W, p_WC);
   if (initial.empty()) return best;
   const double scale = robust_scale(options.depth_noise_m);
-  const View view = make_view(model, p_WC, silhouette);
+  const CameraView view = make_view(model, p_WC, silhouette);
 
   // Rank the initial estimates on a few points, keeping the best few that the scene admits (a cost sure
   // to exceed the worst kept one is not finished); a short ICP on those, ranked again.
