@@ -579,7 +579,8 @@ void add_transport_demons(frames::DemonRegistry& registry) {
                 "then `to` raised to `height`, never lowered, orientation kept) when the held part and "
                 "its gripper pass it clear of every object of the pre world and the warehouse (checked "
                 "every 2 mm); otherwise a path planned by OMPL's RRTConnect (seed `planner-seed`, within "
-                "`planner-time-budget`, keeping `planner-clearance`), shortcut and smoothed, that leaves "
+                "`planner-sample-budget` iterations and `planner-time-budget`, keeping `planner-clearance`), "
+                "shortcut and smoothed, that leaves "
                 "`from` upwards and reaches `to` along the first assembly task's approach direction "
                 "(engine/demons/free_path.hpp); none found is a non-answer naming the motion and the "
                 "object that blocks it",

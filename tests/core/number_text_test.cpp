@@ -11,7 +11,7 @@ namespace {
 TEST(NumberText, FormattedIsPrintfOfOneDouble) {
   EXPECT_EQ(formatted(0.12345, "%.3f"), "0.123");
   EXPECT_EQ(formatted(2.5e-7, "%g"), "2.5e-07");
-  EXPECT_EQ(formatted(1e300, "%.1f").size(), 302u);  // 301 digits and a decimal point, no truncation
+  EXPECT_EQ(formatted(1e300, "%.1f").size(), 303u);  // 301 digits, a point and a decimal: not cut
 }
 
 TEST(NumberText, MillimetresAgreeWithAStreamsFixedNotation) {
