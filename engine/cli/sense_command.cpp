@@ -1,6 +1,7 @@
-// `apo sense DEMONSTRATION --out DIR [--noise MM] [--seed N] [--width W --height H]`: renders a sensor
-// capture (docs/capture.md) of a demonstration with the simulated sensor of engine/observation: brightness
-// frames in which a hand carries each part to its observed pose, and a range image in each still period.
+// `apo sense DEMONSTRATION --out DIR [--noise MM] [--seed N] [--width W --height H] [ARTEFACTS]`: renders
+// a sensor capture (docs/capture.md) of a demonstration with the simulated sensor of engine/observation:
+// brightness frames in which a hand carries each part to its observed pose, and a range image in each
+// still period, with a real depth camera's artefacts when asked (engine/observation/sensor_artefacts.hpp).
 // The capture is written to a temporary folder beside DIR and renamed to DIR at the end, so that either
 // all of it is there or nothing; DIR must not exist or be empty, and may not lie in the demonstration's
 // folder. Exit 0 done, 2 bad input. When standard error is a terminal it shows the frames rendered and
@@ -35,7 +36,30 @@ struct SenseOptions {
   std::uint64_t seed = 1;
   int width = 640;
   int height = 480;
+  // The artefacts, in the units of their flags.
+  double noise_at_1m_mm = 0;
+  double depth_step_mm = 0;
+  double disparity_step_px = 0;
+  double grazing_degrees = 90;
+  double dark_level = 0;
+  double flying_jump_mm = 0;
+  double projector_baseline_mm = 0;
+  double intrinsics_error_percent = 0;
 };
+
+// The artefacts in the simulator's units.
+ob::SensorArtefacts artefacts_of(const SenseOptions& o) {
+  ob::SensorArtefacts a;
+  a.noise_at_1m = o.noise_at_1m_mm / 1000.0;
+  a.depth_step = o.depth_step_mm / 1000.0;
+  a.disparity_step = o.disparity_step_px;
+  a.grazing_degrees = o.grazing_degrees;
+  a.dark_level = o.dark_level;
+  a.flying_jump = o.flying_jump_mm / 1000.0;
+  a.projector_baseline = o.projector_baseline_mm / 1000.0;
+  a.intrinsics_error = o.intrinsics_error_percent / 100.0;
+  return a;
+}
 
 // The world's axis-aligned box of an object's mesh.
 Eigen::AlignedBox3d world_box(const ob::TriangleMesh& mesh, const Eigen::Isometry3d& X_WB) {
@@ -118,6 +142,7 @@ ob::SensorOptions sensor_options(const SenseOptions& o, const apo::world::World&
   options.camera = ob::oblique_camera(o.width, o.height, target, distance);
   options.depth_noise = o.noise_mm / 1000.0;
   options.seed = o.seed;
+  options.artefacts = artefacts_of(o);
   return options;
 }
 
@@ -156,12 +181,14 @@ std::vector<ob::TaskMotion> task_motions(const apo::planning::Demonstration& dem
   return tasks;
 }
 
-// The manifest, with the paths the files will have in `out`.
+// The manifest, with the paths the files will have in `out`. Its camera is the nominal one, which differs
+// from the one rendered with when the intrinsics are wrong: the user's calibration.
 ob::Capture manifest_of(const apo::planning::Demonstration& demonstration, const ob::SensorOptions& options,
-                        const ob::SimulatedCapture& simulated, const fs::path& out) {
+                        const ob::Camera& nominal, const ob::SimulatedCapture& simulated,
+                        const fs::path& out) {
   ob::Capture capture;
   capture.name = demonstration.name;
-  capture.camera = options.camera;
+  capture.camera = nominal;
   capture.depth_scale = options.depth_scale;
   capture.fps = options.fps;
   for (std::size_t i = 0; i < simulated.brightness.size(); ++i) {
@@ -177,7 +204,8 @@ ob::Capture manifest_of(const apo::planning::Demonstration& demonstration, const
 
 // truth.yaml: what the simulator did, for tests and for judging an observation.
 nlohmann::json truth_of(const SenseOptions& o, const apo::planning::Demonstration& demonstration,
-                        const ob::SimulatedCapture& simulated, const fs::path& out) {
+                        const ob::SensorOptions& options, const ob::SimulatedCapture& simulated,
+                        const fs::path& out) {
   nlohmann::json truth = {{"demonstration", fs::relative(demonstration.file, out).generic_string()},
                           {"noise_mm", o.noise_mm},
                           {"seed", o.seed},
@@ -188,6 +216,22 @@ nlohmann::json truth_of(const SenseOptions& o, const apo::planning::Demonstratio
                               {"last_motion", task.last_motion},
                               {"begin", task.begin},
                               {"end", task.end}});
+  }
+  // The artefacts and the camera really rendered with, only when there are any (so that a capture
+  // without them is as it always was).
+  if (options.artefacts.any()) {
+    truth["artefacts"] = {{"noise_at_1m_mm", o.noise_at_1m_mm},
+                          {"depth_step_mm", o.depth_step_mm},
+                          {"disparity_step_px", o.disparity_step_px},
+                          {"grazing_dropout_deg", o.grazing_degrees},
+                          {"dark_dropout", o.dark_level},
+                          {"flying_pixels_mm", o.flying_jump_mm},
+                          {"projector_baseline_mm", o.projector_baseline_mm},
+                          {"intrinsics_error_percent", o.intrinsics_error_percent}};
+    truth["rendered_camera"] = {{"fx", options.camera.fx},
+                                {"fy", options.camera.fy},
+                                {"cx", options.camera.cx},
+                                {"cy", options.camera.cy}};
   }
   return truth;
 }
@@ -247,14 +291,16 @@ void run_sense(const SenseOptions& o, apo::cli::Context&) {
   ob::check_output_folder(out, demonstration.file, "demonstration's");
   // Render: which part each task carries, the camera, the scenes and the parts' motions.
   const std::vector<std::string> carried = carried_objects(demonstration);
-  const ob::SensorOptions options = sensor_options(o, demonstration.observations.back(), carried);
+  ob::SensorOptions options = sensor_options(o, demonstration.observations.back(), carried);
+  const ob::Camera nominal = options.camera;
+  options.camera = ob::perturbed_intrinsics(nominal, options.artefacts.intrinsics_error, o.seed);
   apo::cli::TerminalProgress shown("apo sense");  // on standard error when it is a terminal
   const ob::SimulatedCapture simulated =
       ob::simulate_capture(scenes_of(demonstration.observations),
                            task_motions(demonstration, carried, options.camera), options, shown.progress());
   // Write the capture all at once, and report.
-  const ob::Capture capture = manifest_of(demonstration, options, simulated, out);
-  const nlohmann::json truth = truth_of(o, demonstration, simulated, out);
+  const ob::Capture capture = manifest_of(demonstration, options, nominal, simulated, out);
+  const nlohmann::json truth = truth_of(o, demonstration, options, simulated, out);
   write_capture(out, simulated, capture, truth, shown.progress());
   shown.finish();
   print_report(o, capture, simulated, truth, out);
@@ -274,6 +320,35 @@ void setup_sense(CLI::App& apo, apo::cli::Context& context) {
       ->check(CLI::Range(16, 4096));
   sub->add_option("--height", options->height, "image height, pixels (default 480)")
       ->check(CLI::Range(16, 4096));
+  // A real depth camera's artefacts (docs/capture.md), each off by default.
+  sub->add_option("--noise-at-1m", options->noise_at_1m_mm,
+                  "depth noise growing with the square of the depth: sigma at 1 m, millimetres")
+      ->check(CLI::Range(0.0, 100.0));
+  auto* depth_step = sub->add_option("--depth-step", options->depth_step_mm,
+                                     "depth quantised to multiples of this step, millimetres")
+                         ->check(CLI::Range(0.0, 100.0));
+  auto* baseline = sub->add_option("--projector-baseline", options->projector_baseline_mm,
+                                   "projector offset along the camera's x, millimetres: no depth where it "
+                                   "cannot see")
+                       ->check(CLI::Range(0.0, 1000.0));
+  sub->add_option("--disparity-step", options->disparity_step_px,
+                  "disparity (fx * baseline / depth) quantised to this step, pixels; needs "
+                  "--projector-baseline")
+      ->check(CLI::Range(0.0, 10.0))
+      ->needs(baseline)
+      ->excludes(depth_step);
+  sub->add_option("--grazing-dropout", options->grazing_degrees,
+                  "no depth where the ray meets the surface more than this many degrees from its normal")
+      ->check(CLI::Range(1.0, 90.0));
+  sub->add_option("--dark-dropout", options->dark_level,
+                  "no depth where the surface's grey level is below this (0..255)")
+      ->check(CLI::Range(0.0, 255.0));
+  sub->add_option("--flying-pixels", options->flying_jump_mm,
+                  "at depth jumps above this many millimetres, edge pixels take a mix of both depths")
+      ->check(CLI::Range(0.0, 1000.0));
+  sub->add_option("--intrinsics-error", options->intrinsics_error_percent,
+                  "render with intrinsics off by up to this percent; the manifest keeps the nominal ones")
+      ->check(CLI::Range(0.0, 10.0));
   apo::cli::add_common_options(*sub, options->common);
   sub->callback([options, &context] { run_sense(*options, context); });
 }

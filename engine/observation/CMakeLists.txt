@@ -5,6 +5,7 @@ apo_module(observation
     png_io.cpp
     ray_caster.cpp
     capture.cpp
+    sensor_artefacts.cpp
     sensor_simulator.cpp
     temporal_segmentation.cpp
   DEPS Eigen3::Eigen embree apo::frames apo::geometry)

@@ -100,7 +100,8 @@ View render_view(const RayCastDevice& device, const Scene& scene, const SensorOp
   // Cast one ray per pixel centre, 16 at a time along each row. The direction has z = 1 in C, so the
   // distance along it is the depth along C's z.
   View view{Image<float>(camera.width, camera.height), Image<float>(camera.width, camera.height),
-            Image<int>(camera.width, camera.height, -1)};
+            Image<int>(camera.width, camera.height, -1), Image<float>(camera.width, camera.height),
+            Image<std::uint8_t>(camera.width, camera.height)};
   const Eigen::Matrix3d R_WC = camera.X_WC.linear();
   const Eigen::Vector3d p_WC = camera.X_WC.translation();
   Eigen::Vector3d d_W[16];
@@ -123,18 +124,45 @@ View render_view(const RayCastDevice& device, const Scene& scene, const SensorOp
         view.shade.at(u, v) =
             static_cast<float>(255.0 * object.albedo * (options.ambient + (1 - options.ambient) * lambert));
         view.object.at(u, v) = hits[i]->id;
+        view.incidence.at(u, v) = static_cast<float>(std::abs(hits[i]->n_W.dot(d_W[i].normalized())));
+      }
+    }
+  }
+
+  // The projector's shadow: a point seen is lit when the segment from the projector to it meets nothing
+  // (stopped 0.1 mm short, so that the point's own surface does not count).
+  const double baseline = options.artefacts.projector_baseline;
+  if (baseline > 0) {
+    const Eigen::Vector3d p_WP = p_WC + R_WC * Eigen::Vector3d(baseline, 0, 0);
+    for (int v = 0; v < camera.height; ++v) {
+      for (int u = 0; u < camera.width; ++u) {
+        const double z = view.depth.at(u, v);
+        if (z <= 0) continue;
+        const Eigen::Vector3d to_point = p_WC + R_WC * camera.backproject_C(u, v, z) - p_WP;
+        const double length = to_point.norm();
+        if (caster.cast(p_WP, to_point / length, length - 1e-4)) view.shadowed.at(u, v) = 1;
       }
     }
   }
   return view;
 }
 
-DepthImage sense_depth(const View& view, const SensorOptions& options, std::mt19937_64& rng) {
+DepthImage sense_depth(const View& view, const SensorOptions& options, std::mt19937_64& rng,
+                       std::mt19937_64* artefact_rng) {
   DepthImage image(view.depth.width, view.depth.height);
+  // The artefacts first (drawing nothing when they are off, so that the stream is as it always was).
+  Image<float> artefact_depth;
+  const Image<float>* depth = &view.depth;
+  if (options.artefacts.any()) {
+    artefact_depth =
+        apply_depth_artefacts({&view.depth, &view.shade, &view.incidence, &view.shadowed, options.camera.fx},
+                              options.artefacts, artefact_rng != nullptr ? *artefact_rng : rng);
+    depth = &artefact_depth;
+  }
   std::normal_distribution<double> noise(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    const double z = view.depth.pixels[i];
+    const double z = depth->pixels[i];
     // Draw both numbers for every pixel so that the stream does not depend on the scene.
     const double n = noise(rng), dropped = uniform(rng);
     if (z <= 0 || dropped < options.dropout) continue;
@@ -331,6 +359,8 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
   check_demonstration(worlds, tasks, options.camera);
   const RayCastDevice device;
   std::mt19937_64 rng(options.seed);
+  // The artefacts' own stream: turning them on leaves the brightness noise and the depth noise as they were.
+  std::mt19937_64 artefact_rng(options.seed ^ 0x5eed'a27e'fac7ULL);
   std::uniform_real_distribution<double> flicker(-options.flicker, options.flicker);
   SimulatedCapture capture;
   std::vector<std::uint8_t> previous;  // Noise-free grey levels of the previous frame.
@@ -355,7 +385,7 @@ SimulatedCapture simulate_capture(const std::vector<Scene>& worlds, const std::v
     const View still = render_view(device, worlds[k], options);
     const int middle = frame + options.still_frames / 2;
     for (int i = 0; i < options.still_frames; ++i, ++frame) {
-      if (frame == middle) capture.depth.push_back({frame, sense_depth(still, options, rng)});
+      if (frame == middle) capture.depth.push_back({frame, sense_depth(still, options, rng, &artefact_rng)});
       add_frame(still);
     }
     if (k == tasks.size()) break;

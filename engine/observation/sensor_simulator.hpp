@@ -3,7 +3,8 @@
 // (Lambertian shading, Gaussian noise, global flicker) and a range image (depth along the camera's z,
 // Gaussian noise, dropouts). simulate_capture() renders a whole demonstration: still periods with a
 // range image each, and between them a hand (a box "arm") that enters, carries one part along a path to
-// its pose in the next world and leaves. Everything is deterministic for a given seed.
+// its pose in the next world and leaves. The range images may carry a real camera's artefacts
+// (sensor_artefacts.hpp). Everything is deterministic for a given seed.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -17,6 +18,7 @@
 #include "engine/observation/capture.hpp"
 #include "engine/observation/png_io.hpp"
 #include "engine/observation/ray_caster.hpp"
+#include "engine/observation/sensor_artefacts.hpp"
 
 namespace apo::observation {
 
@@ -45,30 +47,37 @@ struct SensorOptions {
   double brightness_noise = 2.0;  ///< Standard deviation of the brightness noise, grey levels.
   double flicker = 0.04;  ///< Global gain of each frame drawn uniformly in [1 - flicker, 1 + flicker].
   Eigen::Vector3d light_W = Eigen::Vector3d(0.3, -0.4, 1.0).normalized();  ///< Towards the light.
-  double ambient = 0.3;    ///< Share of the light that reaches every surface.
-  double background = 25;  ///< Grey level where a ray hits nothing.
-  int still_frames = 12;   ///< Frames of each still period (before, between and after tasks).
-  int enter_frames = 8;    ///< Frames for the hand to reach the part.
-  int carry_frames = 30;   ///< Frames for the hand to carry the part to its goal.
-  int leave_frames = 12;   ///< Frames for the hand to leave the view.
-  double lift = 0.12;      ///< Height of the carrying path above the start and goal, metres.
+  double ambient = 0.3;       ///< Share of the light that reaches every surface.
+  double background = 25;     ///< Grey level where a ray hits nothing.
+  int still_frames = 12;      ///< Frames of each still period (before, between and after tasks).
+  int enter_frames = 8;       ///< Frames for the hand to reach the part.
+  int carry_frames = 30;      ///< Frames for the hand to carry the part to its goal.
+  int leave_frames = 12;      ///< Frames for the hand to leave the view.
+  double lift = 0.12;         ///< Height of the carrying path above the start and goal, metres.
+  SensorArtefacts artefacts;  ///< A real depth camera's artefacts, all off by default.
   std::uint64_t seed = 1;
 };
 
 /// What the camera sees, noise-free: depth along C's z (metres, 0 where nothing is hit), the shaded grey
-/// level (before gain and noise), and which object each pixel sees (-1 for none).
+/// level (before gain and noise), and which object each pixel sees (-1 for none); the cosine of the angle
+/// between each pixel's ray and the surface's normal (0 where nothing is hit), and whether the projector
+/// of options.artefacts cannot see the point (1; all 0 when there is no projector baseline).
 struct View {
   Image<float> depth;
   Image<float> shade;
   Image<int> object;
+  Image<float> incidence;
+  Image<std::uint8_t> shadowed;
 };
 
 /// Renders `scene` (objects' ids are their indices) as `options.camera` sees it, without noise.
 View render_view(const RayCastDevice& device, const Scene& scene, const SensorOptions& options);
 
-/// The range image of a view: depth plus Gaussian noise of options.depth_noise, quantised by
-/// depth_scale (clamped to 1..65535), with options.dropout of the pixels set to 0 at random.
-DepthImage sense_depth(const View& view, const SensorOptions& options, std::mt19937_64& rng);
+/// The range image of a view: the depth after options.artefacts (apply_depth_artefacts(), drawing from
+/// `artefact_rng`, or from `rng` when none is given) plus Gaussian noise of options.depth_noise, quantised
+/// by depth_scale (clamped to 1..65535), with options.dropout of the pixels set to 0 at random.
+DepthImage sense_depth(const View& view, const SensorOptions& options, std::mt19937_64& rng,
+                       std::mt19937_64* artefact_rng = nullptr);
 
 /// The brightness image of a view: gain * shade plus Gaussian noise of options.brightness_noise,
 /// rounded and clamped to 0..255.

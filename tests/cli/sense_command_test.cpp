@@ -135,6 +135,55 @@ TEST_F(SenseCommand, BadInputExitsTwoWithAMessage) {
   EXPECT_FALSE(fs::exists(dir_ / "y"));
 }
 
+// The artefacts of a real depth camera are options: each changes the range images only (the brightness
+// frames keep their noise), a wrong calibration renders with other intrinsics while the manifest keeps
+// the nominal ones, and a bad value exits 2 with nothing written.
+TEST_F(SenseCommand, ArtefactsChangeTheRangeImagesAndBadValuesExitTwo) {
+  auto sense = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {
+        "sense", kPaper, "--out", (dir_ / name).string(), "--width", "48", "--height", "36", "--noise", "1"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_apo(args);
+  };
+  ASSERT_EQ(sense("plain", {}).exit_code, 0);
+  auto r = sense("shadow", {"--projector-baseline", "75", "--grazing-dropout", "70", "--noise-at-1m", "2",
+                            "--flying-pixels", "10", "--disparity-step", "0.125", "--dark-dropout", "20"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(read_text(dir_ / "plain/depth/depth-0001.png"), read_text(dir_ / "shadow/depth/depth-0001.png"));
+  EXPECT_EQ(read_text(dir_ / "plain/brightness/frame-0030.png"),
+            read_text(dir_ / "shadow/brightness/frame-0030.png"));
+  const auto shadow_truth = nlohmann::json::parse(read_text(dir_ / "shadow/truth.yaml"));
+  EXPECT_EQ(shadow_truth["artefacts"]["projector_baseline_mm"], 75.0) << shadow_truth;
+  EXPECT_FALSE(nlohmann::json::parse(read_text(dir_ / "plain/truth.yaml")).contains("artefacts"));
+  r = sense("calibration", {"--intrinsics-error", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(dir_ / "plain/capture.yaml"), read_text(dir_ / "calibration/capture.yaml"));
+  EXPECT_NE(read_text(dir_ / "plain/depth/depth-0001.png"),
+            read_text(dir_ / "calibration/depth/depth-0001.png"));
+  const auto truth = nlohmann::json::parse(read_text(dir_ / "calibration/truth.yaml"));
+  const std::string manifest = read_text(dir_ / "plain/capture.yaml");
+  const double fx = std::stod(manifest.substr(manifest.find("fx: ") + 4));
+  const double rendered_fx = truth["rendered_camera"]["fx"];
+  EXPECT_NE(rendered_fx, fx);
+  EXPECT_LE(std::abs(rendered_fx / fx - 1), 0.01 + 1e-6);
+  // Bad values: out of range, or disparity without the projector's baseline or with a depth step too.
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--grazing-dropout", "95"},
+        {"--grazing-dropout", "0"},
+        {"--noise-at-1m", "-1"},
+        {"--depth-step", "x"},
+        {"--dark-dropout", "300"},
+        {"--flying-pixels", "-2"},
+        {"--projector-baseline", "-75"},
+        {"--intrinsics-error", "20"},
+        {"--disparity-step", "0.125"},
+        {"--disparity-step", "0.125", "--projector-baseline", "75", "--depth-step", "1"}}) {
+    r = sense("bad", bad);
+    EXPECT_EQ(r.exit_code, 2) << bad.front() << " " << bad.back() << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad"));
+  }
+}
+
 // Progress on a terminal only: the frames rendered on a line rewritten with carriage returns and erased at
 // the end; with standard error a pipe, nothing on it at all.
 TEST_F(SenseCommand, ShowsProgressOnStandardErrorOnlyWhenItIsATerminal) {

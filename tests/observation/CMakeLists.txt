@@ -1,5 +1,5 @@
 # Tests of the observation module: one program per file of engine/observation.
-foreach(stem png_io ray_caster capture sensor_simulator temporal_segmentation)
+foreach(stem png_io ray_caster capture sensor_artefacts sensor_simulator temporal_segmentation)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stem}_test.cpp")
     apo_test(${stem}_test SOURCES ${stem}_test.cpp DEPS apo::observation)
   endif()

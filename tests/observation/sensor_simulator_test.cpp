@@ -122,7 +122,7 @@ TEST(SensorSimulator, DepthNoiseAndDropoutsHaveTheRequestedStatistics) {
 }
 
 TEST(SensorSimulator, BrightnessGainAndNoiseAreApplied) {
-  View view{Image<float>(100, 100), Image<float>(100, 100, 100.0f), Image<int>(100, 100, 0)};
+  View view{Image<float>(100, 100), Image<float>(100, 100, 100.0f), Image<int>(100, 100, 0), {}, {}};
   SensorOptions options;
   options.brightness_noise = 0;
   std::mt19937_64 rng(1);
