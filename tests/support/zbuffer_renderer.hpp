@@ -1,0 +1,311 @@
+// A second, independent renderer of sensor captures, for tests: a software z-buffer rasteriser of posed
+// triangle meshes (no Embree, no code of engine/observation's ray caster or simulator), with its own
+// camera placement (looking at the goal from one of eight directions, 0.2 m out and 0.24 m up), its own
+// brightness model (Lambertian, a light of its own, flicker and noise per frame) and its own demonstration
+// (a part lowered from above the view by a box-shaped hand, which then leaves upwards). It writes a capture
+// in the documented format (docs/capture.md: manifest written here as text, brightness frames, depth
+// PNGs) that `apo observe` reads. Only the capture's Camera struct and PNG encoder are the project's.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "engine/core/demand.hpp"
+#include "engine/geometry/angle.hpp"
+#include "engine/geometry/box_mesh.hpp"
+#include "engine/geometry/mesh.hpp"
+#include "engine/observation/capture.hpp"
+#include "engine/observation/png_io.hpp"
+
+namespace apo::testing::zbuffer {
+
+using observation::Camera;
+
+/// A mesh placed in the world, with a name and the fraction of light it reflects.
+struct Object {
+  std::string name;
+  const geometry::TriangleMesh* mesh = nullptr;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  double albedo = 0.7;
+};
+
+/// What the camera sees: depth along C's z (0 where nothing is drawn), the index of the object drawn
+/// (-1 for none) and its unit normal in W, turned towards the camera.
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<double> depth;
+  std::vector<int> object;
+  std::vector<Eigen::Vector3d> n_W;
+  double depth_at(int u, int v) const { return depth[static_cast<std::size_t>(v) * width + u]; }
+  int object_at(int u, int v) const { return object[static_cast<std::size_t>(v) * width + u]; }
+};
+
+/// A camera looking at p_WG from direction `direction` (0..7, 45 degrees apart about W's z, 0 from +x),
+/// `out` metres away horizontally and `up` metres above it, with a 60 degree horizontal field of view;
+/// the image's x stays horizontal and its y points down.
+inline Camera camera_around(const Eigen::Vector3d& p_WG, int direction, int width, int height,
+                            double out = 0.2, double up = 0.24) {
+  Camera camera;
+  camera.width = width;
+  camera.height = height;
+  camera.fx = camera.fy = 0.5 * width / std::tan(geometry::radians(30.0));
+  camera.cx = 0.5 * (width - 1);
+  camera.cy = 0.5 * (height - 1);
+  const double a = geometry::radians(45.0 * direction);
+  const Eigen::Vector3d eye = p_WG + Eigen::Vector3d(out * std::cos(a), out * std::sin(a), up);
+  const Eigen::Vector3d z = (p_WG - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  camera.X_WC.linear().col(0) = x;
+  camera.X_WC.linear().col(1) = z.cross(x);
+  camera.X_WC.linear().col(2) = z;
+  camera.X_WC.translation() = eye;
+  return camera;
+}
+
+/// Rasterises the scene: every triangle is clipped to z > 1 mm in C, projected, and drawn into the
+/// pixels whose centres it covers, depth interpolated as 1/z (affine in the image for a plane), nearest
+/// kept.
+inline Frame rasterise(const Camera& camera, const std::vector<Object>& scene) {
+  Frame frame;
+  frame.width = camera.width;
+  frame.height = camera.height;
+  const std::size_t n = static_cast<std::size_t>(camera.width) * camera.height;
+  frame.depth.assign(n, std::numeric_limits<double>::infinity());
+  frame.object.assign(n, -1);
+  frame.n_W.assign(n, Eigen::Vector3d::Zero());
+  const Eigen::Isometry3d X_CW = camera.X_WC.inverse();
+  const double near = 1e-3;
+  for (std::size_t o = 0; o < scene.size(); ++o) {
+    const Object& object = scene[o];
+    APO_DEMAND(object.mesh != nullptr);
+    const Eigen::Isometry3d X_CB = X_CW * object.X_WB;
+    for (const auto& t : object.mesh->triangles) {
+      const Eigen::Vector3d a = X_CB * object.mesh->vertices_B[t[0]],
+                            b = X_CB * object.mesh->vertices_B[t[1]],
+                            c = X_CB * object.mesh->vertices_B[t[2]];
+      Eigen::Vector3d n_C = (b - a).cross(c - a);
+      if (n_C.norm() < 1e-18) continue;
+      n_C.normalize();
+      if (n_C.dot(a) > 0) n_C = -n_C;  // Towards the camera.
+      const Eigen::Vector3d n_W = camera.X_WC.linear() * n_C;
+      // Clip the triangle to the half-space z > near (Sutherland-Hodgman against one plane).
+      std::vector<Eigen::Vector3d> polygon;
+      const Eigen::Vector3d corners[3] = {a, b, c};
+      for (int i = 0; i < 3; ++i) {
+        const Eigen::Vector3d& p = corners[i];
+        const Eigen::Vector3d& q = corners[(i + 1) % 3];
+        if (p.z() > near) polygon.push_back(p);
+        if ((p.z() > near) != (q.z() > near))
+          polygon.push_back(p + (near - p.z()) / (q.z() - p.z()) * (q - p));
+      }
+      if (polygon.size() < 3) continue;
+      // Project; draw the fan of the clipped polygon.
+      std::vector<Eigen::Vector3d> s;  // (u, v, 1/z)
+      for (const Eigen::Vector3d& p : polygon) {
+        s.emplace_back(camera.fx * p.x() / p.z() + camera.cx, camera.fy * p.y() / p.z() + camera.cy,
+                       1 / p.z());
+      }
+      for (std::size_t k = 1; k + 1 < s.size(); ++k) {
+        const Eigen::Vector3d &s0 = s[0], &s1 = s[k], &s2 = s[k + 1];
+        const double area = (s1.x() - s0.x()) * (s2.y() - s0.y()) - (s2.x() - s0.x()) * (s1.y() - s0.y());
+        if (std::abs(area) < 1e-14) continue;
+        // The pixel centres in the triangle's bounding box, clamped to the image before rounding.
+        const double w = camera.width - 1.0, h = camera.height - 1.0;
+        const int u0 =
+            static_cast<int>(std::ceil(std::clamp(std::min({s0.x(), s1.x(), s2.x()}), -1.0, w + 1)));
+        const int u1 =
+            static_cast<int>(std::floor(std::clamp(std::max({s0.x(), s1.x(), s2.x()}), -1.0, w + 1)));
+        const int v0 =
+            static_cast<int>(std::ceil(std::clamp(std::min({s0.y(), s1.y(), s2.y()}), -1.0, h + 1)));
+        const int v1 =
+            static_cast<int>(std::floor(std::clamp(std::max({s0.y(), s1.y(), s2.y()}), -1.0, h + 1)));
+        for (int v = std::max(v0, 0); v <= std::min(v1, camera.height - 1); ++v) {
+          for (int u = std::max(u0, 0); u <= std::min(u1, camera.width - 1); ++u) {
+            // Barycentric weights of the pixel centre from the edge functions.
+            const auto edge = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+              return ((q.x() - p.x()) * (v - p.y()) - (u - p.x()) * (q.y() - p.y())) / area;
+            };
+            const double w0 = edge(s1, s2), w1 = edge(s2, s0), w2 = edge(s0, s1);
+            if (w0 < -1e-12 || w1 < -1e-12 || w2 < -1e-12) continue;
+            const double z = 1 / (w0 * s0.z() + w1 * s1.z() + w2 * s2.z());
+            const std::size_t i = static_cast<std::size_t>(v) * camera.width + u;
+            if (z >= frame.depth[i]) continue;
+            frame.depth[i] = z;
+            frame.object[i] = static_cast<int>(o);
+            frame.n_W[i] = n_W;
+          }
+        }
+      }
+    }
+  }
+  for (double& z : frame.depth) {
+    if (!std::isfinite(z)) z = 0;
+  }
+  return frame;
+}
+
+/// The brightness model: a light towards (-0.2, 0.3, 1) in W, 25% ambient, Lambertian; grey 20 where
+/// nothing is drawn.
+inline double shade(const Frame& frame, const std::vector<Object>& scene, std::size_t i) {
+  if (frame.object[i] < 0) return 20;
+  const Eigen::Vector3d light_W = Eigen::Vector3d(-0.2, 0.3, 1.0).normalized();
+  const double albedo = scene[static_cast<std::size_t>(frame.object[i])].albedo;
+  return 255 * albedo * (0.25 + 0.75 * std::max(0.0, frame.n_W[i].dot(light_W)));
+}
+
+/// How a capture is rendered. Lengths in metres.
+struct CaptureOptions {
+  double depth_noise = 0;         ///< Gaussian, standard deviation.
+  double dropout = 0;             ///< Fraction of depth pixels with no return.
+  double flicker = 0.03;          ///< Each frame's gain uniform in [1 - flicker, 1 + flicker].
+  double brightness_noise = 1.5;  ///< Gaussian, grey levels.
+  int still_frames = 10, lower_frames = 24, leave_frames = 10;
+  std::uint64_t seed = 1;
+};
+
+/// The brightness frame of a scene: gain * shade plus noise, rounded, clamped to 0..255.
+inline observation::GreyImage brightness_of(const Frame& frame, const std::vector<Object>& scene, double gain,
+                                            double noise, std::mt19937_64& rng) {
+  observation::GreyImage image(frame.width, frame.height);
+  std::normal_distribution<double> gaussian(0.0, 1.0);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const double level = gain * shade(frame, scene, i) + noise * gaussian(rng);
+    image.pixels[i] = static_cast<std::uint8_t>(std::clamp(std::round(level), 0.0, 255.0));
+  }
+  return image;
+}
+
+/// The depth image of a frame in units of 0.1 mm, with noise and dropouts.
+inline observation::DepthImage depth_of(const Frame& frame, const CaptureOptions& options,
+                                        std::mt19937_64& rng) {
+  observation::DepthImage image(frame.width, frame.height);
+  std::normal_distribution<double> gaussian(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    const double noise = options.depth_noise * gaussian(rng), dropped = uniform(rng);
+    if (frame.depth[i] <= 0 || dropped < options.dropout) continue;
+    image.pixels[i] =
+        static_cast<std::uint16_t>(std::clamp(std::round((frame.depth[i] + noise) / 1e-4), 1.0, 65535.0));
+  }
+  return image;
+}
+
+namespace detail {
+// Whether any vertex of the placed mesh projects into the image (or lies beside or behind the camera).
+inline bool in_view(const Camera& camera, const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& X_WB) {
+  for (const Eigen::Vector3d& p_B : mesh.vertices_B) {
+    const Eigen::Vector3d p_C = camera.X_WC.inverse() * (X_WB * p_B);
+    if (p_C.z() <= 1e-3) return true;
+    const double u = camera.fx * p_C.x() / p_C.z() + camera.cx, v = camera.fy * p_C.y() / p_C.z() + camera.cy;
+    if (u > -2 && u < camera.width + 2 && v > -2 && v < camera.height + 2) return true;
+  }
+  return false;
+}
+inline std::string numbered(const char* stem, std::size_t i) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%s-%04zu.png", stem, i);
+  return buffer;
+}
+inline void write(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+  APO_DEMAND(static_cast<bool>(out), "cannot write " + path.string());
+}
+}  // namespace detail
+
+/// Renders a demonstration of parts that appear, one per task (worlds[k + 1] is worlds[k] plus
+/// `carried[k]`, last in it), and writes it into `folder` (created): still periods with a depth image in
+/// their middle, and in each task the part lowered from above the view, held by a box-shaped hand (4 x 4
+/// cm, 0.6 m long) on its top, which then leaves upwards. The manifest names `warehouse` and `initial`.
+inline void write_capture(const std::filesystem::path& folder, const std::string& name, const Camera& camera,
+                          const std::vector<std::vector<Object>>& worlds, const CaptureOptions& options,
+                          const std::filesystem::path& warehouse, const std::filesystem::path& initial) {
+  namespace fs = std::filesystem;
+  fs::create_directories(folder / "brightness");
+  fs::create_directories(folder / "depth");
+  std::mt19937_64 rng(options.seed);
+  std::uniform_real_distribution<double> flicker(-options.flicker, options.flicker);
+  const geometry::TriangleMesh hand = geometry::box_mesh({-0.02, -0.02, 0}, {0.02, 0.02, 0.6});
+  std::size_t frames = 0;
+  std::vector<std::pair<std::size_t, std::string>> depth_entries;
+  const auto add_frame = [&](const std::vector<Object>& scene) {
+    const Frame frame = rasterise(camera, scene);
+    detail::write(folder / "brightness" / detail::numbered("frame", frames),
+                  observation::encode_png(
+                      brightness_of(frame, scene, 1 + flicker(rng), options.brightness_noise, rng)));
+    ++frames;
+  };
+  for (std::size_t k = 0; k < worlds.size(); ++k) {
+    // A still period with its depth image in the middle.
+    for (int i = 0; i < options.still_frames; ++i) {
+      if (i == options.still_frames / 2) {
+        const std::string image = "depth/" + detail::numbered("depth", depth_entries.size());
+        detail::write(folder / image,
+                      observation::encode_png(depth_of(rasterise(camera, worlds[k]), options, rng)));
+        depth_entries.emplace_back(frames, image);
+      }
+      add_frame(worlds[k]);
+    }
+    if (k + 1 == worlds.size()) break;
+    // The part is lowered from where neither it nor the hand is in view, then the hand leaves.
+    std::vector<Object> scene = worlds[k + 1];
+    const Object part = scene.back();
+    Eigen::AlignedBox3d box_W;
+    for (const Eigen::Vector3d& p_B : part.mesh->vertices_B) box_W.extend(part.X_WB * p_B);
+    const Eigen::Vector3d grasp_W(box_W.center().x(), box_W.center().y(), box_W.max().z());
+    const auto hand_at = [&](double lift) {
+      Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
+      X_WH.translation() = grasp_W + Eigen::Vector3d(0, 0, lift);
+      return X_WH;
+    };
+    double height = 0.1;
+    for (Eigen::Isometry3d X = part.X_WB; height < 10; height *= 1.25) {
+      X.translation() = part.X_WB.translation() + Eigen::Vector3d(0, 0, height);
+      if (!detail::in_view(camera, *part.mesh, X) && !detail::in_view(camera, hand, hand_at(height))) break;
+    }
+    scene.push_back({"hand", &hand, hand_at(height), 0.85});
+    for (int i = 1; i <= options.lower_frames; ++i) {
+      const double s = 0.5 - 0.5 * std::cos(geometry::kPi * i / options.lower_frames);
+      const double lift = height * (1 - s);
+      scene[scene.size() - 2].X_WB.translation() = part.X_WB.translation() + Eigen::Vector3d(0, 0, lift);
+      scene.back().X_WB = hand_at(lift);
+      add_frame(scene);
+    }
+    for (int i = 1; i <= options.leave_frames; ++i) {
+      scene.back().X_WB = hand_at(height * i / options.leave_frames);
+      add_frame(scene);
+    }
+  }
+  // The manifest, as docs/capture.md spells it.
+  const Eigen::Quaterniond q(camera.X_WC.linear());
+  const Eigen::Vector3d p = camera.X_WC.translation();
+  char buffer[512];
+  std::string yaml = "capture: " + name + "\ncamera:\n";
+  std::snprintf(buffer, sizeof(buffer),
+                "  width: %d\n  height: %d\n  fx: %.17g\n  fy: %.17g\n  cx: %.17g\n  cy: %.17g\n"
+                "  pose: {position: [%.17g, %.17g, %.17g], quaternion: [%.17g, %.17g, %.17g, %.17g]}\n",
+                camera.width, camera.height, camera.fx, camera.fy, camera.cx, camera.cy, p.x(), p.y(), p.z(),
+                q.w(), q.x(), q.y(), q.z());
+  yaml += buffer;
+  yaml += "depth_scale: 0.0001\nfps: 30\nbrightness:\n";
+  for (std::size_t i = 0; i < frames; ++i) yaml += "  - brightness/" + detail::numbered("frame", i) + "\n";
+  yaml += "depth:\n";
+  for (const auto& [frame, image] : depth_entries) {
+    yaml += "  - {frame: " + std::to_string(frame) + ", image: " + image + "}\n";
+  }
+  const fs::path absolute = fs::absolute(folder);
+  yaml += "warehouse: " + fs::relative(fs::absolute(warehouse), absolute).generic_string() + "\n";
+  yaml += "initial: " + fs::relative(fs::absolute(initial), absolute).generic_string() + "\n";
+  detail::write(folder / "capture.yaml", yaml);
+}
+
+}  // namespace apo::testing::zbuffer

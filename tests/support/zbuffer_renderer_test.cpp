@@ -1,0 +1,214 @@
+// Tests of tests/support/zbuffer_renderer.hpp, the second, independent renderer: depth of a plane at a
+// known distance exactly; depths that agree with the Embree ray caster of `apo sense` (render_view) on the
+// same scene and camera wherever both see the same surface; a Lambertian brightness with flicker; a
+// capture that load_capture reads; and `apo observe` on a z-buffer capture of the paper's box (the castle)
+// put on the table, which must recover the model, the relation and a program that replays.
+#include "tests/support/zbuffer_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/observation/sensor_simulator.hpp"
+#include "engine/pipeline/model.hpp"
+#include "engine/planning/demonstration.hpp"
+#include "tests/cli/run_apo.hpp"
+#include "tests/support/scratch_folder.hpp"
+
+namespace apo::testing::zbuffer {
+namespace {
+
+namespace fs = std::filesystem;
+
+const geometry::TriangleMesh kTable = geometry::box_mesh({-0.5, -0.5, -0.02}, {0.5, 0.5, 0});
+
+// A camera at p_WC looking along d_W (image x horizontal).
+Camera looking(const Eigen::Vector3d& p_WC, const Eigen::Vector3d& d_W, int width = 64, int height = 48) {
+  Camera camera;
+  camera.width = width;
+  camera.height = height;
+  camera.fx = camera.fy = 60;
+  camera.cx = 31.5;
+  camera.cy = 23.5;
+  const Eigen::Vector3d z = d_W.normalized(), x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  camera.X_WC.linear().col(0) = x;
+  camera.X_WC.linear().col(1) = z.cross(x);
+  camera.X_WC.linear().col(2) = z;
+  camera.X_WC.translation() = p_WC;
+  return camera;
+}
+
+//   camera at height h, tilted 35 degrees from looking straight down
+//        *
+//         \  ray p + t d (d's z in C is 1: t is the depth)
+//  ========+======= table top z = 0, met at t = -p.z / d.z
+TEST(ZBufferRenderer, APlaneAtAKnownDistanceHasItsExactDepth) {
+  for (const double h : {0.3, 0.75}) {
+    const Camera camera = looking({0.02, -0.01, h}, {0, std::sin(geometry::radians(35.0)), -1});
+    const Frame frame = rasterise(camera, {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}});
+    int seen = 0;
+    for (int v = 0; v < camera.height; ++v) {
+      for (int u = 0; u < camera.width; ++u) {
+        const Eigen::Vector3d d_W = camera.X_WC.linear() * camera.ray_C(u, v);
+        const double t = -h / d_W.z();
+        const Eigen::Vector3d p_W = camera.X_WC.translation() + t * d_W;
+        if (std::abs(p_W.x()) > 0.499 || std::abs(p_W.y()) > 0.499) continue;  // Off the table's top.
+        ++seen;
+        ASSERT_EQ(frame.object_at(u, v), 0) << u << " " << v;
+        EXPECT_NEAR(frame.depth_at(u, v), t, 1e-12) << u << " " << v;
+      }
+    }
+    EXPECT_GT(seen, camera.width * camera.height / 2);
+  }
+}
+
+// The paper's castle (a 10 cm box) and a stick lying across a block on the table, seen from the eight
+// directions of camera_around(): where both renderers see the same object, away from its outline, the
+// depths agree; outlines are where they may differ (which pixel centres an edge covers).
+TEST(ZBufferRenderer, DepthsAgreeWithTheSimulatorsRayCasterWhereBothSeeTheSameSurface) {
+  const geometry::TriangleMesh box = geometry::box_mesh({-0.05, -0.05, 0}, {0.05, 0.05, 0.06});
+  const geometry::TriangleMesh stick = geometry::box_mesh({-0.06, -0.01, 0}, {0.06, 0.01, 0.02});
+  Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
+  X_WS.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WS.translation() = Eigen::Vector3d(0.03, 0.02, 0.06);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.0, 0.0, 0.0);
+  const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.55},
+                                     {"box", &box, X_WB, 0.7},
+                                     {"stick", &stick, X_WS, 0.8}};
+  observation::Scene simulated;
+  for (const Object& o : scene) simulated.push_back({o.name, o.mesh, o.X_WB, o.albedo});
+  const observation::RayCastDevice device;
+  for (int direction = 0; direction < 8; ++direction) {
+    SCOPED_TRACE(::testing::Message() << "direction " << direction);
+    observation::SensorOptions options;
+    options.camera = camera_around({0, 0, 0.03}, direction, 160, 120);
+    const Frame frame = rasterise(options.camera, scene);
+    const observation::View view = observation::render_view(device, simulated, options);
+    int compared = 0, disagree = 0;
+    for (int v = 1; v + 1 < frame.height; ++v) {
+      for (int u = 1; u + 1 < frame.width; ++u) {
+        const int id = view.object.at(u, v);
+        bool interior = id >= 0;
+        for (int dv = -1; dv <= 1; ++dv) {
+          for (int du = -1; du <= 1; ++du) interior = interior && view.object.at(u + du, v + dv) == id;
+        }
+        if (!interior) continue;
+        if (frame.object_at(u, v) != id) {
+          ++disagree;
+          continue;
+        }
+        ++compared;
+        EXPECT_NEAR(frame.depth_at(u, v), view.depth.at(u, v), 2e-5) << u << " " << v;
+      }
+    }
+    EXPECT_GT(compared, frame.width * frame.height / 2);
+    EXPECT_LT(disagree, compared / 200);
+  }
+}
+
+TEST(ZBufferRenderer, BrightnessIsLambertianWithAFlickerPerFrame) {
+  const Camera camera = looking({0, 0, 0.5}, {0, 1e-9, -1});
+  const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}};
+  const Frame frame = rasterise(camera, scene);
+  // The table's top faces W's z: 255 * 0.6 * (0.25 + 0.75 * cos) with cos the light's z.
+  const double lambert = 255 * 0.6 * (0.25 + 0.75 * Eigen::Vector3d(-0.2, 0.3, 1.0).normalized().z());
+  std::mt19937_64 rng(2);
+  const observation::GreyImage same = brightness_of(frame, scene, 1.0, 0.0, rng);
+  for (const std::uint8_t p : same.pixels) EXPECT_EQ(p, std::round(lambert));
+  const observation::GreyImage brighter = brightness_of(frame, scene, 1.03, 0.0, rng);
+  for (const std::uint8_t p : brighter.pixels) EXPECT_EQ(p, std::round(1.03 * lambert));
+}
+
+// The box-on-table demonstration: the paper's castle1 put on the empty table.
+struct BoxOnTable {
+  pipeline::Model model = pipeline::Model::load(fs::path(APO_SOURCE_DIR) / "kb");
+  ScratchFolder scratch{"zbuffer"};
+  fs::path demonstration_file;
+  planning::Demonstration demonstration;
+  BoxOnTable() {
+    fs::copy(fs::path(APO_SOURCE_DIR) / "examples/paper", scratch.path() / "example",
+             fs::copy_options::recursive);
+    demonstration_file = scratch.path() / "example/box-on-table.yaml";
+    std::ofstream(demonstration_file) << "demonstration: box-on-table\nwarehouse: warehouse.yaml\n"
+                                         "observations: [before.yaml, after-castle.yaml]\n";
+    demonstration = planning::load_demonstration(demonstration_file, model.kb(), model.cache());
+  }
+  // The worlds as the renderer's scenes: the part placed by each task is last.
+  std::vector<std::vector<Object>> worlds() const {
+    std::vector<std::vector<Object>> scenes;
+    for (const world::World& world : demonstration.observations) {
+      std::vector<Object> scene;
+      for (const world::WorldObject& o : world.objects) {
+        scene.push_back({o.name, &o.polyhedron->mesh, o.X_WB, o.name == "table" ? 0.5 : 0.75});
+      }
+      scenes.push_back(std::move(scene));
+    }
+    return scenes;
+  }
+  // Writes a capture seen from `direction` around the castle's goal.
+  fs::path capture(const std::string& name, int direction, const CaptureOptions& options) const {
+    const fs::path folder = scratch.path() / name;
+    write_capture(folder, name, camera_around({0.1, 0.05, 0.03}, direction, 320, 240), worlds(), options,
+                  demonstration.warehouse_file, demonstration.observation_files.front());
+    return folder / "capture.yaml";
+  }
+};
+
+TEST(ZBufferRenderer, WritesACaptureThatLoadCaptureReads) {
+  const BoxOnTable setup;
+  const fs::path manifest = setup.capture("read", 2, {});
+  const observation::Capture capture = observation::load_capture(manifest);
+  const CaptureOptions options;
+  EXPECT_EQ(capture.brightness.size(),
+            static_cast<std::size_t>(2 * options.still_frames + options.lower_frames + options.leave_frames));
+  ASSERT_EQ(capture.depth.size(), 2u);
+  EXPECT_EQ(capture.depth[0].frame, options.still_frames / 2);
+  const Camera camera = camera_around({0.1, 0.05, 0.03}, 2, 320, 240);
+  EXPECT_TRUE(capture.camera.X_WC.isApprox(camera.X_WC, 1e-12));
+  EXPECT_EQ(capture.camera.fx, camera.fx);
+  // The range image after the task is the castle's depth at 0.1 mm.
+  const observation::DepthImage after = observation::load_depth_frame(capture, 1);
+  const Frame frame = rasterise(camera, setup.worlds()[1]);
+  for (std::size_t i = 0; i < after.pixels.size(); ++i) {
+    EXPECT_NEAR(after.pixels[i] * 1e-4, frame.depth[i], 0.51e-4) << i;
+  }
+}
+
+// End to end: `apo observe` on z-buffer captures of the castle put on the table, at 0 noise, from two of
+// the eight directions, recovers castle1 within 2 mm, relation A reached by S-to-A, and a program that
+// `apo replay` runs on the true demonstration.
+TEST(ZBufferRenderer, ApoObserveRecoversTheBoxOnTheTableFromAZBufferCapture) {
+  const BoxOnTable setup;
+  for (const int direction : {0, 5}) {
+    SCOPED_TRACE(::testing::Message() << "direction " << direction);
+    const std::string name = "e2e-" + std::to_string(direction);
+    const fs::path manifest = setup.capture(name, direction, {});
+    const fs::path out = setup.scratch.path() / (name + "-observed");
+    auto r = run_apo({"observe", manifest.string(), "--out", out.string(), "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    const auto report = nlohmann::json::parse(r.out);
+    ASSERT_EQ(report["tasks"].size(), 1u) << r.out;
+    EXPECT_EQ(report["tasks"][0]["object"], "castle1");
+    const auto& position = report["tasks"][0]["position"];
+    const Eigen::Vector3d p_W(position[0].get<double>(), position[1].get<double>(),
+                              position[2].get<double>());
+    EXPECT_LT((p_W - Eigen::Vector3d(0.1, 0.05, 0)).norm(), 0.002) << p_W.transpose();
+    // The relation and the task path of the observed worlds.
+    r = run_apo(
+        {"recognize", (out / "world-0000.yaml").string(), (out / "world-0001.yaml").string(), "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    const auto recognized = nlohmann::json::parse(r.out);
+    EXPECT_EQ(recognized["before"], "S") << r.out;
+    EXPECT_EQ(recognized["after"], "A") << r.out;
+    EXPECT_EQ(recognized["choices"][0]["chosen"], "S-to-A") << r.out;
+    // The program planned from the observation replays on the true demonstration.
+    r = run_apo({"plan", (out / "demonstration.yaml").string(), "--out", (out / "program.json").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    r = run_apo({"replay", (out / "program.json").string(), setup.demonstration_file.string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace apo::testing::zbuffer
