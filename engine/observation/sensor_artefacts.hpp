@@ -22,7 +22,7 @@ struct SensorArtefacts {
   double dark_level = 0;          ///< No return where the noise-free grey level is below this.
   double flying_jump = 0;         ///< Depth jump between neighbours that makes an edge, metres (0: off).
   double projector_baseline = 0;  ///< Projector at (b, 0, 0) in C; what it cannot see has no depth.
-  double intrinsics_error = 0;    ///< Largest relative error of the rendering's intrinsics (0: off).
+  double intrinsics_error = 0;    ///< Largest relative error of the intrinsics: perturbed_intrinsics().
 
   /// Whether any artefact is on.
   bool any() const;
@@ -48,9 +48,10 @@ struct ArtefactInputs {
 Image<float> apply_depth_artefacts(const ArtefactInputs& inputs, const SensorArtefacts& artefacts,
                                    std::mt19937_64& rng);
 
-/// The camera the sensor really has when its calibration is slightly wrong: fx and fy each scaled by
-/// 1 + e and cx, cy each moved by e * width (or height), e drawn uniformly in [-error, error] for each
-/// from a generator seeded with `seed`. The pose and size are kept; error 0 gives `nominal` itself.
+/// The camera the sensor really has when its calibration is slightly wrong (the caller renders with it
+/// and reports the nominal one; render_view and sense_depth use the camera they are given): fx and fy each
+/// scaled by 1 + e and cx, cy each moved by e * width (or height), e drawn uniformly in [-error, error] for
+/// each from a generator seeded with `seed`. The pose and size are kept; error 0 gives `nominal` itself.
 Camera perturbed_intrinsics(const Camera& nominal, double error, std::uint64_t seed);
 
 }  // namespace apo::observation
