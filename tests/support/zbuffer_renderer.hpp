@@ -200,15 +200,11 @@ inline observation::DepthImage depth_of(const Frame& frame, const CaptureOptions
 }
 
 namespace detail {
-// Whether any vertex of the placed mesh projects into the image (or lies beside or behind the camera).
-inline bool in_view(const Camera& camera, const geometry::TriangleMesh& mesh, const Eigen::Isometry3d& X_WB) {
-  for (const Eigen::Vector3d& p_B : mesh.vertices_B) {
-    const Eigen::Vector3d p_C = camera.X_WC.inverse() * (X_WB * p_B);
-    if (p_C.z() <= 1e-3) return true;
-    const double u = camera.fx * p_C.x() / p_C.z() + camera.cx, v = camera.fy * p_C.y() / p_C.z() + camera.cy;
-    if (u > -2 && u < camera.width + 2 && v > -2 && v < camera.height + 2) return true;
-  }
-  return false;
+// Whether any pixel of the image sees one of `objects` (rasterised alone): what passes behind the
+// camera or beside the image is out of view.
+inline bool in_view(const Camera& camera, const std::vector<Object>& objects) {
+  const Frame frame = rasterise(camera, objects);
+  return std::any_of(frame.object.begin(), frame.object.end(), [](int id) { return id >= 0; });
 }
 inline std::string numbered(const char* stem, std::size_t i) {
   char buffer[64];
@@ -267,10 +263,11 @@ inline void write_capture(const std::filesystem::path& folder, const std::string
       X_WH.translation() = grasp_W + Eigen::Vector3d(0, 0, lift);
       return X_WH;
     };
-    double height = 0.1;
-    for (Eigen::Isometry3d X = part.X_WB; height < 10; height *= 1.25) {
-      X.translation() = part.X_WB.translation() + Eigen::Vector3d(0, 0, height);
-      if (!detail::in_view(camera, *part.mesh, X) && !detail::in_view(camera, hand, hand_at(height))) break;
+    // The lowest lift (by steps of 2 cm) at which neither the part nor the hand is in view.
+    double height = 0.02;
+    for (Object lifted = part; height < 5; height += 0.02) {
+      lifted.X_WB.translation() = part.X_WB.translation() + Eigen::Vector3d(0, 0, height);
+      if (!detail::in_view(camera, {lifted, {"hand", &hand, hand_at(height), 0.85}})) break;
     }
     scene.push_back({"hand", &hand, hand_at(height), 0.85});
     for (int i = 1; i <= options.lower_frames; ++i) {

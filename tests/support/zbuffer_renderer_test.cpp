@@ -175,6 +175,30 @@ TEST(ZBufferRenderer, WritesACaptureThatLoadCaptureReads) {
   }
 }
 
+// The part and the hand are lowered from just out of view: at least half of the task's frames show them
+// (25 to 27 of 34 here, the eased start and the hand's last frames out of view), in a capture without
+// flicker or noise. Lowered from far above, they crossed the view in three frames, too few for a task.
+TEST(ZBufferRenderer, ThePartAndTheHandAreInViewForMostOfTheTask) {
+  const BoxOnTable setup;
+  CaptureOptions options;
+  options.flicker = 0;
+  options.brightness_noise = 0;
+  for (const int direction : {0, 3, 6}) {
+    const observation::Capture capture =
+        observation::load_capture(setup.capture("frames-" + std::to_string(direction), direction, options));
+    const observation::GreyImage before = observation::load_brightness_frame(capture, 0);
+    const observation::GreyImage after =
+        observation::load_brightness_frame(capture, capture.brightness.size() - 1);
+    int shown = 0;
+    for (int f = 0; f < options.lower_frames + options.leave_frames; ++f) {
+      const observation::GreyImage frame =
+          observation::load_brightness_frame(capture, static_cast<std::size_t>(options.still_frames + f));
+      shown += frame != before && frame != after;
+    }
+    EXPECT_GE(shown, (options.lower_frames + options.leave_frames) / 2) << direction;
+  }
+}
+
 // End to end: `apo observe` on z-buffer captures of the castle put on the table, at 0 noise, from two of
 // the eight directions, recovers castle1 within 2 mm, relation A reached by S-to-A, and a program that
 // `apo replay` runs on the true demonstration.
