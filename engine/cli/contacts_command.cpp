@@ -116,8 +116,9 @@ json contacts_of(const apo::world::World& world, int index, const ContactToleran
              << " mm): the objects interpenetrate, so their contacts give no relation.";
     out["status"] = "interpenetrating";
     out["message"] = sentence.str();
-    out["penetration"] = {
-        {"with", other}, {"depth", report.penetration.depth}, {"point", direction_json(report.penetration.p_W)}};
+    out["penetration"] = {{"with", other},
+                          {"depth", report.penetration.depth},
+                          {"point", direction_json(report.penetration.p_W)}};
     out["relation"] = nullptr;
     out["dof"] = nullptr;
     out["contacts"] = contacts;

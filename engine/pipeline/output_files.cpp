@@ -27,8 +27,9 @@ void check_output_path(const fs::path& path) {
   }
   if (fs::exists(status) && status.type() != fs::file_type::regular) {
     const std::string kind = core::file_type_name(status.type());
-    throw InputError({path.string()}, "refusing to replace the output path, which is " +
-                                          (kind.empty() ? "not a regular file" : kind + ", not a regular file"));
+    throw InputError({path.string()},
+                     "refusing to replace the output path, which is " +
+                         (kind.empty() ? "not a regular file" : kind + ", not a regular file"));
   }
   const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   if (!fs::is_directory(folder, ec)) {
