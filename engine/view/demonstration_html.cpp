@@ -36,14 +36,7 @@ constexpr const char* kTimelineScript = R"js(
   });
   const vertices_of = {};
   for (const object of data.objects) vertices_of[object.name] = object.vertices;
-  function triangles(vertices, indices) {
-    const positions = new Float32Array(indices.length * 3);
-    for (let i = 0; i < indices.length; ++i)
-      for (let k = 0; k < 3; ++k) positions[3 * i + k] = vertices[3 * indices[i] + k];
-    const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    return geometry;
-  }
+  const triangles = window.apoView.triangles;
   // Each task's gripper: two finger boxes (x along closing, y across, z along the approach, the tips
   // half a finger depth beyond the grasp point) or the suction cup's cylinder on the approach axis, on
   // the robot's side of the face; hidden unless its task is the current one.

@@ -116,7 +116,7 @@ window.addEventListener('error', function () { document.body.classList.add('scri
   window.addEventListener('resize', resize);
   resize();
   // For the scripts after this one (the timeline's, a benchmark's): what draws the page.
-  window.apoView = {renderer: renderer, scene: scene, camera: camera, controls: controls};
+  window.apoView = {renderer: renderer, scene: scene, camera: camera, controls: controls, triangles: triangles};
   (function loop() { requestAnimationFrame(loop); controls.update(); draw(); })();
   document.body.dataset.ready = 'yes';
 })();

@@ -388,17 +388,10 @@ TEST(ViewCommand, TheCompasWallsPageLoadsWithoutAScriptErrorAndIsNotBlank) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(scene_json(read_text(out))["objects"].size(), 38u);
   const int width = 1000, height = 700;
-  const auto shot = apo::testing::screenshot(out, width, height);
-  const auto magenta = apo::testing::rgb_of("#ff00ff"), white = apo::testing::rgb_of("#ffffff");
-  int drawn = 0, errors = 0;
-  for (int v = 0; v < height; ++v) {
-    for (int u = 0; u < width - 360; ++u) {  // left of the panel
-      drawn += !shot.at(u, v).near(white, 3);
-      errors += shot.at(u, v).near(magenta, 10);
-    }
-  }
-  EXPECT_EQ(errors, 0) << "the page had a script error";
-  EXPECT_GT(drawn, 20000) << "the wall is not drawn";
+  const apo::testing::CanvasPixels pixels =
+      apo::testing::canvas_pixels(apo::testing::screenshot(out, width, height));
+  EXPECT_EQ(pixels.script_error, 0) << "the page had a script error";
+  EXPECT_GT(pixels.drawn, 20000) << "the wall is not drawn";
 }
 
 TEST(ViewCommand, HighlightingAnObjectInGltfExitsTwoAndWritesNothing) {

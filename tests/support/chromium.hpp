@@ -105,4 +105,22 @@ inline Screenshot screenshot(const std::filesystem::path& page, int width, int h
   return out;
 }
 
+/// What a screenshot of one of apo's 3-D pages shows left of its side panel (the 360 px at the right):
+/// the pixels drawn over the white background, and those of the magenta a script error paints.
+struct CanvasPixels {
+  int drawn = 0;
+  int script_error = 0;
+};
+inline CanvasPixels canvas_pixels(const Screenshot& shot) {
+  const Rgb magenta = rgb_of("#ff00ff"), white = rgb_of("#ffffff");
+  CanvasPixels out;
+  for (int v = 0; v < shot.height; ++v) {
+    for (int u = 0; u < shot.width - 360; ++u) {
+      out.drawn += !shot.at(u, v).near(white, 3);
+      out.script_error += shot.at(u, v).near(magenta, 10);
+    }
+  }
+  return out;
+}
+
 }  // namespace apo::testing

@@ -109,16 +109,9 @@ TEST(SceneHtml, InTheBrowserTheHighlightedObjectIsOrangeWhereItsCentreProjects) 
     const std::string html = page(lit ? "cube" : "");
     const auto shot =
         apo::testing::screenshot(scratch.write(lit ? "lit.html" : "plain.html", html), width, height);
-    const auto magenta = apo::testing::rgb_of("#ff00ff"), white = apo::testing::rgb_of("#ffffff");
-    int drawn = 0, errors = 0;
-    for (int v = 0; v < height; ++v) {
-      for (int u = 0; u < width - 360; ++u) {  // left of the panel
-        drawn += !shot.at(u, v).near(white, 3);
-        errors += shot.at(u, v).near(magenta, 10);
-      }
-    }
-    EXPECT_EQ(errors, 0) << "the page had a script error";
-    EXPECT_GT(drawn, 5000) << "the canvas is blank";
+    const apo::testing::CanvasPixels pixels = apo::testing::canvas_pixels(shot);
+    EXPECT_EQ(pixels.script_error, 0) << "the page had a script error";
+    EXPECT_GT(pixels.drawn, 5000) << "the canvas is blank";
     const Eigen::Vector2d p = apo::testing::pixel_of(scene_json(html)["camera"], centre_W, width, height);
     ASSERT_LT(p.x(), width - 360);
     const auto colour = shot.at(static_cast<int>(p.x()), static_cast<int>(p.y()));

@@ -1,7 +1,7 @@
 // The page of scene_html.cpp with more in it, for the pages built on a world's (demonstration_html.cpp):
 // keys added to the embedded scene JSON, HTML added to the side panel and a script run after the page's
 // own (which leaves window.apoObjects[name] = {group, material} for each object drawn, and window.apoView =
-// {renderer, scene, camera, controls}).
+// {renderer, scene, camera, controls, triangles}, triangles(vertices, indices) making a BufferGeometry).
 #pragma once
 
 #include <Eigen/Geometry>
