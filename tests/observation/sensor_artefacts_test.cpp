@@ -17,6 +17,20 @@
 namespace apo::observation {
 namespace {
 
+// A camera of `width` x `height` pixels and focal length `f` (pixels), 1 m above z = 0 looking straight
+// down (its z along the world's -z), the principal point at the image's centre.
+Camera looking_down(int width, int height, double f) {
+  Camera camera;
+  camera.width = width;
+  camera.height = height;
+  camera.fx = camera.fy = f;
+  camera.cx = (width - 1) / 2.0;
+  camera.cy = (height - 1) / 2.0;
+  camera.X_WC.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  camera.X_WC.translation() = Eigen::Vector3d(0, 0, 1);
+  return camera;
+}
+
 // The images of a synthetic view of the given depth: grey 100, head-on, lit by the projector.
 struct SyntheticView {
   Image<float> depth, shade, incidence;
@@ -114,14 +128,7 @@ TEST(SensorArtefacts, DisparityStepRoundsTheDisparityToItsStep) {
 //        / | \        ray at angle theta to the normal (0, 0, 1)
 //  =====+==+==+=====  table z = 0
 TEST(SensorArtefacts, GrazingDropoutRemovesExactlyThePixelsBeyondTheAngle) {
-  Camera camera;
-  camera.width = 80;
-  camera.height = 60;
-  camera.fx = camera.fy = 40;
-  camera.cx = 39.5;
-  camera.cy = 29.5;
-  camera.X_WC.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  camera.X_WC.translation() = Eigen::Vector3d(0, 0, 1);
+  const Camera camera = looking_down(80, 60, 40);
   const TriangleMesh table = geometry::box_mesh({-5, -5, -0.05}, {5, 5, 0});
   SensorOptions options;
   options.camera = camera;
@@ -211,14 +218,7 @@ TEST(SensorArtefacts, FlyingPixelsLieOnlyOnDepthEdgesBetweenTheTwoDepths) {
 //     [box]  /
 //  ====###==P==== table z = 0  (### shadow)
 TEST(SensorArtefacts, ShadowPixelsAreThoseTheProjectorCannotSee) {
-  Camera camera;
-  camera.width = 160;
-  camera.height = 120;
-  camera.fx = camera.fy = 200;
-  camera.cx = 79.5;
-  camera.cy = 59.5;
-  camera.X_WC.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  camera.X_WC.translation() = Eigen::Vector3d(0, 0, 1);
+  const Camera camera = looking_down(160, 120, 200);
   const Eigen::Vector3d box_min(-0.08, -0.05, 0), box_max(0.02, 0.06, 0.2);
   const TriangleMesh table = geometry::box_mesh({-5, -5, -0.05}, {5, 5, 0});
   const TriangleMesh box = geometry::box_mesh(box_min, box_max);
@@ -294,14 +294,7 @@ TEST(SensorArtefacts, PerturbedIntrinsicsStayWithinTheErrorAndRepeatForASeed) {
 // The simulator's range image carries the artefacts (here the dark surfaces' dropouts), repeats for a
 // seed, and without artefacts is what it always was.
 TEST(SensorArtefacts, SimulatedRangeImagesCarryTheArtefactsAndRepeat) {
-  Camera camera;
-  camera.width = 64;
-  camera.height = 48;
-  camera.fx = camera.fy = 80;
-  camera.cx = 31.5;
-  camera.cy = 23.5;
-  camera.X_WC.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  camera.X_WC.translation() = Eigen::Vector3d(0, 0, 1);
+  const Camera camera = looking_down(64, 48, 80);
   const TriangleMesh table = geometry::box_mesh({-5, -5, -0.05}, {5, 5, 0});
   const TriangleMesh box = geometry::box_mesh({-0.1, -0.1, 0}, {0.1, 0.1, 0.05});
   SensorOptions options;
