@@ -12,6 +12,7 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -463,35 +464,46 @@ TEST(Mesh, WeldJoinsEachVertexToTheFirstKeptWithinToleranceInCellOrder) {
   std::uniform_int_distribution<int> site(0, 7);
   std::uniform_real_distribution<double> jitter(-1.2e-9, 1.2e-9);
   TriangleMesh mesh;
-  for (int i = 0; i < 3000; ++i)
+  const int n = 3000;
+  for (int i = 0; i < n; ++i)
     mesh.vertices_B.push_back(Eigen::Vector3d(site(random), site(random), site(random)) * 1e-8 +
                               Eigen::Vector3d(jitter(random), jitter(random), jitter(random)));
-  for (int i = 0; i + 2 < 3000; i += 3) mesh.triangles.push_back({i, i + 1, i + 2});
+  for (int i = 0; i + 2 < n; i += 3) mesh.triangles.push_back({i, i + 1, i + 2});
   const double tolerance = 1e-9;
-  // The same rule, searched through every kept vertex.
+  // The same rule, searched through the kept vertices of each of the 27 cells (a std::map from a cell to
+  // its kept vertices in the order kept; a scan of every kept vertex made this test take 7 minutes in
+  // the unoptimised sanitizer build).
+  using Cell = std::array<std::int64_t, 3>;
+  auto cell_of = [&](const Eigen::Vector3d& p) {
+    return Cell{static_cast<std::int64_t>(std::floor(p.x() / tolerance)),
+                static_cast<std::int64_t>(std::floor(p.y() / tolerance)),
+                static_cast<std::int64_t>(std::floor(p.z() / tolerance))};
+  };
   std::vector<Eigen::Vector3d> kept;
+  std::map<Cell, std::vector<int>> kept_in;
   std::vector<int> representative;
   for (const Eigen::Vector3d& p : mesh.vertices_B) {
-    const Eigen::Vector3<std::int64_t> cell = (p / tolerance).array().floor().cast<std::int64_t>();
+    const Cell cell = cell_of(p);
     int found = -1;
     for (int dx = -1; dx <= 1 && found < 0; ++dx)
       for (int dy = -1; dy <= 1 && found < 0; ++dy)
-        for (int dz = -1; dz <= 1 && found < 0; ++dz)
-          for (int k = 0; k < static_cast<int>(kept.size()) && found < 0; ++k) {
-            const Eigen::Vector3<std::int64_t> c = (kept[k] / tolerance).array().floor().cast<std::int64_t>();
-            if (c == cell + Eigen::Vector3<std::int64_t>(dx, dy, dz) && (kept[k] - p).norm() <= tolerance)
-              found = k;
-          }
+        for (int dz = -1; dz <= 1 && found < 0; ++dz) {
+          const auto near = kept_in.find(Cell{cell[0] + dx, cell[1] + dy, cell[2] + dz});
+          if (near == kept_in.end()) continue;
+          for (const int k : near->second)
+            if (found < 0 && (kept[k] - p).norm() <= tolerance) found = k;
+        }
     if (found < 0) {
       found = static_cast<int>(kept.size());
       kept.push_back(p);
+      kept_in[cell].push_back(found);
     }
     representative.push_back(found);
   }
   TriangleMesh expected = mesh;
   for (auto& t : expected.triangles)
     for (int c = 0; c < 3; ++c) t[c] = representative[t[c]];
-  ASSERT_LT(kept.size(), 2500u);  // Many vertices joined, so the test means something.
+  ASSERT_LT(kept.size(), 5u * n / 6);  // Many vertices joined, so the test means something.
   weld_vertices(mesh, tolerance);
   // Compare triangles by the positions of their corners (welding drops and renumbers vertices).
   std::vector<std::array<double, 9>> want, got;
