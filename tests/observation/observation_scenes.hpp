@@ -85,7 +85,8 @@ inline TriangleMesh stick_mesh() { return box_mesh(0.09, 0.018, 0.018); }
 /// The table: a 1 m square at z = 0, seen from above.
 inline TriangleMesh table_mesh() { return geometry::box_mesh({-0.5, -0.5, -0.02}, {0.5, 0.5, 0.0}); }
 
-/// A camera of the given size looking from `eye` at `target` (y of the image towards -z of the world).
+/// A camera of the given size looking from `eye` at `target` (y of the image towards -z of the world;
+/// looking straight down, x of the image along the world's x).
 inline Camera look_at(int width, int height, double focal, const Eigen::Vector3d& eye,
                       const Eigen::Vector3d& target) {
   Camera camera;
@@ -95,7 +96,8 @@ inline Camera look_at(int width, int height, double focal, const Eigen::Vector3d
   camera.cx = (width - 1) / 2.0;
   camera.cy = (height - 1) / 2.0;
   const Eigen::Vector3d z = (target - eye).normalized();
-  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d across = z.cross(Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d x = across.norm() > 1e-12 ? across.normalized() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d y = z.cross(x);
   camera.X_WC.linear().col(0) = x;
   camera.X_WC.linear().col(1) = y;

@@ -13,22 +13,15 @@
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/box_mesh.hpp"
 #include "engine/observation/sensor_simulator.hpp"
+#include "tests/observation/observation_scenes.hpp"
 
 namespace apo::observation {
 namespace {
 
 // A camera of `width` x `height` pixels and focal length `f` (pixels), 1 m above z = 0 looking straight
-// down (its z along the world's -z), the principal point at the image's centre.
+// down (its z along the world's -z, its x along the world's x).
 Camera looking_down(int width, int height, double f) {
-  Camera camera;
-  camera.width = width;
-  camera.height = height;
-  camera.fx = camera.fy = f;
-  camera.cx = (width - 1) / 2.0;
-  camera.cy = (height - 1) / 2.0;
-  camera.X_WC.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
-  camera.X_WC.translation() = Eigen::Vector3d(0, 0, 1);
-  return camera;
+  return testing::look_at(width, height, f, Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::Zero());
 }
 
 // The images of a synthetic view of the given depth: grey 100, head-on, lit by the projector.
