@@ -135,10 +135,11 @@ void gripper_shape(const TimelineGripper& g, std::vector<Eigen::Vector3d>& verti
     }
     return;
   }
-  const recognition::FingerGeometry& f = g.fingers;
-  for (const double side : {1.0, -1.0})
-    add_box({side * (0.5 * g.width + 0.5 * f.depth), 0.0, 0.5 * f.depth - 0.5 * f.length},
-            {f.depth, f.width, f.length}, vertices, triangles);
+  demons::Grasp grasp;
+  grasp.width = g.width;
+  const demons::FingerBoxes boxes = demons::finger_boxes(grasp, g.fingers);
+  for (const Eigen::Isometry3d& X_GF : boxes.X_GF)
+    add_box(X_GF.translation(), boxes.size, vertices, triangles);
 }
 
 // glTF's rotation is a unit quaternion (x, y, z, w).

@@ -90,11 +90,12 @@ std::vector<TimelineTask> program_motion(const planning::Program& program, const
         key("insert from", insert->X_WB_from);
         X = insert->X_WB_to;
       } else if (const auto* grasp = std::get_if<planning::GraspCommand>(&motion)) {
+        const TimelineGripper gripper = gripper_of(*grasp, parameters);
         if (grasp->object == t.object) {
-          task.gripper = gripper_of(*grasp, parameters);
+          task.gripper = gripper;
           held = true;
         }
-        holding[grasp->object] = gripper_of(*grasp, parameters);
+        holding[grasp->object] = gripper;
       } else if (const auto* release = std::get_if<planning::ReleaseCommand>(&motion)) {
         if (release->object == t.object) held = false;
         holding.erase(release->object);
