@@ -1,8 +1,11 @@
 #include "engine/observation/model_identification.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <future>
 #include <limits>
+#include <thread>
 
 namespace apo::observation {
 
@@ -52,8 +55,9 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
     return candidate.fit.inlier_fraction - options.violation_weight * candidate.violation -
            options.cost_weight * candidate.fit.cost;
   };
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    // Fit the candidate, then score its fit.
+  // Fit each candidate, then score its fit: the candidates are independent, so the threads take them
+  // one at a time and each fit lands in the candidate's own slot.
+  const auto fit_candidate = [&](std::size_t i) {
     CandidateScore candidate;
     candidate.model = models[i].name();
     candidate.fit =
@@ -64,11 +68,28 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
     } else {
       candidate.violation = 1.0;
     }
+    return candidate;
+  };
+  result.candidates.resize(models.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < models.size(); i = next++) result.candidates[i] = fit_candidate(i);
+  };
+  const int cores =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  const std::size_t helpers = std::min<std::size_t>(std::max(cores, 1) - 1, models.size() - 1);
+  std::vector<std::future<void>> others;
+  for (std::size_t t = 0; t < helpers; ++t) others.push_back(std::async(std::launch::async, work));
+  work();
+  for (std::future<void>& other : others) other.get();
+
+  // The best in the order of the models given (the first of equal scores), whatever thread fitted it.
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const CandidateScore& candidate = result.candidates[i];
     if (candidate.fit.hypotheses > 0 && candidate.score > best_score) {
       best_score = candidate.score;
       result.best = static_cast<int>(i);
     }
-    result.candidates.push_back(std::move(candidate));
   }
   // Only the best candidate's pose gets the NLopt refinement.
   if (result.best >= 0 && options.fit.nlopt_refine) {

@@ -21,6 +21,8 @@ struct IdentificationOptions {
   double cost_weight = 1.0;          ///< Weight of the fit's mean robust cost in the score.
   double min_inlier_fraction = 0.8;  ///< Below this the best candidate is still no answer.
   double max_violation = 0.15;       ///< Above this the best candidate is still no answer.
+  /// Threads fitting candidates at once (0: one per core). The result is the same for any count.
+  int threads = 0;
 };
 
 /// One candidate's fit and score.

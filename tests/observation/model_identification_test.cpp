@@ -87,6 +87,46 @@ TEST(ModelIdentification, FreeSpaceViolationIsSmallAtTheTruePoseAndLargeWhenShif
   EXPECT_GT(free_space_violation(model, shifted, camera, after, 0.005), 0.5);
 }
 
+// The candidates are fitted by as many threads as asked; each fit is the candidate's own, and the best
+// is chosen in the order of the models, so the count of threads changes nothing, bit for bit.
+TEST(ModelIdentification, ThreadCountDoesNotChangeTheResult) {
+  const Camera camera = test_camera();
+  const TriangleMesh table = table_mesh();
+  const std::vector<TriangleMesh> all = meshes();
+  const std::vector<ModelSurface> models = surfaces(all);
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d X_WB = resting_pose(all[1], 2, 0.7, 0.02, -0.03);
+  const RangeImage before = add_noise(render_depth(camera, {{&table, I}}), 0.001, 0.01, 7);
+  const RangeImage after = add_noise(render_depth(camera, {{&table, I}, {&all[1], X_WB}}), 0.001, 0.01, 8);
+  RangeDifferenceOptions difference_options;
+  difference_options.depth_noise_m = 0.001;
+  const auto points =
+      back_project(camera, after, range_difference(before, after, difference_options).all_pixels());
+  PlaneSegmentationOptions plane_options;
+  plane_options.distance_tolerance_m = 0.003;
+  const auto regions = segment_planes(points.points_W, camera.X_WC.translation(), plane_options);
+  IdentificationOptions options;
+  options.fit.depth_noise_m = 0.001;
+  options.threads = 1;
+  const Identification one = identify(models, points.points_W, regions, camera, after, options);
+  ASSERT_EQ(one.status, Identification::Status::kIdentified);
+  for (int threads : {2, 3, 8}) {
+    SCOPED_TRACE(::testing::Message() << threads << " threads");
+    options.threads = threads;
+    const Identification many = identify(models, points.points_W, regions, camera, after, options);
+    EXPECT_EQ(many.status, one.status);
+    EXPECT_EQ(many.best, one.best);
+    ASSERT_EQ(many.candidates.size(), one.candidates.size());
+    for (std::size_t i = 0; i < one.candidates.size(); ++i) {
+      EXPECT_EQ(many.candidates[i].model, one.candidates[i].model);
+      EXPECT_TRUE(many.candidates[i].fit.X_WB.isApprox(one.candidates[i].fit.X_WB, 0.0));
+      EXPECT_EQ(many.candidates[i].fit.cost, one.candidates[i].fit.cost);
+      EXPECT_EQ(many.candidates[i].violation, one.candidates[i].violation);
+      EXPECT_EQ(many.candidates[i].score, one.candidates[i].score);
+    }
+  }
+}
+
 TEST(ModelIdentification, NoCandidateIsAStatus) {
   const Camera camera = test_camera(32, 24);
   const Identification identification = identify({}, {}, {}, camera, RangeImage(32, 24, 1.0f));
