@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <sstream>
 
 #include "engine/observation/silhouette.hpp"
@@ -52,17 +53,21 @@ TaskObservation observe_task(const Camera& camera, const RangeImage& before, con
     observation.fit_pixels = observation.points.pixels;
   }
 
-  // Planar regions of the new points, normals towards the camera.
+  // The silhouette of the new points (on the other core) while the planar regions of the new points,
+  // normals towards the camera, are found: neither needs the other.
+  const double silhouette_tolerance = std::max(4.0 * options.depth_noise_m, 0.005);
+  std::future<Silhouette> silhouette_of = std::async(std::launch::async, [&] {
+    return Silhouette(camera, after, observation.difference.appeared, silhouette_tolerance);
+  });
   PlaneSegmentationOptions plane_options = options.planes;
   plane_options.distance_tolerance_m =
       std::max(plane_options.distance_tolerance_m, 2.5 * options.depth_noise_m);
   observation.regions = segment_planes(used, camera.X_WC.translation(), plane_options);
+  const Silhouette silhouette = silhouette_of.get();
 
   // The candidate that fits best, with its pose, kept inside what the camera saw of the new points.
   IdentificationOptions identification_options = options.identification;
   identification_options.fit.depth_noise_m = options.depth_noise_m;
-  const Silhouette silhouette(camera, after, observation.difference.appeared,
-                              std::max(4.0 * options.depth_noise_m, 0.005));
   observation.identification =
       identify(candidates, used, observation.regions, camera, after, identification_options,
                options.use_silhouette ? &silhouette : nullptr);

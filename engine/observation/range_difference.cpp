@@ -12,22 +12,6 @@ namespace {
 
 bool has_return(float depth) { return depth > 0.0f && std::isfinite(depth); }
 
-// Integral image of a per-pixel quantity, one row and column of padding.
-class Integral {
- public:
-  Integral(int width, int height) : width_(width), sums_((width + 1) * (height + 1), 0.0) {}
-  double& cell(int u, int v) { return sums_[static_cast<std::size_t>(v) * (width_ + 1) + u]; }
-  double cell(int u, int v) const { return sums_[static_cast<std::size_t>(v) * (width_ + 1) + u]; }
-  // Sum over the box [u0, u1) x [v0, v1).
-  double box(int u0, int v0, int u1, int v1) const {
-    return cell(u1, v1) - cell(u0, v1) - cell(u1, v0) + cell(u0, v0);
-  }
-
- private:
-  int width_;
-  std::vector<double> sums_;
-};
-
 }  // namespace
 
 std::vector<int> RangeDifference::all_pixels() const {
@@ -40,51 +24,60 @@ std::vector<int> RangeDifference::all_pixels() const {
 
 namespace {
 
-// The per-pixel decrease where both images have a return, summed into integral images (`sum`, `count`);
-// counts the pixels whose depth grew beyond the threshold into `disappeared`.
-void integrate_decrease(const RangeImage& before, const RangeImage& after, double pixel_threshold,
-                        Integral& sum, Integral& count, int& disappeared) {
-  for (int v = 0; v < after.height; ++v) {
-    double row_sum = 0.0;
-    double row_count = 0.0;
-    for (int u = 0; u < after.width; ++u) {
-      const float b = before.at(u, v);
-      const float a = after.at(u, v);
-      if (has_return(a) && has_return(b)) {
-        const double decrease = static_cast<double>(b) - static_cast<double>(a);
-        row_sum += decrease;
-        row_count += 1.0;
-        if (-decrease > pixel_threshold) ++disappeared;
+// The pixels that may appear, by their own decrease: a return after the task, and none before or a
+// decrease beyond the threshold (in scan order); counts the pixels whose depth grew beyond the
+// threshold into `disappeared`. One pass over the image; everything after it is per such pixel.
+std::vector<int> changed_pixels(const RangeImage& before, const RangeImage& after, double pixel_threshold,
+                                int& disappeared) {
+  std::vector<int> changed;
+  const std::size_t n = after.pixels.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float a = after.pixels[i];
+    const float b = before.pixels[i];
+    const bool after_return = has_return(a), before_return = has_return(b);
+    if (after_return && before_return) {
+      const double decrease = static_cast<double>(b) - static_cast<double>(a);
+      if (decrease > pixel_threshold) {
+        changed.push_back(static_cast<int>(i));
+      } else if (-decrease > pixel_threshold) {
+        ++disappeared;
       }
-      sum.cell(u + 1, v + 1) = sum.cell(u + 1, v) + row_sum;
-      count.cell(u + 1, v + 1) = count.cell(u + 1, v) + row_count;
+    } else if (after_return) {
+      changed.push_back(static_cast<int>(i));
     }
   }
+  return changed;
 }
 
-// A pixel appears when its own decrease and its window's mean decrease are both significant.
+// Of the changed pixels, those whose window's mean decrease (over the pixels with a return in both
+// images, at least half the window) is significant too: a sum over the window of each, which costs in
+// proportion to the changed pixels, not to the image.
 std::vector<std::uint8_t> appeared_candidates(const RangeImage& before, const RangeImage& after,
-                                              const Integral& sum, const Integral& count,
-                                              double pixel_threshold, double pair_sigma,
+                                              const std::vector<int>& changed, double pair_sigma,
                                               const RangeDifferenceOptions& options) {
   const int width = after.width, height = after.height;
   const int r = std::max(0, options.window_radius);
   std::vector<std::uint8_t> candidate(static_cast<std::size_t>(width) * height, 0);
-  for (int v = 0; v < height; ++v) {
-    for (int u = 0; u < width; ++u) {
-      const float a = after.at(u, v);
-      if (!has_return(a)) continue;
-      const float b = before.at(u, v);
-      if (has_return(b) && static_cast<double>(b) - a <= pixel_threshold) continue;
-      const int u0 = std::max(0, u - r), v0 = std::max(0, v - r);
-      const int u1 = std::min(width, u + r + 1), v1 = std::min(height, v + r + 1);
-      const double n = count.box(u0, v0, u1, v1);
-      if (n <= 0.0 || n < 0.5 * (u1 - u0) * (v1 - v0)) continue;
-      const double mean = sum.box(u0, v0, u1, v1) / n;
-      const double window_threshold =
-          std::max(options.min_decrease_m, options.window_sigmas * pair_sigma / std::sqrt(n));
-      if (mean > window_threshold) candidate[static_cast<std::size_t>(v) * width + u] = 1;
+  for (int pixel : changed) {
+    const int u = pixel % width, v = pixel / width;
+    const int u0 = std::max(0, u - r), v0 = std::max(0, v - r);
+    const int u1 = std::min(width, u + r + 1), v1 = std::min(height, v + r + 1);
+    double sum = 0.0;
+    int n = 0;
+    for (int y = v0; y < v1; ++y) {
+      for (int x = u0; x < u1; ++x) {
+        const float b = before.at(x, y), a = after.at(x, y);
+        if (has_return(a) && has_return(b)) {
+          sum += static_cast<double>(b) - static_cast<double>(a);
+          ++n;
+        }
+      }
     }
+    if (n <= 0 || n < 0.5 * (u1 - u0) * (v1 - v0)) continue;
+    const double mean = sum / n;
+    const double window_threshold = std::max(
+        options.min_decrease_m, options.window_sigmas * pair_sigma / std::sqrt(static_cast<double>(n)));
+    if (mean > window_threshold) candidate[static_cast<std::size_t>(pixel)] = 1;
   }
   return candidate;
 }
@@ -131,16 +124,14 @@ RangeDifference range_difference(const RangeImage& before, const RangeImage& aft
   RangeDifference result;
   result.width = width;
   result.height = height;
-  Integral sum(width, height);
-  Integral count(width, height);
-  integrate_decrease(before, after, pixel_threshold, sum, count, result.disappeared_pixels);
+  const std::vector<int> changed = changed_pixels(before, after, pixel_threshold, result.disappeared_pixels);
   const std::vector<std::uint8_t> candidate =
-      appeared_candidates(before, after, sum, count, pixel_threshold, pair_sigma, options);
+      appeared_candidates(before, after, changed, pair_sigma, options);
 
   // The regions large enough, with their mean decrease over pixels seen in both images.
   result.appeared.assign(candidate.size(), 0);
   std::vector<int> label(candidate.size(), -1);
-  for (int start = 0; start < static_cast<int>(candidate.size()); ++start) {
+  for (int start : changed) {
     if (!candidate[start] || label[start] >= 0) continue;
     ChangedRegion region = flood_region(candidate, width, height, start, label);
     if (static_cast<int>(region.pixels.size()) < options.min_region_pixels) continue;
