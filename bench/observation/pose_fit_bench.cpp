@@ -6,6 +6,7 @@
 //   build-observe/bench/observation/pose_fit_bench --benchmark_filter=Accuracy
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -52,10 +53,20 @@ void BM_ObserveTask640x480(benchmark::State& state) {
   ObserverOptions options;
   options.depth_noise_m = sigma;
   TaskObservation observation;
+  // The benchmark's CPU time is the calling thread's; the fits run on every core, so the process's
+  // CPU time (all threads) is reported beside it.
+  const auto process_seconds = [] {
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return now.tv_sec + 1e-9 * now.tv_nsec;
+  };
+  const double process_start = process_seconds();
   for (auto _ : state) {
     observation = observe_task(camera, before, after, candidates(), options);
     benchmark::DoNotOptimize(observation.X_WB);
   }
+  state.counters["process_cpu_ms"] =
+      1000.0 * (process_seconds() - process_start) / static_cast<double>(state.iterations());
   const PoseError error = pose_error(all[2], observation.X_WB, X_WBlock);
   state.counters["right_model"] = observation.model == 2 ? 1 : 0;
   state.counters["points"] = static_cast<double>(observation.points.points_W.size());
