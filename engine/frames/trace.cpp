@@ -8,6 +8,8 @@
 
 namespace apo::frames {
 
+static_assert(sizeof(void*) != 8 || sizeof(TraceRecord) == 64, "a trace record is 64 bytes (trace.hpp)");
+
 const char* to_string(ValueSource source) {
   switch (source) {
     case ValueSource::kUser:
@@ -157,7 +159,7 @@ void Trace::build() const {
         break;
       case EventKind::kDemonLeave:
       case EventKind::kDemonFail:
-        e.duration = r.extra.duration;
+        if (r.timed) e.duration = r.extra.duration;
         break;
       case EventKind::kInstance:
       case EventKind::kInput:
@@ -230,9 +232,11 @@ std::string place_of(const TraceEvent& e) {
   return out;
 }
 
-std::string milliseconds(double seconds) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f ms", seconds * 1e3);
+// " (0.012 ms)" for a timed event, "" for an untimed one.
+std::string milliseconds(const std::optional<double>& seconds) {
+  if (!seconds) return "";
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, " (%.3f ms)", *seconds * 1e3);
   return buffer;
 }
 
@@ -252,8 +256,7 @@ Value to_json(const TraceEvent& e) {
   if (e.value) j["value"] = *e.value;
   if (e.kind == EventKind::kSet || e.kind == EventKind::kRead) j["source"] = to_string(e.source);
   if (e.kind == EventKind::kRead) j["origin"] = e.origin;
-  if (e.kind == EventKind::kDemonLeave || e.kind == EventKind::kDemonFail)
-    j["duration_us"] = e.duration * 1e6;
+  if (e.duration) j["duration_us"] = *e.duration * 1e6;
   if (!e.note.empty()) j["note"] = e.note;
   if (!e.reason.empty()) j["reason"] = std::string(e.reason);
   return j;
@@ -287,12 +290,10 @@ void print_trace_tree(const TraceEvent& e, std::ostream& out, std::size_t width)
       if (e.args != nullptr && !e.args->args.empty()) out << " (" << args_text(*e.args, width) << ')';
       break;
     case EventKind::kDemonLeave:
-      out << e.demon << " = " << (e.value ? text_of(*e.value, width) : "?") << " ("
-          << milliseconds(e.duration) << ')';
+      out << e.demon << " = " << (e.value ? text_of(*e.value, width) : "?") << milliseconds(e.duration);
       break;
     case EventKind::kDemonFail:
-      out << e.demon << ": " << e.note.substr(0, e.note.find('\n')) << " (" << milliseconds(e.duration)
-          << ')';
+      out << e.demon << ": " << e.note.substr(0, e.note.find('\n')) << milliseconds(e.duration);
       break;
     case EventKind::kInput:
       out << e.note;

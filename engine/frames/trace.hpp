@@ -1,10 +1,16 @@
 // The causal trace of a run: every event (instance made, slot set, slot read by a demon, demon entered,
 // left or failed, outside input read by a demon) with its sequence number, the number of the event that
-// caused it, its depth, instance, slot, demon, arguments, value and duration. An event at the top level
-// (depth 0, no cause) also carries the reason the caller gave for its reads (TraceReason: "kb instantiate
-// --get grasp", "instantiating S-to-E#1"). Printers: an indented tree (`--trace`; values whole unless a
-// width is given) and one JSON object a line (`--trace=json`; values whole), for a whole trace or one
-// event at a time as it happens (a listener).
+// caused it, its depth, instance, slot, demon, arguments, value and, when timed, duration. An event at the
+// top level (depth 0, no cause) also carries the reason the caller gave for its reads (TraceReason: "kb
+// instantiate --get grasp", "instantiating S-to-E#1"). Printers: an indented tree (`--trace`; values whole
+// unless a width is given) and one JSON object a line (`--trace=json`; values whole), for a whole trace or
+// one event at a time as it happens (a listener).
+//
+// Durations are opt-in (Trace::set_times_demons, `--trace-times`): two clock reads a demon were most of
+// what tracing cost (issue 15). Untimed, the default, the same events are recorded but a demon's leave or
+// fail has no `duration`: its JSON line has no "duration_us" and its tree line no "(x ms)". Timed, every
+// leave and fail has one: seconds since the demon's enter on one clock, positive, and a demon's at least
+// the sum of those of the demons it called. Nothing else differs between a timed and an untimed trace.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +19,7 @@
 #include <iosfwd>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,7 +31,7 @@
 namespace apo::frames {
 
 /// Where a slot's value came from.
-enum class ValueSource {
+enum class ValueSource : std::uint8_t {
   kUser,     ///< Set from outside (a command-line --set, a caller of WorkingState::set).
   kFile,     ///< Set from a loaded file (a world model, say); the event's note names the place.
   kDefault,  ///< The slot's `default` facet.
@@ -36,7 +43,7 @@ enum class ValueSource {
 const char* to_string(ValueSource source);
 
 /// What happened.
-enum class EventKind {
+enum class EventKind : std::uint8_t {
   kInstance,    ///< An instance was made.
   kSet,         ///< A slot got a value (through the one write path).
   kRead,        ///< A demon read a slot (`origin` is the event that set it, 0 for a frame's value).
@@ -64,7 +71,9 @@ struct TraceEvent {
   ValueSource source = ValueSource::kUser;  ///< kSet, kRead: where the value came from.
   std::uint64_t origin = 0;                 ///< kRead: the kSet event of the value read (0: a frame's value).
   const SlotDefinition* definition = nullptr;  ///< kRead/kSet of a frame value or default: its definition.
-  double duration = 0;                         ///< kDemonLeave, kDemonFail: seconds spent in the demon.
+  /// kDemonLeave, kDemonFail of a timed trace (Trace::times_demons): seconds spent in the demon; absent
+  /// otherwise.
+  std::optional<double> duration;
   std::string note;         ///< kInput: what was read; kDemonFail: the error; kSet from a file: the place.
   std::string_view reason;  ///< At the top level: what the caller said it was doing (may be empty).
 };
@@ -169,6 +178,7 @@ struct TraceRecord {
   ValueSource source = ValueSource::kUser;
   bool whole = false;                  ///< The event was given whole (Trace::add): `instance` indexes it.
   bool and_set = false;                ///< kDemonLeave: the next event is the kSet of its value to its slot.
+  bool timed = false;                  ///< kDemonLeave: `extra.duration` holds its duration.
   const std::string* demon = nullptr;  ///< Its name (the registry's), or nullptr.
   const Value* value = nullptr;        ///< kSet, kRead, kDemonLeave.
   union {
@@ -176,7 +186,7 @@ struct TraceRecord {
     std::uint64_t count;               ///< kInstance: instances `instance`, +1, ... made in a row.
     const SlotDefinition* definition;  ///< kRead of a frame value, kSet of a default.
     const SlotDefinition* args;        ///< kDemonEnter.
-    double duration;                   ///< kDemonLeave.
+    double duration;                   ///< kDemonLeave when `timed`.
   } extra{0};
 };
 
@@ -201,6 +211,10 @@ class Trace {
   /// Recording is on by default; off, add() only counts.
   bool enabled() const { return enabled_; }
   void set_enabled(bool on) { enabled_ = on; }
+  /// Whether demons' durations are measured (off by default): the recorder reads the clock at a demon's
+  /// enter and at its leave or fail only when this is on, and gives those events a `duration`.
+  bool times_demons() const { return times_demons_; }
+  void set_times_demons(bool on) { times_demons_ = on; }
   /// Appends `event` with the next sequence number, which it returns.
   std::uint64_t add(TraceEvent event);
   /// The same as add(), for recorders that build the event in place (no copy of the event): append()
@@ -260,6 +274,7 @@ class Trace {
   std::deque<std::string> reasons_;  // Every reason given, the current one last; kept for the views.
   std::size_t current_reason_ = 0;   // 1 + index in reasons_ of the current reason, 0 for none.
   bool enabled_ = true;
+  bool times_demons_ = false;
   std::uint64_t next_seq_ = 1;
   const TraceNames* names_ = nullptr;
   // What is recorded, in order: compact records, and events given whole (add, append) that a record
@@ -287,7 +302,8 @@ class TraceReason {
 };
 
 /// One event as a JSON object: {"seq", "cause", "depth", "event", "instance", "frame", "slot", "demon",
-/// "args", "value", "source", "origin", "duration_us", "note", "reason"} (absent fields are left out).
+/// "args", "value", "source", "origin", "duration_us", "note", "reason"} (absent fields are left out:
+/// "duration_us" is there only for a leave or fail of a timed trace).
 /// Values are never cut.
 Value to_json(const TraceEvent& event);
 

@@ -41,7 +41,7 @@ struct Push {
   Stack& stack;
 };
 
-// The clock of demon durations (the trace's only use of time): two reads a traced demon. On x86-64 the
+// The clock of demon durations (the trace's only use of time): two reads a timed demon. On x86-64 the
 // time-stamp counter, calibrated once against steady_clock, costs under half of steady_clock::now() (a
 // vDSO call, about 25 ns on the 2-core machine of bench/frames), which was a sixth of a traced demon.
 #ifdef APO_FRAMES_TSC
@@ -68,6 +68,13 @@ double seconds_per_tick() {
   return static_cast<double>(Period::num) / static_cast<double>(Period::den);
 }
 #endif
+
+// The tick a timed demon starts at. The clock is calibrated (once, 2 ms) before the first start, so that
+// the calibration does not count in the first timed demon's duration.
+std::uint64_t start_ticks() {
+  seconds_per_tick();
+  return ticks();
+}
 
 // Seconds from tick `start` to now (0 if the counter went back, as across cores it may by a little).
 double seconds_since(std::uint64_t start) {
@@ -501,8 +508,9 @@ std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const 
   active_.back().enter_seq = enter_seq;
   context.enter_seq_ = enter_seq;
   ++demon_depth_;
-  // The clock is read only for the trace, the one place durations go.
-  const auto start = trace_.enabled() ? ticks() : std::uint64_t{0};
+  // The clock is read only for a timed trace, the one place durations go.
+  const bool timed = trace_.enabled() && trace_.times_demons();
+  const auto start = timed ? start_ticks() : std::uint64_t{0};
   auto leave = [&](const Value* value) {
     --demon_depth_;
     if (!trace_.enabled()) {
@@ -512,7 +520,10 @@ std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const 
     TraceRecord& r = begin_record(EventKind::kDemonLeave, enter_seq, instance, slot.id);
     r.demon = &demon->name;
     r.value = value;
-    r.extra.duration = seconds_since(start);
+    if (timed) {
+      r.timed = true;
+      r.extra.duration = seconds_since(start);
+    }
     trace_.commit(r);
   };
   auto fail = [&](std::string note) {
@@ -523,7 +534,7 @@ std::shared_ptr<const Value> WorkingState::run_demon(InstanceId instance, const 
     }
     TraceEvent e = whole_event(EventKind::kDemonFail, enter_seq, instance, slot);
     e.demon = demon->name;
-    e.duration = seconds_since(start);
+    if (timed) e.duration = seconds_since(start);
     e.note = std::move(note);
     trace_.add(std::move(e));
   };

@@ -49,7 +49,8 @@ struct SlotOrigin {
 
 class WorkingState {
  public:
-  /// A working state over `kb` and `demons`, which must outlive it. `trace` turns event recording on.
+  /// A working state over `kb` and `demons`, which must outlive it. `trace` turns event recording on;
+  /// demons are timed only when asked (trace().set_times_demons(true), see trace.hpp).
   WorkingState(const KnowledgeBase& kb, const DemonRegistry& demons, bool trace = true);
   ~WorkingState();
   WorkingState(const WorkingState&) = delete;

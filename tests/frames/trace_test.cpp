@@ -68,7 +68,6 @@ TEST_F(TraceTest, RecordsEveryEventWithItsCauseAndDepth) {
   ASSERT_NE(trace.event(2)->args, nullptr);
   EXPECT_EQ(trace.event(2)->args->args.size(), 3u);
   EXPECT_EQ(trace.event(8)->note, "world model post.yaml");
-  EXPECT_GE(trace.event(14)->duration, trace.event(4)->duration);
   EXPECT_EQ(trace.event(1)->instance, "task#1");
   EXPECT_EQ(trace.event(99), nullptr);
 }
@@ -110,7 +109,7 @@ TEST_F(TraceTest, JsonLinesHoldOneParsableObjectPerEvent) {
       EXPECT_EQ(j["args"].size(), j["demon"] == "offset" ? 3u : 0u);
     }
     if (j["event"] == "leave") {
-      EXPECT_TRUE(j.contains("duration_us"));
+      EXPECT_FALSE(j.contains("duration_us")) << "untimed, the default: " << line;
     }
     if (j["event"] == "read") {
       EXPECT_TRUE(j.contains("origin"));
@@ -135,7 +134,104 @@ TEST_F(TraceTest, TreeIndentsByDepth) {
   EXPECT_EQ(lines[7], "    #8 input world model post.yaml (by normal)");
   EXPECT_EQ(lines[11], "  #12 set task#1.distance = 0.03 [default of task]");
   EXPECT_EQ(lines[14], "#15 set task#1.approach = [0.2,0.1,0.03] [demon]");
-  EXPECT_EQ(lines[13].rfind("#14 leave offset = [0.2,0.1,0.03] (", 0), 0u) << lines[13];
+  EXPECT_EQ(lines[13], "#14 leave offset = [0.2,0.1,0.03]");  // Untimed, the default: no "(x ms)".
+}
+
+// The end (leave or fail) of each demon of `trace` that has one.
+std::vector<const TraceEvent*> demon_ends(const Trace& trace) {
+  std::vector<const TraceEvent*> out;
+  for (const TraceEvent& e : trace.events()) {
+    if (e.kind == EventKind::kDemonLeave || e.kind == EventKind::kDemonFail) out.push_back(&e);
+  }
+  return out;
+}
+
+// Six demons: approach of one task (offset calling goal-pose and normal), outer of another (copy calling
+// fail-after calling normal; fail-after and copy fail).
+void fire_nested_demons(WorkingState& state) {
+  state.get(state.make_instance("task"), "approach");
+  EXPECT_THROW(state.get(state.make_instance("task"), "outer"), InputError);
+}
+
+TEST_F(TraceTest, UntimedTraceHasNoDurations) {
+  fire_nested_demons(state);
+  EXPECT_FALSE(state.trace().times_demons()) << "untimed is the default";
+  const auto ends = demon_ends(state.trace());
+  ASSERT_EQ(ends.size(), 6u);
+  for (const TraceEvent* e : ends) EXPECT_FALSE(e->duration.has_value()) << "#" << e->seq;
+  std::ostringstream tree, json;
+  print_trace_tree(state.trace(), tree);
+  print_trace_json(state.trace(), json);
+  EXPECT_EQ(tree.str().find(" ms)"), std::string::npos) << tree.str();
+  EXPECT_EQ(json.str().find("duration_us"), std::string::npos) << json.str();
+}
+
+TEST_F(TraceTest, TimedTraceGivesPositiveDurationsThatNest) {
+  state.trace().set_times_demons(true);
+  fire_nested_demons(state);
+  const Trace& trace = state.trace();
+  const auto ends = demon_ends(trace);
+  ASSERT_EQ(ends.size(), 6u);
+  int nested = 0;
+  for (const TraceEvent* end : ends) {
+    ASSERT_TRUE(end->duration.has_value()) << "#" << end->seq;
+    EXPECT_GT(*end->duration, 0.0) << "#" << end->seq;
+    // The demons it called: ends whose enter lies between its enter and its end, one level deeper.
+    const TraceEvent* enter = trace.event(end->cause);
+    ASSERT_NE(enter, nullptr);
+    ASSERT_EQ(enter->kind, EventKind::kDemonEnter);
+    double children = 0;
+    int called = 0;
+    for (const TraceEvent* inner : ends) {
+      const TraceEvent* inner_enter = trace.event(inner->cause);
+      if (inner_enter->seq > enter->seq && inner->seq < end->seq && inner_enter->depth == enter->depth + 1) {
+        children += *inner->duration;
+        ++called;
+      }
+    }
+    EXPECT_GE(*end->duration, children) << "#" << end->seq << " called " << called;
+    if (called > 0) ++nested;
+  }
+  EXPECT_EQ(nested, 3) << "offset, copy and fail-after call demons";
+  // Printed: the tree in milliseconds, the JSON in microseconds, on every leave and fail.
+  std::stringstream tree, json;
+  print_trace_tree(trace, tree);
+  print_trace_json(trace, json);
+  std::size_t tree_times = 0, json_times = 0;
+  for (std::string line; std::getline(tree, line);) {
+    const bool end = line.find(" leave ") != std::string::npos || line.find(" fail ") != std::string::npos;
+    const bool timed = line.size() > 4 && line.compare(line.size() - 4, 4, " ms)") == 0;
+    EXPECT_EQ(end, timed) << line;
+    tree_times += timed ? 1 : 0;
+  }
+  for (std::string line; std::getline(json, line);) {
+    const Value j = Value::parse(line);
+    const bool end = j["event"] == "leave" || j["event"] == "fail";
+    EXPECT_EQ(end, j.contains("duration_us")) << line;
+    if (j.contains("duration_us")) {
+      EXPECT_DOUBLE_EQ(j["duration_us"].get<double>(),
+                       *trace.event(j["seq"].get<std::uint64_t>())->duration * 1e6);
+      ++json_times;
+    }
+  }
+  EXPECT_EQ(tree_times, ends.size());
+  EXPECT_EQ(json_times, ends.size());
+}
+
+TEST_F(TraceTest, TimingChangesNothingButTheDurations) {
+  WorkingState timed(kb, demons);
+  timed.trace().set_times_demons(true);
+  fire_nested_demons(state);
+  fire_nested_demons(timed);
+  const auto& untimed_events = state.trace().events();
+  const auto& timed_events = timed.trace().events();
+  ASSERT_EQ(untimed_events.size(), timed_events.size());
+  for (std::size_t i = 0; i < untimed_events.size(); ++i) {
+    Value with = to_json(timed_events[i]);
+    EXPECT_EQ(with.contains("duration_us"), timed_events[i].duration.has_value());
+    with.erase("duration_us");
+    EXPECT_EQ(to_json(untimed_events[i]), with) << i;
+  }
 }
 
 TEST_F(TraceTest, RecordingCanBeSwitchedOff) {
@@ -276,7 +372,8 @@ TEST_F(TraceTest, ReadOfAFrameValueCarriesThatValue) {
 namespace apo::frames {
 namespace {
 
-// An event as JSON without its duration, the one field that differs between two runs of the same work.
+// An event as JSON without its duration, the one field that differs between a timed and an untimed run
+// of the same work (and between two timed runs).
 std::string without_duration(const TraceEvent& e) {
   Value j = to_json(e);
   j.erase("duration_us");
@@ -299,9 +396,10 @@ std::map<std::pair<InstanceId, std::string>, std::string> snapshot(const Working
 TEST(TraceRecordsTest, SeededRandomRunsTraceAsTheEventByEventTraceDoes) {
   // The same seeded work in two working states: one traced compactly and read only now and then (its
   // events built from records on reading, instances made in a row and a demon's leave and set sharing a
-  // record), one whose listener takes every event as it happens (one record an event, built at once).
-  // Both must give the same events; failed operations must leave every slot as it was. Thousands of
-  // events: records cross many chunk ends.
+  // record), one whose listener takes every event as it happens (one record an event, built at once),
+  // timed. Both must give the same events but for the durations (only the timed one's leaves and fails
+  // have one); failed operations must leave every slot as it was. Thousands of events: records cross
+  // many chunk ends.
   const KnowledgeBase kb = KnowledgeBase::from_text(testing::kTaskYaml, "kb/task.yaml");
   testing::DemonCalls calls_a, calls_b;
   const DemonRegistry demons_a = testing::test_demons(&calls_a);
@@ -310,7 +408,14 @@ TEST(TraceRecordsTest, SeededRandomRunsTraceAsTheEventByEventTraceDoes) {
   a.set_environment(4);
   b.set_environment(4);
   std::vector<std::string> streamed;
-  b.trace().set_listener([&](const TraceEvent& e) { streamed.push_back(without_duration(e)); });
+  b.trace().set_times_demons(true);
+  std::size_t timed_ends = 0;
+  b.trace().set_listener([&](const TraceEvent& e) {
+    const bool end = e.kind == EventKind::kDemonLeave || e.kind == EventKind::kDemonFail;
+    EXPECT_EQ(e.duration.has_value(), end) << "#" << e.seq;
+    timed_ends += end ? 1 : 0;
+    streamed.push_back(without_duration(e));
+  });
   const std::vector<std::string> slots = {"distance", "direction",  "goal",          "approach", "fixed",
                                           "fallback", "empty",      "scaled",        "env",      "bad",
                                           "outer",    "wrong-type", "chained-wrong", "doubled"};
@@ -373,7 +478,11 @@ TEST(TraceRecordsTest, SeededRandomRunsTraceAsTheEventByEventTraceDoes) {
   const auto& events = a.trace().events();
   ASSERT_EQ(events.size(), streamed.size());
   EXPECT_GT(events.size(), 5000u);
-  for (std::size_t i = 0; i < events.size(); ++i) ASSERT_EQ(without_duration(events[i]), streamed[i]) << i;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    ASSERT_FALSE(events[i].duration.has_value()) << i;
+    ASSERT_EQ(to_json(events[i]).dump(), streamed[i]) << i;
+  }
+  EXPECT_GT(timed_ends, 500u);
   // The values recorded stay readable though later writes replaced or undid them.
   EXPECT_EQ(a.trace().events()[0].kind, EventKind::kInstance);
   const auto all = static_cast<InstanceId>(a.instance_count());
