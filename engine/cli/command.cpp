@@ -20,17 +20,24 @@ namespace fs = std::filesystem;
 void add_common_options(CLI::App& subcommand, CommonOptions& options) {
   subcommand.add_option("--kb", options.kb_dir, "knowledge base folder (default: the shipped kb/)");
   subcommand.add_flag("--json", options.json, "machine output (JSON)");
-  subcommand
-      .add_flag(
-          "--trace{tree}", options.trace,
-          "print demon firing on standard error as it happens: --trace (tree), --trace=json or --trace json")
-      ->check(CLI::IsMember({"tree", "json"}));
+  CLI::Option* trace =
+      subcommand
+          .add_flag("--trace{tree}", options.trace,
+                    "print demon firing on standard error as it happens: --trace (tree), --trace=json or "
+                    "--trace json")
+          ->check(CLI::IsMember({"tree", "json"}));
   subcommand.add_option("--trace-width", options.trace_width,
                         "cut each value of the --trace tree to N characters (default: never cut)");
+  subcommand
+      .add_flag("--trace-times", options.trace_times,
+                "with --trace: time each demon, its leave or fail shows the duration (the tree in ms, "
+                "JSON as duration_us; default: untimed, which traces faster)")
+      ->needs(trace);
   subcommand.add_option("--why", options.why, "print the chain that produced INSTANCE.SLOT");
 }
 
 void stream_trace(const CommonOptions& options, apo::frames::Trace& trace) {
+  trace.set_times_demons(options.trace_times && !options.trace.empty());
   if (options.trace == "json") {
     trace.set_listener([](const apo::frames::TraceEvent& e) { apo::frames::print_trace_json(e, std::cerr); });
   } else if (!options.trace.empty()) {

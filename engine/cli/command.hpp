@@ -1,6 +1,6 @@
 // The `apo` command's plumbing: how a subcommand registers itself, the options every subcommand shares
-// (--kb, --json, --trace, --why), and where the knowledge base is found. Output files are written by
-// engine/pipeline/output_files.hpp, so that nothing partial is ever left behind.
+// (--kb, --json, --trace, --trace-times, --why), and where the knowledge base is found. Output files are
+// written by engine/pipeline/output_files.hpp, so that nothing partial is ever left behind.
 //
 // A subcommand lives in its own file `engine/cli/NAME_command.cpp` and registers with
 //   APO_REGISTER_COMMAND(setup_function);
@@ -34,6 +34,7 @@ struct CommonOptions {
   bool json = false;             ///< --json: machine output.
   std::string trace;             ///< "" (off), "tree" (--trace) or "json" (--trace=json).
   std::size_t trace_width = 0;   ///< --trace-width N: cut tree values to N characters; 0 never cuts.
+  bool trace_times = false;      ///< --trace-times: each demon's leave or fail in the trace has its duration.
   std::vector<std::string> why;  ///< --why INSTANCE.SLOT, repeatable.
 };
 
@@ -44,13 +45,16 @@ struct Context {
 
 using SetupFunction = void (*)(CLI::App& apo, Context& context);
 
-/// Adds --kb, --json, --trace[=json], --trace-width and --why to a subcommand, storing into `options`.
+/// Adds --kb, --json, --trace[=json], --trace-width, --trace-times (which needs --trace) and --why to a
+/// subcommand, storing into `options`.
 void add_common_options(CLI::App& subcommand, CommonOptions& options);
 
 /// Prints every event of `trace` to standard error as it happens, as a tree line (--trace) or a JSON
 /// line (--trace=json or --trace json); does nothing when --trace was not given. Tree values are whole
-/// unless --trace-width N was given; JSON values always are. Call it right after
-/// making the run's working state, so that a run that fails or hangs still shows what it did.
+/// unless --trace-width N was given; JSON values always are. Demons are timed (their leave and fail
+/// lines show a duration) only with --trace-times: reading the clock is most of what tracing costs.
+/// Call it right after making the run's working state, so that a run that fails or hangs still shows
+/// what it did.
 void stream_trace(const CommonOptions& options, apo::frames::Trace& trace);
 
 /// Whether the run's working state must record events: for --trace, and for --why (whose chains are read

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -157,18 +158,55 @@ TEST(KbCommand, TraceJsonMayBeGivenAsASeparateWord) {
   ASSERT_EQ(spaced.exit_code, 0) << spaced.err;
   ASSERT_EQ(joined.exit_code, 0) << joined.err;
   EXPECT_EQ(spaced.out, joined.out);
-  // Durations differ from run to run: compare the events without them.
-  const auto strip = [](const std::string& err) {
-    std::vector<json> events;
-    for (const auto& line : lines(err)) {
-      json e = json::parse(line);
-      e.erase("duration_us");
-      events.push_back(e);
-    }
-    return events;
+  // Untimed (no --trace-times), nothing differs from run to run: the same lines.
+  EXPECT_EQ(spaced.err, joined.err);
+  EXPECT_GE(lines(spaced.err).size(), 4u) << spaced.err;
+}
+
+TEST(KbCommand, TraceTimesShowsEachDemonsDurationAndTraceAloneNone) {
+  const std::vector<std::string> run = {"kb", "instantiate", "S-to-A", "--kb", kSound, "--get", "twice"};
+  auto with = [&](std::vector<std::string> flags) {
+    std::vector<std::string> args = run;
+    args.insert(args.end(), flags.begin(), flags.end());
+    return run_apo(args);
   };
-  EXPECT_EQ(strip(spaced.err), strip(joined.err));
-  EXPECT_FALSE(strip(spaced.err).empty());
+  const std::regex ms(R"( \([0-9]+\.[0-9]{3} ms\)$)");
+  const auto tree = with({"--trace"});
+  const auto timed_tree = with({"--trace", "--trace-times"});
+  ASSERT_EQ(tree.exit_code, 0) << tree.err;
+  ASSERT_EQ(timed_tree.exit_code, 0) << timed_tree.err;
+  const auto untimed_lines = lines(tree.err);
+  const auto timed_lines = lines(timed_tree.err);
+  ASSERT_EQ(untimed_lines.size(), timed_lines.size()) << timed_tree.err;
+  int leaves = 0;
+  for (std::size_t i = 0; i < timed_lines.size(); ++i) {
+    const bool leave = timed_lines[i].find(" leave ") != std::string::npos;
+    leaves += leave ? 1 : 0;
+    EXPECT_EQ(std::regex_search(timed_lines[i], ms), leave) << timed_lines[i];
+    EXPECT_FALSE(std::regex_search(untimed_lines[i], ms)) << untimed_lines[i];
+    // The same line but for the duration.
+    EXPECT_EQ(std::regex_replace(timed_lines[i], ms, ""), untimed_lines[i]);
+  }
+  EXPECT_GE(leaves, 1) << timed_tree.err;
+  const auto js = with({"--trace=json"});
+  const auto timed_js = with({"--trace", "json", "--trace-times"});
+  ASSERT_EQ(js.exit_code, 0) << js.err;
+  ASSERT_EQ(timed_js.exit_code, 0) << timed_js.err;
+  for (const auto& line : lines(js.err)) EXPECT_FALSE(json::parse(line).contains("duration_us")) << line;
+  int timed = 0;
+  for (const auto& line : lines(timed_js.err)) {
+    const json e = json::parse(line);
+    EXPECT_EQ(e.contains("duration_us"), e["event"] == "leave") << line;
+    if (e.contains("duration_us")) {
+      EXPECT_GT(e["duration_us"].get<double>(), 0.0) << line;
+      ++timed;
+    }
+  }
+  EXPECT_EQ(timed, leaves);
+  // Timing without a trace to show it is a usage error.
+  const auto alone = with({"--trace-times"});
+  EXPECT_EQ(alone.exit_code, 2);
+  EXPECT_NE(alone.err.find("--trace-times requires --trace"), std::string::npos) << alone.err;
 }
 
 TEST(KbCommand, TraceIsPrintedAsItHappensSoAFailedRunStillShowsIt) {
