@@ -2,7 +2,8 @@
 # Runs the frame benchmarks and the same work in CLIPS 6.30 (Debian package `clips`), and prints our time
 # per operation (CPU time) as a ratio of CLIPS's (timed by (time) inside CLIPS; below 1: we are faster).
 # The machine may be shared: ours is the median of REPS repetitions, CLIPS's the median of REPS runs.
-# After the table, ratios within our own run: trace on against off, and creation at 1e6 held against 1e3.
+# After the table, ratios within our own run: trace on (demons untimed, the default) against off, trace on
+# with demons timed (--trace-times) against off, and creation at 1e6 held against 1e3.
 #   bench/frames/compare_clips.sh [BUILD_DIR] [REPS]      (defaults build-frames, 5; run from the source root)
 set -eu
 build=${1:-build-frames}
@@ -44,6 +45,7 @@ for name, a, c in rows:
 print()
 print("%-30s %12s %12s %8s" % ("within apo's run", "ns", "anchor ns", "ratio"))
 inner = [("trace on / trace off", ns("BM_InstantiateAndFireTenDemons/1"), ns("BM_InstantiateAndFireTenDemons/0")),
+         ("trace timed / trace off", ns("BM_InstantiateAndFireTenDemons/2"), ns("BM_InstantiateAndFireTenDemons/0")),
          ("create at 1e6 / at 1e3", ns("BM_InstanceCreationAtSize/1000000/iterations:5", 1000),
           ns("BM_InstanceCreationAtSize/1000/iterations:5", 1000)),
          ("same, trace off", ns("BM_InstanceCreationAtSizeTraceOff/1000000/iterations:5", 1000),

@@ -1,8 +1,8 @@
 // Slot reads, instantiation with demons, and instance creation as the working state grows.
 // Targets (issue 15): a read through five levels at most 0.05x CLIPS `send get-`; a 15-slot instance with
-// ten demons fired at most 0.1x CLIPS, trace on at most 1.3x trace off; instance creation at 1e6 held
-// within 1.5x of at 1e3. bench/frames/compare_clips.sh prints the ratios; the BM_Anchor* benchmarks are
-// in-process yardsticks of the same run (a string-keyed hash lookup, a std::deque append).
+// ten demons fired at most 0.1x CLIPS, trace on (demons untimed) at most 1.3x trace off; instance creation
+// at 1e6 held within 1.5x of at 1e3. bench/frames/compare_clips.sh prints the ratios; the BM_Anchor*
+// benchmarks are in-process yardsticks of the same run (a string-keyed hash lookup, a std::deque append).
 // Reads name their slot by id (KnowledgeBase::slot_id), as CLIPS names a message by a symbol interned
 // when the program is read; the ...ByName variants pay for the string lookup on every read.
 #include <benchmark/benchmark.h>
@@ -64,10 +64,14 @@ void BM_AnchorUnorderedMapFind(benchmark::State& st) {
 BENCHMARK(BM_AnchorUnorderedMapFind);
 
 // Making a 15-slot instance and reading its ten demon slots (each demon reads one value slot). The
-// working state is renewed every 1000 instances (untimed), as a run holds few instances.
+// working state is renewed every 1000 instances (untimed), as a run holds few instances. Arg: 0 trace
+// off, 1 trace on (every event, demons untimed: the default), 2 trace on with demons timed (--trace-times:
+// two clock reads a demon).
 void BM_InstantiateAndFireTenDemons(benchmark::State& st) {
   const bool trace = st.range(0) != 0;
+  const bool timed = st.range(0) == 2;
   auto state = std::make_unique<WorkingState>(kb(), demons(), trace);
+  state->trace().set_times_demons(timed);
   const Frame& demo = kb().frame("demo");
   std::vector<SlotId> slots;
   for (const char* s : {"d0", "d1", "d2", "d3", "d4", "d5", "d6", "d7", "d8", "d9"})
@@ -76,14 +80,15 @@ void BM_InstantiateAndFireTenDemons(benchmark::State& st) {
     if (state->instance_count() == 1000) {
       st.PauseTiming();
       state = std::make_unique<WorkingState>(kb(), demons(), trace);
+      state->trace().set_times_demons(timed);
       st.ResumeTiming();
     }
     const InstanceId id = state->make_instance(demo);
     for (const SlotId s : slots) benchmark::DoNotOptimize(&state->get(id, s));
   }
-  st.SetLabel(trace ? "trace on" : "trace off");
+  st.SetLabel(timed ? "trace on, timed" : trace ? "trace on" : "trace off");
 }
-BENCHMARK(BM_InstantiateAndFireTenDemons)->Arg(1)->Arg(0);
+BENCHMARK(BM_InstantiateAndFireTenDemons)->Arg(1)->Arg(0)->Arg(2);
 
 // Creating 1000 instances of l5 in a working state already holding N: the time per instance should not
 // grow with N. The trace is on (the default), so each instance also records its event.
