@@ -170,6 +170,8 @@ struct CaptureOptions {
   double brightness_noise = 1.5;  ///< Gaussian, grey levels.
   int still_frames = 10, lower_frames = 24, leave_frames = 10;
   std::uint64_t seed = 1;
+  bool side_hand = false;       ///< The hand enters from the side (an arm), not from above.
+  bool hand_from_right = true;  ///< From the image's right (else its left), when side_hand.
 };
 
 /// The brightness frame of a scene: gain * shade plus noise, rounded, clamped to 0..255.
@@ -218,10 +220,107 @@ inline void write(const std::filesystem::path& path, const std::string& bytes) {
 }
 }  // namespace detail
 
+/// Where the hand and its part are in one frame of a task.
+struct HandPose {
+  Eigen::Isometry3d X_WB;  ///< The part carried (at its goal once placed).
+  Eigen::Isometry3d X_WH;  ///< The hand.
+};
+
+/// The hand's mesh in its frame H: from above (options.side_hand false), a box 4 x 4 cm across and 0.6 m
+/// tall standing on H's origin; from the side, an arm 0.6 m long along H's x, 4 cm wide, 4 cm thick,
+/// lying on H's origin (the part's top, half of which it covers).
+inline geometry::TriangleMesh hand_mesh(bool side_hand) {
+  return side_hand ? geometry::box_mesh({-0.02, -0.02, 0}, {0.6, 0.02, 0.04})
+                   : geometry::box_mesh({-0.02, -0.02, 0}, {0.02, 0.02, 0.6});
+}
+
+/// The frames of one task: the part `part` (its X_WB at its goal) carried into `environment` and the
+/// hand leaving. From above: the part is lowered, eased, from the lowest lift (steps of 2 cm) at which
+/// neither it nor the hand is in view, then the hand rises out of view. From the side: the part, lifted
+/// 1 cm above the environment's highest point, is carried along `d_W` (horizontal, unit) from the
+/// nearest distance (steps of 2 cm) at which neither it nor the arm is in view, then lowered; the arm
+/// rises the same height and leaves the way it came. The arm reaches out along d_W, so that it can hide
+/// part of the scene, the part included, while it holds it.
+inline std::vector<HandPose> task_motion(const Camera& camera, const std::vector<Object>& environment,
+                                         const Object& part, const geometry::TriangleMesh& hand,
+                                         const CaptureOptions& options, const Eigen::Vector3d& d_W) {
+  Eigen::AlignedBox3d box_W;
+  for (const Eigen::Vector3d& p_B : part.mesh->vertices_B) box_W.extend(part.X_WB * p_B);
+  const Eigen::Vector3d grasp_W(box_W.center().x(), box_W.center().y(), box_W.max().z());
+  Eigen::Isometry3d R_WH = Eigen::Isometry3d::Identity();
+  if (options.side_hand) {
+    R_WH.linear() =
+        Eigen::AngleAxisd(std::atan2(d_W.y(), d_W.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
+  // The part and the hand moved together by `offset_W` from the goal.
+  const auto at = [&](const Eigen::Vector3d& part_offset_W, const Eigen::Vector3d& hand_offset_W) {
+    HandPose pose{part.X_WB, R_WH};
+    pose.X_WB.translation() += part_offset_W;
+    pose.X_WH.translation() = grasp_W + hand_offset_W;
+    return pose;
+  };
+  const auto out_of_view = [&](const HandPose& pose) {
+    Object lifted = part;
+    lifted.X_WB = pose.X_WB;
+    return !detail::in_view(camera, {lifted, {"hand", &hand, pose.X_WH, 0.85}});
+  };
+  std::vector<HandPose> motion;
+  const double eased_steps = options.side_hand ? options.lower_frames / 2 : options.lower_frames;
+  const auto eased = [&](int i) { return 0.5 - 0.5 * std::cos(geometry::kPi * i / eased_steps); };
+  if (!options.side_hand) {
+    double height = 0.02;
+    while (height < 5 && !out_of_view(at({0, 0, height}, {0, 0, height}))) height += 0.02;
+    for (int i = 1; i <= options.lower_frames; ++i) {
+      const Eigen::Vector3d lift(0, 0, height * (1 - eased(i)));
+      motion.push_back(at(lift, lift));
+    }
+    for (int i = 1; i <= options.leave_frames; ++i)
+      motion.push_back(at(Eigen::Vector3d::Zero(), {0, 0, height * i / options.leave_frames}));
+    return motion;
+  }
+  double top = 0;
+  for (const Object& o : environment) {
+    for (const Eigen::Vector3d& p_B : o.mesh->vertices_B) top = std::max(top, (o.X_WB * p_B).z());
+  }
+  const Eigen::Vector3d up(0, 0, std::max(0.0, top - box_W.min().z()) + 0.01);
+  double reach = 0.02;
+  while (reach < 5 && !out_of_view(at(up + reach * d_W, up + reach * d_W))) reach += 0.02;
+  const int carry = options.lower_frames / 2, lower = options.lower_frames - carry;
+  for (int i = 1; i <= carry; ++i) {
+    const Eigen::Vector3d offset = up + reach * (1 - eased(i)) * d_W;
+    motion.push_back(at(offset, offset));
+  }
+  for (int i = 1; i <= lower; ++i) {
+    const Eigen::Vector3d offset = up * (0.5 + 0.5 * std::cos(geometry::kPi * i / lower));
+    motion.push_back(at(offset, offset));
+  }
+  const int rise = options.leave_frames / 2, away = options.leave_frames - rise;
+  for (int i = 1; i <= rise; ++i) motion.push_back(at(Eigen::Vector3d::Zero(), up * i / rise));
+  for (int i = 1; i <= away; ++i)
+    motion.push_back(at(Eigen::Vector3d::Zero(), up + reach * static_cast<double>(i) / away * d_W));
+  return motion;
+}
+
+/// The fraction of the pixels at which `part`, rendered alone, would be seen, that show it in `scene`
+/// (which holds it): what walls or other parts hide of it.
+inline double visible_fraction(const Camera& camera, const std::vector<Object>& scene, std::size_t part) {
+  const Frame alone = rasterise(camera, {scene[part]});
+  const Frame all = rasterise(camera, scene);
+  std::size_t expected = 0, seen = 0;
+  for (std::size_t i = 0; i < alone.object.size(); ++i) {
+    if (alone.object[i] < 0) continue;
+    ++expected;
+    seen += all.object[i] == static_cast<int>(part);
+  }
+  return expected == 0 ? 0.0 : static_cast<double>(seen) / static_cast<double>(expected);
+}
+
 /// Renders a demonstration of parts that appear, one per task (worlds[k + 1] is worlds[k] plus
 /// `carried[k]`, last in it), and writes it into `folder` (created): still periods with a depth image in
-/// their middle, and in each task the part lowered from above the view, held by a box-shaped hand (4 x 4
-/// cm, 0.6 m long) on its top, which then leaves upwards. The manifest names `warehouse` and `initial`.
+/// their middle, and in each task the part carried in by a box-shaped hand (task_motion), which then
+/// leaves. The hand enters from above, or from the side along the image's horizontal (towards its right
+/// when options.hand_from_right, else its left) when options.side_hand. The manifest names `warehouse`
+/// and `initial`.
 inline void write_capture(const std::filesystem::path& folder, const std::string& name, const Camera& camera,
                           const std::vector<std::vector<Object>>& worlds, const CaptureOptions& options,
                           const std::filesystem::path& warehouse, const std::filesystem::path& initial) {
@@ -230,7 +329,11 @@ inline void write_capture(const std::filesystem::path& folder, const std::string
   fs::create_directories(folder / "depth");
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> flicker(-options.flicker, options.flicker);
-  const geometry::TriangleMesh hand = geometry::box_mesh({-0.02, -0.02, 0}, {0.02, 0.02, 0.6});
+  const geometry::TriangleMesh hand = hand_mesh(options.side_hand);
+  // The image's horizontal in W (the camera's x has no z: camera_around keeps it level).
+  Eigen::Vector3d d_W = camera.X_WC.linear().col(0);
+  d_W.z() = 0;
+  d_W = (options.hand_from_right ? 1.0 : -1.0) * d_W.normalized();
   std::size_t frames = 0;
   std::vector<std::pair<std::size_t, std::string>> depth_entries;
   const auto add_frame = [&](const std::vector<Object>& scene) {
@@ -252,33 +355,16 @@ inline void write_capture(const std::filesystem::path& folder, const std::string
       add_frame(worlds[k]);
     }
     if (k + 1 == worlds.size()) break;
-    // The part is lowered from where neither it nor the hand is in view, then the hand leaves.
+    // The part is carried in from where neither it nor the hand is in view, then the hand leaves.
     std::vector<Object> scene = worlds[k + 1];
     const Object part = scene.back();
-    Eigen::AlignedBox3d box_W;
-    for (const Eigen::Vector3d& p_B : part.mesh->vertices_B) box_W.extend(part.X_WB * p_B);
-    const Eigen::Vector3d grasp_W(box_W.center().x(), box_W.center().y(), box_W.max().z());
-    const auto hand_at = [&](double lift) {
-      Eigen::Isometry3d X_WH = Eigen::Isometry3d::Identity();
-      X_WH.translation() = grasp_W + Eigen::Vector3d(0, 0, lift);
-      return X_WH;
-    };
-    // The lowest lift (by steps of 2 cm) at which neither the part nor the hand is in view.
-    double height = 0.02;
-    for (Object lifted = part; height < 5; height += 0.02) {
-      lifted.X_WB.translation() = part.X_WB.translation() + Eigen::Vector3d(0, 0, height);
-      if (!detail::in_view(camera, {lifted, {"hand", &hand, hand_at(height), 0.85}})) break;
-    }
-    scene.push_back({"hand", &hand, hand_at(height), 0.85});
-    for (int i = 1; i <= options.lower_frames; ++i) {
-      const double s = 0.5 - 0.5 * std::cos(geometry::kPi * i / options.lower_frames);
-      const double lift = height * (1 - s);
-      scene[scene.size() - 2].X_WB.translation() = part.X_WB.translation() + Eigen::Vector3d(0, 0, lift);
-      scene.back().X_WB = hand_at(lift);
-      add_frame(scene);
-    }
-    for (int i = 1; i <= options.leave_frames; ++i) {
-      scene.back().X_WB = hand_at(height * i / options.leave_frames);
+    scene.pop_back();
+    const std::vector<HandPose> motion = task_motion(camera, scene, part, hand, options, d_W);
+    scene.push_back(part);
+    scene.push_back({"hand", &hand, Eigen::Isometry3d::Identity(), 0.85});
+    for (const HandPose& pose : motion) {
+      scene[scene.size() - 2].X_WB = pose.X_WB;
+      scene.back().X_WB = pose.X_WH;
       add_frame(scene);
     }
   }

@@ -199,6 +199,46 @@ TEST(ZBufferRenderer, ThePartAndTheHandAreInViewForMostOfTheTask) {
   }
 }
 
+// The hand entering from the side (an arm lying on the part, along the image's horizontal): the first
+// frame that differs from the still scene differs at the image's right border (the arm comes from the
+// right for an odd seed), and most of the task's frames show the part or the arm: the arm starts just out
+// of view, nothing of it behind the camera counted as in view.
+TEST(ZBufferRenderer, TheSideHandEntersFromTheImagesSideAndIsInViewForMostOfTheTask) {
+  const BoxOnTable setup;
+  CaptureOptions options;
+  options.flicker = 0;
+  options.brightness_noise = 0;
+  options.side_hand = true;
+  options.seed = 1;
+  for (const int direction : {0, 3, 6}) {
+    SCOPED_TRACE(::testing::Message() << "direction " << direction);
+    const observation::Capture capture =
+        observation::load_capture(setup.capture("side-" + std::to_string(direction), direction, options));
+    const observation::GreyImage before = observation::load_brightness_frame(capture, 0);
+    const observation::GreyImage after =
+        observation::load_brightness_frame(capture, capture.brightness.size() - 1);
+    int shown = 0;
+    bool first = true;
+    for (int f = 0; f < options.lower_frames + options.leave_frames; ++f) {
+      const observation::GreyImage frame =
+          observation::load_brightness_frame(capture, static_cast<std::size_t>(options.still_frames + f));
+      if (frame == before || frame == after) continue;
+      ++shown;
+      if (!first) continue;
+      first = false;
+      // Where the first changed frame differs: at the right border, not the left.
+      bool right = false, left = false;
+      for (int v = 0; v < frame.height; ++v) {
+        right = right || frame.at(frame.width - 1, v) != before.at(frame.width - 1, v);
+        left = left || frame.at(0, v) != before.at(0, v);
+      }
+      EXPECT_TRUE(right);
+      EXPECT_FALSE(left);
+    }
+    EXPECT_GE(shown, (options.lower_frames + options.leave_frames) / 2);
+  }
+}
+
 // End to end: `apo observe` on z-buffer captures of the castle put on the table, at 0 noise, from two of
 // the eight directions, recovers castle1 within 2 mm, relation A reached by S-to-A, and a program that
 // `apo replay` runs on the true demonstration.
