@@ -2,8 +2,7 @@
 # The noise sweep of issue 5, run by hand (minutes, not a unit test): on each example, at depth noise 0,
 # 0.5, 1, 2 and 4 mm and a few seeds, `apo sense` renders a capture, `apo observe` turns it into world
 # models, `apo plan` writes the program and `apo replay` runs it on the TRUE demonstration;
-# observed_world_errors compares the observed world models with the true ones (right model, right
-# relation, pose error before Part II's correction, from `apo observe --no-correction`, and after it).
+# observed_world_errors compares the observed world models with the true ones (sweep_rows.sh).
 # Prints one table row per noise level.
 #
 #   bench/observation/noise_sweep.sh BUILD_DIR [SEEDS] [WIDTH HEIGHT] [EXAMPLES...]
@@ -29,6 +28,7 @@ apo="$build/engine/cli/apo"
 compare="$build/bench/observation/observed_world_errors"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$source_dir/bench/observation/sweep_rows.sh"
 
 printf '%-8s %6s %8s %8s %8s %10s %10s %10s %10s\n' noise_mm tasks model relation replay \
   mm_before deg_before mm_after deg_after
@@ -43,27 +43,7 @@ for noise in $noises; do
       mkdir -p "$run"
       "$apo" sense "$demonstration" --out "$run/capture" --width "$width" --height "$height" \
         --noise "$noise" --seed "$seed" > /dev/null
-      # The observer is told the sensor's noise, at least 0.5 mm (the floor of its tolerances).
-      told=$(python3 -c "print(max($noise, 0.5))")
-      replayed=false
-      if "$apo" observe "$run/capture/capture.yaml" --out "$run/o" --noise "$told" > "$run/observe.txt" 2>&1 &&
-        "$apo" observe "$run/capture/capture.yaml" --out "$run/fit" --noise "$told" --no-correction > /dev/null 2>&1; then
-        if "$apo" plan "$run/o/demonstration.yaml" --out "$run/program.json" > /dev/null 2>&1 &&
-          "$apo" replay "$run/program.json" "$demonstration" > /dev/null 2>&1; then
-          replayed=true
-        fi
-        "$compare" "$source_dir/kb" "$demonstration" "$run/fit/demonstration.yaml" "$run/o/demonstration.yaml" |
-          sed "s/^{/{\"example\":\"$example\",\"seed\":$seed,\"replayed\":$replayed,/" >> "$rows"
-      else
-        # Nothing observed: every task of the example counts as a wrong model.
-        tasks=$(python3 -c "import re,sys; t=open(sys.argv[1]).read(); \
-print(len(re.search(r'observations:\s*\[([^]]*)\]', t).group(1).split(','))-1)" "$demonstration")
-        t=1
-        while [ "$t" -le "$tasks" ]; do
-          echo "{\"example\":\"$example\",\"seed\":$seed,\"replayed\":false,\"task\":$t,\"right_model\":false}" >> "$rows"
-          t=$((t + 1))
-        done
-      fi
+      observe_run "$run" "$run/capture/capture.yaml" "$demonstration" "$example" "$seed" "$noise" "$rows"
       if [ -n "$keep" ] && [ "$replayed" = false ]; then
         mkdir -p "$keep"
         cp "$run/observe.txt" "$keep/observe-$example-$noise-$seed.txt"
@@ -72,21 +52,6 @@ print(len(re.search(r'observations:\s*\[([^]]*)\]', t).group(1).split(','))-1)" 
     done
   done
   if [ -n "$keep" ]; then mkdir -p "$keep" && cp "$rows" "$keep/"; fi
-  python3 - "$rows" "$noise" <<'EOF'
-import json, sys
-rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
-n = len(rows)
-def rate(key):
-    return sum(1 for r in rows if r.get(key)) / n if n else 0.0
-runs = {(r["example"], r["seed"]): r["replayed"] for r in rows}
-replay = sum(runs.values()) / len(runs) if runs else 0.0
-def worst(key):
-    values = [r[key] for r in rows if key in r]
-    return "%.2f" % max(values) if values else "-"
-print("%-8s %6d %7.0f%% %7.0f%% %7.0f%% %10s %10s %10s %10s" % (
-    sys.argv[2], n, 100 * rate("right_model"), 100 * rate("right_relation"), 100 * replay,
-    worst("position_mm_before"), worst("angle_deg_before"), worst("position_mm_after"),
-    worst("angle_deg_after")))
-EOF
+  print_row "$rows" "$noise"
 done
 echo "(model, relation: per task; replay: per run on the true demonstration; errors: worst over the tasks)"
