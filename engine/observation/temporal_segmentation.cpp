@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 
 #include "engine/core/demand.hpp"
 
@@ -142,6 +143,75 @@ std::vector<TaskSegment> join_unseparated(const std::vector<TaskSegment>& segmen
     }
   }
   return joined;
+}
+
+RangeGuidedTasks segment_between_range_images(const std::vector<double>& activity,
+                                              const std::vector<int>& still_frames,
+                                              const std::vector<bool>& range_changed,
+                                              const SegmentationOptions& options,
+                                              double occluded_enter_fraction) {
+  APO_DEMAND(still_frames.empty() ? range_changed.empty() : range_changed.size() + 1 == still_frames.size(),
+             "one range change per pair of consecutive range images");
+  RangeGuidedTasks result;
+  const std::vector<TaskSegment> found = join_unseparated(segment_activity(activity, options), still_frames);
+  // The gaps searched again: range images that differ, no task found between them.
+  SegmentationOptions lowered = options;
+  lowered.enter_fraction = occluded_enter_fraction;
+  lowered.exit_fraction = std::min(options.exit_fraction, occluded_enter_fraction / 4);
+  std::vector<TaskSegment> again;
+  for (std::size_t k = 0; k < range_changed.size(); ++k) {
+    const int from = still_frames[k], to = still_frames[k + 1];
+    const bool has_task = std::any_of(found.begin(), found.end(), [&](const TaskSegment& segment) {
+      return segment.first > from && segment.last < to;
+    });
+    if (!range_changed[k] || has_task || to - from < 2) continue;
+    // The gap's activity from its still frame on (activity[0] of a sequence is ignored: it is that frame).
+    const std::vector<double> gap(activity.begin() + from,
+                                  activity.begin() + std::min<std::size_t>(to + 1, activity.size()));
+    const std::vector<TaskSegment> bursts = segment_activity(gap, lowered);
+    if (bursts.empty()) continue;
+    again.push_back({from + bursts.front().first, from + bursts.back().last});
+    result.found_again.push_back(static_cast<int>(k));
+  }
+  // All tasks in time order.
+  result.tasks = found;
+  result.tasks.insert(result.tasks.end(), again.begin(), again.end());
+  std::sort(result.tasks.begin(), result.tasks.end(),
+            [](const TaskSegment& a, const TaskSegment& b) { return a.first < b.first; });
+  return result;
+}
+
+double PartSeen::percent() const { return expected_pixels > 0 ? 100 * seen_pixels / expected_pixels : 0; }
+
+std::string PartSeen::sentence(const std::string& part) const {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer),
+                "%d new pixel(s) in the range images, %.0f%% of the about %.0f that %s would show at %.2f m",
+                seen_pixels, percent(), expected_pixels, part.c_str(), depth_m);
+  return buffer;
+}
+
+PartSeen part_seen(const Camera& camera, const RangeImage& after, const std::vector<int>& new_pixels,
+                   double surface_area_m2) {
+  // The depths at the new pixels, or at every pixel with a return when there is none.
+  std::vector<float> depths;
+  for (const int i : new_pixels) {
+    const float z = after.pixels[static_cast<std::size_t>(i)];
+    if (z > 0) depths.push_back(z);
+  }
+  if (depths.empty()) {
+    for (const float z : after.pixels) {
+      if (z > 0) depths.push_back(z);
+    }
+  }
+  PartSeen seen;
+  seen.seen_pixels = static_cast<int>(new_pixels.size());
+  if (depths.empty()) return seen;
+  std::nth_element(depths.begin(), depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2),
+                   depths.end());
+  seen.depth_m = depths[depths.size() / 2];
+  seen.expected_pixels = 0.25 * surface_area_m2 * camera.fx * camera.fy / (seen.depth_m * seen.depth_m);
+  return seen;
 }
 
 }  // namespace apo::observation

@@ -4,11 +4,19 @@
 // the median of the per-pixel differences) is taken away; a hysteresis (a higher level to enter a task,
 // a lower one to leave it) and minimum durations of tasks and of still periods keep noise and flicker
 // from making or splitting tasks.
+//
+// Occlusion: a part carried in behind a wall, or a hand seen briefly or on few pixels, changes fewer
+// pixels than a task's enter level. The range images then tell that a task happened between two of them
+// (segment_between_range_images looks again there at a lower level), and a part too hidden to be fitted
+// is refused with how much of it was seen (part_seen).
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "engine/observation/capture.hpp"
 #include "engine/observation/png_io.hpp"
+#include "engine/observation/point_cloud.hpp"
 
 namespace apo::observation {
 
@@ -47,6 +55,41 @@ std::vector<TaskSegment> segment_activity(const std::vector<double>& activity,
 /// second's first. The segments must be in order.
 std::vector<TaskSegment> join_unseparated(const std::vector<TaskSegment>& segments,
                                           const std::vector<int>& still_frames);
+
+/// Tasks found with the range images' help: between consecutive still frames `still_frames` (those of
+/// the range images, in order) whose range images differ (`range_changed[k]` for images k and k + 1),
+/// there is a task. The tasks of segment_activity, joined by join_unseparated, are kept; in a gap between
+/// still frames k and k + 1 whose range images differ and that holds none of them, segment_activity
+/// looks again over the gap's frames with the enter level lowered to `occluded_enter_fraction` (and the
+/// exit level to a quarter of it), and the bursts it finds there are one task (from the first's first
+/// frame to the last's last). `found_again` lists those gaps (k). Gaps whose range images do not differ
+/// are not searched again: noise alone makes no task. Asserts range_changed has one entry per gap.
+struct RangeGuidedTasks {
+  std::vector<TaskSegment> tasks;
+  std::vector<int> found_again;
+};
+RangeGuidedTasks segment_between_range_images(const std::vector<double>& activity,
+                                              const std::vector<int>& still_frames,
+                                              const std::vector<bool>& range_changed,
+                                              const SegmentationOptions& options = {},
+                                              double occluded_enter_fraction = 0.0004);
+
+/// How much of a part placed by a task the range images saw, against what it would show: the pixels
+/// the range difference found new, and the pixels the part would project to at their median depth in the
+/// image after the task (at the median depth of that whole image when none is new). The expected count
+/// is the mean projection of a convex body over all directions, a quarter of its surface area (Cauchy's
+/// formula), times fx fy / depth^2: a part seen whole from one side shows about that many.
+struct PartSeen {
+  int seen_pixels = 0;
+  double expected_pixels = 0;
+  double depth_m = 0;
+  /// seen_pixels as a percentage of expected_pixels (0 when nothing is expected).
+  double percent() const;
+  /// "12 new pixel(s) in the range images, 3% of the about 410 that PART would show at 0.31 m".
+  std::string sentence(const std::string& part) const;
+};
+PartSeen part_seen(const Camera& camera, const RangeImage& after, const std::vector<int>& new_pixels,
+                   double surface_area_m2);
 
 /// Incremental segmentation: frames are pushed one at a time and only the previous one is kept, so a
 /// long sequence need not be held in memory.

@@ -6,9 +6,12 @@
 
 #include "engine/core/demand.hpp"
 #include "engine/core/input_error.hpp"
+#include "engine/geometry/mesh.hpp"
 #include "engine/observation/capture_observer.hpp"
 #include "engine/observation/debug_images.hpp"
 #include "engine/observation/point_cloud.hpp"
+#include "engine/observation/range_difference.hpp"
+#include "engine/observation/temporal_segmentation.hpp"
 #include "engine/pipeline/model.hpp"
 #include "engine/pipeline/output_files.hpp"
 #include "engine/recognition/parameters.hpp"
@@ -30,8 +33,11 @@ bool ObservedCapture::complete() const {
 namespace {
 
 // The tasks the brightness frames show, bursts of motion with no range image between them joined into
-// one (a hand that slows mid-task).
-std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture, const core::Progress& progress) {
+// one (a hand that slows mid-task). When they are not one fewer than the range images (a part carried in
+// behind a wall, a hand seen on few pixels), the gaps whose range images differ are searched again at a
+// lower level (temporal_segmentation.hpp, segment_between_range_images).
+std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture, double depth_noise_m,
+                                             const core::Progress& progress) {
   ob::TemporalSegmenter segmenter;
   std::vector<int> still_frames;
   for (const ob::DepthFrame& depth : capture.depth) still_frames.push_back(depth.frame);
@@ -46,7 +52,20 @@ std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture, const c
       found = static_cast<int>(ob::join_unseparated(segmenter.tasks(), still_frames).size());
     progress({"frames read", i + 1, frames, found});
   }
-  return ob::join_unseparated(segmenter.tasks(), still_frames);
+  std::vector<ob::TaskSegment> tasks = ob::join_unseparated(segmenter.tasks(), still_frames);
+  const std::size_t images = capture.depth.size();
+  if (images < 2 || tasks.size() + 1 == images) return tasks;
+  std::vector<bool> range_changed;
+  ob::RangeDifferenceOptions difference;
+  difference.depth_noise_m = depth_noise_m;
+  ob::RangeImage before = ob::to_metres(ob::load_depth_frame(capture, 0), capture.depth_scale);
+  for (std::size_t k = 1; k < images; ++k) {
+    ob::RangeImage after = ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale);
+    range_changed.push_back(before.width == after.width && before.height == after.height &&
+                            !ob::range_difference(before, after, difference).empty());
+    before = std::move(after);
+  }
+  return ob::segment_between_range_images(segmenter.activity(), still_frames, range_changed).tasks;
 }
 
 // Throws InputError unless there is one range image before the first task and one after each task.
@@ -82,22 +101,42 @@ void check_still(const ob::Capture& capture, const std::vector<ob::TaskSegment>&
   throw InputError(capture.depth[k].where, what.str());
 }
 
-// The sentence of a capture whose task `failed_task` was not observed.
-std::string no_answer_sentence(const ob::CaptureObservation& observed,
-                               const std::vector<ob::TaskSegment>& segments) {
+// The sentence of a capture whose task `failed_task` was not observed, with how much of the part the
+// range images saw against what the smallest of the remaining parts would show (a part hidden by a wall
+// or fitted from too little of it).
+std::string no_answer_sentence(const ObservedCapture& result,
+                               const std::vector<ob::RangeImage>& range_images) {
+  const ob::CaptureObservation& observed = *result.observed;
+  const std::vector<ob::TaskSegment>& segments = result.segments;
   const std::size_t k = static_cast<std::size_t>(observed.failed_task);
   const std::string frames =
       "frames " + std::to_string(segments[k].first) + ".." + std::to_string(segments[k].last);
   const std::string task = "task " + std::to_string(k + 1) + " (" + frames + "): ";
-  return observed.status == ob::CaptureObservation::Status::kNoChange
-             ? task + "the range images before and after it show no change"
-             : task + "a part appeared but none of the warehouse's remaining parts fits it";
+  std::string sentence = observed.status == ob::CaptureObservation::Status::kNoChange
+                             ? task + "the range images before and after it show no change"
+                             : task + "a part appeared but none of the warehouse's remaining parts fits it";
+  // The smallest part not yet placed.
+  const world::WorldObject* smallest = nullptr;
+  double smallest_area = 0;
+  for (const int i : ob::candidate_parts(*result.warehouse, *result.initial)) {
+    const world::WorldObject& part = result.warehouse->objects[static_cast<std::size_t>(i)];
+    bool placed = false;
+    for (std::size_t t = 0; t < k; ++t) placed = placed || observed.tasks[t].object == part.name;
+    const double area = geometry::surface_area(part.polyhedron->mesh);
+    if (!placed && (smallest == nullptr || area < smallest_area)) smallest = &part, smallest_area = area;
+  }
+  if (smallest == nullptr || k >= observed.tasks.size()) return sentence;
+  const ob::PartSeen seen =
+      ob::part_seen(result.capture.camera, range_images[k + 1],
+                    observed.tasks[k].observation.difference.all_pixels(), smallest_area);
+  return sentence + " (" + seen.sentence(smallest->name + ", the smallest part left,") + ")";
 }
 
 }  // namespace
 
-std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture, const core::Progress& progress) {
-  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture, progress);
+std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture, const core::Progress& progress,
+                                                double depth_noise_m) {
+  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture, depth_noise_m, progress);
   check_image_count(capture, tasks.size());
   for (std::size_t k = 0; k < capture.depth.size(); ++k) check_still(capture, tasks, k);
   return tasks;
@@ -119,7 +158,7 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
 
   // The tasks from the brightness frames, checked against the range images; every range image read and
   // checked before any work is done.
-  result.segments = check_segmentation(capture, progress);
+  result.segments = check_segmentation(capture, progress, settings.depth_noise_m);
   std::vector<ob::RangeImage> range_images;
   for (std::size_t k = 0; k < capture.depth.size(); ++k) {
     range_images.push_back(ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale));
@@ -134,7 +173,7 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
   options.contact = model.parameters().contact;
   result.observed = std::make_unique<const ob::CaptureObservation>(ob::observe_capture(
       capture.camera, range_images, *result.warehouse, *result.initial, capture.name, options, progress));
-  if (!result.complete()) result.no_answer = no_answer_sentence(*result.observed, result.segments);
+  if (!result.complete()) result.no_answer = no_answer_sentence(result, range_images);
   result.range_images = std::move(range_images);
   return result;
 }

@@ -51,9 +51,11 @@ struct ObservedCapture {
 
 /// Checks that the brightness frames show one task between each pair of consecutive range images, and
 /// that every range image is taken while the scene is still; returns the tasks. Throws InputError at
-/// the manifest (or at the range image's entry) otherwise.
+/// the manifest (or at the range image's entry) otherwise. Where the brightness frames show too few tasks,
+/// the range images (compared at `depth_noise_m`) tell between which of them to look again.
 std::vector<observation::TaskSegment> check_segmentation(const observation::Capture& capture,
-                                                         const core::Progress& progress = {});
+                                                         const core::Progress& progress = {},
+                                                         double depth_noise_m = 0.001);
 
 /// Observes the capture of manifest `capture_file`, whose world models and demonstration will be written
 /// into folder `out` (checked first: new or empty, outside the capture's folder). Throws

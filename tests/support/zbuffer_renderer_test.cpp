@@ -1,8 +1,9 @@
 // Tests of tests/support/zbuffer_renderer.hpp, the second, independent renderer: depth of a plane at a
 // known distance exactly; depths that agree with the Embree ray caster of `apo sense` (render_view) on the
 // same scene and camera wherever both see the same surface; a Lambertian brightness with flicker; a
-// capture that load_capture reads; and `apo observe` on a z-buffer capture of the paper's box (the castle)
-// put on the table, which must recover the model, the relation and a program that replays.
+// capture that load_capture reads; `apo observe` on a z-buffer capture of the paper's box (the castle)
+// put on the table, which must recover the model, the relation and a program that replays; and captures
+// of the examples where parts are partly or wholly hidden (occlusion).
 #include "tests/support/zbuffer_renderer.hpp"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include "engine/planning/demonstration.hpp"
 #include "tests/cli/run_apo.hpp"
 #include "tests/support/scratch_folder.hpp"
+#include "tests/support/zbuffer_renderer_scenes.hpp"
 
 namespace apo::testing::zbuffer {
 namespace {
@@ -272,6 +274,56 @@ TEST(ZBufferRenderer, ApoObserveRecoversTheBoxOnTheTableFromAZBufferCapture) {
     r = run_apo({"replay", (out / "program.json").string(), setup.demonstration_file.string()});
     EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
   }
+}
+
+// An example's demonstration rendered by the z-buffer renderer (zbuffer_renderer_scenes.hpp), the camera
+// at `direction`, on one side and the hand entering from it when `side`.
+fs::path example_capture(const ScratchFolder& scratch, const std::string& example, int direction, bool side,
+                         std::uint64_t seed) {
+  const pipeline::Model model = pipeline::Model::load(fs::path(APO_SOURCE_DIR) / "kb");
+  const planning::Demonstration demonstration = planning::load_demonstration(
+      fs::path(APO_SOURCE_DIR) / "examples" / example / "demonstration.yaml", model.kb(), model.cache());
+  const std::vector<std::vector<Object>> scenes = scenes_of(demonstration);
+  const Placement placement = placement_of(scenes, side);
+  CaptureOptions options;
+  options.seed = seed;
+  options.side_hand = side;
+  options.hand_from_right = seed % 2 == 1;
+  const fs::path folder = scratch.path() / (example + "-" + std::to_string(direction));
+  write_capture(folder, demonstration.name,
+                camera_around(placement.p_WG, direction, 320, 240, placement.out, placement.up), scenes,
+                options, demonstration.warehouse_file, demonstration.observation_files.front());
+  return folder / "capture.yaml";
+}
+
+// The four sticks put into the stepped holes, seen from direction 0: each stick stands upright and the
+// hand lowers it from above, both sliding along their length, and the hole's walls hide 30 to 52% of
+// it, so that two tasks change fewer pixels a frame than a task's enter level. The range images, which
+// differ, tell that a task happened between them: all four are observed.
+TEST(ZBufferRenderer, ApoObserveFindsTasksOfPartlyHiddenPartsWithTheRangeImages) {
+  const ScratchFolder scratch("zbuffer-hidden");
+  const fs::path manifest = example_capture(scratch, "stepped-holes", 0, false, 1);
+  const auto r = run_apo({"observe", manifest.string(), "--out", (scratch.path() / "o").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto report = nlohmann::json::parse(r.out);
+  ASSERT_EQ(report["tasks"].size(), 4u) << r.out;
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(report["tasks"][k]["object"], "stick" + std::to_string(k + 1));
+}
+
+// The cube put between the plates, seen low from direction 3 (the plates hide it wholly): refused (exit
+// 1) with a sentence that says how much of it was seen, against what the smallest part left would show.
+TEST(ZBufferRenderer, ApoObserveRefusesAHiddenPartSayingHowMuchOfItWasSeen) {
+  const ScratchFolder scratch("zbuffer-refused");
+  const fs::path manifest = example_capture(scratch, "plates", 3, true, 3);
+  const auto r = run_apo({"observe", manifest.string(), "--out", (scratch.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_NE(r.out.find("the range images before and after it show no change (0 new pixel(s) in the range "
+                       "images, 0% of the about"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("that cube1, the smallest part left, would show at 0.29 m)"), std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(scratch.path() / "o" / "demonstration.yaml"));
 }
 
 }  // namespace
