@@ -17,7 +17,8 @@
 #   side      zbuffer_capture --side --hand side: the camera low on one side (0.3 m out, 0.12 m up) at
 #             direction (seed - 1) mod 8, the hand an arm entering from the image's side.
 # Scenes (default: all): box-on-table (the paper's castle put on the table), corner, stepped-holes (pegs
-# into through holes), bar-on-channel (a stick lying on a channel's floor against a wall), and the
+# into through holes), bar-on-channel (a stick lying on a channel's floor against a wall; its true
+# demonstration does not plan, no finger fits beside it, so no replay is expected of it), and the
 # examples paper, blind-hole, channel, plates. Environment: NOISES (default "0 0.5 1 2 art"), KEEP a
 # folder that receives the rows and every failing run's observe output.
 set -eu
@@ -61,7 +62,8 @@ objects:
   - {name: warehouse-table, model: warehouse-table, pose: {position: [1.0, 0, 0], rpy: [0, 0, 0]}}
   - {name: stick1, model: stick, pose: {position: [0.9, 0.1, 0.01], rpy: [90, 0, 0]}}
 YAML
-# The stick (2 x 2 x 8 cm) lies along the channel's y on its floor (z 0.02), against the wall at x 0.02.
+# The stick (2 x 2 x 8 cm) lies along the channel's y on its floor (z 0.02), against the wall at x 0.02:
+# only its top and one side are seen.
 cat > "$work/scenes/bar-on-channel/after-bar.yaml" <<'YAML'
 world: bar-on-channel/after-bar
 objects:
@@ -70,7 +72,18 @@ objects:
   - {name: stick1, model: stick, pose: {position: [0.01, 0.04, 0.03], rpy: [90, 0, 0]}}
 YAML
 
-export SWEEP_END_TO_END=1
+# A scene whose TRUE demonstration does not plan (bar-on-channel: the stick's top is flush with the
+# channel's walls, no finger fits beside it) is observed and compared, but no replay is expected of it.
+unplannable=
+for scene in $scenes; do
+  if [ -d "$work/scenes/$scene" ]; then truth="$work/scenes/$scene/demonstration.yaml"; else
+    truth="$source_dir/examples/$scene/demonstration.yaml"; fi
+  if ! "$apo" plan "$truth" --out "$work/truth-program.json" > "$work/truth-plan.txt" 2>&1; then
+    unplannable="$unplannable $scene"
+    echo "$scene: its true demonstration does not plan ($(tail -n 1 "$work/truth-plan.txt" | cut -c1-120)...): no replay expected"
+  fi
+done
+export SWEEP_END_TO_END=1 SWEEP_UNPLANNABLE="$unplannable"
 printf '%-8s %-8s %6s %8s %8s %8s %8s %7s %10s %10s %10s %10s\n' renderer noise_mm tasks model relation \
   replay right refused mm_before deg_before mm_after deg_after
 misses="$work/misses.txt"

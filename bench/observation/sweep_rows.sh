@@ -38,7 +38,8 @@ print(len(re.search(r'observations:\s*\[([^]]*)\]', t).group(1).split(','))-1)" 
 # of right model and right relation (per task), of replay (per run, on the true demonstration), of tasks
 # right end to end (right model and relation, pose within 2 mm after the correction, its run replayed),
 # of tasks refused with a sentence, and the worst pose errors before and after Part II's correction.
-# With SWEEP_MISSES set, then prints each task not right end to end with what was seen.
+# With SWEEP_MISSES set, then prints each task not right end to end with what was seen. The runs of the
+# examples named in SWEEP_UNPLANNABLE (whose true demonstration does not plan) count for no replay.
 print_row() {
   python3 - "$@" <<'PY'
 import json, os, sys
@@ -47,11 +48,13 @@ labels = sys.argv[2:]
 n = len(rows)
 def rate(key):
     return sum(1 for r in rows if r.get(key)) / n if n else 0.0
-runs = {(r["example"], r["seed"]): r["replayed"] for r in rows}
+# Examples whose true demonstration cannot be planned (SWEEP_UNPLANNABLE): no replay is expected of them.
+unplannable = set(os.environ.get("SWEEP_UNPLANNABLE", "").split())
+runs = {(r["example"], r["seed"]): r["replayed"] for r in rows if r["example"] not in unplannable}
 replay = sum(runs.values()) / len(runs) if runs else 0.0
 def right(r):
-    return (r.get("right_model") and r.get("right_relation") and r["replayed"]
-            and r.get("position_mm_after", 99) <= 2.0)
+    return (r.get("right_model") and r.get("right_relation")
+            and (r["replayed"] or r["example"] in unplannable) and r.get("position_mm_after", 99) <= 2.0)
 def worst(key):
     values = [r[key] for r in rows if key in r]
     return "%.2f" % max(values) if values else "-"
