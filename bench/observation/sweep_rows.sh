@@ -9,7 +9,7 @@
 # observed_world_errors compares the observed world models with the true ones (right model, right
 # relation, pose error before Part II's correction, from `apo observe --no-correction`, and after it).
 # Appends one JSON row per task to ROWS; when nothing is observed, every task counts as a wrong model
-# and its row has `refused`: observe's last line (its sentence). Sets `replayed` (true or false).
+# and its row has `refused`: observe's sentence and summary. Sets `replayed` (true or false).
 observe_run() {
   or_run=$1 or_manifest=$2 or_truth=$3 or_example=$4 or_seed=$5 or_noise=$6 or_rows=$7
   or_told=$(python3 -c "print(max($or_noise, 0.5))")
@@ -25,7 +25,8 @@ observe_run() {
   else
     or_tasks=$(python3 -c "import re,sys; t=open(sys.argv[1]).read(); \
 print(len(re.search(r'observations:\s*\[([^]]*)\]', t).group(1).split(','))-1)" "$or_truth")
-    or_refused=$(tail -n 1 "$or_run/observe.txt" | python3 -c "import json,sys; print(json.dumps(sys.stdin.read().strip()))")
+    # The sentence and observe's summary of the task (two lines), or the one line of a bad capture.
+    or_refused=$(tail -n 2 "$or_run/observe.txt" | python3 -c "import json,sys; print(json.dumps(' / '.join(l.strip() for l in sys.stdin if l.strip())))")
     or_t=1
     while [ "$or_t" -le "$or_tasks" ]; do
       echo "{\"example\":\"$or_example\",\"seed\":$or_seed,\"replayed\":false,\"task\":$or_t,\"right_model\":false,\"refused\":$or_refused}" >> "$or_rows"
