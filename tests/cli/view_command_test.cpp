@@ -115,7 +115,9 @@ TEST(ViewCommand, ADemonstrationsGlbAnimatesThePartsFromTheWarehouseToThePostWor
     const apo::testing::GlbNode& node = scene.nodes.at(name);
     ASSERT_TRUE(node.X_WB_last_key.has_value()) << name;
     EXPECT_EQ(node.key_count, 4u) << name;  // one key frame per observation
-    const auto expect_at = [&](const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_W, const char* which) {
+    // clang 14 (the sanitizer build) cannot capture a structured binding: the name is copied.
+    const auto expect_at = [&, name = name](const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_W,
+                                            const char* which) {
       EXPECT_LT((X_WB.translation() - p_W).norm(), 1e-6) << name << " " << which;
       EXPECT_LT((X_WB.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-6) << name << " " << which;
     };
