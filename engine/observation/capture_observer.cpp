@@ -1,14 +1,17 @@
 #include "engine/observation/capture_observer.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/demons/task_environment.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/penetration.hpp"
 #include "engine/geometry/pose_correction.hpp"
 #include "engine/observation/detail/model_symmetry.hpp"
+#include "engine/observation/physical_support.hpp"
 #include "engine/world/placed_environment.hpp"
 
 namespace apo::observation {
@@ -26,13 +29,19 @@ Eigen::AlignedBox3d world_box(const world::WorldObject& object) {
 // deviations of its rotation (from the points' information, with a weak prior where they say nothing)
 // and the displacement that gives the part's farthest vertex, added to the noise's tolerances; at most
 // 10 degrees and 10 mm.
-geometry::ContactTolerances widened_tolerances(const geometry::ContactTolerances& base,
-                                               const Eigen::Matrix<double, 6, 6>& information,
-                                               double radius) {
+// The covariance of the fit, (w, v) in B as pose_information() weighs them: the inverse of the points'
+// information with a weak prior where they say nothing.
+Eigen::Matrix<double, 6, 6> fit_covariance(const Eigen::Matrix<double, 6, 6>& information) {
   Eigen::Matrix<double, 6, 6> regularised = information;
   regularised.diagonal().head<3>().array() += 1.0;           // Rotation: 1 rad a priori.
   regularised.diagonal().tail<3>().array() += 1.0 / 0.0025;  // Translation: 50 mm a priori.
-  const Eigen::Matrix3d rotation = regularised.inverse().topLeftCorner<3, 3>();
+  return regularised.inverse();
+}
+
+geometry::ContactTolerances widened_tolerances(const geometry::ContactTolerances& base,
+                                               const Eigen::Matrix<double, 6, 6>& information,
+                                               double radius) {
+  const Eigen::Matrix3d rotation = fit_covariance(information).topLeftCorner<3, 3>();
   const double sigma = std::sqrt(
       std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(rotation).eigenvalues().maxCoeff()));
   geometry::ContactTolerances wide = base;
@@ -120,7 +129,17 @@ bool correct_within(ObservedTask& task, const geometry::PlacedPolyhedron& fitted
   if (correction.correction.status != geometry::PoseCorrectionStatus::kExact) return false;
   task.X_WB = correction.X_WB;
   task.constrained_dof = correction.correction.constrained_dof();
+  task.contact_normals_W = geometry::contact_normals(report.pairs);
   return true;
+}
+
+// The contact tolerances of the sensor's noise: the distance widened to noise_factor deviations, the
+// angle to min_angle_rad.
+geometry::ContactTolerances noise_tolerances(const CaptureObserverOptions& options) {
+  geometry::ContactTolerances tolerances = options.contact;
+  tolerances.distance = std::max(tolerances.distance, options.noise_factor * options.task.depth_noise_m);
+  tolerances.angle = std::max(tolerances.angle, options.min_angle_rad);
+  return tolerances;
 }
 
 // Part II: the contacts with the environment, within the sensor's noise, made exact. A part seen by few
@@ -132,9 +151,7 @@ bool correct_within(ObservedTask& task, const geometry::PlacedPolyhedron& fitted
 void correct_placed_part(ObservedTask& task, const Part& part, const geometry::Polyhedron& polyhedron,
                          const std::vector<geometry::PlacedPolyhedron>& environment, const Camera& camera,
                          const CaptureObserverOptions& options) {
-  geometry::ContactTolerances tolerances = options.contact;
-  tolerances.distance = std::max(tolerances.distance, options.noise_factor * options.task.depth_noise_m);
-  tolerances.angle = std::max(tolerances.angle, options.min_angle_rad);
+  const geometry::ContactTolerances tolerances = noise_tolerances(options);
   const geometry::PlacedPolyhedron fitted{&polyhedron, task.X_WB_fit};
   geometry::ContactReport report;
   task.corrected = correct_within(task, fitted, environment, tolerances, report);
@@ -155,14 +172,122 @@ void correct_placed_part(ObservedTask& task, const Part& part, const geometry::P
   if (!sound) return;
   task.X_WB = widened.X_WB;
   task.constrained_dof = widened.constrained_dof;
+  task.contact_normals_W = widened.contact_normals_W;
   task.corrected = true;
   task.widened = true;
   task.contacts = static_cast<int>(near.pairs.size());
 }
 
+// Whether moving the fit by `step` either way along `direction` (a turn about the part's centroid or a
+// translation) raises the points' cost by more than 3 standard deviations' worth: n * (rise of the mean
+// cost) beyond 9 times the cost of one noise deviation per point (support_margin()). The points'
+// information counts only their distance along the surface normals; this also counts the faces'
+// boundaries (points beyond a face's edge), which place a box seen on two faces along the third axis.
+bool cost_bounds(const ModelSurface& surface, const ObservedTask& task, const Eigen::Vector3d& p_WC,
+                 double noise, const UncertainDirection& direction, double step) {
+  const std::vector<Eigen::Vector3d>& points = task.observation.fit_points;
+  const double base = evaluate_pose(surface, points, task.X_WB_fit, p_WC, noise).cost;
+  const double enough =
+      9.0 * support_margin(noise) / static_cast<double>(std::max<std::size_t>(points.size(), 1));
+  const Eigen::Vector3d c_W = task.X_WB_fit * surface.centroid_B();
+  for (const double sign : {1.0, -1.0}) {
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    if (direction.rotation) {
+      motion.linear() = Eigen::AngleAxisd(sign * step, direction.axis_W).toRotationMatrix();
+      motion.translation() = c_W - motion.linear() * c_W;
+    } else {
+      motion.translation() = sign * step * direction.axis_W;
+    }
+    if (evaluate_pose(surface, points, motion * task.X_WB_fit, p_WC, noise).cost - base <= enough)
+      return false;
+  }
+  return true;
+}
+
+// The directions of the fit that its points leave uncertain beyond the options' thresholds, from the
+// covariance of the points' information, in W, unless the cost itself rises when the fit moves three
+// thresholds along them (cost_bounds()); each marked fixed when the contacts Part II made exact
+// constrain it (a translation in the span of their directions; a turn about an axis that is not the
+// one direction they share).
+std::vector<UncertainDirection> uncertain_directions(const Part& part, const ObservedTask& task,
+                                                     const Camera& camera,
+                                                     const CaptureObserverOptions& options) {
+  const Eigen::Vector3d p_WC = camera.X_WC.translation();
+  const double noise = options.task.depth_noise_m;
+  const Eigen::Matrix<double, 6, 6> covariance =
+      fit_covariance(pose_information(part.surface, task.observation.fit_points, task.X_WB_fit, p_WC, noise));
+  const Eigen::Matrix3d R_WB = task.X_WB_fit.linear();
+  // The span of the contact directions, as an orthonormal basis.
+  Eigen::Matrix3Xd normals(3, static_cast<Eigen::Index>(task.contact_normals_W.size()));
+  for (std::size_t i = 0; i < task.contact_normals_W.size(); ++i) normals.col(i) = task.contact_normals_W[i];
+  Eigen::Matrix3d span = Eigen::Matrix3d::Zero();
+  int rank = 0;
+  if (normals.cols() > 0) {
+    const Eigen::JacobiSVD<Eigen::Matrix3Xd> svd(normals, Eigen::ComputeFullU);
+    for (int k = 0; k < 3; ++k) {
+      if (k < svd.singularValues().size() && svd.singularValues()[k] > 0.1 * svd.singularValues()[0]) {
+        span += svd.matrixU().col(k) * svd.matrixU().col(k).transpose();
+        ++rank;
+      }
+    }
+  }
+  std::vector<UncertainDirection> uncertain;
+  for (const bool rotation : {false, true}) {
+    const Eigen::Matrix3d block =
+        rotation ? covariance.topLeftCorner<3, 3>() : covariance.bottomRightCorner<3, 3>();
+    const double threshold = rotation ? options.uncertain_rotation_rad : options.uncertain_translation_m;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(R_WB * block * R_WB.transpose());
+    for (int k = 2; k >= 0; --k) {
+      const double sd = std::sqrt(std::max(0.0, solver.eigenvalues()[k]));
+      if (sd <= threshold) continue;
+      UncertainDirection direction{rotation, solver.eigenvectors().col(k).normalized(), sd, false};
+      if (cost_bounds(part.surface, task, p_WC, noise, direction, 3.0 * threshold)) continue;
+      if (!task.corrected || rank == 0) {
+        direction.fixed = false;
+      } else if (!rotation) {
+        direction.fixed = (span * direction.axis_W).norm() > 0.9;
+      } else {
+        // Coplanar contacts of one direction leave the turns about it free; two directions fix all.
+        direction.fixed = rank >= 2 || (span * direction.axis_W).norm() < 0.45;
+      }
+      uncertain.push_back(direction);
+    }
+  }
+  return uncertain;
+}
+
+// The account of the support and the uncertain directions, for the task's summary.
+std::string physical_account(const ObservedTask& task) {
+  std::string account;
+  const Identification& identification = task.observation.identification;
+  const CandidateScore& chosen = identification.candidates[static_cast<std::size_t>(task.observation.model)];
+  char line[200];
+  if (!chosen.fit.set_aside.empty()) {
+    std::snprintf(line, sizeof line,
+                  "; %s: the best fit %s; chose the supported fit that %s (inliers %.2f, rms %.2f mm)",
+                  task.object.c_str(), chosen.fit.set_aside.c_str(), chosen.fit.support.c_str(),
+                  chosen.fit.inlier_fraction, chosen.fit.rms_m * 1000.0);
+    account += line;
+  } else if (!chosen.fit.supported && !chosen.fit.support.empty()) {
+    account += "; " + task.object + ": the fit " + chosen.fit.support + " and no fit within the noise rests";
+  }
+  for (const UncertainDirection& d : task.uncertain) {
+    const bool rotation = d.rotation;
+    std::snprintf(line, sizeof line,
+                  "; %s: its points leave its %s (%.2f, %.2f, %.2f) uncertain by %.1f %s (sd)%s",
+                  task.object.c_str(), rotation ? "turn about" : "position along", d.axis_W.x(), d.axis_W.y(),
+                  d.axis_W.z(), rotation ? geometry::degrees(d.sd) : d.sd * 1000.0, rotation ? "deg" : "mm",
+                  d.fixed ? ", fixed by its contacts" : ", not fixed by contacts");
+    account += line;
+  }
+  return account;
+}
+
 // A part cannot be inside the environment: pose estimates that penetrate it deeper than they may be
-// off (a stick lying across the hole it stands in) are not refined.
+// off (a stick lying across the hole it stands in) are not refined. After the hand has left, it rests:
+// of the fits within the noise of the best, one supported by the scene is preferred.
 ObserverOptions task_options_in(const std::vector<geometry::PlacedPolyhedron>& scene,
+                                const std::vector<std::string>& names,
                                 const CaptureObserverOptions& options) {
   ObserverOptions task_options = options.task;
   task_options.identification.fit.admissible_depth_m =
@@ -173,6 +298,17 @@ ObserverOptions task_options_in(const std::vector<geometry::PlacedPolyhedron>& s
       return geometry::penetrates(model.polyhedron(), X_WB, *other.polyhedron, other.X_WB, depth);
     });
   };
+  if (options.prefer_supported) {
+    SupportOptions support_options;
+    support_options.contact = noise_tolerances(options);
+    task_options.identification.fit.supported = [scene, names, support_options](const ModelSurface& model,
+                                                                                const Eigen::Isometry3d& X_WB,
+                                                                                std::string* phrase) {
+      const Support support = assess_support(model.polyhedron(), X_WB, scene, support_options);
+      if (phrase != nullptr) *phrase = support.phrase(names);
+      return support.supported();
+    };
+  }
   return task_options;
 }
 
@@ -209,11 +345,11 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
       candidates.push_back(parts[p].surface);
       candidate_part.push_back(p);
     }
-    const std::vector<geometry::PlacedPolyhedron> environment =
-        world::placed_environment(result.worlds.back(), "").placed;
+    const world::PlacedEnvironment placed = world::placed_environment(result.worlds.back(), "");
+    const std::vector<geometry::PlacedPolyhedron>& environment = placed.placed;
     ObservedTask task;
     task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates,
-                                    task_options_in(environment, options));
+                                    task_options_in(environment, placed.names, options));
     if (task.observation.status != TaskObservation::Status::kObserved) {
       result.status = task.observation.status;
       result.failed_task = static_cast<int>(k);
@@ -230,6 +366,8 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
     task.X_WB_fit = nearest_symmetric_pose(task.observation.X_WB, part.symmetries, waiting.X_WB.linear());
     task.X_WB = task.X_WB_fit;
     if (options.correct) correct_placed_part(task, part, *waiting.polyhedron, environment, camera, options);
+    task.uncertain = uncertain_directions(part, task, camera, options);
+    task.observation.summary += physical_account(task);
 
     result.worlds.push_back(world_after(result.worlds.back(), waiting, task.X_WB, name));
     result.tasks.push_back(std::move(task));

@@ -10,7 +10,9 @@
 // whose fit penetrates the environment or has no contact within the noise (seen by few points, its
 // fit less sure than the noise says) has its contacts looked for within the fit's own uncertainty (from
 // the information of its points), and that correction is kept when it penetrates nothing and the points
-// allow it (inside their 99% ellipsoid).
+// allow it (inside their 99% ellipsoid). After the hand has left, a part rests: of the fits nearly as
+// good as the best, one supported by the environment is preferred (physical_support.hpp), and the
+// directions the points leave uncertain are reported, with whether the contacts fixed them.
 #pragma once
 
 #include <string>
@@ -23,6 +25,16 @@
 #include "engine/world/world.hpp"
 
 namespace apo::observation {
+
+/// A direction of the part's pose that its points leave uncertain (a bar sliding in its channel with
+/// its ends hidden): the standard deviation of the fit along it, from the points' information.
+struct UncertainDirection {
+  bool rotation = false;  ///< A turn about axis_W, else a translation along it.
+  Eigen::Vector3d axis_W = Eigen::Vector3d::UnitX();
+  double sd = 0.0;  ///< Metres, or radians for a turn.
+  /// Whether the contacts that Part II's correction made exact constrain it (the correction fixed it).
+  bool fixed = false;
+};
 
 /// One observed task.
 struct ObservedTask {
@@ -40,6 +52,10 @@ struct ObservedTask {
   /// Whether its contacts were found only within the fit's own uncertainty (a part seen by few points
   /// fits less surely than the sensor's noise says): see observe_capture().
   bool widened = false;
+  /// The contact directions (environment faces' outward normals, W) of the pairs Part II corrected.
+  std::vector<Eigen::Vector3d> contact_normals_W;
+  /// The directions whose standard deviation exceeds the options' thresholds, most uncertain first.
+  std::vector<UncertainDirection> uncertain;
 };
 
 /// Settings of a capture's observation.
@@ -55,6 +71,12 @@ struct CaptureObserverOptions {
   /// off by that much, a part cannot be inside another.
   double admissible_depth_m = 0.005;
   double min_angle_rad = geometry::radians(3.0);
+  /// Prefer fits that rest on the environment (physical_support.hpp, PoseFitOptions::supported).
+  bool prefer_supported = true;
+  /// A translation (metres) or turn (radians) of the fit whose standard deviation exceeds these is
+  /// reported as uncertain (ObservedTask::uncertain).
+  double uncertain_translation_m = 0.002;
+  double uncertain_rotation_rad = geometry::radians(2.0);
 };
 
 /// The outcome of observing a capture.

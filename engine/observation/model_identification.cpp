@@ -77,9 +77,15 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
     refined.fit = refine_pose(models[result.best], points_W, best.fit.X_WB, camera.X_WC.translation(),
                               options.fit, silhouette);
     refined.fit.hypotheses = best.fit.hypotheses;
+    refined.fit.set_aside = best.fit.set_aside;
+    if (options.fit.supported) {
+      refined.fit.supported =
+          options.fit.supported(models[result.best], refined.fit.X_WB, &refined.fit.support);
+    }
     refined.violation = free_space_violation(models[result.best], refined.fit.X_WB, camera, after, tolerance);
     refined.score = score_of(refined);
-    if (refined.fit.cost <= best.fit.cost) best = refined;
+    // A refinement that leaves the support it had is not kept: the part rests.
+    if (refined.fit.cost <= best.fit.cost && (refined.fit.supported || !best.fit.supported)) best = refined;
   }
   // The best must also fit well enough on its own.
   if (result.best >= 0) {

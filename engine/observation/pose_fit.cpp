@@ -727,6 +727,50 @@ PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d
   return evaluate_pose(model, points_W, X_BW.inverse(), p_WC, options.depth_noise_m, silhouette);
 }
 
+double support_margin(double depth_noise_m) {
+  // E[log1p((sigma z / scale)^2)] for z ~ N(0, 1), by the midpoint rule over +-8 deviations.
+  const double sigma = std::max(depth_noise_m, 0.0005);
+  const double ratio = sigma / robust_scale(sigma);
+  const double step = 0.01;
+  double expected = 0.0;
+  for (double z = -8.0 + 0.5 * step; z < 8.0; z += step) {
+    expected += std::exp(-0.5 * z * z) * std::log1p(ratio * ratio * z * z) * step;
+  }
+  return expected / std::sqrt(2.0 * geometry::kPi);
+}
+
+namespace detail {
+
+PoseFit choose_fit(const ModelSurface& model, const std::vector<PoseFit>& fits,
+                   const PoseFitOptions& options) {
+  APO_DEMAND(!fits.empty(), "choose_fit needs at least one fit");
+  std::size_t lowest = 0;
+  for (std::size_t i = 1; i < fits.size(); ++i) {
+    if (fits[i].cost < fits[lowest].cost) lowest = i;
+  }
+  PoseFit best = fits[lowest];
+  if (!options.supported) return best;
+  best.supported = options.supported(model, best.X_WB, &best.support);
+  if (best.supported) return best;
+  // The lowest cost does not rest: the lowest-cost fit within the noise's margin of it that does.
+  const double margin = support_margin(options.depth_noise_m);
+  std::vector<std::size_t> order(fits.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return fits[a].cost < fits[b].cost; });
+  for (const std::size_t i : order) {
+    if (i == lowest || !(fits[i].cost <= best.cost + margin)) continue;
+    PoseFit other = fits[i];
+    other.supported = options.supported(model, other.X_WB, &other.support);
+    if (!other.supported) continue;
+    other.set_aside = best.support;
+    return other;
+  }
+  return best;
+}
+
+}  // namespace detail
+
 PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                  const std::vector<PlanarRegion>& regions, const Eigen::Vector3d& p_WC,
                  const PoseFitOptions& options, const Silhouette* silhouette) {
@@ -769,16 +813,20 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
   ranked.resize(
       std::min<std::size_t>(ranked.size(), static_cast<std::size_t>(std::max(options.fine_keep, 1))));
 
-  // A full ICP of the survivors; the lowest cost wins and alone gets the NLopt stage.
+  // A full ICP of the survivors; the lowest cost that rests wins (detail::choose_fit) and alone gets
+  // the NLopt stage.
   PoseFitOptions icp_only = options;
   icp_only.nlopt_refine = false;
+  std::vector<PoseFit> fits;
   for (const auto& [cost, X_BW] : ranked) {
-    PoseFit fit = refine_pose(model, points_W, X_BW.inverse(), p_WC, icp_only, silhouette);
-    if (fit.cost < best.cost) best = fit;
+    fits.push_back(refine_pose(model, points_W, X_BW.inverse(), p_WC, icp_only, silhouette));
   }
+  best = detail::choose_fit(model, fits, options);
   if (options.nlopt_refine) {
-    const PoseFit refined = refine_pose(model, points_W, best.X_WB, p_WC, options, silhouette);
-    if (refined.cost <= best.cost) best = refined;
+    PoseFit refined = refine_pose(model, points_W, best.X_WB, p_WC, options, silhouette);
+    if (options.supported) refined.supported = options.supported(model, refined.X_WB, &refined.support);
+    refined.set_aside = best.set_aside;
+    if (refined.cost <= best.cost && (refined.supported || !best.supported)) best = refined;
   }
   best.hypotheses = static_cast<int>(initial.size());
   return best;

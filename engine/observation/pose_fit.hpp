@@ -94,7 +94,19 @@ struct PoseFitOptions {
   /// penetrating deeper than admissible_depth_m are dropped unless none is left.
   std::function<bool(const ModelSurface&, const Eigen::Isometry3d&, double)> admissible;
   double admissible_depth_m = 0.005;
+  /// When set, whether the model at X_WB rests where it is (physical_support.hpp: touching the scene
+  /// within the noise, held against gravity, penetrating nothing), with a phrase for the trace ("rests
+  /// on table", "floats 10.2 mm above table") in `phrase`. After the hand has left, a placed part rests:
+  /// of the fully refined estimates, the lowest-cost one that is supported wins over a lower-cost
+  /// unsupported one when its cost is within support_margin() of it.
+  std::function<bool(const ModelSurface&, const Eigen::Isometry3d&, std::string* phrase)> supported;
 };
+
+/// How much higher a supported fit's cost may be than the lowest cost and still be preferred: the mean
+/// robust cost that the depth noise alone gives a perfect fit (the expected cost of a residual drawn
+/// from the noise; the noise floored at 0.5 mm as the tolerances are). Two fits closer than that are
+/// told apart by the noise, not by the points.
+double support_margin(double depth_noise_m);
 
 /// A fitted pose and how well it fits.
 struct PoseFit {
@@ -107,6 +119,12 @@ struct PoseFit {
   double rms_m = 0.0;            ///< RMS point-to-surface distance of the inliers, metres.
   double inlier_fraction = 0.0;  ///< Fraction of the points within the inlier distance.
   int hypotheses = 0;            ///< Initial estimates tried.
+  /// With PoseFitOptions::supported: whether this fit rests, and its phrase ("rests on table").
+  bool supported = false;
+  std::string support;
+  /// When a lower-cost fit was set aside for not resting: its phrase ("floats 10.2 mm above table"),
+  /// else empty.
+  std::string set_aside;
 };
 
 /// Initial estimates of X_WB from the planar regions (largest first) of the observed points. The
@@ -150,6 +168,12 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
                  const PoseFitOptions& options = {}, const Silhouette* silhouette = nullptr);
 
 namespace detail {
+
+/// The final choice among fully refined fits (not empty): the lowest cost, unless options.supported
+/// says it does not rest and another fit within support_margin(options.depth_noise_m) of its cost does
+/// (the lowest such; its set_aside names the one set aside). Fills the winner's support fields.
+PoseFit choose_fit(const ModelSurface& model, const std::vector<PoseFit>& fits,
+                   const PoseFitOptions& options);
 
 /// The rotation taking the pair of directions (m1, m2) onto (n1, n2): m1 exactly onto n1, m2 into the
 /// half plane of n2 beside n1. The pairs must not be parallel.

@@ -200,6 +200,54 @@ TEST(CaptureObserver, DISABLED_AStickSeenByItsEndFaceAloneIsCorrectedIntoItsExac
   }
 }
 
+//   camera (narrow view)          a 40 cm bar on the table whose ends lie outside the view: its
+//        \   |<- view ->|         position along its length is not seen; the table's contact fixes
+//   ======[====|==========|====]== its height and tilt, not that slide.
+TEST(CaptureObserver, ABarWhoseEndsAreHiddenIsReportedUncertainAlongItsLength) {
+  const TriangleMesh table = table_mesh(), bar = box_mesh(0.40, 0.03, 0.02);
+  world::World warehouse, initial;
+  warehouse.objects = {object("warehouse-table", table, at(1.0, 0.0, 0.0)),
+                       object("bar1", bar, at(1.0, 0.2, 0.0))};
+  initial.objects = {object("table", table, Eigen::Isometry3d::Identity())};
+  const Camera camera = look_at(320, 240, 600, Eigen::Vector3d(0.0, -0.15, 0.3), Eigen::Vector3d::Zero());
+  const Placed on_table{&table, Eigen::Isometry3d::Identity()};
+  const std::vector<RangeImage> images = {render_depth(camera, {on_table}),
+                                          render_depth(camera, {on_table, {&bar, at(0.0, 0.0, 0.0)}})};
+  CaptureObserverOptions options;
+  options.task.depth_noise_m = 0.0005;
+  const CaptureObservation result = observe_capture(camera, images, warehouse, initial, "bar", options);
+  ASSERT_EQ(result.status, CaptureObservation::Status::kObserved) << result.tasks.back().observation.summary;
+  const ObservedTask& task = result.tasks[0];
+  ASSERT_TRUE(task.corrected);
+  ASSERT_FALSE(task.uncertain.empty()) << task.observation.summary;
+  const UncertainDirection& slide = task.uncertain[0];
+  EXPECT_FALSE(slide.rotation);
+  EXPECT_GT(std::abs(slide.axis_W.x()), 0.99) << slide.axis_W.transpose();
+  EXPECT_GT(slide.sd, options.uncertain_translation_m);
+  EXPECT_FALSE(slide.fixed);
+  for (const UncertainDirection& d : task.uncertain) EXPECT_TRUE(d.rotation || std::abs(d.axis_W.x()) > 0.99);
+  EXPECT_NE(task.observation.summary.find("bar1: its points leave its position along"), std::string::npos)
+      << task.observation.summary;
+}
+
+// Seen whole, the same bar leaves no direction uncertain.
+TEST(CaptureObserver, ABarSeenWholeLeavesNoDirectionUncertain) {
+  const TriangleMesh table = table_mesh(), bar = box_mesh(0.10, 0.03, 0.02);
+  world::World warehouse, initial;
+  warehouse.objects = {object("warehouse-table", table, at(1.0, 0.0, 0.0)),
+                       object("bar1", bar, at(1.0, 0.2, 0.0))};
+  initial.objects = {object("table", table, Eigen::Isometry3d::Identity())};
+  const Camera camera = look_at(320, 240, 600, Eigen::Vector3d(0.0, -0.15, 0.3), Eigen::Vector3d::Zero());
+  const Placed on_table{&table, Eigen::Isometry3d::Identity()};
+  const std::vector<RangeImage> images = {render_depth(camera, {on_table}),
+                                          render_depth(camera, {on_table, {&bar, at(0.0, 0.0, 0.0)}})};
+  CaptureObserverOptions options;
+  options.task.depth_noise_m = 0.0005;
+  const CaptureObservation result = observe_capture(camera, images, warehouse, initial, "bar", options);
+  ASSERT_EQ(result.status, CaptureObservation::Status::kObserved) << result.tasks.back().observation.summary;
+  EXPECT_TRUE(result.tasks[0].uncertain.empty()) << result.tasks[0].observation.summary;
+}
+
 TEST(CaptureObserver, NoChangeAndAnUnknownPartAreStatuses) {
   const Workshop setup;
   const Camera camera = test_camera(160, 120);

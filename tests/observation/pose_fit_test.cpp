@@ -257,5 +257,62 @@ TEST(PoseFit, NoRegionMeansNoHypothesis) {
   EXPECT_FALSE(std::isfinite(fit.cost));
 }
 
+// The final choice among the refined fits: a fit 1 cm above the table (lowest cost) and one on it. The
+// supported one wins when its cost is within the noise's margin of the lowest, not beyond it; without
+// the callback the lowest cost wins as before.
+struct TwoFits {
+  ModelSurface model{"box", box_mesh(0.06, 0.04, 0.03)};
+  std::vector<PoseFit> fits;
+  PoseFitOptions options;
+  explicit TwoFits(double extra_cost_in_margins) {
+    options.depth_noise_m = 0.0005;
+    PoseFit floating, resting;
+    floating.X_WB.translation() = Eigen::Vector3d(0.1, 0.05, 0.010);
+    floating.cost = 0.10;
+    resting.cost = 0.10 + extra_cost_in_margins * support_margin(options.depth_noise_m);
+    fits = {resting, floating};
+    options.supported = [](const ModelSurface&, const Eigen::Isometry3d& X_WB, std::string* phrase) {
+      const bool on = std::abs(X_WB.translation().z()) < 0.001;
+      *phrase = on ? "rests on table" : "floats 10.0 mm above table";
+      return on;
+    };
+  }
+};
+
+TEST(PoseFit, ASupportedFitWithinTheNoiseMarginBeatsAFloatingLowerCostOne) {
+  const TwoFits s(0.5);
+  const PoseFit chosen = detail::choose_fit(s.model, s.fits, s.options);
+  EXPECT_NEAR(chosen.X_WB.translation().z(), 0.0, 1e-12);
+  EXPECT_TRUE(chosen.supported);
+  EXPECT_EQ(chosen.support, "rests on table");
+  EXPECT_EQ(chosen.set_aside, "floats 10.0 mm above table");
+}
+
+TEST(PoseFit, ASupportedFitBeyondTheNoiseMarginLosesToTheLowerCost) {
+  const TwoFits s(1.5);
+  const PoseFit chosen = detail::choose_fit(s.model, s.fits, s.options);
+  EXPECT_NEAR(chosen.X_WB.translation().z(), 0.010, 1e-12);
+  EXPECT_FALSE(chosen.supported);
+  EXPECT_EQ(chosen.support, "floats 10.0 mm above table");
+  EXPECT_EQ(chosen.set_aside, "");
+}
+
+TEST(PoseFit, WithoutASupportTestTheLowestCostWins) {
+  TwoFits s(0.5);
+  s.options.supported = nullptr;
+  const PoseFit chosen = detail::choose_fit(s.model, s.fits, s.options);
+  EXPECT_NEAR(chosen.X_WB.translation().z(), 0.010, 1e-12);
+  EXPECT_EQ(chosen.support, "");
+}
+
+// The margin is the mean cost the noise alone gives a perfect fit: it grows with the noise, and is the
+// same at and below the 0.5 mm floor.
+TEST(PoseFit, SupportMarginGrowsWithTheNoiseAboveItsFloor) {
+  EXPECT_GT(support_margin(0.0005), 0.0);
+  EXPECT_EQ(support_margin(0.0), support_margin(0.0005));
+  EXPECT_LT(support_margin(0.0005), support_margin(0.001));
+  EXPECT_LT(support_margin(0.001), std::log1p(1.0));  // Below the cost of a residual of one scale.
+}
+
 }  // namespace
 }  // namespace apo::observation
