@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <regex>
 
 #include "engine/core/demand.hpp"
@@ -22,7 +23,22 @@ void set(void* object, const char* name, const std::string& value) {
   agsafeset(object, c_text(name), c_text(value), c_text(""));
 }
 
-// A Graphviz context, its graph and its layout, freed in order whatever happens.
+// One Graphviz context for the process, made on first use and never freed. Graphviz 2.42's pango text
+// layout keeps, in a static, a pointer to the last font name it measured, which lives in the context's
+// font dictionary: with a context freed after each layout, the next layout in the process read freed
+// memory (found by AddressSanitizer when the whole test suite first ran under it). Graphviz is not
+// thread-safe either: one layout at a time, under graphviz_mutex().
+GVC_t* shared_context() {
+  static GVC_t* const context = gvContext();
+  return context;
+}
+
+std::mutex& graphviz_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// A graph and its layout in the shared context, freed in order whatever happens.
 struct Layout {
   GVC_t* context = nullptr;
   Agraph_t* graph = nullptr;
@@ -30,7 +46,6 @@ struct Layout {
   ~Layout() {
     if (laid_out) gvFreeLayout(context, graph);
     if (graph != nullptr) agclose(graph);
-    if (context != nullptr) gvFreeContext(context);
   }
 };
 
@@ -48,8 +63,9 @@ std::vector<GraphArc> graph_arcs(const recognition::ProcedureGraph& graph,
 }
 
 std::string procedure_graph_svg(std::span<const GraphArc> arcs) {
+  const std::lock_guard<std::mutex> lock(graphviz_mutex());
   Layout layout;
-  layout.context = gvContext();
+  layout.context = shared_context();
   APO_DEMAND(layout.context != nullptr, "Graphviz gave no context");
   layout.graph = agopen(c_text("procedure"), Agdirected, nullptr);
   set(layout.graph, "rankdir", "TB");
