@@ -49,8 +49,8 @@ if(APO_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "APO_BUILD_FUZZERS needs CMAKE_CXX_COMPILER=clang++ (libFuzzer)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+  set(APO_INSTRUMENTATION -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_compile_options(${APO_INSTRUMENTATION} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

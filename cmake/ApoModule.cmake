@@ -45,6 +45,16 @@ function(apo_test name)
   # The sanitizer build compiles the test programs unoptimised (APO_TEST_COMPILE_OPTIONS=-O0): they are
   # half of its compile time, and the code under test stays optimised in the libraries.
   target_compile_options(${name} PRIVATE ${APO_TEST_COMPILE_OPTIONS})
+  # In the sanitizer build the code under test, the libraries and the apo command, is instrumented; the
+  # test programs' own code is not, only linked with the sanitizers' run time: instrumenting it took a
+  # third of the build (a test's Eigen and GoogleTest templates compiled with checks) and checked only
+  # the tests. tests/support/sanitizer.hpp learns of the run time from APO_LINKED_WITH_SANITIZERS.
+  if(APO_BUILD_FUZZERS)
+    get_target_property(options ${name} COMPILE_OPTIONS)
+    list(REMOVE_ITEM options ${APO_INSTRUMENTATION})
+    set_property(TARGET ${name} PROPERTY COMPILE_OPTIONS ${options})
+    target_compile_definitions(${name} PRIVATE APO_LINKED_WITH_SANITIZERS=1)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
