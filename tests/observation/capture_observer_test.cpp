@@ -203,8 +203,10 @@ TEST(CaptureObserver, DISABLED_AStickSeenByItsEndFaceAloneIsCorrectedIntoItsExac
 //   camera (narrow view)          a 40 cm bar on the table whose ends lie outside the view: its
 //        \   |<- view ->|         position along its length is not seen; the table's contact fixes
 //   ======[====|==========|====]== its height and tilt, not that slide.
-TEST(CaptureObserver, ABarWhoseEndsAreHiddenIsReportedUncertainAlongItsLength) {
-  const TriangleMesh table = table_mesh(), bar = box_mesh(0.40, 0.03, 0.02);
+// A bar of `length` (3 x 2 cm across) placed on the table at the origin, seen by a narrow camera
+// 15 cm to the side and 30 cm up, at 0.5 mm of noise.
+CaptureObservation observe_bar_on_table(double length, const CaptureObserverOptions& options) {
+  const TriangleMesh table = table_mesh(), bar = box_mesh(length, 0.03, 0.02);
   world::World warehouse, initial;
   warehouse.objects = {object("warehouse-table", table, at(1.0, 0.0, 0.0)),
                        object("bar1", bar, at(1.0, 0.2, 0.0))};
@@ -213,9 +215,13 @@ TEST(CaptureObserver, ABarWhoseEndsAreHiddenIsReportedUncertainAlongItsLength) {
   const Placed on_table{&table, Eigen::Isometry3d::Identity()};
   const std::vector<RangeImage> images = {render_depth(camera, {on_table}),
                                           render_depth(camera, {on_table, {&bar, at(0.0, 0.0, 0.0)}})};
+  return observe_capture(camera, images, warehouse, initial, "bar", options);
+}
+
+TEST(CaptureObserver, ABarWhoseEndsAreHiddenIsReportedUncertainAlongItsLength) {
   CaptureObserverOptions options;
   options.task.depth_noise_m = 0.0005;
-  const CaptureObservation result = observe_capture(camera, images, warehouse, initial, "bar", options);
+  const CaptureObservation result = observe_bar_on_table(0.40, options);
   ASSERT_EQ(result.status, CaptureObservation::Status::kObserved) << result.tasks.back().observation.summary;
   const ObservedTask& task = result.tasks[0];
   ASSERT_TRUE(task.corrected);
@@ -232,18 +238,9 @@ TEST(CaptureObserver, ABarWhoseEndsAreHiddenIsReportedUncertainAlongItsLength) {
 
 // Seen whole, the same bar leaves no direction uncertain.
 TEST(CaptureObserver, ABarSeenWholeLeavesNoDirectionUncertain) {
-  const TriangleMesh table = table_mesh(), bar = box_mesh(0.10, 0.03, 0.02);
-  world::World warehouse, initial;
-  warehouse.objects = {object("warehouse-table", table, at(1.0, 0.0, 0.0)),
-                       object("bar1", bar, at(1.0, 0.2, 0.0))};
-  initial.objects = {object("table", table, Eigen::Isometry3d::Identity())};
-  const Camera camera = look_at(320, 240, 600, Eigen::Vector3d(0.0, -0.15, 0.3), Eigen::Vector3d::Zero());
-  const Placed on_table{&table, Eigen::Isometry3d::Identity()};
-  const std::vector<RangeImage> images = {render_depth(camera, {on_table}),
-                                          render_depth(camera, {on_table, {&bar, at(0.0, 0.0, 0.0)}})};
   CaptureObserverOptions options;
   options.task.depth_noise_m = 0.0005;
-  const CaptureObservation result = observe_capture(camera, images, warehouse, initial, "bar", options);
+  const CaptureObservation result = observe_bar_on_table(0.10, options);
   ASSERT_EQ(result.status, CaptureObservation::Status::kObserved) << result.tasks.back().observation.summary;
   EXPECT_TRUE(result.tasks[0].uncertain.empty()) << result.tasks[0].observation.summary;
 }
