@@ -6,7 +6,6 @@ option(APO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(APO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(APO_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(APO_UNITY_BUILD "Compile each module's sources in batches of 8 (a full build about a third faster)" ON)
-set(APO_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test programs (the sanitizer build: -O0)")
 option(APO_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang++; a build folder of their own)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

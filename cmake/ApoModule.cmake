@@ -42,9 +42,6 @@ function(apo_test name)
     APO_REALDATA_DIR="${PROJECT_SOURCE_DIR}/../shared/realdata"
     APO_BINARY="$<TARGET_FILE:apo>")
   apo_warnings(${name})
-  # The sanitizer build compiles the test programs unoptimised (APO_TEST_COMPILE_OPTIONS=-O0): they are
-  # half of its compile time, and the code under test stays optimised in the libraries.
-  target_compile_options(${name} PRIVATE ${APO_TEST_COMPILE_OPTIONS})
   # In the sanitizer build the code under test, the libraries and the apo command, is instrumented; the
   # test programs' own code is not, only linked with the sanitizers' run time: instrumenting it took a
   # third of the build (a test's Eigen and GoogleTest templates compiled with checks) and checked only
