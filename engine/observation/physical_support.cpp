@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
+
+#include "engine/core/number_text.hpp"
 
 namespace apo::observation {
 
@@ -32,44 +33,22 @@ double height_over(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eig
   return a.z() + s * (b.z() - a.z()) + t * (c.z() - a.z());
 }
 
-// The least height of a vertex of `upper` over a triangle of `lower` below it, both in W.
-double vertices_over(const geometry::TriangleMesh& upper, const Eigen::Isometry3d& X_WU,
-                     const geometry::TriangleMesh& lower, const Eigen::Isometry3d& X_WL) {
-  std::vector<Eigen::Vector3d> lower_W;
-  for (const Eigen::Vector3d& p_L : lower.vertices_B) lower_W.push_back(X_WL * p_L);
+// The least vertical distance from a vertex of `a` to a triangle of `b` on its `side` (+1: b below the
+// vertex, -1: b above it), both in W.
+double vertical_distance(const geometry::TriangleMesh& a, const Eigen::Isometry3d& X_WA,
+                         const geometry::TriangleMesh& b, const Eigen::Isometry3d& X_WB, double side) {
+  std::vector<Eigen::Vector3d> b_W;
+  for (const Eigen::Vector3d& p_B : b.vertices_B) b_W.push_back(X_WB * p_B);
   double gap = kInfinity;
-  for (const Eigen::Vector3d& p_U : upper.vertices_B) {
-    const Eigen::Vector3d p_W = X_WU * p_U;
-    for (const Eigen::Vector3i& t : lower.triangles) {
-      const double z = height_over(lower_W[t[0]], lower_W[t[1]], lower_W[t[2]], p_W.x(), p_W.y());
-      if (std::isnan(z) || p_W.z() < z - 1e-9) continue;
-      gap = std::min(gap, p_W.z() - z);
+  for (const Eigen::Vector3d& p_A : a.vertices_B) {
+    const Eigen::Vector3d p_W = X_WA * p_A;
+    for (const Eigen::Vector3i& t : b.triangles) {
+      const double z = height_over(b_W[t[0]], b_W[t[1]], b_W[t[2]], p_W.x(), p_W.y());
+      if (std::isnan(z) || side * (p_W.z() - z) < -1e-9) continue;
+      gap = std::min(gap, side * (p_W.z() - z));
     }
   }
   return gap;
-}
-
-// The least height of a vertex of `lower` under a triangle of `upper` above it, both in W.
-double vertices_under(const geometry::TriangleMesh& upper, const Eigen::Isometry3d& X_WU,
-                      const geometry::TriangleMesh& lower, const Eigen::Isometry3d& X_WL) {
-  std::vector<Eigen::Vector3d> upper_W;
-  for (const Eigen::Vector3d& p_U : upper.vertices_B) upper_W.push_back(X_WU * p_U);
-  double gap = kInfinity;
-  for (const Eigen::Vector3d& p_L : lower.vertices_B) {
-    const Eigen::Vector3d p_W = X_WL * p_L;
-    for (const Eigen::Vector3i& t : upper.triangles) {
-      const double z = height_over(upper_W[t[0]], upper_W[t[1]], upper_W[t[2]], p_W.x(), p_W.y());
-      if (std::isnan(z) || z < p_W.z() - 1e-9) continue;
-      gap = std::min(gap, z - p_W.z());
-    }
-  }
-  return gap;
-}
-
-std::string millimetres(double metres) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f mm", metres * 1000.0);
-  return text;
 }
 
 }  // namespace
@@ -100,8 +79,9 @@ bool holds_against_gravity(std::span<const Eigen::Vector3d> directions_W, double
 
 double vertical_gap(const geometry::Polyhedron& part, const Eigen::Isometry3d& X_WB,
                     const geometry::Polyhedron& other, const Eigen::Isometry3d& X_WO) {
-  return std::min(vertices_over(part.mesh, X_WB, other.mesh, X_WO),
-                  vertices_under(part.mesh, X_WB, other.mesh, X_WO));
+  // A vertex of the part over the other's surface, or a vertex of the other under the part's.
+  return std::min(vertical_distance(part.mesh, X_WB, other.mesh, X_WO, 1.0),
+                  vertical_distance(other.mesh, X_WO, part.mesh, X_WB, -1.0));
 }
 
 Support assess_support(const geometry::Polyhedron& part, const Eigen::Isometry3d& X_WB,
@@ -148,11 +128,11 @@ std::string Support::phrase(std::span<const std::string> names) const {
       return "rests on " + name;
     case Status::kFloating:
       return object < 0 ? std::string("floats with nothing below it")
-                        : "floats " + millimetres(distance_m) + " above " + name;
+                        : "floats " + core::millimetres(distance_m) + " above " + name;
     case Status::kUnheld:
       return "touches " + name + " but cannot rest there";
     case Status::kPenetrating:
-      return "penetrates " + name + " " + millimetres(distance_m);
+      return "penetrates " + name + " " + core::millimetres(distance_m);
   }
   return "";
 }
