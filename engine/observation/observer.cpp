@@ -57,7 +57,7 @@ TaskObservation observe_task(const Camera& camera, const RangeImage& before, con
   // normals towards the camera, are found: neither needs the other.
   const double silhouette_tolerance = std::max(4.0 * options.depth_noise_m, 0.005);
   std::future<Silhouette> silhouette_of = std::async(std::launch::async, [&] {
-    return Silhouette(camera, after, observation.difference.appeared, silhouette_tolerance);
+    return Silhouette(camera, before, after, observation.difference.appeared, silhouette_tolerance);
   });
   PlaneSegmentationOptions plane_options = options.planes;
   plane_options.distance_tolerance_m =

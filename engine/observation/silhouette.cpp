@@ -73,6 +73,13 @@ Silhouette::Silhouette(const Camera& camera, const RangeImage& after,
   }
 }
 
+Silhouette::Silhouette(const Camera& camera, const RangeImage& before, const RangeImage& after,
+                       const std::vector<std::uint8_t>& appeared, double tolerance_m, int margin_px)
+    : Silhouette(camera, after, appeared, tolerance_m, margin_px) {
+  APO_DEMAND(before.width == after.width && before.height == after.height);
+  before_ = &before;
+}
+
 bool Silhouette::in_mask(int u, int v) const {
   if (u < 0 || v < 0 || u >= after_->width || v >= after_->height) return false;
   return appeared_[static_cast<std::size_t>(v) * after_->width + u] != 0;
@@ -96,9 +103,16 @@ bool Silhouette::seen_through(const Eigen::Vector3d& p_W, Eigen::Vector3d* targe
   const std::size_t index = static_cast<std::size_t>(pv) * after_->width + pu;
   if (appeared_[index]) return false;
 
-  // Seen through: a return farther than the point.
-  const float depth = after_->pixels[index];
-  if (!(depth > 0.0f) || !std::isfinite(depth) || depth <= p_C.z() + tolerance_m_) return false;
+  // Seen through: a return farther than the point, or none before nor after.
+  const auto returned = [index](const RangeImage& image) {
+    const float depth = image.pixels[index];
+    return depth > 0.0f && std::isfinite(depth);
+  };
+  if (returned(*after_)) {
+    if (after_->pixels[index] <= p_C.z() + tolerance_m_) return false;
+  } else if (before_ == nullptr || returned(*before_)) {
+    return false;
+  }
   if (target_W != nullptr) {
     // The edge of the nearest mask pixel (half a pixel from its centre towards the point): where the
     // silhouette's boundary most likely is.

@@ -3,7 +3,9 @@
 // model's surface that projects onto a pixel outside the mask, where the camera saw farther than the
 // point by more than a tolerance, was seen through: the part cannot be there. Its pull is towards the
 // nearest mask pixel, at the point's depth. A point hidden behind something nearer, one where the camera
-// had no return and one outside the image are not penalised: the camera could not have seen them.
+// had no return after the task (but had one before: a dropout, the part's own shadow) and one outside
+// the image are not penalised: the camera could not have seen them. Where it had no return before nor
+// after, nothing was there to see: the part cannot be either.
 // The pull ends at the edge of the mask pixel, half a pixel out from its centre, where the part's outline
 // lies on average.
 //
@@ -32,9 +34,15 @@ class Silhouette {
   /// the box's size); beyond it a point's pull is taken from the map's nearest pixel. Asserts the sizes.
   Silhouette(const Camera& camera, const RangeImage& after, const std::vector<std::uint8_t>& appeared,
              double tolerance_m, int margin_px = 32);
+  /// With the range image before the task (`before`, which must outlive it) too: a pixel outside the
+  /// mask with no return after the task nor before it is seen through at any depth (nothing was there
+  /// for the camera to see, before or after: the background beyond the sensor's range).
+  Silhouette(const Camera& camera, const RangeImage& before, const RangeImage& after,
+             const std::vector<std::uint8_t>& appeared, double tolerance_m, int margin_px = 32);
 
   /// Whether the camera saw through p_W (a point of W): it projects inside the image at a pixel outside
-  /// the mask, with a return farther than its depth plus the tolerance. Then `target_W` (when not null)
+  /// the mask, with a return farther than its depth plus the tolerance (or no return before nor after
+  /// the task, given the image before). Then `target_W` (when not null)
   /// is the point at p_W's depth on the ray through the edge of the nearest mask pixel (half a pixel
   /// from its centre towards p_W's projection; p_W itself when the mask is empty or p_W projects within
   /// half a pixel of that centre).
@@ -52,6 +60,7 @@ class Silhouette {
 
  private:
   const Camera* camera_;
+  const RangeImage* before_ = nullptr;  // Null when not given.
   const RangeImage* after_;
   std::vector<std::uint8_t> appeared_;
   double tolerance_m_;

@@ -1,7 +1,8 @@
 // Tests of engine/observation/silhouette: the nearest-mask-pixel map against a brute-force search on
 // seeded random masks; which points the camera saw through on a rendered scene (the tests' own
-// ray-triangle renderer, not the project's Embree caster); and the pose fit of a box whose side faces
-// the camera sees edge-on, placed along them by its silhouette, on seeded noisy renderings.
+// ray-triangle renderer, not the project's Embree caster), and where it had no return; and the pose fit of a
+// box whose side faces the camera sees edge-on, placed along them by its silhouette, on seeded noisy
+// renderings.
 //
 //        camera (0, -0.45, 0.55), image x = world x
 //            .
@@ -12,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "engine/observation/plane_segmentation.hpp"
@@ -131,6 +134,34 @@ TEST(Silhouette, PointsBeyondThePartAreSeenThroughAndHiddenOnesAreNot) {
   // Under the table below the box, and behind the camera: hidden or out of view, never seen through.
   EXPECT_FALSE(silhouette.seen_through(scene.X_WB * Eigen::Vector3d(0.0, 0.0, -0.02)));
   EXPECT_FALSE(silhouette.seen_through(scene.camera.X_WC * Eigen::Vector3d(0.0, 0.0, -0.1)));
+}
+
+// A pixel beyond the part with no return after the task: a dropout when the camera saw something there
+// before (not seen through: the part may be there), empty space when it saw nothing before either (seen
+// through, given the image before; the after image alone cannot tell).
+TEST(Silhouette, NoReturnBeforeNorAfterIsSeenThroughAndADropoutIsNot) {
+  BoxScene scene = box_scene(0.01, 0.02, 0.0, 1);
+  // The box's top face moved 20 mm along +x: its far points hang over the table.
+  const Eigen::Vector3d p_W = scene.X_WB * Eigen::Vector3d(0.045, 0.0, 0.03);
+  const Eigen::Vector3d at = project(scene.camera, p_W);
+  const std::size_t pixel = static_cast<std::size_t>(std::lround(at.y())) * scene.camera.width +
+                            static_cast<std::size_t>(std::lround(at.x()));
+  ASSERT_FALSE(scene.difference.appeared[pixel]);
+  ASSERT_TRUE(Silhouette(scene.camera, scene.after, scene.difference.appeared, 0.005).seen_through(p_W));
+  // No return after the task only: a dropout, with or without the image before.
+  scene.after.pixels[pixel] = 0.0f;
+  EXPECT_FALSE(Silhouette(scene.camera, scene.after, scene.difference.appeared, 0.005).seen_through(p_W));
+  EXPECT_FALSE(Silhouette(scene.camera, scene.before, scene.after, scene.difference.appeared, 0.005)
+                   .seen_through(p_W));
+  // No return before either: nothing there; the pull still goes back to the box's mask.
+  scene.before.pixels[pixel] = std::numeric_limits<float>::infinity();
+  const Silhouette both(scene.camera, scene.before, scene.after, scene.difference.appeared, 0.005);
+  Eigen::Vector3d target_W;
+  EXPECT_TRUE(both.seen_through(p_W, &target_W));
+  EXPECT_LT((target_W - p_W).x(), -0.010);
+  EXPECT_FALSE(Silhouette(scene.camera, scene.after, scene.difference.appeared, 0.005).seen_through(p_W));
+  // A point on the part itself stays unseen-through.
+  EXPECT_FALSE(both.seen_through(scene.X_WB * Eigen::Vector3d(0.0, 0.0, 0.03)));
 }
 
 TEST(Silhouette, PlacesABoxWhoseSideFacesAreSeenEdgeOn) {
