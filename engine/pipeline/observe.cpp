@@ -1,6 +1,7 @@
 #include "engine/pipeline/observe.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -32,12 +33,31 @@ bool ObservedCapture::complete() const {
 
 namespace {
 
+// The capture's range images in metres, each read from its PNG when first asked for, and only once.
+class RangeImages {
+ public:
+  explicit RangeImages(const ob::Capture& capture) : capture_(capture), images_(capture.depth.size()) {}
+  const ob::RangeImage& operator[](std::size_t k) {
+    if (!images_[k]) images_[k] = ob::to_metres(ob::load_depth_frame(capture_, k), capture_.depth_scale);
+    return *images_[k];
+  }
+  /// Image `k`, read if not yet, moved out.
+  ob::RangeImage take(std::size_t k) {
+    (*this)[k];
+    return std::move(*images_[k]);
+  }
+
+ private:
+  const ob::Capture& capture_;
+  std::vector<std::optional<ob::RangeImage>> images_;
+};
+
 // The tasks the brightness frames show, bursts of motion with no range image between them joined into
 // one (a hand that slows mid-task). When they are not one fewer than the range images (a part carried in
 // behind a wall, a hand seen on few pixels), the gaps whose range images differ are searched again at a
 // lower level (temporal_segmentation.hpp, segment_between_range_images).
 std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture, double depth_noise_m,
-                                             const core::Progress& progress) {
+                                             const core::Progress& progress, RangeImages& range_images) {
   ob::TemporalSegmenter segmenter;
   std::vector<int> still_frames;
   for (const ob::DepthFrame& depth : capture.depth) still_frames.push_back(depth.frame);
@@ -58,12 +78,11 @@ std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture, double 
   std::vector<bool> range_changed;
   ob::RangeDifferenceOptions difference;
   difference.depth_noise_m = depth_noise_m;
-  ob::RangeImage before = ob::to_metres(ob::load_depth_frame(capture, 0), capture.depth_scale);
   for (std::size_t k = 1; k < images; ++k) {
-    ob::RangeImage after = ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale);
+    const ob::RangeImage& before = range_images[k - 1];
+    const ob::RangeImage& after = range_images[k];
     range_changed.push_back(before.width == after.width && before.height == after.height &&
                             !ob::range_difference(before, after, difference).empty());
-    before = std::move(after);
   }
   return ob::segment_between_range_images(segmenter.activity(), still_frames, range_changed).tasks;
 }
@@ -132,14 +151,21 @@ std::string no_answer_sentence(const ObservedCapture& result,
   return sentence + " (" + seen.sentence(smallest->name + ", the smallest part left,") + ")";
 }
 
+// check_segmentation(), reading the range images it needs into `range_images`.
+std::vector<ob::TaskSegment> checked_segments(const ob::Capture& capture, const core::Progress& progress,
+                                              double depth_noise_m, RangeImages& range_images) {
+  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture, depth_noise_m, progress, range_images);
+  check_image_count(capture, tasks.size());
+  for (std::size_t k = 0; k < capture.depth.size(); ++k) check_still(capture, tasks, k);
+  return tasks;
+}
+
 }  // namespace
 
 std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture, const core::Progress& progress,
                                                 double depth_noise_m) {
-  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture, depth_noise_m, progress);
-  check_image_count(capture, tasks.size());
-  for (std::size_t k = 0; k < capture.depth.size(); ++k) check_still(capture, tasks, k);
-  return tasks;
+  RangeImages range_images(capture);
+  return checked_segments(capture, progress, depth_noise_m, range_images);
 }
 
 ObservedCapture observe(const Model& model, const std::filesystem::path& capture_file,
@@ -158,10 +184,12 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
 
   // The tasks from the brightness frames, checked against the range images; every range image read and
   // checked before any work is done.
-  result.segments = check_segmentation(capture, progress, settings.depth_noise_m);
+  // (Where the brightness frames show too few tasks, segmentation has read them already.)
+  RangeImages read(capture);
+  result.segments = checked_segments(capture, progress, settings.depth_noise_m, read);
   std::vector<ob::RangeImage> range_images;
   for (std::size_t k = 0; k < capture.depth.size(); ++k) {
-    range_images.push_back(ob::to_metres(ob::load_depth_frame(capture, k), capture.depth_scale));
+    range_images.push_back(read.take(k));
     core::report(progress, {"range images read", k + 1, capture.depth.size(),
                             static_cast<int>(result.segments.size())});
   }
