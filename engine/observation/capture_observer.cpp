@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "engine/demons/task_environment.hpp"
 #include "engine/geometry/angle.hpp"
@@ -184,9 +185,10 @@ void correct_placed_part(ObservedTask& task, const Part& part, const geometry::P
 // information counts only their distance along the surface normals; this also counts the faces'
 // boundaries (points beyond a face's edge), which place a box seen on two faces along the third axis.
 bool cost_bounds(const ModelSurface& surface, const ObservedTask& task, const Eigen::Vector3d& p_WC,
-                 double noise, const UncertainDirection& direction, double step) {
+                 double noise, const Silhouette* silhouette, const UncertainDirection& direction,
+                 double step) {
   const std::vector<Eigen::Vector3d>& points = task.observation.fit_points;
-  const double base = evaluate_pose(surface, points, task.X_WB_fit, p_WC, noise).cost;
+  const double base = evaluate_pose(surface, points, task.X_WB_fit, p_WC, noise, silhouette).cost;
   const double enough =
       9.0 * support_margin(noise) / static_cast<double>(std::max<std::size_t>(points.size(), 1));
   const Eigen::Vector3d c_W = task.X_WB_fit * surface.centroid_B();
@@ -198,19 +200,20 @@ bool cost_bounds(const ModelSurface& surface, const ObservedTask& task, const Ei
     } else {
       motion.translation() = sign * step * direction.axis_W;
     }
-    if (evaluate_pose(surface, points, motion * task.X_WB_fit, p_WC, noise).cost - base <= enough)
+    if (evaluate_pose(surface, points, motion * task.X_WB_fit, p_WC, noise, silhouette).cost - base <= enough)
       return false;
   }
   return true;
 }
 
 // The directions of the fit that its points leave uncertain beyond the options' thresholds, from the
-// covariance of the points' information, in W, unless the cost itself rises when the fit moves three
-// thresholds along them (cost_bounds()); each marked fixed when the contacts Part II made exact
-// constrain it (a translation in the span of their directions; a turn about an axis that is not the
-// one direction they share).
+// covariance of the points' information, in W, unless the cost itself (with the silhouette's) rises
+// when the fit moves three thresholds along them (cost_bounds()); each marked fixed when the contacts Part II
+// made exact constrain it (a translation in the span of their directions; a turn about an axis that is not
+// the one direction they share).
 std::vector<UncertainDirection> uncertain_directions(const Part& part, const ObservedTask& task,
-                                                     const Camera& camera,
+                                                     const Camera& camera, const RangeImage& before,
+                                                     const RangeImage& after,
                                                      const CaptureObserverOptions& options) {
   const Eigen::Vector3d p_WC = camera.X_WC.translation();
   const double noise = options.task.depth_noise_m;
@@ -231,6 +234,14 @@ std::vector<UncertainDirection> uncertain_directions(const Part& part, const Obs
       }
     }
   }
+  // The silhouette the fit was kept inside (it bounds what the points leave free: a stick's height
+  // against the empty background above it), built when a direction needs it.
+  std::optional<Silhouette> silhouette;
+  const auto silhouette_of = [&]() -> const Silhouette* {
+    if (!options.task.use_silhouette) return nullptr;
+    if (!silhouette) silhouette.emplace(task_silhouette(camera, before, after, task.observation, noise));
+    return &*silhouette;
+  };
   std::vector<UncertainDirection> uncertain;
   for (const bool rotation : {false, true}) {
     const Eigen::Matrix3d block =
@@ -241,7 +252,7 @@ std::vector<UncertainDirection> uncertain_directions(const Part& part, const Obs
       const double sd = std::sqrt(std::max(0.0, solver.eigenvalues()[k]));
       if (sd <= threshold) continue;
       UncertainDirection direction{rotation, solver.eigenvectors().col(k).normalized(), sd, false};
-      if (cost_bounds(part.surface, task, p_WC, noise, direction, 3.0 * threshold)) continue;
+      if (cost_bounds(part.surface, task, p_WC, noise, silhouette_of(), direction, 3.0 * threshold)) continue;
       if (!task.corrected || rank == 0) {
         direction.fixed = false;
       } else if (!rotation) {
@@ -366,7 +377,7 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
     task.X_WB_fit = nearest_symmetric_pose(task.observation.X_WB, part.symmetries, waiting.X_WB.linear());
     task.X_WB = task.X_WB_fit;
     if (options.correct) correct_placed_part(task, part, *waiting.polyhedron, environment, camera, options);
-    task.uncertain = uncertain_directions(part, task, camera, options);
+    task.uncertain = uncertain_directions(part, task, camera, range_images[k], range_images[k + 1], options);
     task.observation.summary += physical_account(task);
 
     result.worlds.push_back(world_after(result.worlds.back(), waiting, task.X_WB, name));

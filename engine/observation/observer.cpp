@@ -21,6 +21,12 @@ std::string status_name(TaskObservation::Status status) {
   return "unknown";
 }
 
+Silhouette task_silhouette(const Camera& camera, const RangeImage& before, const RangeImage& after,
+                           const TaskObservation& observation, double depth_noise_m) {
+  return Silhouette(camera, before, after, observation.difference.appeared,
+                    std::max(4.0 * depth_noise_m, 0.005));
+}
+
 TaskObservation observe_task(const Camera& camera, const RangeImage& before, const RangeImage& after,
                              std::span<const ModelSurface> candidates, const ObserverOptions& options) {
   check_range_image(camera, before, "before");
@@ -55,9 +61,8 @@ TaskObservation observe_task(const Camera& camera, const RangeImage& before, con
 
   // The silhouette of the new points (on the other core) while the planar regions of the new points,
   // normals towards the camera, are found: neither needs the other.
-  const double silhouette_tolerance = std::max(4.0 * options.depth_noise_m, 0.005);
   std::future<Silhouette> silhouette_of = std::async(std::launch::async, [&] {
-    return Silhouette(camera, before, after, observation.difference.appeared, silhouette_tolerance);
+    return task_silhouette(camera, before, after, observation, options.depth_noise_m);
   });
   PlaneSegmentationOptions plane_options = options.planes;
   plane_options.distance_tolerance_m =

@@ -12,6 +12,7 @@
 #include "engine/observation/plane_segmentation.hpp"
 #include "engine/observation/point_cloud.hpp"
 #include "engine/observation/range_difference.hpp"
+#include "engine/observation/silhouette.hpp"
 
 namespace apo::observation {
 
@@ -53,6 +54,12 @@ struct TaskObservation {
 /// has no return at all; an expected non-answer is a status.
 TaskObservation observe_task(const Camera& camera, const RangeImage& before, const RangeImage& after,
                              std::span<const ModelSurface> candidates, const ObserverOptions& options = {});
+
+/// The silhouette that observe_task() keeps the fits inside (silhouette.hpp): the newly appeared pixels
+/// of `observation`'s range difference between `before` and `after`, seen through beyond four noise
+/// deviations (at least 5 mm). Keeps references to `camera`, `before` and `after`.
+Silhouette task_silhouette(const Camera& camera, const RangeImage& before, const RangeImage& after,
+                           const TaskObservation& observation, double depth_noise_m);
 
 /// The name of a status ("observed", "no-change", "unidentified").
 std::string status_name(TaskObservation::Status status);

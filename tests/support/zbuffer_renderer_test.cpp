@@ -310,6 +310,31 @@ TEST(ZBufferRenderer, ApoObserveFindsTasksOfPartlyHiddenPartsWithTheRangeImages)
   for (int k = 0; k < 4; ++k) EXPECT_EQ(report["tasks"][k]["object"], "stick" + std::to_string(k + 1));
 }
 
+// The four sticks seen low from the side (direction 0), where each stick's top stands against the empty
+// background and the hole hides its lower part: the points alone leave its height free (50 mm, the
+// prior), the silhouette against what the camera saw nothing at, before or after, fixes it. Each stick
+// is where it was put, and no direction is reported uncertain.
+TEST(ZBufferRenderer, ApoObservePlacesSticksSeenFromTheSideByTheirSilhouette) {
+  const ScratchFolder scratch("zbuffer-side-sticks");
+  const fs::path manifest = example_capture(scratch, "stepped-holes", 0, true, 1);
+  const auto r = run_apo({"observe", manifest.string(), "--out", (scratch.path() / "o").string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto report = nlohmann::json::parse(r.out);
+  ASSERT_EQ(report["tasks"].size(), 4u) << r.out;
+  // examples/stepped-holes/after-*.yaml: stick k in hole k, its bottom 10 mm above the table.
+  const Eigen::Vector3d p_W_true[] = {
+      {-0.15, -0.15, 0.01}, {0.15, -0.15, 0.01}, {-0.15, 0.15, 0.01}, {0.15, 0.15, 0.01}};
+  for (int k = 0; k < 4; ++k) {
+    const auto& task = report["tasks"][k];
+    EXPECT_EQ(task["object"], "stick" + std::to_string(k + 1));
+    const auto& position = task["position"];
+    const Eigen::Vector3d p_W(position[0].get<double>(), position[1].get<double>(),
+                              position[2].get<double>());
+    EXPECT_LT((p_W - p_W_true[k]).norm(), 0.002) << "stick" << k + 1 << " at " << p_W.transpose();
+    EXPECT_EQ(task["summary"].get<std::string>().find("uncertain"), std::string::npos) << task["summary"];
+  }
+}
+
 // The cube put between the plates, seen low from direction 3 (the plates hide it wholly): refused (exit
 // 1) with a sentence that says how much of it was seen, against what the smallest part left would show.
 TEST(ZBufferRenderer, ApoObserveRefusesAHiddenPartSayingHowMuchOfItWasSeen) {
