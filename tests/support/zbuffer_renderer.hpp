@@ -5,6 +5,9 @@
 // (a part lowered from above the view by a box-shaped hand, which then leaves upwards). It writes a capture
 // in the documented format (docs/capture.md: manifest written here as text, brightness frames, depth
 // PNGs) that `apo observe` reads. Only the capture's Camera struct and PNG encoder are the project's.
+// The artefacts of a real depth camera (CaptureOptions: noise growing with depth, quantisation, grazing
+// and dark dropouts, flying pixels, a projector's shadow from a second z-buffer, wrong intrinsics) are
+// its own too, written without a look at engine/observation's sensor_artefacts.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -162,7 +165,9 @@ inline double shade(const Frame& frame, const std::vector<Object>& scene, std::s
   return 255 * albedo * (0.25 + 0.75 * std::max(0.0, frame.n_W[i].dot(light_W)));
 }
 
-/// How a capture is rendered. Lengths in metres.
+/// How a capture is rendered. Lengths in metres. The artefacts of a real depth camera (from
+/// noise_at_1m to intrinsics_error) are each off at 0, and draw from a stream of their own: a capture
+/// without them is what it was before they existed.
 struct CaptureOptions {
   double depth_noise = 0;         ///< Gaussian, standard deviation.
   double dropout = 0;             ///< Fraction of depth pixels with no return.
@@ -172,6 +177,19 @@ struct CaptureOptions {
   std::uint64_t seed = 1;
   bool side_hand = false;       ///< The hand enters from the side (an arm), not from above.
   bool hand_from_right = true;  ///< From the image's right (else its left), when side_hand.
+  /// Gaussian depth noise of standard deviation noise_at_1m * z^2 (z in metres), besides depth_noise:
+  /// structured light and stereo measure disparity, and a depth's error grows with the square of it.
+  double noise_at_1m = 0;
+  double depth_step = 0;      ///< Depths rounded to a multiple of it.
+  double disparity_step = 0;  ///< Pixels: the disparity fx b / z rounded to a multiple (b the baseline).
+  /// The projector at (projector_baseline, 0, 0) in C: a surface point it does not see has no depth.
+  double projector_baseline = 0;
+  double grazing_dropout = 0;  ///< Radians: no depth where the ray meets a face further from its normal.
+  double dark_dropout = 0;     ///< Grey level: no depth where the noise-free brightness is below it.
+  double flying_pixels = 0;    ///< A pixel beside a depth jump larger than this mixes the two depths.
+  /// Rendered with fx, fy, cx, cy each scaled by 1 + e, e uniform in [-intrinsics_error,
+  /// intrinsics_error] (a fraction) from the seed; the manifest keeps the nominal ones.
+  double intrinsics_error = 0;
 };
 
 /// The brightness frame of a scene: gain * shade plus noise, rounded, clamped to 0..255.
@@ -186,17 +204,135 @@ inline observation::GreyImage brightness_of(const Frame& frame, const std::vecto
   return image;
 }
 
-/// The depth image of a frame in units of 0.1 mm, with noise and dropouts.
-inline observation::DepthImage depth_of(const Frame& frame, const CaptureOptions& options,
-                                        std::mt19937_64& rng) {
+/// The camera the capture is really rendered with: `nominal` itself, or with intrinsics_error its fx,
+/// fy, cx, cy each off by its own fraction e, drawn uniform in [-intrinsics_error, intrinsics_error]
+/// from the seed (a calibration slightly wrong).
+inline Camera rendered_camera(const Camera& nominal, const CaptureOptions& options) {
+  if (options.intrinsics_error <= 0) return nominal;
+  std::mt19937_64 rng(options.seed ^ 0x1f7c3a5be2d94061ULL);
+  std::uniform_real_distribution<double> e(-options.intrinsics_error, options.intrinsics_error);
+  Camera camera = nominal;
+  camera.fx *= 1 + e(rng);
+  camera.fy *= 1 + e(rng);
+  camera.cx *= 1 + e(rng);
+  camera.cy *= 1 + e(rng);
+  return camera;
+}
+
+/// The pixels of `frame` (rendered by `camera`) whose surface point the projector, `baseline` metres
+/// along C's x, does not see: a second z-buffer, rasterised from the projector's position (C's
+/// orientation and focal lengths, its image widened on the side the scene shifts to, so that every
+/// point the camera sees projects into it). A point is lit when its depth from the projector is at
+/// most the farthest of the four pixel centres of the projector's image around it (on a plane, the
+/// depth between pixel centres lies between theirs) plus 1 mm and 0.5% of it: the slack takes a
+/// pixel's sampling across an edge between two faces, not a shadow (an occluder a few mm in front).
+inline std::vector<bool> projector_shadow(const Camera& camera, const std::vector<Object>& scene,
+                                          const Frame& frame, double baseline) {
+  const std::size_t n = frame.depth.size();
+  std::vector<bool> shadow(n, false);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const double z : frame.depth) {
+    if (z > 0) nearest = std::min(nearest, z);
+  }
+  if (baseline == 0 || !std::isfinite(nearest)) return shadow;
+  // A point at depth z in C shifts by -fx b / z pixels in the projector's image.
+  const int margin = static_cast<int>(std::ceil(std::abs(camera.fx * baseline) / nearest)) + 2;
+  Camera projector = camera;
+  projector.width = camera.width + margin;
+  if (baseline > 0) projector.cx += margin;
+  projector.X_WC = camera.X_WC * Eigen::Translation3d(baseline, 0, 0);
+  const Frame seen = rasterise(projector, scene);
+  const auto depth_from_projector = [&](int u, int v) {
+    if (u < 0 || v < 0 || u >= seen.width || v >= seen.height) return 0.0;
+    return seen.depth_at(u, v);
+  };
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const double z = frame.depth_at(u, v);
+      if (z <= 0) continue;
+      const Eigen::Vector3d p_P = z * camera.ray_C(u, v) - Eigen::Vector3d(baseline, 0, 0);
+      const double u_P = projector.fx * p_P.x() / p_P.z() + projector.cx,
+                   v_P = projector.fy * p_P.y() / p_P.z() + projector.cy;
+      const int u0 = static_cast<int>(std::floor(u_P)), v0 = static_cast<int>(std::floor(v_P));
+      double farthest = 0;
+      for (int dv = 0; dv <= 1; ++dv) {
+        for (int du = 0; du <= 1; ++du) {
+          const double d = depth_from_projector(u0 + du, v0 + dv);
+          farthest = d <= 0 ? std::numeric_limits<double>::infinity() : std::max(farthest, d);
+        }
+      }
+      shadow[static_cast<std::size_t>(v) * frame.width + u] = p_P.z() > farthest + 1e-3 + 5e-3 * p_P.z();
+    }
+  }
+  return shadow;
+}
+
+/// The depth image of a frame (rendered by `camera` from `scene`) in units of 0.1 mm: the options'
+/// artefacts, then the Gaussian noise and the dropouts. In this order: no depth in the projector's
+/// shadow, at grazing angles and on dark surfaces; flying pixels, each pixel beside a jump (among its 8
+/// neighbours with a depth, the one that differs most, by more than flying_pixels) taking
+/// (1 - w) z + w z_n, w uniform in [0, 1); the noises; the quantisation; the dropouts. `rng` draws the
+/// Gaussian noise and the dropouts, `artefacts` the rest.
+inline observation::DepthImage depth_of(const Camera& camera, const std::vector<Object>& scene,
+                                        const Frame& frame, const CaptureOptions& options,
+                                        std::mt19937_64& rng, std::mt19937_64& artefacts) {
+  APO_DEMAND(options.disparity_step <= 0 || (options.projector_baseline != 0 && options.depth_step <= 0),
+             "a disparity step needs a projector baseline and no depth step");
+  const std::size_t n = frame.depth.size();
+  std::vector<double> z = frame.depth;
+  // Where the sensor has no return for what the surface is or where it lies.
+  const std::vector<bool> shadow = projector_shadow(camera, scene, frame, options.projector_baseline);
+  const Eigen::Matrix3d R_CW = camera.X_WC.linear().transpose();
+  const double cos_grazing = std::cos(options.grazing_dropout);
+  std::vector<bool> missing(n, false);
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
+      if (frame.depth[i] <= 0) continue;
+      const Eigen::Vector3d ray_C = camera.ray_C(u, v).normalized();
+      const bool grazing =
+          options.grazing_dropout > 0 && std::abs((R_CW * frame.n_W[i]).dot(ray_C)) < cos_grazing;
+      const bool dark = options.dark_dropout > 0 && shade(frame, scene, i) < options.dark_dropout;
+      missing[i] = shadow[i] || grazing || dark;
+    }
+  }
+  // Flying pixels, from the depths rendered.
+  if (options.flying_pixels > 0) {
+    std::uniform_real_distribution<double> mix(0.0, 1.0);
+    for (int v = 0; v < frame.height; ++v) {
+      for (int u = 0; u < frame.width; ++u) {
+        const double here = frame.depth_at(u, v);
+        if (here <= 0) continue;
+        double jump = 0;
+        for (int dv = -1; dv <= 1; ++dv) {
+          for (int du = -1; du <= 1; ++du) {
+            if (u + du < 0 || v + dv < 0 || u + du >= frame.width || v + dv >= frame.height) continue;
+            const double there = frame.depth_at(u + du, v + dv);
+            if (there > 0 && std::abs(there - here) > std::abs(jump)) jump = there - here;
+          }
+        }
+        if (std::abs(jump) > options.flying_pixels)
+          z[static_cast<std::size_t>(v) * frame.width + u] = here + mix(artefacts) * jump;
+      }
+    }
+  }
   observation::DepthImage image(frame.width, frame.height);
   std::normal_distribution<double> gaussian(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const double fb = std::abs(camera.fx * options.projector_baseline);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    const double noise = options.depth_noise * gaussian(rng), dropped = uniform(rng);
-    if (frame.depth[i] <= 0 || dropped < options.dropout) continue;
-    image.pixels[i] =
-        static_cast<std::uint16_t>(std::clamp(std::round((frame.depth[i] + noise) / 1e-4), 1.0, 65535.0));
+    double noise = options.depth_noise * gaussian(rng);
+    const double dropped = uniform(rng);
+    if (z[i] <= 0 || missing[i] || dropped < options.dropout) continue;
+    if (options.noise_at_1m > 0) noise += options.noise_at_1m * z[i] * z[i] * gaussian(artefacts);
+    double measured = z[i] + noise;
+    if (options.depth_step > 0) measured = options.depth_step * std::round(measured / options.depth_step);
+    if (options.disparity_step > 0 && measured > 0) {
+      const double disparity = options.disparity_step * std::round(fb / measured / options.disparity_step);
+      measured = disparity > 0 ? fb / disparity : 0;
+    }
+    if (measured <= 0) continue;
+    image.pixels[i] = static_cast<std::uint16_t>(std::clamp(std::round(measured / 1e-4), 1.0, 65535.0));
   }
   return image;
 }
@@ -320,7 +456,7 @@ inline double visible_fraction(const Camera& camera, const std::vector<Object>& 
 /// their middle, and in each task the part carried in by a box-shaped hand (task_motion), which then
 /// leaves. The hand enters from above, or from the side along the image's horizontal (towards its right
 /// when options.hand_from_right, else its left) when options.side_hand. The manifest names `warehouse`
-/// and `initial`.
+/// and `initial`, and holds `camera`; the frames are rendered with rendered_camera(camera, options).
 inline void write_capture(const std::filesystem::path& folder, const std::string& name, const Camera& camera,
                           const std::vector<std::vector<Object>>& worlds, const CaptureOptions& options,
                           const std::filesystem::path& warehouse, const std::filesystem::path& initial) {
@@ -328,6 +464,10 @@ inline void write_capture(const std::filesystem::path& folder, const std::string
   fs::create_directories(folder / "brightness");
   fs::create_directories(folder / "depth");
   std::mt19937_64 rng(options.seed);
+  // The artefacts draw from their own stream, so that a capture without them is what it was before.
+  std::mt19937_64 artefacts(options.seed ^ 0x6a09e667f3bcc908ULL);
+  // What the camera really is (its intrinsics maybe off); the manifest says what it is told to be.
+  const Camera rendered = rendered_camera(camera, options);
   std::uniform_real_distribution<double> flicker(-options.flicker, options.flicker);
   const geometry::TriangleMesh hand = hand_mesh(options.side_hand);
   // The image's horizontal in W (the camera's x has no z: camera_around keeps it level).
@@ -337,7 +477,7 @@ inline void write_capture(const std::filesystem::path& folder, const std::string
   std::size_t frames = 0;
   std::vector<std::pair<std::size_t, std::string>> depth_entries;
   const auto add_frame = [&](const std::vector<Object>& scene) {
-    const Frame frame = rasterise(camera, scene);
+    const Frame frame = rasterise(rendered, scene);
     detail::write(folder / "brightness" / detail::numbered("frame", frames),
                   observation::encode_png(
                       brightness_of(frame, scene, 1 + flicker(rng), options.brightness_noise, rng)));
@@ -348,8 +488,9 @@ inline void write_capture(const std::filesystem::path& folder, const std::string
     for (int i = 0; i < options.still_frames; ++i) {
       if (i == options.still_frames / 2) {
         const std::string image = "depth/" + detail::numbered("depth", depth_entries.size());
+        const Frame frame = rasterise(rendered, worlds[k]);
         detail::write(folder / image,
-                      observation::encode_png(depth_of(rasterise(camera, worlds[k]), options, rng)));
+                      observation::encode_png(depth_of(rendered, worlds[k], frame, options, rng, artefacts)));
         depth_entries.emplace_back(frames, image);
       }
       add_frame(worlds[k]);
@@ -359,7 +500,7 @@ inline void write_capture(const std::filesystem::path& folder, const std::string
     std::vector<Object> scene = worlds[k + 1];
     const Object part = scene.back();
     scene.pop_back();
-    const std::vector<HandPose> motion = task_motion(camera, scene, part, hand, options, d_W);
+    const std::vector<HandPose> motion = task_motion(rendered, scene, part, hand, options, d_W);
     scene.push_back(part);
     scene.push_back({"hand", &hand, Eigen::Isometry3d::Identity(), 0.85});
     for (const HandPose& pose : motion) {

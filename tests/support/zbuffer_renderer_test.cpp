@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "engine/observation/sensor_simulator.hpp"
 #include "engine/pipeline/model.hpp"
@@ -30,8 +31,8 @@ Camera looking(const Eigen::Vector3d& p_WC, const Eigen::Vector3d& d_W, int widt
   camera.width = width;
   camera.height = height;
   camera.fx = camera.fy = 60;
-  camera.cx = 31.5;
-  camera.cy = 23.5;
+  camera.cx = 0.5 * (width - 1);
+  camera.cy = 0.5 * (height - 1);
   const Eigen::Vector3d z = d_W.normalized(), x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
   camera.X_WC.linear().col(0) = x;
   camera.X_WC.linear().col(1) = z.cross(x);
@@ -120,6 +121,256 @@ TEST(ZBufferRenderer, BrightnessIsLambertianWithAFlickerPerFrame) {
   for (const std::uint8_t p : same.pixels) EXPECT_EQ(p, std::round(lambert));
   const observation::GreyImage brighter = brightness_of(frame, scene, 1.03, 0.0, rng);
   for (const std::uint8_t p : brighter.pixels) EXPECT_EQ(p, std::round(1.03 * lambert));
+}
+
+// A camera at height h above W's origin looking straight down, C's x along W's x (so C's y is W's -y).
+Camera looking_down(double h, int width, int height, double f) {
+  Camera camera = looking({0, 0, h}, {0, 1e-12, -1}, width, height);
+  camera.fx = camera.fy = f;
+  camera.cx = 0.5 * (width - 1);
+  camera.cy = 0.5 * (height - 1);
+  return camera;
+}
+
+// The depth image of `scene` seen by `camera` with `options`, in metres (0: no depth).
+std::vector<double> captured_depth(const Camera& camera, const std::vector<Object>& scene,
+                                   const CaptureOptions& options) {
+  std::mt19937_64 rng(options.seed), artefacts(options.seed + 1);
+  const observation::DepthImage image =
+      depth_of(camera, scene, rasterise(camera, scene), options, rng, artefacts);
+  std::vector<double> z;
+  for (const std::uint16_t p : image.pixels) z.push_back(p * 1e-4);
+  return z;
+}
+
+// A table facing the camera at 0.3 m and at 0.6 m: the sample standard deviation of the depths about
+// the true one (over 19200 pixels, within 1% of sigma) grows by (0.6 / 0.3)^2 = 4 and is noise_at_1m z^2
+// at each.
+TEST(ZBufferRenderer, DepthNoiseGrowsWithTheSquareOfTheDepth) {
+  CaptureOptions options;
+  options.noise_at_1m = 0.005;
+  const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}};
+  double sd[2];
+  const double heights[2] = {0.3, 0.6};
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<double> z = captured_depth(looking_down(heights[k], 160, 120, 100), scene, options);
+    double sum = 0;
+    for (const double d : z) sum += (d - heights[k]) * (d - heights[k]);
+    sd[k] = std::sqrt(sum / static_cast<double>(z.size()));
+    EXPECT_NEAR(sd[k], options.noise_at_1m * heights[k] * heights[k], 0.03 * sd[k]) << heights[k];
+  }
+  EXPECT_NEAR(sd[1] / sd[0], 4.0, 0.12);
+}
+
+// A table seen obliquely (depths 0.3 to 0.5 m): with a depth step of 2 mm every depth is a multiple of
+// it, within a half step of the true one; with a disparity step of 0.25 px (fx 60, baseline 5 cm) every
+// disparity fx b / z is a multiple of 0.25 px (to the 0.1 mm of the image's units).
+TEST(ZBufferRenderer, QuantisedDepthsAreMultiplesOfTheStep) {
+  const Camera camera = looking({0.02, -0.01, 0.3}, {0, std::sin(geometry::radians(35.0)), -1});
+  const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6}};
+  const Frame frame = rasterise(camera, scene);
+  CaptureOptions options;
+  options.depth_step = 0.002;
+  const std::vector<double> stepped = captured_depth(camera, scene, options);
+  std::set<long> levels;
+  for (std::size_t i = 0; i < stepped.size(); ++i) {
+    ASSERT_GT(frame.depth[i], 0);
+    const long units = std::lround(stepped[i] / 1e-4);
+    EXPECT_EQ(units % 20, 0) << i << " " << stepped[i];
+    EXPECT_LE(std::abs(stepped[i] - frame.depth[i]), 0.001 + 1e-9) << i;
+    levels.insert(units);
+  }
+  EXPECT_GT(levels.size(), 20u);
+  options = {};
+  options.projector_baseline = 0.05;
+  options.disparity_step = 0.25;
+  const double fb = camera.fx * options.projector_baseline;
+  const std::vector<double> disparity_stepped = captured_depth(camera, scene, options);
+  for (std::size_t i = 0; i < disparity_stepped.size(); ++i) {
+    ASSERT_GT(disparity_stepped[i], 0) << i;
+    const double steps = fb / disparity_stepped[i] / options.disparity_step;
+    EXPECT_NEAR(steps, std::round(steps), 0.02) << i;
+    const double z = frame.depth[i];
+    EXPECT_LE(std::abs(disparity_stepped[i] - z), 1.05 * z * z / fb * options.disparity_step / 2 + 1e-4) << i;
+  }
+}
+
+// A plane tilted 75 degrees from facing a camera with a 6 degree field of view meets every ray more
+// than 70 degrees from its normal: no depth at all with a grazing dropout of 70 degrees; tilted 65, every
+// ray within 68 degrees: depth everywhere. Without the dropout both have depth everywhere.
+TEST(ZBufferRenderer, AGrazingDropoutRemovesThePlaneTiltedPastItsAngleOnly) {
+  const geometry::TriangleMesh slab = geometry::box_mesh({-0.3, -0.3, -0.01}, {0.3, 0.3, 0});
+  const Camera camera = looking_down(0.5, 64, 48, 600);
+  for (const double tilt : {65.0, 75.0}) {
+    Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();
+    X_WS.linear() = Eigen::AngleAxisd(geometry::radians(tilt), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const std::vector<Object> scene = {{"slab", &slab, X_WS, 0.6}};
+    CaptureOptions options;
+    const std::vector<double> plain = captured_depth(camera, scene, options);
+    EXPECT_EQ(std::count(plain.begin(), plain.end(), 0.0), 0) << tilt;
+    options.grazing_dropout = geometry::radians(70.0);
+    const std::vector<double> z = captured_depth(camera, scene, options);
+    EXPECT_EQ(std::count(z.begin(), z.end(), 0.0), tilt > 70 ? static_cast<long>(z.size()) : 0) << tilt;
+  }
+}
+
+// A box of albedo 0.04 (at most 10 grey levels) on a table of albedo 0.6 (at least 38): with a dark
+// dropout at 20, no pixel of the box has a depth and every pixel of the table has.
+TEST(ZBufferRenderer, ADarkSurfaceHasNoDepth) {
+  const geometry::TriangleMesh box = geometry::box_mesh({-0.05, -0.05, 0}, {0.05, 0.05, 0.05});
+  const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6},
+                                     {"box", &box, Eigen::Isometry3d::Identity(), 0.04}};
+  Camera camera = looking({0.1, -0.2, 0.35}, {-0.1, 0.2, -0.3}, 160, 120);
+  camera.fx = camera.fy = 200;
+  const Frame frame = rasterise(camera, scene);
+  CaptureOptions options;
+  options.dark_dropout = 20;
+  const std::vector<double> z = captured_depth(camera, scene, options);
+  int box_pixels = 0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    ASSERT_GE(frame.object[i], 0) << i;
+    if (frame.object[i] == 1) {
+      ++box_pixels;
+      EXPECT_EQ(z[i], 0) << i;
+    } else {
+      EXPECT_NEAR(z[i], frame.depth[i], 0.6e-4) << i;
+    }
+  }
+  EXPECT_GT(box_pixels, 500);
+}
+
+// A 5 cm box on a table seen from above: with flying pixels at 1 cm, the pixels whose depth changes are
+// within one pixel of a jump of more than 1 cm in the rendered depths, and lie between the nearest and
+// the farthest depth around them; the box's outline has dozens of them.
+TEST(ZBufferRenderer, FlyingPixelsLieBetweenTheTwoDepthsOfAnEdgeBesideIt) {
+  const geometry::TriangleMesh box = geometry::box_mesh({-0.05, -0.05, 0}, {0.05, 0.05, 0.05});
+  const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6},
+                                     {"box", &box, Eigen::Isometry3d::Identity(), 0.7}};
+  const Camera camera = looking_down(0.5, 64, 48, 60);
+  const Frame frame = rasterise(camera, scene);
+  CaptureOptions options;
+  options.flying_pixels = 0.01;
+  const std::vector<double> z = captured_depth(camera, scene, options);
+  int flying = 0;
+  for (int v = 0; v < frame.height; ++v) {
+    for (int u = 0; u < frame.width; ++u) {
+      const double rendered = frame.depth_at(u, v), seen = z[static_cast<std::size_t>(v) * frame.width + u];
+      if (std::abs(seen - rendered) <= 0.6e-4) continue;
+      ++flying;
+      double nearest = rendered, farthest = rendered;
+      for (int dv = -1; dv <= 1; ++dv) {
+        for (int du = -1; du <= 1; ++du) {
+          if (u + du < 0 || v + dv < 0 || u + du >= frame.width || v + dv >= frame.height) continue;
+          nearest = std::min(nearest, frame.depth_at(u + du, v + dv));
+          farthest = std::max(farthest, frame.depth_at(u + du, v + dv));
+        }
+      }
+      EXPECT_GT(farthest - nearest, 0.01) << u << " " << v;
+      EXPECT_GE(seen, nearest - 0.6e-4) << u << " " << v;
+      EXPECT_LE(seen, farthest + 0.6e-4) << u << " " << v;
+    }
+  }
+  EXPECT_GT(flying, 30);
+}
+
+//   camera C and projector P (b along C's x = W's x), height H above the table, looking down
+//      P   C
+//       \  |        the box's top edge (height h) at x = -5 cm casts the projector's shadow on the
+//   ___ _\_|__      table out to where C's own view over the same edge meets it: a strip of width
+//   |box|  \        b h / (H - h) on the table, on the box's -x side (away from the projector), none on
+//   |___|///\___    its +x side.
+// In pixels: fx / H times that (10 and 20 px at b = 4 and 8 cm, H 0.4 m, h 0.1 m, fx 300).
+TEST(ZBufferRenderer, TheProjectorsShadowIsBesideABoxAwayFromTheProjectorAndGrowsWithTheBaseline) {
+  const geometry::TriangleMesh box = geometry::box_mesh({-0.05, -0.05, 0}, {0.05, 0.05, 0.1});
+  const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6},
+                                     {"box", &box, Eigen::Isometry3d::Identity(), 0.7}};
+  const double H = 0.4, h = 0.1, f = 300;
+  const Camera camera = looking_down(H, 320, 240, f);
+  const Frame frame = rasterise(camera, scene);
+  double widths[2];
+  const double baselines[2] = {0.04, 0.08};
+  for (int k = 0; k < 2; ++k) {
+    SCOPED_TRACE(::testing::Message() << "baseline " << baselines[k]);
+    CaptureOptions options;
+    options.projector_baseline = baselines[k];
+    const std::vector<double> z = captured_depth(camera, scene, options);
+    const double expected = f / H * baselines[k] * h / (H - h);
+    double total = 0;
+    for (int v = 110; v <= 130; ++v) {
+      int left = 0, right = 0;
+      for (int u = 0; u < frame.width; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * frame.width + u;
+        if (z[i] > 0) continue;
+        ASSERT_EQ(frame.object[i], 0) << u << " " << v;  // Only the table is in shadow.
+        (u < camera.cx ? left : right) += 1;
+      }
+      EXPECT_NEAR(left, expected, 2.0) << v;
+      EXPECT_EQ(right, 0) << v;
+      total += left;
+    }
+    widths[k] = total / 21;
+  }
+  EXPECT_NEAR(widths[1] / widths[0], 2.0, 0.2);
+}
+
+// Intrinsics 2% off: the manifest keeps the nominal camera, and a small square facing the camera (2 cm,
+// 0.28 m below it, from 4 to 6 cm along W's x and 2 to 4 cm along -y) is seen where the rendered camera
+// (fx, fy, cx, cy each within 2% of the nominal, drawn from the seed) projects it: the pixel centres
+// between its projected corners, whose mean is computed here from the projection alone, more than half
+// a pixel from where the nominal camera puts it.
+TEST(ZBufferRenderer, WrongIntrinsicsMoveAKnownPointsPixelAndTheManifestKeepsTheNominalOnes) {
+  const ScratchFolder scratch("zbuffer-intrinsics");
+  const geometry::TriangleMesh marker = geometry::box_mesh({0.04, -0.04, 0}, {0.06, -0.02, 0.02});
+  const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6},
+                                     {"marker", &marker, Eigen::Isometry3d::Identity(), 0.7}};
+  const Camera nominal = looking_down(0.3, 320, 240, 300);
+  // The mean of the pixel centres inside the square's image, its corners at (0.04, 0.02) and (0.06, 0.04)
+  // in C (C's y is W's -y), 0.28 m deep.
+  const auto centres_mean = [](const Camera& camera) {
+    const double u_a = camera.fx * 0.04 / 0.28 + camera.cx, u_b = camera.fx * 0.06 / 0.28 + camera.cx;
+    const double v_a = camera.fy * 0.02 / 0.28 + camera.cy, v_b = camera.fy * 0.04 / 0.28 + camera.cy;
+    return Eigen::Vector2d(0.5 * (std::ceil(u_a) + std::floor(u_b)),
+                           0.5 * (std::ceil(v_a) + std::floor(v_b)));
+  };
+  std::ofstream(scratch.path() / "world.yaml") << "world: empty\nobjects: []\n";
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    CaptureOptions options;
+    options.seed = seed;
+    options.intrinsics_error = 0.02;
+    const Camera rendered = rendered_camera(nominal, options);
+    const std::pair<double, double> intrinsics[] = {{rendered.fx, nominal.fx},
+                                                    {rendered.fy, nominal.fy},
+                                                    {rendered.cx, nominal.cx},
+                                                    {rendered.cy, nominal.cy}};
+    for (const auto& [real, told] : intrinsics) {
+      EXPECT_LE(std::abs(real / told - 1), 0.02);
+      EXPECT_NE(real, told);
+    }
+    const fs::path folder = scratch.path() / ("capture-" + std::to_string(seed));
+    write_capture(folder, "marker", nominal, {scene}, options, scratch.path() / "world.yaml",
+                  scratch.path() / "world.yaml");
+    const observation::Capture capture = observation::load_capture(folder / "capture.yaml");
+    EXPECT_EQ(capture.camera.fx, nominal.fx);
+    EXPECT_EQ(capture.camera.fy, nominal.fy);
+    EXPECT_EQ(capture.camera.cx, nominal.cx);
+    EXPECT_EQ(capture.camera.cy, nominal.cy);
+    // The mean pixel of the square (depth 0.28 m) in the range image.
+    const observation::DepthImage depth = observation::load_depth_frame(capture, 0);
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int count = 0;
+    for (int v = 0; v < depth.height; ++v) {
+      for (int u = 0; u < depth.width; ++u) {
+        if (std::abs(depth.at(u, v) * 1e-4 - 0.28) > 2e-4) continue;
+        sum += Eigen::Vector2d(u, v);
+        ++count;
+      }
+    }
+    ASSERT_GT(count, 300);
+    const Eigen::Vector2d seen = sum / count;
+    EXPECT_LT((seen - centres_mean(rendered)).norm(), 0.05) << seen.transpose();
+    EXPECT_GT((centres_mean(rendered) - centres_mean(nominal)).norm(), 0.5);
+  }
 }
 
 // The box-on-table demonstration: the paper's castle1 put on the empty table.
