@@ -4,11 +4,17 @@
 // whether the relation of the part with the rest (geometry contacts then classify) is the true one, and
 // the pose error of the part (mm, degrees) before and after Part II's correction: FITTED is what
 // `apo observe --no-correction` wrote, OBSERVED what `apo observe` wrote (corrected from the contacts).
+// The pose error is the part's origin's (position_mm_*, angle_deg_*), which counts a symmetric part seen in
+// an equivalent pose (a stick flipped end for end) as off by its full offset, and the point sets'
+// (points_mm_*): the symmetric Hausdorff distance between the vertices of the part's mesh at the observed and
+// at the true pose, which is 0 for an equivalent pose.
 //
 //   observed_world_errors KB_DIR TRUE_DEMONSTRATION FITTED_DEMONSTRATION OBSERVED_DEMONSTRATION
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "engine/demons/parameters.hpp"
 #include "engine/frames/knowledge_base.hpp"
@@ -39,6 +45,24 @@ geo::ContactReport contacts(const apo::world::World& world, int m, const geo::Co
   }
   const auto& object = world.objects[static_cast<std::size_t>(m)];
   return geo::find_contacts({object.polyhedron.get(), object.X_WB}, environment, tolerances);
+}
+
+// The symmetric Hausdorff distance between the vertex sets of `mesh` at X_WA and at X_WB: the largest
+// distance from a vertex at one pose to the nearest vertex at the other, either way.
+double vertex_hausdorff(const geo::TriangleMesh& mesh, const Eigen::Isometry3d& X_WA,
+                        const Eigen::Isometry3d& X_WB) {
+  std::vector<Eigen::Vector3d> a, b;
+  for (const Eigen::Vector3d& p_M : mesh.vertices_B) a.push_back(X_WA * p_M), b.push_back(X_WB * p_M);
+  const auto one_way = [](const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to) {
+    double worst = 0;
+    for (const Eigen::Vector3d& p : from) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& q : to) nearest = std::min(nearest, (p - q).norm());
+      worst = std::max(worst, nearest);
+    }
+    return worst;
+  };
+  return std::max(one_way(a, b), one_way(b, a));
 }
 
 std::string relation_of(const geo::ContactReport& report) {
@@ -92,16 +116,20 @@ int main(int argc, char** argv) {
         const double mm = (X_WB.translation() - part.X_WB.translation()).norm() * 1000.0;
         const double degrees =
             geo::degrees(Eigen::AngleAxisd(X_WB.linear().transpose() * part.X_WB.linear()).angle());
-        return std::pair{mm, degrees};
+        const double points = vertex_hausdorff(part.polyhedron->mesh, X_WB, part.X_WB) * 1000.0;
+        return std::tuple{mm, degrees, points};
       };
-      const auto [mm_after, degrees_after] = error(post.objects[static_cast<std::size_t>(o)].X_WB);
+      const auto [mm_after, degrees_after, points_after] =
+          error(post.objects[static_cast<std::size_t>(o)].X_WB);
       line["position_mm_after"] = mm_after;
       line["angle_deg_after"] = degrees_after;
+      line["points_mm_after"] = points_after;
       if (k + 1 < fitted.observations.size()) {
         if (const auto* fit = fitted.observations[k + 1].find(part.name)) {
-          const auto [mm_before, degrees_before] = error(fit->X_WB);
+          const auto [mm_before, degrees_before, points_before] = error(fit->X_WB);
           line["position_mm_before"] = mm_before;
           line["angle_deg_before"] = degrees_before;
+          line["points_mm_before"] = points_before;
         }
       }
       std::cout << line.dump() << "\n";

@@ -39,6 +39,10 @@ print(len(re.search(r'observations:\s*\[([^]]*)\]', t).group(1).split(','))-1)" 
 # of right model and right relation (per task), of replay (per run, on the true demonstration), of tasks
 # right end to end (right model and relation, pose within 2 mm after the correction, its run replayed),
 # of tasks refused with a sentence, and the worst pose errors before and after Part II's correction.
+# "Within 2 mm" is as point sets (the issue's measure): points_mm_after, the symmetric Hausdorff distance
+# between the part's mesh vertices at the observed and at the true pose, when the row has it (else the
+# origin's position_mm_after, which counts a stick flipped end for end as 80 mm off); with
+# SWEEP_END_TO_END the row ends with the worst points_mm_before and points_mm_after.
 # With SWEEP_MISSES set, then prints each task not right end to end with what was seen. The runs of the
 # examples named in SWEEP_UNPLANNABLE (whose true demonstration does not plan) count for no replay.
 print_row() {
@@ -53,9 +57,11 @@ def rate(key):
 unplannable = set(os.environ.get("SWEEP_UNPLANNABLE", "").split())
 runs = {(r["example"], r["seed"]): r["replayed"] for r in rows if r["example"] not in unplannable}
 replay = sum(runs.values()) / len(runs) if runs else 0.0
+def pose_mm(r):
+    return r.get("points_mm_after", r.get("position_mm_after", 99))
 def right(r):
     return (r.get("right_model") and r.get("right_relation")
-            and (r["replayed"] or r["example"] in unplannable) and r.get("position_mm_after", 99) <= 2.0)
+            and (r["replayed"] or r["example"] in unplannable) and pose_mm(r) <= 2.0)
 def worst(key):
     values = [r[key] for r in rows if key in r]
     return "%.2f" % max(values) if values else "-"
@@ -66,14 +72,17 @@ if os.environ.get("SWEEP_END_TO_END"):
                 "%7d" % sum(1 for r in rows if "refused" in r)]
 columns += ["%10s" % worst(k) for k in ("position_mm_before", "angle_deg_before", "position_mm_after",
                                           "angle_deg_after")]
+if os.environ.get("SWEEP_END_TO_END"):
+    columns += ["%10s" % worst(k) for k in ("points_mm_before", "points_mm_after")]
 print(" ".join(columns))
 if os.environ.get("SWEEP_MISSES"):
     for r in rows:
         if right(r):
             continue
-        what = r.get("refused") or "observed %s, model %s, relation %s, %s mm, replay %s" % (
+        what = r.get("refused") or "observed %s, model %s, relation %s, %s mm (points %s mm), replay %s" % (
             r.get("object", "?"), r.get("right_model"), r.get("right_relation"),
-            "%.2f" % r["position_mm_after"] if "position_mm_after" in r else "-", r["replayed"])
+            "%.2f" % r["position_mm_after"] if "position_mm_after" in r else "-",
+            "%.2f" % r["points_mm_after"] if "points_mm_after" in r else "-", r["replayed"])
         print("    miss: %s seed %s task %s: %s" % (r["example"], r["seed"], r.get("task"), what))
 PY
 }
