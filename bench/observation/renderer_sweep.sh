@@ -13,9 +13,17 @@
 #             --dark-dropout 10 --flying-pixels 20 --projector-baseline 40 --intrinsics-error 0.2 and
 #             0.5 mm noise;
 #   zbuffer   zbuffer_capture, the camera 0.2 m out and 0.24 m up at direction (seed - 1) mod 8, the hand
-#             from above; artefacts on: 0.5 mm noise and 1% dropouts (the setting);
+#             from above; artefacts on (the renderer's own, flags named as sense's): 0.5 mm noise, 1%
+#             dropouts (the setting) and --noise-at-1m 3 --disparity-step 0.05
+#             --projector-baseline 40 --grazing-dropout 80 --dark-dropout 10 --flying-pixels 20
+#             --intrinsics-error 0.2 (the sense row's, plus a disparity step of 1/20 px: about 0.5 mm
+#             at 0.33 m for a 320-pixel image, fx 277, and a 40 mm baseline);
 #   side      zbuffer_capture --side --hand side: the camera low on one side (0.3 m out, 0.12 m up) at
-#             direction (seed - 1) mod 8, the hand an arm entering from the image's side.
+#             direction (seed - 1) mod 8, the hand an arm entering from the image's side; artefacts on
+#             as zbuffer's.
+# The pose error "within 2 mm" of right end to end is as point sets (sweep_rows.sh): the columns
+# pts_before and pts_after are the worst symmetric Hausdorff distances (mm) between the part's mesh
+# vertices at the observed and the true pose, before and after Part II's correction.
 # Scenes (default: all): box-on-table (the paper's castle put on the table), corner, stepped-holes (pegs
 # into through holes), bar-on-channel (a stick lying on a channel's floor against a wall; its true
 # demonstration does not plan, no finger fits beside it, so no replay is expected of it), and the
@@ -84,8 +92,8 @@ for scene in $scenes; do
   fi
 done
 export SWEEP_END_TO_END=1 SWEEP_UNPLANNABLE="$unplannable"
-printf '%-8s %-8s %6s %8s %8s %8s %8s %7s %10s %10s %10s %10s\n' renderer noise_mm tasks model relation \
-  replay right refused mm_before deg_before mm_after deg_after
+printf '%-8s %-8s %6s %8s %8s %8s %8s %7s %10s %10s %10s %10s %10s %10s\n' renderer noise_mm tasks model \
+  relation replay right refused mm_before deg_before mm_after deg_after pts_before pts_after
 misses="$work/misses.txt"
 : > "$misses"
 for renderer in $renderers; do
@@ -118,9 +126,13 @@ for renderer in $renderers; do
             ;;
           zbuffer | side)
             dropout=0
-            if [ "$noise" = art ]; then mm=0.5 dropout=0.01; fi
             set --
-            if [ "$renderer" = side ]; then set -- --side --hand side; fi
+            if [ "$noise" = art ]; then
+              mm=0.5 dropout=0.01
+              set -- --noise-at-1m 3 --disparity-step 0.05 --projector-baseline 40 --grazing-dropout 80 \
+                --dark-dropout 10 --flying-pixels 20 --intrinsics-error 0.2
+            fi
+            if [ "$renderer" = side ]; then set -- "$@" --side --hand side; fi
             "$zbuffer" "$demonstration" "$run/capture" --direction "$direction" --seed "$seed" \
               --noise-mm "$mm" --dropout "$dropout" --width "$width" --height "$height" "$@" > "$run/camera.txt"
             ;;
@@ -141,6 +153,7 @@ for renderer in $renderers; do
   done
 done
 echo "(model, relation: per task; replay: per run on the true demonstration; right: per task, right model"
-echo " and relation, within 2 mm after the correction, its run replayed; refused: tasks of runs refused"
-echo " with a sentence; errors: worst over the tasks, in mm and degrees)"
+echo " and relation, within 2 mm as point sets after the correction, its run replayed; refused: tasks of"
+echo " runs refused with a sentence; errors: worst over the tasks, in mm and degrees, of the part's origin;"
+echo " pts: of its mesh's vertices as point sets)"
 if [ -s "$misses" ]; then echo "misses:"; cat "$misses"; fi

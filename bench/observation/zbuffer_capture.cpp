@@ -5,7 +5,9 @@
 // A task that moves a part already on the table is refused (exit 2): the renderer has no such hand.
 //
 //   zbuffer_capture DEMONSTRATION OUT_DIR [--direction N|best] [--seed S] [--noise-mm X] [--dropout F]
-//                   [--side] [--hand top|side] [--width W] [--height H] [--kb DIR]
+//                   [--side] [--hand top|side] [--width W] [--height H] [--kb DIR] [ARTEFACTS]
+//   ARTEFACTS: [--noise-at-1m MM] [--depth-step MM] [--projector-baseline MM] [--disparity-step PX]
+//              [--grazing-dropout DEG] [--dark-dropout LEVEL] [--flying-pixels MM] [--intrinsics-error PCT]
 //
 // The camera looks at the centre of the placed parts from direction N of eight around it (45 degrees
 // apart about W's z, 0 from +x; `best`: the direction whose worst-seen part shows most of itself in the
@@ -13,14 +15,24 @@
 // side, where walls can hide the part; both scaled up with the spread of the placed parts so that all
 // are in view. --hand side: the part is carried in from the image's side by an arm lying on it (its
 // side, right or left, from the seed's parity), which can hide it partly. --noise-mm is a Gaussian
-// depth noise, --dropout the fraction of depth pixels with no return. Prints the camera's direction and,
-// per task, the part and the percentage of its projected pixels that the world after the task shows.
+// depth noise, --dropout the fraction of depth pixels with no return. The artefacts, named as `apo
+// sense`'s (docs/capture.md) but the z-buffer renderer's own (CaptureOptions), each off unless given:
+// --noise-at-1m a Gaussian noise of MM * z^2 (z in metres) besides --noise-mm; --depth-step depths
+// rounded to multiples of MM; --disparity-step the disparity fx b / z rounded to multiples of PX (needs
+// --projector-baseline, not with --depth-step); --projector-baseline a projector MM along the camera's x,
+// no depth where it cannot see; --grazing-dropout no depth where the ray meets a face more than DEG (0 to
+// 90) from its normal; --dark-dropout no depth where the noise-free grey level is below LEVEL (0 to 255);
+// --flying-pixels a pixel beside a depth jump of more than MM mixes the two depths; --intrinsics-error
+// fx, fy, cx, cy rendered each off by up to PCT percent (from the seed), the manifest keeping the nominal
+// ones. Prints the camera's direction and, per task, the part and the percentage of its projected pixels
+// that the world after the task shows.
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "engine/core/input_error.hpp"
+#include "engine/geometry/angle.hpp"
 #include "engine/pipeline/model.hpp"
 #include "engine/planning/demonstration.hpp"
 #include "tests/support/zbuffer_renderer_scenes.hpp"
@@ -39,9 +51,12 @@ struct Arguments {
 };
 
 [[noreturn]] void usage(const std::string& why) {
-  std::cerr << "zbuffer_capture: " << why
-            << "\nusage: zbuffer_capture DEMONSTRATION OUT_DIR [--direction N|best] [--seed S] [--noise-mm X]"
-               " [--dropout F] [--side] [--hand top|side] [--width W] [--height H] [--kb DIR]\n";
+  std::cerr
+      << "zbuffer_capture: " << why
+      << "\nusage: zbuffer_capture DEMONSTRATION OUT_DIR [--direction N|best] [--seed S] [--noise-mm X]"
+         " [--dropout F] [--side] [--hand top|side] [--width W] [--height H] [--kb DIR]"
+         " [--noise-at-1m MM] [--depth-step MM] [--projector-baseline MM] [--disparity-step PX]"
+         " [--grazing-dropout DEG] [--dark-dropout LEVEL] [--flying-pixels MM] [--intrinsics-error PCT]\n";
   std::exit(2);
 }
 
@@ -78,6 +93,26 @@ Arguments parse(int argc, char** argv) {
     } else if (flag == "--dropout") {
       a.capture.dropout = number(flag, value());
       if (a.capture.dropout >= 1) usage("--dropout needs a fraction below 1");
+    } else if (flag == "--noise-at-1m") {
+      a.capture.noise_at_1m = 1e-3 * number(flag, value());
+    } else if (flag == "--depth-step") {
+      a.capture.depth_step = 1e-3 * number(flag, value());
+    } else if (flag == "--disparity-step") {
+      a.capture.disparity_step = number(flag, value());
+    } else if (flag == "--projector-baseline") {
+      a.capture.projector_baseline = 1e-3 * number(flag, value());
+    } else if (flag == "--grazing-dropout") {
+      const double degrees = number(flag, value());
+      if (degrees > 90) usage("--grazing-dropout needs 0 to 90 degrees");
+      a.capture.grazing_dropout = apo::geometry::radians(degrees);
+    } else if (flag == "--dark-dropout") {
+      a.capture.dark_dropout = number(flag, value());
+      if (a.capture.dark_dropout > 255) usage("--dark-dropout needs a grey level 0 to 255");
+    } else if (flag == "--flying-pixels") {
+      a.capture.flying_pixels = 1e-3 * number(flag, value());
+    } else if (flag == "--intrinsics-error") {
+      a.capture.intrinsics_error = 1e-2 * number(flag, value());
+      if (a.capture.intrinsics_error >= 1) usage("--intrinsics-error needs a percentage below 100");
     } else if (flag == "--side") {
       a.side = true;
     } else if (flag == "--hand") {
@@ -102,6 +137,10 @@ Arguments parse(int argc, char** argv) {
   }
   if (positional != 2) usage("one demonstration and one output folder");
   if (a.width < 16 || a.height < 12) usage("the image needs at least 16 x 12 pixels");
+  if (a.capture.disparity_step > 0 && a.capture.projector_baseline <= 0)
+    usage("--disparity-step needs --projector-baseline");
+  if (a.capture.disparity_step > 0 && a.capture.depth_step > 0)
+    usage("--disparity-step and --depth-step are two quantisations: give one");
   a.capture.hand_from_right = a.capture.seed % 2 == 1;
   return a;
 }
