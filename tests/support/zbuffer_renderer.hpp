@@ -269,9 +269,10 @@ inline std::vector<bool> projector_shadow(const Camera& camera, const std::vecto
 
 /// The depth image of a frame (rendered by `camera` from `scene`) in units of 0.1 mm: the options'
 /// artefacts, then the Gaussian noise and the dropouts. In this order: no depth in the projector's
-/// shadow, at grazing angles and on dark surfaces; flying pixels, each pixel beside a jump (among its 8
-/// neighbours with a depth, the one that differs most, by more than flying_pixels) taking
-/// (1 - w) z + w z_n, w uniform in [0, 1); the noises; the quantisation; the dropouts. `rng` draws the
+/// shadow, at grazing angles and on dark surfaces; flying pixels, each pixel beside a jump (among its 4
+/// neighbours along the rows and columns with a depth, the one that differs most, by more than
+/// flying_pixels; as `apo sense --flying-pixels` means it for a user) taking (1 - w) z + w z_n, w
+/// uniform in [0, 1); the noises; the quantisation; the dropouts. `rng` draws the
 /// Gaussian noise and the dropouts, `artefacts` the rest.
 inline observation::DepthImage depth_of(const Camera& camera, const std::vector<Object>& scene,
                                         const Frame& frame, const CaptureOptions& options,
@@ -304,12 +305,10 @@ inline observation::DepthImage depth_of(const Camera& camera, const std::vector<
         const double here = frame.depth_at(u, v);
         if (here <= 0) continue;
         double jump = 0;
-        for (int dv = -1; dv <= 1; ++dv) {
-          for (int du = -1; du <= 1; ++du) {
-            if (u + du < 0 || v + dv < 0 || u + du >= frame.width || v + dv >= frame.height) continue;
-            const double there = frame.depth_at(u + du, v + dv);
-            if (there > 0 && std::abs(there - here) > std::abs(jump)) jump = there - here;
-          }
+        for (const auto& [du, dv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          if (u + du < 0 || v + dv < 0 || u + du >= frame.width || v + dv >= frame.height) continue;
+          const double there = frame.depth_at(u + du, v + dv);
+          if (there > 0 && std::abs(there - here) > std::abs(jump)) jump = there - here;
         }
         if (std::abs(jump) > options.flying_pixels)
           z[static_cast<std::size_t>(v) * frame.width + u] = here + mix(artefacts) * jump;

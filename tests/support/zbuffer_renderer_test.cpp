@@ -240,8 +240,8 @@ TEST(ZBufferRenderer, ADarkSurfaceHasNoDepth) {
 }
 
 // A 5 cm box on a table seen from above: with flying pixels at 1 cm, the pixels whose depth changes are
-// within one pixel of a jump of more than 1 cm in the rendered depths, and lie between the nearest and
-// the farthest depth around them; the box's outline has dozens of them.
+// beside a jump of more than 1 cm in the rendered depths (to a pixel of the same row or column), and lie
+// between the nearest and the farthest depth of those pixels; the box's outline has dozens of them.
 TEST(ZBufferRenderer, FlyingPixelsLieBetweenTheTwoDepthsOfAnEdgeBesideIt) {
   const geometry::TriangleMesh box = geometry::box_mesh({-0.05, -0.05, 0}, {0.05, 0.05, 0.05});
   const std::vector<Object> scene = {{"table", &kTable, Eigen::Isometry3d::Identity(), 0.6},
@@ -258,12 +258,10 @@ TEST(ZBufferRenderer, FlyingPixelsLieBetweenTheTwoDepthsOfAnEdgeBesideIt) {
       if (std::abs(seen - rendered) <= 0.6e-4) continue;
       ++flying;
       double nearest = rendered, farthest = rendered;
-      for (int dv = -1; dv <= 1; ++dv) {
-        for (int du = -1; du <= 1; ++du) {
-          if (u + du < 0 || v + dv < 0 || u + du >= frame.width || v + dv >= frame.height) continue;
-          nearest = std::min(nearest, frame.depth_at(u + du, v + dv));
-          farthest = std::max(farthest, frame.depth_at(u + du, v + dv));
-        }
+      for (const auto& [du, dv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        if (u + du < 0 || v + dv < 0 || u + du >= frame.width || v + dv >= frame.height) continue;
+        nearest = std::min(nearest, frame.depth_at(u + du, v + dv));
+        farthest = std::max(farthest, frame.depth_at(u + du, v + dv));
       }
       EXPECT_GT(farthest - nearest, 0.01) << u << " " << v;
       EXPECT_GE(seen, nearest - 0.6e-4) << u << " " << v;
