@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <span>
 
+#include "engine/core/number_text.hpp"
 #include "engine/demons/task_environment.hpp"
 #include "engine/geometry/angle.hpp"
 #include "engine/geometry/penetration.hpp"
@@ -294,6 +296,13 @@ std::string physical_account(const ObservedTask& task) {
   return account;
 }
 
+// The support of the sensor's noise: contacts within its tolerances.
+SupportOptions noise_support(const CaptureObserverOptions& options) {
+  SupportOptions support;
+  support.contact = noise_tolerances(options);
+  return support;
+}
+
 // A part cannot be inside the environment: pose estimates that penetrate it deeper than they may be
 // off (a stick lying across the hole it stands in) are not refined. After the hand has left, it rests:
 // of the fits within the noise of the best, one supported by the scene is preferred.
@@ -310,8 +319,7 @@ ObserverOptions task_options_in(const std::vector<geometry::PlacedPolyhedron>& s
     });
   };
   if (options.prefer_supported) {
-    SupportOptions support_options;
-    support_options.contact = noise_tolerances(options);
+    const SupportOptions support_options = noise_support(options);
     task_options.identification.fit.supported = [scene, names, support_options](const ModelSurface& model,
                                                                                 const Eigen::Isometry3d& X_WB,
                                                                                 std::string* phrase) {
@@ -321,6 +329,29 @@ ObserverOptions task_options_in(const std::vector<geometry::PlacedPolyhedron>& s
     };
   }
   return task_options;
+}
+
+// A part cannot be inside the environment. A fit that penetrates it deeper than an estimate may be off
+// (when every estimate the fit kept did: a stick seen by one square of its side, fitted lying across
+// the hole it stands in) says nothing sure of where the part is: the task is refused, and its summary
+// says what the fit penetrates.
+void refuse_if_inside(TaskObservation& observation, std::span<const ModelSurface> candidates,
+                      const std::vector<geometry::PlacedPolyhedron>& environment,
+                      const std::vector<std::string>& names, const ObserverOptions& task_options,
+                      const CaptureObserverOptions& options) {
+  const PoseFitOptions& fit = task_options.identification.fit;
+  const ModelSurface& model = candidates[static_cast<std::size_t>(observation.model)];
+  if (!fit.admissible || fit.admissible(model, observation.X_WB, fit.admissible_depth_m)) return;
+  const Support support =
+      assess_support(model.polyhedron(), observation.X_WB, environment, noise_support(options));
+  observation.status = TaskObservation::Status::kUnidentified;
+  // observe_task's account, "identified <model>: ...", becomes that of no fit.
+  const std::string identified = "identified " + model.name() + ": ";
+  if (observation.summary.starts_with(identified)) observation.summary.erase(0, identified.size());
+  observation.summary =
+      "no candidate model fits the new points outside the environment: " + observation.summary + "; " +
+      model.name() + ": the best fit " + support.phrase(names) + ", deeper than an estimate may be off (" +
+      core::millimetres(fit.admissible_depth_m) + ")";
 }
 
 // The environment carries over; the part joins it under its warehouse name.
@@ -359,8 +390,11 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
     const world::PlacedEnvironment placed = world::placed_environment(result.worlds.back(), "");
     const std::vector<geometry::PlacedPolyhedron>& environment = placed.placed;
     ObservedTask task;
-    task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates,
-                                    task_options_in(environment, placed.names, options));
+    const ObserverOptions task_options = task_options_in(environment, placed.names, options);
+    task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates, task_options);
+    if (task.observation.status == TaskObservation::Status::kObserved) {
+      refuse_if_inside(task.observation, candidates, environment, placed.names, task_options, options);
+    }
     if (task.observation.status != TaskObservation::Status::kObserved) {
       result.status = task.observation.status;
       result.failed_task = static_cast<int>(k);

@@ -584,6 +584,21 @@ TEST(ZBufferRenderer, ApoObservePlacesSticksSeenFromTheSideByTheirSilhouette) {
   }
 }
 
+// Seen low from direction 4, the second stick shows one 20 x 20 mm square of its side above the walls of
+// its hole: every estimate the fit keeps lies across the hole, 7 mm inside its walls. No world is
+// written with the stick inside them: the task is refused (exit 1) saying what the fit penetrates.
+TEST(ZBufferRenderer, ApoObserveRefusesAFitInsideTheEnvironment) {
+  const ScratchFolder scratch("zbuffer-inside");
+  const fs::path manifest = example_capture(scratch, "stepped-holes", 4, true, 5);
+  const auto r = run_apo({"observe", manifest.string(), "--out", (scratch.path() / "o").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_NE(r.out.find("task 2 (frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no candidate model fits the new points outside the environment"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("stick2: the best fit penetrates hole2"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(scratch.path() / "o" / "demonstration.yaml"));
+}
+
 // The cube put between the plates, seen low from direction 3 (the plates hide it wholly): refused (exit
 // 1) with a sentence that says how much of it was seen, against what the smallest part left would show.
 TEST(ZBufferRenderer, ApoObserveRefusesAHiddenPartSayingHowMuchOfItWasSeen) {
