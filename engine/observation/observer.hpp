@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/observation/flying_pixels.hpp"
 #include "engine/observation/model_identification.hpp"
 #include "engine/observation/plane_segmentation.hpp"
 #include "engine/observation/point_cloud.hpp"
@@ -26,6 +27,9 @@ struct ObserverOptions {
   int max_points = 1000;  ///< Planes and fits use an even subsample of at most this many points.
   /// Keep the fits inside the silhouette of the new points (silhouette.hpp).
   bool use_silhouette = true;
+  /// New pixels that lie in the gap of a depth edge, farther than this (or six noise deviations) from
+  /// the surfaces on both sides, are flying pixels and left out (flying_pixels.hpp). Metres.
+  double flying_pixel_gap_m = 0.003;
 };
 
 /// What one task did to the scene, as the range images show it.
