@@ -21,6 +21,8 @@
 #   side      zbuffer_capture --side --hand side: the camera low on one side (0.3 m out, 0.12 m up) at
 #             direction (seed - 1) mod 8, the hand an arm entering from the image's side; artefacts on
 #             as zbuffer's.
+# With the artefacts on, `apo observe` is told the noise at the working distance: sqrt(0.5^2 + (3 d^2)^2)
+# mm, d the camera's distance from the world's origin (metres), where the scenes are centred.
 # The pose error "within 2 mm" of right end to end is as point sets (sweep_rows.sh): the columns
 # pts_before and pts_after are the worst symmetric Hausdorff distances (mm) between the part's mesh
 # vertices at the observed and the true pose, before and after Part II's correction.
@@ -137,6 +139,13 @@ for renderer in $renderers; do
               --noise-mm "$mm" --dropout "$dropout" --width "$width" --height "$height" "$@" > "$run/camera.txt"
             ;;
         esac
+        # With the artefacts on, the noise grows with the depth: the observer is told the sensor's noise at
+        # the working distance, the camera's from the world's origin (where the scenes are centred).
+        if [ "$noise" = art ]; then
+          mm=$(python3 -c "import math,re,sys; t=open(sys.argv[1]).read(); \
+p=[float(x) for x in re.search(r'position: \[([^]]*)\]', t).group(1).split(',')]; \
+d=math.sqrt(sum(x*x for x in p)); print('%.2f' % math.hypot(0.5, 3*d*d))" "$run/capture/capture.yaml")
+        fi
         observe_run "$run" "$run/capture/capture.yaml" "$demonstration" "$scene" "$seed" "$mm" "$rows"
         if [ -n "$keep" ] && [ "$replayed" = false ]; then
           mkdir -p "$keep"
