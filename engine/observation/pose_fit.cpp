@@ -127,23 +127,50 @@ double silhouette_cost(const ModelSurface& model, const Eigen::Isometry3d& X_BW,
   return facing > 0 ? total / facing : 0.0;
 }
 
-// Mean robust (Cauchy) cost of the points at pose X_BW, plus the silhouette's. Stops early, returning
-// a value above `bound`, once the cost is sure to exceed it.
+// The robust (Cauchy) cost of a distance d at scale `scale`.
+double robust_cost(double d, double scale) { return std::log1p((d / scale) * (d / scale)); }
+
+// Mean robust (Cauchy) cost of the points at pose X_BW plus `base` (the silhouette's cost at X_BW).
+// With a finite `bound`, stops early, returning infinity, once the cost is sure to exceed it: the
+// points not yet looked up cost at least what their distance to the box around the model's samples
+// says (ModelSurface::distance_floor), so a pose far off is refused before any nearest-sample lookup.
+double mean_cost_with_base(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                           const std::vector<int>& used, const Eigen::Isometry3d& X_BW,
+                           const CameraView& view, double scale, double base, double bound) {
+  if (used.empty()) return std::numeric_limits<double>::infinity();
+  const double n = static_cast<double>(used.size());
+  const Eigen::Vector3d c_B = X_BW * view.p_WC;
+  double total = 0.0;
+  if (!(bound < std::numeric_limits<double>::infinity())) {
+    for (int i : used) total += robust_cost(point_distance(model, X_BW * points_W[i], c_B, scale), scale);
+    return base + total / n;
+  }
+  const double limit = (bound - base) * n;
+  std::vector<Eigen::Vector3d> p_B(used.size());
+  std::vector<double> floor(used.size());
+  double rest = 0.0;  // The floors of the points not yet looked up.
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    p_B[k] = X_BW * points_W[used[k]];
+    floor[k] = robust_cost(model.distance_floor(p_B[k]), scale);
+    rest += floor[k];
+  }
+  // The floors' sum, rounded, may lie a little above the true sum: they bound with a margin.
+  constexpr double kFloorMargin = 1.0 - 1e-9;
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    if (total + kFloorMargin * rest > limit) return std::numeric_limits<double>::infinity();
+    total += robust_cost(point_distance(model, p_B[k], c_B, scale), scale);
+    rest -= floor[k];
+  }
+  return base + total / n;
+}
+
+// Mean robust (Cauchy) cost of the points at pose X_BW, plus the silhouette's (mean_cost_with_base).
 double mean_cost(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                  const std::vector<int>& used, const Eigen::Isometry3d& X_BW, const CameraView& view,
                  double scale, double bound = std::numeric_limits<double>::infinity()) {
   if (used.empty()) return std::numeric_limits<double>::infinity();
-  const double n = static_cast<double>(used.size());
-  const double base = silhouette_cost(model, X_BW, view, scale);
-  const double limit = (bound - base) * n;
-  const Eigen::Vector3d c_B = X_BW * view.p_WC;
-  double total = 0.0;
-  for (int i : used) {
-    const double d = point_distance(model, X_BW * points_W[i], c_B, scale) / scale;
-    total += std::log1p(d * d);
-    if (total > limit) return base + total / n;
-  }
-  return base + total / n;
+  return mean_cost_with_base(model, points_W, used, X_BW, view, scale,
+                             silhouette_cost(model, X_BW, view, scale), bound);
 }
 
 // The silhouette's pulls, added to the ICP's normal equations (H, g): each sample the camera saw through
@@ -170,6 +197,9 @@ void add_silhouette_pulls(const ModelSurface& model, const Eigen::Isometry3d& X_
   }
 }
 
+// From how many points the ICP starts on every third (coarse to fine).
+constexpr std::size_t kSparseFrom = 150;
+
 // Point-to-plane ICP on the `used` points, from X_BW; returns the refined X_BW.
 Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                       const std::vector<int>& used, Eigen::Isometry3d X_BW, const CameraView& view,
@@ -178,6 +208,16 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
   const double huber = robust_scale(noise);
   const double far = std::max(0.5 * model.radius(), 0.01);
   const double near = std::max({5.0 * noise, 0.003, 2.0 * model.sample_spacing()});
+  // Coarse to fine: while the gate closes, the pose is still far from where the points put it, and every
+  // third point places it as well; all of them place it once the gate has closed.
+  std::vector<int> sparse;
+  if (used.size() >= kSparseFrom) {
+    for (std::size_t k = 0; k < used.size(); k += 3) sparse.push_back(used[k]);
+  }
+  // Once the gate has closed, a step that moves no point of the model by more than a hundredth of the
+  // noise has settled the pose: the next would move it less still.
+  const double settled = 0.01 * std::max(noise, 0.0005);
+  const double reach = model.centroid_B().norm() + model.radius();
   for (int iteration = 0; iteration < iterations; ++iteration) {
     // Pairs farther than the gate are ignored; the gate closes from far to near.
     const double fraction = iterations > 1 ? std::min(1.0, iteration / (0.6 * iterations)) : 1.0;
@@ -187,7 +227,7 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
     Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
     int pairs = 0;
     // Linearised point-to-plane residuals, Huber-weighted.
-    for (int i : used) {
+    for (int i : fraction < 1.0 && !sparse.empty() ? sparse : used) {
       const Eigen::Vector3d p_B = X_BW * points_W[i];
       double distance_sq = 0.0;
       const int s = front_nearest(model, p_B, c_B, &distance_sq);
@@ -220,6 +260,7 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
     if (!x.allFinite()) break;
     X_BW = twist_motion(x.head<3>(), x.tail<3>()) * X_BW;
     if (x.head<3>().norm() < 1e-6 && x.tail<3>().norm() < 1e-7) break;
+    if (fraction >= 1.0 && x.head<3>().norm() * reach + x.tail<3>().norm() < settled) break;
   }
   return X_BW;
 }
@@ -294,6 +335,8 @@ struct ModelSurface::Data {
   double spacing = 0.0;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double radius = 0.0;
+  // The box around the samples, for ModelSurface::distance_floor.
+  Eigen::Vector3d box_lo = Eigen::Vector3d::Zero(), box_hi = Eigen::Vector3d::Zero();
   PointsAdaptor adaptor;
   std::unique_ptr<KdTree> tree;
 };
@@ -470,8 +513,13 @@ ModelSurface::ModelSurface(std::string name, std::shared_ptr<const geometry::Pol
   nearest_boundary_edges(*polyhedron, data->samples, face_of_sample, sample_spacing_m, data->edge_out,
                          data->edge_depth);
   data->polyhedron = std::move(polyhedron);
+  data->box_lo = data->box_hi = data->samples.front();
+  for (const Eigen::Vector3d& sample : data->samples) {
+    data->box_lo = data->box_lo.cwiseMin(sample);
+    data->box_hi = data->box_hi.cwiseMax(sample);
+  }
   data->adaptor.points = &data->samples;
-  data->tree = std::make_unique<KdTree>(3, data->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  data->tree = std::make_unique<KdTree>(3, data->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(2));
   data_ = std::move(data);
 }
 
@@ -497,6 +545,12 @@ int ModelSurface::nearest(const Eigen::Vector3d& p_B, int k, int* indices, doubl
     distances_sq[i] = found_distances[i];
   }
   return static_cast<int>(found);
+}
+
+double ModelSurface::distance_floor(const Eigen::Vector3d& p_B) const {
+  const Eigen::Vector3d outside =
+      (data_->box_lo - p_B).cwiseMax(p_B - data_->box_hi).cwiseMax(Eigen::Vector3d::Zero());
+  return std::max(0.0, outside.norm() - 0.75 * data_->spacing);
 }
 
 double surface_distance(const ModelSurface& model, int s, const Eigen::Vector3d& p_B) {
@@ -786,17 +840,43 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
   // to exceed the worst kept one is not finished); a short ICP on those, ranked again.
   const std::vector<int> coarse = subsample(points_W.size(), options.coarse_points);
   const std::size_t keep = static_cast<std::size_t>(std::max(options.coarse_keep, 1));
-  std::vector<std::pair<double, Eigen::Isometry3d>> ranked;  // (cost, X_BW), lowest first
-  const auto by_cost = [](const auto& x, const auto& y) { return x.first < y.first; };
-  for (const auto& X_WB : initial) {
-    const Eigen::Isometry3d X_BW = X_WB.inverse();
-    const double bound = ranked.size() < keep ? std::numeric_limits<double>::infinity() : ranked.back().first;
-    const double cost = mean_cost(model, points_W, coarse, X_BW, view, scale, bound);
-    if (cost >= bound) continue;
-    const auto at = std::upper_bound(ranked.begin(), ranked.end(), std::pair{cost, X_BW}, by_cost);
-    ranked.insert(at, {cost, X_BW});
-    if (ranked.size() > keep) ranked.pop_back();
+  // The estimates are looked at in the order of a cheap guess of their cost (the silhouette's and the
+  // points' floors), so that the best are kept early and the bound is tight for the rest; the ones kept
+  // are the lowest by (cost, estimate's index), as in any order.
+  std::vector<double> bases(initial.size()), guesses(initial.size());
+  for (std::size_t h = 0; h < initial.size(); ++h) {
+    const Eigen::Isometry3d X_BW = initial[h].inverse();
+    bases[h] = silhouette_cost(model, X_BW, view, scale);
+    double floors = 0.0;
+    for (int i : coarse) floors += robust_cost(model.distance_floor(X_BW * points_W[i]), scale);
+    guesses[h] = bases[h] + floors / static_cast<double>(coarse.size());
   }
+  std::vector<std::size_t> order(initial.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return guesses[a] < guesses[b]; });
+  struct Ranked {
+    double cost;
+    std::size_t index;
+    Eigen::Isometry3d X_BW;
+  };
+  const auto before = [](const Ranked& x, const Ranked& y) {
+    return x.cost < y.cost || (x.cost == y.cost && x.index < y.index);
+  };
+  std::vector<Ranked> kept;  // Lowest (cost, index) first.
+  for (const std::size_t h : order) {
+    const Eigen::Isometry3d X_BW = initial[h].inverse();
+    const double bound = kept.size() < keep ? std::numeric_limits<double>::infinity() : kept.back().cost;
+    const double cost = mean_cost_with_base(model, points_W, coarse, X_BW, view, scale, bases[h], bound);
+    const Ranked entry{cost, h, X_BW};
+    // An estimate of the bound's cost but an earlier index still goes before the worst kept.
+    if (kept.size() >= keep && !before(entry, kept.back())) continue;
+    kept.insert(std::upper_bound(kept.begin(), kept.end(), entry, before), entry);
+    if (kept.size() > keep) kept.pop_back();
+  }
+  std::vector<std::pair<double, Eigen::Isometry3d>> ranked;  // (cost, X_BW), lowest first
+  for (const Ranked& entry : kept) ranked.emplace_back(entry.cost, entry.X_BW);
+  const auto by_cost = [](const auto& x, const auto& y) { return x.first < y.first; };
   for (auto& [cost, X_BW] : ranked) {
     X_BW = icp(model, points_W, coarse, X_BW, view, options.depth_noise_m, 8);
     cost = mean_cost(model, points_W, coarse, X_BW, view, scale);

@@ -66,6 +66,11 @@ class ModelSurface {
   /// The largest distance of a vertex from centroid_B().
   double radius() const;
 
+  /// A distance that p_B lies at least from every sample and from the surface as surface_distance()
+  /// measures it near any sample: its distance to the box around the samples less 0.75 sample spacing
+  /// (at least 0). Metres; cheap, with no lookup.
+  double distance_floor(const Eigen::Vector3d& p_B) const;
+
   /// Indices of the `k` samples nearest to p_B (at most k; nearest first), and their squared distances.
   int nearest(const Eigen::Vector3d& p_B, int k, int* indices, double* distances_sq) const;
 

@@ -89,6 +89,39 @@ TEST(ModelSurface, NearestAgreesWithBruteForce) {
   }
 }
 
+// The floor lets the hypothesis ranking refuse a pose before any lookup: it must never exceed a
+// distance the fit measures (to the nearest sample, or surface_distance near any sample), and far from
+// the model it must be close to the true distance.
+TEST(ModelSurface, DistanceFloorNeverExceedsTheDistancesTheFitMeasures) {
+  const ModelSurface model("l", l_shape_mesh(), 0.004);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-0.08, 0.08);
+  int positive = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d p(coordinate(random), coordinate(random), coordinate(random));
+    const double floor = model.distance_floor(p);
+    ASSERT_GE(floor, 0.0);
+    if (floor > 0.0) ++positive;
+    int index = -1;
+    double distance_sq = 0.0;
+    ASSERT_EQ(model.nearest(p, 1, &index, &distance_sq), 1);
+    EXPECT_LE(floor, std::sqrt(distance_sq));
+    for (int s = 0; s < static_cast<int>(model.samples_B().size()); ++s) {
+      ASSERT_LE(floor, surface_distance(model, s, p)) << "sample " << s << " at trial " << trial;
+    }
+  }
+  EXPECT_GT(positive, 50);
+  // 10 cm beyond the box of a 6 x 4 x 3 cm box: the floor is the distance less 0.75 spacing.
+  const ModelSurface box("box", box_mesh(0.06, 0.04, 0.03), 0.002);
+  const double x_max = [&] {
+    double x = -1.0;
+    for (const Eigen::Vector3d& s : box.samples_B()) x = std::max(x, s.x());
+    return x;
+  }();
+  EXPECT_NEAR(box.distance_floor(Eigen::Vector3d(x_max + 0.1, 0.0, 0.01)), 0.1 - 0.0015, 1e-12);
+  EXPECT_EQ(box.distance_floor(Eigen::Vector3d(0.0, 0.0, 0.01)), 0.0);
+}
+
 TEST(ModelSurface, DegenerateMeshIsAnInputError) {
   TriangleMesh flat;
   flat.vertices_B = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
