@@ -197,9 +197,6 @@ void add_silhouette_pulls(const ModelSurface& model, const Eigen::Isometry3d& X_
   }
 }
 
-// From how many points the ICP starts on every third (coarse to fine).
-constexpr std::size_t kSparseFrom = 150;
-
 // Point-to-plane ICP on the `used` points, from X_BW; returns the refined X_BW.
 Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                       const std::vector<int>& used, Eigen::Isometry3d X_BW, const CameraView& view,
@@ -208,12 +205,6 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
   const double huber = robust_scale(noise);
   const double far = std::max(0.5 * model.radius(), 0.01);
   const double near = std::max({5.0 * noise, 0.003, 2.0 * model.sample_spacing()});
-  // Coarse to fine: while the gate closes, the pose is still far from where the points put it, and every
-  // third point places it as well; all of them place it once the gate has closed.
-  std::vector<int> sparse;
-  if (used.size() >= kSparseFrom) {
-    for (std::size_t k = 0; k < used.size(); k += 3) sparse.push_back(used[k]);
-  }
   // Once the gate has closed, a step that moves no point of the model by more than a hundredth of the
   // noise has settled the pose: the next would move it less still.
   const double settled = 0.01 * std::max(noise, 0.0005);
@@ -227,7 +218,7 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
     Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
     int pairs = 0;
     // Linearised point-to-plane residuals, Huber-weighted.
-    for (int i : fraction < 1.0 && !sparse.empty() ? sparse : used) {
+    for (int i : used) {
       const Eigen::Vector3d p_B = X_BW * points_W[i];
       double distance_sq = 0.0;
       const int s = front_nearest(model, p_B, c_B, &distance_sq);
@@ -519,7 +510,7 @@ ModelSurface::ModelSurface(std::string name, std::shared_ptr<const geometry::Pol
     data->box_hi = data->box_hi.cwiseMax(sample);
   }
   data->adaptor.points = &data->samples;
-  data->tree = std::make_unique<KdTree>(3, data->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(2));
+  data->tree = std::make_unique<KdTree>(3, data->adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(4));
   data_ = std::move(data);
 }
 
