@@ -205,10 +205,6 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
   const double huber = robust_scale(noise);
   const double far = std::max(0.5 * model.radius(), 0.01);
   const double near = std::max({5.0 * noise, 0.003, 2.0 * model.sample_spacing()});
-  // Once the gate has closed, a step that moves no point of the model by more than a hundredth of the
-  // noise has settled the pose: the next would move it less still.
-  const double settled = 0.01 * std::max(noise, 0.0005);
-  const double reach = model.centroid_B().norm() + model.radius();
   for (int iteration = 0; iteration < iterations; ++iteration) {
     // Pairs farther than the gate are ignored; the gate closes from far to near.
     const double fraction = iterations > 1 ? std::min(1.0, iteration / (0.6 * iterations)) : 1.0;
@@ -251,7 +247,6 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
     if (!x.allFinite()) break;
     X_BW = twist_motion(x.head<3>(), x.tail<3>()) * X_BW;
     if (x.head<3>().norm() < 1e-6 && x.tail<3>().norm() < 1e-7) break;
-    if (fraction >= 1.0 && x.head<3>().norm() * reach + x.tail<3>().norm() < settled) break;
   }
   return X_BW;
 }
