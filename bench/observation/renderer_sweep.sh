@@ -22,7 +22,8 @@
 #             direction (seed - 1) mod 8, the hand an arm entering from the image's side; artefacts on
 #             as zbuffer's.
 # With the artefacts on, `apo observe` is told the noise at the working distance: sqrt(0.5^2 + (3 d^2)^2)
-# mm, d the camera's distance from the world's origin (metres), where the scenes are centred.
+# mm, d the camera's distance from the world's origin (metres), where the scenes are centred, and to
+# leave out flying pixels (`--flying-pixels 3`).
 # The pose error "within 2 mm" of right end to end is as point sets (sweep_rows.sh): the columns
 # pts_before and pts_after are the worst symmetric Hausdorff distances (mm) between the part's mesh
 # vertices at the observed and the true pose, before and after Part II's correction.
@@ -146,6 +147,8 @@ for renderer in $renderers; do
 p=[float(x) for x in re.search(r'position: \[([^]]*)\]', t).group(1).split(',')]; \
 d=math.sqrt(sum(x*x for x in p)); print('%.2f' % math.hypot(0.5, 3*d*d))" "$run/capture/capture.yaml")
         fi
+        SWEEP_OBSERVE_FLAGS=
+        if [ "$noise" = art ]; then SWEEP_OBSERVE_FLAGS="--flying-pixels 3"; fi
         observe_run "$run" "$run/capture/capture.yaml" "$demonstration" "$scene" "$seed" "$mm" "$rows"
         if [ -n "$keep" ] && [ "$replayed" = false ]; then
           mkdir -p "$keep"

@@ -3,7 +3,8 @@
 # `compare` (observed_world_errors) and `source_dir`; observe_run's own variables start with or_ (sh has
 # no local variables), and it sets `replayed`.
 
-# observe_run RUN CAPTURE_MANIFEST DEMONSTRATION EXAMPLE SEED NOISE_MM ROWS
+# observe_run RUN CAPTURE_MANIFEST DEMONSTRATION EXAMPLE SEED NOISE_MM ROWS (SWEEP_OBSERVE_FLAGS: more
+# flags of `apo observe`)
 # `apo observe` turns the capture into world models (told the sensor's noise, at least 0.5 mm, the floor of
 # its tolerances), `apo plan` writes the program and `apo replay` runs it on the TRUE demonstration;
 # observed_world_errors compares the observed world models with the true ones (right model, right
@@ -14,8 +15,8 @@ observe_run() {
   or_run=$1 or_manifest=$2 or_truth=$3 or_example=$4 or_seed=$5 or_noise=$6 or_rows=$7
   or_told=$(python3 -c "print(max($or_noise, 0.5))")
   replayed=false
-  if "$apo" observe "$or_manifest" --out "$or_run/o" --noise "$or_told" > "$or_run/observe.txt" 2>&1 &&
-    "$apo" observe "$or_manifest" --out "$or_run/fit" --noise "$or_told" --no-correction > /dev/null 2>&1; then
+  if "$apo" observe "$or_manifest" --out "$or_run/o" --noise "$or_told" ${SWEEP_OBSERVE_FLAGS:-} > "$or_run/observe.txt" 2>&1 &&
+    "$apo" observe "$or_manifest" --out "$or_run/fit" --noise "$or_told" ${SWEEP_OBSERVE_FLAGS:-} --no-correction > /dev/null 2>&1; then
     if "$apo" plan "$or_run/o/demonstration.yaml" --out "$or_run/program.json" > "$or_run/plan.txt" 2>&1 &&
       "$apo" replay "$or_run/program.json" "$or_truth" > "$or_run/replay.txt" 2>&1; then
       replayed=true

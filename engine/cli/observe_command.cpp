@@ -1,18 +1,17 @@
-// `apo observe CAPTURE --out DIR [--noise MM] [--debug-images] [--json]`: sensor data to world models and a
-// demonstration
-// file (paper section IV). The brightness frames are segmented in time and the segmentation must agree
-// with the range images (one range image in the still period before the first task and after each task);
-// each consecutive pair of range images is observed (capture_observer.hpp) with the warehouse's parts not
-// yet placed as the candidates; the environment carries over and the identified part is added at its
-// fitted pose (of its symmetric equivalents, the one nearest its warehouse orientation), corrected from
-// its contacts by Part II unless --no-correction, under its warehouse name. DIR receives warehouse.yaml,
-// world-0000.yaml (the initial world), world-NNNN.yaml after each task and demonstration.yaml, all at once or
-// not at all; DIR may not be or lie in the capture's folder. --why INSTANCE.SLOT plans the observed
-// demonstration in memory (as `apo plan` would plan DIR/demonstration.yaml) and explains a slot of its task
-// frames; a capture whose tasks are not all observed answers no --why. Exit 0 done, 1 a task with no
-// change or an unidentified part (nothing written but, with --debug-images, the pictures of the tasks
-// up to that one), 2 bad input (an unknown --why name among them).
-// When standard error is a terminal it shows the frames read and the tasks found and observed.
+// `apo observe CAPTURE --out DIR [--noise MM] [--flying-pixels MM] [--debug-images] [--json]`: sensor
+// data to world models and a demonstration file (paper section IV). The brightness frames are segmented
+// in time and the segmentation must agree with the range images (one range image in the still period before
+// the first task and after each task); each consecutive pair of range images is observed
+// (capture_observer.hpp) with the warehouse's parts not yet placed as the candidates; the environment carries
+// over and the identified part is added at its fitted pose (of its symmetric equivalents, the one nearest its
+// warehouse orientation), corrected from its contacts by Part II unless --no-correction, under its warehouse
+// name. DIR receives warehouse.yaml, world-0000.yaml (the initial world), world-NNNN.yaml after each task and
+// demonstration.yaml, all at once or not at all; DIR may not be or lie in the capture's folder. --why
+// INSTANCE.SLOT plans the observed demonstration in memory (as `apo plan` would plan DIR/demonstration.yaml)
+// and explains a slot of its task frames; a capture whose tasks are not all observed answers no --why. Exit 0
+// done, 1 a task with no change or an unidentified part (nothing written but, with --debug-images, the
+// pictures of the tasks up to that one), 2 bad input (an unknown --why name among them). When standard error
+// is a terminal it shows the frames read and the tasks found and observed.
 // --debug-images writes, with the rest and as part of the same all-or-nothing batch, each task's
 // pictures of what observation saw (pipeline::debug_image_files) under DIR/debug/; alone when a task
 // was not observed.
@@ -43,6 +42,7 @@ struct ObserveOptions {
   std::string out;
   double noise_mm = 1.0;
   bool no_correction = false;
+  double flying_pixel_gap_mm = 0.0;
   bool debug_images = false;
 };
 
@@ -154,7 +154,8 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
   // Frames read, tasks found and observed, on standard error when it is a terminal.
   apo::cli::TerminalProgress shown("apo observe");
   const apo::pipeline::ObservedCapture observed = apo::pipeline::observe(
-      model, o.capture, out, {o.noise_mm / 1000.0, !o.no_correction}, shown.progress());
+      model, o.capture, out, {o.noise_mm / 1000.0, !o.no_correction, o.flying_pixel_gap_mm / 1000.0},
+      shown.progress());
   shown.finish();
   if (!observed.complete()) {
     // What observation saw is most wanted when it fails: the pictures, without a demonstration.
@@ -181,6 +182,10 @@ void setup_observe(CLI::App& apo, apo::cli::Context& context) {
   sub->add_option("--noise", options->noise_mm,
                   "standard deviation of the sensor's depth noise, millimetres (default 1)")
       ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--flying-pixels", options->flying_pixel_gap_mm,
+                  "leave out flying pixels: those lying between the two sides of a depth edge, farther than "
+                  "this many millimetres (or 6 noise deviations) from both (default: kept)")
+      ->check(CLI::Range(0.0, 1000.0));
   sub->add_flag("--no-correction", options->no_correction,
                 "write the fitted poses as they are, without Part II's correction from the contacts");
   sub->add_flag("--debug-images", options->debug_images,

@@ -331,27 +331,28 @@ ObserverOptions task_options_in(const std::vector<geometry::PlacedPolyhedron>& s
   return task_options;
 }
 
-// A part cannot be inside the environment. A fit that penetrates it deeper than an estimate may be off
-// (when every estimate the fit kept did: a stick seen by one square of its side, fitted lying across
-// the hole it stands in) says nothing sure of where the part is: the task is refused, and its summary
-// says what the fit penetrates.
-void refuse_if_inside(TaskObservation& observation, std::span<const ModelSurface> candidates,
-                      const std::vector<geometry::PlacedPolyhedron>& environment,
-                      const std::vector<std::string>& names, const ObserverOptions& task_options,
-                      const CaptureObserverOptions& options) {
+// A part cannot be inside the environment. A pose that still penetrates it, after Part II's correction,
+// deeper than an estimate may be off (when every estimate the fit kept did: a stick seen by one square
+// of its side, fitted lying across the hole it stands in) says nothing sure of where the part is: the
+// task is refused (its status made kUnidentified, true returned), its summary saying what the pose
+// penetrates.
+bool inside_environment(ObservedTask& task, const ModelSurface& model,
+                        const std::vector<geometry::PlacedPolyhedron>& environment,
+                        const std::vector<std::string>& names, const ObserverOptions& task_options,
+                        const CaptureObserverOptions& options) {
   const PoseFitOptions& fit = task_options.identification.fit;
-  const ModelSurface& model = candidates[static_cast<std::size_t>(observation.model)];
-  if (!fit.admissible || fit.admissible(model, observation.X_WB, fit.admissible_depth_m)) return;
-  const Support support =
-      assess_support(model.polyhedron(), observation.X_WB, environment, noise_support(options));
+  if (!fit.admissible || fit.admissible(model, task.X_WB, fit.admissible_depth_m)) return false;
+  const Support support = assess_support(model.polyhedron(), task.X_WB, environment, noise_support(options));
+  TaskObservation& observation = task.observation;
   observation.status = TaskObservation::Status::kUnidentified;
   // observe_task's account, "identified <model>: ...", becomes that of no fit.
   const std::string identified = "identified " + model.name() + ": ";
   if (observation.summary.starts_with(identified)) observation.summary.erase(0, identified.size());
   observation.summary =
       "no candidate model fits the new points outside the environment: " + observation.summary + "; " +
-      model.name() + ": the best fit " + support.phrase(names) + ", deeper than an estimate may be off (" +
-      core::millimetres(fit.admissible_depth_m) + ")";
+      task.object + ": the " + (task.corrected ? "corrected fit " : "best fit ") + support.phrase(names) +
+      ", deeper than an estimate may be off (" + core::millimetres(fit.admissible_depth_m) + ")";
+  return true;
 }
 
 // The environment carries over; the part joins it under its warehouse name.
@@ -392,9 +393,6 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
     ObservedTask task;
     const ObserverOptions task_options = task_options_in(environment, placed.names, options);
     task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates, task_options);
-    if (task.observation.status == TaskObservation::Status::kObserved) {
-      refuse_if_inside(task.observation, candidates, environment, placed.names, task_options, options);
-    }
     if (task.observation.status != TaskObservation::Status::kObserved) {
       result.status = task.observation.status;
       result.failed_task = static_cast<int>(k);
@@ -411,6 +409,12 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
     task.X_WB_fit = nearest_symmetric_pose(task.observation.X_WB, part.symmetries, waiting.X_WB.linear());
     task.X_WB = task.X_WB_fit;
     if (options.correct) correct_placed_part(task, part, *waiting.polyhedron, environment, camera, options);
+    if (inside_environment(task, part.surface, environment, placed.names, task_options, options)) {
+      result.status = task.observation.status;
+      result.failed_task = static_cast<int>(k);
+      result.tasks.push_back(std::move(task));
+      return result;
+    }
     task.uncertain = uncertain_directions(part, task, camera, range_images[k], range_images[k + 1], options);
     task.observation.summary += physical_account(task);
 

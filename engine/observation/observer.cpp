@@ -37,9 +37,11 @@ TaskObservation observe_task(const Camera& camera, const RangeImage& before, con
   RangeDifferenceOptions difference_options = options.difference;
   difference_options.depth_noise_m = options.depth_noise_m;
   observation.difference = range_difference(before, after, difference_options);
-  const std::vector<int> pixels =
-      without_flying_pixels(after, observation.difference.all_pixels(),
-                            std::max(options.flying_pixel_gap_m, 6.0 * options.depth_noise_m));
+  std::vector<int> pixels = observation.difference.all_pixels();
+  if (options.flying_pixel_gap_m > 0.0) {
+    pixels = without_flying_pixels(after, pixels,
+                                   std::max(options.flying_pixel_gap_m, 6.0 * options.depth_noise_m));
+  }
   observation.points = back_project(camera, after, pixels);
   if (static_cast<int>(observation.points.points_W.size()) < options.min_points) {
     observation.status = TaskObservation::Status::kNoChange;

@@ -27,9 +27,10 @@ struct ObserverOptions {
   int max_points = 1000;  ///< Planes and fits use an even subsample of at most this many points.
   /// Keep the fits inside the silhouette of the new points (silhouette.hpp).
   bool use_silhouette = true;
-  /// New pixels that lie in the gap of a depth edge, farther than this (or six noise deviations) from
-  /// the surfaces on both sides, are flying pixels and left out (flying_pixels.hpp). Metres.
-  double flying_pixel_gap_m = 0.003;
+  /// When positive, new pixels that lie in the gap of a depth edge, farther than this (or six noise
+  /// deviations) from the surfaces on both sides, are flying pixels and left out (flying_pixels.hpp);
+  /// 0 keeps them (a face seen edge-on, one pixel wide between two others, looks the same). Metres.
+  double flying_pixel_gap_m = 0.0;
 };
 
 /// What one task did to the scene, as the range images show it.

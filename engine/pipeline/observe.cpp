@@ -198,6 +198,7 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
   ob::CaptureObserverOptions options;
   options.task.depth_noise_m = settings.depth_noise_m;
   options.correct = settings.correct;
+  options.task.flying_pixel_gap_m = settings.flying_pixel_gap_m;
   options.contact = model.parameters().contact;
   result.observed = std::make_unique<const ob::CaptureObservation>(ob::observe_capture(
       capture.camera, range_images, *result.warehouse, *result.initial, capture.name, options, progress));

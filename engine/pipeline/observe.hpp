@@ -31,6 +31,9 @@ class Model;
 struct ObserveSettings {
   double depth_noise_m = 0.001;  ///< Standard deviation of the sensor's depth noise (metres).
   bool correct = true;           ///< Apply Part II's correction to each placed part.
+  /// When positive, flying pixels farther than this from both sides of a depth edge are left out
+  /// (observation::ObserverOptions::flying_pixel_gap_m). Metres.
+  double flying_pixel_gap_m = 0.0;
 };
 
 /// An observed capture.

@@ -528,7 +528,7 @@ TEST(ZBufferRenderer, ApoObserveRecoversTheBoxOnTheTableFromAZBufferCapture) {
 // An example's demonstration rendered by the z-buffer renderer (zbuffer_renderer_scenes.hpp), the camera
 // at `direction`, on one side and the hand entering from it when `side`.
 fs::path example_capture(const ScratchFolder& scratch, const std::string& example, int direction, bool side,
-                         std::uint64_t seed) {
+                         std::uint64_t seed, double flying_pixels_m = 0.0) {
   const pipeline::Model model = pipeline::Model::load(fs::path(APO_SOURCE_DIR) / "kb");
   const planning::Demonstration demonstration = planning::load_demonstration(
       fs::path(APO_SOURCE_DIR) / "examples" / example / "demonstration.yaml", model.kb(), model.cache());
@@ -538,6 +538,7 @@ fs::path example_capture(const ScratchFolder& scratch, const std::string& exampl
   options.seed = seed;
   options.side_hand = side;
   options.hand_from_right = seed % 2 == 1;
+  options.flying_pixels = flying_pixels_m;
   const fs::path folder = scratch.path() / (example + "-" + std::to_string(direction));
   write_capture(folder, demonstration.name,
                 camera_around(placement.p_WG, direction, 320, 240, placement.out, placement.up), scenes,
@@ -597,6 +598,23 @@ TEST(ZBufferRenderer, ApoObserveRefusesAFitInsideTheEnvironment) {
       << r.out;
   EXPECT_NE(r.out.find("stick2: the best fit penetrates hole2"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(scratch.path() / "o" / "demonstration.yaml"));
+}
+
+// With flying pixels at depth jumps over 20 mm, a fifth of the first stick's new points lie between it
+// and what is behind it: no candidate fits them well enough (exit 1). Told to leave flying pixels out,
+// apo observe places all four sticks.
+TEST(ZBufferRenderer, ApoObserveWithFlyingPixelsLeftOutPlacesTheSticks) {
+  const ScratchFolder scratch("zbuffer-flying");
+  const fs::path manifest = example_capture(scratch, "stepped-holes", 0, false, 1, 0.020);
+  auto r = run_apo({"observe", manifest.string(), "--out", (scratch.path() / "kept").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  EXPECT_NE(r.out.find("task 1 ("), std::string::npos) << r.out;
+  r = run_apo({"observe", manifest.string(), "--out", (scratch.path() / "o").string(), "--flying-pixels", "3",
+               "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto report = nlohmann::json::parse(r.out);
+  ASSERT_EQ(report["tasks"].size(), 4u) << r.out;
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(report["tasks"][k]["object"], "stick" + std::to_string(k + 1));
 }
 
 // The cube put between the plates, seen low from direction 3 (the plates hide it wholly): refused (exit
