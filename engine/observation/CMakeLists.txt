@@ -12,8 +12,9 @@ apo_module(observation
 
 # Object recognition and pose fit from range images (range difference, planes, identification, ICP).
 target_sources(apo_observation PRIVATE
-  point_cloud.cpp range_difference.cpp flying_pixels.cpp silhouette.cpp plane_segmentation.cpp pose_fit.cpp model_symmetry.cpp
-  model_identification.cpp physical_support.cpp observer.cpp capture_observer.cpp debug_images.cpp)
+  point_cloud.cpp range_difference.cpp flying_pixels.cpp silhouette.cpp plane_segmentation.cpp pose_fit.cpp
+  model_symmetry.cpp model_identification.cpp physical_support.cpp observer.cpp capture_observer.cpp
+  debug_images.cpp)
 target_link_libraries(apo_observation PUBLIC apo::world apo::demons)
 # Embree is in ray_caster.hpp's interface; PNG, the capture's YAML, nanoflann (detail/kd_tree.hpp) and
 # NLopt stay behind the headers.

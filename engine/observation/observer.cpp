@@ -5,6 +5,7 @@
 #include <future>
 #include <sstream>
 
+#include "engine/observation/flying_pixels.hpp"
 #include "engine/observation/silhouette.hpp"
 
 namespace apo::observation {

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "engine/observation/flying_pixels.hpp"
 #include "engine/observation/model_identification.hpp"
 #include "engine/observation/plane_segmentation.hpp"
 #include "engine/observation/point_cloud.hpp"
