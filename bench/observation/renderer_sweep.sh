@@ -21,9 +21,9 @@
 #   side      zbuffer_capture --side --hand side: the camera low on one side (0.3 m out, 0.12 m up) at
 #             direction (seed - 1) mod 8, the hand an arm entering from the image's side; artefacts on
 #             as zbuffer's.
-# With the artefacts on, `apo observe` is told the noise at the working distance: sqrt(0.5^2 + (3 d^2)^2)
-# mm, d the camera's distance from the world's origin (metres), where the scenes are centred, and to
-# leave out flying pixels (`--flying-pixels 3`).
+# With the artefacts on, `apo observe` is told the sensor's noise as it grows with depth (`--noise 0.5
+# --noise-at-1m K`, K = 3 mm, with for zbuffer and side the disparity step's rounding: 3.27 mm at 320
+# pixels wide) and to leave out flying pixels (`--flying-pixels 3`).
 # The pose error "within 2 mm" of right end to end is as point sets (sweep_rows.sh): the columns
 # pts_before and pts_after are the worst symmetric Hausdorff distances (mm) between the part's mesh
 # vertices at the observed and the true pose, before and after Part II's correction.
@@ -140,15 +140,20 @@ for renderer in $renderers; do
               --noise-mm "$mm" --dropout "$dropout" --width "$width" --height "$height" "$@" > "$run/camera.txt"
             ;;
         esac
-        # With the artefacts on, the noise grows with the depth: the observer is told the sensor's noise at
-        # the working distance, the camera's from the world's origin (where the scenes are centred).
-        if [ "$noise" = art ]; then
-          mm=$(python3 -c "import math,re,sys; t=open(sys.argv[1]).read(); \
-p=[float(x) for x in re.search(r'position: \[([^]]*)\]', t).group(1).split(',')]; \
-d=math.sqrt(sum(x*x for x in p)); print('%.2f' % math.hypot(0.5, 3*d*d))" "$run/capture/capture.yaml")
-        fi
+        # With the artefacts on, the noise grows with the square of the depth: the observer is told the
+        # sensor's, 0.5 mm and at 1 m the 3 mm of --noise-at-1m with, for the z-buffer, the disparity
+        # step's rounding (a step of z^2 s / (fx b) in depth, s the step in pixels and b the baseline; a
+        # rounding's deviation is its step over sqrt(12)), and to leave out flying pixels.
         SWEEP_OBSERVE_FLAGS=
-        if [ "$noise" = art ]; then SWEEP_OBSERVE_FLAGS="--flying-pixels 3"; fi
+        if [ "$noise" = art ]; then
+          at_1m=3
+          if [ "$renderer" != sense ]; then
+            at_1m=$(python3 -c "import math,re,sys; t=open(sys.argv[1]).read(); \
+fx=float(re.search(r'fx: ([0-9.e+-]+)', t).group(1)); \
+print('%.2f' % math.hypot(3, 1000 * 0.05 / (fx * 0.04) / math.sqrt(12)))" "$run/capture/capture.yaml")
+          fi
+          SWEEP_OBSERVE_FLAGS="--flying-pixels 3 --noise-at-1m $at_1m"
+        fi
         observe_run "$run" "$run/capture/capture.yaml" "$demonstration" "$scene" "$seed" "$mm" "$rows"
         if [ -n "$keep" ] && [ "$replayed" = false ]; then
           mkdir -p "$keep"

@@ -1,7 +1,7 @@
-// `apo observe CAPTURE --out DIR [--noise MM] [--flying-pixels MM] [--debug-images] [--json]`: sensor
-// data to world models and a demonstration file (paper section IV). The brightness frames are segmented
-// in time and the segmentation must agree with the range images (one range image in the still period before
-// the first task and after each task); each consecutive pair of range images is observed
+// `apo observe CAPTURE --out DIR [--noise MM] [--noise-at-1m MM] [--flying-pixels MM] [--debug-images]
+// [--json]`: sensor data to world models and a demonstration file (paper section IV). The brightness frames
+// are segmented in time and the segmentation must agree with the range images (one range image in the still
+// period before the first task and after each task); each consecutive pair of range images is observed
 // (capture_observer.hpp) with the warehouse's parts not yet placed as the candidates; the environment carries
 // over and the identified part is added at its fitted pose (of its symmetric equivalents, the one nearest its
 // warehouse orientation), corrected from its contacts by Part II unless --no-correction, under its warehouse
@@ -43,6 +43,7 @@ struct ObserveOptions {
   double noise_mm = 1.0;
   bool no_correction = false;
   double flying_pixel_gap_mm = 0.0;
+  double noise_at_1m_mm = 0.0;
   bool debug_images = false;
 };
 
@@ -154,7 +155,8 @@ void run_observe(const ObserveOptions& o, apo::cli::Context& context) {
   // Frames read, tasks found and observed, on standard error when it is a terminal.
   apo::cli::TerminalProgress shown("apo observe");
   const apo::pipeline::ObservedCapture observed = apo::pipeline::observe(
-      model, o.capture, out, {o.noise_mm / 1000.0, !o.no_correction, o.flying_pixel_gap_mm / 1000.0},
+      model, o.capture, out,
+      {o.noise_mm / 1000.0, !o.no_correction, o.flying_pixel_gap_mm / 1000.0, o.noise_at_1m_mm / 1000.0},
       shown.progress());
   shown.finish();
   if (!observed.complete()) {
@@ -182,9 +184,15 @@ void setup_observe(CLI::App& apo, apo::cli::Context& context) {
   sub->add_option("--noise", options->noise_mm,
                   "standard deviation of the sensor's depth noise, millimetres (default 1)")
       ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--noise-at-1m", options->noise_at_1m_mm,
+                  "the depth noise that grows with the square of the depth (structured light, stereo): its "
+                  "standard deviation at 1 m, millimetres; the noise at depth z is then "
+                  "sqrt(NOISE^2 + (MM z^2)^2) (default 0)")
+      ->check(CLI::Range(0.0, 100.0));
   sub->add_option("--flying-pixels", options->flying_pixel_gap_mm,
-                  "leave out flying pixels: those lying between the two sides of a depth edge, farther than "
-                  "this many millimetres (or 6 noise deviations) from both (default: kept)")
+                  "leave out flying pixels: those lying between the two sides of a depth edge deeper than "
+                  "twice this many millimetres (or 12 noise deviations), farther than 3 noise deviations "
+                  "(at least 2 mm) from both (default: kept)")
       ->check(CLI::Range(0.0, 1000.0));
   sub->add_flag("--no-correction", options->no_correction,
                 "write the fitted poses as they are, without Part II's correction from the contacts");

@@ -12,7 +12,8 @@ apo_module(observation
 
 # Object recognition and pose fit from range images (range difference, planes, identification, ICP).
 target_sources(apo_observation PRIVATE
-  point_cloud.cpp range_difference.cpp flying_pixels.cpp silhouette.cpp plane_segmentation.cpp pose_fit.cpp
+  depth_noise.cpp point_cloud.cpp range_difference.cpp flying_pixels.cpp silhouette.cpp
+  plane_segmentation.cpp pose_fit.cpp
   model_symmetry.cpp model_identification.cpp physical_support.cpp observer.cpp capture_observer.cpp
   debug_images.cpp)
 target_link_libraries(apo_observation PUBLIC apo::world apo::demons)

@@ -136,11 +136,11 @@ bool correct_within(ObservedTask& task, const geometry::PlacedPolyhedron& fitted
   return true;
 }
 
-// The contact tolerances of the sensor's noise: the distance widened to noise_factor deviations, the
-// angle to min_angle_rad.
-geometry::ContactTolerances noise_tolerances(const CaptureObserverOptions& options) {
+// The contact tolerances of the sensor's noise (`noise`, metres, at the part's depth): the distance
+// widened to noise_factor deviations, the angle to min_angle_rad.
+geometry::ContactTolerances noise_tolerances(const CaptureObserverOptions& options, double noise) {
   geometry::ContactTolerances tolerances = options.contact;
-  tolerances.distance = std::max(tolerances.distance, options.noise_factor * options.task.depth_noise_m);
+  tolerances.distance = std::max(tolerances.distance, options.noise_factor * noise);
   tolerances.angle = std::max(tolerances.angle, options.min_angle_rad);
   return tolerances;
 }
@@ -154,16 +154,16 @@ geometry::ContactTolerances noise_tolerances(const CaptureObserverOptions& optio
 void correct_placed_part(ObservedTask& task, const Part& part, const geometry::Polyhedron& polyhedron,
                          const std::vector<geometry::PlacedPolyhedron>& environment, const Camera& camera,
                          const CaptureObserverOptions& options) {
-  const geometry::ContactTolerances tolerances = noise_tolerances(options);
+  const double noise = task.observation.depth_noise_m;
+  const geometry::ContactTolerances tolerances = noise_tolerances(options, noise);
   const geometry::PlacedPolyhedron fitted{&polyhedron, task.X_WB_fit};
   geometry::ContactReport report;
   task.corrected = correct_within(task, fitted, environment, tolerances, report);
   if (report.status == geometry::ContactStatus::kOk) task.contacts = static_cast<int>(report.pairs.size());
   if (task.corrected) return;
 
-  const Eigen::Matrix<double, 6, 6> information =
-      pose_information(part.surface, task.observation.fit_points, task.X_WB_fit, camera.X_WC.translation(),
-                       options.task.depth_noise_m);
+  const Eigen::Matrix<double, 6, 6> information = pose_information(
+      part.surface, task.observation.fit_points, task.X_WB_fit, camera.X_WC.translation(), noise);
   const geometry::ContactTolerances wide = widened_tolerances(tolerances, information, part.surface.radius());
   if (!(wide.angle > tolerances.angle || wide.distance > tolerances.distance)) return;
   ObservedTask widened = task;
@@ -218,7 +218,7 @@ std::vector<UncertainDirection> uncertain_directions(const Part& part, const Obs
                                                      const RangeImage& after,
                                                      const CaptureObserverOptions& options) {
   const Eigen::Vector3d p_WC = camera.X_WC.translation();
-  const double noise = options.task.depth_noise_m;
+  const double noise = task.observation.depth_noise_m;
   const Eigen::Matrix<double, 6, 6> covariance =
       fit_covariance(pose_information(part.surface, task.observation.fit_points, task.X_WB_fit, p_WC, noise));
   const Eigen::Matrix3d R_WB = task.X_WB_fit.linear();
@@ -241,7 +241,7 @@ std::vector<UncertainDirection> uncertain_directions(const Part& part, const Obs
   std::optional<Silhouette> silhouette;
   const auto silhouette_of = [&]() -> const Silhouette* {
     if (!options.task.use_silhouette) return nullptr;
-    if (!silhouette) silhouette.emplace(task_silhouette(camera, before, after, task.observation, noise));
+    if (!silhouette) silhouette.emplace(task_silhouette(camera, before, after, task.observation));
     return &*silhouette;
   };
   std::vector<UncertainDirection> uncertain;
@@ -296,22 +296,22 @@ std::string physical_account(const ObservedTask& task) {
   return account;
 }
 
-// The support of the sensor's noise: contacts within its tolerances.
-SupportOptions noise_support(const CaptureObserverOptions& options) {
+// The support of the sensor's noise (metres, at the part's depth): contacts within its tolerances.
+SupportOptions noise_support(const CaptureObserverOptions& options, double noise) {
   SupportOptions support;
-  support.contact = noise_tolerances(options);
+  support.contact = noise_tolerances(options, noise);
   return support;
 }
 
 // A part cannot be inside the environment: pose estimates that penetrate it deeper than they may be
 // off (a stick lying across the hole it stands in) are not refined. After the hand has left, it rests:
-// of the fits within the noise of the best, one supported by the scene is preferred.
+// of the fits within the noise of the best, one supported by the scene is preferred. `noise` is the
+// sensor's at the part's depth (metres).
 ObserverOptions task_options_in(const std::vector<geometry::PlacedPolyhedron>& scene,
-                                const std::vector<std::string>& names,
-                                const CaptureObserverOptions& options) {
+                                const std::vector<std::string>& names, const CaptureObserverOptions& options,
+                                double noise) {
   ObserverOptions task_options = options.task;
-  task_options.identification.fit.admissible_depth_m =
-      std::max(options.admissible_depth_m, 5.0 * options.task.depth_noise_m);
+  task_options.identification.fit.admissible_depth_m = std::max(options.admissible_depth_m, 5.0 * noise);
   task_options.identification.fit.admissible = [scene](const ModelSurface& model,
                                                        const Eigen::Isometry3d& X_WB, double depth) {
     return std::none_of(scene.begin(), scene.end(), [&](const geometry::PlacedPolyhedron& other) {
@@ -319,7 +319,7 @@ ObserverOptions task_options_in(const std::vector<geometry::PlacedPolyhedron>& s
     });
   };
   if (options.prefer_supported) {
-    const SupportOptions support_options = noise_support(options);
+    const SupportOptions support_options = noise_support(options, noise);
     task_options.identification.fit.supported = [scene, names, support_options](const ModelSurface& model,
                                                                                 const Eigen::Isometry3d& X_WB,
                                                                                 std::string* phrase) {
@@ -342,7 +342,8 @@ bool inside_environment(ObservedTask& task, const ModelSurface& model,
                         const CaptureObserverOptions& options) {
   const PoseFitOptions& fit = task_options.identification.fit;
   if (!fit.admissible || fit.admissible(model, task.X_WB, fit.admissible_depth_m)) return false;
-  const Support support = assess_support(model.polyhedron(), task.X_WB, environment, noise_support(options));
+  const Support support = assess_support(model.polyhedron(), task.X_WB, environment,
+                                         noise_support(options, task.observation.depth_noise_m));
   TaskObservation& observation = task.observation;
   observation.status = TaskObservation::Status::kUnidentified;
   // observe_task's account, "identified <model>: ...", becomes that of no fit.
@@ -391,8 +392,13 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
     const world::PlacedEnvironment placed = world::placed_environment(result.worlds.back(), "");
     const std::vector<geometry::PlacedPolyhedron>& environment = placed.placed;
     ObservedTask task;
-    const ObserverOptions task_options = task_options_in(environment, placed.names, options);
-    task.observation = observe_task(camera, range_images[k], range_images[k + 1], candidates, task_options);
+    const RangeImage& before = range_images[k];
+    const RangeImage& after = range_images[k + 1];
+    task.observation = find_new_points(camera, before, after, options.task);
+    const ObserverOptions task_options =
+        task_options_in(environment, placed.names, options, task.observation.depth_noise_m);
+    if (task.observation.status != TaskObservation::Status::kNoChange)
+      identify_new_points(task.observation, camera, before, after, candidates, task_options);
     if (task.observation.status != TaskObservation::Status::kObserved) {
       result.status = task.observation.status;
       result.failed_task = static_cast<int>(k);
@@ -415,7 +421,7 @@ CaptureObservation observe_capture(const Camera& camera, const std::vector<Range
       result.tasks.push_back(std::move(task));
       return result;
     }
-    task.uncertain = uncertain_directions(part, task, camera, range_images[k], range_images[k + 1], options);
+    task.uncertain = uncertain_directions(part, task, camera, before, after, options);
     task.observation.summary += physical_account(task);
 
     result.worlds.push_back(world_after(result.worlds.back(), waiting, task.X_WB, name));

@@ -60,7 +60,9 @@ struct ObservedTask {
 
 /// Settings of a capture's observation.
 struct CaptureObserverOptions {
-  ObserverOptions task;  ///< For each task; task.depth_noise_m is the sensor's noise.
+  /// For each task; task.depth_noise_m and task.depth_noise_at_1m_m are the sensor's noise, taken at
+  /// each task's new points' depth (TaskObservation::depth_noise_m) by every tolerance below.
+  ObserverOptions task;
   bool correct = true;   ///< Apply Part II's correction to each placed part.
   /// Contact tolerances of the correction (those of kb/parameters.yaml); the distance is widened to
   /// `noise_factor` times the depth noise and the angle to `min_angle_rad` at least.

@@ -16,9 +16,12 @@
 
 namespace apo::observation {
 
-/// Settings of one observation; `depth_noise_m` is copied into the stages that scale with noise.
+/// Settings of one observation. The sensor's noise at the new points' depth (depth_noise.hpp, from
+/// `depth_noise_m` and `depth_noise_at_1m_m`) is copied into the stages that scale with noise.
 struct ObserverOptions {
-  double depth_noise_m = 0.001;  ///< Standard deviation of the sensor's depth noise, metres.
+  double depth_noise_m = 0.001;  ///< Standard deviation of the sensor's depth noise (its floor), metres.
+  /// The part of the noise that grows with the square of the depth, at 1 m (0: none), metres.
+  double depth_noise_at_1m_m = 0.0;
   RangeDifferenceOptions difference;
   PlaneSegmentationOptions planes;
   IdentificationOptions identification;
@@ -26,9 +29,10 @@ struct ObserverOptions {
   int max_points = 1000;  ///< Planes and fits use an even subsample of at most this many points.
   /// Keep the fits inside the silhouette of the new points (silhouette.hpp).
   bool use_silhouette = true;
-  /// When positive, new pixels that lie in the gap of a depth edge, farther than this (or six noise
-  /// deviations) from the surfaces on both sides, are flying pixels and left out (flying_pixels.hpp);
-  /// 0 keeps them (a face seen edge-on, one pixel wide between two others, looks the same). Metres.
+  /// When positive, new pixels that lie in the gap of a depth edge deeper than twice this (or twelve
+  /// noise deviations), farther from the surfaces on both sides than a fit's inlier distance (three
+  /// deviations, at least 2 mm), are flying pixels and left out (flying_pixels.hpp); 0 keeps them (a
+  /// face seen edge-on, one pixel wide between two others, looks the same). Metres.
   double flying_pixel_gap_m = 0.0;
 };
 
@@ -45,6 +49,10 @@ struct TaskObservation {
   PointCloud points;                                       ///< The newly appeared points.
   std::vector<Eigen::Vector3d> fit_points;  ///< The even subsample of them used for planes and fits.
   std::vector<int> fit_pixels;              ///< The pixel of each fit point (v * width + u).
+  double depth_m = 0.0;  ///< The median depth of the new points along the camera's axis, metres.
+  /// The sensor's noise at depth_m (depth_noise.hpp), metres: what every stage after the range
+  /// difference takes as the noise.
+  double depth_noise_m = 0.0;
   std::vector<PlanarRegion> regions;        ///< Planar regions of fit_points (members index it).
   Identification identification;            ///< Every candidate's fit and score.
   RangeDifference difference;
@@ -55,15 +63,32 @@ struct TaskObservation {
 /// Observes one task: `before` and `after` are range images (metres) from `camera`, `candidates` the
 /// models that may have been placed (those of the warehouse not yet in the scene). Throws InputError
 /// (message starting with "before"/"after", no file named) when an image has not the camera's size or
-/// has no return at all; an expected non-answer is a status.
+/// has no return at all; an expected non-answer is a status. The same as find_new_points() then
+/// identify_new_points().
 TaskObservation observe_task(const Camera& camera, const RangeImage& before, const RangeImage& after,
                              std::span<const ModelSurface> candidates, const ObserverOptions& options = {});
 
+/// The first half of observe_task(): the range difference, the new points, the subsample of them for
+/// the fit, their depth and the noise there. Status kNoChange (with its summary) when fewer than
+/// options.min_points appeared, kUnidentified otherwise until identify_new_points(). Throws as
+/// observe_task().
+TaskObservation find_new_points(const Camera& camera, const RangeImage& before, const RangeImage& after,
+                                const ObserverOptions& options = {});
+
+/// The second half of observe_task(), on an `observation` that find_new_points() made from the same
+/// images and did not find kNoChange: the planar regions, the candidate that fits best with its pose,
+/// the status and the summary. The stages take observation.depth_noise_m as the noise, whatever
+/// `options` says.
+void identify_new_points(TaskObservation& observation, const Camera& camera, const RangeImage& before,
+                         const RangeImage& after, std::span<const ModelSurface> candidates,
+                         const ObserverOptions& options = {});
+
 /// The silhouette that observe_task() keeps the fits inside (silhouette.hpp): the newly appeared pixels
 /// of `observation`'s range difference between `before` and `after`, seen through beyond four noise
-/// deviations (at least 5 mm). Keeps references to `camera`, `before` and `after`.
+/// deviations (observation.depth_noise_m; at least 5 mm). Keeps references to `camera`, `before` and
+/// `after`.
 Silhouette task_silhouette(const Camera& camera, const RangeImage& before, const RangeImage& after,
-                           const TaskObservation& observation, double depth_noise_m);
+                           const TaskObservation& observation);
 
 /// The name of a status ("observed", "no-change", "unidentified").
 std::string status_name(TaskObservation::Status status);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/core/input_error.hpp"
+#include "engine/observation/depth_noise.hpp"
 
 namespace apo::observation {
 
@@ -24,12 +25,21 @@ std::vector<int> RangeDifference::all_pixels() const {
 
 namespace {
 
+// The standard deviation of the difference of two depths at `depth_m` (metres), each with the noise at
+// that depth.
+double pair_sigma(const RangeDifferenceOptions& options, double depth_m) {
+  return std::sqrt(2.0) * depth_noise_at(options.depth_noise_m, options.depth_noise_at_1m_m, depth_m);
+}
+
 // The pixels that may appear, by their own decrease: a return after the task, and none before or a
 // decrease beyond the threshold (in scan order); counts the pixels whose depth grew beyond the
 // threshold into `disappeared`. One pass over the image; everything after it is per such pixel.
-std::vector<int> changed_pixels(const RangeImage& before, const RangeImage& after, double pixel_threshold,
-                                int& disappeared) {
+std::vector<int> changed_pixels(const RangeImage& before, const RangeImage& after,
+                                const RangeDifferenceOptions& options, int& disappeared) {
   std::vector<int> changed;
+  const bool grows = options.depth_noise_at_1m_m != 0.0;
+  const double constant_threshold =
+      std::max(options.min_decrease_m, options.pixel_sigmas * pair_sigma(options, 0.0));
   const std::size_t n = after.pixels.size();
   for (std::size_t i = 0; i < n; ++i) {
     const float a = after.pixels[i];
@@ -37,6 +47,9 @@ std::vector<int> changed_pixels(const RangeImage& before, const RangeImage& afte
     const bool after_return = has_return(a), before_return = has_return(b);
     if (after_return && before_return) {
       const double decrease = static_cast<double>(b) - static_cast<double>(a);
+      const double pixel_threshold =
+          grows ? std::max(options.min_decrease_m, options.pixel_sigmas * pair_sigma(options, b))
+                : constant_threshold;
       if (decrease > pixel_threshold) {
         changed.push_back(static_cast<int>(i));
       } else if (-decrease > pixel_threshold) {
@@ -53,7 +66,7 @@ std::vector<int> changed_pixels(const RangeImage& before, const RangeImage& afte
 // images, at least half the window) is significant too: a sum over the window of each, which costs in
 // proportion to the changed pixels, not to the image.
 std::vector<std::uint8_t> appeared_candidates(const RangeImage& before, const RangeImage& after,
-                                              const std::vector<int>& changed, double pair_sigma,
+                                              const std::vector<int>& changed,
                                               const RangeDifferenceOptions& options) {
   const int width = after.width, height = after.height;
   const int r = std::max(0, options.window_radius);
@@ -75,8 +88,11 @@ std::vector<std::uint8_t> appeared_candidates(const RangeImage& before, const Ra
     }
     if (n <= 0 || n < 0.5 * (u1 - u0) * (v1 - v0)) continue;
     const double mean = sum / n;
-    const double window_threshold = std::max(
-        options.min_decrease_m, options.window_sigmas * pair_sigma / std::sqrt(static_cast<double>(n)));
+    const float b = before.pixels[static_cast<std::size_t>(pixel)];
+    const double depth = has_return(b) ? b : after.pixels[static_cast<std::size_t>(pixel)];
+    const double window_threshold =
+        std::max(options.min_decrease_m,
+                 options.window_sigmas * pair_sigma(options, depth) / std::sqrt(static_cast<double>(n)));
     if (mean > window_threshold) candidate[static_cast<std::size_t>(pixel)] = 1;
   }
   return candidate;
@@ -119,14 +135,11 @@ RangeDifference range_difference(const RangeImage& before, const RangeImage& aft
   }
   const int width = after.width;
   const int height = after.height;
-  const double pair_sigma = std::sqrt(2.0) * options.depth_noise_m;
-  const double pixel_threshold = std::max(options.min_decrease_m, options.pixel_sigmas * pair_sigma);
   RangeDifference result;
   result.width = width;
   result.height = height;
-  const std::vector<int> changed = changed_pixels(before, after, pixel_threshold, result.disappeared_pixels);
-  const std::vector<std::uint8_t> candidate =
-      appeared_candidates(before, after, changed, pair_sigma, options);
+  const std::vector<int> changed = changed_pixels(before, after, options, result.disappeared_pixels);
+  const std::vector<std::uint8_t> candidate = appeared_candidates(before, after, changed, options);
 
   // The regions large enough, with their mean decrease over pixels seen in both images.
   result.appeared.assign(candidate.size(), 0);

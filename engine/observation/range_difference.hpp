@@ -14,6 +14,9 @@ namespace apo::observation {
 struct RangeDifferenceOptions {
   /// Standard deviation of the sensor's depth noise, metres; thresholds scale with it.
   double depth_noise_m = 0.001;
+  /// The part of the noise that grows with the square of the depth, at 1 m (depth_noise.hpp): each
+  /// pixel's thresholds take the noise at its depth before the task (after it, where there was none).
+  double depth_noise_at_1m_m = 0.0;
   /// The smallest depth decrease that counts, metres, whatever the noise.
   double min_decrease_m = 0.003;
   /// The mean decrease over the (2 r + 1)^2 window must exceed this many of its standard deviations.
@@ -47,7 +50,8 @@ struct RangeDifference {
 };
 
 /// Compares `before` and `after` (same size, metres, 0 = no return). A pixel has appeared when it has a
-/// return after the task, its own depth decrease exceeds max(min_decrease, pixel_sigmas sqrt(2) noise),
+/// return after the task, its own depth decrease exceeds max(min_decrease, pixel_sigmas sqrt(2) noise)
+/// (the noise at the pixel's depth),
 /// and the mean decrease over its window (over pixels with a return in both images, at least half the
 /// window) exceeds max(min_decrease, window_sigmas sqrt(2) noise / sqrt(n)); a pixel without a return
 /// before counts by its window alone. Regions are 8-connected. Throws InputError (no file named) when

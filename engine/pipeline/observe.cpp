@@ -55,8 +55,9 @@ class RangeImages {
 // The tasks the brightness frames show, bursts of motion with no range image between them joined into
 // one (a hand that slows mid-task). When they are not one fewer than the range images (a part carried in
 // behind a wall, a hand seen on few pixels), the gaps whose range images differ are searched again at a
-// lower level (temporal_segmentation.hpp, segment_between_range_images).
-std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture, double depth_noise_m,
+// lower level (temporal_segmentation.hpp, segment_between_range_images), compared with `difference`.
+std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture,
+                                             const ob::RangeDifferenceOptions& difference,
                                              const core::Progress& progress, RangeImages& range_images) {
   ob::TemporalSegmenter segmenter;
   std::vector<int> still_frames;
@@ -76,8 +77,6 @@ std::vector<ob::TaskSegment> segment_in_time(const ob::Capture& capture, double 
   const std::size_t images = capture.depth.size();
   if (images < 2 || tasks.size() + 1 == images) return tasks;
   std::vector<bool> range_changed;
-  ob::RangeDifferenceOptions difference;
-  difference.depth_noise_m = depth_noise_m;
   for (std::size_t k = 1; k < images; ++k) {
     const ob::RangeImage& before = range_images[k - 1];
     const ob::RangeImage& after = range_images[k];
@@ -153,8 +152,9 @@ std::string no_answer_sentence(const ObservedCapture& result,
 
 // check_segmentation(), reading the range images it needs into `range_images`.
 std::vector<ob::TaskSegment> checked_segments(const ob::Capture& capture, const core::Progress& progress,
-                                              double depth_noise_m, RangeImages& range_images) {
-  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture, depth_noise_m, progress, range_images);
+                                              const ob::RangeDifferenceOptions& difference,
+                                              RangeImages& range_images) {
+  const std::vector<ob::TaskSegment> tasks = segment_in_time(capture, difference, progress, range_images);
   check_image_count(capture, tasks.size());
   for (std::size_t k = 0; k < capture.depth.size(); ++k) check_still(capture, tasks, k);
   return tasks;
@@ -165,7 +165,9 @@ std::vector<ob::TaskSegment> checked_segments(const ob::Capture& capture, const 
 std::vector<ob::TaskSegment> check_segmentation(const ob::Capture& capture, const core::Progress& progress,
                                                 double depth_noise_m) {
   RangeImages range_images(capture);
-  return checked_segments(capture, progress, depth_noise_m, range_images);
+  ob::RangeDifferenceOptions difference;
+  difference.depth_noise_m = depth_noise_m;
+  return checked_segments(capture, progress, difference, range_images);
 }
 
 ObservedCapture observe(const Model& model, const std::filesystem::path& capture_file,
@@ -186,7 +188,10 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
   // checked before any work is done.
   // (Where the brightness frames show too few tasks, segmentation has read them already.)
   RangeImages read(capture);
-  result.segments = checked_segments(capture, progress, settings.depth_noise_m, read);
+  ob::RangeDifferenceOptions difference;
+  difference.depth_noise_m = settings.depth_noise_m;
+  difference.depth_noise_at_1m_m = settings.depth_noise_at_1m_m;
+  result.segments = checked_segments(capture, progress, difference, read);
   std::vector<ob::RangeImage> range_images;
   for (std::size_t k = 0; k < capture.depth.size(); ++k) {
     range_images.push_back(read.take(k));
@@ -197,6 +202,7 @@ ObservedCapture observe(const Model& model, const std::filesystem::path& capture
   // Each task: the pair of range images around it, with the parts not yet placed.
   ob::CaptureObserverOptions options;
   options.task.depth_noise_m = settings.depth_noise_m;
+  options.task.depth_noise_at_1m_m = settings.depth_noise_at_1m_m;
   options.correct = settings.correct;
   options.task.flying_pixel_gap_m = settings.flying_pixel_gap_m;
   options.contact = model.parameters().contact;

@@ -31,9 +31,12 @@ class Model;
 struct ObserveSettings {
   double depth_noise_m = 0.001;  ///< Standard deviation of the sensor's depth noise (metres).
   bool correct = true;           ///< Apply Part II's correction to each placed part.
-  /// When positive, flying pixels farther than this from both sides of a depth edge are left out
+  /// When positive, flying pixels in depth edges deeper than twice this are left out
   /// (observation::ObserverOptions::flying_pixel_gap_m). Metres.
   double flying_pixel_gap_m = 0.0;
+  /// The part of the depth noise that grows with the square of the depth, at 1 m (metres;
+  /// observation/depth_noise.hpp): each pixel and each task take the noise at their depth.
+  double depth_noise_at_1m_m = 0.0;
 };
 
 /// An observed capture.

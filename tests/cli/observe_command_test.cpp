@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -153,6 +154,41 @@ TEST_F(ObserveCommand, RecoversThePartsInOrderAtTheirPoses) {
 
   // Nothing was written into the capture.
   EXPECT_FALSE(fs::exists(root_ / "capture" / "demonstration.yaml"));
+}
+
+// --noise-at-1m: each task takes the noise at its new points' median depth z, sqrt(0.5^2 + (3 z^2)^2) mm
+// (checked here from the depth its summary prints), and still recovers the parts; without the flag the
+// summary says nothing of depth; a negative value is a usage error.
+TEST_F(ObserveCommand, NoiseGrowingWithDepthIsTakenAtEachTasksDepth) {
+  const auto r = run_apo({"observe", (root_ / "capture/capture.yaml").string(), "--out",
+                          (dir_ / "observed").string(), "--noise", "0.5", "--noise-at-1m", "3", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto report = nlohmann::json::parse(r.out);
+  ASSERT_EQ(report["tasks"].size(), 2u) << r.out;
+  static const std::regex at_depth(R"re( at ([0-9.]+) m \(noise ([0-9.]+) mm\))re");
+  for (const auto& task : report["tasks"]) {
+    const std::string summary = task["summary"];
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(summary, match, at_depth)) << summary;
+    const double z = std::stod(match[1]), noise_mm = std::stod(match[2]);
+    EXPECT_GT(z, 0.2) << summary;
+    EXPECT_LT(z, 2.0) << summary;
+    // z is printed to 0.005 m: the noise to within what that rounding moves it.
+    EXPECT_NEAR(noise_mm, std::hypot(0.5, 3.0 * z * z), 6.0 * z * 0.005 + 0.005) << summary;
+  }
+  EXPECT_EQ(report["tasks"][0]["object"], "castle1");
+  EXPECT_EQ(report["tasks"][1]["object"], "block1");
+
+  const auto plain = run_apo({"observe", (root_ / "capture/capture.yaml").string(), "--out",
+                              (dir_ / "plain").string(), "--json"});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(plain.out.find("(noise"), std::string::npos) << plain.out;
+
+  const auto bad = run_apo({"observe", (root_ / "capture/capture.yaml").string(), "--out",
+                            (dir_ / "bad").string(), "--noise-at-1m", "-1"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_NE(bad.err.find("--noise-at-1m"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 // Part II's correction is the trace of what the contacts changed: each task's line says which pairs

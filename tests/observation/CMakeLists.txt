@@ -5,7 +5,7 @@ foreach(stem png_io ray_caster capture sensor_artefacts sensor_simulator tempora
   endif()
 endforeach()
 # Recognition and pose fit from range images (scenes from tests/observation/observation_scenes.hpp).
-foreach(stem point_cloud range_difference flying_pixels silhouette plane_segmentation pose_fit model_symmetry model_identification physical_support observer capture_observer)
+foreach(stem depth_noise point_cloud range_difference flying_pixels silhouette plane_segmentation pose_fit model_symmetry model_identification physical_support observer capture_observer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${stem}_test.cpp")
     apo_test(${stem}_test SOURCES ${stem}_test.cpp DEPS apo::observation)
   endif()

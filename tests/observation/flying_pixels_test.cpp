@@ -35,7 +35,8 @@ TEST(FlyingPixels, MixedEdgePixelsFarFromBothSurfacesAreFoundAndNoOthers) {
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
     const double near = 0.4 + 0.3 * uniform(random), jump = 0.02 + 0.1 * uniform(random);
-    const double sigma = 0.0002, threshold = 0.003;
+    // The edge threshold below or above the jump, so that some trials' edges are too shallow to count.
+    const double sigma = 0.0002, off = 0.003, edge = 0.01 + 0.08 * uniform(random);
     RangeImage image = edge_image(24, 16, 12, near, near + jump, 0.0005 * uniform(random), sigma, random);
     // The edge column mixed row by row with a random weight; the expected verdict from the weight.
     std::vector<int> mixed;
@@ -43,11 +44,11 @@ TEST(FlyingPixels, MixedEdgePixelsFarFromBothSurfacesAreFoundAndNoOthers) {
       const double w = uniform(random);
       image.at(12, v) = static_cast<float>((1.0 - w) * image.at(11, v) + w * image.at(13, v));
       const double gap = image.at(13, v) - image.at(11, v);
-      if (w * gap > threshold && (1.0 - w) * gap > threshold) mixed.push_back(v * image.width + 12);
+      if (gap > edge && w * gap > off && (1.0 - w) * gap > off) mixed.push_back(v * image.width + 12);
     }
     std::vector<int> all;
     for (int i = 0; i < image.width * image.height; ++i) all.push_back(i);
-    const std::vector<int> kept = without_flying_pixels(image, all, threshold);
+    const std::vector<int> kept = without_flying_pixels(image, all, edge, off);
     std::vector<int> removed;
     std::set_difference(all.begin(), all.end(), kept.begin(), kept.end(), std::back_inserter(removed));
     EXPECT_EQ(removed, mixed) << "trial " << trial;
@@ -66,7 +67,7 @@ TEST(FlyingPixels, ASteepSurfaceANoiseSpikeAndAPlainEdgeKeepEveryPixel) {
   for (const RangeImage* image : {&steep, &plain, static_cast<const RangeImage*>(&spike)}) {
     for (int v = 0; v < image->height; ++v) {
       for (int u = 0; u < image->width; ++u)
-        EXPECT_FALSE(is_flying_pixel(*image, u, v, 0.002)) << u << " " << v;
+        EXPECT_FALSE(is_flying_pixel(*image, u, v, 0.004, 0.002)) << u << " " << v;
     }
   }
 }
@@ -75,11 +76,12 @@ TEST(FlyingPixels, APixelBesideANoReturnOrOnTheBorderIsNeverFlying) {
   std::mt19937 random(13);
   RangeImage image = edge_image(20, 10, 10, 0.5, 0.6, 0.0, 0.0, random);
   image.at(10, 4) = 0.55f;  // Mixed, between 0.5 and 0.6.
-  EXPECT_TRUE(is_flying_pixel(image, 10, 4, 0.002));
-  image.at(11, 4) = 0.0f;  // Its far neighbour has no return.
-  EXPECT_FALSE(is_flying_pixel(image, 10, 4, 0.002));
+  EXPECT_TRUE(is_flying_pixel(image, 10, 4, 0.004, 0.002));
+  EXPECT_FALSE(is_flying_pixel(image, 10, 4, 0.11, 0.002));  // The edge, 0.1 m, is not deep enough.
+  image.at(11, 4) = 0.0f;                                    // Its far neighbour has no return.
+  EXPECT_FALSE(is_flying_pixel(image, 10, 4, 0.004, 0.002));
   image.at(10, 0) = 0.55f;  // On the top border (the row test still sees both sides; the border rule wins).
-  EXPECT_FALSE(is_flying_pixel(image, 10, 0, 0.002));
+  EXPECT_FALSE(is_flying_pixel(image, 10, 0, 0.004, 0.002));
 }
 
 }  // namespace

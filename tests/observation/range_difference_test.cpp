@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "engine/core/input_error.hpp"
 #include "tests/observation/observation_scenes.hpp"
 
@@ -97,6 +100,49 @@ TEST(RangeDifference, RegionsAreConnectedAndLargestFirst) {
   EXPECT_EQ(difference.regions[1].pixels.size(), 8u * 8u);
   EXPECT_NEAR(difference.regions[0].mean_decrease_m, 0.05, 1e-6);
   EXPECT_EQ(difference.all_pixels().size(), 13u * 15u + 64u);
+}
+
+// A wall seen from 0.4 m (top row) to 2 m (bottom row), twice with fresh noise that grows with the square
+// of the depth (0.5 mm floor, 3 mm at 1 m: 12 mm at 2 m), drawn here per pixel; in the second image a
+// square 30 mm nearer at 0.5 m. Told the noise at each depth, the difference is the square alone; told
+// the floor alone, the far rows' noise is change too.
+//   row 0    0.4 m  ............
+//                   ...[##]..... the square, 30 mm nearer
+//   row 119  2.0 m  ............
+TEST(RangeDifference, NoiseGrowingWithDepthIsNoChangeWhenTold) {
+  const int width = 160, height = 120;
+  const double floor_m = 0.0005, at_1m_m = 0.003;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> gauss;
+  const auto noisy = [&](bool square) {
+    RangeImage image(width, height, 0.0f);
+    for (int v = 0; v < height; ++v) {
+      for (int u = 0; u < width; ++u) {
+        double z = 0.4 + 1.6 * v / (height - 1);
+        const bool inside = square && u >= 40 && u < 60 && v >= 5 && v < 25;
+        if (inside) z -= 0.03;
+        const double sigma = std::hypot(floor_m, at_1m_m * z * z);
+        image.at(u, v) = static_cast<float>(z + sigma * gauss(rng));
+      }
+    }
+    return image;
+  };
+  const RangeImage before = noisy(false), after = noisy(true);
+  RangeDifferenceOptions options;
+  options.depth_noise_m = floor_m;
+  options.depth_noise_at_1m_m = at_1m_m;
+  const RangeDifference told = range_difference(before, after, options);
+  ASSERT_EQ(told.regions.size(), 1u);
+  int inside = 0;
+  for (int pixel : told.regions[0].pixels) {
+    const int u = pixel % width, v = pixel / width;
+    inside += u >= 40 && u < 60 && v >= 5 && v < 25;
+  }
+  EXPECT_GT(inside, 0.95 * 400);
+  EXPECT_GT(inside, 0.95 * told.regions[0].pixels.size());
+
+  options.depth_noise_at_1m_m = 0.0;
+  EXPECT_GT(range_difference(before, after, options).regions.size(), 1u);
 }
 
 }  // namespace
