@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
         options.correct = value != 0;
       else if (key == "silhouette")
         options.task.use_silhouette = value != 0;
+      else if (key == "noise_at_1m_mm")
+        options.task.depth_noise_at_1m_m = value / 1000.0;
+      else if (key == "flying_pixels_mm")
+        options.task.flying_pixel_gap_m = value / 1000.0;
       else {
         std::cerr << "unknown key " << key << "\n";
         return 2;

@@ -9,7 +9,8 @@ namespace {
 bool returned(float depth) { return depth > 0.0f && std::isfinite(depth); }
 
 // Along the direction (du, dv): the pixel between the surfaces on either side, which differ by more than
-// edge_m, more than off_m from both. A side's
+// edge_m, more than off_m from both; or, where one side's neighbour has no return (the background in the
+// projector's shadow or beyond the range), more than off_m from the other side's surface. A side's
 // surface is its neighbour when that continues smoothly outwards (its next pixel out within half the
 // step from the pixel into the gap), else the pixel after it (an edge mixed over two pixels) when that
 // continues within half the mean step of the two.
@@ -20,17 +21,21 @@ bool in_a_gap(const RangeImage& image, int u, int v, int du, int dv, double edge
     return image.at(x, y);
   };
   const float z = depth(0);
+  constexpr float kNoSurface = -1.0f, kNoReturn = -2.0f;
   const auto surface = [&](int side) -> float {
+    if (!returned(depth(side))) return kNoReturn;
     for (int k = 1; k <= 2; ++k) {
       const float near = depth(k * side), far = depth((k + 1) * side);
-      if (!returned(near)) return -1.0f;
-      if (far < 0.0f) return k == 1 ? near : -1.0f;  // The image's edge: the neighbour is all there is.
+      if (!returned(near)) return kNoSurface;
+      if (far < 0.0f) return k == 1 ? near : kNoSurface;  // The image's edge: the neighbour is all there is.
       if (returned(far) && std::abs(far - near) < 0.5 * std::abs(z - near) / k) return near;
     }
-    return -1.0f;
+    return kNoSurface;
   };
   const float a = surface(-1), b = surface(1);
-  if (a < 0.0f || b < 0.0f) return false;
+  if (a == kNoSurface || b == kNoSurface || (a == kNoReturn && b == kNoReturn)) return false;
+  if (a == kNoReturn) return std::abs(z - b) > off_m;
+  if (b == kNoReturn) return std::abs(z - a) > off_m;
   return std::abs(a - b) > edge_m && std::abs(z - a) > off_m && std::abs(z - b) > off_m &&
          (z - a) * (z - b) < 0.0;
 }

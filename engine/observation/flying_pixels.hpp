@@ -15,9 +15,10 @@ namespace apo::observation {
 
 /// Whether pixel (u, v) of `image` is a flying pixel: along its row or its column, the surfaces on either
 /// side differ in depth by more than `edge_m` and its depth lies between them, more than `off_m` from
-/// each (metres). A side's surface is the first of the next two pixels out that the pixel after it
-/// continues within half the mean step per pixel from (u, v) to it. Pixels beside one with no return, and
-/// those on the image's border, are never flying.
+/// each (metres); or one side's neighbour has no return (the background shadowed, or out of range) and
+/// its depth is more than `off_m` from the other side's surface. A side's surface is the first of the next
+/// two pixels out that the pixel after it continues within half the mean step per pixel from (u, v) to
+/// it. Pixels with no return on both sides, and those on the image's border, are never flying.
 bool is_flying_pixel(const RangeImage& image, int u, int v, double edge_m, double off_m);
 
 /// The entries of `pixels` (v * width + u into `image`) that are not flying pixels, in their order.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <future>
+#include <iterator>
 #include <sstream>
 
 #include "engine/observation/depth_noise.hpp"
@@ -25,8 +26,13 @@ std::string status_name(TaskObservation::Status status) {
 
 Silhouette task_silhouette(const Camera& camera, const RangeImage& before, const RangeImage& after,
                            const TaskObservation& observation) {
-  return Silhouette(camera, before, after, observation.difference.appeared,
-                    std::max(4.0 * observation.depth_noise_m, 0.005));
+  const double tolerance = std::max(4.0 * observation.depth_noise_m, 0.005);
+  if (observation.flying_pixels.empty())
+    return Silhouette(camera, before, after, observation.difference.appeared, tolerance);
+  std::vector<std::uint8_t> appeared = observation.difference.appeared;
+  for (int pixel : observation.flying_pixels)
+    appeared[static_cast<std::size_t>(pixel)] = Silhouette::kUnknown;
+  return Silhouette(camera, before, after, appeared, tolerance);
 }
 
 TaskObservation find_new_points(const Camera& camera, const RangeImage& before, const RangeImage& after,
@@ -52,8 +58,11 @@ TaskObservation find_new_points(const Camera& camera, const RangeImage& before, 
   // Their points in the world, flying pixels left out when asked: those in a deep edge that a fit would
   // not count as on its surface (pose_fit's inlier distance).
   if (options.flying_pixel_gap_m > 0.0) {
-    pixels = without_flying_pixels(after, pixels, 2.0 * std::max(options.flying_pixel_gap_m, 6.0 * noise),
-                                   std::max(3.0 * noise, 0.002));
+    const std::vector<int> kept = without_flying_pixels(
+        after, pixels, 2.0 * std::max(options.flying_pixel_gap_m, 6.0 * noise), std::max(3.0 * noise, 0.002));
+    std::set_difference(pixels.begin(), pixels.end(), kept.begin(), kept.end(),
+                        std::back_inserter(observation.flying_pixels));
+    pixels = kept;
   }
   observation.points = back_project(camera, after, pixels);
   if (static_cast<int>(observation.points.points_W.size()) < options.min_points) {
@@ -115,7 +124,10 @@ void identify_new_points(TaskObservation& observation, const Camera& camera, con
     observation.status = TaskObservation::Status::kUnidentified;
     summary << "no candidate model fits the new points: ";
   }
-  summary << observation.points.points_W.size() << " new points, " << observation.regions.size() << " planes";
+  summary << observation.points.points_W.size() << " new points";
+  if (!observation.flying_pixels.empty())
+    summary << " (" << observation.flying_pixels.size() << " flying left out)";
+  summary << ", " << observation.regions.size() << " planes";
   // The noise at the points' depth, when it grows with depth (else it is the one the user gave).
   if (options.depth_noise_at_1m_m != 0.0) {
     char line[80];

@@ -49,6 +49,8 @@ struct TaskObservation {
   PointCloud points;                                       ///< The newly appeared points.
   std::vector<Eigen::Vector3d> fit_points;  ///< The even subsample of them used for planes and fits.
   std::vector<int> fit_pixels;              ///< The pixel of each fit point (v * width + u).
+  /// The new pixels left out as flying pixels (ObserverOptions::flying_pixel_gap_m), v * width + u.
+  std::vector<int> flying_pixels;
   double depth_m = 0.0;  ///< The median depth of the new points along the camera's axis, metres.
   /// The sensor's noise at depth_m (depth_noise.hpp), metres: what every stage after the range
   /// difference takes as the noise.
@@ -85,8 +87,8 @@ void identify_new_points(TaskObservation& observation, const Camera& camera, con
 
 /// The silhouette that observe_task() keeps the fits inside (silhouette.hpp): the newly appeared pixels
 /// of `observation`'s range difference between `before` and `after`, seen through beyond four noise
-/// deviations (observation.depth_noise_m; at least 5 mm). Keeps references to `camera`, `before` and
-/// `after`.
+/// deviations (observation.depth_noise_m; at least 5 mm), its flying pixels unknown. Keeps references to
+/// `camera`, `before` and `after`.
 Silhouette task_silhouette(const Camera& camera, const RangeImage& before, const RangeImage& after,
                            const TaskObservation& observation);
 

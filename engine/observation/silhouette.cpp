@@ -23,7 +23,7 @@ Silhouette::Silhouette(const Camera& camera, const RangeImage& after,
   int lo_u = width, lo_v = height, hi_u = -1, hi_v = -1;
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
-      if (!appeared_[static_cast<std::size_t>(v) * width + u]) continue;
+      if (appeared_[static_cast<std::size_t>(v) * width + u] != 1) continue;
       lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u);
       lo_v = std::min(lo_v, v), hi_v = std::max(hi_v, v);
     }
@@ -40,7 +40,7 @@ Silhouette::Silhouette(const Camera& camera, const RangeImage& after,
   std::vector<int> distance_sq(nearest_.size(), std::numeric_limits<int>::max());
   for (int v = v0_; v < v1_; ++v) {
     for (int u = u0_; u < u1_; ++u) {
-      if (!appeared_[static_cast<std::size_t>(v) * width + u]) continue;
+      if (appeared_[static_cast<std::size_t>(v) * width + u] != 1) continue;
       const std::size_t i = static_cast<std::size_t>(v - v0_) * box_width + (u - u0_);
       nearest_[i] = v * width + u;
       distance_sq[i] = 0;
@@ -82,7 +82,7 @@ Silhouette::Silhouette(const Camera& camera, const RangeImage& before, const Ran
 
 bool Silhouette::in_mask(int u, int v) const {
   if (u < 0 || v < 0 || u >= after_->width || v >= after_->height) return false;
-  return appeared_[static_cast<std::size_t>(v) * after_->width + u] != 0;
+  return appeared_[static_cast<std::size_t>(v) * after_->width + u] == 1;
 }
 
 int Silhouette::nearest_mask_pixel(int u, int v) const {
@@ -101,7 +101,7 @@ bool Silhouette::seen_through(const Eigen::Vector3d& p_W, Eigen::Vector3d* targe
   const int pu = static_cast<int>(std::floor(u + 0.5)), pv = static_cast<int>(std::floor(v + 0.5));
   if (pu < 0 || pv < 0 || pu >= after_->width || pv >= after_->height) return false;
   const std::size_t index = static_cast<std::size_t>(pv) * after_->width + pu;
-  if (appeared_[index]) return false;
+  if (appeared_[index] != 0) return false;  // In the mask, or unknown.
 
   // Seen through: a return farther than the point, or none before nor after.
   const auto returned = [index](const RangeImage& image) {

@@ -28,8 +28,12 @@ namespace apo::observation {
 /// outlive it.
 class Silhouette {
  public:
-  /// `appeared` has one entry per pixel of `after` (1: newly appeared); `tolerance_m` is how much
-  /// farther than a point the camera must have seen for the point to count as seen through. The
+  /// The value in `appeared` of a pixel whose depth says nothing of the part.
+  static constexpr std::uint8_t kUnknown = 2;
+
+  /// `appeared` has one entry per pixel of `after`: 1 newly appeared (the mask), kUnknown a pixel whose
+  /// depth says nothing (a flying pixel: neither in the mask nor seen through), 0 any other; `tolerance_m` is
+  /// how much farther than a point the camera must have seen for the point to count as seen through. The
   /// nearest-mask-pixel map covers the mask's bounding box widened by `margin_px` pixels (at least half
   /// the box's size); beyond it a point's pull is taken from the map's nearest pixel. Asserts the sizes.
   Silhouette(const Camera& camera, const RangeImage& after, const std::vector<std::uint8_t>& appeared,

@@ -164,6 +164,30 @@ TEST(Silhouette, NoReturnBeforeNorAfterIsSeenThroughAndADropoutIsNot) {
   EXPECT_FALSE(both.seen_through(scene.X_WB * Eigen::Vector3d(0.0, 0.0, 0.03)));
 }
 
+// A flying pixel (kUnknown) says nothing: a point beyond the part projecting onto it is not seen
+// through, and the pixel is no mask pixel, nor anyone's nearest.
+TEST(Silhouette, AnUnknownPixelIsNeitherSeenThroughNorInTheMask) {
+  BoxScene scene = box_scene(0.01, 0.02, 0.0, 1);
+  const Eigen::Vector3d p_W = scene.X_WB * Eigen::Vector3d(0.045, 0.0, 0.03);
+  const Eigen::Vector3d at = project(scene.camera, p_W);
+  const int u = static_cast<int>(std::lround(at.x())), v = static_cast<int>(std::lround(at.y()));
+  const std::size_t pixel = static_cast<std::size_t>(v) * scene.camera.width + static_cast<std::size_t>(u);
+  ASSERT_TRUE(Silhouette(scene.camera, scene.after, scene.difference.appeared, 0.005).seen_through(p_W));
+  std::vector<std::uint8_t> appeared = scene.difference.appeared;
+  appeared[pixel] = Silhouette::kUnknown;
+  const Silhouette unknown(scene.camera, scene.after, appeared, 0.005);
+  EXPECT_FALSE(unknown.seen_through(p_W));
+  EXPECT_FALSE(unknown.in_mask(u, v));
+  EXPECT_NE(unknown.nearest_mask_pixel(u, v), static_cast<int>(pixel));
+  // A mask pixel made unknown leaves the mask too.
+  const std::size_t on_part = static_cast<std::size_t>(scene.difference.regions[0].pixels[0]);
+  appeared[on_part] = Silhouette::kUnknown;
+  const int pu = static_cast<int>(on_part % scene.camera.width),
+            pv = static_cast<int>(on_part / scene.camera.width);
+  EXPECT_FALSE(Silhouette(scene.camera, scene.after, appeared, 0.005).in_mask(pu, pv));
+  EXPECT_TRUE(Silhouette(scene.camera, scene.after, scene.difference.appeared, 0.005).in_mask(pu, pv));
+}
+
 TEST(Silhouette, PlacesABoxWhoseSideFacesAreSeenEdgeOn) {
   // Seeded random positions and noise; the box square to the camera's x axis, which only its
   // silhouette fixes (about 2.3 mm a pixel here).
