@@ -49,12 +49,91 @@ Eigen::Isometry3d twist_motion(const Eigen::Vector3d& w, const Eigen::Vector3d& 
 double robust_scale(double noise) { return std::max(2.0 * noise, 0.0015); }
 double inlier_distance(double noise) { return std::max(3.0 * noise, 0.002); }
 
-// The model sample nearest to p_B that faces the viewpoint c_B, or -1 when none of the nearest do.
+using detail::NeighbourCache;
+constexpr int kCached = NeighbourCache::kCached;
+
+// The squared distance from p_B to sample s, rounded as the k-d tree rounds it (nanoflann's
+// L2_Simple_Adaptor: the squared differences summed in the order x, y, z).
+double tree_distance_sq(const ModelSurface& model, int s, const Eigen::Vector3d& p_B) {
+  const Eigen::Vector3d& q = model.samples_B()[s];
+  double sum = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const double diff = p_B[d] - q[d];
+    sum += diff * diff;
+  }
+  return sum;
+}
+
+// Whether the cache answers the lookup of the `wanted` samples nearest to p_B: fills `order` with the
+// positions in the cache of the `wanted` nearest (nearest first, the earlier of equal distances first)
+// and `distances_sq` with their squared distances, and returns true when the farthest of them is
+// nearer than any sample the cache lacks (which lies farther than reach less the motion from the
+// anchor).
+bool cache_answers(const NeighbourCache& cache, const Eigen::Vector3d& p_B, int wanted, const double* all_sq,
+                   int* order, double* distances_sq) {
+  if (cache.count < wanted) return false;
+  bool taken[kCached] = {};
+  for (int j = 0; j < wanted; ++j) {
+    int best = -1;
+    for (int i = 0; i < cache.count; ++i) {
+      if (!taken[i] && (best < 0 || all_sq[i] < all_sq[best])) best = i;
+    }
+    taken[best] = true;
+    order[j] = best;
+    distances_sq[j] = all_sq[best];
+  }
+  // A margin well above the rounding of the distances.
+  const double limit = cache.reach - (p_B - cache.anchor_B).norm() - 1e-9;
+  return limit > 0.0 && std::sqrt(distances_sq[wanted - 1]) < limit;
+}
+
+}  // namespace
+
+namespace detail {
+
 int front_nearest(const ModelSurface& model, const Eigen::Vector3d& p_B, const Eigen::Vector3d& c_B,
-                  double* distance_sq) {
-  int indices[kNeighbours];
-  double distances[kNeighbours];
+                  double* distance_sq, NeighbourCache* cache) {
+  int indices[kCached];
+  double distances[kCached];
   const Eigen::Vector3d view = c_B - p_B;
+  const int sample_count = static_cast<int>(model.samples_B().size());
+  if (cache != nullptr) {
+    // The cache's samples at p_B: the nearest, then (when it faces away) the kNeighbours nearest.
+    double all_sq[kCached];
+    for (int i = 0; i < cache->count; ++i) all_sq[i] = tree_distance_sq(model, cache->samples[i], p_B);
+    int order[kNeighbours];
+    bool answered = false;
+    int found = 0;
+    if (cache_answers(*cache, p_B, 1, all_sq, order, distances)) {
+      indices[0] = cache->samples[order[0]];
+      found = 1;
+      answered = model.sample_normals_B()[indices[0]].dot(view) > 0.0;
+      if (!answered) {
+        found = std::min(kNeighbours, sample_count);
+        answered = cache_answers(*cache, p_B, found, all_sq, order, distances);
+        for (int j = 0; j < found; ++j) indices[j] = cache->samples[order[j]];
+      }
+    }
+    if (!answered) {
+      // Refilled at p_B: the tree's nearest and kNeighbours nearest are the first of its kCached.
+      found = model.nearest(p_B, kCached, indices, distances);
+      cache->anchor_B = p_B;
+      cache->count = found;
+      cache->reach = found < sample_count ? std::sqrt(distances[found - 1])
+                                          : std::numeric_limits<double>::infinity();
+      std::copy(indices, indices + found, cache->samples);
+      if (found > 0 && model.sample_normals_B()[indices[0]].dot(view) > 0.0) found = 1;
+      found = std::min(found, kNeighbours);
+    }
+    for (int i = 0; i < found; ++i) {
+      if (model.sample_normals_B()[indices[i]].dot(view) > 0.0) {
+        *distance_sq = distances[i];
+        return indices[i];
+      }
+    }
+    *distance_sq = found > 0 ? distances[0] : std::numeric_limits<double>::infinity();
+    return -1;
+  }
   // The nearest sample alone first: it faces the viewpoint for most points, and the answer is the same.
   if (model.nearest(p_B, 1, indices, distances) == 1 &&
       model.sample_normals_B()[indices[0]].dot(view) > 0.0) {
@@ -72,11 +151,38 @@ int front_nearest(const ModelSurface& model, const Eigen::Vector3d& p_B, const E
   return -1;
 }
 
+}  // namespace detail
+
+namespace {
+
+using detail::front_nearest;
+
+// front_nearest()'s answer when its squared distance is at most gate_sq, else -1: the lookups look no
+// farther than the gate (the tree's answers inside it are the first of its answers without it).
+int front_nearest_within(const ModelSurface& model, const Eigen::Vector3d& p_B, const Eigen::Vector3d& c_B,
+                         double gate_sq, double* distance_sq) {
+  int indices[kNeighbours];
+  double distances[kNeighbours];
+  const Eigen::Vector3d view = c_B - p_B;
+  // Enlarged beyond the rounding of the tree's distances, so that a sample at the gate is seen.
+  const double bound_sq = gate_sq * (1.0 + 1e-9) + 1e-20;
+  int found = model.nearest(p_B, 1, indices, distances, bound_sq);
+  if (found == 1 && !(model.sample_normals_B()[indices[0]].dot(view) > 0.0))
+    found = model.nearest(p_B, kNeighbours, indices, distances, bound_sq);
+  for (int i = 0; i < found; ++i) {
+    if (model.sample_normals_B()[indices[i]].dot(view) > 0.0) {
+      *distance_sq = distances[i];
+      return distances[i] <= gate_sq ? indices[i] : -1;
+    }
+  }
+  return -1;
+}
+
 // The robust point-to-surface distance of one point (camera at c_B), and whether it had a front sample.
 double point_distance(const ModelSurface& model, const Eigen::Vector3d& p_B, const Eigen::Vector3d& c_B,
-                      double scale) {
+                      double scale, NeighbourCache* cache = nullptr) {
   double distance_sq = 0.0;
-  const int s = front_nearest(model, p_B, c_B, &distance_sq);
+  const int s = front_nearest(model, p_B, c_B, &distance_sq, cache);
   if (s < 0) return std::max(std::sqrt(distance_sq), 3.0 * scale);
   return surface_distance(model, s, p_B);
 }
@@ -136,13 +242,17 @@ double robust_cost(double d, double scale) { return std::log1p((d / scale) * (d 
 // says (ModelSurface::distance_floor), so a pose far off is refused before any nearest-sample lookup.
 double mean_cost_with_base(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                            const std::vector<int>& used, const Eigen::Isometry3d& X_BW,
-                           const CameraView& view, double scale, double base, double bound) {
+                           const CameraView& view, double scale, double base, double bound,
+                           std::vector<NeighbourCache>* caches = nullptr) {
   if (used.empty()) return std::numeric_limits<double>::infinity();
   const double n = static_cast<double>(used.size());
   const Eigen::Vector3d c_B = X_BW * view.p_WC;
   double total = 0.0;
   if (!(bound < std::numeric_limits<double>::infinity())) {
-    for (int i : used) total += robust_cost(point_distance(model, X_BW * points_W[i], c_B, scale), scale);
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      NeighbourCache* cache = caches != nullptr ? &(*caches)[k] : nullptr;
+      total += robust_cost(point_distance(model, X_BW * points_W[used[k]], c_B, scale, cache), scale);
+    }
     return base + total / n;
   }
   const double limit = (bound - base) * n;
@@ -167,10 +277,11 @@ double mean_cost_with_base(const ModelSurface& model, const std::vector<Eigen::V
 // Mean robust (Cauchy) cost of the points at pose X_BW, plus the silhouette's (mean_cost_with_base).
 double mean_cost(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                  const std::vector<int>& used, const Eigen::Isometry3d& X_BW, const CameraView& view,
-                 double scale, double bound = std::numeric_limits<double>::infinity()) {
+                 double scale, double bound = std::numeric_limits<double>::infinity(),
+                 std::vector<NeighbourCache>* caches = nullptr) {
   if (used.empty()) return std::numeric_limits<double>::infinity();
   return mean_cost_with_base(model, points_W, used, X_BW, view, scale,
-                             silhouette_cost(model, X_BW, view, scale), bound);
+                             silhouette_cost(model, X_BW, view, scale), bound, caches);
 }
 
 // The silhouette's pulls, added to the ICP's normal equations (H, g): each sample the camera saw through
@@ -197,14 +308,20 @@ void add_silhouette_pulls(const ModelSurface& model, const Eigen::Isometry3d& X_
   }
 }
 
-// Point-to-plane ICP on the `used` points, from X_BW; returns the refined X_BW.
+// Point-to-plane ICP on the `used` points, from X_BW; returns the refined X_BW. `caches` (one per used
+// point, kept from one iteration to the next) receive the last iteration's lookups.
 Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                       const std::vector<int>& used, Eigen::Isometry3d X_BW, const CameraView& view,
-                      double noise, int iterations) {
+                      double noise, int iterations, std::vector<NeighbourCache>& caches) {
+  caches.resize(used.size());
   const Eigen::Vector3d& p_WC = view.p_WC;
   const double huber = robust_scale(noise);
   const double far = std::max(0.5 * model.radius(), 0.01);
   const double near = std::max({5.0 * noise, 0.003, 2.0 * model.sample_spacing()});
+  // How far the last step moved the points at most (metres): the caches serve only once the steps are
+  // short, a longer step would refill them at every lookup.
+  constexpr double kCachedStep = 0.001;
+  double step = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < iterations; ++iteration) {
     // Pairs farther than the gate are ignored; the gate closes from far to near.
     const double fraction = iterations > 1 ? std::min(1.0, iteration / (0.6 * iterations)) : 1.0;
@@ -213,11 +330,14 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
     Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
     int pairs = 0;
+    double farthest = 0.0;  // The largest |p_B|.
     // Linearised point-to-plane residuals, Huber-weighted.
-    for (int i : used) {
-      const Eigen::Vector3d p_B = X_BW * points_W[i];
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      const Eigen::Vector3d p_B = X_BW * points_W[used[k]];
+      farthest = std::max(farthest, p_B.norm());
       double distance_sq = 0.0;
-      const int s = front_nearest(model, p_B, c_B, &distance_sq);
+      const int s = step <= kCachedStep ? front_nearest(model, p_B, c_B, &distance_sq, &caches[k])
+                                        : front_nearest_within(model, p_B, c_B, gate * gate, &distance_sq);
       if (s < 0 || distance_sq > gate * gate) continue;
       const Eigen::Vector3d& n_B = model.sample_normals_B()[s];
       const double r = n_B.dot(p_B - model.samples_B()[s]);
@@ -246,6 +366,7 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
     const Eigen::Matrix<double, 6, 1> x = H.ldlt().solve(-g);
     if (!x.allFinite()) break;
     X_BW = twist_motion(x.head<3>(), x.tail<3>()) * X_BW;
+    step = x.head<3>().norm() * farthest + x.tail<3>().norm();
     if (x.head<3>().norm() < 1e-6 && x.tail<3>().norm() < 1e-7) break;
   }
   return X_BW;
@@ -261,6 +382,7 @@ struct Objective {
   double scale;
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
+  std::vector<NeighbourCache> caches;  // Per used point, from the previous evaluation.
 };
 
 // Variables: rotation vector in units of 10 mrad, translation in millimetres, of a motion of B.
@@ -276,7 +398,8 @@ Eigen::Isometry3d objective_pose(const std::vector<double>& x, const Eigen::Isom
 double objective_value(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
   auto& objective = *static_cast<Objective*>(data);
   const double value = mean_cost(*objective.model, *objective.points_W, *objective.used,
-                                 objective_pose(x, objective.X_BW0), *objective.view, objective.scale);
+                                 objective_pose(x, objective.X_BW0), *objective.view, objective.scale,
+                                 std::numeric_limits<double>::infinity(), &objective.caches);
   if (value < objective.best) {
     objective.best = value;
     objective.best_x = x;
@@ -520,12 +643,23 @@ const Eigen::Vector3d& ModelSurface::centroid_B() const { return data_->centroid
 double ModelSurface::radius() const { return data_->radius; }
 
 int ModelSurface::nearest(const Eigen::Vector3d& p_B, int k, int* indices, double* distances_sq) const {
+  return nearest(p_B, k, indices, distances_sq, std::numeric_limits<double>::max());
+}
+
+int ModelSurface::nearest(const Eigen::Vector3d& p_B, int k, int* indices, double* distances_sq,
+                          double bound_sq) const {
   std::uint32_t found_indices[16];
   double found_distances[16];
   k = std::clamp(k, 1, 16);
   const double query[3] = {p_B.x(), p_B.y(), p_B.z()};
-  const auto found =
-      data_->tree->knnSearch(query, static_cast<std::size_t>(k), found_indices, found_distances);
+  // nanoflann's own k-nearest search (KdTree::knnSearch) with the k-th distance starting at the bound
+  // instead of the largest double: the descent and the order among equal distances are the same, and
+  // the branches and samples beyond the bound are passed over.
+  nanoflann::KNNResultSet<double, std::uint32_t> result(static_cast<std::size_t>(k));
+  result.init(found_indices, found_distances);
+  found_distances[k - 1] = bound_sq;
+  data_->tree->findNeighbors(result, query, nanoflann::SearchParams());
+  const std::size_t found = result.size();
   for (std::size_t i = 0; i < found; ++i) {
     indices[i] = static_cast<int>(found_indices[i]);
     distances_sq[i] = found_distances[i];
@@ -735,8 +869,9 @@ PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d
                     const PoseFitOptions& options, const Silhouette* silhouette) {
   const CameraView view = make_view(model, p_WC, silhouette);
   const std::vector<int> used = subsample(points_W.size(), options.max_points);
-  Eigen::Isometry3d X_BW =
-      icp(model, points_W, used, initial.inverse(), view, options.depth_noise_m, options.icp_iterations);
+  std::vector<NeighbourCache> caches;
+  Eigen::Isometry3d X_BW = icp(model, points_W, used, initial.inverse(), view, options.depth_noise_m,
+                               options.icp_iterations, caches);
 
   // NLopt: BOBYQA on the robust point-to-surface (and silhouette) cost, around the ICP result.
   if (options.nlopt_refine && used.size() >= 6) {
@@ -747,7 +882,8 @@ PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d
                         &view,
                         robust_scale(options.depth_noise_m),
                         std::numeric_limits<double>::infinity(),
-                        {}};
+                        {},
+                        std::move(caches)};
     nlopt::opt optimizer(nlopt::LN_BOBYQA, 6);
     optimizer.set_lower_bounds(std::vector<double>(6, -10.0));
     optimizer.set_upper_bounds(std::vector<double>(6, 10.0));
@@ -864,8 +1000,10 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
   for (const Ranked& entry : kept) ranked.emplace_back(entry.cost, entry.X_BW);
   const auto by_cost = [](const auto& x, const auto& y) { return x.first < y.first; };
   for (auto& [cost, X_BW] : ranked) {
-    X_BW = icp(model, points_W, coarse, X_BW, view, options.depth_noise_m, 8);
-    cost = mean_cost(model, points_W, coarse, X_BW, view, scale);
+    std::vector<NeighbourCache> caches;
+    X_BW = icp(model, points_W, coarse, X_BW, view, options.depth_noise_m, 8, caches);
+    cost = mean_cost(model, points_W, coarse, X_BW, view, scale, std::numeric_limits<double>::infinity(),
+                     &caches);
   }
   std::stable_sort(ranked.begin(), ranked.end(), by_cost);
   if (options.admissible) {

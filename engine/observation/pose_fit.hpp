@@ -73,6 +73,9 @@ class ModelSurface {
 
   /// Indices of the `k` samples nearest to p_B (at most k; nearest first), and their squared distances.
   int nearest(const Eigen::Vector3d& p_B, int k, int* indices, double* distances_sq) const;
+  /// The same search among the samples whose squared distance from p_B is below `bound_sq` (square
+  /// metres) alone: the first of nearest()'s answer, in the same order, that lie inside the bound.
+  int nearest(const Eigen::Vector3d& p_B, int k, int* indices, double* distances_sq, double bound_sq) const;
 
  private:
   struct Data;
@@ -173,6 +176,25 @@ PoseFit fit_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& 
                  const PoseFitOptions& options = {}, const Silhouette* silhouette = nullptr);
 
 namespace detail {
+
+/// The samples nearest to a point (in B) at an earlier pose of the same fit, kept so that the point's
+/// next lookups, while it moves little, are answered by brute force over them: kCached samples, nearest
+/// first, found at anchor_B; no sample nearer than `reach` (metres) to the anchor is missing.
+struct NeighbourCache {
+  static constexpr int kCached = 16;
+  Eigen::Vector3d anchor_B = Eigen::Vector3d::Zero();
+  double reach = 0.0;
+  int count = 0;  ///< 0: empty.
+  int samples[kCached];
+};
+
+/// The model sample nearest to p_B that faces the viewpoint c_B (its normal towards c_B): the nearest
+/// sample when it faces c_B, else the nearest facing one of the six nearest, else -1. Sets
+/// `distance_sq` to the squared distance of the sample returned (of the nearest, for -1). With a
+/// cache, answers from it when its samples are sure to hold the answer (the same answer), else
+/// refills it at p_B.
+int front_nearest(const ModelSurface& model, const Eigen::Vector3d& p_B, const Eigen::Vector3d& c_B,
+                  double* distance_sq, NeighbourCache* cache = nullptr);
 
 /// The final choice among fully refined fits (not empty): the lowest cost, unless options.supported
 /// says it does not rest and another fit within support_margin(options.depth_noise_m) of its cost does

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <random>
+#include <utility>
 
 #include "engine/core/input_error.hpp"
 #include "engine/geometry/angle.hpp"
@@ -87,6 +89,95 @@ TEST(ModelSurface, NearestAgreesWithBruteForce) {
     for (const auto& s : model.samples_B()) best = std::min(best, (s - p).squaredNorm());
     EXPECT_NEAR(distance_sq, best, 1e-15);
   }
+}
+
+// The samples by increasing squared distance from p (the earlier index first among equal distances).
+std::vector<std::pair<double, int>> by_distance(const ModelSurface& model, const Eigen::Vector3d& p) {
+  std::vector<std::pair<double, int>> sorted;
+  for (int s = 0; s < static_cast<int>(model.samples_B().size()); ++s)
+    sorted.emplace_back((model.samples_B()[s] - p).squaredNorm(), s);
+  std::sort(sorted.begin(), sorted.end());
+  return sorted;
+}
+
+// A bounded lookup returns the brute-force nearest samples that lie inside the bound, in order: all k
+// when the bound lies beyond the k-th, the first j when it lies between the j-th and the next, none
+// below the nearest.
+TEST(ModelSurface, BoundedNearestIsTheBruteForceNearestInsideTheBound) {
+  const ModelSurface model("l", l_shape_mesh(), 0.004);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-0.05, 0.05);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector3d p(coordinate(random), coordinate(random), coordinate(random));
+    const auto sorted = by_distance(model, p);
+    for (const int k : {1, 6}) {
+      for (int inside = 0; inside <= k; ++inside) {
+        // A bound halfway between the inside-th and the next distance.
+        const double below = inside > 0 ? sorted[inside - 1].first : 0.0;
+        const double bound = 0.5 * (below + sorted[inside].first);
+        int indices[6];
+        double distances_sq[6];
+        ASSERT_EQ(model.nearest(p, k, indices, distances_sq, bound), inside) << "trial " << trial;
+        for (int i = 0; i < inside; ++i) {
+          EXPECT_EQ(indices[i], sorted[i].second) << "trial " << trial << " k " << k;
+          EXPECT_NEAR(distances_sq[i], sorted[i].first, 1e-15);
+        }
+      }
+    }
+  }
+}
+
+// The brute-force answer of detail::front_nearest: the nearest sample if it faces c, else the first
+// facing one of the six nearest, else -1.
+int brute_front_nearest(const ModelSurface& model, const Eigen::Vector3d& p, const Eigen::Vector3d& c,
+                        double* distance_sq) {
+  const auto sorted = by_distance(model, p);
+  for (int i = 0; i < 6; ++i) {
+    if (model.sample_normals_B()[sorted[i].second].dot(c - p) > 0.0) {
+      *distance_sq = sorted[i].first;
+      return sorted[i].second;
+    }
+  }
+  *distance_sq = sorted[0].first;
+  return -1;
+}
+
+// A point walking about the model in steps of 0.05 to 3 mm (now and then jumping), looked up through
+// one cache: every answer is the brute force's, whether the cache gave it or was refilled.
+//
+//        c (camera)
+//         .
+//      p ~~> p' ~~> p''     the walk, near and inside the L, some steps within the cache's reach
+//    +----+
+//    |    +----+
+//    +---------+
+TEST(PoseFit, CachedFrontNearestIsTheBruteForceAnswerAlongAWalk) {
+  const ModelSurface model("l", l_shape_mesh());
+  const Eigen::Vector3d c_B(0.1, -0.2, 0.4);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> coordinate(-0.04, 0.04);
+  std::normal_distribution<double> step(0.0, 1.0);
+  std::uniform_real_distribution<double> length(0.00005, 0.003);
+  detail::NeighbourCache cache;
+  Eigen::Vector3d p(0.0, 0.0, 0.01);
+  int from_cache = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    if (trial % 50 == 0) p = Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random));
+    p += length(random) * Eigen::Vector3d(step(random), step(random), step(random)).normalized();
+    const detail::NeighbourCache before = cache;
+    double distance_sq = 0.0, expected_sq = 0.0;
+    const int s = detail::front_nearest(model, p, c_B, &distance_sq, &cache);
+    if (cache.count == before.count && cache.anchor_B == before.anchor_B) ++from_cache;
+    EXPECT_EQ(s, brute_front_nearest(model, p, c_B, &expected_sq)) << "trial " << trial;
+    EXPECT_NEAR(distance_sq, expected_sq, 1e-15) << "trial " << trial;
+    // Without a cache, the same.
+    double uncached_sq = 0.0;
+    EXPECT_EQ(detail::front_nearest(model, p, c_B, &uncached_sq), s);
+    EXPECT_EQ(uncached_sq, distance_sq);
+  }
+  // The walk exercised both the cache's answers and its refills.
+  EXPECT_GT(from_cache, 100);
+  EXPECT_LT(from_cache, 550);
 }
 
 // The floor lets the hypothesis ranking refuse a pose before any lookup: it must never exceed a
