@@ -71,9 +71,21 @@ Identification identify(std::span<const ModelSurface> models, const std::vector<
     return candidate;
   };
   result.candidates.resize(models.size());
+  // The threads take the candidates with the most initial estimates first, so that the last ones
+  // taken are short and the threads finish together.
+  std::vector<std::size_t> order(models.size());
+  std::vector<int> estimates(models.size());
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    order[i] = i;
+    estimates[i] = initial_pose_count(models[i], regions);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return estimates[a] > estimates[b]; });
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
-    for (std::size_t i = next++; i < models.size(); i = next++) result.candidates[i] = fit_candidate(i);
+    for (std::size_t k = next++; k < models.size(); k = next++) {
+      result.candidates[order[k]] = fit_candidate(order[k]);
+    }
   };
   const int cores =
       options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());

@@ -815,6 +815,13 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
   return poses;
 }
 
+int initial_pose_count(const ModelSurface& model, const std::vector<PlanarRegion>& regions) {
+  if (regions.empty()) return 0;
+  const PlanarRegion& first = regions[0];
+  const PlanarRegion* second = second_region(regions);
+  return static_cast<int>(candidate_rotations(model, faces_holding(model, first), first, second).size());
+}
+
 PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
                       const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m,
                       const Silhouette* silhouette) {

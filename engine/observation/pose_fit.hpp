@@ -142,6 +142,10 @@ std::vector<Eigen::Isometry3d> initial_poses(const ModelSurface& model,
                                              const std::vector<Eigen::Vector3d>& points_W,
                                              const Eigen::Vector3d& p_WC);
 
+/// How many initial estimates initial_poses() gives for these regions, counted without placing them
+/// (cheap): the measure of how much work fit_pose() has with the model. 0 when there is no region.
+int initial_pose_count(const ModelSurface& model, const std::vector<PlanarRegion>& regions);
+
 /// Refines X_WB from `initial` by point-to-plane ICP then (when options.nlopt_refine) NLopt, using only
 /// model samples that face the camera at p_WC. Uses at most options.max_points of the points. With a
 /// `silhouette` (whose camera is at p_WC), the model's camera-facing samples that the camera saw
