@@ -320,7 +320,7 @@ Eigen::Isometry3d icp(const ModelSurface& model, const std::vector<Eigen::Vector
   const double near = std::max({5.0 * noise, 0.003, 2.0 * model.sample_spacing()});
   // How far the last step moved the points at most (metres): the caches serve only once the steps are
   // short, a longer step would refill them at every lookup.
-  constexpr double kCachedStep = 0.001;
+  constexpr double kCachedStep = 0.0005;
   double step = std::numeric_limits<double>::infinity();
   for (int iteration = 0; iteration < iterations; ++iteration) {
     // Pairs farther than the gate are ignored; the gate closes from far to near.
@@ -822,9 +822,14 @@ int initial_pose_count(const ModelSurface& model, const std::vector<PlanarRegion
   return static_cast<int>(candidate_rotations(model, faces_holding(model, first), first, second).size());
 }
 
-PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
-                      const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m,
-                      const Silhouette* silhouette) {
+namespace {
+
+// evaluate_pose(), with the caches of the `used` points (increasing indices into points_W, one cache
+// each) when given.
+PoseFit evaluate_with_caches(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                             const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m,
+                             const Silhouette* silhouette, const std::vector<int>* used,
+                             std::vector<NeighbourCache>* caches) {
   PoseFit fit;
   fit.X_WB = X_WB;
   const double scale = robust_scale(depth_noise_m);
@@ -833,8 +838,12 @@ PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector
   const Eigen::Vector3d c_B = X_BW * p_WC;
   double cost = 0.0, sum_sq = 0.0;
   int inliers = 0;
-  for (const auto& p_W : points_W) {
-    const double d = point_distance(model, X_BW * p_W, c_B, scale);
+  std::size_t next_used = 0;  // The first of the used points not yet passed.
+  for (std::size_t i = 0; i < points_W.size(); ++i) {
+    NeighbourCache* cache = nullptr;
+    if (caches != nullptr && next_used < used->size() && (*used)[next_used] == static_cast<int>(i))
+      cache = &(*caches)[next_used++];
+    const double d = point_distance(model, X_BW * points_W[i], c_B, scale, cache);
     cost += std::log1p((d / scale) * (d / scale));
     if (d <= inlier) {
       ++inliers;
@@ -847,6 +856,14 @@ PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector
   fit.inlier_fraction = inliers / n;
   fit.rms_m = inliers > 0 ? std::sqrt(sum_sq / inliers) : std::numeric_limits<double>::infinity();
   return fit;
+}
+
+}  // namespace
+
+PoseFit evaluate_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d>& points_W,
+                      const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& p_WC, double depth_noise_m,
+                      const Silhouette* silhouette) {
+  return evaluate_with_caches(model, points_W, X_WB, p_WC, depth_noise_m, silhouette, nullptr, nullptr);
 }
 
 Eigen::Matrix<double, 6, 6> pose_information(const ModelSurface& model,
@@ -906,8 +923,10 @@ PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d
       // Round-off and similar stops keep the best point seen.
     }
     if (!objective.best_x.empty()) X_BW = objective_pose(objective.best_x, objective.X_BW0);
+    caches = std::move(objective.caches);
   }
-  return evaluate_pose(model, points_W, X_BW.inverse(), p_WC, options.depth_noise_m, silhouette);
+  return evaluate_with_caches(model, points_W, X_BW.inverse(), p_WC, options.depth_noise_m, silhouette, &used,
+                              &caches);
 }
 
 double support_margin(double depth_noise_m) {

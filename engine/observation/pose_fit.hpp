@@ -185,7 +185,7 @@ namespace detail {
 /// next lookups, while it moves little, are answered by brute force over them: kCached samples, nearest
 /// first, found at anchor_B; no sample nearer than `reach` (metres) to the anchor is missing.
 struct NeighbourCache {
-  static constexpr int kCached = 16;
+  static constexpr int kCached = 8;
   Eigen::Vector3d anchor_B = Eigen::Vector3d::Zero();
   double reach = 0.0;
   int count = 0;  ///< 0: empty.

@@ -142,7 +142,7 @@ int brute_front_nearest(const ModelSurface& model, const Eigen::Vector3d& p, con
   return -1;
 }
 
-// A point walking about the model in steps of 0.05 to 3 mm (now and then jumping), looked up through
+// A point walking about the model in steps of 0.02 to 1 mm (now and then jumping), looked up through
 // one cache: every answer is the brute force's, whether the cache gave it or was refilled.
 //
 //        c (camera)
@@ -157,7 +157,7 @@ TEST(PoseFit, CachedFrontNearestIsTheBruteForceAnswerAlongAWalk) {
   std::mt19937 random(5);
   std::uniform_real_distribution<double> coordinate(-0.04, 0.04);
   std::normal_distribution<double> step(0.0, 1.0);
-  std::uniform_real_distribution<double> length(0.00005, 0.003);
+  std::uniform_real_distribution<double> length(0.00002, 0.001);
   detail::NeighbourCache cache;
   Eigen::Vector3d p(0.0, 0.0, 0.01);
   int from_cache = 0;
