@@ -51,6 +51,7 @@ double inlier_distance(double noise) { return std::max(3.0 * noise, 0.002); }
 
 using detail::NeighbourCache;
 constexpr int kCached = NeighbourCache::kCached;
+static_assert(kCached >= kNeighbours, "a cache must hold the kNeighbours nearest");
 
 // The squared distance from p_B to sample s, rounded as the k-d tree rounds it (nanoflann's
 // L2_Simple_Adaptor: the squared differences summed in the order x, y, z).
