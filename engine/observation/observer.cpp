@@ -8,6 +8,7 @@
 
 #include "engine/observation/depth_noise.hpp"
 #include "engine/observation/flying_pixels.hpp"
+#include "engine/observation/pose_fit.hpp"
 #include "engine/observation/silhouette.hpp"
 
 namespace apo::observation {
@@ -59,7 +60,7 @@ TaskObservation find_new_points(const Camera& camera, const RangeImage& before, 
   // not count as on its surface (pose_fit's inlier distance).
   if (options.flying_pixel_gap_m > 0.0) {
     const std::vector<int> kept = without_flying_pixels(
-        after, pixels, 2.0 * std::max(options.flying_pixel_gap_m, 6.0 * noise), std::max(3.0 * noise, 0.002));
+        after, pixels, 2.0 * std::max(options.flying_pixel_gap_m, 6.0 * noise), inlier_distance(noise));
     std::set_difference(pixels.begin(), pixels.end(), kept.begin(), kept.end(),
                         std::back_inserter(observation.flying_pixels));
     pixels = kept;

@@ -45,9 +45,8 @@ Eigen::Isometry3d twist_motion(const Eigen::Vector3d& w, const Eigen::Vector3d& 
   return motion;
 }
 
-// Scale of the robust cost and the inlier distance, from the depth noise.
+// Scale of the robust cost, from the depth noise.
 double robust_scale(double noise) { return std::max(2.0 * noise, 0.0015); }
-double inlier_distance(double noise) { return std::max(3.0 * noise, 0.002); }
 
 using detail::NeighbourCache;
 constexpr int kCached = NeighbourCache::kCached;
@@ -120,8 +119,8 @@ int front_nearest(const ModelSurface& model, const Eigen::Vector3d& p_B, const E
       found = model.nearest(p_B, kCached, indices, distances);
       cache->anchor_B = p_B;
       cache->count = found;
-      cache->reach = found < sample_count ? std::sqrt(distances[found - 1])
-                                          : std::numeric_limits<double>::infinity();
+      cache->reach =
+          found < sample_count ? std::sqrt(distances[found - 1]) : std::numeric_limits<double>::infinity();
       std::copy(indices, indices + found, cache->samples);
       if (found > 0 && model.sample_normals_B()[indices[0]].dot(view) > 0.0) found = 1;
       found = std::min(found, kNeighbours);
@@ -398,9 +397,9 @@ Eigen::Isometry3d objective_pose(const std::vector<double>& x, const Eigen::Isom
 
 double objective_value(const std::vector<double>& x, std::vector<double>& /*gradient*/, void* data) {
   auto& objective = *static_cast<Objective*>(data);
-  const double value = mean_cost(*objective.model, *objective.points_W, *objective.used,
-                                 objective_pose(x, objective.X_BW0), *objective.view, objective.scale,
-                                 std::numeric_limits<double>::infinity(), &objective.caches);
+  const double value =
+      mean_cost(*objective.model, *objective.points_W, *objective.used, objective_pose(x, objective.X_BW0),
+                *objective.view, objective.scale, std::numeric_limits<double>::infinity(), &objective.caches);
   if (value < objective.best) {
     objective.best = value;
     objective.best_x = x;
@@ -929,6 +928,8 @@ PoseFit refine_pose(const ModelSurface& model, const std::vector<Eigen::Vector3d
   return evaluate_with_caches(model, points_W, X_BW.inverse(), p_WC, options.depth_noise_m, silhouette, &used,
                               &caches);
 }
+
+double inlier_distance(double depth_noise_m) { return std::max(3.0 * depth_noise_m, 0.002); }
 
 double support_margin(double depth_noise_m) {
   // E[log1p((sigma z / scale)^2)] for z ~ N(0, 1), by the midpoint rule over +-8 deviations.

@@ -110,6 +110,10 @@ struct PoseFitOptions {
   std::function<bool(const ModelSurface&, const Eigen::Isometry3d&, std::string* phrase)> supported;
 };
 
+/// The distance from a model's surface within which a point counts as on it (an inlier), metres: three
+/// deviations of the depth noise `depth_noise_m`, at least 2 mm.
+double inlier_distance(double depth_noise_m);
+
 /// How much higher a supported fit's cost may be than the lowest cost and still be preferred: the mean
 /// robust cost that the depth noise alone gives a perfect fit (the expected cost of a residual drawn
 /// from the noise; the noise floored at 0.5 mm as the tolerances are). Two fits closer than that are
